@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.10)
+project(lm_nav)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES lm_nav_core
+  DEPENDS OpenCV
+)
+
+# ---------------------------------------------------------------------------
+# lm_nav_core: the ROS-free library. It is deliberately not given the catkin
+# include directories, so a ROS header included here fails to compile.
+# ---------------------------------------------------------------------------
+add_library(lm_nav_core
+  src/lm_core/direction.cpp
+  src/lm_core/rng.cpp
+  src/lm_core/world.cpp
+  src/lm_core/observation.cpp
+  src/lm_core/sensors.cpp
+  src/lm_core/generator.cpp
+  src/lm_core/world_io.cpp
+  src/lm_core/render.cpp
+)
+target_include_directories(lm_nav_core PUBLIC include ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(lm_nav_core PUBLIC ${OpenCV_LIBS} PRIVATE yaml-cpp)
+
+# ---------------------------------------------------------------------------
+# Command-line tools (no ROS): they land in devel/lib/lm_nav like any node.
+# ---------------------------------------------------------------------------
+add_executable(lm_world src/tools/lm_world.cpp src/tools/cli_args.cpp)
+target_link_libraries(lm_world lm_nav_core)
+
+add_executable(lm_benchmark src/tools/lm_benchmark.cpp)
+target_link_libraries(lm_benchmark lm_nav_core)
+target_compile_definitions(lm_benchmark PRIVATE LM_NAV_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/config/worlds/default.yaml")
+
+install(TARGETS lm_nav_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS lm_world lm_benchmark
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+install(DIRECTORY config
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)
+
+# ---------------------------------------------------------------------------
+# Tests: gtest on the core, no master needed.
+# ---------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(lm_nav_core_test
+    test/core/test_direction.cpp
+    test/core/test_world.cpp
+    test/core/test_sensors.cpp
+    test/core/test_generator.cpp
+    test/core/test_world_io.cpp
+    test/core/test_rng.cpp
+  )
+  if(TARGET lm_nav_core_test)
+    target_link_libraries(lm_nav_core_test lm_nav_core)
+    target_compile_definitions(lm_nav_core_test PRIVATE
+      LM_NAV_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/test/fixtures"
+      LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  endif()
+endif()

@@ -1,0 +1,73 @@
+// Seeded world generators that guarantee landmark coverage (method section 2).
+#ifndef LM_NAV_CORE_GENERATOR_H
+#define LM_NAV_CORE_GENERATOR_H
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lm_nav/core/rng.h"
+#include "lm_nav/core/world.h"
+
+namespace lm_nav
+{
+enum class LandmarkLayout
+{
+  Regular,   ///< a lattice, `spacing` apart, offset by spacing / 2
+  Irregular  ///< random cells, then more where cells are still uncovered
+};
+const char* toString(LandmarkLayout l);
+std::optional<LandmarkLayout> parseLandmarkLayout(const std::string& s);
+
+struct GeneratorParams
+{
+  int width = 100;
+  int height = 100;
+  Topology topology = Topology::Bounded;
+  LandmarkLayout layout = LandmarkLayout::Regular;
+  int spacing = 20;                 ///< regular lattice spacing (cells)
+  int irregular_count = 0;          ///< irregular landmarks placed first; 0 = as many as the lattice has
+  int max_extra_landmarks = 200;    ///< irregular: at most this many added for coverage
+  bool obstacles = false;
+  double obstacle_density = 0.10;   ///< share of the cells the obstacle blocks aim to cover
+  int block_min = 2;                ///< obstacle block side, cells
+  int block_max = 6;
+  double view_range = 20.0;         ///< coverage radius, as the locator's range
+  bool occlusion = true;            ///< coverage needs line of sight
+  double target_min_distance = 20.0;  ///< target distance from home (cells, straight line)
+  double target_max_distance = 60.0;
+  std::optional<Cell> home;         ///< default: a random cell
+  double home_heading_deg = 90.0;
+  int home_clearance = 2;           ///< no obstacle within this many cells of home
+  std::string target_colour = "food";
+
+  /// Throws std::invalid_argument naming the parameter and its value.
+  void validate() const;
+};
+
+/// Generates a world: home, obstacles, landmarks with the coverage guarantee, target reachable from
+/// home. Throws std::invalid_argument for bad parameters (including a coverage that cannot be met)
+/// and std::runtime_error when no target cell fits.
+World generateWorld(const GeneratorParams& params, Rng& rng);
+
+/// Free cells from which no landmark lies within `view_range` (and, with occlusion, in line of
+/// sight), looking in any direction.
+std::vector<Cell> uncoveredCells(const World& world, double view_range, bool occlusion);
+
+/// Sets one generator parameter from text, as command lines and presets give it: width, height,
+/// topology (bounded|torus), landmarks (regular|irregular), spacing, irregular_count, obstacles
+/// (yes|no), obstacle_density, block_min, block_max, view_range, occlusion (yes|no),
+/// target_min_distance, target_max_distance, home (x:y), home_heading.
+/// Throws std::invalid_argument naming the key and the value.
+void setGeneratorParam(GeneratorParams& params, const std::string& key, const std::string& value);
+
+/// Applies a comma-separated list "key=value,key=value" with setGeneratorParam().
+void applyGeneratorSpec(GeneratorParams& params, const std::string& spec);
+
+/// Landmark colours: identifiers "lm_00", "lm_01", ... and well-spread display colours.
+std::string landmarkColourName(int index);
+Rgb landmarkDisplayColour(int index);
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_GENERATOR_H

@@ -1,0 +1,76 @@
+// Robot kinematics and sensors: the locator, the obstacle sensors IsLF/IsRF, object detection.
+#ifndef LM_NAV_CORE_SENSORS_H
+#define LM_NAV_CORE_SENSORS_H
+
+#include <vector>
+
+#include "lm_nav/core/observation.h"
+#include "lm_nav/core/rng.h"
+#include "lm_nav/core/world.h"
+
+namespace lm_nav
+{
+/// Continuous pose in cell units; the heading is degrees counter-clockwise from +x.
+struct Pose
+{
+  double x = 0.5;
+  double y = 0.5;
+  double heading_deg = 90.0;
+};
+
+/// Pose at the centre of a cell.
+Pose poseAt(Cell c, double heading_deg);
+
+struct KinematicsParams
+{
+  double turn_step_deg = 45.0;  ///< goleft/goright turn by this much
+  double step_length = 1.0;     ///< gofwd/goback move this far (cells)
+  /// Throws std::invalid_argument naming the parameter and value.
+  void validate() const;
+};
+
+/// Applies one action. A move whose path enters a blocked cell (or leaves a bounded grid) leaves
+/// the pose unchanged and returns true (bump). On a torus the pose is wrapped into the grid.
+bool applyAction(const World& world, Pose& pose, Action action, const KinematicsParams& params);
+
+struct SensorParams
+{
+  double view_range = 20.0;          ///< locator range, cells
+  bool occlusion = true;             ///< obstacles and landmarks block line of sight
+  double probe_near_deg = 15.0;      ///< IsLF probes at +near and +far, IsRF at -near and -far
+  double probe_far_deg = 45.0;
+  double probe_distance = 1.0;       ///< probes look this far ahead (cells)
+  double bearing_noise_deg = 0.0;    ///< standard deviation of the bearing noise
+  double distance_noise_pct = 0.0;   ///< standard deviation of the distance noise, % of the distance
+  double colour_confusion_prob = 0.0;  ///< chance a landmark is reported with another landmark's colour
+  /// Throws std::invalid_argument naming the parameter and value.
+  void validate() const;
+};
+
+/// True when nothing that blocks sight lies strictly between the two points (the cells holding the
+/// end points themselves do not count). Walks every cell the segment crosses.
+bool lineOfSight(const World& world, double ax, double ay, double bx, double by);
+
+/// The cells (wrapped) that the segment crosses strictly between its end cells, in order: the cells
+/// lineOfSight() examines.
+std::vector<Cell> cellsBetween(const World& world, double ax, double ay, double bx, double by);
+
+/// Where an object lies from a pose: visibility by range, field of view and (optional) occlusion.
+struct Sighting
+{
+  bool visible = false;
+  double bearing_deg = 0.0;
+  double distance = 0.0;
+};
+Sighting sight(const World& world, const Pose& pose, Cell object, const SensorParams& params);
+
+/// One tick of sensing: locator (landmarks, target, nest), IsLF/IsRF (a bump sets both).
+/// `rng` is used only when noise is switched on.
+Observation observe(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params, Rng& rng);
+
+/// The obstacle probes alone: {IsLF, IsRF}.
+std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const SensorParams& params);
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_SENSORS_H

@@ -1,0 +1,170 @@
+// The grid world: cells, obstacles, landmarks, the target and home.
+#ifndef LM_NAV_CORE_WORLD_H
+#define LM_NAV_CORE_WORLD_H
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lm_nav
+{
+struct Cell
+{
+  int x = 0;
+  int y = 0;
+  bool operator==(const Cell& o) const
+  {
+    return x == o.x && y == o.y;
+  }
+  bool operator!=(const Cell& o) const
+  {
+    return !(*this == o);
+  }
+};
+
+enum class Topology
+{
+  Bounded,
+  Torus
+};
+const char* toString(Topology t);
+std::optional<Topology> parseTopology(const std::string& s);
+
+struct Rgb
+{
+  uint8_t r = 0;
+  uint8_t g = 0;
+  uint8_t b = 0;
+};
+
+/// A static landmark. Its colour string is its identifier (unique in a world); `display` is only
+/// how it is drawn.
+struct Landmark
+{
+  Cell cell;
+  std::string colour;
+  Rgb display;
+};
+
+/// An axis-aligned block of obstacle cells; on a torus it wraps, on a bounded grid it is clipped.
+struct ObstacleBlock
+{
+  int x = 0;
+  int y = 0;
+  int w = 1;
+  int h = 1;
+};
+
+/// The object the scout looks for ("food").
+struct Target
+{
+  std::string colour;
+  Cell cell;
+};
+
+/// Where every route starts, with the common start heading, and the colour of the nest object that
+/// marks it for homing.
+struct Home
+{
+  Cell cell;
+  double heading_deg = 90.0;
+  std::string nest_colour = "nest";
+};
+
+/// Grid of width x height cells; x grows east, y grows north, headings are degrees counter-clockwise
+/// from +x. Cell (i, j) spans [i, i+1) x [j, j+1). Landmarks, obstacles and the target block
+/// movement; obstacles and landmarks block sight. The nest at home blocks nothing.
+class World
+{
+public:
+  /// Throws std::invalid_argument naming the parameter for a non-positive size.
+  World(int width, int height, Topology topology);
+
+  int width() const
+  {
+    return width_;
+  }
+  int height() const
+  {
+    return height_;
+  }
+  Topology topology() const
+  {
+    return topology_;
+  }
+
+  bool inside(Cell c) const;
+  /// The canonical cell for `c`: wrapped on a torus, empty when off a bounded grid.
+  std::optional<Cell> wrap(Cell c) const;
+  /// Cell containing a continuous point (not wrapped).
+  static Cell cellOf(double x, double y);
+  /// Shortest displacement from (ax, ay) to (bx, by): straight on a bounded grid, across the seam
+  /// when shorter on a torus.
+  void displacement(double ax, double ay, double bx, double by, double& dx, double& dy) const;
+
+  /// Cell queries take a cell inside the grid (use wrap() first).
+  bool isObstacle(Cell c) const;
+  bool blocksMovement(Cell c) const;
+  bool blocksSight(Cell c) const;
+  /// Index of the landmark on `c`, or -1.
+  int landmarkAt(Cell c) const;
+  bool isFree(Cell c) const
+  {
+    return !blocksMovement(c);
+  }
+
+  /// Replace the obstacle blocks (rasterised at once). Blocks over a landmark, the target or home
+  /// are refused with std::invalid_argument.
+  void setObstacleBlocks(const std::vector<ObstacleBlock>& blocks);
+  const std::vector<ObstacleBlock>& obstacleBlocks() const
+  {
+    return blocks_;
+  }
+  /// Cells of one block, wrapped or clipped.
+  std::vector<Cell> blockCells(const ObstacleBlock& b) const;
+  int obstacleCellCount() const;
+
+  /// Throws std::invalid_argument when off the grid, on an occupied cell, or a duplicate colour.
+  void addLandmark(const Landmark& lm);
+  void clearLandmarks();
+  const std::vector<Landmark>& landmarks() const
+  {
+    return landmarks_;
+  }
+
+  void setTarget(const Target& t);
+  const std::optional<Target>& target() const
+  {
+    return target_;
+  }
+  void setHome(const Home& h);
+  const Home& home() const
+  {
+    return home_;
+  }
+
+  /// Free cells reachable from `from` by 4-connected moves (a mask, width*height, row-major by y).
+  std::vector<uint8_t> reachableFrom(Cell from) const;
+
+private:
+  size_t index(Cell c) const
+  {
+    return static_cast<size_t>(c.y) * static_cast<size_t>(width_) + static_cast<size_t>(c.x);
+  }
+  void checkInside(Cell c, const std::string& what) const;
+
+  int width_;
+  int height_;
+  Topology topology_;
+  std::vector<uint8_t> obstacle_;
+  std::vector<int> landmark_index_;
+  std::vector<ObstacleBlock> blocks_;
+  std::vector<Landmark> landmarks_;
+  std::optional<Target> target_;
+  Home home_;
+};
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_WORLD_H

@@ -1,0 +1,48 @@
+// World files (YAML): load and save.
+#ifndef LM_NAV_CORE_WORLD_IO_H
+#define LM_NAV_CORE_WORLD_IO_H
+
+#include <stdexcept>
+#include <string>
+
+#include "lm_nav/core/world.h"
+
+namespace lm_nav
+{
+/// A world file that cannot be used. what() reads "<file>: field '<field>': <problem>" (or
+/// "<file>: <problem>" when no single field is at fault).
+class WorldFileError : public std::runtime_error
+{
+public:
+  WorldFileError(const std::string& file, const std::string& field, const std::string& problem);
+  const std::string& file() const
+  {
+    return file_;
+  }
+  const std::string& field() const
+  {
+    return field_;
+  }
+  const std::string& problem() const
+  {
+    return problem_;
+  }
+
+private:
+  std::string file_;
+  std::string field_;
+  std::string problem_;
+};
+
+/// Reads a world file. Throws WorldFileError.
+World loadWorld(const std::string& path);
+/// Parses world YAML text; `source` names it in errors.
+World parseWorld(const std::string& yaml_text, const std::string& source);
+/// YAML text of a world; parseWorld(worldToYaml(w)) gives w back.
+std::string worldToYaml(const World& world);
+/// Writes a world file atomically (temporary file, then rename). Throws std::runtime_error.
+void saveWorld(const World& world, const std::string& path);
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_WORLD_IO_H

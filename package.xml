@@ -1,0 +1,19 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>lm_nav</name>
+  <version>0.1.0</version>
+  <description>
+    Landmark-based route memory for simple mobile robots (I. P. Karpova, 2017): a scout
+    remembers its path as a few landmark records, a follower repeats it with finite-state
+    behaviours, and either robot can use the reversed route to get home.
+  </description>
+  <maintainer email="maintainers@lm-nav.invalid">lm_nav maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>libopencv-dev</depend>
+  <depend>yaml-cpp</depend>
+
+  <test_depend>rosunit</test_depend>
+</package>

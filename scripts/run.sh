@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# lm_nav set-up and run: installs what is missing (Debian packages), builds the catkin workspace,
+# then runs the main job or the test suite.
+#   scripts/run.sh main    a full experiment on the built-in default world
+#   scripts/run.sh test    the whole test suite (gtest + rostest), with a summary
+#   scripts/run.sh build   install and build only
+set -euo pipefail
+
+# ROS on Debian needs the system Python, not a pyenv one earlier on PATH.
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:${PATH}
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+ws=${LM_NAV_WS:-${repo}/.ws}
+jobs=${LM_NAV_JOBS:-$(nproc)}
+
+packages=(
+  build-essential cmake ros-base-dev catkin python3-catkin-pkg python3-rospkg python3-rostest
+  python3-rosbag librosbag-dev libtf2-ros-dev libopencv-dev libeigen3-dev libgtest-dev
+  libyaml-cpp-dev catkin-lint
+)
+
+install_deps() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    return
+  fi
+  echo "lm_nav: installing ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  mkdir -p "${ws}/src"
+  ln -sfn "${repo}" "${ws}/src/lm_nav"
+  (cd "${ws}" && catkin_make -j"${jobs}" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+    > "${ws}/build.log" 2>&1) || { tail -50 "${ws}/build.log"; echo "lm_nav: build failed (log: ${ws}/build.log)"; exit 1; }
+  echo "lm_nav: built in ${ws}"
+}
+
+bin() {
+  echo "${ws}/devel/lib/lm_nav/$1"
+}
+
+run_main() {
+  local out=${LM_NAV_OUT:-${repo}/out}
+  mkdir -p "${out}"
+  "$(bin lm_world)" show "${repo}/config/worlds/default.yaml" --png "${out}/default_world.png"
+}
+
+run_tests() {
+  local results="${ws}/build/test_results"
+  rm -rf "${results}"
+  (cd "${ws}" && catkin_make -j"${jobs}" run_tests > "${ws}/test.log" 2>&1) || true
+  grep -E '^\[ *(OK|FAILED|PASSED) *\]|^\[==========\]|tests? (passed|failed)' "${ws}/test.log" | grep -v '^\[ *OK' || true
+  local status=0
+  catkin_test_results --all "${results}" > "${ws}/test_results.txt" || status=$?
+  grep -E '^(Summary|.*(error|failure))' "${ws}/test_results.txt" | tail -20 || true
+  # One plain closing line, counted from the JUnit files.
+  /usr/bin/python3 "${repo}/scripts/test_summary.py" "${results}" || status=1
+  if grep -q "Error\|No rule\|\*\*\*" "${ws}/test.log" && ! grep -q "Built target run_tests" "${ws}/test.log"; then
+    tail -40 "${ws}/test.log"
+    status=1
+  fi
+  return ${status}
+}
+
+cmd=${1:-main}
+case "${cmd}" in
+  main) install_deps; build; run_main ;;
+  test) install_deps; build; run_tests ;;
+  build) install_deps; build ;;
+  *) echo "usage: $0 main|test|build" >&2; exit 2 ;;
+esac

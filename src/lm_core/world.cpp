@@ -1,0 +1,236 @@
+#include "lm_nav/core/world.h"
+
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+
+namespace lm_nav
+{
+namespace
+{
+int floorMod(int a, int m)
+{
+  const int r = a % m;
+  return r < 0 ? r + m : r;
+}
+
+std::string cellText(Cell c)
+{
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+}
+}  // namespace
+
+const char* toString(Topology t)
+{
+  return t == Topology::Torus ? "torus" : "bounded";
+}
+
+std::optional<Topology> parseTopology(const std::string& s)
+{
+  if (s == "bounded")
+    return Topology::Bounded;
+  if (s == "torus")
+    return Topology::Torus;
+  return std::nullopt;
+}
+
+World::World(int width, int height, Topology topology) : width_(width), height_(height), topology_(topology)
+{
+  if (width < 1)
+    throw std::invalid_argument("parameter 'width' = " + std::to_string(width) + ": must be >= 1");
+  if (height < 1)
+    throw std::invalid_argument("parameter 'height' = " + std::to_string(height) + ": must be >= 1");
+  const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
+  obstacle_.assign(n, 0);
+  landmark_index_.assign(n, -1);
+  home_.cell = Cell{ width / 2, height / 2 };
+}
+
+bool World::inside(Cell c) const
+{
+  return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_;
+}
+
+std::optional<Cell> World::wrap(Cell c) const
+{
+  if (topology_ == Topology::Torus)
+    return Cell{ floorMod(c.x, width_), floorMod(c.y, height_) };
+  if (!inside(c))
+    return std::nullopt;
+  return c;
+}
+
+Cell World::cellOf(double x, double y)
+{
+  return Cell{ static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y)) };
+}
+
+void World::displacement(double ax, double ay, double bx, double by, double& dx, double& dy) const
+{
+  dx = bx - ax;
+  dy = by - ay;
+  if (topology_ == Topology::Torus)
+  {
+    dx -= width_ * std::round(dx / width_);
+    dy -= height_ * std::round(dy / height_);
+  }
+}
+
+void World::checkInside(Cell c, const std::string& what) const
+{
+  if (!inside(c))
+    throw std::invalid_argument(what + " " + cellText(c) + " is off the " + std::to_string(width_) + " x " +
+                                std::to_string(height_) + " grid");
+}
+
+bool World::isObstacle(Cell c) const
+{
+  return obstacle_[index(c)] != 0;
+}
+
+int World::landmarkAt(Cell c) const
+{
+  return landmark_index_[index(c)];
+}
+
+bool World::blocksSight(Cell c) const
+{
+  const size_t i = index(c);
+  return obstacle_[i] != 0 || landmark_index_[i] >= 0;
+}
+
+bool World::blocksMovement(Cell c) const
+{
+  return blocksSight(c) || (target_ && target_->cell == c);
+}
+
+std::vector<Cell> World::blockCells(const ObstacleBlock& b) const
+{
+  std::vector<Cell> cells;
+  for (int j = 0; j < b.h; ++j)
+  {
+    for (int i = 0; i < b.w; ++i)
+    {
+      if (auto c = wrap(Cell{ b.x + i, b.y + j }))
+        cells.push_back(*c);
+    }
+  }
+  return cells;
+}
+
+void World::setObstacleBlocks(const std::vector<ObstacleBlock>& blocks)
+{
+  std::vector<uint8_t> grid(obstacle_.size(), 0);
+  for (size_t k = 0; k < blocks.size(); ++k)
+  {
+    const ObstacleBlock& b = blocks[k];
+    if (b.w < 1 || b.h < 1)
+      throw std::invalid_argument("obstacle block " + std::to_string(k) + " has a non-positive size " +
+                                  std::to_string(b.w) + " x " + std::to_string(b.h));
+    for (Cell c : blockCells(b))
+    {
+      const int lm = landmark_index_[index(c)];
+      if (lm >= 0)
+        throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers landmark '" +
+                                    landmarks_[lm].colour + "' at " + cellText(c));
+      if (target_ && target_->cell == c)
+        throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers the target at " + cellText(c));
+      if (home_.cell == c)
+        throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers home at " + cellText(c));
+      grid[index(c)] = 1;
+    }
+  }
+  obstacle_.swap(grid);
+  blocks_ = blocks;
+}
+
+int World::obstacleCellCount() const
+{
+  int n = 0;
+  for (uint8_t o : obstacle_)
+    n += o;
+  return n;
+}
+
+void World::addLandmark(const Landmark& lm)
+{
+  checkInside(lm.cell, "landmark '" + lm.colour + "' at");
+  if (lm.colour.empty())
+    throw std::invalid_argument("landmark at " + cellText(lm.cell) + " has an empty colour");
+  for (const Landmark& other : landmarks_)
+  {
+    if (other.colour == lm.colour)
+      throw std::invalid_argument("duplicate landmark colour '" + lm.colour + "'");
+  }
+  if (blocksMovement(lm.cell))
+    throw std::invalid_argument("landmark '" + lm.colour + "' at " + cellText(lm.cell) + " is on an occupied cell");
+  if (home_.cell == lm.cell)
+    throw std::invalid_argument("landmark '" + lm.colour + "' at " + cellText(lm.cell) + " is on home");
+  if (target_ && lm.colour == target_->colour)
+    throw std::invalid_argument("landmark colour '" + lm.colour + "' is the target's colour");
+  if (lm.colour == home_.nest_colour)
+    throw std::invalid_argument("landmark colour '" + lm.colour + "' is the nest's colour");
+  landmark_index_[index(lm.cell)] = static_cast<int>(landmarks_.size());
+  landmarks_.push_back(lm);
+}
+
+void World::clearLandmarks()
+{
+  for (const Landmark& lm : landmarks_)
+    landmark_index_[index(lm.cell)] = -1;
+  landmarks_.clear();
+}
+
+void World::setTarget(const Target& t)
+{
+  checkInside(t.cell, "target at");
+  if (t.colour.empty())
+    throw std::invalid_argument("the target has an empty colour");
+  if (blocksSight(t.cell))
+    throw std::invalid_argument("target at " + cellText(t.cell) + " is on an obstacle or a landmark");
+  if (home_.cell == t.cell)
+    throw std::invalid_argument("target at " + cellText(t.cell) + " is on home");
+  for (const Landmark& lm : landmarks_)
+  {
+    if (lm.colour == t.colour)
+      throw std::invalid_argument("target colour '" + t.colour + "' is also a landmark's colour");
+  }
+  target_ = t;
+}
+
+void World::setHome(const Home& h)
+{
+  checkInside(h.cell, "home at");
+  if (blocksMovement(h.cell))
+    throw std::invalid_argument("home at " + cellText(h.cell) + " is on an occupied cell");
+  if (!std::isfinite(h.heading_deg))
+    throw std::invalid_argument("home heading is not a finite number");
+  home_ = h;
+}
+
+std::vector<uint8_t> World::reachableFrom(Cell from) const
+{
+  std::vector<uint8_t> seen(obstacle_.size(), 0);
+  if (!inside(from) || blocksMovement(from))
+    return seen;
+  std::deque<Cell> queue{ from };
+  seen[index(from)] = 1;
+  const int dx[4] = { 1, -1, 0, 0 };
+  const int dy[4] = { 0, 0, 1, -1 };
+  while (!queue.empty())
+  {
+    const Cell c = queue.front();
+    queue.pop_front();
+    for (int k = 0; k < 4; ++k)
+    {
+      auto n = wrap(Cell{ c.x + dx[k], c.y + dy[k] });
+      if (!n || seen[index(*n)] || blocksMovement(*n))
+        continue;
+      seen[index(*n)] = 1;
+      queue.push_back(*n);
+    }
+  }
+  return seen;
+}
+
+}  // namespace lm_nav

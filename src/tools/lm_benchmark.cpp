@@ -1,0 +1,86 @@
+// lm_benchmark: prints throughput figures of the core. Not a test: figures depend on the machine,
+// so they are printed, never asserted.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "lm_nav/core/generator.h"
+#include "lm_nav/core/sensors.h"
+#include "lm_nav/core/world_io.h"
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void benchLocator(const lm_nav::World& w, const std::string& label)
+{
+  lm_nav::SensorParams sp;
+  lm_nav::Rng rng(7);
+  // Random poses on free cells, drawn before timing.
+  std::vector<lm_nav::Pose> poses;
+  while (poses.size() < 4096)
+  {
+    const lm_nav::Cell c{ rng.uniformInt(0, w.width() - 1), rng.uniformInt(0, w.height() - 1) };
+    if (w.isFree(c))
+      poses.push_back(lm_nav::poseAt(c, rng.uniformInt(0, 7) * 45.0));
+  }
+  size_t seen = 0;
+  const int n = 200000;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < n; ++i)
+    seen += lm_nav::observe(w, poses[i % poses.size()], false, i, sp, rng).landmarks.size();
+  const double s = secondsSince(t0);
+  std::printf("locator (%s): %d observations in %.3f s = %.0f observations/s (%.2f landmarks seen each)\n",
+              label.c_str(), n, s, n / s, static_cast<double>(seen) / n);
+}
+
+void benchGenerator(const std::string& spec, int n)
+{
+  lm_nav::GeneratorParams p;
+  lm_nav::applyGeneratorSpec(p, spec);
+  const auto t0 = Clock::now();
+  size_t landmarks = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    lm_nav::Rng rng(1000 + i);
+    landmarks += lm_nav::generateWorld(p, rng).landmarks().size();
+  }
+  const double s = secondsSince(t0);
+  std::printf("generator (%s): %d worlds in %.3f s = %.1f worlds/s (%.1f landmarks each)\n", spec.c_str(), n, s,
+              n / s, static_cast<double>(landmarks) / n);
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string world_file = LM_NAV_DEFAULT_WORLD;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--world") && i + 1 < argc)
+      world_file = argv[++i];
+    else
+    {
+      std::fprintf(stderr, "usage: lm_benchmark [--world FILE]\n");
+      return 2;
+    }
+  }
+  try
+  {
+    benchLocator(lm_nav::loadWorld(world_file), world_file);
+    for (const char* spec : { "obstacles=no,landmarks=regular", "obstacles=no,landmarks=irregular",
+                              "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular" })
+      benchGenerator(spec, 40);
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "lm_benchmark: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
