@@ -71,6 +71,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_generator.cpp
     test/core/test_world_io.cpp
     test/core/test_rng.cpp
+    test/test_main.cpp
   )
   if(TARGET lm_nav_core_test)
     target_link_libraries(lm_nav_core_test lm_nav_core)

@@ -56,17 +56,20 @@ run_main() {
 run_tests() {
   local results="${ws}/build/test_results"
   rm -rf "${results}"
-  (cd "${ws}" && catkin_make -j"${jobs}" run_tests > "${ws}/test.log" 2>&1) || true
-  grep -E '^\[ *(OK|FAILED|PASSED) *\]|^\[==========\]|tests? (passed|failed)' "${ws}/test.log" | grep -v '^\[ *OK' || true
+  local build_ok=0
+  (cd "${ws}" && catkin_make -j"${jobs}" run_tests > "${ws}/test.log" 2>&1) || build_ok=$?
+  # Failing test cases, then each executable's totals.
+  grep -E '^\[  FAILED  \]|^\[==========\] [0-9]+ tests? from .* ran' "${ws}/test.log" || true
   local status=0
-  catkin_test_results --all "${results}" > "${ws}/test_results.txt" || status=$?
-  grep -E '^(Summary|.*(error|failure))' "${ws}/test_results.txt" | tail -20 || true
-  # One plain closing line, counted from the JUnit files.
-  /usr/bin/python3 "${repo}/scripts/test_summary.py" "${results}" || status=1
-  if grep -q "Error\|No rule\|\*\*\*" "${ws}/test.log" && ! grep -q "Built target run_tests" "${ws}/test.log"; then
+  if grep -q '^Invoking "make .*run_tests" failed' "${ws}/test.log" && ! grep -q '^\[==========\]' "${ws}/test.log"; then
     tail -40 "${ws}/test.log"
+    echo "lm_nav: building the tests failed (log: ${ws}/test.log)"
     status=1
   fi
+  catkin_test_results "${results}" > "${ws}/test_results.txt" 2>&1 || status=1
+  tail -1 "${ws}/test_results.txt"
+  # One plain closing line, counted from the JUnit files.
+  /usr/bin/python3 "${repo}/scripts/test_summary.py" "${results}" || status=1
   return ${status}
 }
 

@@ -311,6 +311,8 @@ void setGeneratorParam(GeneratorParams& p, const std::string& key, const std::st
     p.spacing = parseIntValue(key, v);
   else if (key == "irregular_count")
     p.irregular_count = parseIntValue(key, v);
+  else if (key == "max_extra_landmarks")
+    p.max_extra_landmarks = parseIntValue(key, v);
   else if (key == "obstacles")
     p.obstacles = parseYesNo(key, v);
   else if (key == "obstacle_density")

@@ -1,1 +1,206 @@
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "lm_nav/core/generator.h"
+#include "lm_nav/core/sensors.h"
+#include "lm_nav/core/world_io.h"
+
+using lm_nav::Cell;
+using lm_nav::GeneratorParams;
+using lm_nav::World;
+
+namespace
+{
+/// Independent of the generator's own bookkeeping: every free cell, every landmark.
+int uncoveredByBruteForce(const World& w, double range)
+{
+  int uncovered = 0;
+  for (int y = 0; y < w.height(); ++y)
+  {
+    for (int x = 0; x < w.width(); ++x)
+    {
+      const Cell c{ x, y };
+      if (!w.isFree(c))
+        continue;
+      bool seen = false;
+      for (const auto& lm : w.landmarks())
+      {
+        double dx, dy;
+        w.displacement(x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5, dx, dy);
+        if (std::hypot(dx, dy) <= range &&
+            lm_nav::lineOfSight(w, x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5))
+        {
+          seen = true;
+          break;
+        }
+      }
+      uncovered += !seen;
+    }
+  }
+  return uncovered;
+}
+
+struct Kind
+{
+  const char* spec;
+};
+
+class GeneratedWorlds : public ::testing::TestWithParam<Kind>
+{
+};
+
+TEST_P(GeneratedWorlds, EveryFreeCellSeesALandmarkAndTheTargetIsReachable)
+{
+  GeneratorParams p;
+  lm_nav::applyGeneratorSpec(p, GetParam().spec);
+  for (uint64_t seed = 1; seed <= 20; ++seed)
+  {
+    lm_nav::Rng rng(seed);
+    const World w = lm_nav::generateWorld(p, rng);
+    EXPECT_EQ(uncoveredByBruteForce(w, p.view_range), 0) << GetParam().spec << " seed " << seed;
+    ASSERT_TRUE(w.target().has_value());
+    // The target blocks movement: some 4-neighbour of it must be reachable from home.
+    const auto reach = w.reachableFrom(w.home().cell);
+    bool touches = false;
+    const int d[4][2] = { { 1, 0 }, { -1, 0 }, { 0, 1 }, { 0, -1 } };
+    for (const auto& k : d)
+    {
+      auto n = w.wrap(Cell{ w.target()->cell.x + k[0], w.target()->cell.y + k[1] });
+      touches = touches || (n && reach[static_cast<size_t>(n->y) * w.width() + n->x]);
+    }
+    EXPECT_TRUE(touches) << "seed " << seed;
+    double dx, dy;
+    w.displacement(w.home().cell.x + 0.5, w.home().cell.y + 0.5, w.target()->cell.x + 0.5,
+                   w.target()->cell.y + 0.5, dx, dy);
+    EXPECT_GE(std::hypot(dx, dy), p.target_min_distance);
+    EXPECT_LE(std::hypot(dx, dy), p.target_max_distance);
+    if (p.obstacles)
+      EXPECT_GT(w.obstacleCellCount(), 0) << "seed " << seed;
+    else
+      EXPECT_EQ(w.obstacleCellCount(), 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllKinds, GeneratedWorlds,
+                         ::testing::Values(Kind{ "obstacles=no,landmarks=regular" },
+                                           Kind{ "obstacles=no,landmarks=irregular" },
+                                           Kind{ "obstacles=yes,landmarks=regular" },
+                                           Kind{ "obstacles=yes,landmarks=irregular" },
+                                           Kind{ "obstacles=yes,landmarks=regular,topology=torus" },
+                                           Kind{ "obstacles=yes,landmarks=irregular,topology=torus" }));
+
+TEST(Generator, RegularLatticeStaysRegular)
+{
+  GeneratorParams p;
+  p.obstacles = true;
+  lm_nav::Rng rng(4);
+  const World w = lm_nav::generateWorld(p, rng);
+  ASSERT_EQ(w.landmarks().size(), 25u);
+  for (const auto& lm : w.landmarks())
+  {
+    EXPECT_EQ(lm.cell.x % 20, 10);
+    EXPECT_EQ(lm.cell.y % 20, 10);
+  }
+  // Moving, not only dropping, the shadowing blocks keeps most of the asked-for density.
+  EXPECT_GT(w.obstacleCellCount(), 0.05 * 100 * 100);
+}
+
+TEST(Generator, IrregularStartsWithTheLatticeCount)
+{
+  GeneratorParams p;
+  p.layout = lm_nav::LandmarkLayout::Irregular;
+  lm_nav::Rng rng(4);
+  EXPECT_GE(lm_nav::generateWorld(p, rng).landmarks().size(), 25u);
+  p.irregular_count = 40;
+  lm_nav::Rng rng2(4);
+  EXPECT_GE(lm_nav::generateWorld(p, rng2).landmarks().size(), 40u);
+}
+
+TEST(Generator, SameSeedSameWorldDifferentSeedDifferentWorld)
+{
+  for (const char* spec : { "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular" })
+  {
+    GeneratorParams p;
+    lm_nav::applyGeneratorSpec(p, spec);
+    lm_nav::Rng a(11), b(11), c(12);
+    const std::string wa = lm_nav::worldToYaml(lm_nav::generateWorld(p, a));
+    EXPECT_EQ(wa, lm_nav::worldToYaml(lm_nav::generateWorld(p, b))) << spec;
+    EXPECT_NE(wa, lm_nav::worldToYaml(lm_nav::generateWorld(p, c))) << spec;
+  }
+}
+
+TEST(Generator, HomeIsHonouredAndClearOfObstacles)
+{
+  GeneratorParams p;
+  p.obstacles = true;
+  p.obstacle_density = 0.3;
+  p.home = Cell{ 33, 47 };
+  lm_nav::Rng rng(8);
+  const World w = lm_nav::generateWorld(p, rng);
+  EXPECT_EQ(w.home().cell, (Cell{ 33, 47 }));
+  for (int dy = -p.home_clearance; dy <= p.home_clearance; ++dy)
+    for (int dx = -p.home_clearance; dx <= p.home_clearance; ++dx)
+      EXPECT_FALSE(w.isObstacle(Cell{ 33 + dx, 47 + dy }));
+}
+
+std::string errorOf(const std::string& spec)
+{
+  GeneratorParams p;
+  try
+  {
+    lm_nav::applyGeneratorSpec(p, spec);
+    lm_nav::Rng rng(1);
+    lm_nav::generateWorld(p, rng);
+  }
+  catch (const std::exception& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Generator, BadParametersAreRefusedByNameAndValue)
+{
+  EXPECT_EQ(errorOf("width=-4"), "parameter 'width' = -4: must be >= 1");
+  EXPECT_EQ(errorOf("height=0"), "parameter 'height' = 0: must be >= 1");
+  EXPECT_EQ(errorOf("view_range=0"), "parameter 'view_range' = 0: must be > 0");
+  EXPECT_EQ(errorOf("obstacle_density=1.5"), "parameter 'obstacle_density' = 1.5: must be in [0, 1]");
+  EXPECT_EQ(errorOf("obstacle_density=-0.1"), "parameter 'obstacle_density' = -0.1: must be in [0, 1]");
+  EXPECT_EQ(errorOf("spacing=40"),
+            "parameter 'spacing' = 40: impossible coverage: cells between lattice points are farther than "
+            "view_range from every landmark (need spacing <= view_range * 1.41)");
+  EXPECT_EQ(errorOf("landmarks=irregular,irregular_count=1,max_extra_landmarks=0,view_range=3").substr(0, 58),
+            "parameter 'max_extra_landmarks' = 0: impossible coverage: cell (");
+  EXPECT_EQ(errorOf("block_min=5,block_max=3"), "parameter 'block_max' = 3: must be >= block_min");
+  EXPECT_EQ(errorOf("target_min_distance=50,target_max_distance=10"),
+            "parameter 'target_max_distance' = 10: must be >= target_min_distance");
+  EXPECT_EQ(errorOf("obstacles=maybe"), "parameter 'obstacles' = 'maybe': expected yes or no");
+  EXPECT_EQ(errorOf("topology=sphere"), "parameter 'topology' = 'sphere': expected bounded or torus");
+  EXPECT_EQ(errorOf("width=ten"), "parameter 'width' = 'ten': expected an integer");
+  EXPECT_EQ(errorOf("colour=red"), "unknown generator parameter 'colour'");
+  EXPECT_EQ(errorOf("obstacles"), "generator spec item 'obstacles': expected key=value");
+  EXPECT_EQ(errorOf("target_min_distance=500,target_max_distance=600"),
+            "no free cell reachable from home lies between target_min_distance = 500.000000 and "
+            "target_max_distance = 600.000000");
+}
+
+TEST(Generator, SmallAndNonSquareWorlds)
+{
+  GeneratorParams p;
+  p.width = 30;
+  p.height = 12;
+  p.spacing = 10;
+  p.view_range = 8;
+  p.target_min_distance = 3;
+  p.target_max_distance = 20;
+  for (uint64_t seed = 1; seed <= 5; ++seed)
+  {
+    lm_nav::Rng rng(seed);
+    const World w = lm_nav::generateWorld(p, rng);
+    EXPECT_EQ(uncoveredByBruteForce(w, p.view_range), 0);
+    EXPECT_EQ(w.landmarks().size(), 3u);
+  }
+}
+}  // namespace

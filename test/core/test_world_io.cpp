@@ -1,1 +1,134 @@
 #include <gtest/gtest.h>
+
+#include <dirent.h>
+
+#include <algorithm>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "lm_nav/core/generator.h"
+#include "lm_nav/core/world_io.h"
+
+namespace
+{
+const std::string kFixtures = LM_NAV_TEST_FIXTURES;
+
+std::vector<std::string> listYaml(const std::string& dir)
+{
+  std::vector<std::string> out;
+  if (DIR* d = opendir(dir.c_str()))
+  {
+    while (dirent* e = readdir(d))
+    {
+      const std::string n = e->d_name;
+      if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml")
+        out.push_back(dir + "/" + n);
+    }
+    closedir(d);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string expectedMessage(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  const std::string tag = "# expect: ";
+  return first.compare(0, tag.size(), tag) == 0 ? first.substr(tag.size()) : "";
+}
+
+TEST(WorldFile, EveryInvalidFixtureFailsWithItsExactMessage)
+{
+  const auto files = listYaml(kFixtures + "/worlds/invalid");
+  ASSERT_GE(files.size(), 25u) << "fixtures missing in " << kFixtures;
+  for (const std::string& f : files)
+  {
+    const std::string expected = expectedMessage(f);
+    ASSERT_FALSE(expected.empty()) << f << " has no '# expect:' first line";
+    try
+    {
+      lm_nav::loadWorld(f);
+      ADD_FAILURE() << f << " loaded without error";
+    }
+    catch (const lm_nav::WorldFileError& e)
+    {
+      EXPECT_EQ(std::string(e.what()), f + ": " + expected);
+      EXPECT_EQ(e.file(), f);
+    }
+  }
+}
+
+TEST(WorldFile, MissingFileNamesThePath)
+{
+  try
+  {
+    lm_nav::loadWorld("/nonexistent/world.yaml");
+    FAIL();
+  }
+  catch (const lm_nav::WorldFileError& e)
+  {
+    EXPECT_STREQ(e.what(), "/nonexistent/world.yaml: cannot open the file");
+  }
+}
+
+TEST(WorldFile, LoadsAHandWrittenWorld)
+{
+  const lm_nav::World w = lm_nav::loadWorld(kFixtures + "/worlds/valid/small_torus.yaml");
+  EXPECT_EQ(w.width(), 20);
+  EXPECT_EQ(w.height(), 10);
+  EXPECT_EQ(w.topology(), lm_nav::Topology::Torus);
+  EXPECT_EQ(w.home().cell, (lm_nav::Cell{ 1, 1 }));
+  EXPECT_DOUBLE_EQ(w.home().heading_deg, 0.0);
+  EXPECT_EQ(w.home().nest_colour, "hive");
+  ASSERT_EQ(w.landmarks().size(), 2u);
+  EXPECT_EQ(w.landmarks()[0].display.r, 255);
+  EXPECT_EQ(w.target()->cell, (lm_nav::Cell{ 15, 8 }));
+  EXPECT_EQ(w.obstacleCellCount(), 4);  // the block wraps: x 18, 19, 0, 1
+  EXPECT_TRUE(w.isObstacle(lm_nav::Cell{ 1, 8 }));
+}
+
+TEST(WorldFile, RoundTripOfGeneratedWorlds)
+{
+  for (const char* spec : { "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular,topology=torus" })
+  {
+    lm_nav::GeneratorParams p;
+    lm_nav::applyGeneratorSpec(p, spec);
+    p.home_heading_deg = 22.5;
+    lm_nav::Rng rng(5);
+    const lm_nav::World w = lm_nav::generateWorld(p, rng);
+    const std::string text = lm_nav::worldToYaml(w);
+    const lm_nav::World back = lm_nav::parseWorld(text, "roundtrip");
+    EXPECT_EQ(lm_nav::worldToYaml(back), text);
+    EXPECT_EQ(back.landmarks().size(), w.landmarks().size());
+    EXPECT_EQ(back.obstacleCellCount(), w.obstacleCellCount());
+    EXPECT_EQ(back.target()->cell, w.target()->cell);
+    EXPECT_DOUBLE_EQ(back.home().heading_deg, 22.5);
+    for (int y = 0; y < w.height(); ++y)
+      for (int x = 0; x < w.width(); ++x)
+        ASSERT_EQ(back.blocksMovement({ x, y }), w.blocksMovement({ x, y }));
+  }
+}
+
+TEST(WorldFile, SaveAndLoad)
+{
+  lm_nav::GeneratorParams p;
+  lm_nav::Rng rng(2);
+  const lm_nav::World w = lm_nav::generateWorld(p, rng);
+  const std::string path = ::testing::TempDir() + "lm_nav_world_io_test.yaml";
+  lm_nav::saveWorld(w, path);
+  EXPECT_EQ(lm_nav::worldToYaml(lm_nav::loadWorld(path)), lm_nav::worldToYaml(w));
+  EXPECT_THROW(lm_nav::saveWorld(w, "/nonexistent/dir/w.yaml"), std::runtime_error);
+}
+
+TEST(WorldFile, DefaultWorldShipsAndIsCovered)
+{
+  const lm_nav::World w = lm_nav::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  EXPECT_EQ(w.width(), 100);
+  EXPECT_EQ(w.height(), 100);
+  EXPECT_TRUE(w.target().has_value());
+  EXPECT_TRUE(lm_nav::uncoveredCells(w, 20.0, true).empty());
+}
+}  // namespace
