@@ -171,8 +171,8 @@ TEST(Generator, BadParametersAreRefusedByNameAndValue)
   EXPECT_EQ(errorOf("spacing=40"),
             "parameter 'spacing' = 40: impossible coverage: cells between lattice points are farther than "
             "view_range from every landmark (need spacing <= view_range * 1.41)");
-  EXPECT_EQ(errorOf("landmarks=irregular,irregular_count=1,max_extra_landmarks=0,view_range=3").substr(0, 58),
-            "parameter 'max_extra_landmarks' = 0: impossible coverage: cell (");
+  const std::string no_coverage = errorOf("landmarks=irregular,irregular_count=1,max_extra_landmarks=0,view_range=3");
+  EXPECT_EQ(no_coverage.rfind("parameter 'max_extra_landmarks' = 0: impossible coverage: cell (", 0), 0u) << no_coverage;
   EXPECT_EQ(errorOf("block_min=5,block_max=3"), "parameter 'block_max' = 3: must be >= block_min");
   EXPECT_EQ(errorOf("target_min_distance=50,target_max_distance=10"),
             "parameter 'target_max_distance' = 10: must be >= target_min_distance");
