@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(lm_nav)
+# The set-up scripts under scripts/ are run from the source tree, never installed.
+#catkin_lint: ignore uninstalled_script
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,7 +34,7 @@ add_library(lm_nav_core
   src/lm_core/world_io.cpp
   src/lm_core/render.cpp
 )
-target_include_directories(lm_nav_core PUBLIC include ${OpenCV_INCLUDE_DIRS})
+target_include_directories(lm_nav_core PUBLIC include)
 target_link_libraries(lm_nav_core PUBLIC ${OpenCV_LIBS} PRIVATE yaml-cpp)
 
 # ---------------------------------------------------------------------------

@@ -15,7 +15,7 @@ jobs=${LM_NAV_JOBS:-$(nproc)}
 packages=(
   build-essential cmake ros-base-dev catkin python3-catkin-pkg python3-rospkg python3-rostest
   python3-rosbag librosbag-dev libtf2-ros-dev libopencv-dev libeigen3-dev libgtest-dev
-  libyaml-cpp-dev catkin-lint
+  libyaml-cpp-dev catkin-lint clang-format
 )
 
 install_deps() {
@@ -53,6 +53,23 @@ run_main() {
   "$(bin lm_world)" show "${repo}/config/worlds/default.yaml" --png "${out}/default_world.png"
 }
 
+# Style gates: catkin_lint (warnings are errors) and clang-format against the root .clang-format.
+lint() {
+  local ok=0
+  if ! (cd "${repo}" && catkin_lint --strict -q . > "${ws}/lint.log" 2>&1); then
+    cat "${ws}/lint.log"; echo "lm_nav: catkin_lint found problems"; ok=1
+  fi
+  local files
+  files=$(cd "${repo}" && git ls-files '*.cpp' '*.h' 2>/dev/null || find include src test -name '*.cpp' -o -name '*.h')
+  if command -v clang-format > /dev/null; then
+    if ! (cd "${repo}" && echo "${files}" | xargs -r clang-format --dry-run --Werror > "${ws}/format.log" 2>&1); then
+      head -20 "${ws}/format.log"; echo "lm_nav: clang-format would change the sources"; ok=1
+    fi
+  fi
+  [ ${ok} -eq 0 ] && echo "lm_nav: catkin_lint and clang-format clean"
+  return ${ok}
+}
+
 run_tests() {
   local results="${ws}/build/test_results"
   rm -rf "${results}"
@@ -67,7 +84,8 @@ run_tests() {
     status=1
   fi
   catkin_test_results "${results}" > "${ws}/test_results.txt" 2>&1 || status=1
-  tail -1 "${ws}/test_results.txt"
+  grep -E "^[^ ].*(failure|error)" "${ws}/test_results.txt" | grep -v "0 errors, 0 failures" || true
+  lint || status=1
   # One plain closing line, counted from the JUnit files.
   /usr/bin/python3 "${repo}/scripts/test_summary.py" "${results}" || status=1
   return ${status}

@@ -48,7 +48,7 @@ const char* toString(Direction d)
 
 std::optional<Direction> parseDirection(const std::string& s)
 {
-  for (Direction d : { Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L })
+  for (Direction d : {Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L})
   {
     if (s == toString(d))
       return d;

@@ -40,7 +40,7 @@ void markCoverage(const World& w, const Landmark& lm, double range, bool occlusi
     {
       if (dx * dx + dy * dy > range * range)
         continue;
-      auto c = w.wrap(Cell{ lm.cell.x + dx, lm.cell.y + dy });
+      auto c = w.wrap(Cell{lm.cell.x + dx, lm.cell.y + dy});
       if (!c)
         continue;
       const size_t i = static_cast<size_t>(c->y) * w.width() + c->x;
@@ -58,7 +58,7 @@ std::vector<Cell> latticeCells(const GeneratorParams& p)
   for (int y = p.spacing / 2; y < p.height; y += p.spacing)
   {
     for (int x = p.spacing / 2; x < p.width; x += p.spacing)
-      cells.push_back(Cell{ x, y });
+      cells.push_back(Cell{x, y});
   }
   return cells;
 }
@@ -178,7 +178,7 @@ void placeObstacles(World& w, const GeneratorParams& p, Rng& rng)
 void addLandmarkAt(World& w, Cell c)
 {
   const int i = static_cast<int>(w.landmarks().size());
-  w.addLandmark(Landmark{ c, landmarkColourName(i), landmarkDisplayColour(i) });
+  w.addLandmark(Landmark{c, landmarkColourName(i), landmarkDisplayColour(i)});
 }
 
 bool canHoldLandmark(const World& w, Cell c)
@@ -238,7 +238,7 @@ Rgb landmarkDisplayColour(int index)
       r = v, g = p, b = q;
       break;
   }
-  return Rgb{ static_cast<uint8_t>(r), static_cast<uint8_t>(g), static_cast<uint8_t>(b) };
+  return Rgb{static_cast<uint8_t>(r), static_cast<uint8_t>(g), static_cast<uint8_t>(b)};
 }
 
 namespace
@@ -336,7 +336,7 @@ void setGeneratorParam(GeneratorParams& p, const std::string& key, const std::st
     const size_t colon = v.find(':');
     if (colon == std::string::npos)
       throw std::invalid_argument("parameter 'home' = '" + v + "': expected x:y");
-    p.home = Cell{ parseIntValue(key, v.substr(0, colon)), parseIntValue(key, v.substr(colon + 1)) };
+    p.home = Cell{parseIntValue(key, v.substr(0, colon)), parseIntValue(key, v.substr(colon + 1))};
   }
   else
     throw std::invalid_argument("unknown generator parameter '" + key + "'");
@@ -391,7 +391,8 @@ void GeneratorParams::validate() const
   if (!(target_min_distance >= 0.0))
     throw std::invalid_argument(paramError("target_min_distance", target_min_distance, "must be >= 0"));
   if (!(target_max_distance >= target_min_distance))
-    throw std::invalid_argument(paramError("target_max_distance", target_max_distance, "must be >= target_min_distance"));
+    throw std::invalid_argument(
+        paramError("target_max_distance", target_max_distance, "must be >= target_min_distance"));
   if (home_clearance < 0)
     throw std::invalid_argument(paramError("home_clearance", home_clearance, "must be >= 0"));
   if (home && (home->x < 0 || home->y < 0 || home->x >= width || home->y >= height))
@@ -411,7 +412,7 @@ std::vector<Cell> uncoveredCells(const World& w, double view_range, bool occlusi
   {
     for (int x = 0; x < w.width(); ++x)
     {
-      const Cell c{ x, y };
+      const Cell c{x, y};
       if (!covered[static_cast<size_t>(y) * w.width() + x] && w.isFree(c))
         out.push_back(c);
     }
@@ -434,7 +435,7 @@ World generateWorld(const GeneratorParams& p, Rng& rng)
     // A random home, never on a lattice point (that landmark would be missing).
     do
     {
-      home.cell = Cell{ rng.uniformInt(0, p.width - 1), rng.uniformInt(0, p.height - 1) };
+      home.cell = Cell{rng.uniformInt(0, p.width - 1), rng.uniformInt(0, p.height - 1)};
     } while (p.layout == LandmarkLayout::Regular &&
              std::find(lattice.begin(), lattice.end(), home.cell) != lattice.end());
   }
@@ -467,7 +468,7 @@ World generateWorld(const GeneratorParams& p, Rng& rng)
     const int count = p.irregular_count > 0 ? p.irregular_count : static_cast<int>(lattice.size());
     for (int placed = 0, tries = 0; placed < count && tries < 100 * count + 1000; ++tries)
     {
-      const Cell c{ rng.uniformInt(0, p.width - 1), rng.uniformInt(0, p.height - 1) };
+      const Cell c{rng.uniformInt(0, p.width - 1), rng.uniformInt(0, p.height - 1)};
       if (!canHoldLandmark(w, c))
         continue;
       addLandmarkAt(w, c);
@@ -484,9 +485,9 @@ World generateWorld(const GeneratorParams& p, Rng& rng)
     if (uncovered.empty())
       break;
     if (round > 200)
-      throw std::invalid_argument(paramError("view_range", p.view_range, "impossible coverage: " +
-                                                                             std::to_string(uncovered.size()) +
-                                                                             " cells still see no landmark"));
+      throw std::invalid_argument(
+          paramError("view_range", p.view_range,
+                     "impossible coverage: " + std::to_string(uncovered.size()) + " cells still see no landmark"));
     std::vector<uint8_t> handled(static_cast<size_t>(p.width) * p.height, 0);
     std::set<size_t> drop;
     for (Cell u : uncovered)
@@ -499,7 +500,7 @@ World generateWorld(const GeneratorParams& p, Rng& rng)
         const int r = std::max(1, static_cast<int>(p.view_range / 2));
         for (int t = 0; t < 60 && !fixed; ++t)
         {
-          auto c = w.wrap(Cell{ u.x + rng.uniformInt(-r, r), u.y + rng.uniformInt(-r, r) });
+          auto c = w.wrap(Cell{u.x + rng.uniformInt(-r, r), u.y + rng.uniformInt(-r, r)});
           if (!c || *c == u || !canHoldLandmark(w, *c) || distanceBetween(w, u, *c) > p.view_range)
             continue;
           if (p.occlusion && !lineOfSight(w, u.x + 0.5, u.y + 0.5, c->x + 0.5, c->y + 0.5))
@@ -533,10 +534,9 @@ World generateWorld(const GeneratorParams& p, Rng& rng)
           throw std::invalid_argument(paramError("max_extra_landmarks", p.max_extra_landmarks,
                                                  "impossible coverage: cell (" + std::to_string(u.x) + ", " +
                                                      std::to_string(u.y) + ") has no landmark within view_range"));
-        throw std::invalid_argument(paramError("spacing", p.spacing, "impossible coverage: cell (" +
-                                                                         std::to_string(u.x) + ", " +
-                                                                         std::to_string(u.y) +
-                                                                         ") has no landmark within view_range"));
+        throw std::invalid_argument(paramError("spacing", p.spacing,
+                                               "impossible coverage: cell (" + std::to_string(u.x) + ", " +
+                                                   std::to_string(u.y) + ") has no landmark within view_range"));
       }
       const std::set<size_t> hit = blocksOnSegment(w, u, best->cell);
       if (hit.empty())
@@ -564,7 +564,7 @@ World generateWorld(const GeneratorParams& p, Rng& rng)
   {
     for (int x = 0; x < p.width; ++x)
     {
-      const Cell c{ x, y };
+      const Cell c{x, y};
       if (!reach[static_cast<size_t>(y) * p.width + x] || c == w.home().cell)
         continue;
       const double d = distanceBetween(w, w.home().cell, c);
@@ -573,10 +573,10 @@ World generateWorld(const GeneratorParams& p, Rng& rng)
     }
   }
   if (candidates.empty())
-    throw std::runtime_error("no free cell reachable from home lies between target_min_distance = " +
-                             std::to_string(p.target_min_distance) +
-                             " and target_max_distance = " + std::to_string(p.target_max_distance));
-  w.setTarget(Target{ p.target_colour, candidates[static_cast<size_t>(rng.uniformInt(0, candidates.size() - 1))] });
+    throw std::runtime_error(
+        "no free cell reachable from home lies between target_min_distance = " + std::to_string(p.target_min_distance) +
+        " and target_max_distance = " + std::to_string(p.target_max_distance));
+  w.setTarget(Target{p.target_colour, candidates[static_cast<size_t>(rng.uniformInt(0, candidates.size() - 1))]});
   return w;
 }
 

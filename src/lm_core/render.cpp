@@ -42,8 +42,8 @@ cv::Mat renderWorld(const World& w, const RenderOptions& o)
   {
     for (int x = 0; x < w.width(); ++x)
     {
-      if (w.isObstacle(Cell{ x, y }))
-        cv::rectangle(img, cellRect(w, Cell{ x, y }, px), cv::Scalar(90, 90, 90), cv::FILLED);
+      if (w.isObstacle(Cell{x, y}))
+        cv::rectangle(img, cellRect(w, Cell{x, y}, px), cv::Scalar(90, 90, 90), cv::FILLED);
     }
   }
   for (const Landmark& lm : w.landmarks())
@@ -59,7 +59,7 @@ cv::Mat renderWorld(const World& w, const RenderOptions& o)
   {
     const cv::Point tc = toPixel(w, w.target()->cell.x + 0.5, w.target()->cell.y + 0.5, px);
     const int r = std::max(4, px + 2);
-    std::vector<cv::Point> diamond{ { tc.x, tc.y - r }, { tc.x + r, tc.y }, { tc.x, tc.y + r }, { tc.x - r, tc.y } };
+    std::vector<cv::Point> diamond{{tc.x, tc.y - r}, {tc.x + r, tc.y}, {tc.x, tc.y + r}, {tc.x - r, tc.y}};
     cv::fillConvexPoly(img, diamond, cv::Scalar(30, 30, 220), cv::LINE_AA);
   }
   return img;

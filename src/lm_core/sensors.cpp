@@ -51,7 +51,7 @@ bool walkSegment(double ax, double ay, double bx, double by, Fn fn)
       cy += step_y;
       t_y += delta_y;
     }
-    if (!fn(Cell{ cx, cy }))
+    if (!fn(Cell{cx, cy}))
       return false;
   }
   return true;
@@ -60,7 +60,7 @@ bool walkSegment(double ax, double ay, double bx, double by, Fn fn)
 
 Pose poseAt(Cell c, double heading_deg)
 {
-  return Pose{ c.x + 0.5, c.y + 0.5, heading_deg };
+  return Pose{c.x + 0.5, c.y + 0.5, heading_deg};
 }
 
 void KinematicsParams::validate() const
@@ -91,10 +91,12 @@ bool applyAction(const World& world, Pose& pose, Action action, const Kinematics
   const double h = pose.heading_deg * kDegToRad;
   const double nx = pose.x + sign * params.step_length * std::cos(h);
   const double ny = pose.y + sign * params.step_length * std::sin(h);
-  const bool clear = walkSegment(pose.x, pose.y, nx, ny, [&](Cell c) {
-    auto w = world.wrap(c);
-    return w && !world.blocksMovement(*w);
-  });
+  const bool clear = walkSegment(pose.x, pose.y, nx, ny,
+                                 [&](Cell c)
+                                 {
+                                   auto w = world.wrap(c);
+                                   return w && !world.blocksMovement(*w);
+                                 });
   if (!clear)
     return true;
   pose.x = nx;
@@ -132,12 +134,14 @@ bool lineOfSight(const World& world, double ax, double ay, double bx, double by)
   const double ex = ax + dx;
   const double ey = ay + dy;
   const Cell end = World::cellOf(ex, ey);
-  return walkSegment(ax, ay, ex, ey, [&](Cell c) {
-    if (c == end)
-      return true;
-    auto w = world.wrap(c);
-    return !w || !world.blocksSight(*w);
-  });
+  return walkSegment(ax, ay, ex, ey,
+                     [&](Cell c)
+                     {
+                       if (c == end)
+                         return true;
+                       auto w = world.wrap(c);
+                       return !w || !world.blocksSight(*w);
+                     });
 }
 
 std::vector<Cell> cellsBetween(const World& world, double ax, double ay, double bx, double by)
@@ -146,14 +150,16 @@ std::vector<Cell> cellsBetween(const World& world, double ax, double ay, double 
   world.displacement(ax, ay, bx, by, dx, dy);
   const Cell end = World::cellOf(ax + dx, ay + dy);
   std::vector<Cell> cells;
-  walkSegment(ax, ay, ax + dx, ay + dy, [&](Cell c) {
-    if (c != end)
-    {
-      if (auto w = world.wrap(c))
-        cells.push_back(*w);
-    }
-    return true;
-  });
+  walkSegment(ax, ay, ax + dx, ay + dy,
+              [&](Cell c)
+              {
+                if (c != end)
+                {
+                  if (auto w = world.wrap(c))
+                    cells.push_back(*w);
+                }
+                return true;
+              });
   return cells;
 }
 
@@ -185,16 +191,17 @@ Sighting sight(const World& world, const Pose& pose, Cell object, const SensorPa
 
 std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const SensorParams& params)
 {
-  auto blocked = [&](double offset_deg) {
+  auto blocked = [&](double offset_deg)
+  {
     const double a = (pose.heading_deg + offset_deg) * kDegToRad;
-    const Cell c = World::cellOf(pose.x + params.probe_distance * std::cos(a),
-                                 pose.y + params.probe_distance * std::sin(a));
+    const Cell c =
+        World::cellOf(pose.x + params.probe_distance * std::cos(a), pose.y + params.probe_distance * std::sin(a));
     auto w = world.wrap(c);
     return !w || world.blocksMovement(*w);
   };
   const bool left = blocked(params.probe_near_deg) || blocked(params.probe_far_deg);
   const bool right = blocked(-params.probe_near_deg) || blocked(-params.probe_far_deg);
-  return { left, right };
+  return {left, right};
 }
 
 Observation observe(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params, Rng& rng)
@@ -202,7 +209,8 @@ Observation observe(const World& world, const Pose& pose, bool bump, int tick, c
   Observation obs;
   obs.tick = tick;
   const bool noisy = params.bearing_noise_deg > 0.0 || params.distance_noise_pct > 0.0;
-  auto report = [&](const std::string& colour, const Sighting& s) {
+  auto report = [&](const std::string& colour, const Sighting& s)
+  {
     SeenObject o;
     o.colour = colour;
     o.bearing_deg = s.bearing_deg;

@@ -43,7 +43,7 @@ World::World(int width, int height, Topology topology) : width_(width), height_(
   const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
   obstacle_.assign(n, 0);
   landmark_index_.assign(n, -1);
-  home_.cell = Cell{ width / 2, height / 2 };
+  home_.cell = Cell{width / 2, height / 2};
 }
 
 bool World::inside(Cell c) const
@@ -54,7 +54,7 @@ bool World::inside(Cell c) const
 std::optional<Cell> World::wrap(Cell c) const
 {
   if (topology_ == Topology::Torus)
-    return Cell{ floorMod(c.x, width_), floorMod(c.y, height_) };
+    return Cell{floorMod(c.x, width_), floorMod(c.y, height_)};
   if (!inside(c))
     return std::nullopt;
   return c;
@@ -62,7 +62,7 @@ std::optional<Cell> World::wrap(Cell c) const
 
 Cell World::cellOf(double x, double y)
 {
-  return Cell{ static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y)) };
+  return Cell{static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y))};
 }
 
 void World::displacement(double ax, double ay, double bx, double by, double& dx, double& dy) const
@@ -111,7 +111,7 @@ std::vector<Cell> World::blockCells(const ObstacleBlock& b) const
   {
     for (int i = 0; i < b.w; ++i)
     {
-      if (auto c = wrap(Cell{ b.x + i, b.y + j }))
+      if (auto c = wrap(Cell{b.x + i, b.y + j}))
         cells.push_back(*c);
     }
   }
@@ -213,17 +213,17 @@ std::vector<uint8_t> World::reachableFrom(Cell from) const
   std::vector<uint8_t> seen(obstacle_.size(), 0);
   if (!inside(from) || blocksMovement(from))
     return seen;
-  std::deque<Cell> queue{ from };
+  std::deque<Cell> queue{from};
   seen[index(from)] = 1;
-  const int dx[4] = { 1, -1, 0, 0 };
-  const int dy[4] = { 0, 0, 1, -1 };
+  const int dx[4] = {1, -1, 0, 0};
+  const int dy[4] = {0, 0, 1, -1};
   while (!queue.empty())
   {
     const Cell c = queue.front();
     queue.pop_front();
     for (int k = 0; k < 4; ++k)
     {
-      auto n = wrap(Cell{ c.x + dx[k], c.y + dy[k] });
+      auto n = wrap(Cell{c.x + dx[k], c.y + dy[k]});
       if (!n || seen[index(*n)] || blocksMovement(*n))
         continue;
       seen[index(*n)] = 1;

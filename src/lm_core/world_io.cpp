@@ -115,7 +115,7 @@ public:
   Cell asCell(const YAML::Node& n, const std::string& path) const
   {
     const std::vector<long> v = asInts(n, 2, path, "[x, y]");
-    return Cell{ static_cast<int>(v[0]), static_cast<int>(v[1]) };
+    return Cell{static_cast<int>(v[0]), static_cast<int>(v[1])};
   }
 
 private:
@@ -158,7 +158,7 @@ World build(const YAML::Node& root, const std::string& file)
   const Reader r(file);
   if (!root.IsMap())
     r.fail("", "expected a mapping at the top level");
-  r.onlyKeys(root, { "width", "height", "topology", "home", "target", "landmarks", "obstacles" }, "");
+  r.onlyKeys(root, {"width", "height", "topology", "home", "target", "landmarks", "obstacles"}, "");
 
   const long width = r.asInt(r.require(root, "width", "width"), "width");
   if (width < 1 || width > 100000)
@@ -173,7 +173,8 @@ World build(const YAML::Node& root, const std::string& file)
 
   World w(static_cast<int>(width), static_cast<int>(height), *topology);
   const std::string grid = std::to_string(width) + " x " + std::to_string(height) + " grid";
-  auto on_grid = [&](Cell c, const std::string& path) {
+  auto on_grid = [&](Cell c, const std::string& path)
+  {
     if (!w.inside(c))
       r.fail(path, cellText(c) + " is off the " + grid);
   };
@@ -181,7 +182,7 @@ World build(const YAML::Node& root, const std::string& file)
   // Home first (obstacle blocks may not cover it), parsed but placed after the obstacles are known.
   const YAML::Node home_node = r.require(root, "home", "home");
   r.requireMap(home_node, "home");
-  r.onlyKeys(home_node, { "cell", "heading", "nest_colour" }, "home.");
+  r.onlyKeys(home_node, {"cell", "heading", "nest_colour"}, "home.");
   Home home;
   home.cell = r.asCell(r.require(home_node, "cell", "home.cell"), "home.cell");
   on_grid(home.cell, "home.cell");
@@ -199,12 +200,11 @@ World build(const YAML::Node& root, const std::string& file)
     {
       const std::string path = "obstacles[" + std::to_string(i) + "]";
       const std::vector<long> v = r.asInts(obs[i], 4, path, "[x, y, w, h]");
-      ObstacleBlock b{ static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]),
-                       static_cast<int>(v[3]) };
+      ObstacleBlock b{static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])};
       if (b.w < 1 || b.h < 1)
         r.fail(path, "size must be at least 1 x 1, got " + std::to_string(b.w) + " x " + std::to_string(b.h));
-      if (!w.inside(Cell{ b.x, b.y }))
-        r.fail(path, "corner " + cellText(Cell{ b.x, b.y }) + " is off the " + grid);
+      if (!w.inside(Cell{b.x, b.y}))
+        r.fail(path, "corner " + cellText(Cell{b.x, b.y}) + " is off the " + grid);
       for (Cell c : w.blockCells(b))
       {
         if (c == home.cell)
@@ -225,14 +225,15 @@ World build(const YAML::Node& root, const std::string& file)
   {
     const std::string path = "landmarks[" + std::to_string(i) + "]";
     r.requireMap(lms[i], path);
-    r.onlyKeys(lms[i], { "colour", "cell", "display" }, path + ".");
+    r.onlyKeys(lms[i], {"colour", "cell", "display"}, path + ".");
     Landmark lm;
     lm.colour = r.asString(r.require(lms[i], "colour", path + ".colour"), path + ".colour");
     lm.cell = r.asCell(r.require(lms[i], "cell", path + ".cell"), path + ".cell");
     on_grid(lm.cell, path + ".cell");
     const auto dup = colours.find(lm.colour);
     if (dup != colours.end())
-      r.fail(path + ".colour", "duplicate colour '" + lm.colour + "' (also landmarks[" + std::to_string(dup->second) + "])");
+      r.fail(path + ".colour",
+             "duplicate colour '" + lm.colour + "' (also landmarks[" + std::to_string(dup->second) + "])");
     if (lm.colour == home.nest_colour)
       r.fail(path + ".colour", "colour '" + lm.colour + "' is the nest's colour (home.nest_colour)");
     const std::string there = occupied.what(lm.cell);
@@ -248,11 +249,11 @@ World build(const YAML::Node& root, const std::string& file)
         if (v < 0 || v > 255)
           r.fail(path + ".display", "value " + std::to_string(v) + " is outside 0..255");
       }
-      lm.display = Rgb{ static_cast<uint8_t>(rgb[0]), static_cast<uint8_t>(rgb[1]), static_cast<uint8_t>(rgb[2]) };
+      lm.display = Rgb{static_cast<uint8_t>(rgb[0]), static_cast<uint8_t>(rgb[1]), static_cast<uint8_t>(rgb[2])};
     }
     else
     {
-      lm.display = Rgb{ 128, 128, 128 };
+      lm.display = Rgb{128, 128, 128};
     }
     colours[lm.colour] = i;
     w.addLandmark(lm);
@@ -260,7 +261,7 @@ World build(const YAML::Node& root, const std::string& file)
 
   const YAML::Node t = r.require(root, "target", "target");
   r.requireMap(t, "target");
-  r.onlyKeys(t, { "colour", "cell" }, "target.");
+  r.onlyKeys(t, {"colour", "cell"}, "target.");
   Target target;
   target.colour = r.asString(r.require(t, "colour", "target.colour"), "target.colour");
   target.cell = r.asCell(r.require(t, "cell", "target.cell"), "target.cell");
@@ -339,8 +340,8 @@ std::string worldToYaml(const World& w)
   os << "home: {cell: [" << h.cell.x << ", " << h.cell.y << "], heading: " << fmtNumber(h.heading_deg)
      << ", nest_colour: " << h.nest_colour << "}\n";
   if (w.target())
-    os << "target: {colour: " << w.target()->colour << ", cell: [" << w.target()->cell.x << ", "
-       << w.target()->cell.y << "]}\n";
+    os << "target: {colour: " << w.target()->colour << ", cell: [" << w.target()->cell.x << ", " << w.target()->cell.y
+       << "]}\n";
   os << "landmarks:\n";
   for (const Landmark& lm : w.landmarks())
   {

@@ -26,7 +26,7 @@ void benchLocator(const lm_nav::World& w, const std::string& label)
   std::vector<lm_nav::Pose> poses;
   while (poses.size() < 4096)
   {
-    const lm_nav::Cell c{ rng.uniformInt(0, w.width() - 1), rng.uniformInt(0, w.height() - 1) };
+    const lm_nav::Cell c{rng.uniformInt(0, w.width() - 1), rng.uniformInt(0, w.height() - 1)};
     if (w.isFree(c))
       poses.push_back(lm_nav::poseAt(c, rng.uniformInt(0, 7) * 45.0));
   }
@@ -52,8 +52,8 @@ void benchGenerator(const std::string& spec, int n)
     landmarks += lm_nav::generateWorld(p, rng).landmarks().size();
   }
   const double s = secondsSince(t0);
-  std::printf("generator (%s): %d worlds in %.3f s = %.1f worlds/s (%.1f landmarks each)\n", spec.c_str(), n, s,
-              n / s, static_cast<double>(landmarks) / n);
+  std::printf("generator (%s): %d worlds in %.3f s = %.1f worlds/s (%.1f landmarks each)\n", spec.c_str(), n, s, n / s,
+              static_cast<double>(landmarks) / n);
 }
 }  // namespace
 
@@ -73,8 +73,8 @@ int main(int argc, char** argv)
   try
   {
     benchLocator(lm_nav::loadWorld(world_file), world_file);
-    for (const char* spec : { "obstacles=no,landmarks=regular", "obstacles=no,landmarks=irregular",
-                              "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular" })
+    for (const char* spec : {"obstacles=no,landmarks=regular", "obstacles=no,landmarks=irregular",
+                             "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
       benchGenerator(spec, 40);
   }
   catch (const std::exception& e)

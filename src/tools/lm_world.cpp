@@ -57,7 +57,7 @@ int main(int argc, char** argv)
       return argc < 2 ? 2 : 0;
     }
     const std::string cmd = argv[1];
-    const lm_nav::cli::Args args(argc, argv, 2, { "seed", "spec", "out", "png", "view-range" }, { "help" });
+    const lm_nav::cli::Args args(argc, argv, 2, {"seed", "spec", "out", "png", "view-range"}, {"help"});
     if (args.flag("help"))
     {
       std::cout << kUsage;

@@ -28,15 +28,14 @@ TEST_P(BandEdge, MapsToTable1Band)
 // Every Table 1 edge, and the fractional values either side of the rounding point.
 INSTANTIATE_TEST_SUITE_P(
     Table1, BandEdge,
-    ::testing::Values(BandCase{ 0.0, Direction::R }, BandCase{ 0.49, Direction::R }, BandCase{ 22.0, Direction::R },
-                      BandCase{ 22.49, Direction::R }, BandCase{ 22.5, Direction::FR }, BandCase{ 23.0, Direction::FR },
-                      BandCase{ 45.0, Direction::FR }, BandCase{ 67.0, Direction::FR }, BandCase{ 67.49, Direction::FR },
-                      BandCase{ 67.5, Direction::F }, BandCase{ 68.0, Direction::F }, BandCase{ 90.0, Direction::F },
-                      BandCase{ 122.0, Direction::F }, BandCase{ 122.49, Direction::F },
-                      BandCase{ 122.5, Direction::FL }, BandCase{ 123.0, Direction::FL },
-                      BandCase{ 167.0, Direction::FL }, BandCase{ 167.49, Direction::FL },
-                      BandCase{ 167.5, Direction::L }, BandCase{ 168.0, Direction::L }, BandCase{ 179.9, Direction::L },
-                      BandCase{ 180.0, Direction::L }));
+    ::testing::Values(BandCase{0.0, Direction::R}, BandCase{0.49, Direction::R}, BandCase{22.0, Direction::R},
+                      BandCase{22.49, Direction::R}, BandCase{22.5, Direction::FR}, BandCase{23.0, Direction::FR},
+                      BandCase{45.0, Direction::FR}, BandCase{67.0, Direction::FR}, BandCase{67.49, Direction::FR},
+                      BandCase{67.5, Direction::F}, BandCase{68.0, Direction::F}, BandCase{90.0, Direction::F},
+                      BandCase{122.0, Direction::F}, BandCase{122.49, Direction::F}, BandCase{122.5, Direction::FL},
+                      BandCase{123.0, Direction::FL}, BandCase{167.0, Direction::FL}, BandCase{167.49, Direction::FL},
+                      BandCase{167.5, Direction::L}, BandCase{168.0, Direction::L}, BandCase{179.9, Direction::L},
+                      BandCase{180.0, Direction::L}));
 
 TEST(Direction, OutsideFieldOfViewIsRefused)
 {
@@ -51,7 +50,7 @@ TEST(Direction, OutsideFieldOfViewIsRefused)
 
 TEST(Direction, NamesRoundTrip)
 {
-  for (Direction d : { Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L })
+  for (Direction d : {Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L})
     EXPECT_EQ(lm_nav::parseDirection(lm_nav::toString(d)), d);
   EXPECT_FALSE(lm_nav::parseDirection("f").has_value());
   EXPECT_FALSE(lm_nav::parseDirection("").has_value());

@@ -21,7 +21,7 @@ int uncoveredByBruteForce(const World& w, double range)
   {
     for (int x = 0; x < w.width(); ++x)
     {
-      const Cell c{ x, y };
+      const Cell c{x, y};
       if (!w.isFree(c))
         continue;
       bool seen = false;
@@ -29,8 +29,7 @@ int uncoveredByBruteForce(const World& w, double range)
       {
         double dx, dy;
         w.displacement(x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5, dx, dy);
-        if (std::hypot(dx, dy) <= range &&
-            lm_nav::lineOfSight(w, x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5))
+        if (std::hypot(dx, dy) <= range && lm_nav::lineOfSight(w, x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5))
         {
           seen = true;
           break;
@@ -64,16 +63,16 @@ TEST_P(GeneratedWorlds, EveryFreeCellSeesALandmarkAndTheTargetIsReachable)
     // The target blocks movement: some 4-neighbour of it must be reachable from home.
     const auto reach = w.reachableFrom(w.home().cell);
     bool touches = false;
-    const int d[4][2] = { { 1, 0 }, { -1, 0 }, { 0, 1 }, { 0, -1 } };
+    const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
     for (const auto& k : d)
     {
-      auto n = w.wrap(Cell{ w.target()->cell.x + k[0], w.target()->cell.y + k[1] });
+      auto n = w.wrap(Cell{w.target()->cell.x + k[0], w.target()->cell.y + k[1]});
       touches = touches || (n && reach[static_cast<size_t>(n->y) * w.width() + n->x]);
     }
     EXPECT_TRUE(touches) << "seed " << seed;
     double dx, dy;
-    w.displacement(w.home().cell.x + 0.5, w.home().cell.y + 0.5, w.target()->cell.x + 0.5,
-                   w.target()->cell.y + 0.5, dx, dy);
+    w.displacement(w.home().cell.x + 0.5, w.home().cell.y + 0.5, w.target()->cell.x + 0.5, w.target()->cell.y + 0.5, dx,
+                   dy);
     EXPECT_GE(std::hypot(dx, dy), p.target_min_distance);
     EXPECT_LE(std::hypot(dx, dy), p.target_max_distance);
     if (p.obstacles)
@@ -84,12 +83,12 @@ TEST_P(GeneratedWorlds, EveryFreeCellSeesALandmarkAndTheTargetIsReachable)
 }
 
 INSTANTIATE_TEST_SUITE_P(AllKinds, GeneratedWorlds,
-                         ::testing::Values(Kind{ "obstacles=no,landmarks=regular" },
-                                           Kind{ "obstacles=no,landmarks=irregular" },
-                                           Kind{ "obstacles=yes,landmarks=regular" },
-                                           Kind{ "obstacles=yes,landmarks=irregular" },
-                                           Kind{ "obstacles=yes,landmarks=regular,topology=torus" },
-                                           Kind{ "obstacles=yes,landmarks=irregular,topology=torus" }));
+                         ::testing::Values(Kind{"obstacles=no,landmarks=regular"},
+                                           Kind{"obstacles=no,landmarks=irregular"},
+                                           Kind{"obstacles=yes,landmarks=regular"},
+                                           Kind{"obstacles=yes,landmarks=irregular"},
+                                           Kind{"obstacles=yes,landmarks=regular,topology=torus"},
+                                           Kind{"obstacles=yes,landmarks=irregular,topology=torus"}));
 
 TEST(Generator, RegularLatticeStaysRegular)
 {
@@ -120,7 +119,7 @@ TEST(Generator, IrregularStartsWithTheLatticeCount)
 
 TEST(Generator, SameSeedSameWorldDifferentSeedDifferentWorld)
 {
-  for (const char* spec : { "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular" })
+  for (const char* spec : {"obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
   {
     GeneratorParams p;
     lm_nav::applyGeneratorSpec(p, spec);
@@ -136,13 +135,13 @@ TEST(Generator, HomeIsHonouredAndClearOfObstacles)
   GeneratorParams p;
   p.obstacles = true;
   p.obstacle_density = 0.3;
-  p.home = Cell{ 33, 47 };
+  p.home = Cell{33, 47};
   lm_nav::Rng rng(8);
   const World w = lm_nav::generateWorld(p, rng);
-  EXPECT_EQ(w.home().cell, (Cell{ 33, 47 }));
+  EXPECT_EQ(w.home().cell, (Cell{33, 47}));
   for (int dy = -p.home_clearance; dy <= p.home_clearance; ++dy)
     for (int dx = -p.home_clearance; dx <= p.home_clearance; ++dx)
-      EXPECT_FALSE(w.isObstacle(Cell{ 33 + dx, 47 + dy }));
+      EXPECT_FALSE(w.isObstacle(Cell{33 + dx, 47 + dy}));
 }
 
 std::string errorOf(const std::string& spec)
@@ -172,7 +171,8 @@ TEST(Generator, BadParametersAreRefusedByNameAndValue)
             "parameter 'spacing' = 40: impossible coverage: cells between lattice points are farther than "
             "view_range from every landmark (need spacing <= view_range * 1.41)");
   const std::string no_coverage = errorOf("landmarks=irregular,irregular_count=1,max_extra_landmarks=0,view_range=3");
-  EXPECT_EQ(no_coverage.rfind("parameter 'max_extra_landmarks' = 0: impossible coverage: cell (", 0), 0u) << no_coverage;
+  EXPECT_EQ(no_coverage.rfind("parameter 'max_extra_landmarks' = 0: impossible coverage: cell (", 0), 0u)
+      << no_coverage;
   EXPECT_EQ(errorOf("block_min=5,block_max=3"), "parameter 'block_max' = 3: must be >= block_min");
   EXPECT_EQ(errorOf("target_min_distance=50,target_max_distance=10"),
             "parameter 'target_max_distance' = 10: must be >= target_min_distance");

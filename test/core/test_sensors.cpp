@@ -16,7 +16,7 @@ namespace
 World emptyWorld(Topology t, int size = 100)
 {
   World w(size, size, t);
-  w.setHome(lm_nav::Home{ Cell{ 50, 20 }, 90.0, "nest" });
+  w.setHome(lm_nav::Home{Cell{50, 20}, 90.0, "nest"});
   return w;
 }
 
@@ -29,12 +29,12 @@ lm_nav::Observation look(const World& w, const Pose& p, const lm_nav::SensorPara
 TEST(Locator, DirectionsFollowTheRobotFrame)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.addLandmark({ Cell{ 60, 50 }, "east", {} });
-  w.addLandmark({ Cell{ 50, 60 }, "north", {} });
-  w.addLandmark({ Cell{ 40, 50 }, "west", {} });
-  w.addLandmark({ Cell{ 57, 57 }, "northeast", {} });
-  w.addLandmark({ Cell{ 50, 40 }, "south", {} });
-  const auto obs = look(w, lm_nav::poseAt(Cell{ 50, 50 }, 90.0));
+  w.addLandmark({Cell{60, 50}, "east", {}});
+  w.addLandmark({Cell{50, 60}, "north", {}});
+  w.addLandmark({Cell{40, 50}, "west", {}});
+  w.addLandmark({Cell{57, 57}, "northeast", {}});
+  w.addLandmark({Cell{50, 40}, "south", {}});
+  const auto obs = look(w, lm_nav::poseAt(Cell{50, 50}, 90.0));
   ASSERT_NE(obs.findLandmark("east"), nullptr);
   EXPECT_EQ(obs.findLandmark("east")->direction, Direction::R);
   EXPECT_NEAR(obs.findLandmark("east")->bearing_deg, 0.0, 1e-9);
@@ -52,16 +52,15 @@ TEST(Locator, EveryBandFromGeometry)
   {
     double bearing;
     Direction d;
-  } cases[] = { { 10, Direction::R }, { 40, Direction::FR }, { 90, Direction::F }, { 140, Direction::FL },
-                { 175, Direction::L } };
+  } cases[] = {{10, Direction::R}, {40, Direction::FR}, {90, Direction::F}, {140, Direction::FL}, {175, Direction::L}};
   for (const auto& c : cases)
   {
     World w = emptyWorld(Topology::Bounded);
     const double a = c.bearing * M_PI / 180.0;  // bearing b is world angle b with heading 90
-    const Cell lm{ static_cast<int>(std::floor(50.5 + 15 * std::cos(a))),
-                   static_cast<int>(std::floor(50.5 + 15 * std::sin(a))) };
-    w.addLandmark({ lm, "x", {} });
-    const auto obs = look(w, lm_nav::poseAt(Cell{ 50, 50 }, 90.0));
+    const Cell lm{static_cast<int>(std::floor(50.5 + 15 * std::cos(a))),
+                  static_cast<int>(std::floor(50.5 + 15 * std::sin(a)))};
+    w.addLandmark({lm, "x", {}});
+    const auto obs = look(w, lm_nav::poseAt(Cell{50, 50}, 90.0));
     ASSERT_EQ(obs.landmarks.size(), 1u) << c.bearing;
     EXPECT_EQ(obs.landmarks[0].direction, c.d) << "bearing " << c.bearing;
   }
@@ -70,14 +69,14 @@ TEST(Locator, EveryBandFromGeometry)
 TEST(Locator, RangeLimit)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.addLandmark({ Cell{ 50, 70 }, "at_range", {} });   // exactly 20 cells ahead
-  w.addLandmark({ Cell{ 64, 65 }, "beyond", {} });     // 20.5 cells away
-  const auto obs = look(w, lm_nav::poseAt(Cell{ 50, 50 }, 90.0));
+  w.addLandmark({Cell{50, 70}, "at_range", {}});  // exactly 20 cells ahead
+  w.addLandmark({Cell{64, 65}, "beyond", {}});    // 20.5 cells away
+  const auto obs = look(w, lm_nav::poseAt(Cell{50, 50}, 90.0));
   EXPECT_NE(obs.findLandmark("at_range"), nullptr);
   EXPECT_EQ(obs.findLandmark("beyond"), nullptr);
   lm_nav::SensorParams shortsighted;
   shortsighted.view_range = 19.5;
-  EXPECT_EQ(look(w, lm_nav::poseAt(Cell{ 50, 50 }, 90.0), shortsighted).findLandmark("at_range"), nullptr);
+  EXPECT_EQ(look(w, lm_nav::poseAt(Cell{50, 50}, 90.0), shortsighted).findLandmark("at_range"), nullptr);
 }
 
 TEST(Locator, SeesAcrossTheTorusSeamAtEveryEdge)
@@ -88,21 +87,21 @@ TEST(Locator, SeesAcrossTheTorusSeamAtEveryEdge)
     double heading;
     Cell landmark;
   } cases[] = {
-    { { 1, 50 }, 180.0, { 95, 50 } },  // west edge
-    { { 97, 50 }, 0.0, { 3, 50 } },    // east edge
-    { { 50, 1 }, 270.0, { 50, 95 } },  // south edge
-    { { 50, 97 }, 90.0, { 50, 3 } },   // north edge
+      {{1, 50}, 180.0, {95, 50}},  // west edge
+      {{97, 50}, 0.0, {3, 50}},    // east edge
+      {{50, 1}, 270.0, {50, 95}},  // south edge
+      {{50, 97}, 90.0, {50, 3}},   // north edge
   };
   for (const Case& c : cases)
   {
     World torus = emptyWorld(Topology::Torus);
-    torus.addLandmark({ c.landmark, "seam", {} });
+    torus.addLandmark({c.landmark, "seam", {}});
     const auto obs = look(torus, lm_nav::poseAt(c.robot, c.heading));
     ASSERT_NE(obs.findLandmark("seam"), nullptr) << c.robot.x << "," << c.robot.y;
     EXPECT_EQ(obs.findLandmark("seam")->direction, Direction::F);
     EXPECT_DOUBLE_EQ(obs.findLandmark("seam")->distance, 6.0);
     World bounded = emptyWorld(Topology::Bounded);
-    bounded.addLandmark({ c.landmark, "seam", {} });
+    bounded.addLandmark({c.landmark, "seam", {}});
     EXPECT_EQ(look(bounded, lm_nav::poseAt(c.robot, c.heading)).findLandmark("seam"), nullptr);
   }
 }
@@ -110,11 +109,11 @@ TEST(Locator, SeesAcrossTheTorusSeamAtEveryEdge)
 TEST(Locator, OcclusionByObstaclesAndLandmarks)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.setObstacleBlocks({ lm_nav::ObstacleBlock{ 49, 55, 3, 1 } });
-  w.addLandmark({ Cell{ 50, 60 }, "hidden", {} });
-  w.addLandmark({ Cell{ 60, 50 }, "front", {} });
-  w.addLandmark({ Cell{ 65, 50 }, "behind_front", {} });
-  const Pose p = lm_nav::poseAt(Cell{ 50, 50 }, 90.0);
+  w.setObstacleBlocks({lm_nav::ObstacleBlock{49, 55, 3, 1}});
+  w.addLandmark({Cell{50, 60}, "hidden", {}});
+  w.addLandmark({Cell{60, 50}, "front", {}});
+  w.addLandmark({Cell{65, 50}, "behind_front", {}});
+  const Pose p = lm_nav::poseAt(Cell{50, 50}, 90.0);
   const auto obs = look(w, p);
   EXPECT_EQ(obs.findLandmark("hidden"), nullptr);
   EXPECT_NE(obs.findLandmark("front"), nullptr);
@@ -129,22 +128,22 @@ TEST(Locator, OcclusionByObstaclesAndLandmarks)
 TEST(Locator, OcclusionAcrossTheSeam)
 {
   World torus = emptyWorld(Topology::Torus);
-  torus.setObstacleBlocks({ lm_nav::ObstacleBlock{ 99, 49, 1, 3 } });
-  torus.addLandmark({ Cell{ 95, 50 }, "seam", {} });
-  EXPECT_EQ(look(torus, lm_nav::poseAt(Cell{ 1, 50 }, 180.0)).findLandmark("seam"), nullptr);
+  torus.setObstacleBlocks({lm_nav::ObstacleBlock{99, 49, 1, 3}});
+  torus.addLandmark({Cell{95, 50}, "seam", {}});
+  EXPECT_EQ(look(torus, lm_nav::poseAt(Cell{1, 50}, 180.0)).findLandmark("seam"), nullptr);
 }
 
 TEST(Locator, TargetAndNestAreObjectsAndTheTargetDoesNotBlockSight)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.setTarget({ "food", Cell{ 50, 55 } });
-  w.addLandmark({ Cell{ 50, 60 }, "beyond_target", {} });
-  const auto obs = look(w, lm_nav::poseAt(Cell{ 50, 50 }, 90.0));
+  w.setTarget({"food", Cell{50, 55}});
+  w.addLandmark({Cell{50, 60}, "beyond_target", {}});
+  const auto obs = look(w, lm_nav::poseAt(Cell{50, 50}, 90.0));
   ASSERT_NE(obs.findObject("food"), nullptr);
   EXPECT_DOUBLE_EQ(obs.findObject("food")->distance, 5.0);
   EXPECT_NE(obs.findLandmark("beyond_target"), nullptr);
   EXPECT_EQ(obs.findObject("nest"), nullptr) << "home (50, 20) is behind and out of range";
-  const auto at_home = look(w, lm_nav::poseAt(Cell{ 50, 20 }, 270.0));
+  const auto at_home = look(w, lm_nav::poseAt(Cell{50, 20}, 270.0));
   ASSERT_NE(at_home.findObject("nest"), nullptr);
   EXPECT_DOUBLE_EQ(at_home.findObject("nest")->distance, 0.0);
 }
@@ -152,23 +151,23 @@ TEST(Locator, TargetAndNestAreObjectsAndTheTargetDoesNotBlockSight)
 TEST(ObstacleSensors, LeftRightAndEdges)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.setObstacleBlocks({ lm_nav::ObstacleBlock{ 49, 51, 1, 1 } });  // ahead-left of (50, 50) facing north
+  w.setObstacleBlocks({lm_nav::ObstacleBlock{49, 51, 1, 1}});  // ahead-left of (50, 50) facing north
   lm_nav::SensorParams sp;
-  auto probes = lm_nav::obstacleProbes(w, lm_nav::poseAt(Cell{ 50, 50 }, 90.0), sp);
+  auto probes = lm_nav::obstacleProbes(w, lm_nav::poseAt(Cell{50, 50}, 90.0), sp);
   EXPECT_TRUE(probes.first);
   EXPECT_FALSE(probes.second);
-  probes = lm_nav::obstacleProbes(w, lm_nav::poseAt(Cell{ 48, 50 }, 90.0), sp);  // now ahead-right
+  probes = lm_nav::obstacleProbes(w, lm_nav::poseAt(Cell{48, 50}, 90.0), sp);  // now ahead-right
   EXPECT_FALSE(probes.first);
   EXPECT_TRUE(probes.second);
   // Facing the bounded edge: both sides feel it; on a torus nothing is there.
-  probes = lm_nav::obstacleProbes(w, lm_nav::poseAt(Cell{ 20, 99 }, 90.0), sp);
+  probes = lm_nav::obstacleProbes(w, lm_nav::poseAt(Cell{20, 99}, 90.0), sp);
   EXPECT_TRUE(probes.first && probes.second);
   World torus = emptyWorld(Topology::Torus);
-  probes = lm_nav::obstacleProbes(torus, lm_nav::poseAt(Cell{ 20, 99 }, 90.0), sp);
+  probes = lm_nav::obstacleProbes(torus, lm_nav::poseAt(Cell{20, 99}, 90.0), sp);
   EXPECT_FALSE(probes.first || probes.second);
   // A bump sets both.
   lm_nav::Rng rng(1);
-  const auto obs = lm_nav::observe(torus, lm_nav::poseAt(Cell{ 20, 20 }, 90.0), true, 3, sp, rng);
+  const auto obs = lm_nav::observe(torus, lm_nav::poseAt(Cell{20, 20}, 90.0), true, 3, sp, rng);
   EXPECT_TRUE(obs.obstacle_left && obs.obstacle_right && obs.bump);
   EXPECT_EQ(obs.tick, 3);
 }
@@ -182,10 +181,10 @@ TEST(Kinematics, TorusWrapsAtAllFourEdges)
     Cell start;
     double heading;
     double x, y;
-  } cases[] = { { { 99, 10 }, 0.0, 0.5, 10.5 },
-                { { 0, 10 }, 180.0, 99.5, 10.5 },
-                { { 10, 99 }, 90.0, 10.5, 0.5 },
-                { { 10, 0 }, 270.0, 10.5, 99.5 } };
+  } cases[] = {{{99, 10}, 0.0, 0.5, 10.5},
+               {{0, 10}, 180.0, 99.5, 10.5},
+               {{10, 99}, 90.0, 10.5, 0.5},
+               {{10, 0}, 270.0, 10.5, 99.5}};
   for (const auto& c : cases)
   {
     Pose p = lm_nav::poseAt(c.start, c.heading);
@@ -204,9 +203,9 @@ TEST(Kinematics, TorusWrapsAtAllFourEdges)
 TEST(Kinematics, TurnsMovesAndBumps)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.setObstacleBlocks({ lm_nav::ObstacleBlock{ 50, 52, 1, 1 } });
+  w.setObstacleBlocks({lm_nav::ObstacleBlock{50, 52, 1, 1}});
   lm_nav::KinematicsParams kp;
-  Pose p = lm_nav::poseAt(Cell{ 50, 50 }, 90.0);
+  Pose p = lm_nav::poseAt(Cell{50, 50}, 90.0);
   EXPECT_FALSE(lm_nav::applyAction(w, p, Action::GoFwd, kp));
   EXPECT_NEAR(p.y, 51.5, 1e-9);
   EXPECT_TRUE(lm_nav::applyAction(w, p, Action::GoFwd, kp)) << "obstacle ahead";
@@ -232,9 +231,9 @@ TEST(Kinematics, TurnsMovesAndBumps)
 TEST(Kinematics, DiagonalMoveCannotCutThroughAnObstacleCorner)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.setObstacleBlocks({ lm_nav::ObstacleBlock{ 51, 50, 1, 1 }, lm_nav::ObstacleBlock{ 50, 51, 1, 1 } });
+  w.setObstacleBlocks({lm_nav::ObstacleBlock{51, 50, 1, 1}, lm_nav::ObstacleBlock{50, 51, 1, 1}});
   lm_nav::KinematicsParams kp;
-  Pose p{ 50.9, 50.9, 45.0 };
+  Pose p{50.9, 50.9, 45.0};
   EXPECT_TRUE(lm_nav::applyAction(w, p, Action::GoFwd, kp));
 }
 
@@ -262,19 +261,19 @@ TEST(SensorParams, BadValuesNameTheParameter)
 TEST(Noise, SeededAndBounded)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.addLandmark({ Cell{ 60, 51 }, "a", {} });
-  w.addLandmark({ Cell{ 50, 62 }, "b", {} });
+  w.addLandmark({Cell{60, 51}, "a", {}});
+  w.addLandmark({Cell{50, 62}, "b", {}});
   lm_nav::SensorParams sp;
   sp.bearing_noise_deg = 10;
   sp.distance_noise_pct = 20;
   sp.colour_confusion_prob = 0.5;
   lm_nav::Rng r1(3), r2(3);
-  const auto exact = look(w, lm_nav::poseAt(Cell{ 50, 50 }, 90.0));
+  const auto exact = look(w, lm_nav::poseAt(Cell{50, 50}, 90.0));
   bool any_noise = false;
   for (int i = 0; i < 50; ++i)
   {
-    const auto o1 = lm_nav::observe(w, lm_nav::poseAt(Cell{ 50, 50 }, 90.0), false, i, sp, r1);
-    const auto o2 = lm_nav::observe(w, lm_nav::poseAt(Cell{ 50, 50 }, 90.0), false, i, sp, r2);
+    const auto o1 = lm_nav::observe(w, lm_nav::poseAt(Cell{50, 50}, 90.0), false, i, sp, r1);
+    const auto o2 = lm_nav::observe(w, lm_nav::poseAt(Cell{50, 50}, 90.0), false, i, sp, r2);
     ASSERT_EQ(o1.landmarks.size(), o2.landmarks.size());
     for (size_t k = 0; k < o1.landmarks.size(); ++k)
     {

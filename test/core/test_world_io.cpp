@@ -80,19 +80,19 @@ TEST(WorldFile, LoadsAHandWrittenWorld)
   EXPECT_EQ(w.width(), 20);
   EXPECT_EQ(w.height(), 10);
   EXPECT_EQ(w.topology(), lm_nav::Topology::Torus);
-  EXPECT_EQ(w.home().cell, (lm_nav::Cell{ 1, 1 }));
+  EXPECT_EQ(w.home().cell, (lm_nav::Cell{1, 1}));
   EXPECT_DOUBLE_EQ(w.home().heading_deg, 0.0);
   EXPECT_EQ(w.home().nest_colour, "hive");
   ASSERT_EQ(w.landmarks().size(), 2u);
   EXPECT_EQ(w.landmarks()[0].display.r, 255);
-  EXPECT_EQ(w.target()->cell, (lm_nav::Cell{ 15, 8 }));
+  EXPECT_EQ(w.target()->cell, (lm_nav::Cell{15, 8}));
   EXPECT_EQ(w.obstacleCellCount(), 4);  // the block wraps: x 18, 19, 0, 1
-  EXPECT_TRUE(w.isObstacle(lm_nav::Cell{ 1, 8 }));
+  EXPECT_TRUE(w.isObstacle(lm_nav::Cell{1, 8}));
 }
 
 TEST(WorldFile, RoundTripOfGeneratedWorlds)
 {
-  for (const char* spec : { "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular,topology=torus" })
+  for (const char* spec : {"obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular,topology=torus"})
   {
     lm_nav::GeneratorParams p;
     lm_nav::applyGeneratorSpec(p, spec);
@@ -108,7 +108,7 @@ TEST(WorldFile, RoundTripOfGeneratedWorlds)
     EXPECT_DOUBLE_EQ(back.home().heading_deg, 22.5);
     for (int y = 0; y < w.height(); ++y)
       for (int x = 0; x < w.width(); ++x)
-        ASSERT_EQ(back.blocksMovement({ x, y }), w.blocksMovement({ x, y }));
+        ASSERT_EQ(back.blocksMovement({x, y}), w.blocksMovement({x, y}));
   }
 }
 

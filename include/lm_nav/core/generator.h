@@ -25,20 +25,20 @@ struct GeneratorParams
   int height = 100;
   Topology topology = Topology::Bounded;
   LandmarkLayout layout = LandmarkLayout::Regular;
-  int spacing = 20;                 ///< regular lattice spacing (cells)
-  int irregular_count = 0;          ///< irregular landmarks placed first; 0 = as many as the lattice has
-  int max_extra_landmarks = 200;    ///< irregular: at most this many added for coverage
+  int spacing = 20;               ///< regular lattice spacing (cells)
+  int irregular_count = 0;        ///< irregular landmarks placed first; 0 = as many as the lattice has
+  int max_extra_landmarks = 200;  ///< irregular: at most this many added for coverage
   bool obstacles = false;
-  double obstacle_density = 0.10;   ///< share of the cells the obstacle blocks aim to cover
-  int block_min = 2;                ///< obstacle block side, cells
+  double obstacle_density = 0.10;  ///< share of the cells the obstacle blocks aim to cover
+  int block_min = 2;               ///< obstacle block side, cells
   int block_max = 6;
-  double view_range = 20.0;         ///< coverage radius, as the locator's range
-  bool occlusion = true;            ///< coverage needs line of sight
+  double view_range = 20.0;           ///< coverage radius, as the locator's range
+  bool occlusion = true;              ///< coverage needs line of sight
   double target_min_distance = 20.0;  ///< target distance from home (cells, straight line)
   double target_max_distance = 60.0;
-  std::optional<Cell> home;         ///< default: a random cell
+  std::optional<Cell> home;  ///< default: a random cell
   double home_heading_deg = 90.0;
-  int home_clearance = 2;           ///< no obstacle within this many cells of home
+  int home_clearance = 2;  ///< no obstacle within this many cells of home
   std::string target_colour = "food";
 
   /// Throws std::invalid_argument naming the parameter and its value.

@@ -13,7 +13,7 @@ namespace lm_nav
 {
 struct RenderOptions
 {
-  int cell_px = 6;        ///< pixels per cell
+  int cell_px = 6;  ///< pixels per cell
   bool grid_lines = true;
 };
 

@@ -35,13 +35,13 @@ bool applyAction(const World& world, Pose& pose, Action action, const Kinematics
 
 struct SensorParams
 {
-  double view_range = 20.0;          ///< locator range, cells
-  bool occlusion = true;             ///< obstacles and landmarks block line of sight
-  double probe_near_deg = 15.0;      ///< IsLF probes at +near and +far, IsRF at -near and -far
+  double view_range = 20.0;      ///< locator range, cells
+  bool occlusion = true;         ///< obstacles and landmarks block line of sight
+  double probe_near_deg = 15.0;  ///< IsLF probes at +near and +far, IsRF at -near and -far
   double probe_far_deg = 45.0;
-  double probe_distance = 1.0;       ///< probes look this far ahead (cells)
-  double bearing_noise_deg = 0.0;    ///< standard deviation of the bearing noise
-  double distance_noise_pct = 0.0;   ///< standard deviation of the distance noise, % of the distance
+  double probe_distance = 1.0;         ///< probes look this far ahead (cells)
+  double bearing_noise_deg = 0.0;      ///< standard deviation of the bearing noise
+  double distance_noise_pct = 0.0;     ///< standard deviation of the distance noise, % of the distance
   double colour_confusion_prob = 0.0;  ///< chance a landmark is reported with another landmark's colour
   /// Throws std::invalid_argument naming the parameter and value.
   void validate() const;
