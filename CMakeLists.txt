@@ -33,6 +33,12 @@ add_library(lm_nav_core
   src/lm_core/generator.cpp
   src/lm_core/world_io.cpp
   src/lm_core/render.cpp
+  src/lm_core/route.cpp
+  src/lm_core/route_io.cpp
+  src/lm_core/automaton.cpp
+  src/lm_core/behaviours.cpp
+  src/lm_core/simulator.cpp
+  src/lm_core/scout.cpp
 )
 target_include_directories(lm_nav_core PUBLIC include)
 target_link_libraries(lm_nav_core PUBLIC ${OpenCV_LIBS} PRIVATE yaml-cpp)
@@ -43,6 +49,9 @@ target_link_libraries(lm_nav_core PUBLIC ${OpenCV_LIBS} PRIVATE yaml-cpp)
 add_executable(lm_world src/tools/lm_world.cpp src/tools/cli_args.cpp)
 target_link_libraries(lm_world lm_nav_core)
 
+add_executable(lm_route src/tools/lm_route.cpp)
+target_link_libraries(lm_route lm_nav_core)
+
 add_executable(lm_benchmark src/tools/lm_benchmark.cpp)
 target_link_libraries(lm_benchmark lm_nav_core)
 target_compile_definitions(lm_benchmark PRIVATE LM_NAV_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/config/worlds/default.yaml")
@@ -52,7 +61,7 @@ install(TARGETS lm_nav_core
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_world lm_benchmark
+install(TARGETS lm_benchmark lm_route lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -73,12 +82,19 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_generator.cpp
     test/core/test_world_io.cpp
     test/core/test_rng.cpp
+    test/core/test_route.cpp
+    test/core/test_automaton.cpp
+    test/core/test_behaviours.cpp
+    test/core/test_scout.cpp
+    test/tools/test_lm_route.cpp
     test/test_main.cpp
   )
   if(TARGET lm_nav_core_test)
     target_link_libraries(lm_nav_core_test lm_nav_core)
     target_compile_definitions(lm_nav_core_test PRIVATE
       LM_NAV_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/test/fixtures"
-      LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+      LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+      LM_ROUTE_EXE="$<TARGET_FILE:lm_route>")
+    add_dependencies(lm_nav_core_test lm_route)
   endif()
 endif()

@@ -1,0 +1,182 @@
+// The elementary behaviours, each an explicit Mealy automaton (method sections 5-6): Walk and
+// Reflex (scout and follower), SteerTo (MoveTo and EndOfPath), Bypass (left/right), Around (L/R).
+#ifndef LM_NAV_CORE_BEHAVIOURS_H
+#define LM_NAV_CORE_BEHAVIOURS_H
+
+#include <string>
+
+#include "lm_nav/core/automaton.h"
+#include "lm_nav/core/rng.h"
+
+namespace lm_nav
+{
+struct WalkParams
+{
+  int run_min = 4;  ///< ticks going forward, drawn uniformly in [run_min, run_max]
+  int run_max = 16;
+  int turn_min = 1;  ///< ticks turning (one direction, drawn at random), in [turn_min, turn_max]
+  int turn_max = 3;
+  void validate() const;
+};
+
+struct ReflexParams
+{
+  int back_min = 1;  ///< ticks backing off
+  int back_max = 2;
+  int turn_min = 1;  ///< ticks turning away from the blocked side
+  int turn_max = 3;
+  int fwd_min = 2;  ///< ticks going forward before handing control back
+  int fwd_max = 4;
+  void validate() const;
+};
+
+struct FollowParams
+{
+  double moveto_reach = 2.0;      ///< MoveTo ends when D(X) <= this
+  double bypass_far = 8.0;        ///< Bypass goes straight at X while it is farther than this
+  double bypass_clearance = 3.0;  ///< Bypass swerves again when X is this close on its side
+  int around_fwd = 2;             ///< AroundL/R: ticks forward per segment
+  int around_turn = 1;            ///< AroundL/R: ticks turning per segment
+  int around_growth = 0;          ///< AroundL/R: extra forward ticks added after every full lap (0 = circle)
+  int around_lap_segments = 8;    ///< segments in a lap (360 / turn_step with the default turn)
+  void validate() const;
+};
+
+/// Base of all behaviours: owns the automaton, is neither copied nor moved (its arcs refer to it).
+class Behaviour
+{
+public:
+  explicit Behaviour(const std::string& name) : automaton_(name)
+  {
+  }
+  virtual ~Behaviour() = default;
+  Behaviour(const Behaviour&) = delete;
+  Behaviour& operator=(const Behaviour&) = delete;
+
+  Action step(const Observation& obs)
+  {
+    return automaton_.step(obs);
+  }
+  bool finished() const
+  {
+    return automaton_.finished();
+  }
+  void reset()
+  {
+    automaton_.reset();
+  }
+  const Automaton& automaton() const
+  {
+    return automaton_;
+  }
+  const std::string& name() const
+  {
+    return automaton_.name();
+  }
+  const std::string& stateName() const
+  {
+    return automaton_.stateName();
+  }
+
+protected:
+  Automaton automaton_;
+};
+
+/// Random wander: forward a random number of ticks, turn a random number of ticks in a random
+/// direction, repeat. Never reaches T.
+class Walk : public Behaviour
+{
+public:
+  Walk(const WalkParams& params, Rng& rng);
+
+private:
+  void startRun();
+  WalkParams p_;
+  Rng& rng_;
+  int count_ = 0;
+  bool left_ = false;
+};
+
+/// Obstacle avoidance, highest priority: on IsLF or IsRF back off, turn away from the blocked side
+/// (random when both), go forward a few ticks, then T. Blocked again on the way: start over.
+class Reflex : public Behaviour
+{
+public:
+  Reflex(const ReflexParams& params, Rng& rng);
+  /// True when an obstacle sensor fires: Reflex should take control (it is in S).
+  static bool triggered(const Observation& obs)
+  {
+    return obs.obstacle_left || obs.obstacle_right;
+  }
+
+private:
+  void arm(const Observation& obs);
+  ReflexParams p_;
+  Rng& rng_;
+  int back_ = 0;
+  int turn_ = 0;
+  int fwd_ = 0;
+  bool away_left_ = false;
+};
+
+/// Turn towards X (FL/L: left, FR/R: right), go forward while F(X), until D(X) <= reach: T.
+/// X is a landmark (MoveTo) or an object such as the target (EndOfPath). If X is out of view the
+/// automaton stops and ends (its driver only runs it while X is in view).
+class SteerTo : public Behaviour
+{
+public:
+  enum class Kind
+  {
+    Landmark,
+    Object
+  };
+  SteerTo(const std::string& name, Kind kind, std::string colour, double reach);
+  const std::string& colour() const
+  {
+    return colour_;
+  }
+
+private:
+  const SeenObject* find(const Observation& obs) const;
+  Kind kind_;
+  std::string colour_;
+  double reach_;
+};
+
+/// BypassLeft(X) (keep X on the right) or BypassRight(X) (keep X on the left): straight on while X
+/// is ahead and far, swerve away when it is close ahead or on the wrong side, keep the clearance,
+/// T when X has left the field of view.
+class Bypass : public Behaviour
+{
+public:
+  Bypass(bool keep_on_right, std::string colour, const FollowParams& params);
+  const std::string& colour() const
+  {
+    return colour_;
+  }
+  bool keepsOnRight() const
+  {
+    return keep_on_right_;
+  }
+
+private:
+  bool keep_on_right_;
+  std::string colour_;
+};
+
+/// AroundL / AroundR: a circle (or, with around_growth, a widening spiral) turning left / right.
+class Around : public Behaviour
+{
+public:
+  Around(bool left, const FollowParams& params);
+
+private:
+  FollowParams p_;
+  int count_ = 0;
+  int segment_ = 0;
+  int fwd_len_ = 0;
+};
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_BEHAVIOURS_H

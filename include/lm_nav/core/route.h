@@ -1,0 +1,131 @@
+// Route description: raw triples, online packing into sighting records (method section 4), and the
+// follower's plans (Table 2, section 8).
+#ifndef LM_NAV_CORE_ROUTE_H
+#define LM_NAV_CORE_ROUTE_H
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "lm_nav/core/direction.h"
+
+namespace lm_nav
+{
+/// One landmark seen at one step: p_n(C, Dir, Dist).
+struct RawTriple
+{
+  int step = 0;
+  Direction dir = Direction::F;
+  std::string colour;
+  double distance = 0.0;  ///< kept in the raw route, dropped by packing on purpose
+};
+
+/// One sighting: the landmark entered the view at first_step and was last seen at last_step.
+struct RouteRecord
+{
+  int first_step = 0;
+  Direction first_dir = Direction::F;
+  int last_step = 0;
+  Direction last_dir = Direction::F;
+  std::string colour;
+
+  bool operator==(const RouteRecord& o) const
+  {
+    return first_step == o.first_step && first_dir == o.first_dir && last_step == o.last_step &&
+           last_dir == o.last_dir && colour == o.colour;
+  }
+};
+
+/// What the follower does with a record (Table 2).
+enum class RouteBehaviour
+{
+  BypassLeft,   ///< last seen R: pass X keeping it on the right
+  BypassRight,  ///< last seen L: pass X keeping it on the left
+  MoveTo        ///< last seen F, FL or FR
+};
+const char* toString(RouteBehaviour b);
+RouteBehaviour behaviourFor(Direction last_dir);
+/// BypassLeft <-> BypassRight; MoveTo stays (homing runs the route backwards).
+RouteBehaviour mirrored(RouteBehaviour b);
+
+/// One step of a plan: which record (index into the route's records) and what to do about it.
+struct PlanStep
+{
+  size_t record = 0;
+  std::string colour;
+  RouteBehaviour behaviour = RouteBehaviour::MoveTo;
+};
+
+/// The packed route P': records sorted by last_step (ties in recording order), plus the colour of
+/// the target the route leads to.
+class PackedRoute
+{
+public:
+  PackedRoute() = default;
+  /// Takes records in recording order and sorts them (stable) by last_step.
+  explicit PackedRoute(std::vector<RouteRecord> records, std::string target_colour = "");
+
+  const std::vector<RouteRecord>& records() const
+  {
+    return records_;
+  }
+  size_t size() const
+  {
+    return records_.size();
+  }
+  bool empty() const
+  {
+    return records_.empty();
+  }
+  const std::string& targetColour() const
+  {
+    return target_colour_;
+  }
+
+  /// The follower's plan, in route order.
+  std::vector<PlanStep> plan() const;
+  /// The homing plan: reverse order, bypass sides swapped.
+  std::vector<PlanStep> reversedPlan() const;
+
+private:
+  std::vector<RouteRecord> records_;
+  std::string target_colour_;
+};
+
+/// Packs a raw route online, one triple at a time.
+class RoutePacker
+{
+public:
+  /// Steps must not decrease (std::invalid_argument otherwise). The same colour twice in one step
+  /// (possible with colour confusion) continues the same sighting.
+  void add(int step, Direction dir, const std::string& colour);
+  void add(const RawTriple& t)
+  {
+    add(t.step, t.dir, t.colour);
+  }
+
+  /// Records in recording (creation) order.
+  const std::vector<RouteRecord>& records() const
+  {
+    return records_;
+  }
+  size_t rawCount() const
+  {
+    return raw_count_;
+  }
+  PackedRoute packed(const std::string& target_colour = "") const;
+
+private:
+  std::vector<RouteRecord> records_;
+  std::unordered_map<std::string, size_t> latest_;  ///< colour -> its most recent record
+  size_t raw_count_ = 0;
+  int last_step_ = 0;
+  bool any_ = false;
+};
+
+/// Packs a whole raw route at once.
+PackedRoute pack(const std::vector<RawTriple>& raw, const std::string& target_colour = "");
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_ROUTE_H

@@ -1,0 +1,49 @@
+// Text formats of routes, as the lm_route tool reads and writes them.
+//   raw triples:    step,direction,colour           (header optional)
+//   packed records: first_step,first_dir,last_step,last_dir,colour
+//   plans:          index,colour,behaviour
+// Blank lines and lines starting with '#' are ignored; fields are trimmed.
+#ifndef LM_NAV_CORE_ROUTE_IO_H
+#define LM_NAV_CORE_ROUTE_IO_H
+
+#include <functional>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lm_nav/core/route.h"
+
+namespace lm_nav
+{
+/// Bad route text; what() reads "line N: what is wrong".
+class RouteFormatError : public std::runtime_error
+{
+public:
+  RouteFormatError(int line, const std::string& problem);
+  int line() const
+  {
+    return line_;
+  }
+
+private:
+  int line_;
+};
+
+constexpr const char* kRawHeader = "step,direction,colour";
+constexpr const char* kRecordHeader = "first_step,first_dir,last_step,last_dir,colour";
+constexpr const char* kPlanHeader = "index,colour,behaviour";
+
+/// Streams raw triples to `sink` (constant memory); steps must not decrease.
+void readRawTriples(std::istream& in, const std::function<void(const RawTriple&)>& sink);
+std::vector<RawTriple> readRawTriples(std::istream& in);
+/// Packed records in route order (sorted by last_step, as written by writeRecords()).
+std::vector<RouteRecord> readRecords(std::istream& in);
+
+void writeRecords(std::ostream& out, const std::vector<RouteRecord>& records);
+void writePlan(std::ostream& out, const std::vector<PlanStep>& plan);
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_ROUTE_IO_H

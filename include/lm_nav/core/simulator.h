@@ -1,0 +1,76 @@
+// The simulated world in motion: owns the world and the robots' true poses, turns actions into
+// motion and poses into observations. Controllers only ever see the observations.
+#ifndef LM_NAV_CORE_SIMULATOR_H
+#define LM_NAV_CORE_SIMULATOR_H
+
+#include <vector>
+
+#include "lm_nav/core/sensors.h"
+
+namespace lm_nav
+{
+struct SimParams
+{
+  SensorParams sensors;
+  KinematicsParams kinematics;
+  void validate() const
+  {
+    sensors.validate();
+    kinematics.validate();
+  }
+};
+
+class Simulator
+{
+public:
+  /// `rng` drives sensor noise only.
+  Simulator(const World& world, const SimParams& params, Rng rng);
+
+  /// Adds a robot at a pose; robots do not block each other. Returns its id.
+  int addRobot(const Pose& pose);
+  /// What robot `id` senses now (tick, locator, obstacle sensors, last bump).
+  Observation observe(int id);
+  /// Applies robot `id`'s action for this tick.
+  void apply(int id, Action action);
+  /// Ends the tick.
+  void advance()
+  {
+    ++tick_;
+  }
+  int tick() const
+  {
+    return tick_;
+  }
+
+  /// Ground truth, for judging, drawing and tf only: never for a controller.
+  const Pose& pose(int id) const
+  {
+    return robots_.at(static_cast<size_t>(id)).pose;
+  }
+  const World& world() const
+  {
+    return world_;
+  }
+  const SimParams& params() const
+  {
+    return params_;
+  }
+  /// Judge: the object cell is visible from the robot and within `reach`.
+  bool reached(int id, Cell object, double reach) const;
+
+private:
+  struct Robot
+  {
+    Pose pose;
+    bool bump = false;
+  };
+  const World& world_;
+  SimParams params_;
+  Rng rng_;
+  std::vector<Robot> robots_;
+  int tick_ = 1;  ///< steps are numbered from 1, as in the paper's example
+};
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_SIMULATOR_H

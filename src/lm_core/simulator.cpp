@@ -1,0 +1,36 @@
+#include "lm_nav/core/simulator.h"
+
+#include <cmath>
+
+namespace lm_nav
+{
+Simulator::Simulator(const World& world, const SimParams& params, Rng rng) : world_(world), params_(params), rng_(rng)
+{
+  params_.validate();
+}
+
+int Simulator::addRobot(const Pose& pose)
+{
+  robots_.push_back(Robot{pose, false});
+  return static_cast<int>(robots_.size()) - 1;
+}
+
+Observation Simulator::observe(int id)
+{
+  const Robot& r = robots_.at(static_cast<size_t>(id));
+  return lm_nav::observe(world_, r.pose, r.bump, tick_, params_.sensors, rng_);
+}
+
+void Simulator::apply(int id, Action action)
+{
+  Robot& r = robots_.at(static_cast<size_t>(id));
+  r.bump = applyAction(world_, r.pose, action, params_.kinematics);
+}
+
+bool Simulator::reached(int id, Cell object, double reach) const
+{
+  const Sighting s = sight(world_, pose(id), object, params_.sensors);
+  return s.visible && std::round(s.distance) <= reach;
+}
+
+}  // namespace lm_nav

@@ -1,0 +1,232 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "lm_nav/core/behaviours.h"
+
+using lm_nav::Action;
+using lm_nav::Direction;
+using lm_nav::Observation;
+
+namespace
+{
+Observation clear()
+{
+  return Observation();
+}
+
+Observation blocked(bool left, bool right)
+{
+  Observation o;
+  o.obstacle_left = left;
+  o.obstacle_right = right;
+  return o;
+}
+
+Observation seeing(const std::string& colour, Direction d, double distance, bool object = false)
+{
+  Observation o;
+  lm_nav::SeenObject s;
+  s.colour = colour;
+  s.direction = d;
+  s.distance = distance;
+  (object ? o.objects : o.landmarks).push_back(s);
+  return o;
+}
+
+std::string actions(lm_nav::Behaviour& b, const std::vector<Observation>& inputs, std::string* states = nullptr)
+{
+  std::string out;
+  for (const Observation& o : inputs)
+  {
+    out += std::string(lm_nav::toString(b.step(o))) + " ";
+    if (states)
+      *states += b.stateName() + " ";
+  }
+  return out;
+}
+
+TEST(Walk, RunsAndTurnsForTheDrawnCounts)
+{
+  lm_nav::WalkParams p;
+  p.run_min = p.run_max = 3;
+  p.turn_min = p.turn_max = 2;
+  lm_nav::Rng rng(1);
+  lm_nav::Walk walk(p, rng);
+  std::string states;
+  std::vector<Action> seq;
+  for (int i = 0; i < 15; ++i)
+    seq.push_back(walk.step(clear())), states += walk.stateName() + " ";
+  for (int cycle = 0; cycle < 3; ++cycle)
+  {
+    const int o = cycle * 5;
+    EXPECT_EQ(seq[o], Action::GoFwd);
+    EXPECT_EQ(seq[o + 1], Action::GoFwd);
+    EXPECT_EQ(seq[o + 2], Action::GoFwd);
+    EXPECT_TRUE(seq[o + 3] == Action::GoLeft || seq[o + 3] == Action::GoRight);
+    EXPECT_EQ(seq[o + 4], seq[o + 3]) << "a turn keeps its direction";
+  }
+  EXPECT_EQ(states.substr(0, 12), "Run Run Run ");
+  EXPECT_FALSE(walk.finished());
+}
+
+TEST(Walk, TurnDirectionsAreRandomButSeeded)
+{
+  lm_nav::WalkParams p;
+  auto run = [&](uint64_t seed)
+  {
+    lm_nav::Rng rng(seed);
+    lm_nav::Walk walk(p, rng);
+    std::string s;
+    for (int i = 0; i < 400; ++i)
+      s += lm_nav::toString(walk.step(clear()));
+    return s;
+  };
+  EXPECT_EQ(run(3), run(3));
+  EXPECT_NE(run(3), run(4));
+  const std::string s = run(3);
+  EXPECT_NE(s.find("goleft"), std::string::npos);
+  EXPECT_NE(s.find("goright"), std::string::npos);
+}
+
+TEST(Reflex, BacksTurnsAwayGoesOnThenEnds)
+{
+  lm_nav::ReflexParams p;
+  p.back_min = p.back_max = 1;
+  p.turn_min = p.turn_max = 2;
+  p.fwd_min = p.fwd_max = 2;
+  lm_nav::Rng rng(1);
+  lm_nav::Reflex reflex(p, rng);
+  std::string states;
+  EXPECT_EQ(actions(reflex, {blocked(true, false), clear(), clear(), clear(), clear()}, &states),
+            "goback goright goright gofwd gofwd ");
+  EXPECT_EQ(states, "Back TurnRight TurnRight Forward T ");
+  EXPECT_TRUE(reflex.finished());
+  reflex.reset();
+  states.clear();
+  EXPECT_EQ(actions(reflex, {blocked(false, true), clear(), clear(), clear(), clear()}, &states),
+            "goback goleft goleft gofwd gofwd ");
+  EXPECT_EQ(states, "Back TurnLeft TurnLeft Forward T ");
+}
+
+TEST(Reflex, BlockedAgainStartsOver)
+{
+  lm_nav::ReflexParams p;
+  p.back_min = p.back_max = 2;
+  p.turn_min = p.turn_max = 1;
+  p.fwd_min = p.fwd_max = 3;
+  lm_nav::Rng rng(1);
+  lm_nav::Reflex reflex(p, rng);
+  std::string states;
+  EXPECT_EQ(actions(reflex, {blocked(true, false), clear(), clear(), clear(), blocked(false, true), clear()}, &states),
+            "goback goback goright gofwd goback goback ");
+  EXPECT_EQ(states, "Back Back TurnRight Forward Back Back ");
+}
+
+TEST(Reflex, BothSidesBlockedTurnsEitherWay)
+{
+  lm_nav::ReflexParams p;
+  p.back_min = p.back_max = 1;
+  bool left = false, right = false;
+  for (uint64_t seed = 1; seed < 40; ++seed)
+  {
+    lm_nav::Rng rng(seed);
+    lm_nav::Reflex reflex(p, rng);
+    reflex.step(blocked(true, true));
+    const Action a = reflex.step(clear());
+    left = left || a == Action::GoLeft;
+    right = right || a == Action::GoRight;
+  }
+  EXPECT_TRUE(left && right);
+  EXPECT_TRUE(lm_nav::Reflex::triggered(blocked(true, false)));
+  EXPECT_FALSE(lm_nav::Reflex::triggered(clear()));
+}
+
+TEST(SteerTo, TurnsTowardsThenGoesThenStops)
+{
+  lm_nav::SteerTo move("MoveTo", lm_nav::SteerTo::Kind::Landmark, "red", 2.0);
+  std::string states;
+  EXPECT_EQ(actions(move,
+                    {seeing("red", Direction::L, 10), seeing("red", Direction::FL, 10), seeing("red", Direction::FR, 9),
+                     seeing("red", Direction::R, 9), seeing("red", Direction::F, 8), seeing("red", Direction::F, 2)},
+                    &states),
+            "goleft goleft goright goright gofwd stop ");
+  EXPECT_EQ(states, "Steer Steer Steer Steer Steer T ");
+  // An object, not a landmark, for EndOfPath: a landmark of that colour does not count.
+  lm_nav::SteerTo end("EndOfPath", lm_nav::SteerTo::Kind::Object, "food", 2.0);
+  EXPECT_EQ(end.step(seeing("food", Direction::F, 5, true)), Action::GoFwd);
+  EXPECT_EQ(end.step(seeing("food", Direction::F, 5, false)), Action::Stop);
+  EXPECT_TRUE(end.finished());
+}
+
+TEST(Bypass, LeftKeepsTheLandmarkOnTheRight)
+{
+  lm_nav::FollowParams p;
+  lm_nav::Bypass b(true, "x", p);
+  EXPECT_EQ(b.name(), "BypassLeft");
+  std::string states;
+  EXPECT_EQ(
+      actions(b,
+              {seeing("x", Direction::F, 12), seeing("x", Direction::F, 8), seeing("x", Direction::FR, 6),
+               seeing("x", Direction::FR, 2), seeing("x", Direction::R, 2), seeing("x", Direction::FL, 9), clear()},
+              &states),
+      "gofwd goleft gofwd goleft gofwd goleft gofwd ");
+  EXPECT_EQ(states, "Approach Swerve Pass Swerve Pass Swerve T ");
+}
+
+TEST(Bypass, RightMirrors)
+{
+  lm_nav::FollowParams p;
+  lm_nav::Bypass b(false, "x", p);
+  EXPECT_EQ(b.name(), "BypassRight");
+  EXPECT_EQ(
+      actions(b, {seeing("x", Direction::F, 12), seeing("x", Direction::F, 8), seeing("x", Direction::FL, 6),
+                  seeing("x", Direction::FL, 2), seeing("x", Direction::L, 2), seeing("x", Direction::FR, 9), clear()}),
+      "gofwd goright gofwd goright gofwd goright gofwd ");
+  EXPECT_TRUE(b.finished());
+}
+
+TEST(Around, CirclesAndOptionallySpirals)
+{
+  lm_nav::FollowParams p;
+  lm_nav::Around left(true, p);
+  EXPECT_EQ(actions(left, std::vector<Observation>(6, clear())), "gofwd gofwd goleft gofwd gofwd goleft ");
+  lm_nav::Around right(false, p);
+  EXPECT_EQ(actions(right, std::vector<Observation>(3, clear())), "gofwd gofwd goright ");
+  p.around_growth = 1;
+  p.around_lap_segments = 2;
+  lm_nav::Around spiral(true, p);
+  EXPECT_EQ(actions(spiral, std::vector<Observation>(10, clear())),
+            "gofwd gofwd goleft gofwd gofwd goleft gofwd gofwd gofwd goleft ");
+}
+
+TEST(BehaviourParams, BadValuesNameTheParameter)
+{
+  lm_nav::WalkParams w;
+  w.run_min = 0;
+  try
+  {
+    w.validate();
+    FAIL();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_STREQ(e.what(), "parameter 'walk_run_min' = 0: must be >= 1");
+  }
+  lm_nav::ReflexParams r;
+  r.fwd_max = 1;
+  try
+  {
+    r.validate();
+    FAIL();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_STREQ(e.what(), "parameter 'reflex_fwd_max' = 1: must be >= reflex_fwd_min (2)");
+  }
+  lm_nav::FollowParams f;
+  f.bypass_far = -1;
+  EXPECT_THROW(f.validate(), std::invalid_argument);
+}
+}  // namespace
