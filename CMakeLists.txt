@@ -13,6 +13,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 find_package(catkin REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -39,9 +40,13 @@ add_library(lm_nav_core
   src/lm_core/behaviours.cpp
   src/lm_core/simulator.cpp
   src/lm_core/scout.cpp
+  src/lm_core/follower.cpp
+  src/lm_core/trial.cpp
+  src/lm_core/param_text.cpp
+  src/lm_core/experiment.cpp
 )
 target_include_directories(lm_nav_core PUBLIC include)
-target_link_libraries(lm_nav_core PUBLIC ${OpenCV_LIBS} PRIVATE yaml-cpp)
+target_link_libraries(lm_nav_core PUBLIC ${OpenCV_LIBS} Threads::Threads PRIVATE yaml-cpp)
 
 # ---------------------------------------------------------------------------
 # Command-line tools (no ROS): they land in devel/lib/lm_nav like any node.
@@ -52,6 +57,13 @@ target_link_libraries(lm_world lm_nav_core)
 add_executable(lm_route src/tools/lm_route.cpp)
 target_link_libraries(lm_route lm_nav_core)
 
+add_executable(lm_trial src/tools/lm_trial.cpp src/tools/cli_args.cpp)
+target_link_libraries(lm_trial lm_nav_core)
+
+add_executable(lm_experiment src/tools/lm_experiment.cpp src/tools/cli_args.cpp)
+target_link_libraries(lm_experiment lm_nav_core)
+target_compile_definitions(lm_experiment PRIVATE LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
 add_executable(lm_benchmark src/tools/lm_benchmark.cpp)
 target_link_libraries(lm_benchmark lm_nav_core)
 target_compile_definitions(lm_benchmark PRIVATE LM_NAV_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/config/worlds/default.yaml")
@@ -61,7 +73,7 @@ install(TARGETS lm_nav_core
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_benchmark lm_route lm_world
+install(TARGETS lm_benchmark lm_experiment lm_route lm_trial lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lm_nav/core/param_text.h"
 #include "lm_nav/core/sensors.h"
 
 namespace lm_nav
@@ -241,58 +242,12 @@ Rgb landmarkDisplayColour(int index)
   return Rgb{static_cast<uint8_t>(r), static_cast<uint8_t>(g), static_cast<uint8_t>(b)};
 }
 
-namespace
-{
-int parseIntValue(const std::string& key, const std::string& v)
-{
-  size_t used = 0;
-  int out = 0;
-  try
-  {
-    out = std::stoi(v, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used == 0 || used != v.size())
-    throw std::invalid_argument("parameter '" + key + "' = '" + v + "': expected an integer");
-  return out;
-}
-
-double parseDoubleValue(const std::string& key, const std::string& v)
-{
-  size_t used = 0;
-  double out = 0;
-  try
-  {
-    out = std::stod(v, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used == 0 || used != v.size() || !std::isfinite(out))
-    throw std::invalid_argument("parameter '" + key + "' = '" + v + "': expected a number");
-  return out;
-}
-
-bool parseYesNo(const std::string& key, const std::string& v)
-{
-  if (v == "yes" || v == "true" || v == "1")
-    return true;
-  if (v == "no" || v == "false" || v == "0")
-    return false;
-  throw std::invalid_argument("parameter '" + key + "' = '" + v + "': expected yes or no");
-}
-}  // namespace
-
 void setGeneratorParam(GeneratorParams& p, const std::string& key, const std::string& v)
 {
   if (key == "width")
-    p.width = parseIntValue(key, v);
+    p.width = parseIntParam(key, v);
   else if (key == "height")
-    p.height = parseIntValue(key, v);
+    p.height = parseIntParam(key, v);
   else if (key == "topology")
   {
     const auto t = parseTopology(v);
@@ -308,35 +263,35 @@ void setGeneratorParam(GeneratorParams& p, const std::string& key, const std::st
     p.layout = *l;
   }
   else if (key == "spacing")
-    p.spacing = parseIntValue(key, v);
+    p.spacing = parseIntParam(key, v);
   else if (key == "irregular_count")
-    p.irregular_count = parseIntValue(key, v);
+    p.irregular_count = parseIntParam(key, v);
   else if (key == "max_extra_landmarks")
-    p.max_extra_landmarks = parseIntValue(key, v);
+    p.max_extra_landmarks = parseIntParam(key, v);
   else if (key == "obstacles")
-    p.obstacles = parseYesNo(key, v);
+    p.obstacles = parseYesNoParam(key, v);
   else if (key == "obstacle_density")
-    p.obstacle_density = parseDoubleValue(key, v);
+    p.obstacle_density = parseDoubleParam(key, v);
   else if (key == "block_min")
-    p.block_min = parseIntValue(key, v);
+    p.block_min = parseIntParam(key, v);
   else if (key == "block_max")
-    p.block_max = parseIntValue(key, v);
+    p.block_max = parseIntParam(key, v);
   else if (key == "view_range")
-    p.view_range = parseDoubleValue(key, v);
+    p.view_range = parseDoubleParam(key, v);
   else if (key == "occlusion")
-    p.occlusion = parseYesNo(key, v);
+    p.occlusion = parseYesNoParam(key, v);
   else if (key == "target_min_distance")
-    p.target_min_distance = parseDoubleValue(key, v);
+    p.target_min_distance = parseDoubleParam(key, v);
   else if (key == "target_max_distance")
-    p.target_max_distance = parseDoubleValue(key, v);
+    p.target_max_distance = parseDoubleParam(key, v);
   else if (key == "home_heading")
-    p.home_heading_deg = parseDoubleValue(key, v);
+    p.home_heading_deg = parseDoubleParam(key, v);
   else if (key == "home")
   {
     const size_t colon = v.find(':');
     if (colon == std::string::npos)
       throw std::invalid_argument("parameter 'home' = '" + v + "': expected x:y");
-    p.home = Cell{parseIntValue(key, v.substr(0, colon)), parseIntValue(key, v.substr(colon + 1))};
+    p.home = Cell{parseIntParam(key, v.substr(0, colon)), parseIntParam(key, v.substr(colon + 1))};
   }
   else
     throw std::invalid_argument("unknown generator parameter '" + key + "'");
@@ -344,22 +299,7 @@ void setGeneratorParam(GeneratorParams& p, const std::string& key, const std::st
 
 void applyGeneratorSpec(GeneratorParams& p, const std::string& spec)
 {
-  size_t start = 0;
-  while (start <= spec.size())
-  {
-    size_t end = spec.find(',', start);
-    if (end == std::string::npos)
-      end = spec.size();
-    const std::string item = spec.substr(start, end - start);
-    if (!item.empty())
-    {
-      const size_t eq = item.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw std::invalid_argument("generator spec item '" + item + "': expected key=value");
-      setGeneratorParam(p, item.substr(0, eq), item.substr(eq + 1));
-    }
-    start = end + 1;
-  }
+  forEachKeyValue(spec, [&p](const std::string& k, const std::string& v) { setGeneratorParam(p, k, v); });
 }
 
 void GeneratorParams::validate() const

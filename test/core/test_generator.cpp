@@ -180,7 +180,7 @@ TEST(Generator, BadParametersAreRefusedByNameAndValue)
   EXPECT_EQ(errorOf("topology=sphere"), "parameter 'topology' = 'sphere': expected bounded or torus");
   EXPECT_EQ(errorOf("width=ten"), "parameter 'width' = 'ten': expected an integer");
   EXPECT_EQ(errorOf("colour=red"), "unknown generator parameter 'colour'");
-  EXPECT_EQ(errorOf("obstacles"), "generator spec item 'obstacles': expected key=value");
+  EXPECT_EQ(errorOf("obstacles"), "parameter item 'obstacles': expected key=value");
   EXPECT_EQ(errorOf("target_min_distance=500,target_max_distance=600"),
             "no free cell reachable from home lies between target_min_distance = 500.000000 and "
             "target_max_distance = 600.000000");

@@ -1,0 +1,106 @@
+// The paper's experiment in batch (section 9): seeded trials on each kind of generated world, and
+// the Table 3 summary of them.
+#ifndef LM_NAV_CORE_EXPERIMENT_H
+#define LM_NAV_CORE_EXPERIMENT_H
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lm_nav/core/generator.h"
+#include "lm_nav/core/trial.h"
+
+namespace lm_nav
+{
+/// One kind of world: obstacles yes/no x landmarks regular/irregular.
+struct WorldKind
+{
+  bool obstacles = false;
+  LandmarkLayout layout = LandmarkLayout::Regular;
+  std::string name() const;  ///< e.g. "obstacles=yes,landmarks=irregular"
+};
+/// The four kinds of Table 3, in its order.
+std::vector<WorldKind> tableKinds();
+
+enum class TopologyMix
+{
+  Bounded,
+  Torus,
+  Mixed  ///< alternating by trial, as the paper ran both
+};
+
+struct ExperimentParams
+{
+  GeneratorParams world;  ///< base generator settings; obstacles and layout come from the kind
+  TrialParams trial;
+  std::vector<WorldKind> kinds = tableKinds();
+  int trials_per_kind = 50;
+  uint64_t first_seed = 1;
+  TopologyMix topology = TopologyMix::Mixed;
+  int jobs = 1;  ///< worker threads; results do not depend on it
+  void validate() const;
+};
+
+/// A trial's figures with its kind; the trajectories and traces are dropped to keep batches small.
+struct TrialRow
+{
+  WorldKind kind;
+  Topology topology = Topology::Bounded;
+  TrialResult result;
+};
+
+/// Runs trials_per_kind trials on each kind. Trial i of kind k has seed first_seed + i, which seeds
+/// both its world and its robots, so any row can be rerun alone with lm_trial. `progress` (may be
+/// empty) is called after each finished trial with the count done and the total.
+std::vector<TrialRow> runExperiment(const ExperimentParams& params,
+                                    const std::function<void(size_t, size_t)>& progress = {});
+
+/// Mean and 95 % confidence half-width.
+struct Estimate
+{
+  double mean = 0.0;
+  double ci95 = 0.0;
+  size_t n = 0;
+};
+
+/// The Table 3 figures of a group of trials (only trials whose scout found the target count).
+struct GroupStats
+{
+  size_t trials = 0;          ///< trials with a route
+  size_t scout_failures = 0;  ///< trials whose scout never found the target (not counted above)
+  size_t successes = 0;
+  Estimate packed_pct;          ///< |P'| / |P| in %, per trial
+  Estimate step_change_pct;     ///< follower / scout steps in %, mean over successful trials
+  double step_total_pct = 0.0;  ///< sum of follower steps / sum of scout steps, successful trials
+  Estimate failure_pct;         ///< share of trials in which the follower missed the target
+  size_t homing_trials = 0;     ///< scout homing attempts
+  size_t scout_homed = 0;
+  size_t follower_homing_trials = 0;
+  size_t follower_homed = 0;
+};
+
+GroupStats summarise(const std::vector<const TrialRow*>& rows);
+
+/// One row of Table 3 as the paper gives it.
+struct PaperRow
+{
+  bool obstacles = false;
+  LandmarkLayout layout = LandmarkLayout::Regular;
+  RouteClass route_class = RouteClass::Short;
+  double packed_pct = 0.0;
+  double step_change_pct = 0.0;
+  double failure_pct = 0.0;
+};
+/// Reads the paper's table (obstacles,landmarks,route_class,packed_length_pct,step_change_pct,
+/// failure_pct). Throws std::runtime_error naming the file and line.
+std::vector<PaperRow> loadPaperTable(const std::string& path);
+
+/// Table 3 beside the paper: one line per kind and route class, CSV.
+std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper);
+/// A readable report: per kind, then per kind and route class, ours beside the paper's.
+std::string experimentReport(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
+                             const ExperimentParams& params);
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_EXPERIMENT_H

@@ -1,0 +1,95 @@
+// The follower: repeats a packed route with the Table 2 behaviours (method sections 5, 7) and, with
+// the reversed plan, homes (section 8).
+#ifndef LM_NAV_CORE_FOLLOWER_H
+#define LM_NAV_CORE_FOLLOWER_H
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lm_nav/core/behaviours.h"
+#include "lm_nav/core/episode.h"
+#include "lm_nav/core/route.h"
+
+namespace lm_nav
+{
+/// Which visible record the look-ahead cuts the path to.
+enum class CutChoice
+{
+  Furthest,  ///< the furthest-along visible record (the paper's nested loop)
+  Nearest    ///< the first visible record after the current point
+};
+const char* toString(CutChoice c);
+
+struct FollowerParams
+{
+  FollowParams behaviours;
+  ReflexParams reflex;
+  double reach = 2.0;  ///< the goal object is reached when visible and this close
+  CutChoice cut = CutChoice::Furthest;
+  void validate() const;
+};
+
+/// The follower's controller. It is built from a plan and the goal's colour, and each tick is given
+/// the robot's observation: nothing else reaches it, so it cannot read the world.
+class Follower
+{
+public:
+  /// `turn_round_ticks` > 0 first turns the robot round (homing starts facing away from home).
+  Follower(std::vector<PlanStep> plan, std::string goal_colour, const FollowerParams& params, Rng rng,
+           int turn_round_ticks = 0);
+  Follower(const Follower&) = delete;
+  Follower& operator=(const Follower&) = delete;
+  ~Follower();
+
+  Action step(const Observation& obs);
+  bool done() const
+  {
+    return done_;
+  }
+  /// CurrPoint: index into the plan.
+  int currentPoint() const
+  {
+    return current_;
+  }
+  const std::string& activeAutomaton() const;
+  const std::string& activeState() const;
+  const std::vector<PlanStep>& plan() const
+  {
+    return plan_;
+  }
+
+private:
+  /// The plan index to act on this tick (section 7), or -1 when no route landmark is in view.
+  int choose(const Observation& obs);
+  bool visible(const Observation& obs, int index) const;
+  Behaviour& routeBehaviour(int index);
+
+  std::vector<PlanStep> plan_;
+  std::string goal_colour_;
+  FollowerParams p_;
+  Rng rng_;  // before the behaviours that hold a reference to it
+  Reflex reflex_;
+  SteerTo end_of_path_;
+  std::unique_ptr<Behaviour> turn_round_;
+  std::unique_ptr<Behaviour> route_behaviour_;  ///< acting on plan_[route_index_]
+  int route_index_ = -1;
+  std::unique_ptr<Around> around_;
+  std::vector<bool> spent_;  ///< records whose behaviour reached T: not acted on again
+  const Behaviour* active_ = nullptr;
+  int current_ = 0;
+  bool done_ = false;
+};
+
+/// Headless follower run from `start`: `seed` drives its choices and the sensor noise.
+Episode runFollower(const World& world, const SimParams& sim, const FollowerParams& params,
+                    const std::vector<PlanStep>& plan, const std::string& goal_colour, Cell goal_cell,
+                    const Pose& start, int max_ticks, uint64_t seed, int turn_round_ticks = 0,
+                    uint64_t sensor_stream = 3, uint64_t control_stream = 4);
+
+/// Ticks needed to turn round (180 degrees) with the robot's turn step.
+int turnRoundTicks(const KinematicsParams& kinematics);
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_FOLLOWER_H

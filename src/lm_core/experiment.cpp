@@ -1,0 +1,352 @@
+#include "lm_nav/core/experiment.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace lm_nav
+{
+namespace
+{
+Estimate estimate(const std::vector<double>& xs)
+{
+  Estimate e;
+  e.n = xs.size();
+  if (xs.empty())
+    return e;
+  double sum = 0;
+  for (double x : xs)
+    sum += x;
+  e.mean = sum / xs.size();
+  if (xs.size() > 1)
+  {
+    double ss = 0;
+    for (double x : xs)
+      ss += (x - e.mean) * (x - e.mean);
+    e.ci95 = 1.96 * std::sqrt(ss / (xs.size() - 1) / xs.size());
+  }
+  return e;
+}
+
+std::string fmt(const char* f, double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+
+const PaperRow* findPaper(const std::vector<PaperRow>& paper, const WorldKind& k, RouteClass c)
+{
+  for (const PaperRow& p : paper)
+  {
+    if (p.obstacles == k.obstacles && p.layout == k.layout && p.route_class == c)
+      return &p;
+  }
+  return nullptr;
+}
+
+std::vector<const TrialRow*> select(const std::vector<TrialRow>& rows, const WorldKind* kind, const RouteClass* cls)
+{
+  std::vector<const TrialRow*> out;
+  for (const TrialRow& r : rows)
+  {
+    if (kind && (r.kind.obstacles != kind->obstacles || r.kind.layout != kind->layout))
+      continue;
+    if (cls && (!r.result.scout_found || r.result.route_class != *cls))
+      continue;
+    out.push_back(&r);
+  }
+  return out;
+}
+
+const RouteClass kClasses[] = {RouteClass::Short, RouteClass::Medium, RouteClass::Long};
+}  // namespace
+
+std::string WorldKind::name() const
+{
+  return std::string("obstacles=") + (obstacles ? "yes" : "no") + ",landmarks=" + toString(layout);
+}
+
+std::vector<WorldKind> tableKinds()
+{
+  return {{false, LandmarkLayout::Regular},
+          {false, LandmarkLayout::Irregular},
+          {true, LandmarkLayout::Regular},
+          {true, LandmarkLayout::Irregular}};
+}
+
+void ExperimentParams::validate() const
+{
+  world.validate();
+  trial.validate();
+  if (trials_per_kind < 1)
+    throw std::invalid_argument("parameter 'trials' = " + std::to_string(trials_per_kind) + ": must be >= 1");
+  if (jobs < 1)
+    throw std::invalid_argument("parameter 'jobs' = " + std::to_string(jobs) + ": must be >= 1");
+  if (kinds.empty())
+    throw std::invalid_argument("parameter 'kinds' is empty");
+}
+
+std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::function<void(size_t, size_t)>& progress)
+{
+  params.validate();
+  const size_t per_kind = static_cast<size_t>(params.trials_per_kind);
+  const size_t total = per_kind * params.kinds.size();
+  std::vector<TrialRow> rows(total);
+  std::atomic<size_t> next{0};
+  std::atomic<size_t> done{0};
+  std::mutex report_mutex;
+  std::exception_ptr failure;
+  auto worker = [&]
+  {
+    for (size_t i = next++; i < total; i = next++)
+    {
+      try
+      {
+        const WorldKind& kind = params.kinds[i / per_kind];
+        const uint64_t seed = params.first_seed + i % per_kind;
+        GeneratorParams gp = params.world;
+        gp.obstacles = kind.obstacles;
+        gp.layout = kind.layout;
+        if (params.topology != TopologyMix::Mixed)
+          gp.topology = params.topology == TopologyMix::Torus ? Topology::Torus : Topology::Bounded;
+        else
+          gp.topology = seed % 2 == 0 ? Topology::Torus : Topology::Bounded;
+        gp.view_range = params.trial.sim.sensors.view_range;
+        Rng rng(seed);
+        const World world = generateWorld(gp, rng);
+        TrialRow row{kind, gp.topology, runTrial(world, params.trial, seed)};
+        // Keep the figures only.
+        row.result.scout = ScoutRun();
+        row.result.follower = Episode();
+        row.result.scout_home = Episode();
+        row.result.follower_home = Episode();
+        rows[i] = std::move(row);
+      }
+      catch (...)
+      {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        if (!failure)
+          failure = std::current_exception();
+        next = total;
+        return;
+      }
+      const size_t n = ++done;
+      if (progress)
+      {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        progress(n, total);
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < params.jobs; ++j)
+    threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads)
+    t.join();
+  if (failure)
+    std::rethrow_exception(failure);
+  return rows;
+}
+
+GroupStats summarise(const std::vector<const TrialRow*>& rows)
+{
+  GroupStats s;
+  std::vector<double> packed, change, fail;
+  double follower_total = 0, scout_total = 0;
+  for (const TrialRow* row : rows)
+  {
+    const TrialResult& r = row->result;
+    if (!r.scout_found)
+    {
+      ++s.scout_failures;
+      continue;
+    }
+    ++s.trials;
+    if (r.raw_points > 0)
+      packed.push_back(100.0 * r.packed_points / r.raw_points);
+    fail.push_back(r.success ? 0.0 : 100.0);
+    if (r.success)
+    {
+      ++s.successes;
+      change.push_back(100.0 * r.follower_steps / std::max(1, r.scout_steps));
+      follower_total += r.follower_steps;
+      scout_total += r.scout_steps;
+    }
+    if (r.scout_home_run)
+    {
+      ++s.homing_trials;
+      s.scout_homed += r.scout_homed;
+    }
+    if (r.follower_home_run)
+    {
+      ++s.follower_homing_trials;
+      s.follower_homed += r.follower_homed;
+    }
+  }
+  s.packed_pct = estimate(packed);
+  s.step_change_pct = estimate(change);
+  s.failure_pct = estimate(fail);
+  s.step_total_pct = scout_total > 0 ? 100.0 * follower_total / scout_total : 0.0;
+  return s;
+}
+
+std::vector<PaperRow> loadPaperTable(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error(path + ": cannot open the file");
+  std::vector<PaperRow> rows;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line))
+  {
+    ++n;
+    if (n == 1 || line.empty())
+      continue;
+    std::stringstream ss(line);
+    std::string f[6];
+    for (std::string& x : f)
+      std::getline(ss, x, ',');
+    PaperRow r;
+    try
+    {
+      if (f[0] != "yes" && f[0] != "no")
+        throw std::invalid_argument("obstacles '" + f[0] + "'");
+      r.obstacles = f[0] == "yes";
+      const auto layout = parseLandmarkLayout(f[1]);
+      if (!layout)
+        throw std::invalid_argument("landmarks '" + f[1] + "'");
+      r.layout = *layout;
+      if (f[2] == "short")
+        r.route_class = RouteClass::Short;
+      else if (f[2] == "medium")
+        r.route_class = RouteClass::Medium;
+      else if (f[2] == "long")
+        r.route_class = RouteClass::Long;
+      else
+        throw std::invalid_argument("route_class '" + f[2] + "'");
+      r.packed_pct = std::stod(f[3]);
+      r.step_change_pct = std::stod(f[4]);
+      r.failure_pct = std::stod(f[5]);
+    }
+    catch (const std::exception& e)
+    {
+      throw std::runtime_error(path + ": line " + std::to_string(n) + ": bad value: " + e.what());
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper)
+{
+  std::ostringstream os;
+  os << "obstacles,landmarks,route_class,trials,packed_length_pct,step_change_pct,step_total_pct,failure_pct,"
+        "failure_ci95,paper_packed_length_pct,paper_step_change_pct,paper_failure_pct\n";
+  for (const WorldKind& k : tableKinds())
+  {
+    for (RouteClass c : kClasses)
+    {
+      const GroupStats s = summarise(select(rows, &k, &c));
+      if (s.trials == 0)
+        continue;
+      const PaperRow* p = findPaper(paper, k, c);
+      os << (k.obstacles ? "yes" : "no") << ',' << toString(k.layout) << ',' << toString(c) << ',' << s.trials << ','
+         << fmt("%.1f", s.packed_pct.mean) << ',' << fmt("%.0f", s.step_change_pct.mean) << ','
+         << fmt("%.0f", s.step_total_pct) << ',' << fmt("%.1f", s.failure_pct.mean) << ','
+         << fmt("%.1f", s.failure_pct.ci95) << ',';
+      if (p)
+        os << p->packed_pct << ',' << p->step_change_pct << ',' << p->failure_pct;
+      else
+        os << ",,";
+      os << '\n';
+    }
+  }
+  return os.str();
+}
+
+std::string experimentReport(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
+                             const ExperimentParams& params)
+{
+  std::ostringstream os;
+  const char* topo = params.topology == TopologyMix::Mixed   ? "bounded and torus alternating"
+                     : params.topology == TopologyMix::Torus ? "torus"
+                                                             : "bounded";
+  os << "lm_nav experiment: " << params.kinds.size() << " kinds x " << params.trials_per_kind << " trials (seeds "
+     << params.first_seed << ".." << params.first_seed + params.trials_per_kind - 1 << "), " << topo << ", max_ticks "
+     << params.trial.max_ticks << ", follower budget " << (params.trial.full_budget ? "full" : "remainder") << ", cut "
+     << toString(params.trial.follower.cut) << "\n\n";
+  char line[512];
+  std::snprintf(line, sizeof(line), "%-34s %6s %5s %15s %7s %14s %6s %7s %7s %6s %9s\n", "kind", "routes", "lost",
+                "success %", "paper", "steps %", "paper", "total %", "packed", "paper", "homing %");
+  os << line;
+  auto paperMean = [&](const WorldKind& k, double PaperRow::*field)
+  {
+    double sum = 0;
+    int n = 0;
+    for (RouteClass c : kClasses)
+    {
+      if (const PaperRow* p = findPaper(paper, k, c))
+        sum += p->*field, ++n;
+    }
+    return n ? sum / n : NAN;
+  };
+  auto homing = [](const GroupStats& s)
+  {
+    if (s.homing_trials == 0)
+      return std::string("-");
+    std::string h = fmt("%.0f", 100.0 * s.scout_homed / s.homing_trials);
+    h += "/" + (s.follower_homing_trials ? fmt("%.0f", 100.0 * s.follower_homed / s.follower_homing_trials) : "-");
+    return h;
+  };
+  for (const WorldKind& k : params.kinds)
+  {
+    const GroupStats s = summarise(select(rows, &k, nullptr));
+    const std::string success = fmt("%.1f", 100.0 - s.failure_pct.mean) + " +- " + fmt("%.1f", s.failure_pct.ci95);
+    const std::string steps = fmt("%.0f", s.step_change_pct.mean) + " +- " + fmt("%.0f", s.step_change_pct.ci95);
+    std::snprintf(line, sizeof(line), "%-34s %6zu %5zu %15s %7.1f %14s %6.0f %7.0f %7.1f %6.1f %9s\n", k.name().c_str(),
+                  s.trials, s.scout_failures, success.c_str(), 100.0 - paperMean(k, &PaperRow::failure_pct),
+                  steps.c_str(), paperMean(k, &PaperRow::step_change_pct), s.step_total_pct, s.packed_pct.mean,
+                  paperMean(k, &PaperRow::packed_pct), homing(s).c_str());
+    os << line;
+  }
+  const GroupStats all = summarise(select(rows, nullptr, nullptr));
+  std::snprintf(line, sizeof(line), "%-34s %6zu %5zu %15s %7s %14s %6s %7.0f %7.1f %6s %9s\n", "all", all.trials,
+                all.scout_failures,
+                (fmt("%.1f", 100.0 - all.failure_pct.mean) + " +- " + fmt("%.1f", all.failure_pct.ci95)).c_str(),
+                "92-98",
+                (fmt("%.0f", all.step_change_pct.mean) + " +- " + fmt("%.0f", all.step_change_pct.ci95)).c_str(), "",
+                all.step_total_pct, all.packed_pct.mean, "~9", homing(all).c_str());
+  os << line;
+
+  os << "\nby route class (Table 3):\n";
+  std::snprintf(line, sizeof(line), "%-34s %-7s %6s %9s %7s %9s %6s %8s %6s\n", "kind", "route", "routes", "failure %",
+                "paper", "steps %", "paper", "packed %", "paper");
+  os << line;
+  for (const WorldKind& k : params.kinds)
+  {
+    for (RouteClass c : kClasses)
+    {
+      const GroupStats s = summarise(select(rows, &k, &c));
+      const PaperRow* p = findPaper(paper, k, c);
+      std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %9.1f %7.1f %9.0f %6.0f %8.1f %6.1f\n", k.name().c_str(),
+                    toString(c), s.trials, s.failure_pct.mean, p ? p->failure_pct : NAN, s.step_change_pct.mean,
+                    p ? p->step_change_pct : NAN, s.packed_pct.mean, p ? p->packed_pct : NAN);
+      os << line;
+    }
+  }
+  os << "\nroutes: trials whose scout found the target; lost: trials whose scout did not (no route, not counted).\n"
+        "success/failure: the follower reached the target; steps %: mean of follower/scout steps over successful\n"
+        "trials (the paper's measure), total %: sum of follower steps / sum of scout steps; +- is a 95 % interval.\n"
+        "homing %: scout / follower reached home by the reversed route.\n";
+  return os.str();
+}
+
+}  // namespace lm_nav

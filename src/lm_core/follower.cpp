@@ -1,0 +1,199 @@
+#include "lm_nav/core/follower.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace lm_nav
+{
+namespace
+{
+/// Turns on the spot a fixed number of ticks, then T.
+class TurnRound : public Behaviour
+{
+public:
+  explicit TurnRound(int ticks) : Behaviour("TurnRound"), left_(ticks)
+  {
+    const int turn = automaton_.addState("Turn");
+    auto last = [this](const Observation&) { return left_ <= 1; };
+    auto dec = [this](const Observation&) { --left_; };
+    for (int s : {static_cast<int>(Automaton::kStart), turn})
+    {
+      automaton_.addArc(s, Automaton::kFinal, last, Action::GoLeft, {}, "N=1");
+      automaton_.addArc(s, turn, {}, Action::GoLeft, dec, "N>1");
+    }
+  }
+
+private:
+  int left_;
+};
+}  // namespace
+
+const char* toString(CutChoice c)
+{
+  return c == CutChoice::Furthest ? "furthest" : "nearest";
+}
+
+void FollowerParams::validate() const
+{
+  behaviours.validate();
+  reflex.validate();
+  if (!(reach > 0.0))
+    throw std::invalid_argument("parameter 'reach' = " + std::to_string(reach) + ": must be > 0");
+}
+
+int turnRoundTicks(const KinematicsParams& kinematics)
+{
+  return std::max(1, static_cast<int>(std::lround(180.0 / kinematics.turn_step_deg)));
+}
+
+Follower::Follower(std::vector<PlanStep> plan, std::string goal_colour, const FollowerParams& params, Rng rng,
+                   int turn_round_ticks)
+  : plan_(std::move(plan)),
+    goal_colour_(std::move(goal_colour)),
+    p_(params),
+    rng_(rng),
+    reflex_(params.reflex, rng_),
+    end_of_path_("EndOfPath", SteerTo::Kind::Object, goal_colour_, params.reach),
+    spent_(plan_.size(), false)
+{
+  p_.validate();
+  if (goal_colour_.empty())
+    throw std::invalid_argument("parameter 'goal_colour' is empty");
+  if (turn_round_ticks > 0)
+    turn_round_ = std::make_unique<TurnRound>(turn_round_ticks);
+  active_ = &end_of_path_;
+}
+
+Follower::~Follower() = default;
+
+const std::string& Follower::activeAutomaton() const
+{
+  return active_->name();
+}
+
+const std::string& Follower::activeState() const
+{
+  return active_->stateName();
+}
+
+bool Follower::visible(const Observation& obs, int index) const
+{
+  return obs.findLandmark(plan_[static_cast<size_t>(index)].colour) != nullptr;
+}
+
+int Follower::choose(const Observation& obs)
+{
+  const int n = static_cast<int>(plan_.size());
+  const int x = current_;
+  const int y = current_ + 1;
+  // The next record first: seeing it means the route has moved on.
+  if (y < n && visible(obs, y))
+  {
+    current_ = y;
+    return y;
+  }
+  if (x < n && !spent_[static_cast<size_t>(x)] && visible(obs, x))
+    return x;
+  // Lost the thread: any later record in view cuts the path to it.
+  int match = -1;
+  for (int j = x; j < n; ++j)
+  {
+    if (spent_[static_cast<size_t>(j)] || !visible(obs, j))
+      continue;
+    match = j;
+    if (p_.cut == CutChoice::Nearest)
+      break;
+  }
+  if (match >= 0)
+    current_ = match;
+  return match;
+}
+
+Behaviour& Follower::routeBehaviour(int index)
+{
+  if (index != route_index_ || !route_behaviour_ || route_behaviour_->finished())
+  {
+    const PlanStep& s = plan_[static_cast<size_t>(index)];
+    switch (s.behaviour)
+    {
+      case RouteBehaviour::BypassLeft:
+        route_behaviour_ = std::make_unique<Bypass>(true, s.colour, p_.behaviours);
+        break;
+      case RouteBehaviour::BypassRight:
+        route_behaviour_ = std::make_unique<Bypass>(false, s.colour, p_.behaviours);
+        break;
+      case RouteBehaviour::MoveTo:
+        route_behaviour_ =
+            std::make_unique<SteerTo>("MoveTo", SteerTo::Kind::Landmark, s.colour, p_.behaviours.moveto_reach);
+        break;
+    }
+    route_index_ = index;
+  }
+  return *route_behaviour_;
+}
+
+Action Follower::step(const Observation& obs)
+{
+  if (turn_round_ && !turn_round_->finished())
+  {
+    active_ = turn_round_.get();
+    return turn_round_->step(obs);
+  }
+  if (reflex_.finished())
+    reflex_.reset();
+  if (end_of_path_.finished())
+    end_of_path_.reset();
+
+  const SeenObject* goal = obs.findObject(goal_colour_);
+  Behaviour* next = nullptr;
+  // Priorities as for the scout: arriving ends the run, then Reflex, then EndOfPath whenever the goal
+  // is in view (whatever the route says), then the route.
+  if (goal && goal->distance <= p_.reach)
+    next = &end_of_path_;
+  else if (reflex_.automaton().state() != Automaton::kStart || Reflex::triggered(obs))
+    next = &reflex_;
+  else if (goal)
+    next = &end_of_path_;
+  if (next != &end_of_path_)
+    end_of_path_.reset();
+
+  if (!next)
+  {
+    const int index = choose(obs);
+    if (index >= 0)
+    {
+      around_.reset();
+      next = &routeBehaviour(index);
+    }
+    else
+    {
+      if (!around_)
+        around_ = std::make_unique<Around>(rng_.bernoulli(0.5), p_.behaviours);  // AroundL or AroundR at random
+      next = around_.get();
+    }
+  }
+  active_ = next;
+  const Action a = next->step(obs);
+  if (next == &end_of_path_)
+    done_ = next->finished() && goal && goal->distance <= p_.reach;
+  else if (next == route_behaviour_.get() && next->finished())
+  {
+    // Kept (in T, for the trace) until the next choice replaces it.
+    spent_[static_cast<size_t>(route_index_)] = true;
+  }
+  return a;
+}
+
+Episode runFollower(const World& world, const SimParams& sim_params, const FollowerParams& params,
+                    const std::vector<PlanStep>& plan, const std::string& goal_colour, Cell goal_cell,
+                    const Pose& start, int max_ticks, uint64_t seed, int turn_round_ticks, uint64_t sensor_stream,
+                    uint64_t control_stream)
+{
+  const Rng base(seed);
+  Simulator sim(world, sim_params, base.fork(sensor_stream));
+  const int id = sim.addRobot(start);
+  Follower follower(plan, goal_colour, params, base.fork(control_stream), turn_round_ticks);
+  return runEpisode(sim, id, follower, max_ticks, [&] { return sim.reached(id, goal_cell, params.reach); });
+}
+
+}  // namespace lm_nav

@@ -1,0 +1,155 @@
+// lm_trial: one headless trial (scout, follower, homing) on a world file or a generated world.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "cli_args.h"
+#include "lm_nav/core/generator.h"
+#include "lm_nav/core/render.h"
+#include "lm_nav/core/trial.h"
+#include "lm_nav/core/world_io.h"
+
+namespace
+{
+const char* kUsage = R"(usage: lm_trial (--world FILE | --generate SPEC) [--seed S] [--params SPEC]
+                [--png FILE] [--csv FILE] [--trace FILE]
+
+Runs one trial: the scout random-walks from home until it finds the target, its packed route
+goes to a follower that starts at home with the same heading, and (unless homing=no) both go
+home by the reversed route afterwards.
+
+  --world FILE       a world file (YAML)
+  --generate SPEC    a generated world, e.g. obstacles=yes,landmarks=irregular,topology=bounded
+                     (keys as in lm_world generate); the world is generated from the seed
+  --seed S           the trial seed (default 1): same seed, same trial
+  --params SPEC      trial parameters key=value,... (max_ticks, full_budget, homing, reach, cut,
+                     view_range, occlusion, turn_step, bearing_noise, distance_noise,
+                     colour_confusion, walk_*, reflex_*, moveto_reach, bypass_far,
+                     bypass_clearance, around_fwd, around_turn, around_growth)
+  --png FILE         the world with the scout's (orange) and the follower's (blue) trajectories
+  --csv FILE         the trial's figures as CSV (header and one row)
+  --trace FILE       the automaton trace of both robots as CSV
+Exit status: 0 the follower reached the target, 1 it did not, 2 bad arguments or input.
+)";
+
+void writeTrace(const std::string& path, const lm_nav::TrialResult& r)
+{
+  std::ofstream out(path);
+  if (!out)
+    throw std::runtime_error(path + ": cannot write the file");
+  out << "robot,tick,automaton,state,action,current_point\n";
+  auto dump = [&out](const char* robot, const std::vector<lm_nav::TraceEntry>& trace)
+  {
+    for (const auto& e : trace)
+      out << robot << ',' << e.tick << ',' << e.automaton << ',' << e.state << ',' << lm_nav::toString(e.action) << ','
+          << e.current_point << '\n';
+  };
+  dump("scout", r.scout.trace);
+  dump("follower", r.follower.trace);
+  dump("scout_home", r.scout_home.trace);
+  dump("follower_home", r.follower_home.trace);
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  using lm_nav::cli::UsageError;
+  try
+  {
+    const lm_nav::cli::Args args(argc, argv, 1, {"world", "generate", "seed", "params", "png", "csv", "trace"},
+                                 {"help"});
+    if (args.flag("help"))
+    {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (!args.positional().empty())
+      throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+    if (args.get("world").has_value() == args.get("generate").has_value())
+      throw UsageError("give exactly one of --world FILE and --generate SPEC");
+    const uint64_t seed = args.getSeed("seed", 1);
+    lm_nav::TrialParams params;
+    try
+    {
+      lm_nav::applyTrialSpec(params, args.get("params", ""));
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(std::string("--params: ") + e.what());
+    }
+    lm_nav::World world(1, 1, lm_nav::Topology::Bounded);
+    std::string world_name;
+    if (auto file = args.get("world"))
+    {
+      world = lm_nav::loadWorld(*file);
+      world_name = *file;
+    }
+    else
+    {
+      lm_nav::GeneratorParams gp;
+      try
+      {
+        lm_nav::applyGeneratorSpec(gp, *args.get("generate"));
+      }
+      catch (const std::invalid_argument& e)
+      {
+        throw UsageError(std::string("--generate: ") + e.what());
+      }
+      gp.view_range = params.sim.sensors.view_range;
+      lm_nav::Rng rng(seed);
+      world = lm_nav::generateWorld(gp, rng);
+      world_name = "generated (" + *args.get("generate") + ")";
+    }
+
+    const lm_nav::TrialResult r = lm_nav::runTrial(world, params, seed);
+    std::printf("world: %s, %d x %d %s, %zu landmarks\n", world_name.c_str(), world.width(), world.height(),
+                lm_nav::toString(world.topology()), world.landmarks().size());
+    std::printf("scout: %s after %d steps; raw route %zu triples, packed %zu records (%.1f %%); %s route\n",
+                r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.raw_points,
+                r.packed_points, r.raw_points ? 100.0 * r.packed_points / r.raw_points : 0.0,
+                lm_nav::toString(r.route_class));
+    if (r.scout_found)
+    {
+      std::printf("follower: %s after %d steps (%.0f %% of the scout's), cut=%s, budget %s\n",
+                  r.success ? "reached the target" : "did not reach the target", r.follower_steps,
+                  100.0 * r.follower_steps / std::max(1, r.scout_steps), lm_nav::toString(params.follower.cut),
+                  params.full_budget ? "full" : "remainder");
+      if (params.homing)
+      {
+        std::printf("homing: scout %s (%d steps)", r.scout_homed ? "home" : "not home", r.scout_home_steps);
+        if (r.success)
+          std::printf(", follower %s (%d steps)", r.follower_homed ? "home" : "not home", r.follower_home_steps);
+        std::printf("\n");
+      }
+    }
+    if (auto csv = args.get("csv"))
+    {
+      std::ofstream out(*csv);
+      if (!out)
+        throw std::runtime_error(*csv + ": cannot write the file");
+      out << lm_nav::trialCsvHeader() << '\n' << lm_nav::trialCsvRow(r, "trial") << '\n';
+    }
+    if (auto trace = args.get("trace"))
+      writeTrace(*trace, r);
+    if (auto png = args.get("png"))
+    {
+      cv::Mat img = lm_nav::renderWorld(world);
+      lm_nav::drawTrajectory(img, world, r.scout.trajectory, lm_nav::Rgb{240, 140, 20});
+      lm_nav::drawTrajectory(img, world, r.follower.trajectory, lm_nav::Rgb{30, 90, 230});
+      lm_nav::drawCaption(img, "seed " + std::to_string(seed) + ": scout " + std::to_string(r.scout_steps) +
+                                   " steps (orange), follower " + std::to_string(r.follower_steps) + " steps (blue)");
+      lm_nav::writePng(*png, img);
+    }
+    return r.success ? 0 : 1;
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << "lm_trial: " << e.what() << "\n(see lm_trial --help)\n";
+    return 2;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "lm_trial: " << e.what() << "\n";
+    return 2;
+  }
+}
