@@ -98,6 +98,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_automaton.cpp
     test/core/test_behaviours.cpp
     test/core/test_scout.cpp
+    test/core/test_follower.cpp
     test/tools/test_lm_route.cpp
     test/test_main.cpp
   )

@@ -92,6 +92,28 @@ std::set<size_t> blocksOnSegment(const World& w, Cell a, Cell b)
   return hit;
 }
 
+/// Indices of the blocks that hold one of the 8 neighbours of `c`.
+std::set<size_t> blocksNear(const World& w, Cell c)
+{
+  std::set<size_t> hit;
+  const std::vector<ObstacleBlock>& blocks = w.obstacleBlocks();
+  for (int dy = -1; dy <= 1; ++dy)
+  {
+    for (int dx = -1; dx <= 1; ++dx)
+    {
+      auto n = w.wrap(Cell{c.x + dx, c.y + dy});
+      if (!n || !w.isObstacle(*n))
+        continue;
+      for (size_t i = 0; i < blocks.size(); ++i)
+      {
+        if (blockContains(w, blocks[i], *n))
+          hit.insert(i);
+      }
+    }
+  }
+  return hit;
+}
+
 void dropBlocks(World& w, const std::set<size_t>& drop)
 {
   std::vector<ObstacleBlock> kept;
@@ -466,6 +488,17 @@ World generateWorld(const GeneratorParams& p, Rng& rng)
         {
           best_d = d;
           best = &lm;
+        }
+      }
+      if (!best && p.layout == LandmarkLayout::Irregular && extra < p.max_extra_landmarks)
+      {
+        // A pocket walled in by obstacles: no landmark can be placed in sight of it, so the blocks
+        // around it give way.
+        const std::set<size_t> around = blocksNear(w, u);
+        if (!around.empty())
+        {
+          drop.insert(around.begin(), around.end());
+          continue;
         }
       }
       if (!best)

@@ -12,10 +12,10 @@ namespace lm_nav
 {
 struct WalkParams
 {
-  int run_min = 4;  ///< ticks going forward, drawn uniformly in [run_min, run_max]
-  int run_max = 16;
+  int run_min = 5;  ///< ticks going forward, drawn uniformly in [run_min, run_max]
+  int run_max = 30;
   int turn_min = 1;  ///< ticks turning (one direction, drawn at random), in [turn_min, turn_max]
-  int turn_max = 3;
+  int turn_max = 2;
   void validate() const;
 };
 
@@ -37,8 +37,10 @@ struct FollowParams
   double bypass_clearance = 3.0;  ///< Bypass swerves again when X is this close on its side
   int around_fwd = 2;             ///< AroundL/R: ticks forward per segment
   int around_turn = 1;            ///< AroundL/R: ticks turning per segment
-  int around_growth = 0;          ///< AroundL/R: extra forward ticks added after every full lap (0 = circle)
-  int around_lap_segments = 8;    ///< segments in a lap (360 / turn_step with the default turn)
+  /// AroundL/R: forward ticks added after every full lap. 0 is the paper's circle; the default widens
+  /// it into a spiral, which finds a lost route far more often (see README, "Beyond the paper").
+  int around_growth = 3;
+  int around_lap_segments = 8;  ///< segments in a lap (360 / turn_step with the default turn)
   void validate() const;
 };
 

@@ -1,0 +1,335 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lm_nav/core/follower.h"
+#include "lm_nav/core/generator.h"
+#include "lm_nav/core/trial.h"
+
+using lm_nav::Action;
+using lm_nav::Cell;
+using lm_nav::Direction;
+using lm_nav::Pose;
+using lm_nav::RouteBehaviour;
+
+namespace
+{
+lm_nav::World corridorWorld()
+{
+  lm_nav::World w(40, 60, lm_nav::Topology::Bounded);
+  w.setHome(lm_nav::Home{{20, 5}, 90.0, "nest"});
+  return w;
+}
+
+/// Which side of the robot's motion a landmark is on at the closest approach: +1 left, -1 right.
+int sideAtClosestApproach(const std::vector<Pose>& traj, Cell lm, size_t* at = nullptr)
+{
+  const double lx = lm.x + 0.5, ly = lm.y + 0.5;
+  size_t best = 1;
+  double best_d = 1e9;
+  for (size_t i = 1; i < traj.size(); ++i)
+  {
+    const double d = std::hypot(traj[i].x - lx, traj[i].y - ly);
+    const bool moved = traj[i].x != traj[i - 1].x || traj[i].y != traj[i - 1].y;
+    if (moved && d < best_d)
+      best_d = d, best = i;
+  }
+  if (at)
+    *at = best;
+  // Direction of motion around the closest point, then the cross product with the landmark.
+  size_t a = best, b = best;
+  while (a > 0 && traj[a].x == traj[best].x && traj[a].y == traj[best].y)
+    --a;
+  while (b + 1 < traj.size() && (b == best || (traj[b].x == traj[best].x && traj[b].y == traj[best].y)))
+    ++b;
+  const double mx = traj[b].x - traj[a].x, my = traj[b].y - traj[a].y;
+  const double vx = lx - traj[best].x, vy = ly - traj[best].y;
+  return mx * vy - my * vx > 0 ? +1 : -1;
+}
+
+/// A scripted scout: goes straight north from home and records what it sees.
+lm_nav::PackedRoute scriptedRoute(const lm_nav::World& w, int steps)
+{
+  lm_nav::Simulator sim(w, lm_nav::SimParams(), lm_nav::Rng(1));
+  const int id = sim.addRobot(lm_nav::poseAt(w.home().cell, 90.0));
+  lm_nav::RoutePacker packer;
+  for (int t = 0; t < steps; ++t)
+  {
+    const auto obs = sim.observe(id);
+    for (const auto& lm : obs.landmarks)
+      packer.add(obs.tick, lm.direction, lm.colour);
+    sim.apply(id, Action::GoFwd);
+    sim.advance();
+  }
+  return packer.packed("food");
+}
+
+TEST(Follower, PassesLandmarksOnTheSameSideAsTheScout)
+{
+  lm_nav::World w = corridorWorld();
+  w.addLandmark({{24, 20}, "A", {}});  // on the scout's right
+  w.addLandmark({{15, 32}, "B", {}});  // on the scout's left
+  w.setTarget({"food", {20, 52}});
+  const lm_nav::PackedRoute route = scriptedRoute(w, 40);
+  ASSERT_EQ(route.size(), 2u);
+  EXPECT_EQ(route.records()[0].colour, "A");
+  EXPECT_EQ(route.records()[0].last_dir, Direction::R);
+  EXPECT_EQ(route.records()[1].last_dir, Direction::L);
+  const auto plan = route.plan();
+  EXPECT_EQ(plan[0].behaviour, RouteBehaviour::BypassLeft);
+  EXPECT_EQ(plan[1].behaviour, RouteBehaviour::BypassRight);
+
+  for (uint64_t seed = 1; seed <= 5; ++seed)
+  {
+    const lm_nav::Episode e = lm_nav::runFollower(w, lm_nav::SimParams(), lm_nav::FollowerParams(), plan, "food",
+                                                  w.target()->cell, lm_nav::poseAt(w.home().cell, 90.0), 1000, seed);
+    EXPECT_TRUE(e.done) << "seed " << seed;
+    EXPECT_EQ(sideAtClosestApproach(e.trajectory, {24, 20}), -1) << "A must stay on the right, seed " << seed;
+    EXPECT_EQ(sideAtClosestApproach(e.trajectory, {15, 32}), +1) << "B must stay on the left, seed " << seed;
+  }
+}
+
+TEST(Follower, BypassOfALandmarkStraightAheadTakesTheRequiredSide)
+{
+  for (const bool keep_right : {true, false})
+  {
+    lm_nav::World w = corridorWorld();
+    w.addLandmark({{20, 25}, "X", {}});
+    w.setTarget({"food", {20, 52}});
+    const lm_nav::PackedRoute route({{1, Direction::F, 20, keep_right ? Direction::R : Direction::L, "X"}}, "food");
+    const lm_nav::Episode e =
+        lm_nav::runFollower(w, lm_nav::SimParams(), lm_nav::FollowerParams(), route.plan(), "food", w.target()->cell,
+                            lm_nav::poseAt(w.home().cell, 90.0), 1000, 3);
+    EXPECT_TRUE(e.done);
+    EXPECT_EQ(sideAtClosestApproach(e.trajectory, {20, 25}), keep_right ? -1 : +1);
+    // The clearance is kept: never next to X.
+    for (const Pose& p : e.trajectory)
+      EXPECT_GT(std::hypot(p.x - 20.5, p.y - 25.5), 1.5);
+  }
+}
+
+TEST(Follower, MoveToEndsWithinReachOfItsLandmark)
+{
+  lm_nav::World w = corridorWorld();
+  w.addLandmark({{27, 22}, "C", {}});
+  w.setTarget({"food", {20, 55}});
+  const lm_nav::PackedRoute route({{1, Direction::FR, 15, Direction::F, "C"}}, "food");
+  lm_nav::FollowerParams fp;
+  const lm_nav::Episode e = lm_nav::runFollower(w, lm_nav::SimParams(), fp, route.plan(), "food", w.target()->cell,
+                                                lm_nav::poseAt(w.home().cell, 90.0), 400, 2);
+  bool ended = false;
+  for (size_t i = 0; i < e.trace.size(); ++i)
+  {
+    if (e.trace[i].automaton == "MoveTo" && e.trace[i].state == "T")
+    {
+      const Pose& p = e.trajectory[i];
+      EXPECT_LE(std::round(std::hypot(p.x - 27.5, p.y - 22.5)), fp.behaviours.moveto_reach);
+      ended = true;
+      break;
+    }
+  }
+  EXPECT_TRUE(ended);
+}
+
+TEST(Follower, LostFollowerCirclesThenRecoversWhenARouteLandmarkShowsUp)
+{
+  lm_nav::World w = corridorWorld();
+  w.addLandmark({{20, 30}, "D", {}});  // 25 cells from home: out of view at the start
+  w.setTarget({"food", {20, 55}});
+  const lm_nav::PackedRoute route({{10, Direction::F, 30, Direction::F, "D"}}, "food");
+  const lm_nav::Episode e = lm_nav::runFollower(w, lm_nav::SimParams(), lm_nav::FollowerParams(), route.plan(), "food",
+                                                w.target()->cell, lm_nav::poseAt(w.home().cell, 90.0), 1000, 4);
+  ASSERT_FALSE(e.trace.empty());
+  EXPECT_TRUE(e.trace[0].automaton == "AroundL" || e.trace[0].automaton == "AroundR") << e.trace[0].automaton;
+  size_t first_move = 0;
+  for (size_t i = 0; i < e.trace.size() && !first_move; ++i)
+    first_move = e.trace[i].automaton == "MoveTo" ? i : 0;
+  EXPECT_GT(first_move, 0u) << "the follower never picked the route up again";
+  EXPECT_TRUE(e.done);
+}
+
+TEST(Follower, SeeingALaterRecordCutsThePath)
+{
+  lm_nav::World w = corridorWorld();
+  w.addLandmark({{5, 50}, "far0", {}});
+  w.addLandmark({{35, 55}, "far1", {}});
+  w.addLandmark({{22, 15}, "near2", {}});
+  w.addLandmark({{18, 17}, "near3", {}});
+  w.setTarget({"food", {20, 40}});
+  const lm_nav::PackedRoute route({{1, Direction::F, 2, Direction::F, "far0"},
+                                   {1, Direction::F, 3, Direction::F, "far1"},
+                                   {1, Direction::F, 4, Direction::F, "near2"},
+                                   {1, Direction::F, 5, Direction::F, "near3"}},
+                                  "food");
+  for (const auto cut : {lm_nav::CutChoice::Furthest, lm_nav::CutChoice::Nearest})
+  {
+    lm_nav::FollowerParams fp;
+    fp.cut = cut;
+    lm_nav::Follower f(route.plan(), "food", fp, lm_nav::Rng(1));
+    lm_nav::Simulator sim(w, lm_nav::SimParams(), lm_nav::Rng(1));
+    const int id = sim.addRobot(lm_nav::poseAt(w.home().cell, 90.0));
+    f.step(sim.observe(id));
+    EXPECT_EQ(f.currentPoint(), cut == lm_nav::CutChoice::Furthest ? 3 : 2);
+    EXPECT_EQ(f.activeAutomaton(), "MoveTo");
+  }
+}
+
+TEST(Follower, TheNextRecordComesFirst)
+{
+  lm_nav::PackedRoute route({{1, Direction::F, 2, Direction::R, "a"}, {1, Direction::F, 3, Direction::L, "b"}}, "food");
+  lm_nav::Follower f(route.plan(), "food", lm_nav::FollowerParams(), lm_nav::Rng(1));
+  lm_nav::Observation both;
+  both.landmarks = {{"a", 40, Direction::FR, 10}, {"b", 140, Direction::FL, 10}};
+  f.step(both);
+  EXPECT_EQ(f.currentPoint(), 1);
+  EXPECT_EQ(f.activeAutomaton(), "BypassRight");
+  lm_nav::Observation only_a;
+  only_a.landmarks = {{"a", 40, Direction::FR, 10}};
+  f.step(only_a);
+  EXPECT_EQ(f.currentPoint(), 1) << "CurrPoint never goes back";
+  EXPECT_TRUE(f.activeAutomaton() == "AroundL" || f.activeAutomaton() == "AroundR");
+}
+
+TEST(Follower, ReflexGetsRoundAnObstacleBetweenItAndTheNextLandmark)
+{
+  lm_nav::World w = corridorWorld();
+  w.setObstacleBlocks({{18, 12, 5, 2}});
+  w.addLandmark({{20, 24}, "E", {}});
+  w.setTarget({"food", {20, 55}});
+  lm_nav::SimParams sp;
+  sp.sensors.occlusion = false;  // E stays in view behind the wall
+  const lm_nav::PackedRoute route({{1, Direction::F, 20, Direction::F, "E"}}, "food");
+  const lm_nav::Episode e = lm_nav::runFollower(w, sp, lm_nav::FollowerParams(), route.plan(), "food", w.target()->cell,
+                                                lm_nav::poseAt(w.home().cell, 90.0), 400, 5);
+  bool reflex = false, reached = false;
+  for (const auto& t : e.trace)
+  {
+    reflex = reflex || t.automaton == "Reflex";
+    reached = reached || (t.automaton == "MoveTo" && t.state == "T");
+  }
+  EXPECT_TRUE(reflex);
+  EXPECT_TRUE(reached);
+  for (const Pose& p : e.trajectory)
+    ASSERT_TRUE(w.isFree(lm_nav::World::cellOf(p.x, p.y)));
+}
+
+TEST(Follower, EmptyRouteStillFindsAVisibleGoal)
+{
+  lm_nav::World w = corridorWorld();
+  w.setTarget({"food", {20, 15}});
+  const lm_nav::Episode e = lm_nav::runFollower(w, lm_nav::SimParams(), lm_nav::FollowerParams(), {}, "food",
+                                                w.target()->cell, lm_nav::poseAt(w.home().cell, 90.0), 100, 1);
+  EXPECT_TRUE(e.done);
+  EXPECT_EQ(e.trace.back().automaton, "EndOfPath");
+}
+
+TEST(Follower, HugeRouteIsFollowedWithoutTrouble)
+{
+  // 5000 records of landmarks that are not there: the follower circles, CurrPoint stays 0.
+  std::vector<lm_nav::RouteRecord> recs;
+  for (int i = 0; i < 5000; ++i)
+    recs.push_back({i, Direction::F, i + 1, Direction::R, "ghost" + std::to_string(i)});
+  const lm_nav::PackedRoute route(recs, "food");
+  lm_nav::World w = corridorWorld();
+  w.setTarget({"food", {20, 55}});
+  const lm_nav::Episode e = lm_nav::runFollower(w, lm_nav::SimParams(), lm_nav::FollowerParams(), route.plan(), "food",
+                                                w.target()->cell, lm_nav::poseAt(w.home().cell, 90.0), 200, 1);
+  EXPECT_EQ(e.trace.back().current_point, 0);
+}
+
+TEST(Homing, TurnsRoundFirst)
+{
+  lm_nav::Follower f({}, "nest", lm_nav::FollowerParams(), lm_nav::Rng(1), 4);
+  lm_nav::Observation nothing;
+  for (int i = 0; i < 4; ++i)
+  {
+    EXPECT_EQ(f.step(nothing), Action::GoLeft);
+    EXPECT_EQ(f.activeAutomaton(), "TurnRound");
+  }
+  f.step(nothing);
+  EXPECT_NE(f.activeAutomaton(), "TurnRound");
+  EXPECT_EQ(lm_nav::turnRoundTicks(lm_nav::KinematicsParams()), 4);
+}
+
+TEST(Homing, ReturnsHomeOnSeededWorlds)
+{
+  int tried = 0, homed = 0, follower_tried = 0, follower_homed = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed)
+  {
+    lm_nav::GeneratorParams gp;
+    gp.obstacles = seed % 2 == 0;
+    lm_nav::Rng rng(seed);
+    const lm_nav::World world = lm_nav::generateWorld(gp, rng);
+    const lm_nav::TrialResult r = lm_nav::runTrial(world, lm_nav::TrialParams(), seed);
+    if (!r.scout_found)
+      continue;
+    ++tried;
+    homed += r.scout_homed;
+    if (r.scout_homed)
+    {
+      const Pose& end = r.scout_home.trajectory.back();
+      EXPECT_LE(std::hypot(end.x - world.home().cell.x - 0.5, end.y - world.home().cell.y - 0.5), 2.5);
+      EXPECT_EQ(r.scout_home.trace.front().automaton, "TurnRound");
+    }
+    if (r.follower_home_run)
+    {
+      ++follower_tried;
+      follower_homed += r.follower_homed;
+    }
+  }
+  ASSERT_GE(tried, 8);
+  EXPECT_GE(homed, tried * 3 / 4) << homed << " of " << tried;
+  EXPECT_GE(follower_homed, follower_tried * 3 / 4) << follower_homed << " of " << follower_tried;
+}
+
+TEST(Trial, SameSeedSameTrialFigureForFigure)
+{
+  lm_nav::GeneratorParams gp;
+  gp.obstacles = true;
+  gp.layout = lm_nav::LandmarkLayout::Irregular;
+  lm_nav::Rng r1(8), r2(8);
+  const lm_nav::World w1 = lm_nav::generateWorld(gp, r1), w2 = lm_nav::generateWorld(gp, r2);
+  const auto a = lm_nav::runTrial(w1, lm_nav::TrialParams(), 8);
+  const auto b = lm_nav::runTrial(w2, lm_nav::TrialParams(), 8);
+  EXPECT_EQ(lm_nav::trialCsvRow(a), lm_nav::trialCsvRow(b));
+  ASSERT_EQ(a.follower.trajectory.size(), b.follower.trajectory.size());
+  for (size_t i = 0; i < a.follower.trajectory.size(); ++i)
+  {
+    ASSERT_EQ(a.follower.trajectory[i].x, b.follower.trajectory[i].x);
+    ASSERT_EQ(a.follower.trajectory[i].heading_deg, b.follower.trajectory[i].heading_deg);
+  }
+  const auto c = lm_nav::runTrial(w1, lm_nav::TrialParams(), 9);
+  EXPECT_NE(lm_nav::trialCsvRow(a), lm_nav::trialCsvRow(c));
+}
+
+TEST(Trial, RouteClassesAndBudget)
+{
+  EXPECT_EQ(lm_nav::routeClassOf(150), lm_nav::RouteClass::Short);
+  EXPECT_EQ(lm_nav::routeClassOf(151), lm_nav::RouteClass::Medium);
+  EXPECT_EQ(lm_nav::routeClassOf(250), lm_nav::RouteClass::Medium);
+  EXPECT_EQ(lm_nav::routeClassOf(251), lm_nav::RouteClass::Long);
+  lm_nav::TrialParams p;
+  auto error = [](const std::string& spec) {
+    lm_nav::TrialParams fresh;
+    try
+    {
+      lm_nav::applyTrialSpec(fresh, spec);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("max_ticks=0"), "parameter 'max_ticks' = 0: must be >= 1");
+  EXPECT_EQ(error("cut=sideways"), "parameter 'cut' = 'sideways': expected furthest or nearest");
+  EXPECT_EQ(error("speed=3"), "unknown trial parameter 'speed'");
+  EXPECT_EQ(error("homing=maybe"), "parameter 'homing' = 'maybe': expected yes or no");
+  EXPECT_EQ(error("view_range=0"), "parameter 'view_range' = 0: must be > 0");
+  lm_nav::applyTrialSpec(p, "full_budget=no,cut=nearest,reflex_fwd_max=5");
+  EXPECT_FALSE(p.full_budget);
+  EXPECT_EQ(p.follower.cut, lm_nav::CutChoice::Nearest);
+  EXPECT_EQ(p.scout.reflex.fwd_max, 5);
+  EXPECT_EQ(p.follower.reflex.fwd_max, 5);
+}
+}  // namespace
