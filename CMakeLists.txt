@@ -100,6 +100,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_scout.cpp
     test/core/test_follower.cpp
     test/tools/test_lm_route.cpp
+    test/tools/test_tools.cpp
     test/test_main.cpp
   )
   if(TARGET lm_nav_core_test)
@@ -107,7 +108,8 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(lm_nav_core_test PRIVATE
       LM_NAV_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/test/fixtures"
       LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
-      LM_ROUTE_EXE="$<TARGET_FILE:lm_route>")
-    add_dependencies(lm_nav_core_test lm_route)
+      LM_ROUTE_EXE="$<TARGET_FILE:lm_route>"
+      LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")
+    add_dependencies(lm_nav_core_test lm_route lm_trial lm_world lm_experiment)
   endif()
 endif()

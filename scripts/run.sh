@@ -49,8 +49,24 @@ bin() {
 
 run_main() {
   local out=${LM_NAV_OUT:-${repo}/out}
+  local world="${repo}/config/worlds/default.yaml"
+  local trials=${LM_NAV_TRIALS:-250}
   mkdir -p "${out}"
-  "$(bin lm_world)" show "${repo}/config/worlds/default.yaml" --png "${out}/default_world.png"
+  echo "== the default world"
+  "$(bin lm_world)" show "${world}" --png "${out}/default_world.png"
+  echo
+  echo "== one trial on the default world (seed 1)"
+  local rc=0
+  "$(bin lm_trial)" --world "${world}" --seed 1 --png "${out}/default_trial.png" --csv "${out}/default_trial.csv" \
+    --trace "${out}/default_trial_trace.csv" || rc=$?
+  [ ${rc} -le 1 ] || exit ${rc}   # 1 only says the follower missed the target
+  echo "picture: ${out}/default_trial.png"
+  echo
+  echo "== ${trials} seeded trials on the default world"
+  "$(bin lm_experiment)" --world "${world}" --trials "${trials}" --out "${out}/default_world_experiment" | head -4
+  echo
+  echo "== the paper's experiment: ${trials} seeded trials on each kind of generated world"
+  "$(bin lm_experiment)" --trials "${trials}" --out "${out}/experiment"
 }
 
 # Style gates: catkin_lint (warnings are errors) and clang-format against the root .clang-format.

@@ -69,6 +69,8 @@ const RouteClass kClasses[] = {RouteClass::Short, RouteClass::Medium, RouteClass
 
 std::string WorldKind::name() const
 {
+  if (!label.empty())
+    return label;
   return std::string("obstacles=") + (obstacles ? "yes" : "no") + ",landmarks=" + toString(layout);
 }
 
@@ -90,6 +92,8 @@ void ExperimentParams::validate() const
     throw std::invalid_argument("parameter 'jobs' = " + std::to_string(jobs) + ": must be >= 1");
   if (kinds.empty())
     throw std::invalid_argument("parameter 'kinds' is empty");
+  if (fixed_world && kinds.size() != 1)
+    throw std::invalid_argument("a fixed world takes exactly one kind, got " + std::to_string(kinds.size()));
 }
 
 std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::function<void(size_t, size_t)>& progress)
@@ -110,17 +114,28 @@ std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::f
       {
         const WorldKind& kind = params.kinds[i / per_kind];
         const uint64_t seed = params.first_seed + i % per_kind;
-        GeneratorParams gp = params.world;
-        gp.obstacles = kind.obstacles;
-        gp.layout = kind.layout;
-        if (params.topology != TopologyMix::Mixed)
-          gp.topology = params.topology == TopologyMix::Torus ? Topology::Torus : Topology::Bounded;
+        TrialRow row;
+        row.kind = kind;
+        if (params.fixed_world)
+        {
+          row.topology = params.fixed_world->topology();
+          row.result = runTrial(*params.fixed_world, params.trial, seed);
+        }
         else
-          gp.topology = seed % 2 == 0 ? Topology::Torus : Topology::Bounded;
-        gp.view_range = params.trial.sim.sensors.view_range;
-        Rng rng(seed);
-        const World world = generateWorld(gp, rng);
-        TrialRow row{kind, gp.topology, runTrial(world, params.trial, seed)};
+        {
+          GeneratorParams gp = params.world;
+          gp.obstacles = kind.obstacles;
+          gp.layout = kind.layout;
+          if (params.topology != TopologyMix::Mixed)
+            gp.topology = params.topology == TopologyMix::Torus ? Topology::Torus : Topology::Bounded;
+          else
+            gp.topology = seed % 2 == 0 ? Topology::Torus : Topology::Bounded;
+          gp.view_range = params.trial.sim.sensors.view_range;
+          Rng rng(seed);
+          const World world = generateWorld(gp, rng);
+          row.topology = gp.topology;
+          row.result = runTrial(world, params.trial, seed);
+        }
         // Keep the figures only.
         row.result.scout = ScoutRun();
         row.result.follower = Episode();
@@ -276,7 +291,8 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
                              const ExperimentParams& params)
 {
   std::ostringstream os;
-  const char* topo = params.topology == TopologyMix::Mixed   ? "bounded and torus alternating"
+  const char* topo = params.fixed_world                      ? "one fixed world"
+                     : params.topology == TopologyMix::Mixed ? "bounded and torus alternating"
                      : params.topology == TopologyMix::Torus ? "torus"
                                                              : "bounded";
   os << "lm_nav experiment: " << params.kinds.size() << " kinds x " << params.trials_per_kind << " trials (seeds "

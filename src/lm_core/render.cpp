@@ -52,6 +52,13 @@ cv::Mat renderWorld(const World& w, const RenderOptions& o)
     cv::circle(img, c, std::max(3, px), bgr(lm.display), cv::FILLED, cv::LINE_AA);
     cv::circle(img, c, std::max(3, px), cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
   }
+  drawMarkers(img, w, o);
+  return img;
+}
+
+void drawMarkers(cv::Mat& img, const World& w, const RenderOptions& o)
+{
+  const int px = o.cell_px;
   const Home& h = w.home();
   const cv::Point hc = toPixel(w, h.cell.x + 0.5, h.cell.y + 0.5, px);
   cv::circle(img, hc, std::max(4, px + 2), cv::Scalar(200, 90, 20), 2, cv::LINE_AA);
@@ -62,7 +69,6 @@ cv::Mat renderWorld(const World& w, const RenderOptions& o)
     std::vector<cv::Point> diamond{{tc.x, tc.y - r}, {tc.x + r, tc.y}, {tc.x, tc.y + r}, {tc.x - r, tc.y}};
     cv::fillConvexPoly(img, diamond, cv::Scalar(30, 30, 220), cv::LINE_AA);
   }
-  return img;
 }
 
 void drawTrajectory(cv::Mat& img, const World& w, const std::vector<Pose>& traj, Rgb colour, const RenderOptions& o,

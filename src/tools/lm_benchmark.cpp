@@ -5,8 +5,12 @@
 #include <cstring>
 #include <string>
 
+#include <sstream>
+
 #include "lm_nav/core/generator.h"
+#include "lm_nav/core/route_io.h"
 #include "lm_nav/core/sensors.h"
+#include "lm_nav/core/trial.h"
 #include "lm_nav/core/world_io.h"
 
 namespace
@@ -55,6 +59,57 @@ void benchGenerator(const std::string& spec, int n)
   std::printf("generator (%s): %d worlds in %.3f s = %.1f worlds/s (%.1f landmarks each)\n", spec.c_str(), n, s, n / s,
               static_cast<double>(landmarks) / n);
 }
+void benchPack()
+{
+  // 10^6 raw triples as lm_route reads them: 25 landmarks drifting in and out of view.
+  std::string text = "step,direction,colour\n";
+  text.reserve(20u * 1000000u);
+  const char* dirs[] = {"R", "FR", "F", "FL", "L"};
+  size_t triples = 0;
+  for (int step = 1; triples < 1000000; ++step)
+  {
+    for (int k = 0; k < 25 && triples < 1000000; ++k)
+    {
+      if (((step / (7 + k)) + k) % 3 == 0)
+      {
+        text += std::to_string(step) + "," + dirs[(step + k) % 5] + ",lm_" + std::to_string(k) + "\n";
+        ++triples;
+      }
+    }
+  }
+  const auto t0 = Clock::now();
+  std::istringstream in(text);
+  lm_nav::RoutePacker packer;
+  lm_nav::readRawTriples(in, [&](const lm_nav::RawTriple& t) { packer.add(t); });
+  std::ostringstream out;
+  lm_nav::writeRecords(out, packer.packed().records());
+  const double s = secondsSince(t0);
+  std::printf("lm_route pack: %zu triples (%.1f MB) -> %zu records in %.3f s = %.2f M triples/s\n", triples,
+              text.size() / 1e6, packer.records().size(), s, triples / s / 1e6);
+}
+
+void benchTrials(int n)
+{
+  lm_nav::GeneratorParams gp;
+  gp.obstacles = true;
+  std::vector<lm_nav::World> worlds;
+  for (int i = 0; i < n; ++i)
+  {
+    lm_nav::Rng rng(500 + i);
+    worlds.push_back(lm_nav::generateWorld(gp, rng));
+  }
+  const auto t0 = Clock::now();
+  long ticks = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    const lm_nav::TrialResult r = lm_nav::runTrial(worlds[i], lm_nav::TrialParams(), 500 + i);
+    ticks += r.scout_steps + r.follower_steps + r.scout_home_steps + r.follower_home_steps;
+  }
+  const double s = secondsSince(t0);
+  std::printf(
+      "trials (obstacles=yes,landmarks=regular, with homing): %d in %.3f s = %.1f trials/s, %.0f robot ticks/s\n", n, s,
+      n / s, ticks / s);
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -76,6 +131,8 @@ int main(int argc, char** argv)
     for (const char* spec : {"obstacles=no,landmarks=regular", "obstacles=no,landmarks=irregular",
                              "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
       benchGenerator(spec, 40);
+    benchPack();
+    benchTrials(100);
   }
   catch (const std::exception& e)
   {

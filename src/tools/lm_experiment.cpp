@@ -1,6 +1,7 @@
 // lm_experiment: the paper's whole table of experiments in batch, with the table, a picture of one
 // trial and the per-trial CSV written to an output folder.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -16,7 +17,7 @@ namespace
 {
 const char* kUsage = R"(usage: lm_experiment [--trials N] [--seed S] [--jobs J] [--topology mixed|bounded|torus]
                      [--kinds all|KIND;KIND...] [--params SPEC] [--world-params SPEC]
-                     [--paper FILE] [--out DIR] [--quiet]
+                     [--world FILE] [--paper FILE] [--out DIR] [--quiet]
 
 Runs N seeded trials (default 50) on each kind of generated world (obstacles yes/no x
 landmarks regular/irregular) and prints Table 3 beside the paper's figures.
@@ -28,6 +29,9 @@ landmarks regular/irregular) and prints Table 3 beside the paper's figures.
   --kinds K           'all' (default) or kinds like obstacles=yes,landmarks=regular separated by ';'
   --params SPEC       trial parameters key=value,... as for lm_trial
   --world-params SPEC generator parameters key=value,... as for lm_world generate
+  --world FILE        every trial on this world file instead (seeds vary the robots only);
+                      compared with the paper's row of the kind the world is (obstacles or not;
+                      landmarks as --kinds gives, default regular)
   --paper FILE        the paper's Table 3 (default: the copy shipped in config/reference)
   --out DIR           writes DIR/trials.csv, DIR/table3.csv, DIR/report.txt, DIR/trial.png
   --quiet             no progress line
@@ -48,7 +52,8 @@ int main(int argc, char** argv)
   try
   {
     const lm_nav::cli::Args args(
-        argc, argv, 1, {"trials", "seed", "jobs", "topology", "kinds", "params", "world-params", "paper", "out"},
+        argc, argv, 1,
+        {"trials", "seed", "jobs", "topology", "kinds", "params", "world-params", "paper", "out", "world"},
         {"help", "quiet"});
     if (args.flag("help"))
     {
@@ -105,9 +110,20 @@ int main(int argc, char** argv)
     {
       throw UsageError(std::string("--world-params/--kinds: ") + e.what());
     }
+    if (auto file = args.get("world"))
+    {
+      auto world = std::make_shared<lm_nav::World>(lm_nav::loadWorld(*file));
+      lm_nav::WorldKind kind = p.kinds.size() == 1 ? p.kinds[0] : lm_nav::WorldKind();
+      kind.obstacles = world->obstacleCellCount() > 0;
+      const size_t slash = file->find_last_of('/');
+      kind.label = "world " + (slash == std::string::npos ? *file : file->substr(slash + 1));
+      p.kinds = {kind};
+      p.fixed_world = world;
+    }
     const std::string paper_file = args.get("paper", std::string(LM_NAV_CONFIG_DIR) + "/reference/paper_table3.csv");
     const std::vector<lm_nav::PaperRow> paper = lm_nav::loadPaperTable(paper_file);
-    const bool quiet = args.flag("quiet");
+    // Progress only on a terminal: a log file would fill with carriage returns.
+    const bool quiet = args.flag("quiet") || !isatty(fileno(stderr));
 
     const std::vector<lm_nav::TrialRow> rows =
         lm_nav::runExperiment(p,
@@ -149,13 +165,14 @@ int main(int argc, char** argv)
         gp.topology = r.topology;
         gp.view_range = p.trial.sim.sensors.view_range;
         lm_nav::Rng rng(r.result.seed);
-        const lm_nav::World world = lm_nav::generateWorld(gp, rng);
+        const lm_nav::World world = p.fixed_world ? *p.fixed_world : lm_nav::generateWorld(gp, rng);
         const lm_nav::TrialResult full = lm_nav::runTrial(world, p.trial, r.result.seed);
         cv::Mat img = lm_nav::renderWorld(world);
         lm_nav::drawTrajectory(img, world, full.scout.trajectory, lm_nav::Rgb{240, 140, 20});
         lm_nav::drawTrajectory(img, world, full.follower.trajectory, lm_nav::Rgb{30, 90, 230});
         lm_nav::drawCaption(
             img, r.kind.name() + ", " + lm_nav::toString(r.topology) + ", seed " + std::to_string(r.result.seed));
+        lm_nav::drawMarkers(img, world);
         lm_nav::drawCaption(img,
                             "scout " + std::to_string(full.scout_steps) + " steps (orange), follower " +
                                 std::to_string(full.follower_steps) + " steps (blue)",

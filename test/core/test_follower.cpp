@@ -309,7 +309,8 @@ TEST(Trial, RouteClassesAndBudget)
   EXPECT_EQ(lm_nav::routeClassOf(250), lm_nav::RouteClass::Medium);
   EXPECT_EQ(lm_nav::routeClassOf(251), lm_nav::RouteClass::Long);
   lm_nav::TrialParams p;
-  auto error = [](const std::string& spec) {
+  auto error = [](const std::string& spec)
+  {
     lm_nav::TrialParams fresh;
     try
     {

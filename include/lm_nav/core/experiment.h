@@ -4,6 +4,7 @@
 #define LM_NAV_CORE_EXPERIMENT_H
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,8 @@ struct WorldKind
 {
   bool obstacles = false;
   LandmarkLayout layout = LandmarkLayout::Regular;
-  std::string name() const;  ///< e.g. "obstacles=yes,landmarks=irregular"
+  std::string label;         ///< names a fixed world instead of the generated kind
+  std::string name() const;  ///< the label, else e.g. "obstacles=yes,landmarks=irregular"
 };
 /// The four kinds of Table 3, in its order.
 std::vector<WorldKind> tableKinds();
@@ -38,6 +40,9 @@ struct ExperimentParams
   uint64_t first_seed = 1;
   TopologyMix topology = TopologyMix::Mixed;
   int jobs = 1;  ///< worker threads; results do not depend on it
+  /// When set, every trial runs on this world (seeds vary the robots only) and `kinds` must hold
+  /// the one kind that describes it.
+  std::shared_ptr<const World> fixed_world;
   void validate() const;
 };
 

@@ -21,6 +21,9 @@ struct RenderOptions
 /// home (blue ring), target (red diamond).
 cv::Mat renderWorld(const World& world, const RenderOptions& options = RenderOptions());
 
+/// Home and the target again, so that they stay visible on top of trajectories.
+void drawMarkers(cv::Mat& image, const World& world, const RenderOptions& options = RenderOptions());
+
 /// Draws a trajectory as a polyline; a jump across a torus seam is not drawn as a line.
 void drawTrajectory(cv::Mat& image, const World& world, const std::vector<Pose>& trajectory, Rgb colour,
                     const RenderOptions& options = RenderOptions(), int thickness = 2);

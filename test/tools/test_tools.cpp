@@ -1,0 +1,141 @@
+// lm_trial, lm_world and lm_experiment run as a user runs them: arguments, files, exit status.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace
+{
+const std::string kBin = LM_NAV_BIN_DIR;
+const std::string kConfig = LM_NAV_CONFIG_DIR;
+const std::string kFixtures = LM_NAV_TEST_FIXTURES;
+
+struct Result
+{
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Result run(const std::string& tool, const std::string& args)
+{
+  const std::string dir = ::testing::TempDir();
+  const std::string out = dir + "lm_tool_out.txt", err = dir + "lm_tool_err.txt";
+  const std::string cmd = "'" + kBin + "/" + tool + "' " + args + " < /dev/null > '" + out + "' 2> '" + err + "'";
+  const int rc = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+long fileSize(const std::string& path)
+{
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 ? static_cast<long>(st.st_size) : -1;
+}
+
+TEST(LmTrial, RunsOneTrialAndWritesCsvAndPng)
+{
+  const std::string dir = ::testing::TempDir();
+  const std::string csv = dir + "trial.csv", png = dir + "trial.png", trace = dir + "trace.csv";
+  std::remove(png.c_str());
+  const Result r = run("lm_trial", "--world '" + kConfig + "/worlds/default.yaml' --seed 1 --csv '" + csv +
+                                       "' --png '" + png + "' --trace '" + trace + "'");
+  ASSERT_TRUE(r.status == 0 || r.status == 1) << r.err;
+  EXPECT_NE(r.out.find("scout: "), std::string::npos);
+  const std::string text = slurp(csv);
+  for (const char* col : {"seed", "scout_found", "scout_steps", "raw_points", "packed_points", "follower_steps",
+                          "success", "route_class"})
+    EXPECT_NE(text.substr(0, text.find('\n')).find(col), std::string::npos) << col;
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
+  EXPECT_GT(fileSize(png), 1000);
+  EXPECT_EQ(slurp(trace).rfind("robot,tick,automaton,state,action,current_point\nscout,1,", 0), 0u);
+  // Same seed, same figures.
+  const Result again = run("lm_trial", "--world '" + kConfig + "/worlds/default.yaml' --seed 1");
+  EXPECT_EQ(again.out, r.out);
+}
+
+TEST(LmTrial, GeneratedWorld)
+{
+  const Result r = run("lm_trial", "--generate obstacles=yes,landmarks=irregular,topology=bounded --seed 4");
+  ASSERT_TRUE(r.status == 0 || r.status == 1) << r.err;
+  EXPECT_NE(r.out.find("generated (obstacles=yes,landmarks=irregular,topology=bounded)"), std::string::npos);
+}
+
+struct BadArgs
+{
+  const char* args;
+  const char* message;
+};
+
+class LmTrialBadArgs : public ::testing::TestWithParam<BadArgs>
+{
+};
+
+TEST_P(LmTrialBadArgs, ExitTwoAndNameTheArgument)
+{
+  const Result r = run("lm_trial", GetParam().args);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, LmTrialBadArgs,
+    ::testing::Values(BadArgs{"--seed 1", "give exactly one of --world FILE and --generate SPEC"},
+                      BadArgs{"--world a.yaml --generate obstacles=yes", "give exactly one of"},
+                      BadArgs{"--generate obstacles=yes --seed abc", "--seed 'abc': expected a non-negative integer"},
+                      BadArgs{"--generate obstacles=perhaps", "--generate: parameter 'obstacles' = 'perhaps'"},
+                      BadArgs{"--generate obstacles=yes --params cut=left", "--params: parameter 'cut' = 'left'"},
+                      BadArgs{"--generate obstacles=yes --colour red", "unknown option '--colour'"},
+                      BadArgs{"--generate obstacles=yes --png", "--png needs a value"},
+                      BadArgs{"--world /nonexistent.yaml", "/nonexistent.yaml: cannot open the file"}));
+
+TEST(LmWorld, ShowsAndRefusesWorldFiles)
+{
+  Result r = run("lm_world", "show '" + kConfig + "/worlds/default.yaml'");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("coverage: 0 free cells see no landmark"), std::string::npos);
+  r = run("lm_world", "show '" + kFixtures + "/worlds/invalid/duplicate_colour.yaml'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("duplicate_colour.yaml: field 'landmarks[1].colour': duplicate colour 'red'"), std::string::npos)
+      << r.err;
+  r = run("lm_world", "generate --spec obstacle_density=2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("parameter 'obstacle_density' = 2: must be in [0, 1]"), std::string::npos) << r.err;
+  const std::string out = ::testing::TempDir() + "gen.yaml";
+  r = run("lm_world", "generate --seed 9 --spec landmarks=irregular --out '" + out + "'");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(run("lm_world", "show '" + out + "'").status, 0);
+}
+
+TEST(LmExperiment, SmallBatchWritesTheTable)
+{
+  const std::string dir = ::testing::TempDir() + "lm_experiment_test";
+  const Result r = run("lm_experiment", "--trials 3 --jobs 2 --quiet --out '" + dir + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("obstacles=yes,landmarks=irregular"), std::string::npos);
+  EXPECT_NE(r.out.find("by route class (Table 3)"), std::string::npos);
+  const std::string trials = slurp(dir + "/trials.csv");
+  EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 1 + 4 * 3);
+  EXPECT_EQ(slurp(dir + "/table3.csv").rfind("obstacles,landmarks,route_class,trials,", 0), 0u);
+  // The number of worker threads does not change a figure.
+  const Result one = run("lm_experiment", "--trials 3 --jobs 1 --quiet");
+  EXPECT_EQ(one.out.substr(0, one.out.find("\nwritten")), r.out.substr(0, r.out.find("\nwritten")));
+  EXPECT_EQ(run("lm_experiment", "--trials 0").status, 2);
+  EXPECT_EQ(run("lm_experiment", "--topology sphere").status, 2);
+}
+}  // namespace
