@@ -76,7 +76,7 @@ lint() {
     cat "${ws}/lint.log"; echo "lm_nav: catkin_lint found problems"; ok=1
   fi
   local files
-  files=$(cd "${repo}" && git ls-files '*.cpp' '*.h' 2>/dev/null || find include src test -name '*.cpp' -o -name '*.h')
+  files=$(cd "${repo}" && git ls-files -co --exclude-standard '*.cpp' '*.h' 2>/dev/null || find include src test -name '*.cpp' -o -name '*.h')
   if command -v clang-format > /dev/null; then
     if ! (cd "${repo}" && echo "${files}" | xargs -r clang-format --dry-run --Werror > "${ws}/format.log" 2>&1); then
       head -20 "${ws}/format.log"; echo "lm_nav: clang-format would change the sources"; ok=1
