@@ -43,6 +43,15 @@ build() {
   echo "lm_nav: built in ${ws}"
 }
 
+# Compiler warnings are errors for the test suite (sources recompiled in this build only).
+check_warnings() {
+  if cat "${ws}/build.log" "${ws}/test.log" 2>/dev/null | grep -q "warning:"; then
+    cat "${ws}/build.log" "${ws}/test.log" | grep -A3 "warning:" | head -40
+    echo "lm_nav: the build has compiler warnings"
+    return 1
+  fi
+}
+
 bin() {
   echo "${ws}/devel/lib/lm_nav/$1"
 }
@@ -110,7 +119,7 @@ run_tests() {
 cmd=${1:-main}
 case "${cmd}" in
   main) install_deps; build; run_main ;;
-  test) install_deps; build; run_tests ;;
+  test) install_deps; build; status=0; run_tests || status=1; check_warnings || status=1; exit ${status} ;;
   build) install_deps; build ;;
   *) echo "usage: $0 main|test|build" >&2; exit 2 ;;
 esac

@@ -76,10 +76,10 @@ std::string WorldKind::name() const
 
 std::vector<WorldKind> tableKinds()
 {
-  return {{false, LandmarkLayout::Regular},
-          {false, LandmarkLayout::Irregular},
-          {true, LandmarkLayout::Regular},
-          {true, LandmarkLayout::Irregular}};
+  return {{false, LandmarkLayout::Regular, {}},
+          {false, LandmarkLayout::Irregular, {}},
+          {true, LandmarkLayout::Regular, {}},
+          {true, LandmarkLayout::Irregular, {}}};
 }
 
 void ExperimentParams::validate() const

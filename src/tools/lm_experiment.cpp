@@ -42,7 +42,7 @@ lm_nav::WorldKind parseKind(const std::string& text)
 {
   lm_nav::GeneratorParams gp;
   lm_nav::applyGeneratorSpec(gp, text);
-  return lm_nav::WorldKind{gp.obstacles, gp.layout};
+  return lm_nav::WorldKind{gp.obstacles, gp.layout, {}};
 }
 }  // namespace
 
