@@ -1,5 +1,6 @@
 #include "lm_nav/core/experiment.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -342,6 +343,25 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
                 all.step_total_pct, all.packed_pct.mean, "~9", homing(all).c_str());
   os << line;
 
+  {
+    size_t found = 0, by_class[3] = {0, 0, 0};
+    std::vector<int> steps;
+    for (const TrialRow& r : rows)
+    {
+      if (!r.result.scout_found)
+        continue;
+      ++found;
+      ++by_class[static_cast<int>(r.result.route_class)];
+      steps.push_back(r.result.scout_steps);
+    }
+    std::sort(steps.begin(), steps.end());
+    std::snprintf(line, sizeof(line),
+                  "\nscouts: %zu of %zu found the target within %d ticks (%.1f %%); routes short %zu, medium %zu, "
+                  "long %zu; median %d steps\n",
+                  found, rows.size(), params.trial.max_ticks, rows.empty() ? 0.0 : 100.0 * found / rows.size(),
+                  by_class[0], by_class[1], by_class[2], steps.empty() ? 0 : steps[steps.size() / 2]);
+    os << line;
+  }
   os << "\nby route class (Table 3):\n";
   std::snprintf(line, sizeof(line), "%-34s %-7s %6s %9s %7s %9s %6s %8s %6s\n", "kind", "route", "routes", "failure %",
                 "paper", "steps %", "paper", "packed %", "paper");
