@@ -242,4 +242,41 @@ Around::Around(bool left, const FollowParams& params) : Behaviour(left ? "Around
   automaton_.addArc(turn, fwd, {}, Action::GoFwd, next_segment, "N=0");
 }
 
+// ---------------------------------------------------------------------------------------------
+GoalArbiter::GoalArbiter(const ReflexParams& reflex, Rng& rng, std::string goal_colour, double reach)
+  : reflex_(reflex, rng),
+    end_of_path_("EndOfPath", SteerTo::Kind::Object, goal_colour, reach),
+    goal_colour_(std::move(goal_colour)),
+    reach_(reach)
+{
+  if (goal_colour_.empty())
+    throw std::invalid_argument("parameter 'goal_colour' is empty");
+}
+
+Behaviour* GoalArbiter::select(const Observation& obs)
+{
+  // A behaviour that reached T last tick starts afresh (kept in T until now so traces show it).
+  if (reflex_.finished())
+    reflex_.reset();
+  if (end_of_path_.finished())
+    end_of_path_.reset();
+  const SeenObject* goal = obs.findObject(goal_colour_);
+  Behaviour* next = nullptr;
+  if (goal && goal->distance <= reach_)
+    next = &end_of_path_;
+  else if (reflex_.automaton().state() != Automaton::kStart || Reflex::triggered(obs))
+    next = &reflex_;
+  else if (goal)
+    next = &end_of_path_;
+  if (next != &end_of_path_)
+    end_of_path_.reset();
+  return next;
+}
+
+bool GoalArbiter::arrived(const Behaviour* chosen, const Observation& obs) const
+{
+  const SeenObject* goal = obs.findObject(goal_colour_);
+  return chosen == &end_of_path_ && end_of_path_.finished() && goal && goal->distance <= reach_;
+}
+
 }  // namespace lm_nav

@@ -52,16 +52,13 @@ Follower::Follower(std::vector<PlanStep> plan, std::string goal_colour, const Fo
     goal_colour_(std::move(goal_colour)),
     p_(params),
     rng_(rng),
-    reflex_(params.reflex, rng_),
-    end_of_path_("EndOfPath", SteerTo::Kind::Object, goal_colour_, params.reach),
+    arbiter_(params.reflex, rng_, goal_colour_, params.reach),
     spent_(plan_.size(), false)
 {
   p_.validate();
-  if (goal_colour_.empty())
-    throw std::invalid_argument("parameter 'goal_colour' is empty");
   if (turn_round_ticks > 0)
     turn_round_ = std::make_unique<TurnRound>(turn_round_ticks);
-  active_ = &end_of_path_;
+  active_ = &arbiter_.idle();
 }
 
 Follower::~Follower() = default;
@@ -139,24 +136,8 @@ Action Follower::step(const Observation& obs)
     active_ = turn_round_.get();
     return turn_round_->step(obs);
   }
-  if (reflex_.finished())
-    reflex_.reset();
-  if (end_of_path_.finished())
-    end_of_path_.reset();
-
-  const SeenObject* goal = obs.findObject(goal_colour_);
-  Behaviour* next = nullptr;
-  // Priorities as for the scout: arriving ends the run, then Reflex, then EndOfPath whenever the goal
-  // is in view (whatever the route says), then the route.
-  if (goal && goal->distance <= p_.reach)
-    next = &end_of_path_;
-  else if (reflex_.automaton().state() != Automaton::kStart || Reflex::triggered(obs))
-    next = &reflex_;
-  else if (goal)
-    next = &end_of_path_;
-  if (next != &end_of_path_)
-    end_of_path_.reset();
-
+  // Arriving, Reflex and EndOfPath come first (whatever the route says), then the route.
+  Behaviour* next = arbiter_.select(obs);
   if (!next)
   {
     const int index = choose(obs);
@@ -174,9 +155,8 @@ Action Follower::step(const Observation& obs)
   }
   active_ = next;
   const Action a = next->step(obs);
-  if (next == &end_of_path_)
-    done_ = next->finished() && goal && goal->distance <= p_.reach;
-  else if (next == route_behaviour_.get() && next->finished())
+  done_ = arbiter_.arrived(next, obs);
+  if (next == route_behaviour_.get() && next->finished())
   {
     // Kept (in T, for the trace) until the next choice replaces it.
     spent_[static_cast<size_t>(route_index_)] = true;

@@ -18,8 +18,7 @@ Scout::Scout(const ScoutParams& params, Rng rng)
   : p_(params),
     rng_(rng),
     walk_(params.walk, rng_),
-    reflex_(params.reflex, rng_),
-    end_of_path_("EndOfPath", SteerTo::Kind::Object, params.target_colour, params.reach),
+    arbiter_(params.reflex, rng_, params.target_colour, params.reach),
     active_(&walk_)
 {
   p_.validate();
@@ -32,28 +31,12 @@ Action Scout::step(const Observation& obs)
     raw_.push_back(RawTriple{obs.tick, lm.direction, lm.colour, lm.distance});
     packer_.add(obs.tick, lm.direction, lm.colour);
   }
-  // A behaviour that reached T last tick starts afresh (kept in T until now so traces show it).
-  if (reflex_.finished())
-    reflex_.reset();
-  if (end_of_path_.finished())
-    end_of_path_.reset();
-  const SeenObject* target = obs.findObject(p_.target_colour);
-  Behaviour* next = nullptr;
-  // Order of priority: arriving at the target ends the run whatever else is going on; then Reflex;
-  // then EndOfPath while the target is in view; else Walk.
-  if (target && target->distance <= p_.reach)
-    next = &end_of_path_;
-  else if (reflex_.automaton().state() != Automaton::kStart || Reflex::triggered(obs))
-    next = &reflex_;
-  else if (target)
-    next = &end_of_path_;
-  else
+  Behaviour* next = arbiter_.select(obs);
+  if (!next)
     next = &walk_;
-  if (next != &end_of_path_)
-    end_of_path_.reset();
   active_ = next;
   const Action a = next->step(obs);
-  found_ = next == &end_of_path_ && next->finished() && target && target->distance <= p_.reach;
+  found_ = arbiter_.arrived(next, obs);
   return a;
 }
 

@@ -179,6 +179,34 @@ private:
   int fwd_len_ = 0;
 };
 
+/// What both robots run above their own behaviours (method sections 2, 6): arriving at the goal
+/// ends the run whatever else is going on; then Reflex; then EndOfPath while the goal is in view.
+class GoalArbiter
+{
+public:
+  GoalArbiter(const ReflexParams& reflex, Rng& rng, std::string goal_colour, double reach);
+
+  /// The behaviour that takes this tick, or nullptr when the robot's own behaviour may act.
+  Behaviour* select(const Observation& obs);
+  /// After stepping `chosen` on `obs`: true when it was EndOfPath arriving at the goal.
+  bool arrived(const Behaviour* chosen, const Observation& obs) const;
+  const std::string& goalColour() const
+  {
+    return goal_colour_;
+  }
+  /// A behaviour to name before the first tick (EndOfPath in S).
+  const Behaviour& idle() const
+  {
+    return end_of_path_;
+  }
+
+private:
+  Reflex reflex_;
+  SteerTo end_of_path_;
+  std::string goal_colour_;
+  double reach_;
+};
+
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_BEHAVIOURS_H

@@ -69,8 +69,7 @@ private:
   std::string goal_colour_;
   FollowerParams p_;
   Rng rng_;  // before the behaviours that hold a reference to it
-  Reflex reflex_;
-  SteerTo end_of_path_;
+  GoalArbiter arbiter_;
   std::unique_ptr<Behaviour> turn_round_;
   std::unique_ptr<Behaviour> route_behaviour_;  ///< acting on plan_[route_index_]
   int route_index_ = -1;

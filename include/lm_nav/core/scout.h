@@ -65,8 +65,7 @@ private:
   ScoutParams p_;
   Rng rng_;  // declared before the behaviours that hold a reference to it
   Walk walk_;
-  Reflex reflex_;
-  SteerTo end_of_path_;
+  GoalArbiter arbiter_;
   const Behaviour* active_;
   RoutePacker packer_;
   std::vector<RawTriple> raw_;
