@@ -1,6 +1,7 @@
 #include "lm_nav/core/trial.h"
 
 #include "lm_nav/core/param_text.h"
+#include "lm_nav/core/render.h"
 
 #include <map>
 #include <sstream>
@@ -180,6 +181,20 @@ const std::vector<std::string>& trialParamKeys()
     return k;
   }();
   return keys;
+}
+
+cv::Mat renderTrial(const World& world, const TrialResult& r, const std::string& title)
+{
+  cv::Mat img = renderWorld(world);
+  drawTrajectory(img, world, r.scout.trajectory, Rgb{240, 140, 20});
+  drawTrajectory(img, world, r.follower.trajectory, Rgb{30, 90, 230});
+  drawMarkers(img, world);
+  drawCaption(img, title);
+  drawCaption(img,
+              "scout " + std::to_string(r.scout_steps) + " steps (orange), follower " +
+                  std::to_string(r.follower_steps) + " steps (blue)",
+              1);
+  return img;
 }
 
 std::string trialCsvHeader()

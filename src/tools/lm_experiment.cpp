@@ -167,17 +167,9 @@ int main(int argc, char** argv)
         lm_nav::Rng rng(r.result.seed);
         const lm_nav::World world = p.fixed_world ? *p.fixed_world : lm_nav::generateWorld(gp, rng);
         const lm_nav::TrialResult full = lm_nav::runTrial(world, p.trial, r.result.seed);
-        cv::Mat img = lm_nav::renderWorld(world);
-        lm_nav::drawTrajectory(img, world, full.scout.trajectory, lm_nav::Rgb{240, 140, 20});
-        lm_nav::drawTrajectory(img, world, full.follower.trajectory, lm_nav::Rgb{30, 90, 230});
-        lm_nav::drawCaption(
-            img, r.kind.name() + ", " + lm_nav::toString(r.topology) + ", seed " + std::to_string(r.result.seed));
-        lm_nav::drawMarkers(img, world);
-        lm_nav::drawCaption(img,
-                            "scout " + std::to_string(full.scout_steps) + " steps (orange), follower " +
-                                std::to_string(full.follower_steps) + " steps (blue)",
-                            1);
-        lm_nav::writePng(*out + "/trial.png", img);
+        lm_nav::writePng(*out + "/trial.png", lm_nav::renderTrial(world, full,
+                                                                  r.kind.name() + ", " + lm_nav::toString(r.topology) +
+                                                                      ", seed " + std::to_string(r.result.seed)));
         break;
       }
       std::printf("\nwritten: %s/{report.txt,table3.csv,trials.csv,trial.png}\n", out->c_str());

@@ -133,13 +133,11 @@ int main(int argc, char** argv)
       writeTrace(*trace, r);
     if (auto png = args.get("png"))
     {
-      cv::Mat img = lm_nav::renderWorld(world);
-      lm_nav::drawTrajectory(img, world, r.scout.trajectory, lm_nav::Rgb{240, 140, 20});
-      lm_nav::drawTrajectory(img, world, r.follower.trajectory, lm_nav::Rgb{30, 90, 230});
-      lm_nav::drawMarkers(img, world);
-      lm_nav::drawCaption(img, "seed " + std::to_string(seed) + ": scout " + std::to_string(r.scout_steps) +
-                                   " steps (orange), follower " + std::to_string(r.follower_steps) + " steps (blue)");
-      lm_nav::writePng(*png, img);
+      {
+        const size_t slash = world_name.find_last_of('/');
+        const std::string name = slash == std::string::npos ? world_name : world_name.substr(slash + 1);
+        lm_nav::writePng(*png, lm_nav::renderTrial(world, r, name + ", seed " + std::to_string(seed)));
+      }
     }
     return r.success ? 0 : 1;
   }

@@ -1,44 +1,24 @@
 // Runs the installed lm_route executable as a user would: stdin/stdout/stderr and exit status.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "run_tool.h"
+
 namespace
 {
 const std::string kExe = LM_ROUTE_EXE;
 const std::string kFixtures = LM_NAV_TEST_FIXTURES;
 
-struct Result
-{
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lm_nav::test::slurp;
+using Result = lm_nav::test::ToolResult;
 
 Result run(const std::string& args, const std::string& input)
 {
-  const std::string dir = ::testing::TempDir();
-  const std::string in = dir + "lm_route_in.txt", out = dir + "lm_route_out.txt", err = dir + "lm_route_err.txt";
-  std::ofstream(in) << input;
-  const std::string cmd = "'" + kExe + "' " + args + " < '" + in + "' > '" + out + "' 2> '" + err + "'";
-  const int rc = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return lm_nav::test::runTool(kExe, args, input);
 }
 
 TEST(LmRoute, PacksThePaperExampleFromAFileAndFromStdin)

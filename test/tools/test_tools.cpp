@@ -1,11 +1,12 @@
 // lm_trial, lm_world and lm_experiment run as a user runs them: arguments, files, exit status.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "run_tool.h"
 
 namespace
 {
@@ -13,32 +14,12 @@ const std::string kBin = LM_NAV_BIN_DIR;
 const std::string kConfig = LM_NAV_CONFIG_DIR;
 const std::string kFixtures = LM_NAV_TEST_FIXTURES;
 
-struct Result
-{
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lm_nav::test::slurp;
+using Result = lm_nav::test::ToolResult;
 
 Result run(const std::string& tool, const std::string& args)
 {
-  const std::string dir = ::testing::TempDir();
-  const std::string out = dir + "lm_tool_out.txt", err = dir + "lm_tool_err.txt";
-  const std::string cmd = "'" + kBin + "/" + tool + "' " + args + " < /dev/null > '" + out + "' 2> '" + err + "'";
-  const int rc = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return lm_nav::test::runTool(kBin + "/" + tool, args);
 }
 
 long fileSize(const std::string& path)

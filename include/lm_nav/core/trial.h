@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "lm_nav/core/follower.h"
 #include "lm_nav/core/scout.h"
 
@@ -68,6 +70,10 @@ void setTrialParam(TrialParams& params, const std::string& key, const std::strin
 void applyTrialSpec(TrialParams& params, const std::string& spec);
 /// The keys setTrialParam() knows.
 const std::vector<std::string>& trialParamKeys();
+
+/// The trial's picture (like the paper's figure 5): the world, the scout's trajectory in orange, the
+/// follower's in blue, the step counts in a caption under `title`.
+cv::Mat renderTrial(const World& world, const TrialResult& result, const std::string& title);
 
 /// CSV header and one row of a trial's figures.
 std::string trialCsvHeader();
