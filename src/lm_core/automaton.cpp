@@ -5,6 +5,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 Automaton::Automaton(std::string name) : name_(std::move(name)), states_{"S", "T"}, arcs_(2)
 {
 }
@@ -65,4 +67,5 @@ std::string Automaton::toDot() const
   return os.str();
 }
 
+}  // namespace core
 }  // namespace lm_nav

@@ -5,6 +5,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 void checkRange(const char* min_name, int min, const char* max_name, int max, int floor)
@@ -279,4 +281,5 @@ bool GoalArbiter::arrived(const Behaviour* chosen, const Observation& obs) const
   return chosen == &end_of_path_ && end_of_path_.finished() && goal && goal->distance <= reach_;
 }
 
+}  // namespace core
 }  // namespace lm_nav

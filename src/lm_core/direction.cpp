@@ -5,6 +5,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 bool inFieldOfView(double bearing_deg)
 {
   return bearing_deg >= 0.0 && bearing_deg <= kFieldOfViewDeg;
@@ -72,4 +74,5 @@ double bearingTo(double dx, double dy, double heading_deg)
   return normalizeDeg(90.0 + angle - heading_deg);
 }
 
+}  // namespace core
 }  // namespace lm_nav

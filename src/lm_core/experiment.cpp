@@ -12,6 +12,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 Estimate estimate(const std::vector<double>& xs)
@@ -385,4 +387,5 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
   return os.str();
 }
 
+}  // namespace core
 }  // namespace lm_nav

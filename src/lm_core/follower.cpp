@@ -5,6 +5,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 /// Turns on the spot a fixed number of ticks, then T.
@@ -176,4 +178,5 @@ Episode runFollower(const World& world, const SimParams& sim_params, const Follo
   return runEpisode(sim, id, follower, max_ticks, [&] { return sim.reached(id, goal_cell, params.reach); });
 }
 
+}  // namespace core
 }  // namespace lm_nav

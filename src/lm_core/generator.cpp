@@ -12,6 +12,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 constexpr int kMoveRounds = 12;
@@ -553,4 +555,5 @@ World generateWorld(const GeneratorParams& p, Rng& rng)
   return w;
 }
 
+}  // namespace core
 }  // namespace lm_nav

@@ -2,6 +2,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 const SeenObject* findIn(const std::vector<SeenObject>& list, const std::string& colour)
@@ -43,4 +45,5 @@ const char* toString(Action a)
   return "?";
 }
 
+}  // namespace core
 }  // namespace lm_nav

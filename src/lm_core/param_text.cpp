@@ -5,6 +5,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 int parseIntParam(const std::string& key, const std::string& v)
 {
   size_t used = 0;
@@ -68,4 +70,5 @@ void forEachKeyValue(const std::string& spec, const std::function<void(const std
   }
 }
 
+}  // namespace core
 }  // namespace lm_nav

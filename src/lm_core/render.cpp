@@ -7,6 +7,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 cv::Scalar bgr(Rgb c)
@@ -107,4 +109,5 @@ void writePng(const std::string& path, const cv::Mat& image)
     throw std::runtime_error(path + ": cannot write PNG");
 }
 
+}  // namespace core
 }  // namespace lm_nav

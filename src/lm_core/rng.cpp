@@ -5,6 +5,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 inline uint64_t rotl(uint64_t x, int k)
@@ -86,4 +88,5 @@ Rng Rng::fork(uint64_t stream) const
   return Rng(splitmix64(st));
 }
 
+}  // namespace core
 }  // namespace lm_nav

@@ -5,6 +5,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 const char* toString(RouteBehaviour b)
 {
   switch (b)
@@ -101,4 +103,5 @@ PackedRoute pack(const std::vector<RawTriple>& raw, const std::string& target_co
   return p.packed(target_colour);
 }
 
+}  // namespace core
 }  // namespace lm_nav

@@ -7,6 +7,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 std::string trim(const std::string& s)
@@ -170,4 +172,5 @@ void writePlan(std::ostream& out, const std::vector<PlanStep>& plan)
     out << i << ',' << plan[i].colour << ',' << toString(plan[i].behaviour) << '\n';
 }
 
+}  // namespace core
 }  // namespace lm_nav

@@ -4,6 +4,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 void ScoutParams::validate() const
 {
   walk.validate();
@@ -65,4 +67,5 @@ ScoutRun runScout(const World& world, const SimParams& sim_params, const ScoutPa
   return run;
 }
 
+}  // namespace core
 }  // namespace lm_nav

@@ -8,6 +8,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 constexpr double kDegToRad = M_PI / 180.0;
@@ -259,4 +261,5 @@ Observation observe(const World& world, const Pose& pose, bool bump, int tick, c
   return obs;
 }
 
+}  // namespace core
 }  // namespace lm_nav

@@ -4,6 +4,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 Simulator::Simulator(const World& world, const SimParams& params, Rng rng) : world_(world), params_(params), rng_(rng)
 {
   params_.validate();
@@ -18,7 +20,7 @@ int Simulator::addRobot(const Pose& pose)
 Observation Simulator::observe(int id)
 {
   const Robot& r = robots_.at(static_cast<size_t>(id));
-  return lm_nav::observe(world_, r.pose, r.bump, tick_, params_.sensors, rng_);
+  return core::observe(world_, r.pose, r.bump, tick_, params_.sensors, rng_);
 }
 
 void Simulator::apply(int id, Action action)
@@ -33,4 +35,5 @@ bool Simulator::reached(int id, Cell object, double reach) const
   return s.visible && std::round(s.distance) <= reach;
 }
 
+}  // namespace core
 }  // namespace lm_nav

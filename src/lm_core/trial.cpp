@@ -9,6 +9,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 const char* toString(RouteClass c)
 {
   switch (c)
@@ -213,4 +215,5 @@ std::string trialCsvRow(const TrialResult& r, const std::string& kind)
   return os.str();
 }
 
+}  // namespace core
 }  // namespace lm_nav

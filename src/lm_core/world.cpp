@@ -6,6 +6,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 int floorMod(int a, int m)
@@ -233,4 +235,5 @@ std::vector<uint8_t> World::reachableFrom(Cell from) const
   return seen;
 }
 
+}  // namespace core
 }  // namespace lm_nav

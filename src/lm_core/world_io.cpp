@@ -11,6 +11,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 namespace
 {
 std::string compose(const std::string& file, const std::string& field, const std::string& problem)
@@ -377,4 +379,5 @@ void saveWorld(const World& world, const std::string& path)
     throw std::runtime_error(path + ": cannot replace the file");
 }
 
+}  // namespace core
 }  // namespace lm_nav

@@ -22,23 +22,23 @@ double secondsSince(Clock::time_point t0)
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-void benchLocator(const lm_nav::World& w, const std::string& label)
+void benchLocator(const lm_nav::core::World& w, const std::string& label)
 {
-  lm_nav::SensorParams sp;
-  lm_nav::Rng rng(7);
+  lm_nav::core::SensorParams sp;
+  lm_nav::core::Rng rng(7);
   // Random poses on free cells, drawn before timing.
-  std::vector<lm_nav::Pose> poses;
+  std::vector<lm_nav::core::Pose> poses;
   while (poses.size() < 4096)
   {
-    const lm_nav::Cell c{rng.uniformInt(0, w.width() - 1), rng.uniformInt(0, w.height() - 1)};
+    const lm_nav::core::Cell c{rng.uniformInt(0, w.width() - 1), rng.uniformInt(0, w.height() - 1)};
     if (w.isFree(c))
-      poses.push_back(lm_nav::poseAt(c, rng.uniformInt(0, 7) * 45.0));
+      poses.push_back(lm_nav::core::poseAt(c, rng.uniformInt(0, 7) * 45.0));
   }
   size_t seen = 0;
   const int n = 200000;
   const auto t0 = Clock::now();
   for (int i = 0; i < n; ++i)
-    seen += lm_nav::observe(w, poses[i % poses.size()], false, i, sp, rng).landmarks.size();
+    seen += lm_nav::core::observe(w, poses[i % poses.size()], false, i, sp, rng).landmarks.size();
   const double s = secondsSince(t0);
   std::printf("locator (%s): %d observations in %.3f s = %.0f observations/s (%.2f landmarks seen each)\n",
               label.c_str(), n, s, n / s, static_cast<double>(seen) / n);
@@ -46,14 +46,14 @@ void benchLocator(const lm_nav::World& w, const std::string& label)
 
 void benchGenerator(const std::string& spec, int n)
 {
-  lm_nav::GeneratorParams p;
-  lm_nav::applyGeneratorSpec(p, spec);
+  lm_nav::core::GeneratorParams p;
+  lm_nav::core::applyGeneratorSpec(p, spec);
   const auto t0 = Clock::now();
   size_t landmarks = 0;
   for (int i = 0; i < n; ++i)
   {
-    lm_nav::Rng rng(1000 + i);
-    landmarks += lm_nav::generateWorld(p, rng).landmarks().size();
+    lm_nav::core::Rng rng(1000 + i);
+    landmarks += lm_nav::core::generateWorld(p, rng).landmarks().size();
   }
   const double s = secondsSince(t0);
   std::printf("generator (%s): %d worlds in %.3f s = %.1f worlds/s (%.1f landmarks each)\n", spec.c_str(), n, s, n / s,
@@ -79,10 +79,10 @@ void benchPack()
   }
   const auto t0 = Clock::now();
   std::istringstream in(text);
-  lm_nav::RoutePacker packer;
-  lm_nav::readRawTriples(in, [&](const lm_nav::RawTriple& t) { packer.add(t); });
+  lm_nav::core::RoutePacker packer;
+  lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
   std::ostringstream out;
-  lm_nav::writeRecords(out, packer.packed().records());
+  lm_nav::core::writeRecords(out, packer.packed().records());
   const double s = secondsSince(t0);
   std::printf("lm_route pack: %zu triples (%.1f MB) -> %zu records in %.3f s = %.2f M triples/s\n", triples,
               text.size() / 1e6, packer.records().size(), s, triples / s / 1e6);
@@ -90,19 +90,19 @@ void benchPack()
 
 void benchTrials(int n)
 {
-  lm_nav::GeneratorParams gp;
+  lm_nav::core::GeneratorParams gp;
   gp.obstacles = true;
-  std::vector<lm_nav::World> worlds;
+  std::vector<lm_nav::core::World> worlds;
   for (int i = 0; i < n; ++i)
   {
-    lm_nav::Rng rng(500 + i);
-    worlds.push_back(lm_nav::generateWorld(gp, rng));
+    lm_nav::core::Rng rng(500 + i);
+    worlds.push_back(lm_nav::core::generateWorld(gp, rng));
   }
   const auto t0 = Clock::now();
   long ticks = 0;
   for (int i = 0; i < n; ++i)
   {
-    const lm_nav::TrialResult r = lm_nav::runTrial(worlds[i], lm_nav::TrialParams(), 500 + i);
+    const lm_nav::core::TrialResult r = lm_nav::core::runTrial(worlds[i], lm_nav::core::TrialParams(), 500 + i);
     ticks += r.scout_steps + r.follower_steps + r.scout_home_steps + r.follower_home_steps;
   }
   const double s = secondsSince(t0);
@@ -127,7 +127,7 @@ int main(int argc, char** argv)
   }
   try
   {
-    benchLocator(lm_nav::loadWorld(world_file), world_file);
+    benchLocator(lm_nav::core::loadWorld(world_file), world_file);
     for (const char* spec : {"obstacles=no,landmarks=regular", "obstacles=no,landmarks=irregular",
                              "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
       benchGenerator(spec, 40);

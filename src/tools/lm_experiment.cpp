@@ -38,11 +38,11 @@ landmarks regular/irregular) and prints Table 3 beside the paper's figures.
 Exit status: 0 done, 2 bad arguments.
 )";
 
-lm_nav::WorldKind parseKind(const std::string& text)
+lm_nav::core::WorldKind parseKind(const std::string& text)
 {
-  lm_nav::GeneratorParams gp;
-  lm_nav::applyGeneratorSpec(gp, text);
-  return lm_nav::WorldKind{gp.obstacles, gp.layout, {}};
+  lm_nav::core::GeneratorParams gp;
+  lm_nav::core::applyGeneratorSpec(gp, text);
+  return lm_nav::core::WorldKind{gp.obstacles, gp.layout, {}};
 }
 }  // namespace
 
@@ -62,7 +62,7 @@ int main(int argc, char** argv)
     }
     if (!args.positional().empty())
       throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-    lm_nav::ExperimentParams p;
+    lm_nav::core::ExperimentParams p;
     p.trials_per_kind = static_cast<int>(args.getInt("trials", 50));
     if (p.trials_per_kind < 1)
       throw UsageError("--trials " + std::to_string(p.trials_per_kind) + ": must be >= 1");
@@ -72,16 +72,16 @@ int main(int argc, char** argv)
       throw UsageError("--jobs " + std::to_string(p.jobs) + ": must be >= 1");
     const std::string topo = args.get("topology", "mixed");
     if (topo == "mixed")
-      p.topology = lm_nav::TopologyMix::Mixed;
+      p.topology = lm_nav::core::TopologyMix::Mixed;
     else if (topo == "bounded")
-      p.topology = lm_nav::TopologyMix::Bounded;
+      p.topology = lm_nav::core::TopologyMix::Bounded;
     else if (topo == "torus")
-      p.topology = lm_nav::TopologyMix::Torus;
+      p.topology = lm_nav::core::TopologyMix::Torus;
     else
       throw UsageError("--topology '" + topo + "': expected mixed, bounded or torus");
     try
     {
-      lm_nav::applyTrialSpec(p.trial, args.get("params", ""));
+      lm_nav::core::applyTrialSpec(p.trial, args.get("params", ""));
     }
     catch (const std::invalid_argument& e)
     {
@@ -89,7 +89,7 @@ int main(int argc, char** argv)
     }
     try
     {
-      lm_nav::applyGeneratorSpec(p.world, args.get("world-params", ""));
+      lm_nav::core::applyGeneratorSpec(p.world, args.get("world-params", ""));
       const std::string kinds = args.get("kinds", "all");
       if (kinds != "all")
       {
@@ -112,8 +112,8 @@ int main(int argc, char** argv)
     }
     if (auto file = args.get("world"))
     {
-      auto world = std::make_shared<lm_nav::World>(lm_nav::loadWorld(*file));
-      lm_nav::WorldKind kind = p.kinds.size() == 1 ? p.kinds[0] : lm_nav::WorldKind();
+      auto world = std::make_shared<lm_nav::core::World>(lm_nav::core::loadWorld(*file));
+      lm_nav::core::WorldKind kind = p.kinds.size() == 1 ? p.kinds[0] : lm_nav::core::WorldKind();
       kind.obstacles = world->obstacleCellCount() > 0;
       const size_t slash = file->find_last_of('/');
       kind.label = "world " + (slash == std::string::npos ? *file : file->substr(slash + 1));
@@ -121,20 +121,20 @@ int main(int argc, char** argv)
       p.fixed_world = world;
     }
     const std::string paper_file = args.get("paper", std::string(LM_NAV_CONFIG_DIR) + "/reference/paper_table3.csv");
-    const std::vector<lm_nav::PaperRow> paper = lm_nav::loadPaperTable(paper_file);
+    const std::vector<lm_nav::core::PaperRow> paper = lm_nav::core::loadPaperTable(paper_file);
     // Progress only on a terminal: a log file would fill with carriage returns.
     const bool quiet = args.flag("quiet") || !isatty(fileno(stderr));
 
-    const std::vector<lm_nav::TrialRow> rows =
-        lm_nav::runExperiment(p,
-                              [quiet](size_t done, size_t total)
-                              {
-                                if (!quiet && (done % 20 == 0 || done == total))
-                                  std::fprintf(stderr, "\rtrials: %zu / %zu", done, total), std::fflush(stderr);
-                              });
+    const std::vector<lm_nav::core::TrialRow> rows =
+        lm_nav::core::runExperiment(p,
+                                    [quiet](size_t done, size_t total)
+                                    {
+                                      if (!quiet && (done % 20 == 0 || done == total))
+                                        std::fprintf(stderr, "\rtrials: %zu / %zu", done, total), std::fflush(stderr);
+                                    });
     if (!quiet)
       std::fprintf(stderr, "\n");
-    const std::string report = lm_nav::experimentReport(rows, paper, p);
+    const std::string report = lm_nav::core::experimentReport(rows, paper, p);
     std::cout << report;
 
     if (auto out = args.get("out"))
@@ -148,28 +148,30 @@ int main(int argc, char** argv)
         if (!f)
           throw std::runtime_error(path + ": cannot write the file");
       };
-      std::string csv = lm_nav::trialCsvHeader() + ",topology\n";
+      std::string csv = lm_nav::core::trialCsvHeader() + ",topology\n";
       for (const auto& r : rows)
-        csv += lm_nav::trialCsvRow(r.result, "\"" + r.kind.name() + "\"") + "," + lm_nav::toString(r.topology) + "\n";
+        csv += lm_nav::core::trialCsvRow(r.result, "\"" + r.kind.name() + "\"") + "," +
+               lm_nav::core::toString(r.topology) + "\n";
       write("trials.csv", csv);
-      write("table3.csv", lm_nav::table3Csv(rows, paper));
+      write("table3.csv", lm_nav::core::table3Csv(rows, paper));
       write("report.txt", report);
       // The picture: the first trial of the last kind whose follower succeeded, rerun in full.
       for (const auto& r : rows)
       {
         if (!r.result.success || r.kind.name() != p.kinds.back().name())
           continue;
-        lm_nav::GeneratorParams gp = p.world;
+        lm_nav::core::GeneratorParams gp = p.world;
         gp.obstacles = r.kind.obstacles;
         gp.layout = r.kind.layout;
         gp.topology = r.topology;
         gp.view_range = p.trial.sim.sensors.view_range;
-        lm_nav::Rng rng(r.result.seed);
-        const lm_nav::World world = p.fixed_world ? *p.fixed_world : lm_nav::generateWorld(gp, rng);
-        const lm_nav::TrialResult full = lm_nav::runTrial(world, p.trial, r.result.seed);
-        lm_nav::writePng(*out + "/trial.png", lm_nav::renderTrial(world, full,
-                                                                  r.kind.name() + ", " + lm_nav::toString(r.topology) +
-                                                                      ", seed " + std::to_string(r.result.seed)));
+        lm_nav::core::Rng rng(r.result.seed);
+        const lm_nav::core::World world = p.fixed_world ? *p.fixed_world : lm_nav::core::generateWorld(gp, rng);
+        const lm_nav::core::TrialResult full = lm_nav::core::runTrial(world, p.trial, r.result.seed);
+        lm_nav::core::writePng(*out + "/trial.png",
+                               lm_nav::core::renderTrial(world, full,
+                                                         r.kind.name() + ", " + lm_nav::core::toString(r.topology) +
+                                                             ", seed " + std::to_string(r.result.seed)));
         break;
       }
       std::printf("\nwritten: %s/{report.txt,table3.csv,trials.csv,trial.png}\n", out->c_str());

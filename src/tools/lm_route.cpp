@@ -99,11 +99,11 @@ int main(int argc, char** argv)
   {
     if (cmd == "pack" || cmd == "stats")
     {
-      lm_nav::RoutePacker packer;
-      lm_nav::readRawTriples(in, [&](const lm_nav::RawTriple& t) { packer.add(t); });
+      lm_nav::core::RoutePacker packer;
+      lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
       if (cmd == "pack")
       {
-        lm_nav::writeRecords(out, packer.packed().records());
+        lm_nav::core::writeRecords(out, packer.packed().records());
       }
       else
       {
@@ -116,11 +116,11 @@ int main(int argc, char** argv)
     }
     else
     {
-      const lm_nav::PackedRoute route(lm_nav::readRecords(in));
-      lm_nav::writePlan(out, reverse ? route.reversedPlan() : route.plan());
+      const lm_nav::core::PackedRoute route(lm_nav::core::readRecords(in));
+      lm_nav::core::writePlan(out, reverse ? route.reversedPlan() : route.plan());
     }
   }
-  catch (const lm_nav::RouteFormatError& e)
+  catch (const lm_nav::core::RouteFormatError& e)
   {
     std::cerr << e.what() << "\n";
     return 2;

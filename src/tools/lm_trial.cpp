@@ -32,17 +32,17 @@ home by the reversed route afterwards.
 Exit status: 0 the follower reached the target, 1 it did not, 2 bad arguments or input.
 )";
 
-void writeTrace(const std::string& path, const lm_nav::TrialResult& r)
+void writeTrace(const std::string& path, const lm_nav::core::TrialResult& r)
 {
   std::ofstream out(path);
   if (!out)
     throw std::runtime_error(path + ": cannot write the file");
   out << "robot,tick,automaton,state,action,current_point\n";
-  auto dump = [&out](const char* robot, const std::vector<lm_nav::TraceEntry>& trace)
+  auto dump = [&out](const char* robot, const std::vector<lm_nav::core::TraceEntry>& trace)
   {
     for (const auto& e : trace)
-      out << robot << ',' << e.tick << ',' << e.automaton << ',' << e.state << ',' << lm_nav::toString(e.action) << ','
-          << e.current_point << '\n';
+      out << robot << ',' << e.tick << ',' << e.automaton << ',' << e.state << ',' << lm_nav::core::toString(e.action)
+          << ',' << e.current_point << '\n';
   };
   dump("scout", r.scout.trace);
   dump("follower", r.follower.trace);
@@ -68,51 +68,51 @@ int main(int argc, char** argv)
     if (args.get("world").has_value() == args.get("generate").has_value())
       throw UsageError("give exactly one of --world FILE and --generate SPEC");
     const uint64_t seed = args.getSeed("seed", 1);
-    lm_nav::TrialParams params;
+    lm_nav::core::TrialParams params;
     try
     {
-      lm_nav::applyTrialSpec(params, args.get("params", ""));
+      lm_nav::core::applyTrialSpec(params, args.get("params", ""));
     }
     catch (const std::invalid_argument& e)
     {
       throw UsageError(std::string("--params: ") + e.what());
     }
-    lm_nav::World world(1, 1, lm_nav::Topology::Bounded);
+    lm_nav::core::World world(1, 1, lm_nav::core::Topology::Bounded);
     std::string world_name;
     if (auto file = args.get("world"))
     {
-      world = lm_nav::loadWorld(*file);
+      world = lm_nav::core::loadWorld(*file);
       world_name = *file;
     }
     else
     {
-      lm_nav::GeneratorParams gp;
+      lm_nav::core::GeneratorParams gp;
       try
       {
-        lm_nav::applyGeneratorSpec(gp, *args.get("generate"));
+        lm_nav::core::applyGeneratorSpec(gp, *args.get("generate"));
       }
       catch (const std::invalid_argument& e)
       {
         throw UsageError(std::string("--generate: ") + e.what());
       }
       gp.view_range = params.sim.sensors.view_range;
-      lm_nav::Rng rng(seed);
-      world = lm_nav::generateWorld(gp, rng);
+      lm_nav::core::Rng rng(seed);
+      world = lm_nav::core::generateWorld(gp, rng);
       world_name = "generated (" + *args.get("generate") + ")";
     }
 
-    const lm_nav::TrialResult r = lm_nav::runTrial(world, params, seed);
+    const lm_nav::core::TrialResult r = lm_nav::core::runTrial(world, params, seed);
     std::printf("world: %s, %d x %d %s, %zu landmarks\n", world_name.c_str(), world.width(), world.height(),
-                lm_nav::toString(world.topology()), world.landmarks().size());
+                lm_nav::core::toString(world.topology()), world.landmarks().size());
     std::printf("scout: %s after %d steps; raw route %zu triples, packed %zu records (%.1f %%); %s route\n",
                 r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.raw_points,
                 r.packed_points, r.raw_points ? 100.0 * r.packed_points / r.raw_points : 0.0,
-                lm_nav::toString(r.route_class));
+                lm_nav::core::toString(r.route_class));
     if (r.scout_found)
     {
       std::printf("follower: %s after %d steps (%.0f %% of the scout's), cut=%s, budget %s\n",
                   r.success ? "reached the target" : "did not reach the target", r.follower_steps,
-                  100.0 * r.follower_steps / std::max(1, r.scout_steps), lm_nav::toString(params.follower.cut),
+                  100.0 * r.follower_steps / std::max(1, r.scout_steps), lm_nav::core::toString(params.follower.cut),
                   params.full_budget ? "full" : "remainder");
       if (params.homing)
       {
@@ -127,7 +127,7 @@ int main(int argc, char** argv)
       std::ofstream out(*csv);
       if (!out)
         throw std::runtime_error(*csv + ": cannot write the file");
-      out << lm_nav::trialCsvHeader() << '\n' << lm_nav::trialCsvRow(r, "trial") << '\n';
+      out << lm_nav::core::trialCsvHeader() << '\n' << lm_nav::core::trialCsvRow(r, "trial") << '\n';
     }
     if (auto trace = args.get("trace"))
       writeTrace(*trace, r);
@@ -136,7 +136,7 @@ int main(int argc, char** argv)
       {
         const size_t slash = world_name.find_last_of('/');
         const std::string name = slash == std::string::npos ? world_name : world_name.substr(slash + 1);
-        lm_nav::writePng(*png, lm_nav::renderTrial(world, r, name + ", seed " + std::to_string(seed)));
+        lm_nav::core::writePng(*png, lm_nav::core::renderTrial(world, r, name + ", seed " + std::to_string(seed)));
       }
     }
     return r.success ? 0 : 1;

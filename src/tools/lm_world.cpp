@@ -24,10 +24,10 @@ show      loads a world file, checks it (including landmark coverage) and prints
 Exit status: 0 ok, 1 the world fails its checks, 2 bad arguments or file.
 )";
 
-int summarise(const lm_nav::World& w, double view_range)
+int summarise(const lm_nav::core::World& w, double view_range)
 {
   const int cells = w.width() * w.height();
-  std::printf("world: %d x %d, %s\n", w.width(), w.height(), lm_nav::toString(w.topology()));
+  std::printf("world: %d x %d, %s\n", w.width(), w.height(), lm_nav::core::toString(w.topology()));
   std::printf("obstacles: %zu blocks, %d cells (%.1f %%)\n", w.obstacleBlocks().size(), w.obstacleCellCount(),
               100.0 * w.obstacleCellCount() / cells);
   std::printf("landmarks: %zu\n", w.landmarks().size());
@@ -40,7 +40,7 @@ int summarise(const lm_nav::World& w, double view_range)
     std::printf("target: '%s' at (%d, %d), %.1f cells from home\n", w.target()->colour.c_str(), w.target()->cell.x,
                 w.target()->cell.y, std::hypot(dx, dy));
   }
-  const auto uncovered = lm_nav::uncoveredCells(w, view_range, true);
+  const auto uncovered = lm_nav::core::uncoveredCells(w, view_range, true);
   std::printf("coverage: %zu free cells see no landmark within %.0f cells\n", uncovered.size(), view_range);
   return uncovered.empty() ? 0 : 1;
 }
@@ -64,23 +64,23 @@ int main(int argc, char** argv)
       return 0;
     }
     const double view_range = args.getDouble("view-range", 20.0);
-    lm_nav::World world(1, 1, lm_nav::Topology::Bounded);
+    lm_nav::core::World world(1, 1, lm_nav::core::Topology::Bounded);
     if (cmd == "generate")
     {
-      lm_nav::GeneratorParams params;
+      lm_nav::core::GeneratorParams params;
       params.view_range = view_range;
       if (auto spec = args.get("spec"))
-        lm_nav::applyGeneratorSpec(params, *spec);
-      lm_nav::Rng rng(args.getSeed("seed", 1));
-      world = lm_nav::generateWorld(params, rng);
+        lm_nav::core::applyGeneratorSpec(params, *spec);
+      lm_nav::core::Rng rng(args.getSeed("seed", 1));
+      world = lm_nav::core::generateWorld(params, rng);
       if (auto out = args.get("out"))
-        lm_nav::saveWorld(world, *out);
+        lm_nav::core::saveWorld(world, *out);
     }
     else if (cmd == "show")
     {
       if (args.positional().size() != 1)
         throw UsageError("show needs exactly one world file");
-      world = lm_nav::loadWorld(args.positional()[0]);
+      world = lm_nav::core::loadWorld(args.positional()[0]);
     }
     else
     {
@@ -89,7 +89,7 @@ int main(int argc, char** argv)
     const int status = summarise(world, view_range);
     if (auto png = args.get("png"))
     {
-      lm_nav::writePng(*png, lm_nav::renderWorld(world));
+      lm_nav::core::writePng(*png, lm_nav::core::renderWorld(world));
       std::printf("picture: %s\n", png->c_str());
     }
     return status;

@@ -4,9 +4,9 @@
 
 #include "lm_nav/core/automaton.h"
 
-using lm_nav::Action;
-using lm_nav::Automaton;
-using lm_nav::Observation;
+using lm_nav::core::Action;
+using lm_nav::core::Automaton;
+using lm_nav::core::Observation;
 
 TEST(Automaton, FirstMatchingArcFiresAndEmitsItsAction)
 {

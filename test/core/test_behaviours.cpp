@@ -5,9 +5,9 @@
 
 #include "lm_nav/core/behaviours.h"
 
-using lm_nav::Action;
-using lm_nav::Direction;
-using lm_nav::Observation;
+using lm_nav::core::Action;
+using lm_nav::core::Direction;
+using lm_nav::core::Observation;
 
 namespace
 {
@@ -27,7 +27,7 @@ Observation blocked(bool left, bool right)
 Observation seeing(const std::string& colour, Direction d, double distance, bool object = false)
 {
   Observation o;
-  lm_nav::SeenObject s;
+  lm_nav::core::SeenObject s;
   s.colour = colour;
   s.direction = d;
   s.distance = distance;
@@ -35,12 +35,12 @@ Observation seeing(const std::string& colour, Direction d, double distance, bool
   return o;
 }
 
-std::string actions(lm_nav::Behaviour& b, const std::vector<Observation>& inputs, std::string* states = nullptr)
+std::string actions(lm_nav::core::Behaviour& b, const std::vector<Observation>& inputs, std::string* states = nullptr)
 {
   std::string out;
   for (const Observation& o : inputs)
   {
-    out += std::string(lm_nav::toString(b.step(o))) + " ";
+    out += std::string(lm_nav::core::toString(b.step(o))) + " ";
     if (states)
       *states += b.stateName() + " ";
   }
@@ -49,11 +49,11 @@ std::string actions(lm_nav::Behaviour& b, const std::vector<Observation>& inputs
 
 TEST(Walk, RunsAndTurnsForTheDrawnCounts)
 {
-  lm_nav::WalkParams p;
+  lm_nav::core::WalkParams p;
   p.run_min = p.run_max = 3;
   p.turn_min = p.turn_max = 2;
-  lm_nav::Rng rng(1);
-  lm_nav::Walk walk(p, rng);
+  lm_nav::core::Rng rng(1);
+  lm_nav::core::Walk walk(p, rng);
   std::string states;
   std::vector<Action> seq;
   for (int i = 0; i < 15; ++i)
@@ -73,14 +73,14 @@ TEST(Walk, RunsAndTurnsForTheDrawnCounts)
 
 TEST(Walk, TurnDirectionsAreRandomButSeeded)
 {
-  lm_nav::WalkParams p;
+  lm_nav::core::WalkParams p;
   auto run = [&](uint64_t seed)
   {
-    lm_nav::Rng rng(seed);
-    lm_nav::Walk walk(p, rng);
+    lm_nav::core::Rng rng(seed);
+    lm_nav::core::Walk walk(p, rng);
     std::string s;
     for (int i = 0; i < 400; ++i)
-      s += lm_nav::toString(walk.step(clear()));
+      s += lm_nav::core::toString(walk.step(clear()));
     return s;
   };
   EXPECT_EQ(run(3), run(3));
@@ -92,12 +92,12 @@ TEST(Walk, TurnDirectionsAreRandomButSeeded)
 
 TEST(Reflex, BacksTurnsAwayGoesOnThenEnds)
 {
-  lm_nav::ReflexParams p;
+  lm_nav::core::ReflexParams p;
   p.back_min = p.back_max = 1;
   p.turn_min = p.turn_max = 2;
   p.fwd_min = p.fwd_max = 2;
-  lm_nav::Rng rng(1);
-  lm_nav::Reflex reflex(p, rng);
+  lm_nav::core::Rng rng(1);
+  lm_nav::core::Reflex reflex(p, rng);
   std::string states;
   EXPECT_EQ(actions(reflex, {blocked(true, false), clear(), clear(), clear(), clear()}, &states),
             "goback goright goright gofwd gofwd ");
@@ -112,12 +112,12 @@ TEST(Reflex, BacksTurnsAwayGoesOnThenEnds)
 
 TEST(Reflex, BlockedAgainStartsOver)
 {
-  lm_nav::ReflexParams p;
+  lm_nav::core::ReflexParams p;
   p.back_min = p.back_max = 2;
   p.turn_min = p.turn_max = 1;
   p.fwd_min = p.fwd_max = 3;
-  lm_nav::Rng rng(1);
-  lm_nav::Reflex reflex(p, rng);
+  lm_nav::core::Rng rng(1);
+  lm_nav::core::Reflex reflex(p, rng);
   std::string states;
   EXPECT_EQ(actions(reflex, {blocked(true, false), clear(), clear(), clear(), blocked(false, true), clear()}, &states),
             "goback goback goright gofwd goback goback ");
@@ -126,26 +126,26 @@ TEST(Reflex, BlockedAgainStartsOver)
 
 TEST(Reflex, BothSidesBlockedTurnsEitherWay)
 {
-  lm_nav::ReflexParams p;
+  lm_nav::core::ReflexParams p;
   p.back_min = p.back_max = 1;
   bool left = false, right = false;
   for (uint64_t seed = 1; seed < 40; ++seed)
   {
-    lm_nav::Rng rng(seed);
-    lm_nav::Reflex reflex(p, rng);
+    lm_nav::core::Rng rng(seed);
+    lm_nav::core::Reflex reflex(p, rng);
     reflex.step(blocked(true, true));
     const Action a = reflex.step(clear());
     left = left || a == Action::GoLeft;
     right = right || a == Action::GoRight;
   }
   EXPECT_TRUE(left && right);
-  EXPECT_TRUE(lm_nav::Reflex::triggered(blocked(true, false)));
-  EXPECT_FALSE(lm_nav::Reflex::triggered(clear()));
+  EXPECT_TRUE(lm_nav::core::Reflex::triggered(blocked(true, false)));
+  EXPECT_FALSE(lm_nav::core::Reflex::triggered(clear()));
 }
 
 TEST(SteerTo, TurnsTowardsThenGoesThenStops)
 {
-  lm_nav::SteerTo move("MoveTo", lm_nav::SteerTo::Kind::Landmark, "red", 2.0);
+  lm_nav::core::SteerTo move("MoveTo", lm_nav::core::SteerTo::Kind::Landmark, "red", 2.0);
   std::string states;
   EXPECT_EQ(actions(move,
                     {seeing("red", Direction::L, 10), seeing("red", Direction::FL, 10), seeing("red", Direction::FR, 9),
@@ -154,7 +154,7 @@ TEST(SteerTo, TurnsTowardsThenGoesThenStops)
             "goleft goleft goright goright gofwd stop ");
   EXPECT_EQ(states, "Steer Steer Steer Steer Steer T ");
   // An object, not a landmark, for EndOfPath: a landmark of that colour does not count.
-  lm_nav::SteerTo end("EndOfPath", lm_nav::SteerTo::Kind::Object, "food", 2.0);
+  lm_nav::core::SteerTo end("EndOfPath", lm_nav::core::SteerTo::Kind::Object, "food", 2.0);
   EXPECT_EQ(end.step(seeing("food", Direction::F, 5, true)), Action::GoFwd);
   EXPECT_EQ(end.step(seeing("food", Direction::F, 5, false)), Action::Stop);
   EXPECT_TRUE(end.finished());
@@ -162,8 +162,8 @@ TEST(SteerTo, TurnsTowardsThenGoesThenStops)
 
 TEST(Bypass, LeftKeepsTheLandmarkOnTheRight)
 {
-  lm_nav::FollowParams p;
-  lm_nav::Bypass b(true, "x", p);
+  lm_nav::core::FollowParams p;
+  lm_nav::core::Bypass b(true, "x", p);
   EXPECT_EQ(b.name(), "BypassLeft");
   std::string states;
   EXPECT_EQ(
@@ -177,8 +177,8 @@ TEST(Bypass, LeftKeepsTheLandmarkOnTheRight)
 
 TEST(Bypass, RightMirrors)
 {
-  lm_nav::FollowParams p;
-  lm_nav::Bypass b(false, "x", p);
+  lm_nav::core::FollowParams p;
+  lm_nav::core::Bypass b(false, "x", p);
   EXPECT_EQ(b.name(), "BypassRight");
   EXPECT_EQ(
       actions(b, {seeing("x", Direction::F, 12), seeing("x", Direction::F, 8), seeing("x", Direction::FL, 6),
@@ -189,21 +189,21 @@ TEST(Bypass, RightMirrors)
 
 TEST(Around, CirclesAndOptionallySpirals)
 {
-  lm_nav::FollowParams p;
-  lm_nav::Around left(true, p);
+  lm_nav::core::FollowParams p;
+  lm_nav::core::Around left(true, p);
   EXPECT_EQ(actions(left, std::vector<Observation>(6, clear())), "gofwd gofwd goleft gofwd gofwd goleft ");
-  lm_nav::Around right(false, p);
+  lm_nav::core::Around right(false, p);
   EXPECT_EQ(actions(right, std::vector<Observation>(3, clear())), "gofwd gofwd goright ");
   p.around_growth = 1;
   p.around_lap_segments = 2;
-  lm_nav::Around spiral(true, p);
+  lm_nav::core::Around spiral(true, p);
   EXPECT_EQ(actions(spiral, std::vector<Observation>(10, clear())),
             "gofwd gofwd goleft gofwd gofwd goleft gofwd gofwd gofwd goleft ");
 }
 
 TEST(BehaviourParams, BadValuesNameTheParameter)
 {
-  lm_nav::WalkParams w;
+  lm_nav::core::WalkParams w;
   w.run_min = 0;
   try
   {
@@ -214,7 +214,7 @@ TEST(BehaviourParams, BadValuesNameTheParameter)
   {
     EXPECT_STREQ(e.what(), "parameter 'walk_run_min' = 0: must be >= 1");
   }
-  lm_nav::ReflexParams r;
+  lm_nav::core::ReflexParams r;
   r.fwd_max = 1;
   try
   {
@@ -225,7 +225,7 @@ TEST(BehaviourParams, BadValuesNameTheParameter)
   {
     EXPECT_STREQ(e.what(), "parameter 'reflex_fwd_max' = 1: must be >= reflex_fwd_min (2)");
   }
-  lm_nav::FollowParams f;
+  lm_nav::core::FollowParams f;
   f.bypass_far = -1;
   EXPECT_THROW(f.validate(), std::invalid_argument);
 }

@@ -4,8 +4,8 @@
 
 #include "lm_nav/core/direction.h"
 
-using lm_nav::Direction;
-using lm_nav::directionFromBearing;
+using lm_nav::core::Direction;
+using lm_nav::core::directionFromBearing;
 
 namespace
 {
@@ -39,10 +39,10 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Direction, OutsideFieldOfViewIsRefused)
 {
-  EXPECT_FALSE(lm_nav::inFieldOfView(-0.001));
-  EXPECT_FALSE(lm_nav::inFieldOfView(180.001));
-  EXPECT_TRUE(lm_nav::inFieldOfView(0.0));
-  EXPECT_TRUE(lm_nav::inFieldOfView(180.0));
+  EXPECT_FALSE(lm_nav::core::inFieldOfView(-0.001));
+  EXPECT_FALSE(lm_nav::core::inFieldOfView(180.001));
+  EXPECT_TRUE(lm_nav::core::inFieldOfView(0.0));
+  EXPECT_TRUE(lm_nav::core::inFieldOfView(180.0));
   EXPECT_THROW(directionFromBearing(-0.001), std::out_of_range);
   EXPECT_THROW(directionFromBearing(180.001), std::out_of_range);
   EXPECT_THROW(directionFromBearing(-90.0), std::out_of_range);
@@ -51,31 +51,31 @@ TEST(Direction, OutsideFieldOfViewIsRefused)
 TEST(Direction, NamesRoundTrip)
 {
   for (Direction d : {Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L})
-    EXPECT_EQ(lm_nav::parseDirection(lm_nav::toString(d)), d);
-  EXPECT_FALSE(lm_nav::parseDirection("f").has_value());
-  EXPECT_FALSE(lm_nav::parseDirection("").has_value());
-  EXPECT_FALSE(lm_nav::parseDirection("B").has_value());
+    EXPECT_EQ(lm_nav::core::parseDirection(lm_nav::core::toString(d)), d);
+  EXPECT_FALSE(lm_nav::core::parseDirection("f").has_value());
+  EXPECT_FALSE(lm_nav::core::parseDirection("").has_value());
+  EXPECT_FALSE(lm_nav::core::parseDirection("B").has_value());
 }
 
 TEST(Direction, BearingIsInTheRobotFrame)
 {
   // Heading north (90): east is right (0), north ahead (90), west left (180), south behind.
-  EXPECT_NEAR(lm_nav::bearingTo(1, 0, 90), 0.0, 1e-9);
-  EXPECT_NEAR(lm_nav::bearingTo(0, 1, 90), 90.0, 1e-9);
-  EXPECT_NEAR(lm_nav::bearingTo(-1, 0, 90), 180.0, 1e-9);
-  EXPECT_NEAR(lm_nav::bearingTo(0, -1, 90), -90.0, 1e-9);
+  EXPECT_NEAR(lm_nav::core::bearingTo(1, 0, 90), 0.0, 1e-9);
+  EXPECT_NEAR(lm_nav::core::bearingTo(0, 1, 90), 90.0, 1e-9);
+  EXPECT_NEAR(lm_nav::core::bearingTo(-1, 0, 90), 180.0, 1e-9);
+  EXPECT_NEAR(lm_nav::core::bearingTo(0, -1, 90), -90.0, 1e-9);
   // Heading east (0): north is on the left.
-  EXPECT_NEAR(lm_nav::bearingTo(0, 1, 0), 180.0, 1e-9);
-  EXPECT_NEAR(lm_nav::bearingTo(1, 1, 0), 135.0, 1e-9);
+  EXPECT_NEAR(lm_nav::core::bearingTo(0, 1, 0), 180.0, 1e-9);
+  EXPECT_NEAR(lm_nav::core::bearingTo(1, 1, 0), 135.0, 1e-9);
   // Just past straight left is behind.
-  EXPECT_FALSE(lm_nav::inFieldOfView(lm_nav::bearingTo(-1, -0.001, 90)));
+  EXPECT_FALSE(lm_nav::core::inFieldOfView(lm_nav::core::bearingTo(-1, -0.001, 90)));
 }
 
 TEST(Direction, NormalizeDeg)
 {
-  EXPECT_DOUBLE_EQ(lm_nav::normalizeDeg(180.0), 180.0);
-  EXPECT_DOUBLE_EQ(lm_nav::normalizeDeg(-180.0), 180.0);
-  EXPECT_DOUBLE_EQ(lm_nav::normalizeDeg(270.0), -90.0);
-  EXPECT_DOUBLE_EQ(lm_nav::normalizeDeg(720.0 + 45.0), 45.0);
+  EXPECT_DOUBLE_EQ(lm_nav::core::normalizeDeg(180.0), 180.0);
+  EXPECT_DOUBLE_EQ(lm_nav::core::normalizeDeg(-180.0), 180.0);
+  EXPECT_DOUBLE_EQ(lm_nav::core::normalizeDeg(270.0), -90.0);
+  EXPECT_DOUBLE_EQ(lm_nav::core::normalizeDeg(720.0 + 45.0), 45.0);
 }
 }  // namespace

@@ -6,18 +6,18 @@
 #include "lm_nav/core/generator.h"
 #include "lm_nav/core/trial.h"
 
-using lm_nav::Action;
-using lm_nav::Cell;
-using lm_nav::Direction;
-using lm_nav::Pose;
-using lm_nav::RouteBehaviour;
+using lm_nav::core::Action;
+using lm_nav::core::Cell;
+using lm_nav::core::Direction;
+using lm_nav::core::Pose;
+using lm_nav::core::RouteBehaviour;
 
 namespace
 {
-lm_nav::World corridorWorld()
+lm_nav::core::World corridorWorld()
 {
-  lm_nav::World w(40, 60, lm_nav::Topology::Bounded);
-  w.setHome(lm_nav::Home{{20, 5}, 90.0, "nest"});
+  lm_nav::core::World w(40, 60, lm_nav::core::Topology::Bounded);
+  w.setHome(lm_nav::core::Home{{20, 5}, 90.0, "nest"});
   return w;
 }
 
@@ -48,11 +48,11 @@ int sideAtClosestApproach(const std::vector<Pose>& traj, Cell lm, size_t* at = n
 }
 
 /// A scripted scout: goes straight north from home and records what it sees.
-lm_nav::PackedRoute scriptedRoute(const lm_nav::World& w, int steps)
+lm_nav::core::PackedRoute scriptedRoute(const lm_nav::core::World& w, int steps)
 {
-  lm_nav::Simulator sim(w, lm_nav::SimParams(), lm_nav::Rng(1));
-  const int id = sim.addRobot(lm_nav::poseAt(w.home().cell, 90.0));
-  lm_nav::RoutePacker packer;
+  lm_nav::core::Simulator sim(w, lm_nav::core::SimParams(), lm_nav::core::Rng(1));
+  const int id = sim.addRobot(lm_nav::core::poseAt(w.home().cell, 90.0));
+  lm_nav::core::RoutePacker packer;
   for (int t = 0; t < steps; ++t)
   {
     const auto obs = sim.observe(id);
@@ -66,11 +66,11 @@ lm_nav::PackedRoute scriptedRoute(const lm_nav::World& w, int steps)
 
 TEST(Follower, PassesLandmarksOnTheSameSideAsTheScout)
 {
-  lm_nav::World w = corridorWorld();
+  lm_nav::core::World w = corridorWorld();
   w.addLandmark({{24, 20}, "A", {}});  // on the scout's right
   w.addLandmark({{15, 32}, "B", {}});  // on the scout's left
   w.setTarget({"food", {20, 52}});
-  const lm_nav::PackedRoute route = scriptedRoute(w, 40);
+  const lm_nav::core::PackedRoute route = scriptedRoute(w, 40);
   ASSERT_EQ(route.size(), 2u);
   EXPECT_EQ(route.records()[0].colour, "A");
   EXPECT_EQ(route.records()[0].last_dir, Direction::R);
@@ -81,8 +81,9 @@ TEST(Follower, PassesLandmarksOnTheSameSideAsTheScout)
 
   for (uint64_t seed = 1; seed <= 5; ++seed)
   {
-    const lm_nav::Episode e = lm_nav::runFollower(w, lm_nav::SimParams(), lm_nav::FollowerParams(), plan, "food",
-                                                  w.target()->cell, lm_nav::poseAt(w.home().cell, 90.0), 1000, seed);
+    const lm_nav::core::Episode e =
+        lm_nav::core::runFollower(w, lm_nav::core::SimParams(), lm_nav::core::FollowerParams(), plan, "food",
+                                  w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 1000, seed);
     EXPECT_TRUE(e.done) << "seed " << seed;
     EXPECT_EQ(sideAtClosestApproach(e.trajectory, {24, 20}), -1) << "A must stay on the right, seed " << seed;
     EXPECT_EQ(sideAtClosestApproach(e.trajectory, {15, 32}), +1) << "B must stay on the left, seed " << seed;
@@ -93,13 +94,14 @@ TEST(Follower, BypassOfALandmarkStraightAheadTakesTheRequiredSide)
 {
   for (const bool keep_right : {true, false})
   {
-    lm_nav::World w = corridorWorld();
+    lm_nav::core::World w = corridorWorld();
     w.addLandmark({{20, 25}, "X", {}});
     w.setTarget({"food", {20, 52}});
-    const lm_nav::PackedRoute route({{1, Direction::F, 20, keep_right ? Direction::R : Direction::L, "X"}}, "food");
-    const lm_nav::Episode e =
-        lm_nav::runFollower(w, lm_nav::SimParams(), lm_nav::FollowerParams(), route.plan(), "food", w.target()->cell,
-                            lm_nav::poseAt(w.home().cell, 90.0), 1000, 3);
+    const lm_nav::core::PackedRoute route({{1, Direction::F, 20, keep_right ? Direction::R : Direction::L, "X"}},
+                                          "food");
+    const lm_nav::core::Episode e =
+        lm_nav::core::runFollower(w, lm_nav::core::SimParams(), lm_nav::core::FollowerParams(), route.plan(), "food",
+                                  w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 1000, 3);
     EXPECT_TRUE(e.done);
     EXPECT_EQ(sideAtClosestApproach(e.trajectory, {20, 25}), keep_right ? -1 : +1);
     // The clearance is kept: never next to X.
@@ -110,13 +112,14 @@ TEST(Follower, BypassOfALandmarkStraightAheadTakesTheRequiredSide)
 
 TEST(Follower, MoveToEndsWithinReachOfItsLandmark)
 {
-  lm_nav::World w = corridorWorld();
+  lm_nav::core::World w = corridorWorld();
   w.addLandmark({{27, 22}, "C", {}});
   w.setTarget({"food", {20, 55}});
-  const lm_nav::PackedRoute route({{1, Direction::FR, 15, Direction::F, "C"}}, "food");
-  lm_nav::FollowerParams fp;
-  const lm_nav::Episode e = lm_nav::runFollower(w, lm_nav::SimParams(), fp, route.plan(), "food", w.target()->cell,
-                                                lm_nav::poseAt(w.home().cell, 90.0), 400, 2);
+  const lm_nav::core::PackedRoute route({{1, Direction::FR, 15, Direction::F, "C"}}, "food");
+  lm_nav::core::FollowerParams fp;
+  const lm_nav::core::Episode e =
+      lm_nav::core::runFollower(w, lm_nav::core::SimParams(), fp, route.plan(), "food", w.target()->cell,
+                                lm_nav::core::poseAt(w.home().cell, 90.0), 400, 2);
   bool ended = false;
   for (size_t i = 0; i < e.trace.size(); ++i)
   {
@@ -133,12 +136,13 @@ TEST(Follower, MoveToEndsWithinReachOfItsLandmark)
 
 TEST(Follower, LostFollowerCirclesThenRecoversWhenARouteLandmarkShowsUp)
 {
-  lm_nav::World w = corridorWorld();
+  lm_nav::core::World w = corridorWorld();
   w.addLandmark({{20, 30}, "D", {}});  // 25 cells from home: out of view at the start
   w.setTarget({"food", {20, 55}});
-  const lm_nav::PackedRoute route({{10, Direction::F, 30, Direction::F, "D"}}, "food");
-  const lm_nav::Episode e = lm_nav::runFollower(w, lm_nav::SimParams(), lm_nav::FollowerParams(), route.plan(), "food",
-                                                w.target()->cell, lm_nav::poseAt(w.home().cell, 90.0), 1000, 4);
+  const lm_nav::core::PackedRoute route({{10, Direction::F, 30, Direction::F, "D"}}, "food");
+  const lm_nav::core::Episode e =
+      lm_nav::core::runFollower(w, lm_nav::core::SimParams(), lm_nav::core::FollowerParams(), route.plan(), "food",
+                                w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 1000, 4);
   ASSERT_FALSE(e.trace.empty());
   EXPECT_TRUE(e.trace[0].automaton == "AroundL" || e.trace[0].automaton == "AroundR") << e.trace[0].automaton;
   size_t first_move = 0;
@@ -150,40 +154,41 @@ TEST(Follower, LostFollowerCirclesThenRecoversWhenARouteLandmarkShowsUp)
 
 TEST(Follower, SeeingALaterRecordCutsThePath)
 {
-  lm_nav::World w = corridorWorld();
+  lm_nav::core::World w = corridorWorld();
   w.addLandmark({{5, 50}, "far0", {}});
   w.addLandmark({{35, 55}, "far1", {}});
   w.addLandmark({{22, 15}, "near2", {}});
   w.addLandmark({{18, 17}, "near3", {}});
   w.setTarget({"food", {20, 40}});
-  const lm_nav::PackedRoute route({{1, Direction::F, 2, Direction::F, "far0"},
-                                   {1, Direction::F, 3, Direction::F, "far1"},
-                                   {1, Direction::F, 4, Direction::F, "near2"},
-                                   {1, Direction::F, 5, Direction::F, "near3"}},
-                                  "food");
-  for (const auto cut : {lm_nav::CutChoice::Furthest, lm_nav::CutChoice::Nearest})
+  const lm_nav::core::PackedRoute route({{1, Direction::F, 2, Direction::F, "far0"},
+                                         {1, Direction::F, 3, Direction::F, "far1"},
+                                         {1, Direction::F, 4, Direction::F, "near2"},
+                                         {1, Direction::F, 5, Direction::F, "near3"}},
+                                        "food");
+  for (const auto cut : {lm_nav::core::CutChoice::Furthest, lm_nav::core::CutChoice::Nearest})
   {
-    lm_nav::FollowerParams fp;
+    lm_nav::core::FollowerParams fp;
     fp.cut = cut;
-    lm_nav::Follower f(route.plan(), "food", fp, lm_nav::Rng(1));
-    lm_nav::Simulator sim(w, lm_nav::SimParams(), lm_nav::Rng(1));
-    const int id = sim.addRobot(lm_nav::poseAt(w.home().cell, 90.0));
+    lm_nav::core::Follower f(route.plan(), "food", fp, lm_nav::core::Rng(1));
+    lm_nav::core::Simulator sim(w, lm_nav::core::SimParams(), lm_nav::core::Rng(1));
+    const int id = sim.addRobot(lm_nav::core::poseAt(w.home().cell, 90.0));
     f.step(sim.observe(id));
-    EXPECT_EQ(f.currentPoint(), cut == lm_nav::CutChoice::Furthest ? 3 : 2);
+    EXPECT_EQ(f.currentPoint(), cut == lm_nav::core::CutChoice::Furthest ? 3 : 2);
     EXPECT_EQ(f.activeAutomaton(), "MoveTo");
   }
 }
 
 TEST(Follower, TheNextRecordComesFirst)
 {
-  lm_nav::PackedRoute route({{1, Direction::F, 2, Direction::R, "a"}, {1, Direction::F, 3, Direction::L, "b"}}, "food");
-  lm_nav::Follower f(route.plan(), "food", lm_nav::FollowerParams(), lm_nav::Rng(1));
-  lm_nav::Observation both;
+  lm_nav::core::PackedRoute route({{1, Direction::F, 2, Direction::R, "a"}, {1, Direction::F, 3, Direction::L, "b"}},
+                                  "food");
+  lm_nav::core::Follower f(route.plan(), "food", lm_nav::core::FollowerParams(), lm_nav::core::Rng(1));
+  lm_nav::core::Observation both;
   both.landmarks = {{"a", 40, Direction::FR, 10}, {"b", 140, Direction::FL, 10}};
   f.step(both);
   EXPECT_EQ(f.currentPoint(), 1);
   EXPECT_EQ(f.activeAutomaton(), "BypassRight");
-  lm_nav::Observation only_a;
+  lm_nav::core::Observation only_a;
   only_a.landmarks = {{"a", 40, Direction::FR, 10}};
   f.step(only_a);
   EXPECT_EQ(f.currentPoint(), 1) << "CurrPoint never goes back";
@@ -192,15 +197,16 @@ TEST(Follower, TheNextRecordComesFirst)
 
 TEST(Follower, ReflexGetsRoundAnObstacleBetweenItAndTheNextLandmark)
 {
-  lm_nav::World w = corridorWorld();
+  lm_nav::core::World w = corridorWorld();
   w.setObstacleBlocks({{18, 12, 5, 2}});
   w.addLandmark({{20, 24}, "E", {}});
   w.setTarget({"food", {20, 55}});
-  lm_nav::SimParams sp;
+  lm_nav::core::SimParams sp;
   sp.sensors.occlusion = false;  // E stays in view behind the wall
-  const lm_nav::PackedRoute route({{1, Direction::F, 20, Direction::F, "E"}}, "food");
-  const lm_nav::Episode e = lm_nav::runFollower(w, sp, lm_nav::FollowerParams(), route.plan(), "food", w.target()->cell,
-                                                lm_nav::poseAt(w.home().cell, 90.0), 400, 5);
+  const lm_nav::core::PackedRoute route({{1, Direction::F, 20, Direction::F, "E"}}, "food");
+  const lm_nav::core::Episode e =
+      lm_nav::core::runFollower(w, sp, lm_nav::core::FollowerParams(), route.plan(), "food", w.target()->cell,
+                                lm_nav::core::poseAt(w.home().cell, 90.0), 400, 5);
   bool reflex = false, reached = false;
   for (const auto& t : e.trace)
   {
@@ -210,15 +216,16 @@ TEST(Follower, ReflexGetsRoundAnObstacleBetweenItAndTheNextLandmark)
   EXPECT_TRUE(reflex);
   EXPECT_TRUE(reached);
   for (const Pose& p : e.trajectory)
-    ASSERT_TRUE(w.isFree(lm_nav::World::cellOf(p.x, p.y)));
+    ASSERT_TRUE(w.isFree(lm_nav::core::World::cellOf(p.x, p.y)));
 }
 
 TEST(Follower, EmptyRouteStillFindsAVisibleGoal)
 {
-  lm_nav::World w = corridorWorld();
+  lm_nav::core::World w = corridorWorld();
   w.setTarget({"food", {20, 15}});
-  const lm_nav::Episode e = lm_nav::runFollower(w, lm_nav::SimParams(), lm_nav::FollowerParams(), {}, "food",
-                                                w.target()->cell, lm_nav::poseAt(w.home().cell, 90.0), 100, 1);
+  const lm_nav::core::Episode e =
+      lm_nav::core::runFollower(w, lm_nav::core::SimParams(), lm_nav::core::FollowerParams(), {}, "food",
+                                w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 100, 1);
   EXPECT_TRUE(e.done);
   EXPECT_EQ(e.trace.back().automaton, "EndOfPath");
 }
@@ -226,21 +233,22 @@ TEST(Follower, EmptyRouteStillFindsAVisibleGoal)
 TEST(Follower, HugeRouteIsFollowedWithoutTrouble)
 {
   // 5000 records of landmarks that are not there: the follower circles, CurrPoint stays 0.
-  std::vector<lm_nav::RouteRecord> recs;
+  std::vector<lm_nav::core::RouteRecord> recs;
   for (int i = 0; i < 5000; ++i)
     recs.push_back({i, Direction::F, i + 1, Direction::R, "ghost" + std::to_string(i)});
-  const lm_nav::PackedRoute route(recs, "food");
-  lm_nav::World w = corridorWorld();
+  const lm_nav::core::PackedRoute route(recs, "food");
+  lm_nav::core::World w = corridorWorld();
   w.setTarget({"food", {20, 55}});
-  const lm_nav::Episode e = lm_nav::runFollower(w, lm_nav::SimParams(), lm_nav::FollowerParams(), route.plan(), "food",
-                                                w.target()->cell, lm_nav::poseAt(w.home().cell, 90.0), 200, 1);
+  const lm_nav::core::Episode e =
+      lm_nav::core::runFollower(w, lm_nav::core::SimParams(), lm_nav::core::FollowerParams(), route.plan(), "food",
+                                w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 200, 1);
   EXPECT_EQ(e.trace.back().current_point, 0);
 }
 
 TEST(Homing, TurnsRoundFirst)
 {
-  lm_nav::Follower f({}, "nest", lm_nav::FollowerParams(), lm_nav::Rng(1), 4);
-  lm_nav::Observation nothing;
+  lm_nav::core::Follower f({}, "nest", lm_nav::core::FollowerParams(), lm_nav::core::Rng(1), 4);
+  lm_nav::core::Observation nothing;
   for (int i = 0; i < 4; ++i)
   {
     EXPECT_EQ(f.step(nothing), Action::GoLeft);
@@ -248,7 +256,7 @@ TEST(Homing, TurnsRoundFirst)
   }
   f.step(nothing);
   EXPECT_NE(f.activeAutomaton(), "TurnRound");
-  EXPECT_EQ(lm_nav::turnRoundTicks(lm_nav::KinematicsParams()), 4);
+  EXPECT_EQ(lm_nav::core::turnRoundTicks(lm_nav::core::KinematicsParams()), 4);
 }
 
 TEST(Homing, ReturnsHomeOnSeededWorlds)
@@ -256,11 +264,11 @@ TEST(Homing, ReturnsHomeOnSeededWorlds)
   int tried = 0, homed = 0, follower_tried = 0, follower_homed = 0;
   for (uint64_t seed = 1; seed <= 12; ++seed)
   {
-    lm_nav::GeneratorParams gp;
+    lm_nav::core::GeneratorParams gp;
     gp.obstacles = seed % 2 == 0;
-    lm_nav::Rng rng(seed);
-    const lm_nav::World world = lm_nav::generateWorld(gp, rng);
-    const lm_nav::TrialResult r = lm_nav::runTrial(world, lm_nav::TrialParams(), seed);
+    lm_nav::core::Rng rng(seed);
+    const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
+    const lm_nav::core::TrialResult r = lm_nav::core::runTrial(world, lm_nav::core::TrialParams(), seed);
     if (!r.scout_found)
       continue;
     ++tried;
@@ -284,37 +292,37 @@ TEST(Homing, ReturnsHomeOnSeededWorlds)
 
 TEST(Trial, SameSeedSameTrialFigureForFigure)
 {
-  lm_nav::GeneratorParams gp;
+  lm_nav::core::GeneratorParams gp;
   gp.obstacles = true;
-  gp.layout = lm_nav::LandmarkLayout::Irregular;
-  lm_nav::Rng r1(8), r2(8);
-  const lm_nav::World w1 = lm_nav::generateWorld(gp, r1), w2 = lm_nav::generateWorld(gp, r2);
-  const auto a = lm_nav::runTrial(w1, lm_nav::TrialParams(), 8);
-  const auto b = lm_nav::runTrial(w2, lm_nav::TrialParams(), 8);
-  EXPECT_EQ(lm_nav::trialCsvRow(a), lm_nav::trialCsvRow(b));
+  gp.layout = lm_nav::core::LandmarkLayout::Irregular;
+  lm_nav::core::Rng r1(8), r2(8);
+  const lm_nav::core::World w1 = lm_nav::core::generateWorld(gp, r1), w2 = lm_nav::core::generateWorld(gp, r2);
+  const auto a = lm_nav::core::runTrial(w1, lm_nav::core::TrialParams(), 8);
+  const auto b = lm_nav::core::runTrial(w2, lm_nav::core::TrialParams(), 8);
+  EXPECT_EQ(lm_nav::core::trialCsvRow(a), lm_nav::core::trialCsvRow(b));
   ASSERT_EQ(a.follower.trajectory.size(), b.follower.trajectory.size());
   for (size_t i = 0; i < a.follower.trajectory.size(); ++i)
   {
     ASSERT_EQ(a.follower.trajectory[i].x, b.follower.trajectory[i].x);
     ASSERT_EQ(a.follower.trajectory[i].heading_deg, b.follower.trajectory[i].heading_deg);
   }
-  const auto c = lm_nav::runTrial(w1, lm_nav::TrialParams(), 9);
-  EXPECT_NE(lm_nav::trialCsvRow(a), lm_nav::trialCsvRow(c));
+  const auto c = lm_nav::core::runTrial(w1, lm_nav::core::TrialParams(), 9);
+  EXPECT_NE(lm_nav::core::trialCsvRow(a), lm_nav::core::trialCsvRow(c));
 }
 
 TEST(Trial, RouteClassesAndBudget)
 {
-  EXPECT_EQ(lm_nav::routeClassOf(150), lm_nav::RouteClass::Short);
-  EXPECT_EQ(lm_nav::routeClassOf(151), lm_nav::RouteClass::Medium);
-  EXPECT_EQ(lm_nav::routeClassOf(250), lm_nav::RouteClass::Medium);
-  EXPECT_EQ(lm_nav::routeClassOf(251), lm_nav::RouteClass::Long);
-  lm_nav::TrialParams p;
+  EXPECT_EQ(lm_nav::core::routeClassOf(150), lm_nav::core::RouteClass::Short);
+  EXPECT_EQ(lm_nav::core::routeClassOf(151), lm_nav::core::RouteClass::Medium);
+  EXPECT_EQ(lm_nav::core::routeClassOf(250), lm_nav::core::RouteClass::Medium);
+  EXPECT_EQ(lm_nav::core::routeClassOf(251), lm_nav::core::RouteClass::Long);
+  lm_nav::core::TrialParams p;
   auto error = [](const std::string& spec)
   {
-    lm_nav::TrialParams fresh;
+    lm_nav::core::TrialParams fresh;
     try
     {
-      lm_nav::applyTrialSpec(fresh, spec);
+      lm_nav::core::applyTrialSpec(fresh, spec);
     }
     catch (const std::invalid_argument& e)
     {
@@ -327,9 +335,9 @@ TEST(Trial, RouteClassesAndBudget)
   EXPECT_EQ(error("speed=3"), "unknown trial parameter 'speed'");
   EXPECT_EQ(error("homing=maybe"), "parameter 'homing' = 'maybe': expected yes or no");
   EXPECT_EQ(error("view_range=0"), "parameter 'view_range' = 0: must be > 0");
-  lm_nav::applyTrialSpec(p, "full_budget=no,cut=nearest,reflex_fwd_max=5");
+  lm_nav::core::applyTrialSpec(p, "full_budget=no,cut=nearest,reflex_fwd_max=5");
   EXPECT_FALSE(p.full_budget);
-  EXPECT_EQ(p.follower.cut, lm_nav::CutChoice::Nearest);
+  EXPECT_EQ(p.follower.cut, lm_nav::core::CutChoice::Nearest);
   EXPECT_EQ(p.scout.reflex.fwd_max, 5);
   EXPECT_EQ(p.follower.reflex.fwd_max, 5);
 }

@@ -7,9 +7,9 @@
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/core/world_io.h"
 
-using lm_nav::Cell;
-using lm_nav::GeneratorParams;
-using lm_nav::World;
+using lm_nav::core::Cell;
+using lm_nav::core::GeneratorParams;
+using lm_nav::core::World;
 
 namespace
 {
@@ -29,7 +29,8 @@ int uncoveredByBruteForce(const World& w, double range)
       {
         double dx, dy;
         w.displacement(x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5, dx, dy);
-        if (std::hypot(dx, dy) <= range && lm_nav::lineOfSight(w, x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5))
+        if (std::hypot(dx, dy) <= range &&
+            lm_nav::core::lineOfSight(w, x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5))
         {
           seen = true;
           break;
@@ -53,11 +54,11 @@ class GeneratedWorlds : public ::testing::TestWithParam<Kind>
 TEST_P(GeneratedWorlds, EveryFreeCellSeesALandmarkAndTheTargetIsReachable)
 {
   GeneratorParams p;
-  lm_nav::applyGeneratorSpec(p, GetParam().spec);
+  lm_nav::core::applyGeneratorSpec(p, GetParam().spec);
   for (uint64_t seed = 1; seed <= 20; ++seed)
   {
-    lm_nav::Rng rng(seed);
-    const World w = lm_nav::generateWorld(p, rng);
+    lm_nav::core::Rng rng(seed);
+    const World w = lm_nav::core::generateWorld(p, rng);
     EXPECT_EQ(uncoveredByBruteForce(w, p.view_range), 0) << GetParam().spec << " seed " << seed;
     ASSERT_TRUE(w.target().has_value());
     // The target blocks movement: some 4-neighbour of it must be reachable from home.
@@ -94,8 +95,8 @@ TEST(Generator, RegularLatticeStaysRegular)
 {
   GeneratorParams p;
   p.obstacles = true;
-  lm_nav::Rng rng(4);
-  const World w = lm_nav::generateWorld(p, rng);
+  lm_nav::core::Rng rng(4);
+  const World w = lm_nav::core::generateWorld(p, rng);
   ASSERT_EQ(w.landmarks().size(), 25u);
   for (const auto& lm : w.landmarks())
   {
@@ -109,12 +110,12 @@ TEST(Generator, RegularLatticeStaysRegular)
 TEST(Generator, IrregularStartsWithTheLatticeCount)
 {
   GeneratorParams p;
-  p.layout = lm_nav::LandmarkLayout::Irregular;
-  lm_nav::Rng rng(4);
-  EXPECT_GE(lm_nav::generateWorld(p, rng).landmarks().size(), 25u);
+  p.layout = lm_nav::core::LandmarkLayout::Irregular;
+  lm_nav::core::Rng rng(4);
+  EXPECT_GE(lm_nav::core::generateWorld(p, rng).landmarks().size(), 25u);
   p.irregular_count = 40;
-  lm_nav::Rng rng2(4);
-  EXPECT_GE(lm_nav::generateWorld(p, rng2).landmarks().size(), 40u);
+  lm_nav::core::Rng rng2(4);
+  EXPECT_GE(lm_nav::core::generateWorld(p, rng2).landmarks().size(), 40u);
 }
 
 TEST(Generator, SameSeedSameWorldDifferentSeedDifferentWorld)
@@ -122,11 +123,11 @@ TEST(Generator, SameSeedSameWorldDifferentSeedDifferentWorld)
   for (const char* spec : {"obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
   {
     GeneratorParams p;
-    lm_nav::applyGeneratorSpec(p, spec);
-    lm_nav::Rng a(11), b(11), c(12);
-    const std::string wa = lm_nav::worldToYaml(lm_nav::generateWorld(p, a));
-    EXPECT_EQ(wa, lm_nav::worldToYaml(lm_nav::generateWorld(p, b))) << spec;
-    EXPECT_NE(wa, lm_nav::worldToYaml(lm_nav::generateWorld(p, c))) << spec;
+    lm_nav::core::applyGeneratorSpec(p, spec);
+    lm_nav::core::Rng a(11), b(11), c(12);
+    const std::string wa = lm_nav::core::worldToYaml(lm_nav::core::generateWorld(p, a));
+    EXPECT_EQ(wa, lm_nav::core::worldToYaml(lm_nav::core::generateWorld(p, b))) << spec;
+    EXPECT_NE(wa, lm_nav::core::worldToYaml(lm_nav::core::generateWorld(p, c))) << spec;
   }
 }
 
@@ -136,8 +137,8 @@ TEST(Generator, HomeIsHonouredAndClearOfObstacles)
   p.obstacles = true;
   p.obstacle_density = 0.3;
   p.home = Cell{33, 47};
-  lm_nav::Rng rng(8);
-  const World w = lm_nav::generateWorld(p, rng);
+  lm_nav::core::Rng rng(8);
+  const World w = lm_nav::core::generateWorld(p, rng);
   EXPECT_EQ(w.home().cell, (Cell{33, 47}));
   for (int dy = -p.home_clearance; dy <= p.home_clearance; ++dy)
     for (int dx = -p.home_clearance; dx <= p.home_clearance; ++dx)
@@ -149,9 +150,9 @@ std::string errorOf(const std::string& spec)
   GeneratorParams p;
   try
   {
-    lm_nav::applyGeneratorSpec(p, spec);
-    lm_nav::Rng rng(1);
-    lm_nav::generateWorld(p, rng);
+    lm_nav::core::applyGeneratorSpec(p, spec);
+    lm_nav::core::Rng rng(1);
+    lm_nav::core::generateWorld(p, rng);
   }
   catch (const std::exception& e)
   {
@@ -197,8 +198,8 @@ TEST(Generator, SmallAndNonSquareWorlds)
   p.target_max_distance = 20;
   for (uint64_t seed = 1; seed <= 5; ++seed)
   {
-    lm_nav::Rng rng(seed);
-    const World w = lm_nav::generateWorld(p, rng);
+    lm_nav::core::Rng rng(seed);
+    const World w = lm_nav::core::generateWorld(p, rng);
     EXPECT_EQ(uncoveredByBruteForce(w, p.view_range), 0);
     EXPECT_EQ(w.landmarks().size(), 3u);
   }

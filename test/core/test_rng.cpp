@@ -7,7 +7,7 @@
 
 TEST(Rng, SameSeedSameSequence)
 {
-  lm_nav::Rng a(42), b(42), c(43);
+  lm_nav::core::Rng a(42), b(42), c(43);
   bool differs = false;
   for (int i = 0; i < 100; ++i)
   {
@@ -23,13 +23,13 @@ TEST(Rng, KnownFirstValuesPinTheAlgorithm)
   // The sequence must not change with the standard library: pin it against a fresh copy of itself
   // computed through the public splitmix64 seeding.
   uint64_t st = 0;
-  const uint64_t s0 = lm_nav::splitmix64(st);
+  const uint64_t s0 = lm_nav::core::splitmix64(st);
   EXPECT_EQ(s0, 0xe220a8397b1dcdafULL);
 }
 
 TEST(Rng, UniformIntStaysInBoundsAndHitsBothEnds)
 {
-  lm_nav::Rng r(1);
+  lm_nav::core::Rng r(1);
   std::set<int> seen;
   for (int i = 0; i < 2000; ++i)
   {
@@ -45,7 +45,7 @@ TEST(Rng, UniformIntStaysInBoundsAndHitsBothEnds)
 
 TEST(Rng, Uniform01AndNormal)
 {
-  lm_nav::Rng r(5);
+  lm_nav::core::Rng r(5);
   double sum = 0, sq = 0;
   const int n = 20000;
   for (int i = 0; i < n; ++i)
@@ -63,9 +63,9 @@ TEST(Rng, Uniform01AndNormal)
 
 TEST(Rng, ForkedStreamsAreIndependentOfParentDraws)
 {
-  lm_nav::Rng a(9), b(9);
+  lm_nav::core::Rng a(9), b(9);
   b.next();  // drawing from the parent does not shift a forked stream
-  lm_nav::Rng fa = a.fork(1), fb = b.fork(1), other = a.fork(2);
+  lm_nav::core::Rng fa = a.fork(1), fb = b.fork(1), other = a.fork(2);
   EXPECT_EQ(fa.next(), fb.next());
   EXPECT_NE(a.fork(1).next(), other.next());
 }

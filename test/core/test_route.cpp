@@ -6,27 +6,27 @@
 #include "lm_nav/core/route.h"
 #include "lm_nav/core/route_io.h"
 
-using lm_nav::Direction;
-using lm_nav::RouteBehaviour;
-using lm_nav::RouteRecord;
+using lm_nav::core::Direction;
+using lm_nav::core::RouteBehaviour;
+using lm_nav::core::RouteRecord;
 
 namespace
 {
 const std::string kFixtures = LM_NAV_TEST_FIXTURES;
 
-lm_nav::PackedRoute packText(const std::string& text)
+lm_nav::core::PackedRoute packText(const std::string& text)
 {
   std::istringstream in(text);
-  return lm_nav::pack(lm_nav::readRawTriples(in));
+  return lm_nav::core::pack(lm_nav::core::readRawTriples(in));
 }
 
 TEST(Packing, PaperWorkedExample)
 {
   std::ifstream in(kFixtures + "/routes/paper_example.csv");
   ASSERT_TRUE(in.good());
-  const auto raw = lm_nav::readRawTriples(in);
+  const auto raw = lm_nav::core::readRawTriples(in);
   ASSERT_EQ(raw.size(), 16u);
-  const lm_nav::PackedRoute r = lm_nav::pack(raw);
+  const lm_nav::core::PackedRoute r = lm_nav::core::pack(raw);
   const std::vector<RouteRecord> expected{{2, Direction::FL, 3, Direction::L, "yellow"},
                                           {1, Direction::FR, 7, Direction::R, "green"},
                                           {5, Direction::FL, 8, Direction::L, "red"},
@@ -83,7 +83,7 @@ TEST(Packing, SingleStepEmptyAndNeverSeen)
   EXPECT_EQ(one.records()[0], (RouteRecord{0, Direction::F, 0, Direction::F, "x"}));
   EXPECT_TRUE(packText("").empty());
   EXPECT_TRUE(packText("# nothing\n\nstep,direction,colour\n").empty());
-  lm_nav::RoutePacker p;  // a route that never sees a landmark
+  lm_nav::core::RoutePacker p;  // a route that never sees a landmark
   EXPECT_EQ(p.rawCount(), 0u);
   EXPECT_TRUE(p.packed().empty());
   EXPECT_TRUE(p.packed().plan().empty());
@@ -92,7 +92,7 @@ TEST(Packing, SingleStepEmptyAndNeverSeen)
 
 TEST(Packing, OnlineRefusesStepsGoingBackwards)
 {
-  lm_nav::RoutePacker p;
+  lm_nav::core::RoutePacker p;
   p.add(5, Direction::F, "a");
   EXPECT_THROW(p.add(4, Direction::F, "a"), std::invalid_argument);
   p.add(5, Direction::R, "a");  // the same colour twice in a step continues the sighting
@@ -103,7 +103,7 @@ TEST(Packing, OnlineRefusesStepsGoingBackwards)
 TEST(Packing, HugeRouteStaysLinear)
 {
   // 10^6 triples over 10 landmarks that come and go: the record count follows the sightings.
-  lm_nav::RoutePacker p;
+  lm_nav::core::RoutePacker p;
   const int steps = 100000;
   for (int s = 0; s < steps; ++s)
   {
@@ -128,19 +128,19 @@ TEST(Packing, HugeRouteStaysLinear)
 
 TEST(Table2, BehaviourOfTheLastDirection)
 {
-  EXPECT_EQ(lm_nav::behaviourFor(Direction::R), RouteBehaviour::BypassLeft);
-  EXPECT_EQ(lm_nav::behaviourFor(Direction::L), RouteBehaviour::BypassRight);
-  EXPECT_EQ(lm_nav::behaviourFor(Direction::F), RouteBehaviour::MoveTo);
-  EXPECT_EQ(lm_nav::behaviourFor(Direction::FR), RouteBehaviour::MoveTo);
-  EXPECT_EQ(lm_nav::behaviourFor(Direction::FL), RouteBehaviour::MoveTo);
+  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::R), RouteBehaviour::BypassLeft);
+  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::L), RouteBehaviour::BypassRight);
+  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::F), RouteBehaviour::MoveTo);
+  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::FR), RouteBehaviour::MoveTo);
+  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::FL), RouteBehaviour::MoveTo);
 }
 
 TEST(Table2, ReversedPlanReversesAndSwapsSides)
 {
-  const lm_nav::PackedRoute r({{1, Direction::FR, 2, Direction::R, "a"},
-                               {1, Direction::FL, 3, Direction::L, "b"},
-                               {2, Direction::F, 4, Direction::FR, "c"}},
-                              "food");
+  const lm_nav::core::PackedRoute r({{1, Direction::FR, 2, Direction::R, "a"},
+                                     {1, Direction::FL, 3, Direction::L, "b"},
+                                     {2, Direction::F, 4, Direction::FR, "c"}},
+                                    "food");
   const auto fwd = r.plan();
   const auto back = r.reversedPlan();
   ASSERT_EQ(back.size(), 3u);
@@ -159,15 +159,15 @@ TEST(Table2, ReversedPlanReversesAndSwapsSides)
 TEST(RouteText, RecordsRoundTrip)
 {
   std::ifstream in(kFixtures + "/routes/paper_example.csv");
-  const auto r = lm_nav::pack(lm_nav::readRawTriples(in));
+  const auto r = lm_nav::core::pack(lm_nav::core::readRawTriples(in));
   std::ostringstream out;
-  lm_nav::writeRecords(out, r.records());
+  lm_nav::core::writeRecords(out, r.records());
   std::ifstream golden(kFixtures + "/routes/paper_example.packed.csv");
   std::stringstream g;
   g << golden.rdbuf();
   EXPECT_EQ(out.str(), g.str());
   std::istringstream back(out.str());
-  EXPECT_EQ(lm_nav::readRecords(back), r.records());
+  EXPECT_EQ(lm_nav::core::readRecords(back), r.records());
 }
 
 std::string rawError(const std::string& text)
@@ -175,9 +175,9 @@ std::string rawError(const std::string& text)
   std::istringstream in(text);
   try
   {
-    lm_nav::readRawTriples(in);
+    lm_nav::core::readRawTriples(in);
   }
-  catch (const lm_nav::RouteFormatError& e)
+  catch (const lm_nav::core::RouteFormatError& e)
   {
     return e.what();
   }
@@ -207,9 +207,9 @@ TEST(RouteText, BadRecordsNameTheLine)
     std::istringstream in(text);
     try
     {
-      lm_nav::readRecords(in);
+      lm_nav::core::readRecords(in);
     }
-    catch (const lm_nav::RouteFormatError& e)
+    catch (const lm_nav::core::RouteFormatError& e)
     {
       return std::string(e.what());
     }

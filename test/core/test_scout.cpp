@@ -3,19 +3,19 @@
 #include "lm_nav/core/generator.h"
 #include "lm_nav/core/scout.h"
 
-using lm_nav::Action;
-using lm_nav::Direction;
-using lm_nav::Observation;
+using lm_nav::core::Action;
+using lm_nav::core::Direction;
+using lm_nav::core::Observation;
 
 namespace
 {
 TEST(Scout, ReflexPreemptsWalkAndHandsControlBack)
 {
-  lm_nav::ScoutParams p;
+  lm_nav::core::ScoutParams p;
   p.reflex.back_min = p.reflex.back_max = 1;
   p.reflex.turn_min = p.reflex.turn_max = 1;
   p.reflex.fwd_min = p.reflex.fwd_max = 2;
-  lm_nav::Scout scout(p, lm_nav::Rng(1));
+  lm_nav::core::Scout scout(p, lm_nav::core::Rng(1));
   Observation clear, blocked;
   blocked.obstacle_left = true;
   std::string who;
@@ -31,14 +31,14 @@ TEST(Scout, ReflexPreemptsWalkAndHandsControlBack)
 
 TEST(Scout, RecordsEverySightingAndPacksOnline)
 {
-  lm_nav::Scout scout(lm_nav::ScoutParams(), lm_nav::Rng(1));
+  lm_nav::core::Scout scout(lm_nav::core::ScoutParams(), lm_nav::core::Rng(1));
   auto see = [](int tick, std::vector<std::pair<std::string, Direction>> lms)
   {
     Observation o;
     o.tick = tick;
     for (auto& [c, d] : lms)
     {
-      lm_nav::SeenObject s;
+      lm_nav::core::SeenObject s;
       s.colour = c;
       s.direction = d;
       s.distance = 10;
@@ -53,16 +53,16 @@ TEST(Scout, RecordsEverySightingAndPacksOnline)
   EXPECT_DOUBLE_EQ(scout.rawRoute()[0].distance, 10.0) << "the raw route keeps the distance";
   const auto packed = scout.packedRoute();
   ASSERT_EQ(packed.size(), 2u);
-  EXPECT_EQ(packed.records()[0], (lm_nav::RouteRecord{1, Direction::FR, 2, Direction::R, "a"}));
-  EXPECT_EQ(packed.records()[1], (lm_nav::RouteRecord{2, Direction::F, 3, Direction::FL, "b"}));
+  EXPECT_EQ(packed.records()[0], (lm_nav::core::RouteRecord{1, Direction::FR, 2, Direction::R, "a"}));
+  EXPECT_EQ(packed.records()[1], (lm_nav::core::RouteRecord{2, Direction::F, 3, Direction::FL, "b"}));
   EXPECT_EQ(packed.targetColour(), "food");
 }
 
 TEST(Scout, TargetInViewHandsOverToEndOfPathAndStopsWithinReach)
 {
-  lm_nav::Scout scout(lm_nav::ScoutParams(), lm_nav::Rng(1));
+  lm_nav::core::Scout scout(lm_nav::core::ScoutParams(), lm_nav::core::Rng(1));
   Observation far;
-  lm_nav::SeenObject food;
+  lm_nav::core::SeenObject food;
   food.colour = "food";
   food.direction = Direction::FL;
   food.distance = 9;
@@ -82,14 +82,15 @@ TEST(Scout, FindsTheTargetOnSeededWorldsAndPacksItsOwnRawRoute)
   int found = 0;
   for (uint64_t seed = 1; seed <= 10; ++seed)
   {
-    lm_nav::GeneratorParams gp;
+    lm_nav::core::GeneratorParams gp;
     gp.obstacles = seed % 2 == 0;
-    gp.layout = seed % 3 == 0 ? lm_nav::LandmarkLayout::Irregular : lm_nav::LandmarkLayout::Regular;
-    lm_nav::Rng rng(seed);
-    const lm_nav::World world = lm_nav::generateWorld(gp, rng);
-    const lm_nav::ScoutRun run = lm_nav::runScout(world, lm_nav::SimParams(), lm_nav::ScoutParams(), 1000, seed);
+    gp.layout = seed % 3 == 0 ? lm_nav::core::LandmarkLayout::Irregular : lm_nav::core::LandmarkLayout::Regular;
+    lm_nav::core::Rng rng(seed);
+    const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
+    const lm_nav::core::ScoutRun run =
+        lm_nav::core::runScout(world, lm_nav::core::SimParams(), lm_nav::core::ScoutParams(), 1000, seed);
     found += run.found;
-    EXPECT_EQ(run.packed.records(), lm_nav::pack(run.raw).records()) << "seed " << seed;
+    EXPECT_EQ(run.packed.records(), lm_nav::core::pack(run.raw).records()) << "seed " << seed;
     EXPECT_EQ(run.trajectory.size(), static_cast<size_t>(run.steps) + 1);
     EXPECT_EQ(run.trace.size(), static_cast<size_t>(run.steps) + 1);
     EXPECT_LE(run.steps, 1000);
@@ -101,20 +102,20 @@ TEST(Scout, FindsTheTargetOnSeededWorldsAndPacksItsOwnRawRoute)
     }
     // The scout never moves through a blocked cell.
     for (const auto& pose : run.trajectory)
-      ASSERT_TRUE(world.isFree(lm_nav::World::cellOf(pose.x, pose.y)));
+      ASSERT_TRUE(world.isFree(lm_nav::core::World::cellOf(pose.x, pose.y)));
   }
   EXPECT_GE(found, 7);
 }
 
 TEST(Scout, SameSeedSameRun)
 {
-  lm_nav::GeneratorParams gp;
+  lm_nav::core::GeneratorParams gp;
   gp.obstacles = true;
-  lm_nav::Rng rng(21);
-  const lm_nav::World world = lm_nav::generateWorld(gp, rng);
-  const auto a = lm_nav::runScout(world, lm_nav::SimParams(), lm_nav::ScoutParams(), 1000, 5);
-  const auto b = lm_nav::runScout(world, lm_nav::SimParams(), lm_nav::ScoutParams(), 1000, 5);
-  const auto c = lm_nav::runScout(world, lm_nav::SimParams(), lm_nav::ScoutParams(), 1000, 6);
+  lm_nav::core::Rng rng(21);
+  const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
+  const auto a = lm_nav::core::runScout(world, lm_nav::core::SimParams(), lm_nav::core::ScoutParams(), 1000, 5);
+  const auto b = lm_nav::core::runScout(world, lm_nav::core::SimParams(), lm_nav::core::ScoutParams(), 1000, 5);
+  const auto c = lm_nav::core::runScout(world, lm_nav::core::SimParams(), lm_nav::core::ScoutParams(), 1000, 6);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.packed.records(), b.packed.records());
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
@@ -126,12 +127,12 @@ TEST(Scout, SameSeedSameRun)
 TEST(Scout, TimesOutWhenTheTargetCannotBeSeen)
 {
   // A target walled in on every side is never in view.
-  lm_nav::World w(30, 30, lm_nav::Topology::Bounded);
-  w.setHome(lm_nav::Home{{2, 2}, 90.0, "nest"});
+  lm_nav::core::World w(30, 30, lm_nav::core::Topology::Bounded);
+  w.setHome(lm_nav::core::Home{{2, 2}, 90.0, "nest"});
   w.setObstacleBlocks({{20, 20, 5, 1}, {20, 24, 5, 1}, {20, 21, 1, 3}, {24, 21, 1, 3}});
   w.addLandmark({{10, 10}, "a", {}});
   w.setTarget({"food", {22, 22}});
-  const auto run = lm_nav::runScout(w, lm_nav::SimParams(), lm_nav::ScoutParams(), 300, 1);
+  const auto run = lm_nav::core::runScout(w, lm_nav::core::SimParams(), lm_nav::core::ScoutParams(), 300, 1);
   EXPECT_FALSE(run.found);
   EXPECT_EQ(run.steps, 300);
   EXPECT_EQ(run.trajectory.size(), 301u);

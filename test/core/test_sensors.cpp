@@ -4,26 +4,27 @@
 
 #include "lm_nav/core/sensors.h"
 
-using lm_nav::Action;
-using lm_nav::Cell;
-using lm_nav::Direction;
-using lm_nav::Pose;
-using lm_nav::Topology;
-using lm_nav::World;
+using lm_nav::core::Action;
+using lm_nav::core::Cell;
+using lm_nav::core::Direction;
+using lm_nav::core::Pose;
+using lm_nav::core::Topology;
+using lm_nav::core::World;
 
 namespace
 {
 World emptyWorld(Topology t, int size = 100)
 {
   World w(size, size, t);
-  w.setHome(lm_nav::Home{Cell{50, 20}, 90.0, "nest"});
+  w.setHome(lm_nav::core::Home{Cell{50, 20}, 90.0, "nest"});
   return w;
 }
 
-lm_nav::Observation look(const World& w, const Pose& p, const lm_nav::SensorParams& sp = lm_nav::SensorParams())
+lm_nav::core::Observation look(const World& w, const Pose& p,
+                               const lm_nav::core::SensorParams& sp = lm_nav::core::SensorParams())
 {
-  lm_nav::Rng rng(1);
-  return lm_nav::observe(w, p, false, 0, sp, rng);
+  lm_nav::core::Rng rng(1);
+  return lm_nav::core::observe(w, p, false, 0, sp, rng);
 }
 
 TEST(Locator, DirectionsFollowTheRobotFrame)
@@ -34,7 +35,7 @@ TEST(Locator, DirectionsFollowTheRobotFrame)
   w.addLandmark({Cell{40, 50}, "west", {}});
   w.addLandmark({Cell{57, 57}, "northeast", {}});
   w.addLandmark({Cell{50, 40}, "south", {}});
-  const auto obs = look(w, lm_nav::poseAt(Cell{50, 50}, 90.0));
+  const auto obs = look(w, lm_nav::core::poseAt(Cell{50, 50}, 90.0));
   ASSERT_NE(obs.findLandmark("east"), nullptr);
   EXPECT_EQ(obs.findLandmark("east")->direction, Direction::R);
   EXPECT_NEAR(obs.findLandmark("east")->bearing_deg, 0.0, 1e-9);
@@ -60,7 +61,7 @@ TEST(Locator, EveryBandFromGeometry)
     const Cell lm{static_cast<int>(std::floor(50.5 + 15 * std::cos(a))),
                   static_cast<int>(std::floor(50.5 + 15 * std::sin(a)))};
     w.addLandmark({lm, "x", {}});
-    const auto obs = look(w, lm_nav::poseAt(Cell{50, 50}, 90.0));
+    const auto obs = look(w, lm_nav::core::poseAt(Cell{50, 50}, 90.0));
     ASSERT_EQ(obs.landmarks.size(), 1u) << c.bearing;
     EXPECT_EQ(obs.landmarks[0].direction, c.d) << "bearing " << c.bearing;
   }
@@ -71,12 +72,12 @@ TEST(Locator, RangeLimit)
   World w = emptyWorld(Topology::Bounded);
   w.addLandmark({Cell{50, 70}, "at_range", {}});  // exactly 20 cells ahead
   w.addLandmark({Cell{64, 65}, "beyond", {}});    // 20.5 cells away
-  const auto obs = look(w, lm_nav::poseAt(Cell{50, 50}, 90.0));
+  const auto obs = look(w, lm_nav::core::poseAt(Cell{50, 50}, 90.0));
   EXPECT_NE(obs.findLandmark("at_range"), nullptr);
   EXPECT_EQ(obs.findLandmark("beyond"), nullptr);
-  lm_nav::SensorParams shortsighted;
+  lm_nav::core::SensorParams shortsighted;
   shortsighted.view_range = 19.5;
-  EXPECT_EQ(look(w, lm_nav::poseAt(Cell{50, 50}, 90.0), shortsighted).findLandmark("at_range"), nullptr);
+  EXPECT_EQ(look(w, lm_nav::core::poseAt(Cell{50, 50}, 90.0), shortsighted).findLandmark("at_range"), nullptr);
 }
 
 TEST(Locator, SeesAcrossTheTorusSeamAtEveryEdge)
@@ -96,29 +97,29 @@ TEST(Locator, SeesAcrossTheTorusSeamAtEveryEdge)
   {
     World torus = emptyWorld(Topology::Torus);
     torus.addLandmark({c.landmark, "seam", {}});
-    const auto obs = look(torus, lm_nav::poseAt(c.robot, c.heading));
+    const auto obs = look(torus, lm_nav::core::poseAt(c.robot, c.heading));
     ASSERT_NE(obs.findLandmark("seam"), nullptr) << c.robot.x << "," << c.robot.y;
     EXPECT_EQ(obs.findLandmark("seam")->direction, Direction::F);
     EXPECT_DOUBLE_EQ(obs.findLandmark("seam")->distance, 6.0);
     World bounded = emptyWorld(Topology::Bounded);
     bounded.addLandmark({c.landmark, "seam", {}});
-    EXPECT_EQ(look(bounded, lm_nav::poseAt(c.robot, c.heading)).findLandmark("seam"), nullptr);
+    EXPECT_EQ(look(bounded, lm_nav::core::poseAt(c.robot, c.heading)).findLandmark("seam"), nullptr);
   }
 }
 
 TEST(Locator, OcclusionByObstaclesAndLandmarks)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.setObstacleBlocks({lm_nav::ObstacleBlock{49, 55, 3, 1}});
+  w.setObstacleBlocks({lm_nav::core::ObstacleBlock{49, 55, 3, 1}});
   w.addLandmark({Cell{50, 60}, "hidden", {}});
   w.addLandmark({Cell{60, 50}, "front", {}});
   w.addLandmark({Cell{65, 50}, "behind_front", {}});
-  const Pose p = lm_nav::poseAt(Cell{50, 50}, 90.0);
+  const Pose p = lm_nav::core::poseAt(Cell{50, 50}, 90.0);
   const auto obs = look(w, p);
   EXPECT_EQ(obs.findLandmark("hidden"), nullptr);
   EXPECT_NE(obs.findLandmark("front"), nullptr);
   EXPECT_EQ(obs.findLandmark("behind_front"), nullptr) << "landmarks block sight too";
-  lm_nav::SensorParams see_through;
+  lm_nav::core::SensorParams see_through;
   see_through.occlusion = false;
   const auto clear = look(w, p, see_through);
   EXPECT_NE(clear.findLandmark("hidden"), nullptr);
@@ -128,9 +129,9 @@ TEST(Locator, OcclusionByObstaclesAndLandmarks)
 TEST(Locator, OcclusionAcrossTheSeam)
 {
   World torus = emptyWorld(Topology::Torus);
-  torus.setObstacleBlocks({lm_nav::ObstacleBlock{99, 49, 1, 3}});
+  torus.setObstacleBlocks({lm_nav::core::ObstacleBlock{99, 49, 1, 3}});
   torus.addLandmark({Cell{95, 50}, "seam", {}});
-  EXPECT_EQ(look(torus, lm_nav::poseAt(Cell{1, 50}, 180.0)).findLandmark("seam"), nullptr);
+  EXPECT_EQ(look(torus, lm_nav::core::poseAt(Cell{1, 50}, 180.0)).findLandmark("seam"), nullptr);
 }
 
 TEST(Locator, TargetAndNestAreObjectsAndTheTargetDoesNotBlockSight)
@@ -138,12 +139,12 @@ TEST(Locator, TargetAndNestAreObjectsAndTheTargetDoesNotBlockSight)
   World w = emptyWorld(Topology::Bounded);
   w.setTarget({"food", Cell{50, 55}});
   w.addLandmark({Cell{50, 60}, "beyond_target", {}});
-  const auto obs = look(w, lm_nav::poseAt(Cell{50, 50}, 90.0));
+  const auto obs = look(w, lm_nav::core::poseAt(Cell{50, 50}, 90.0));
   ASSERT_NE(obs.findObject("food"), nullptr);
   EXPECT_DOUBLE_EQ(obs.findObject("food")->distance, 5.0);
   EXPECT_NE(obs.findLandmark("beyond_target"), nullptr);
   EXPECT_EQ(obs.findObject("nest"), nullptr) << "home (50, 20) is behind and out of range";
-  const auto at_home = look(w, lm_nav::poseAt(Cell{50, 20}, 270.0));
+  const auto at_home = look(w, lm_nav::core::poseAt(Cell{50, 20}, 270.0));
   ASSERT_NE(at_home.findObject("nest"), nullptr);
   EXPECT_DOUBLE_EQ(at_home.findObject("nest")->distance, 0.0);
 }
@@ -151,23 +152,23 @@ TEST(Locator, TargetAndNestAreObjectsAndTheTargetDoesNotBlockSight)
 TEST(ObstacleSensors, LeftRightAndEdges)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.setObstacleBlocks({lm_nav::ObstacleBlock{49, 51, 1, 1}});  // ahead-left of (50, 50) facing north
-  lm_nav::SensorParams sp;
-  auto probes = lm_nav::obstacleProbes(w, lm_nav::poseAt(Cell{50, 50}, 90.0), sp);
+  w.setObstacleBlocks({lm_nav::core::ObstacleBlock{49, 51, 1, 1}});  // ahead-left of (50, 50) facing north
+  lm_nav::core::SensorParams sp;
+  auto probes = lm_nav::core::obstacleProbes(w, lm_nav::core::poseAt(Cell{50, 50}, 90.0), sp);
   EXPECT_TRUE(probes.first);
   EXPECT_FALSE(probes.second);
-  probes = lm_nav::obstacleProbes(w, lm_nav::poseAt(Cell{48, 50}, 90.0), sp);  // now ahead-right
+  probes = lm_nav::core::obstacleProbes(w, lm_nav::core::poseAt(Cell{48, 50}, 90.0), sp);  // now ahead-right
   EXPECT_FALSE(probes.first);
   EXPECT_TRUE(probes.second);
   // Facing the bounded edge: both sides feel it; on a torus nothing is there.
-  probes = lm_nav::obstacleProbes(w, lm_nav::poseAt(Cell{20, 99}, 90.0), sp);
+  probes = lm_nav::core::obstacleProbes(w, lm_nav::core::poseAt(Cell{20, 99}, 90.0), sp);
   EXPECT_TRUE(probes.first && probes.second);
   World torus = emptyWorld(Topology::Torus);
-  probes = lm_nav::obstacleProbes(torus, lm_nav::poseAt(Cell{20, 99}, 90.0), sp);
+  probes = lm_nav::core::obstacleProbes(torus, lm_nav::core::poseAt(Cell{20, 99}, 90.0), sp);
   EXPECT_FALSE(probes.first || probes.second);
   // A bump sets both.
-  lm_nav::Rng rng(1);
-  const auto obs = lm_nav::observe(torus, lm_nav::poseAt(Cell{20, 20}, 90.0), true, 3, sp, rng);
+  lm_nav::core::Rng rng(1);
+  const auto obs = lm_nav::core::observe(torus, lm_nav::core::poseAt(Cell{20, 20}, 90.0), true, 3, sp, rng);
   EXPECT_TRUE(obs.obstacle_left && obs.obstacle_right && obs.bump);
   EXPECT_EQ(obs.tick, 3);
 }
@@ -175,7 +176,7 @@ TEST(ObstacleSensors, LeftRightAndEdges)
 TEST(Kinematics, TorusWrapsAtAllFourEdges)
 {
   World torus = emptyWorld(Topology::Torus);
-  lm_nav::KinematicsParams kp;
+  lm_nav::core::KinematicsParams kp;
   const struct
   {
     Cell start;
@@ -187,14 +188,14 @@ TEST(Kinematics, TorusWrapsAtAllFourEdges)
                {{10, 0}, 270.0, 10.5, 99.5}};
   for (const auto& c : cases)
   {
-    Pose p = lm_nav::poseAt(c.start, c.heading);
-    EXPECT_FALSE(lm_nav::applyAction(torus, p, Action::GoFwd, kp));
+    Pose p = lm_nav::core::poseAt(c.start, c.heading);
+    EXPECT_FALSE(lm_nav::core::applyAction(torus, p, Action::GoFwd, kp));
     EXPECT_NEAR(p.x, c.x, 1e-9);
     EXPECT_NEAR(p.y, c.y, 1e-9);
     // And the same edge blocks on a bounded grid, leaving the pose unchanged.
     World bounded = emptyWorld(Topology::Bounded);
-    Pose q = lm_nav::poseAt(c.start, c.heading);
-    EXPECT_TRUE(lm_nav::applyAction(bounded, q, Action::GoFwd, kp));
+    Pose q = lm_nav::core::poseAt(c.start, c.heading);
+    EXPECT_TRUE(lm_nav::core::applyAction(bounded, q, Action::GoFwd, kp));
     EXPECT_DOUBLE_EQ(q.x, c.start.x + 0.5);
     EXPECT_DOUBLE_EQ(q.y, c.start.y + 0.5);
   }
@@ -203,43 +204,43 @@ TEST(Kinematics, TorusWrapsAtAllFourEdges)
 TEST(Kinematics, TurnsMovesAndBumps)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.setObstacleBlocks({lm_nav::ObstacleBlock{50, 52, 1, 1}});
-  lm_nav::KinematicsParams kp;
-  Pose p = lm_nav::poseAt(Cell{50, 50}, 90.0);
-  EXPECT_FALSE(lm_nav::applyAction(w, p, Action::GoFwd, kp));
+  w.setObstacleBlocks({lm_nav::core::ObstacleBlock{50, 52, 1, 1}});
+  lm_nav::core::KinematicsParams kp;
+  Pose p = lm_nav::core::poseAt(Cell{50, 50}, 90.0);
+  EXPECT_FALSE(lm_nav::core::applyAction(w, p, Action::GoFwd, kp));
   EXPECT_NEAR(p.y, 51.5, 1e-9);
-  EXPECT_TRUE(lm_nav::applyAction(w, p, Action::GoFwd, kp)) << "obstacle ahead";
+  EXPECT_TRUE(lm_nav::core::applyAction(w, p, Action::GoFwd, kp)) << "obstacle ahead";
   EXPECT_NEAR(p.y, 51.5, 1e-9);
-  EXPECT_FALSE(lm_nav::applyAction(w, p, Action::GoBack, kp));
+  EXPECT_FALSE(lm_nav::core::applyAction(w, p, Action::GoBack, kp));
   EXPECT_NEAR(p.y, 50.5, 1e-9);
-  lm_nav::applyAction(w, p, Action::GoLeft, kp);
+  lm_nav::core::applyAction(w, p, Action::GoLeft, kp);
   EXPECT_DOUBLE_EQ(p.heading_deg, 135.0);
-  lm_nav::applyAction(w, p, Action::GoRight, kp);
-  lm_nav::applyAction(w, p, Action::GoRight, kp);
-  lm_nav::applyAction(w, p, Action::GoRight, kp);
+  lm_nav::core::applyAction(w, p, Action::GoRight, kp);
+  lm_nav::core::applyAction(w, p, Action::GoRight, kp);
+  lm_nav::core::applyAction(w, p, Action::GoRight, kp);
   EXPECT_DOUBLE_EQ(p.heading_deg, 0.0);
-  lm_nav::applyAction(w, p, Action::GoRight, kp);
+  lm_nav::core::applyAction(w, p, Action::GoRight, kp);
   EXPECT_DOUBLE_EQ(p.heading_deg, 315.0);
   const Pose before = p;
-  EXPECT_FALSE(lm_nav::applyAction(w, p, Action::Stop, kp));
+  EXPECT_FALSE(lm_nav::core::applyAction(w, p, Action::Stop, kp));
   EXPECT_EQ(p.x, before.x);
   kp.turn_step_deg = 30;
-  lm_nav::applyAction(w, p, Action::GoLeft, kp);
+  lm_nav::core::applyAction(w, p, Action::GoLeft, kp);
   EXPECT_DOUBLE_EQ(p.heading_deg, 345.0);
 }
 
 TEST(Kinematics, DiagonalMoveCannotCutThroughAnObstacleCorner)
 {
   World w = emptyWorld(Topology::Bounded);
-  w.setObstacleBlocks({lm_nav::ObstacleBlock{51, 50, 1, 1}, lm_nav::ObstacleBlock{50, 51, 1, 1}});
-  lm_nav::KinematicsParams kp;
+  w.setObstacleBlocks({lm_nav::core::ObstacleBlock{51, 50, 1, 1}, lm_nav::core::ObstacleBlock{50, 51, 1, 1}});
+  lm_nav::core::KinematicsParams kp;
   Pose p{50.9, 50.9, 45.0};
-  EXPECT_TRUE(lm_nav::applyAction(w, p, Action::GoFwd, kp));
+  EXPECT_TRUE(lm_nav::core::applyAction(w, p, Action::GoFwd, kp));
 }
 
 TEST(SensorParams, BadValuesNameTheParameter)
 {
-  lm_nav::SensorParams sp;
+  lm_nav::core::SensorParams sp;
   sp.view_range = 0;
   try
   {
@@ -250,10 +251,10 @@ TEST(SensorParams, BadValuesNameTheParameter)
   {
     EXPECT_STREQ(e.what(), "parameter 'view_range' = 0: must be > 0");
   }
-  sp = lm_nav::SensorParams();
+  sp = lm_nav::core::SensorParams();
   sp.colour_confusion_prob = 1.5;
   EXPECT_THROW(sp.validate(), std::invalid_argument);
-  lm_nav::KinematicsParams kp;
+  lm_nav::core::KinematicsParams kp;
   kp.turn_step_deg = 0;
   EXPECT_THROW(kp.validate(), std::invalid_argument);
 }
@@ -263,17 +264,17 @@ TEST(Noise, SeededAndBounded)
   World w = emptyWorld(Topology::Bounded);
   w.addLandmark({Cell{60, 51}, "a", {}});
   w.addLandmark({Cell{50, 62}, "b", {}});
-  lm_nav::SensorParams sp;
+  lm_nav::core::SensorParams sp;
   sp.bearing_noise_deg = 10;
   sp.distance_noise_pct = 20;
   sp.colour_confusion_prob = 0.5;
-  lm_nav::Rng r1(3), r2(3);
-  const auto exact = look(w, lm_nav::poseAt(Cell{50, 50}, 90.0));
+  lm_nav::core::Rng r1(3), r2(3);
+  const auto exact = look(w, lm_nav::core::poseAt(Cell{50, 50}, 90.0));
   bool any_noise = false;
   for (int i = 0; i < 50; ++i)
   {
-    const auto o1 = lm_nav::observe(w, lm_nav::poseAt(Cell{50, 50}, 90.0), false, i, sp, r1);
-    const auto o2 = lm_nav::observe(w, lm_nav::poseAt(Cell{50, 50}, 90.0), false, i, sp, r2);
+    const auto o1 = lm_nav::core::observe(w, lm_nav::core::poseAt(Cell{50, 50}, 90.0), false, i, sp, r1);
+    const auto o2 = lm_nav::core::observe(w, lm_nav::core::poseAt(Cell{50, 50}, 90.0), false, i, sp, r2);
     ASSERT_EQ(o1.landmarks.size(), o2.landmarks.size());
     for (size_t k = 0; k < o1.landmarks.size(); ++k)
     {

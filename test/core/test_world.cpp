@@ -4,9 +4,9 @@
 
 #include "lm_nav/core/world.h"
 
-using lm_nav::Cell;
-using lm_nav::Topology;
-using lm_nav::World;
+using lm_nav::core::Cell;
+using lm_nav::core::Topology;
+using lm_nav::core::World;
 
 namespace
 {
@@ -60,24 +60,24 @@ TEST(World, DisplacementTakesTheShortWayRoundATorus)
 TEST(World, BlocksWrapOnTorusAndClipOnBounded)
 {
   World torus(10, 10, Topology::Torus);
-  torus.setHome(lm_nav::Home{Cell{5, 5}, 90.0, "nest"});
-  torus.setObstacleBlocks({lm_nav::ObstacleBlock{9, 9, 2, 2}});
+  torus.setHome(lm_nav::core::Home{Cell{5, 5}, 90.0, "nest"});
+  torus.setObstacleBlocks({lm_nav::core::ObstacleBlock{9, 9, 2, 2}});
   EXPECT_EQ(torus.obstacleCellCount(), 4);
   EXPECT_TRUE(torus.isObstacle(Cell{0, 0}));
   EXPECT_TRUE(torus.isObstacle(Cell{9, 0}));
   World bounded(10, 10, Topology::Bounded);
-  bounded.setHome(lm_nav::Home{Cell{5, 5}, 90.0, "nest"});
-  bounded.setObstacleBlocks({lm_nav::ObstacleBlock{9, 9, 2, 2}});
+  bounded.setHome(lm_nav::core::Home{Cell{5, 5}, 90.0, "nest"});
+  bounded.setObstacleBlocks({lm_nav::core::ObstacleBlock{9, 9, 2, 2}});
   EXPECT_EQ(bounded.obstacleCellCount(), 1);
 }
 
 TEST(World, OccupancyRules)
 {
   World w(20, 20, Topology::Bounded);
-  w.setHome(lm_nav::Home{Cell{1, 1}, 90.0, "nest"});
-  w.setObstacleBlocks({lm_nav::ObstacleBlock{5, 5, 2, 1}});
-  w.addLandmark(lm_nav::Landmark{Cell{10, 10}, "red", {}});
-  w.setTarget(lm_nav::Target{"food", Cell{15, 15}});
+  w.setHome(lm_nav::core::Home{Cell{1, 1}, 90.0, "nest"});
+  w.setObstacleBlocks({lm_nav::core::ObstacleBlock{5, 5, 2, 1}});
+  w.addLandmark(lm_nav::core::Landmark{Cell{10, 10}, "red", {}});
+  w.setTarget(lm_nav::core::Target{"food", Cell{15, 15}});
   EXPECT_TRUE(w.blocksMovement(Cell{5, 5}));
   EXPECT_TRUE(w.blocksSight(Cell{5, 5}));
   EXPECT_TRUE(w.blocksMovement(Cell{10, 10}));
@@ -92,31 +92,31 @@ TEST(World, OccupancyRules)
 TEST(World, LandmarkErrorsNameWhatIsWrong)
 {
   World w(20, 20, Topology::Bounded);
-  w.setHome(lm_nav::Home{Cell{1, 1}, 90.0, "nest"});
-  w.addLandmark(lm_nav::Landmark{Cell{10, 10}, "red", {}});
+  w.setHome(lm_nav::core::Home{Cell{1, 1}, 90.0, "nest"});
+  w.addLandmark(lm_nav::core::Landmark{Cell{10, 10}, "red", {}});
   EXPECT_EQ(errorOf(
                 [&] {
-                  w.addLandmark(lm_nav::Landmark{Cell{20, 3}, "blue", {}});
+                  w.addLandmark(lm_nav::core::Landmark{Cell{20, 3}, "blue", {}});
                 }),
             "landmark 'blue' at (20, 3) is off the 20 x 20 grid");
   EXPECT_EQ(errorOf(
                 [&] {
-                  w.addLandmark(lm_nav::Landmark{Cell{3, 3}, "red", {}});
+                  w.addLandmark(lm_nav::core::Landmark{Cell{3, 3}, "red", {}});
                 }),
             "duplicate landmark colour 'red'");
   EXPECT_EQ(errorOf(
                 [&] {
-                  w.addLandmark(lm_nav::Landmark{Cell{10, 10}, "blue", {}});
+                  w.addLandmark(lm_nav::core::Landmark{Cell{10, 10}, "blue", {}});
                 }),
             "landmark 'blue' at (10, 10) is on an occupied cell");
   EXPECT_EQ(errorOf(
                 [&] {
-                  w.setObstacleBlocks({lm_nav::ObstacleBlock{9, 9, 3, 3}});
+                  w.setObstacleBlocks({lm_nav::core::ObstacleBlock{9, 9, 3, 3}});
                 }),
             "obstacle block 0 covers landmark 'red' at (10, 10)");
   EXPECT_EQ(errorOf(
                 [&] {
-                  w.setObstacleBlocks({lm_nav::ObstacleBlock{0, 0, 2, 2}});
+                  w.setObstacleBlocks({lm_nav::core::ObstacleBlock{0, 0, 2, 2}});
                 }),
             "obstacle block 0 covers home at (1, 1)");
 }
@@ -124,14 +124,14 @@ TEST(World, LandmarkErrorsNameWhatIsWrong)
 TEST(World, ReachabilityFollowsFreeCells)
 {
   World w(10, 3, Topology::Bounded);
-  w.setHome(lm_nav::Home{Cell{0, 1}, 90.0, "nest"});
-  w.setObstacleBlocks({lm_nav::ObstacleBlock{5, 0, 1, 3}});  // a wall across the grid
+  w.setHome(lm_nav::core::Home{Cell{0, 1}, 90.0, "nest"});
+  w.setObstacleBlocks({lm_nav::core::ObstacleBlock{5, 0, 1, 3}});  // a wall across the grid
   auto reach = w.reachableFrom(Cell{0, 1});
   EXPECT_TRUE(reach[1 * 10 + 4]);
   EXPECT_FALSE(reach[1 * 10 + 6]);
   World t(10, 3, Topology::Torus);  // on a torus the wall can be walked round across the seam
-  t.setHome(lm_nav::Home{Cell{0, 1}, 90.0, "nest"});
-  t.setObstacleBlocks({lm_nav::ObstacleBlock{5, 0, 1, 3}});
+  t.setHome(lm_nav::core::Home{Cell{0, 1}, 90.0, "nest"});
+  t.setObstacleBlocks({lm_nav::core::ObstacleBlock{5, 0, 1, 3}});
   reach = t.reachableFrom(Cell{0, 1});
   EXPECT_TRUE(reach[1 * 10 + 6]);
 }

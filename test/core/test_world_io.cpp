@@ -50,10 +50,10 @@ TEST(WorldFile, EveryInvalidFixtureFailsWithItsExactMessage)
     ASSERT_FALSE(expected.empty()) << f << " has no '# expect:' first line";
     try
     {
-      lm_nav::loadWorld(f);
+      lm_nav::core::loadWorld(f);
       ADD_FAILURE() << f << " loaded without error";
     }
-    catch (const lm_nav::WorldFileError& e)
+    catch (const lm_nav::core::WorldFileError& e)
     {
       EXPECT_EQ(std::string(e.what()), f + ": " + expected);
       EXPECT_EQ(e.file(), f);
@@ -65,10 +65,10 @@ TEST(WorldFile, MissingFileNamesThePath)
 {
   try
   {
-    lm_nav::loadWorld("/nonexistent/world.yaml");
+    lm_nav::core::loadWorld("/nonexistent/world.yaml");
     FAIL();
   }
-  catch (const lm_nav::WorldFileError& e)
+  catch (const lm_nav::core::WorldFileError& e)
   {
     EXPECT_STREQ(e.what(), "/nonexistent/world.yaml: cannot open the file");
   }
@@ -76,32 +76,32 @@ TEST(WorldFile, MissingFileNamesThePath)
 
 TEST(WorldFile, LoadsAHandWrittenWorld)
 {
-  const lm_nav::World w = lm_nav::loadWorld(kFixtures + "/worlds/valid/small_torus.yaml");
+  const lm_nav::core::World w = lm_nav::core::loadWorld(kFixtures + "/worlds/valid/small_torus.yaml");
   EXPECT_EQ(w.width(), 20);
   EXPECT_EQ(w.height(), 10);
-  EXPECT_EQ(w.topology(), lm_nav::Topology::Torus);
-  EXPECT_EQ(w.home().cell, (lm_nav::Cell{1, 1}));
+  EXPECT_EQ(w.topology(), lm_nav::core::Topology::Torus);
+  EXPECT_EQ(w.home().cell, (lm_nav::core::Cell{1, 1}));
   EXPECT_DOUBLE_EQ(w.home().heading_deg, 0.0);
   EXPECT_EQ(w.home().nest_colour, "hive");
   ASSERT_EQ(w.landmarks().size(), 2u);
   EXPECT_EQ(w.landmarks()[0].display.r, 255);
-  EXPECT_EQ(w.target()->cell, (lm_nav::Cell{15, 8}));
+  EXPECT_EQ(w.target()->cell, (lm_nav::core::Cell{15, 8}));
   EXPECT_EQ(w.obstacleCellCount(), 4);  // the block wraps: x 18, 19, 0, 1
-  EXPECT_TRUE(w.isObstacle(lm_nav::Cell{1, 8}));
+  EXPECT_TRUE(w.isObstacle(lm_nav::core::Cell{1, 8}));
 }
 
 TEST(WorldFile, RoundTripOfGeneratedWorlds)
 {
   for (const char* spec : {"obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular,topology=torus"})
   {
-    lm_nav::GeneratorParams p;
-    lm_nav::applyGeneratorSpec(p, spec);
+    lm_nav::core::GeneratorParams p;
+    lm_nav::core::applyGeneratorSpec(p, spec);
     p.home_heading_deg = 22.5;
-    lm_nav::Rng rng(5);
-    const lm_nav::World w = lm_nav::generateWorld(p, rng);
-    const std::string text = lm_nav::worldToYaml(w);
-    const lm_nav::World back = lm_nav::parseWorld(text, "roundtrip");
-    EXPECT_EQ(lm_nav::worldToYaml(back), text);
+    lm_nav::core::Rng rng(5);
+    const lm_nav::core::World w = lm_nav::core::generateWorld(p, rng);
+    const std::string text = lm_nav::core::worldToYaml(w);
+    const lm_nav::core::World back = lm_nav::core::parseWorld(text, "roundtrip");
+    EXPECT_EQ(lm_nav::core::worldToYaml(back), text);
     EXPECT_EQ(back.landmarks().size(), w.landmarks().size());
     EXPECT_EQ(back.obstacleCellCount(), w.obstacleCellCount());
     EXPECT_EQ(back.target()->cell, w.target()->cell);
@@ -114,21 +114,21 @@ TEST(WorldFile, RoundTripOfGeneratedWorlds)
 
 TEST(WorldFile, SaveAndLoad)
 {
-  lm_nav::GeneratorParams p;
-  lm_nav::Rng rng(2);
-  const lm_nav::World w = lm_nav::generateWorld(p, rng);
+  lm_nav::core::GeneratorParams p;
+  lm_nav::core::Rng rng(2);
+  const lm_nav::core::World w = lm_nav::core::generateWorld(p, rng);
   const std::string path = ::testing::TempDir() + "lm_nav_world_io_test.yaml";
-  lm_nav::saveWorld(w, path);
-  EXPECT_EQ(lm_nav::worldToYaml(lm_nav::loadWorld(path)), lm_nav::worldToYaml(w));
-  EXPECT_THROW(lm_nav::saveWorld(w, "/nonexistent/dir/w.yaml"), std::runtime_error);
+  lm_nav::core::saveWorld(w, path);
+  EXPECT_EQ(lm_nav::core::worldToYaml(lm_nav::core::loadWorld(path)), lm_nav::core::worldToYaml(w));
+  EXPECT_THROW(lm_nav::core::saveWorld(w, "/nonexistent/dir/w.yaml"), std::runtime_error);
 }
 
 TEST(WorldFile, DefaultWorldShipsAndIsCovered)
 {
-  const lm_nav::World w = lm_nav::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  const lm_nav::core::World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
   EXPECT_EQ(w.width(), 100);
   EXPECT_EQ(w.height(), 100);
   EXPECT_TRUE(w.target().has_value());
-  EXPECT_TRUE(lm_nav::uncoveredCells(w, 20.0, true).empty());
+  EXPECT_TRUE(lm_nav::core::uncoveredCells(w, 20.0, true).empty());
 }
 }  // namespace

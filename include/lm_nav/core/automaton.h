@@ -11,6 +11,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 class Automaton
 {
 public:
@@ -78,6 +80,7 @@ private:
   int state_ = kStart;
 };
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_AUTOMATON_H

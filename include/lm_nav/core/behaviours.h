@@ -10,6 +10,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 struct WalkParams
 {
   int run_min = 5;  ///< ticks going forward, drawn uniformly in [run_min, run_max]
@@ -207,6 +209,7 @@ private:
   double reach_;
 };
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_BEHAVIOURS_H

@@ -7,6 +7,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// Bearing scale: 0 = straight right, 90 = straight ahead, 180 = straight left.
 constexpr double kFieldOfViewDeg = 180.0;
 
@@ -40,6 +42,7 @@ double bearingTo(double dx, double dy, double heading_deg);
 /// Normalise an angle in degrees to (-180, 180].
 double normalizeDeg(double a);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_DIRECTION_H

@@ -10,6 +10,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// One tick of an automaton trace: which automaton drove the robot, in which state it ended up,
 /// the action it emitted, and (follower) the current route point.
 struct TraceEntry
@@ -62,6 +64,7 @@ Episode runEpisode(Simulator& sim, int id, Controller& controller, int max_ticks
   return e;
 }
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_EPISODE_H

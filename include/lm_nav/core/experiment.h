@@ -13,6 +13,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// One kind of world: obstacles yes/no x landmarks regular/irregular.
 struct WorldKind
 {
@@ -106,6 +108,7 @@ std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<Paper
 std::string experimentReport(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
                              const ExperimentParams& params);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_EXPERIMENT_H

@@ -13,6 +13,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// Which visible record the look-ahead cuts the path to.
 enum class CutChoice
 {
@@ -89,6 +91,7 @@ Episode runFollower(const World& world, const SimParams& sim, const FollowerPara
 /// Ticks needed to turn round (180 degrees) with the robot's turn step.
 int turnRoundTicks(const KinematicsParams& kinematics);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_FOLLOWER_H

@@ -11,6 +11,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 enum class LandmarkLayout
 {
   Regular,   ///< a lattice, `spacing` apart, offset by spacing / 2
@@ -68,6 +70,7 @@ void applyGeneratorSpec(GeneratorParams& params, const std::string& spec);
 std::string landmarkColourName(int index);
 Rgb landmarkDisplayColour(int index);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_GENERATOR_H

@@ -9,6 +9,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// One object reported by the locator.
 struct SeenObject
 {
@@ -42,6 +44,7 @@ enum class Action
 };
 const char* toString(Action a);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_OBSERVATION_H

@@ -7,6 +7,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// Each throws std::invalid_argument "parameter '<key>' = '<value>': expected ...".
 int parseIntParam(const std::string& key, const std::string& value);
 double parseDoubleParam(const std::string& key, const std::string& value);
@@ -17,6 +19,7 @@ bool parseYesNoParam(const std::string& key, const std::string& value);
 /// std::invalid_argument naming an item that is not key=value.
 void forEachKeyValue(const std::string& spec, const std::function<void(const std::string&, const std::string&)>& set);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_PARAM_TEXT_H

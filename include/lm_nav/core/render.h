@@ -11,6 +11,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 struct RenderOptions
 {
   int cell_px = 6;  ///< pixels per cell
@@ -34,6 +36,7 @@ void drawCaption(cv::Mat& image, const std::string& text, int line = 0);
 /// Writes a PNG; throws std::runtime_error naming the path when it cannot.
 void writePng(const std::string& path, const cv::Mat& image);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_RENDER_H

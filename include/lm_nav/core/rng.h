@@ -6,6 +6,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// xoshiro256** seeded through splitmix64. Implemented here, not taken from <random>, so that
 /// the same seed gives the same numbers with every standard library (distributions in <random>
 /// are implementation-defined).
@@ -43,6 +45,7 @@ private:
 /// splitmix64 step, also used to derive seeds.
 uint64_t splitmix64(uint64_t& state);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_RNG_H

@@ -11,6 +11,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// One landmark seen at one step: p_n(C, Dir, Dist).
 struct RawTriple
 {
@@ -126,6 +128,7 @@ private:
 /// Packs a whole raw route at once.
 PackedRoute pack(const std::vector<RawTriple>& raw, const std::string& target_colour = "");
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_ROUTE_H

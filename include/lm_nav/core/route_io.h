@@ -17,6 +17,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// Bad route text; what() reads "line N: what is wrong".
 class RouteFormatError : public std::runtime_error
 {
@@ -44,6 +46,7 @@ std::vector<RouteRecord> readRecords(std::istream& in);
 void writeRecords(std::ostream& out, const std::vector<RouteRecord>& records);
 void writePlan(std::ostream& out, const std::vector<PlanStep>& plan);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_ROUTE_IO_H

@@ -12,6 +12,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 struct ScoutParams
 {
   WalkParams walk;
@@ -98,6 +100,7 @@ enum RngStream : uint64_t
   kHomingControlStream = 6,
 };
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_SCOUT_H

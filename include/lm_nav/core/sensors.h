@@ -10,6 +10,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// Continuous pose in cell units; the heading is degrees counter-clockwise from +x.
 struct Pose
 {
@@ -71,6 +73,7 @@ Observation observe(const World& world, const Pose& pose, bool bump, int tick, c
 /// The obstacle probes alone: {IsLF, IsRF}.
 std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const SensorParams& params);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_SENSORS_H

@@ -9,6 +9,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 struct SimParams
 {
   SensorParams sensors;
@@ -71,6 +73,7 @@ private:
   int tick_ = 1;  ///< steps are numbered from 1, as in the paper's example
 };
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_SIMULATOR_H

@@ -13,6 +13,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// Route classes by the scout's step count.
 enum class RouteClass
 {
@@ -79,6 +81,7 @@ cv::Mat renderTrial(const World& world, const TrialResult& result, const std::st
 std::string trialCsvHeader();
 std::string trialCsvRow(const TrialResult& r, const std::string& kind = "");
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_TRIAL_H

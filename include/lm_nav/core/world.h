@@ -9,6 +9,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 struct Cell
 {
   int x = 0;
@@ -165,6 +167,7 @@ private:
   Home home_;
 };
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_WORLD_H

@@ -9,6 +9,8 @@
 
 namespace lm_nav
 {
+namespace core
+{
 /// A world file that cannot be used. what() reads "<file>: field '<field>': <problem>" (or
 /// "<file>: <problem>" when no single field is at fault).
 class WorldFileError : public std::runtime_error
@@ -43,6 +45,7 @@ std::string worldToYaml(const World& world);
 /// Writes a world file atomically (temporary file, then rename). Throws std::runtime_error.
 void saveWorld(const World& world, const std::string& path);
 
+}  // namespace core
 }  // namespace lm_nav
 
 #endif  // LM_NAV_CORE_WORLD_IO_H

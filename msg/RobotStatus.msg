@@ -1,0 +1,11 @@
+# The simulator's view of one robot (ground truth: for rviz, logs and judging only).
+Header header
+string robot
+uint32 tick
+float64 x              # cells
+float64 y
+float64 heading        # degrees counter-clockwise from +x
+uint32 steps           # actions applied
+string event           # the robot's last event: "", "goal" or "gave_up"
+bool at_target         # the target is visible and within reach
+bool at_home           # the nest is visible and within reach
