@@ -10,14 +10,21 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS
+  geometry_msgs message_generation nav_msgs rosbag roscpp rosgraph_msgs std_msgs tf2 tf2_ros visualization_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
+add_message_files(FILES Command.msg Landmark.msg Observation.msg PackedRoute.msg RobotStatus.msg RouteEntry.msg)
+add_service_files(FILES GetRoute.srv)
+generate_messages(DEPENDENCIES std_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES lm_nav_core
+  LIBRARIES lm_nav_core lm_nav_ros
+  CATKIN_DEPENDS
+    geometry_msgs message_runtime nav_msgs rosbag roscpp rosgraph_msgs std_msgs tf2 tf2_ros visualization_msgs
   DEPENDS OpenCV
 )
 
@@ -68,18 +75,52 @@ add_executable(lm_benchmark src/tools/lm_benchmark.cpp)
 target_link_libraries(lm_benchmark lm_nav_core)
 target_compile_definitions(lm_benchmark PRIVATE LM_NAV_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/config/worlds/default.yaml")
 
+# ---------------------------------------------------------------------------
+# ROS nodes: thin wrappers over the core. Only they get the catkin include
+# directories; message conversion lives in one place (lm_nav_ros).
+# ---------------------------------------------------------------------------
+macro(lm_nav_ros_target target)
+  target_include_directories(${target} PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${target} lm_nav_core ${catkin_LIBRARIES})
+  add_dependencies(${target} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+endmacro()
+
+add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/robot_link.cpp)
+lm_nav_ros_target(lm_nav_ros)
+add_library(lm_nav_route_archive src/lm_route_store/route_archive.cpp)
+lm_nav_ros_target(lm_nav_route_archive)
+target_link_libraries(lm_nav_route_archive lm_nav_ros)
+
+add_executable(lm_sim src/lm_sim/main.cpp src/lm_sim/sim_node.cpp)
+lm_nav_ros_target(lm_sim)
+target_link_libraries(lm_sim lm_nav_ros)
+add_executable(lm_scout src/lm_scout/scout_node.cpp)
+lm_nav_ros_target(lm_scout)
+target_link_libraries(lm_scout lm_nav_ros)
+add_executable(lm_follower src/lm_follower/follower_node.cpp)
+lm_nav_ros_target(lm_follower)
+target_link_libraries(lm_follower lm_nav_ros)
+add_executable(lm_route_store src/lm_route_store/route_store_node.cpp)
+lm_nav_ros_target(lm_route_store)
+target_link_libraries(lm_route_store lm_nav_route_archive)
+
 install(TARGETS lm_nav_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_benchmark lm_experiment lm_route lm_trial lm_world
+install(TARGETS lm_nav_ros lm_nav_route_archive
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS lm_benchmark lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(DIRECTORY config
+install(DIRECTORY config launch
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 
@@ -112,4 +153,19 @@ if(CATKIN_ENABLE_TESTING)
       LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")
     add_dependencies(lm_nav_core_test lm_route lm_trial lm_world lm_experiment)
   endif()
+
+  # Message conversion and the route archive: no master needed.
+  catkin_add_gtest(lm_nav_ros_unit_test test/ros/test_conversions.cpp test/ros/test_route_archive.cpp
+    test/test_main.cpp)
+  if(TARGET lm_nav_ros_unit_test)
+    lm_nav_ros_target(lm_nav_ros_unit_test)
+    target_link_libraries(lm_nav_ros_unit_test lm_nav_route_archive)
+  endif()
+
+  # The whole experiment through ROS, checked against the headless run with the same seed.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(lm_nav_experiment_test test/ros/experiment.test test/ros/test_experiment.cpp)
+  lm_nav_ros_target(lm_nav_experiment_test)
+  target_link_libraries(lm_nav_experiment_test lm_nav_ros)
+  add_dependencies(lm_nav_experiment_test lm_sim lm_scout lm_follower lm_route_store)
 endif()

@@ -12,8 +12,23 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>geometry_msgs</depend>
   <depend>libopencv-dev</depend>
+  <depend>nav_msgs</depend>
+  <depend>rosbag</depend>
+  <depend>roscpp</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <depend>yaml-cpp</depend>
 
+  <exec_depend>roslaunch</exec_depend>
+
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

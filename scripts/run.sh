@@ -15,7 +15,9 @@ jobs=${LM_NAV_JOBS:-$(nproc)}
 packages=(
   build-essential cmake ros-base-dev catkin python3-catkin-pkg python3-rospkg python3-rostest
   python3-rosbag librosbag-dev libtf2-ros-dev libopencv-dev libeigen3-dev libgtest-dev
-  libyaml-cpp-dev catkin-lint clang-format
+  libyaml-cpp-dev catkin-lint clang-format ros-message-generation libstd-msgs-dev libnav-msgs-dev
+  libgeometry-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev librostest-dev python3-roslaunch
+  python3-rosmaster python3-rostopic rosbash
 )
 
 install_deps() {

@@ -7,6 +7,12 @@ namespace lm_nav
 {
 namespace core
 {
+std::ostream& operator<<(std::ostream& os, const RouteRecord& r)
+{
+  return os << '[' << r.first_step << ", " << toString(r.first_dir) << ", " << r.last_step << ", "
+            << toString(r.last_dir) << ", " << r.colour << ']';
+}
+
 const char* toString(RouteBehaviour b)
 {
   switch (b)

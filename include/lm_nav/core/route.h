@@ -3,6 +3,7 @@
 #ifndef LM_NAV_CORE_ROUTE_H
 #define LM_NAV_CORE_ROUTE_H
 
+#include <ostream>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -37,6 +38,9 @@ struct RouteRecord
            last_dir == o.last_dir && colour == o.colour;
   }
 };
+
+/// "[first_step, first_dir, last_step, last_dir, colour]", as the method writes records.
+std::ostream& operator<<(std::ostream& os, const RouteRecord& r);
 
 /// What the follower does with a record (Table 2).
 enum class RouteBehaviour

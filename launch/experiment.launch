@@ -1,0 +1,36 @@
+<!-- One full trial through ROS: simulator, scout, route store, follower (method section 9).
+     roslaunch lm_nav experiment.launch seed:=3 record:=true -->
+<launch>
+  <arg name="world_file" default="$(find lm_nav)/config/worlds/default.yaml" doc="world file (YAML)"/>
+  <arg name="seed" default="1" doc="trial seed: the same seed gives the same run as lm_trial"/>
+  <arg name="homing" default="true" doc="after success, both robots go home by the reversed route"/>
+  <arg name="store_directory" default="$(env HOME)/.ros/lm_nav_routes" doc="where the route store keeps its bags"/>
+  <arg name="record" default="false" doc="record every topic to a bag"/>
+  <arg name="bag" default="$(env HOME)/.ros/lm_nav_experiment.bag" doc="the bag written with record:=true"/>
+
+  <param name="use_sim_time" value="true"/>
+
+  <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
+    <param name="world_file" value="$(arg world_file)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <rosparam param="robots">[scout, follower]</rosparam>
+  </node>
+
+  <node pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" output="screen">
+    <param name="seed" value="$(arg seed)"/>
+    <param name="homing" value="$(arg homing)"/>
+  </node>
+
+  <node pkg="lm_nav" type="lm_route_store" name="route_store" output="screen">
+    <param name="directory" value="$(arg store_directory)"/>
+    <remap from="routes" to="/scout/route"/>
+  </node>
+
+  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" output="screen">
+    <param name="seed" value="$(arg seed)"/>
+    <param name="homing" value="$(arg homing)"/>
+    <remap from="route" to="/scout/route"/>
+  </node>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="--all --output-name=$(arg bag)"/>
+</launch>

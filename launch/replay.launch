@@ -1,0 +1,29 @@
+<!-- A fresh follower repeats a route kept in a bag (the route store's, or one recorded with
+     experiment.launch record:=true):
+     roslaunch lm_nav replay.launch bag:=$HOME/.ros/lm_nav_routes/route_0001.bag topic:=route -->
+<launch>
+  <arg name="bag" doc="a bag holding an lm_nav/PackedRoute message"/>
+  <arg name="topic" default="route" doc="the route's topic in the bag (route for the store's bags, /scout/route for a recording)"/>
+  <arg name="world_file" default="$(find lm_nav)/config/worlds/default.yaml"/>
+  <arg name="seed" default="1"/>
+  <arg name="homing" default="false"/>
+
+  <param name="use_sim_time" value="true"/>
+
+  <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
+    <param name="world_file" value="$(arg world_file)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <rosparam param="robots">[follower]</rosparam>
+  </node>
+
+  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" output="screen">
+    <param name="seed" value="$(arg seed)"/>
+    <param name="homing" value="$(arg homing)"/>
+    <remap from="route" to="/replayed_route"/>
+  </node>
+
+  <!-- Wall-clock playback: the bag's own /clock (if any) is not played, the simulator owns time. -->
+  <node pkg="rosbag" type="play" name="play" args="$(arg bag) --topics $(arg topic) --wait-for-subscribers">
+    <remap from="$(arg topic)" to="/replayed_route"/>
+  </node>
+</launch>

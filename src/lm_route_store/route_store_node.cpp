@@ -1,0 +1,91 @@
+// lm_route_store: keeps every route it is sent (topic `routes`) in bag files under ~directory and
+// answers `get_route` by id or latest, optionally marked reversed for homing. Routes survive a
+// restart; a malformed route is refused and logged, and the node keeps running.
+#include <ros/ros.h>
+
+#include <cstdlib>
+#include <memory>
+
+#include "lm_nav/GetRoute.h"
+#include "lm_nav/ros/conversions.h"
+#include "route_archive.h"
+
+namespace lm_nav
+{
+class RouteStoreNode
+{
+public:
+  RouteStoreNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  {
+    const char* home = std::getenv("HOME");
+    std::string dir;
+    pnh.param<std::string>("directory", dir, std::string(home ? home : ".") + "/.ros/lm_nav_routes");
+    archive_ = std::make_unique<RouteArchive>(dir);
+    for (const std::string& p : archive_->problems())
+      ROS_ERROR("lm_route_store: skipped %s", p.c_str());
+    latest_pub_ = pnh.advertise<PackedRoute>("latest", 1, true);
+    if (auto latest = archive_->get(""))
+      latest_pub_.publish(*latest);
+    route_sub_ = nh.subscribe("routes", 10, &RouteStoreNode::onRoute, this);
+    service_ = nh.advertiseService("get_route", &RouteStoreNode::onGet, this);
+    ROS_INFO("lm_route_store: %zu routes in %s", archive_->size(), dir.c_str());
+  }
+
+private:
+  void onRoute(const PackedRoute::ConstPtr& msg)
+  {
+    try
+    {
+      const PackedRoute stored = archive_->add(*msg);
+      latest_pub_.publish(stored);
+      ROS_INFO("lm_route_store: stored %s (%zu records) as %s", stored.id.c_str(), stored.entries.size(),
+               archive_->pathOf(stored.id).c_str());
+    }
+    catch (const MessageError& e)
+    {
+      ROS_ERROR("lm_route_store: route rejected: %s", e.what());
+    }
+    catch (const std::exception& e)
+    {
+      ROS_ERROR("lm_route_store: %s", e.what());
+    }
+  }
+
+  bool onGet(GetRoute::Request& req, GetRoute::Response& res)
+  {
+    const auto route = archive_->get(req.id);
+    res.found = route.has_value();
+    if (!route)
+    {
+      res.message = req.id.empty() ? "the store holds no route" : "no route '" + req.id + "'";
+      return true;
+    }
+    res.route = *route;
+    res.route.reversed = req.reversed;
+    return true;
+  }
+
+  std::unique_ptr<RouteArchive> archive_;
+  ros::Subscriber route_sub_;
+  ros::Publisher latest_pub_;
+  ros::ServiceServer service_;
+};
+
+}  // namespace lm_nav
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "lm_route_store");
+  ros::NodeHandle nh, pnh("~");
+  try
+  {
+    lm_nav::RouteStoreNode node(nh, pnh);
+    ros::spin();
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("lm_route_store: %s", e.what());
+    return 1;
+  }
+  return 0;
+}
