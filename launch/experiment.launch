@@ -13,6 +13,7 @@
   <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="start_delay" value="3.0" if="$(arg record)"/>
     <rosparam param="robots">[scout, follower]</rosparam>
   </node>
 

@@ -7,7 +7,7 @@ namespace lm_nav
 RobotLink::RobotLink(ros::NodeHandle nh, Step step) : step_(std::move(step))
 {
   // Latched: the simulator gets the hello even when it subscribes after it was sent.
-  command_pub_ = nh.advertise<Command>("command", 10, true);
+  command_pub_ = nh.advertise<Command>("command", 1000, true);
   observation_sub_ = nh.subscribe("observation", 10, &RobotLink::onObservation, this);
 }
 

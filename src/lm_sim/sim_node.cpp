@@ -6,6 +6,7 @@
 #include <tf2/LinearMath/Quaternion.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <boost/make_shared.hpp>
 #include <cmath>
 
 #include "lm_nav/Observation.h"
@@ -64,6 +65,11 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
   pnh.param("tick_period", tick_period_, 0.1);
   if (!(tick_period_ > 0.0))
     throw std::invalid_argument("parameter '~tick_period' = " + std::to_string(tick_period_) + ": must be > 0");
+  double start_delay = 0.0;
+  pnh.param("start_delay", start_delay, 0.0);
+  if (!(start_delay >= 0.0))
+    throw std::invalid_argument("parameter '~start_delay' = " + std::to_string(start_delay) + ": must be >= 0");
+  ready_at_ = ros::WallTime::now() + ros::WallDuration(start_delay);
   pnh.param("command_timeout", command_timeout_, 5.0);
   if (!(command_timeout_ > 0.0))
     throw std::invalid_argument("parameter '~command_timeout' = " + std::to_string(command_timeout_) + ": must be > 0");
@@ -72,7 +78,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
   if (names.empty())
     throw std::invalid_argument("parameter '~robots' is empty");
 
-  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1000);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("landmarks", 1, true);
   for (size_t i = 0; i < names.size(); ++i)
@@ -86,8 +92,9 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
     Robot& robot = *r;
     ros::NodeHandle rnh(nh_, names[i]);
     // Latched both ways: whichever node starts first, the other gets the last message.
-    robot.observation_pub = rnh.advertise<Observation>("observation", 1, true);
-    robot.status_pub = rnh.advertise<RobotStatus>("status", 10, true);
+    // Deep queues: a recorder must not lose ticks when a trial runs at full speed.
+    robot.observation_pub = rnh.advertise<Observation>("observation", 1000, true);
+    robot.status_pub = rnh.advertise<RobotStatus>("status", 1000, true);
     robot.path_pub = rnh.advertise<nav_msgs::Path>("path", 1, true);
     robot.command_sub =
         rnh.subscribe<Command>("command", 10, [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
@@ -95,6 +102,16 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
     robots_.push_back(std::move(r));
   }
   publishMap();
+  // Sim time starts at one tick, published until the first robot moves: nodes and recorders that wait
+  // for a valid time (rosbag record does) start before the trial does.
+  clock_ticks_ = 1;
+  clock_timer_ = nh_.createWallTimer(ros::WallDuration(0.1),
+                                     [this](const ros::WallTimerEvent&)
+                                     {
+                                       rosgraph_msgs::Clock clock;
+                                       clock.clock.fromSec(clock_ticks_ * tick_period_);
+                                       clock_pub_.publish(clock);
+                                     });
   watchdog_timer_ = nh_.createWallTimer(ros::WallDuration(command_timeout_), &SimNode::watchdog, this);
   ROS_INFO("lm_sim: %d x %d %s world, %zu landmarks, %zu robots, seed %lu", world_.width(), world_.height(),
            core::toString(world_.topology()), world_.landmarks().size(), robots_.size(),
@@ -115,6 +132,16 @@ void SimNode::spawn(Robot& robot)
 void SimNode::onCommand(const Command::ConstPtr& msg, Robot& robot)
 {
   robot.last_heard = ros::WallTime::now();
+  if (msg->tick == 0 && robot.last_heard < ready_at_)
+  {
+    // Give recorders time to subscribe: a whole trial takes well under a second.
+    const Command hello = *msg;
+    deferred_.push_back(nh_.createWallTimer(
+        ready_at_ - robot.last_heard,
+        [this, hello, &robot](const ros::WallTimerEvent&) { onCommand(boost::make_shared<Command>(hello), robot); },
+        true));
+    return;
+  }
   if (msg->tick == 0)
   {
     spawn(robot);
@@ -151,6 +178,8 @@ void SimNode::onCommand(const Command::ConstPtr& msg, Robot& robot)
       ++robot.steps;
     }
   }
+  if (ros::WallTime::now() >= ready_at_)
+    clock_timer_.stop();
   ++clock_ticks_;
   rosgraph_msgs::Clock clock;
   clock.clock.fromSec(clock_ticks_ * tick_period_);
@@ -204,7 +233,10 @@ void SimNode::publish(Robot& robot)
   ps.pose.orientation = tf.transform.rotation;
   robot.path.header.stamp = now;
   robot.path.poses.push_back(ps);
-  robot.path_pub.publish(robot.path);
+  // The whole path is a growing message: every 10 steps and at events is enough for rviz and keeps
+  // bags small.
+  if (robot.steps % 10 == 0 || !robot.event.empty())
+    robot.path_pub.publish(robot.path);
 
   // The observation goes last: the robot's answer may come back at once.
   if (robot.event != "gave_up")

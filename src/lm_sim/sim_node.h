@@ -65,6 +65,9 @@ private:
   ros::Publisher markers_pub_;
   tf2_ros::TransformBroadcaster tf_;
   ros::WallTimer watchdog_timer_;
+  ros::WallTimer clock_timer_;
+  ros::WallTime ready_at_;  ///< hellos before this wait (~start_delay)
+  std::vector<ros::WallTimer> deferred_;
 };
 
 }  // namespace lm_nav
