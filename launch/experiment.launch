@@ -7,13 +7,14 @@
   <arg name="store_directory" default="$(env HOME)/.ros/lm_nav_routes" doc="where the route store keeps its bags"/>
   <arg name="record" default="false" doc="record every topic to a bag"/>
   <arg name="bag" default="$(env HOME)/.ros/lm_nav_experiment.bag" doc="the bag written with record:=true"/>
+  <arg name="rviz" default="false" doc="watch it in rviz (needs the rviz package); holds the start 3 s"/>
 
   <param name="use_sim_time" value="true"/>
 
   <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
-    <param name="start_delay" value="3.0" if="$(arg record)"/>
+    <param name="start_delay" value="3.0" if="$(eval arg('record') or arg('rviz'))"/>
     <rosparam param="robots">[scout, follower]</rosparam>
   </node>
 
@@ -33,5 +34,6 @@
     <remap from="route" to="/scout/route"/>
   </node>
 
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find lm_nav)/config/lm_nav.rviz"/>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="--all --output-name=$(arg bag)"/>
 </launch>
