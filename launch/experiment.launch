@@ -7,14 +7,16 @@
   <arg name="store_directory" default="$(env HOME)/.ros/lm_nav_routes" doc="where the route store keeps its bags"/>
   <arg name="record" default="false" doc="record every topic to a bag"/>
   <arg name="bag" default="$(env HOME)/.ros/lm_nav_experiment.bag" doc="the bag written with record:=true"/>
-  <arg name="rviz" default="false" doc="watch it in rviz (needs the rviz package); holds the start 3 s"/>
+  <arg name="rviz" default="false" doc="watch it in rviz (needs the rviz package)"/>
+  <arg name="start_delay" default="$(eval 3.0 if arg('record') or arg('rviz') else 0.0)"
+       doc="wall seconds the simulator waits before the first step, so that recorders and viewers see it all"/>
 
   <param name="use_sim_time" value="true"/>
 
   <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
-    <param name="start_delay" value="3.0" if="$(eval arg('record') or arg('rviz'))"/>
+    <param name="start_delay" value="$(arg start_delay)"/>
     <rosparam param="robots">[scout, follower]</rosparam>
   </node>
 
