@@ -1,0 +1,75 @@
+// Runs inside route_store.test against a live lm_route_store node.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include "lm_nav/GetRoute.h"
+#include "lm_nav/PackedRoute.h"
+#include "lm_nav/ros/conversions.h"
+
+namespace
+{
+lm_nav::PackedRoute route(const std::string& colour)
+{
+  using lm_nav::core::Direction;
+  return lm_nav::toMsg(
+      lm_nav::core::PackedRoute({{1, Direction::FR, 4, Direction::R, colour}, {2, Direction::F, 6, Direction::F, "b"}},
+                                "food"),
+      false, 12, 30);
+}
+
+bool latest(lm_nav::GetRoute& srv)
+{
+  srv.request.id = "";
+  return ros::service::call("/get_route", srv) && srv.response.found;
+}
+
+TEST(RouteStore, RefusesAMalformedRouteAndKeepsServing)
+{
+  ros::NodeHandle nh;
+  ASSERT_TRUE(ros::service::waitForService("/get_route", 20000));
+  ros::Publisher pub = nh.advertise<lm_nav::PackedRoute>("/routes", 10, true);
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20);
+  while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < end)
+    ros::WallDuration(0.05).sleep();
+  ASSERT_GT(pub.getNumSubscribers(), 0u);
+
+  lm_nav::PackedRoute bad = route("a");
+  bad.entries[1].last_dir = "backwards";
+  pub.publish(bad);
+  ros::WallDuration(0.5).sleep();
+  const std::string marker = "marker_" + std::to_string(ros::WallTime::now().toNSec());
+  pub.publish(route(marker));
+
+  lm_nav::GetRoute srv;
+  bool stored = false;
+  while (!stored && ros::WallTime::now() < end)
+  {
+    stored = latest(srv) && srv.response.route.entries[0].colour == marker;
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_TRUE(stored) << "the valid route after the malformed one was not stored";
+  EXPECT_EQ(srv.response.route.entries.size(), 2u);
+  EXPECT_EQ(srv.response.route.entries[1].last_dir, "F");
+  EXPECT_FALSE(srv.response.route.reversed);
+  const std::string id = srv.response.route.id;
+  EXPECT_EQ(id.rfind("route_", 0), 0u);
+
+  srv.request.id = id;
+  srv.request.reversed = true;
+  ASSERT_TRUE(ros::service::call("/get_route", srv));
+  EXPECT_TRUE(srv.response.found);
+  EXPECT_TRUE(srv.response.route.reversed);
+
+  srv.request.id = "route_does_not_exist";
+  ASSERT_TRUE(ros::service::call("/get_route", srv));
+  EXPECT_FALSE(srv.response.found);
+  EXPECT_EQ(srv.response.message, "no route 'route_does_not_exist'");
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "route_store_test");
+  return RUN_ALL_TESTS();
+}
