@@ -9,6 +9,7 @@
 #include "lm_nav/core/follower.h"
 #include "lm_nav/core/scout.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav/ros/node_main.h"
 #include "lm_nav/ros/robot_link.h"
 
 namespace lm_nav
@@ -18,11 +19,7 @@ class FollowerNode
 public:
   FollowerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), params_(readTrialParams(pnh))
   {
-    int seed = 1;
-    pnh.param("seed", seed, 1);
-    if (seed < 0)
-      throw std::invalid_argument("parameter '~seed' = " + std::to_string(seed) + ": must be >= 0");
-    seed_ = static_cast<uint64_t>(seed);
+    seed_ = readSeed(pnh);
     pnh.param<std::string>("nest_colour", nest_colour_, "nest");
     std::string source;
     pnh.param<std::string>("route_source", source, "topic");
@@ -90,13 +87,8 @@ private:
 
   RobotLink::Decision step(const core::Observation& obs)
   {
-    RobotLink::Decision d;
-    core::Follower& f = *follower_;
-    d.action = f.step(obs);
-    d.automaton = f.activeAutomaton();
-    d.state = f.activeState();
-    d.current_point = f.currentPoint();
-    if (f.done())
+    RobotLink::Decision d = followerStep(*follower_, obs);
+    if (follower_->done())
     {
       d.event = "goal";
       ROS_INFO("lm_follower: %s after %d steps", homing_ ? "home" : "reached the target", steps_);
@@ -142,17 +134,5 @@ private:
 
 int main(int argc, char** argv)
 {
-  ros::init(argc, argv, "lm_follower");
-  ros::NodeHandle nh, pnh("~");
-  try
-  {
-    lm_nav::FollowerNode node(nh, pnh);
-    ros::spin();
-  }
-  catch (const std::exception& e)
-  {
-    ROS_FATAL("lm_follower: %s", e.what());
-    return 1;
-  }
-  return 0;
+  return lm_nav::runNode<lm_nav::FollowerNode>(argc, argv, "lm_follower");
 }

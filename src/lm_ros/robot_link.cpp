@@ -56,4 +56,14 @@ void RobotLink::onObservation(const Observation::ConstPtr& msg)
   command_pub_.publish(c);
 }
 
+RobotLink::Decision followerStep(core::Follower& follower, const core::Observation& obs)
+{
+  RobotLink::Decision d;
+  d.action = follower.step(obs);
+  d.automaton = follower.activeAutomaton();
+  d.state = follower.activeState();
+  d.current_point = follower.currentPoint();
+  return d;
+}
+
 }  // namespace lm_nav

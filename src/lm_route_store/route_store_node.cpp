@@ -8,6 +8,7 @@
 
 #include "lm_nav/GetRoute.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav/ros/node_main.h"
 #include "route_archive.h"
 
 namespace lm_nav
@@ -75,17 +76,5 @@ private:
 
 int main(int argc, char** argv)
 {
-  ros::init(argc, argv, "lm_route_store");
-  ros::NodeHandle nh, pnh("~");
-  try
-  {
-    lm_nav::RouteStoreNode node(nh, pnh);
-    ros::spin();
-  }
-  catch (const std::exception& e)
-  {
-    ROS_FATAL("lm_route_store: %s", e.what());
-    return 1;
-  }
-  return 0;
+  return lm_nav::runNode<lm_nav::RouteStoreNode>(argc, argv, "lm_route_store");
 }

@@ -9,6 +9,7 @@
 #include "lm_nav/core/follower.h"
 #include "lm_nav/core/scout.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav/ros/node_main.h"
 #include "lm_nav/ros/robot_link.h"
 
 namespace lm_nav
@@ -18,11 +19,7 @@ class ScoutNode
 public:
   ScoutNode(ros::NodeHandle nh, ros::NodeHandle pnh) : params_(readTrialParams(pnh))
   {
-    int seed = 1;
-    pnh.param("seed", seed, 1);
-    if (seed < 0)
-      throw std::invalid_argument("parameter '~seed' = " + std::to_string(seed) + ": must be >= 0");
-    seed_ = static_cast<uint64_t>(seed);
+    seed_ = readSeed(pnh);
     pnh.param<std::string>("target_colour", params_.scout.target_colour, "food");
     pnh.param<std::string>("nest_colour", nest_colour_, "nest");
     if (params_.scout.target_colour.empty() || nest_colour_.empty())
@@ -41,10 +38,7 @@ private:
     RobotLink::Decision d;
     if (homing_)
     {
-      d.action = homing_->step(obs);
-      d.automaton = homing_->activeAutomaton();
-      d.state = homing_->activeState();
-      d.current_point = homing_->currentPoint();
+      d = followerStep(*homing_, obs);
       if (homing_->done())
       {
         d.event = "goal";
@@ -111,17 +105,5 @@ private:
 
 int main(int argc, char** argv)
 {
-  ros::init(argc, argv, "lm_scout");
-  ros::NodeHandle nh, pnh("~");
-  try
-  {
-    lm_nav::ScoutNode node(nh, pnh);
-    ros::spin();
-  }
-  catch (const std::exception& e)
-  {
-    ROS_FATAL("lm_scout: %s", e.what());
-    return 1;
-  }
-  return 0;
+  return lm_nav::runNode<lm_nav::ScoutNode>(argc, argv, "lm_scout");
 }

@@ -15,6 +15,7 @@
 #include "lm_nav/core/scout.h"
 #include "lm_nav/core/world_io.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav/ros/node_main.h"
 
 namespace lm_nav
 {
@@ -57,11 +58,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
   params_ = tp.sim;
   reach_ = tp.follower.reach;
   world_ = loadOrGenerate(pnh, params_.sensors.view_range);
-  int seed = 1;
-  pnh.param("seed", seed, 1);
-  if (seed < 0)
-    throw std::invalid_argument("parameter '~seed' = " + std::to_string(seed) + ": must be >= 0");
-  seed_ = static_cast<uint64_t>(seed);
+  seed_ = readSeed(pnh);
   pnh.param("tick_period", tick_period_, 0.1);
   if (!(tick_period_ > 0.0))
     throw std::invalid_argument("parameter '~tick_period' = " + std::to_string(tick_period_) + ": must be > 0");

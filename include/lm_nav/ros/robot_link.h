@@ -9,6 +9,7 @@
 
 #include "lm_nav/Command.h"
 #include "lm_nav/Observation.h"
+#include "lm_nav/core/follower.h"
 #include "lm_nav/core/observation.h"
 
 namespace lm_nav
@@ -49,6 +50,9 @@ private:
   bool spawned_ = false;
   bool stopped_ = false;
 };
+
+/// One follower tick as a decision (no event: the caller decides what done() means for it).
+RobotLink::Decision followerStep(core::Follower& follower, const core::Observation& obs);
 
 }  // namespace lm_nav
 
