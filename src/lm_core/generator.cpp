@@ -66,14 +66,18 @@ std::vector<Cell> latticeCells(const GeneratorParams& p)
   return cells;
 }
 
+/// Whether block `b` covers cell `c` (wrapped on a torus, clipped on a bounded grid), by arithmetic:
+/// this runs for every block on every shadowing line.
 bool blockContains(const World& w, const ObstacleBlock& b, Cell c)
 {
-  for (Cell bc : w.blockCells(b))
+  int dx = c.x - b.x;
+  int dy = c.y - b.y;
+  if (w.topology() == Topology::Torus)
   {
-    if (bc == c)
-      return true;
+    dx = ((dx % w.width()) + w.width()) % w.width();
+    dy = ((dy % w.height()) + w.height()) % w.height();
   }
-  return false;
+  return dx >= 0 && dy >= 0 && dx < b.w && dy < b.h;
 }
 
 /// Indices of the blocks crossed by the line of sight between two cell centres.
