@@ -61,7 +61,7 @@ bin() {
 run_main() {
   local out=${LM_NAV_OUT:-${repo}/out}
   local world="${repo}/config/worlds/default.yaml"
-  local trials=${LM_NAV_TRIALS:-250}
+  local trials=${LM_NAV_TRIALS:-500}
   mkdir -p "${out}"
   echo "== the default world"
   "$(bin lm_world)" show "${world}" --png "${out}/default_world.png"
