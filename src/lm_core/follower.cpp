@@ -148,6 +148,13 @@ Action Follower::step(const Observation& obs)
       around_.reset();
       next = &routeBehaviour(index);
     }
+    else if (route_behaviour_ && !route_behaviour_->finished() && dynamic_cast<Bypass*>(route_behaviour_.get()))
+    {
+      // A bypass ends exactly when its landmark leaves the view: it takes that tick for its final
+      // arc, so the record is spent. Circling instead would bring the landmark back into view and
+      // start the same bypass again, for ever.
+      next = route_behaviour_.get();
+    }
     else
     {
       if (!around_)
@@ -158,9 +165,11 @@ Action Follower::step(const Observation& obs)
   active_ = next;
   const Action a = next->step(obs);
   done_ = arbiter_.arrived(next, obs);
-  if (next == route_behaviour_.get() && next->finished())
+  if (next == route_behaviour_.get() && next->finished() && dynamic_cast<SteerTo*>(next))
   {
-    // Kept (in T, for the trace) until the next choice replaces it.
+    // A MoveTo that reached its landmark is not started again (it would stand there for ever). A
+    // bypass is: its landmark seen again is "ObjX visible" and the follower acts on it again.
+    // The finished behaviour is kept (in T, for the trace) until the next choice replaces it.
     spent_[static_cast<size_t>(route_index_)] = true;
   }
   return a;

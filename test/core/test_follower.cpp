@@ -192,7 +192,16 @@ TEST(Follower, TheNextRecordComesFirst)
   only_a.landmarks = {{"a", 40, Direction::FR, 10}};
   f.step(only_a);
   EXPECT_EQ(f.currentPoint(), 1) << "CurrPoint never goes back";
-  EXPECT_TRUE(f.activeAutomaton() == "AroundL" || f.activeAutomaton() == "AroundR");
+  // b has left the view: the bypass takes its final arc, then the follower is lost and circles.
+  EXPECT_EQ(f.activeAutomaton(), "BypassRight");
+  EXPECT_EQ(f.activeState(), "T");
+  f.step(only_a);
+  EXPECT_EQ(f.currentPoint(), 1);
+  EXPECT_TRUE(f.activeAutomaton() == "AroundL" || f.activeAutomaton() == "AroundR") << f.activeAutomaton();
+  // b back in view is ObjX visible again: a new bypass of it (a bypassed record is not spent).
+  f.step(both);
+  EXPECT_EQ(f.activeAutomaton(), "BypassRight");
+  EXPECT_NE(f.activeState(), "T");
 }
 
 TEST(Follower, ReflexGetsRoundAnObstacleBetweenItAndTheNextLandmark)
