@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -155,11 +156,18 @@ int main(int argc, char** argv)
       write("trials.csv", csv);
       write("table3.csv", lm_nav::core::table3Csv(rows, paper));
       write("report.txt", report);
-      // The picture: the first trial of the last kind whose follower succeeded, rerun in full.
+      // The picture: of the last kind's successful trials, the one whose scout route is closest to
+      // 300 steps (a long route, where cutting the path shows), rerun in full.
+      const lm_nav::core::TrialRow* pick = nullptr;
       for (const auto& r : rows)
       {
-        if (!r.result.success || r.kind.name() != p.kinds.back().name())
-          continue;
+        if (r.result.success && r.kind.name() == p.kinds.back().name() &&
+            (!pick || std::abs(r.result.scout_steps - 300) < std::abs(pick->result.scout_steps - 300)))
+          pick = &r;
+      }
+      if (pick)
+      {
+        const lm_nav::core::TrialRow& r = *pick;
         lm_nav::core::GeneratorParams gp = p.world;
         gp.obstacles = r.kind.obstacles;
         gp.layout = r.kind.layout;
@@ -172,7 +180,6 @@ int main(int argc, char** argv)
                                lm_nav::core::renderTrial(world, full,
                                                          r.kind.name() + ", " + lm_nav::core::toString(r.topology) +
                                                              ", seed " + std::to_string(r.result.seed)));
-        break;
       }
       std::printf("\nwritten: %s/{report.txt,table3.csv,trials.csv,trial.png}\n", out->c_str());
     }
