@@ -140,6 +140,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_behaviours.cpp
     test/core/test_scout.cpp
     test/core/test_follower.cpp
+    test/core/test_params.cpp
     test/tools/test_lm_route.cpp
     test/tools/test_tools.cpp
     test/test_main.cpp

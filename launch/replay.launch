@@ -7,16 +7,19 @@
   <arg name="world_file" default="$(find lm_nav)/config/worlds/default.yaml"/>
   <arg name="seed" default="1"/>
   <arg name="homing" default="false"/>
+  <arg name="params" default="$(find lm_nav)/config/params.yaml"/>
 
   <param name="use_sim_time" value="true"/>
 
   <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
+    <rosparam command="load" file="$(arg params)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
     <rosparam param="robots">[follower]</rosparam>
   </node>
 
   <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" output="screen">
+    <rosparam command="load" file="$(arg params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="homing" value="$(arg homing)"/>
     <remap from="route" to="/replayed_route"/>

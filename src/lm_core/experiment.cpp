@@ -301,7 +301,8 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
   os << "lm_nav experiment: " << params.kinds.size() << " kinds x " << params.trials_per_kind << " trials (seeds "
      << params.first_seed << ".." << params.first_seed + params.trials_per_kind - 1 << "), " << topo << ", max_ticks "
      << params.trial.max_ticks << ", follower budget " << (params.trial.full_budget ? "full" : "remainder") << ", cut "
-     << toString(params.trial.follower.cut) << "\n\n";
+     << toString(params.trial.follower.cut) << "\nparameters (for --params): " << trialParamSpec(params.trial)
+     << "\n\n";
   char line[512];
   std::snprintf(line, sizeof(line), "%-34s %6s %5s %15s %7s %14s %6s %7s %7s %6s %9s\n", "kind", "routes", "lost",
                 "success %", "paper", "steps %", "paper", "total %", "packed", "paper", "homing %");

@@ -3,6 +3,7 @@
 #include "lm_nav/core/param_text.h"
 #include "lm_nav/core/render.h"
 
+#include <cstdio>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -92,39 +93,72 @@ TrialResult runTrial(const World& world, const TrialParams& params, uint64_t see
 
 namespace
 {
-using Setter = std::function<void(TrialParams&, const std::string&, const std::string&)>;
-
-const std::map<std::string, Setter>& setters()
+/// One trial parameter as text: how to set it and how to read it back.
+struct TextParam
 {
-  static const std::map<std::string, Setter> table = []
+  std::function<void(TrialParams&, const std::string& key, const std::string& value)> set;
+  std::function<std::string(const TrialParams&)> get;
+};
+
+std::string numberText(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.10g", v);
+  return buf;
+}
+
+const std::map<std::string, TextParam>& textParams()
+{
+  static const std::map<std::string, TextParam> table = []
   {
-    std::map<std::string, Setter> t;
-    auto i = [&t](const std::string& key, std::function<int&(TrialParams&)> field) {
-      t[key] = [field](TrialParams& p, const std::string& k, const std::string& v) { field(p) = parseIntParam(k, v); };
+    std::map<std::string, TextParam> t;
+    // Accessors give the field to write; reading goes through a copy, as they take non-const params.
+    auto i = [&t](const std::string& key, std::function<int&(TrialParams&)> field)
+    {
+      t[key] = {[field](TrialParams& p, const std::string& k, const std::string& v) { field(p) = parseIntParam(k, v); },
+                [field](const TrialParams& p)
+                {
+                  TrialParams c = p;
+                  return std::to_string(field(c));
+                }};
     };
     auto d = [&t](const std::string& key, std::function<double&(TrialParams&)> field)
     {
-      t[key] = [field](TrialParams& p, const std::string& k, const std::string& v)
-      { field(p) = parseDoubleParam(k, v); };
+      t[key] = {[field](TrialParams& p, const std::string& k, const std::string& v)
+                { field(p) = parseDoubleParam(k, v); },
+                [field](const TrialParams& p)
+                {
+                  TrialParams c = p;
+                  return numberText(field(c));
+                }};
     };
-    auto b = [&t](const std::string& key, std::function<bool&(TrialParams&)> field) {
-      t[key] = [field](TrialParams& p, const std::string& k, const std::string& v)
-      { field(p) = parseYesNoParam(k, v); };
+    auto b = [&t](const std::string& key, std::function<bool&(TrialParams&)> field)
+    {
+      t[key] = {[field](TrialParams& p, const std::string& k, const std::string& v)
+                { field(p) = parseYesNoParam(k, v); },
+                [field](const TrialParams& p)
+                {
+                  TrialParams c = p;
+                  return std::string(field(c) ? "yes" : "no");
+                }};
     };
     i("max_ticks", [](TrialParams& p) -> int& { return p.max_ticks; });
     b("full_budget", [](TrialParams& p) -> bool& { return p.full_budget; });
     b("homing", [](TrialParams& p) -> bool& { return p.homing; });
-    t["reach"] = [](TrialParams& p, const std::string& k, const std::string& v)
-    { p.scout.reach = p.follower.reach = parseDoubleParam(k, v); };
-    t["cut"] = [](TrialParams& p, const std::string&, const std::string& v)
-    {
-      if (v == "furthest")
-        p.follower.cut = CutChoice::Furthest;
-      else if (v == "nearest")
-        p.follower.cut = CutChoice::Nearest;
-      else
-        throw std::invalid_argument("parameter 'cut' = '" + v + "': expected furthest or nearest");
-    };
+    // Both robots find their goal with the same reach.
+    t["reach"] = {[](TrialParams& p, const std::string& k, const std::string& v)
+                  { p.scout.reach = p.follower.reach = parseDoubleParam(k, v); },
+                  [](const TrialParams& p) { return numberText(p.scout.reach); }};
+    t["cut"] = {[](TrialParams& p, const std::string&, const std::string& v)
+                {
+                  if (v == "furthest")
+                    p.follower.cut = CutChoice::Furthest;
+                  else if (v == "nearest")
+                    p.follower.cut = CutChoice::Nearest;
+                  else
+                    throw std::invalid_argument("parameter 'cut' = '" + v + "': expected furthest or nearest");
+                },
+                [](const TrialParams& p) { return std::string(toString(p.follower.cut)); }};
     d("view_range", [](TrialParams& p) -> double& { return p.sim.sensors.view_range; });
     b("occlusion", [](TrialParams& p) -> bool& { return p.sim.sensors.occlusion; });
     d("turn_step", [](TrialParams& p) -> double& { return p.sim.kinematics.turn_step_deg; });
@@ -138,8 +172,9 @@ const std::map<std::string, Setter>& setters()
     // Both robots share the Reflex settings.
     auto reflex = [&t](const std::string& key, int ReflexParams::*field)
     {
-      t[key] = [field](TrialParams& p, const std::string& k, const std::string& v)
-      { p.scout.reflex.*field = p.follower.reflex.*field = parseIntParam(k, v); };
+      t[key] = {[field](TrialParams& p, const std::string& k, const std::string& v)
+                { p.scout.reflex.*field = p.follower.reflex.*field = parseIntParam(k, v); },
+                [field](const TrialParams& p) { return std::to_string(p.scout.reflex.*field); }};
     };
     reflex("reflex_back_min", &ReflexParams::back_min);
     reflex("reflex_back_max", &ReflexParams::back_max);
@@ -161,10 +196,10 @@ const std::map<std::string, Setter>& setters()
 
 void setTrialParam(TrialParams& p, const std::string& key, const std::string& value)
 {
-  const auto it = setters().find(key);
-  if (it == setters().end())
+  const auto it = textParams().find(key);
+  if (it == textParams().end())
     throw std::invalid_argument("unknown trial parameter '" + key + "'");
-  it->second(p, key, value);
+  it->second.set(p, key, value);
 }
 
 void applyTrialSpec(TrialParams& p, const std::string& spec)
@@ -178,7 +213,7 @@ const std::vector<std::string>& trialParamKeys()
   static const std::vector<std::string> keys = []
   {
     std::vector<std::string> k;
-    for (const auto& kv : setters())
+    for (const auto& kv : textParams())
       k.push_back(kv.first);
     return k;
   }();
@@ -197,6 +232,22 @@ cv::Mat renderTrial(const World& world, const TrialResult& r, const std::string&
                   std::to_string(r.follower_steps) + " steps (blue)",
               1);
   return img;
+}
+
+std::vector<std::pair<std::string, std::string>> trialParamValues(const TrialParams& p)
+{
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& kv : textParams())
+    out.emplace_back(kv.first, kv.second.get(p));
+  return out;
+}
+
+std::string trialParamSpec(const TrialParams& p)
+{
+  std::string spec;
+  for (const auto& kv : trialParamValues(p))
+    spec += (spec.empty() ? "" : ",") + kv.first + "=" + kv.second;
+  return spec;
 }
 
 std::string trialCsvHeader()

@@ -4,6 +4,7 @@
 #define LM_NAV_CORE_TRIAL_H
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -72,6 +73,10 @@ void setTrialParam(TrialParams& params, const std::string& key, const std::strin
 void applyTrialSpec(TrialParams& params, const std::string& spec);
 /// The keys setTrialParam() knows.
 const std::vector<std::string>& trialParamKeys();
+/// Every parameter's value as setTrialParam() takes it, by key.
+std::vector<std::pair<std::string, std::string>> trialParamValues(const TrialParams& params);
+/// All of them as one "key=value,..." spec: applyTrialSpec() on it gives the same parameters back.
+std::string trialParamSpec(const TrialParams& params);
 
 /// The trial's picture (like the paper's figure 5): the world, the scout's trajectory in orange, the
 /// follower's in blue, the step counts in a caption under `title`.

@@ -1,0 +1,40 @@
+# Every trial parameter with its default. The launch files load this file into each node's private
+# namespace; lm_trial and lm_experiment take the same keys with --params key=value,...
+# (A test checks that these values are the core's defaults.)
+
+# The trial
+max_ticks: 1000          # actions each robot may take (the scout's search, the follower's run, each homing)
+full_budget: yes         # the follower gets max_ticks (no: only what the scout left)
+homing: yes              # after success, both robots go home by the reversed route
+reach: 2                 # the target (or nest) is reached when visible and this close, cells
+cut: furthest            # look-ahead cut to the furthest visible record (or nearest)
+
+# Sensors and motion
+view_range: 20           # locator range, cells
+occlusion: yes           # obstacles and landmarks block line of sight
+turn_step: 45            # degrees per goleft/goright
+bearing_noise: 0         # standard deviation, degrees
+distance_noise: 0        # standard deviation, % of the distance
+colour_confusion: 0      # chance that a landmark is reported with another landmark's colour
+
+# Walk (the scout's random wander)
+walk_run_min: 5          # ticks forward, drawn in [min, max]
+walk_run_max: 30
+walk_turn_min: 1         # ticks turning, one random direction
+walk_turn_max: 2
+
+# Reflex (both robots, highest priority)
+reflex_back_min: 1       # ticks backing off
+reflex_back_max: 2
+reflex_turn_min: 1       # ticks turning away from the blocked side
+reflex_turn_max: 3
+reflex_fwd_min: 2        # ticks forward before handing control back
+reflex_fwd_max: 4
+
+# The follower's behaviours
+moveto_reach: 2          # MoveTo ends this close to its landmark, cells
+bypass_far: 8            # Bypass goes straight on while its landmark is ahead and farther than this
+bypass_clearance: 3      # Bypass swerves again when its landmark is this close on its side
+around_fwd: 2            # AroundL/R: ticks forward per segment
+around_turn: 1           # AroundL/R: ticks turning per segment
+around_growth: 3         # AroundL/R: forward ticks added each lap (0 = the paper's circle)

@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "lm_nav/core/trial.h"
+
+namespace
+{
+/// config/params.yaml is flat "key: value  # comment": read it without a YAML library.
+std::map<std::string, std::string> readFlatYaml(const std::string& path)
+{
+  std::map<std::string, std::string> out;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    line = line.substr(0, line.find('#'));
+    const size_t colon = line.find(':');
+    if (colon == std::string::npos)
+      continue;
+    auto trim = [](std::string s)
+    {
+      s.erase(0, s.find_first_not_of(" \t"));
+      s.erase(s.find_last_not_of(" \t") + 1);
+      return s;
+    };
+    out[trim(line.substr(0, colon))] = trim(line.substr(colon + 1));
+  }
+  return out;
+}
+
+TEST(Params, ShippedFileHoldsEveryParameterAtItsDefault)
+{
+  const auto file = readFlatYaml(std::string(LM_NAV_CONFIG_DIR) + "/params.yaml");
+  const lm_nav::core::TrialParams defaults;
+  std::set<std::string> seen;
+  for (const auto& [key, value] : lm_nav::core::trialParamValues(defaults))
+  {
+    ASSERT_TRUE(file.count(key)) << key << " is missing from config/params.yaml";
+    EXPECT_EQ(file.at(key), value) << key;
+    seen.insert(key);
+  }
+  for (const auto& kv : file)
+    EXPECT_TRUE(seen.count(kv.first)) << "config/params.yaml has an unknown key " << kv.first;
+}
+
+TEST(Params, SpecRoundTrip)
+{
+  lm_nav::core::TrialParams p;
+  lm_nav::core::applyTrialSpec(p, "cut=nearest,bearing_noise=2.5,reflex_fwd_max=6,homing=no,around_growth=0");
+  const std::string spec = lm_nav::core::trialParamSpec(p);
+  EXPECT_NE(spec.find("cut=nearest"), std::string::npos);
+  EXPECT_NE(spec.find("bearing_noise=2.5"), std::string::npos);
+  lm_nav::core::TrialParams back;
+  lm_nav::core::applyTrialSpec(back, spec);
+  EXPECT_EQ(lm_nav::core::trialParamSpec(back), spec);
+  EXPECT_EQ(back.follower.reflex.fwd_max, 6);
+  EXPECT_FALSE(back.homing);
+  EXPECT_EQ(lm_nav::core::trialParamValues(back).size(), lm_nav::core::trialParamKeys().size());
+}
+}  // namespace
