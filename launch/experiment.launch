@@ -11,6 +11,8 @@
   <arg name="rviz" default="false" doc="watch it in rviz (needs the rviz package)"/>
   <arg name="start_delay" default="$(eval 3.0 if arg('record') or arg('rviz') else 0.0)"
        doc="wall seconds the simulator waits before the first step, so that recorders and viewers see it all"/>
+  <arg name="step_delay" default="$(eval 0.05 if arg('rviz') else (0.003 if arg('record') else 0.0))"
+       doc="wall seconds before each observation: 0 runs at full speed"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -19,6 +21,7 @@
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="start_delay" value="$(arg start_delay)"/>
+    <param name="step_delay" value="$(arg step_delay)"/>
     <rosparam param="robots">[scout, follower]</rosparam>
   </node>
 

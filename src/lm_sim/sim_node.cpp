@@ -67,6 +67,9 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
   if (!(start_delay >= 0.0))
     throw std::invalid_argument("parameter '~start_delay' = " + std::to_string(start_delay) + ": must be >= 0");
   ready_at_ = ros::WallTime::now() + ros::WallDuration(start_delay);
+  pnh.param("step_delay", step_delay_, 0.0);
+  if (!(step_delay_ >= 0.0))
+    throw std::invalid_argument("parameter '~step_delay' = " + std::to_string(step_delay_) + ": must be >= 0");
   pnh.param("command_timeout", command_timeout_, 5.0);
   if (!(command_timeout_ > 0.0))
     throw std::invalid_argument("parameter '~command_timeout' = " + std::to_string(command_timeout_) + ": must be > 0");
@@ -235,7 +238,10 @@ void SimNode::publish(Robot& robot)
   if (robot.steps % 10 == 0 || !robot.event.empty())
     robot.path_pub.publish(robot.path);
 
-  // The observation goes last: the robot's answer may come back at once.
+  // Paced for recorders and viewers when asked: at full speed a subscriber that falls behind loses
+  // messages. The observation goes last: the robot's answer may come back at once.
+  if (step_delay_ > 0.0)
+    ros::WallDuration(step_delay_).sleep();
   if (robot.event != "gave_up")
     robot.observation_pub.publish(msg);
 }

@@ -58,6 +58,7 @@ private:
   double reach_ = 2.0;
   double tick_period_ = 0.1;
   double command_timeout_ = 5.0;
+  double step_delay_ = 0.0;  ///< wall seconds before each observation (~step_delay)
   uint64_t clock_ticks_ = 0;
   std::vector<std::unique_ptr<Robot>> robots_;
   ros::Publisher clock_pub_;
