@@ -174,4 +174,10 @@ if(CATKIN_ENABLE_TESTING)
   lm_nav_ros_target(lm_nav_route_store_test)
   target_link_libraries(lm_nav_route_store_test lm_nav_ros)
   add_dependencies(lm_nav_route_store_test lm_route_store)
+
+  add_rostest_gtest(lm_nav_node_params_test test/ros/node_params.test test/ros/test_node_params.cpp)
+  lm_nav_ros_target(lm_nav_node_params_test)
+  target_compile_definitions(lm_nav_node_params_test PRIVATE
+    LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>" LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  add_dependencies(lm_nav_node_params_test lm_sim lm_scout lm_follower)
 endif()

@@ -1,0 +1,84 @@
+// Runs inside node_params.test: starts each node with a bad private parameter, as roslaunch would,
+// and checks that it stops at once with status 1 and a message naming the parameter and value.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace
+{
+struct NodeRun
+{
+  int status = -1;
+  std::string err;
+};
+
+NodeRun startNode(const std::string& exe, const std::string& name)
+{
+  const std::string err = ::testing::TempDir() + "lm_nav_node_" + name + ".err";
+  // The timeout turns a node that wrongly starts spinning into a failure instead of a hang.
+  const std::string cmd =
+      "timeout 20 '" + std::string(LM_NAV_BIN_DIR) + "/" + exe + "' __name:=" + name + " > /dev/null 2> '" + err + "'";
+  const int rc = std::system(cmd.c_str());
+  NodeRun r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+TEST(NodeParams, SimRefusesANegativeTickPeriod)
+{
+  ros::param::set("/bad_sim/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  ros::param::set("/bad_sim/tick_period", -1.0);
+  const NodeRun r = startNode("lm_sim", "bad_sim");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~tick_period' = -1"), std::string::npos) << r.err;
+}
+
+TEST(NodeParams, SimRefusesABadWorldFile)
+{
+  ros::param::set("/bad_world/world_file", std::string(LM_NAV_CONFIG_DIR) + "/no_such_world.yaml");
+  const NodeRun r = startNode("lm_sim", "bad_world");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no_such_world.yaml: cannot open the file"), std::string::npos) << r.err;
+}
+
+TEST(NodeParams, ScoutRefusesAnUnknownCut)
+{
+  ros::param::set("/bad_scout/cut", std::string("sideways"));
+  const NodeRun r = startNode("lm_scout", "bad_scout");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~cut' = 'sideways': expected furthest or nearest"), std::string::npos) << r.err;
+}
+
+TEST(NodeParams, FollowerRefusesAnUnknownRouteSource)
+{
+  ros::param::set("/bad_follower/route_source", std::string("pigeon"));
+  const NodeRun r = startNode("lm_follower", "bad_follower");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~route_source' = 'pigeon': expected topic or store"), std::string::npos) << r.err;
+}
+
+TEST(NodeParams, FollowerRefusesInconsistentRanges)
+{
+  ros::param::set("/bad_ranges/walk_run_min", 9);
+  ros::param::set("/bad_ranges/walk_run_max", 3);
+  const NodeRun r = startNode("lm_follower", "bad_ranges");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter 'walk_run_max' = 3: must be >= walk_run_min (9)"), std::string::npos) << r.err;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "node_params_test");
+  ros::NodeHandle nh;  // connects to the master, so the parameters can be set
+  return RUN_ALL_TESTS();
+}
