@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "../error_of.h"
 #include "lm_nav/core/follower.h"
 #include "lm_nav/core/generator.h"
 #include "lm_nav/core/trial.h"
@@ -329,15 +330,7 @@ TEST(Trial, RouteClassesAndBudget)
   auto error = [](const std::string& spec)
   {
     lm_nav::core::TrialParams fresh;
-    try
-    {
-      lm_nav::core::applyTrialSpec(fresh, spec);
-    }
-    catch (const std::invalid_argument& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string();
+    return lm_nav::test::errorOf<std::invalid_argument>([&] { lm_nav::core::applyTrialSpec(fresh, spec); });
   };
   EXPECT_EQ(error("max_ticks=0"), "parameter 'max_ticks' = 0: must be >= 1");
   EXPECT_EQ(error("cut=sideways"), "parameter 'cut' = 'sideways': expected furthest or nearest");

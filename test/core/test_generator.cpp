@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "../error_of.h"
 #include "lm_nav/core/generator.h"
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/core/world_io.h"
@@ -147,18 +148,14 @@ TEST(Generator, HomeIsHonouredAndClearOfObstacles)
 
 std::string errorOf(const std::string& spec)
 {
-  GeneratorParams p;
-  try
-  {
-    lm_nav::core::applyGeneratorSpec(p, spec);
-    lm_nav::core::Rng rng(1);
-    lm_nav::core::generateWorld(p, rng);
-  }
-  catch (const std::exception& e)
-  {
-    return e.what();
-  }
-  return "";
+  return lm_nav::test::errorOf(
+      [&]
+      {
+        GeneratorParams p;
+        lm_nav::core::applyGeneratorSpec(p, spec);
+        lm_nav::core::Rng rng(1);
+        lm_nav::core::generateWorld(p, rng);
+      });
 }
 
 TEST(Generator, BadParametersAreRefusedByNameAndValue)

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../error_of.h"
 #include "lm_nav/core/route.h"
 #include "lm_nav/core/route_io.h"
 
@@ -172,16 +173,12 @@ TEST(RouteText, RecordsRoundTrip)
 
 std::string rawError(const std::string& text)
 {
-  std::istringstream in(text);
-  try
-  {
-    lm_nav::core::readRawTriples(in);
-  }
-  catch (const lm_nav::core::RouteFormatError& e)
-  {
-    return e.what();
-  }
-  return "";
+  return lm_nav::test::errorOf<lm_nav::core::RouteFormatError>(
+      [&]
+      {
+        std::istringstream in(text);
+        lm_nav::core::readRawTriples(in);
+      });
 }
 
 TEST(RouteText, BadRawInputNamesTheLine)
@@ -204,16 +201,12 @@ TEST(RouteText, BadRecordsNameTheLine)
 {
   auto err = [](const std::string& text)
   {
-    std::istringstream in(text);
-    try
-    {
-      lm_nav::core::readRecords(in);
-    }
-    catch (const lm_nav::core::RouteFormatError& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string();
+    return lm_nav::test::errorOf<lm_nav::core::RouteFormatError>(
+        [&]
+        {
+          std::istringstream in(text);
+          lm_nav::core::readRecords(in);
+        });
   };
   EXPECT_EQ(err("1,F,3,R,a\n1,F,2,R,b\n"), "line 2: records must be sorted by last_step (2 after 3)");
   EXPECT_EQ(err("4,F,3,R,a\n"), "line 1: last_step 3 is before first_step 4");

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "../error_of.h"
 #include "lm_nav/core/world.h"
 
 using lm_nav::core::Cell;
@@ -10,18 +11,7 @@ using lm_nav::core::World;
 
 namespace
 {
-std::string errorOf(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const std::exception& e)
-  {
-    return e.what();
-  }
-  return "";
-}
+using lm_nav::test::errorOf;
 
 TEST(World, RefusesNonPositiveSize)
 {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "../error_of.h"
 #include "lm_nav/ros/conversions.h"
 
 namespace
@@ -76,17 +77,7 @@ TEST(Conversions, RouteRoundTripAndPlans)
 TEST(Conversions, MalformedRoutesAreRefusedByField)
 {
   auto error = [](const lm_nav::PackedRoute& m)
-  {
-    try
-    {
-      lm_nav::fromMsg(m);
-    }
-    catch (const lm_nav::MessageError& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  { return lm_nav::test::errorOf<lm_nav::MessageError>([&] { lm_nav::fromMsg(m); }); };
   lm_nav::PackedRoute m = lm_nav::toMsg(sampleRoute(), false, 16, 9);
   m.entries[1].last_dir = "X";
   EXPECT_EQ(error(m), "entries[1].last_dir: unknown direction 'X' (expected R, FR, F, FL or L)");
