@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "../error_of.h"
 #include "lm_nav/core/behaviours.h"
 
 using lm_nav::core::Action;
@@ -203,30 +204,16 @@ TEST(Around, CirclesAndOptionallySpirals)
 
 TEST(BehaviourParams, BadValuesNameTheParameter)
 {
+  using lm_nav::test::errorOf;
   lm_nav::core::WalkParams w;
   w.run_min = 0;
-  try
-  {
-    w.validate();
-    FAIL();
-  }
-  catch (const std::invalid_argument& e)
-  {
-    EXPECT_STREQ(e.what(), "parameter 'walk_run_min' = 0: must be >= 1");
-  }
+  EXPECT_EQ(errorOf<std::invalid_argument>([&] { w.validate(); }), "parameter 'walk_run_min' = 0: must be >= 1");
   lm_nav::core::ReflexParams r;
   r.fwd_max = 1;
-  try
-  {
-    r.validate();
-    FAIL();
-  }
-  catch (const std::invalid_argument& e)
-  {
-    EXPECT_STREQ(e.what(), "parameter 'reflex_fwd_max' = 1: must be >= reflex_fwd_min (2)");
-  }
+  EXPECT_EQ(errorOf<std::invalid_argument>([&] { r.validate(); }),
+            "parameter 'reflex_fwd_max' = 1: must be >= reflex_fwd_min (2)");
   lm_nav::core::FollowParams f;
   f.bypass_far = -1;
-  EXPECT_THROW(f.validate(), std::invalid_argument);
+  EXPECT_EQ(errorOf<std::invalid_argument>([&] { f.validate(); }), "parameter 'bypass_far' = -1: must be > 0");
 }
 }  // namespace
