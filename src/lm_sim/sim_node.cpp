@@ -124,6 +124,7 @@ void SimNode::spawn(Robot& robot)
   robot.sim = std::make_unique<core::Simulator>(world_, params_, base.fork(robot.sensor_stream));
   robot.id = robot.sim->addRobot(core::poseAt(world_.home().cell, world_.home().heading_deg));
   robot.steps = 0;
+  robot.leg_start = 0;
   robot.event.clear();
   robot.path.poses.clear();
   ROS_INFO("lm_sim: %s spawned at home (%d, %d)", robot.name.c_str(), world_.home().cell.x, world_.home().cell.y);
@@ -168,8 +169,10 @@ void SimNode::onCommand(const Command::ConstPtr& msg, Robot& robot)
     {
       const bool at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, reach_);
       const bool at_home = robot.sim->reached(robot.id, world_.home().cell, reach_);
-      ROS_INFO("lm_sim: %s: event '%s' after %u steps (at target: %s, at home: %s)", robot.name.c_str(),
-               msg->event.c_str(), robot.steps, at_target ? "yes" : "no", at_home ? "yes" : "no");
+      ROS_INFO("lm_sim: %s: event '%s' after %u steps, %u since spawning (at target: %s, at home: %s)",
+               robot.name.c_str(), msg->event.c_str(), robot.steps - robot.leg_start, robot.steps,
+               at_target ? "yes" : "no", at_home ? "yes" : "no");
+      robot.leg_start = robot.steps;
     }
     else
     {

@@ -36,6 +36,7 @@ private:
     int id = 0;
     uint32_t tick = 0;  ///< the observation tick the robot must answer; 0 before it spawns
     uint32_t steps = 0;
+    uint32_t leg_start = 0;  ///< steps at the last event: a leg is find-the-target, or homing
     std::string event;
     ros::Subscriber command_sub;
     ros::Publisher observation_pub;
