@@ -176,13 +176,6 @@ void World::addLandmark(const Landmark& lm)
   landmarks_.push_back(lm);
 }
 
-void World::clearLandmarks()
-{
-  for (const Landmark& lm : landmarks_)
-    landmark_index_[index(lm.cell)] = -1;
-  landmarks_.clear();
-}
-
 void World::setTarget(const Target& t)
 {
   checkInside(t.cell, "target at");

@@ -139,12 +139,4 @@ std::optional<PackedRoute> RouteArchive::get(const std::string& id) const
   return it->second;
 }
 
-std::vector<std::string> RouteArchive::ids() const
-{
-  std::vector<std::string> out;
-  for (const auto& kv : routes_)
-    out.push_back(kv.first);
-  return out;
-}
-
 }  // namespace lm_nav

@@ -30,7 +30,6 @@ public:
   {
     return routes_.size();
   }
-  std::vector<std::string> ids() const;
   const std::vector<std::string>& problems() const
   {
     return problems_;

@@ -192,10 +192,6 @@ public:
   Behaviour* select(const Observation& obs);
   /// After stepping `chosen` on `obs`: true when it was EndOfPath arriving at the goal.
   bool arrived(const Behaviour* chosen, const Observation& obs) const;
-  const std::string& goalColour() const
-  {
-    return goal_colour_;
-  }
   /// A behaviour to name before the first tick (EndOfPath in S).
   const Behaviour& idle() const
   {

@@ -12,6 +12,17 @@ namespace lm_nav
 {
 namespace core
 {
+/// Random streams derived from a run seed; fixed so that runs stay reproducible across versions.
+enum RngStream : uint64_t
+{
+  kScoutSensorStream = 1,
+  kScoutControlStream = 2,
+  kFollowerSensorStream = 3,
+  kFollowerControlStream = 4,
+  kHomingSensorStream = 5,
+  kHomingControlStream = 6,
+};
+
 /// One tick of an automaton trace: which automaton drove the robot, in which state it ended up,
 /// the action it emitted, and (follower) the current route point.
 struct TraceEntry

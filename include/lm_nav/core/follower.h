@@ -86,7 +86,7 @@ private:
 Episode runFollower(const World& world, const SimParams& sim, const FollowerParams& params,
                     const std::vector<PlanStep>& plan, const std::string& goal_colour, Cell goal_cell,
                     const Pose& start, int max_ticks, uint64_t seed, int turn_round_ticks = 0,
-                    uint64_t sensor_stream = 3, uint64_t control_stream = 4);
+                    uint64_t sensor_stream = kFollowerSensorStream, uint64_t control_stream = kFollowerControlStream);
 
 /// Ticks needed to turn round (180 degrees) with the robot's turn step.
 int turnRoundTicks(const KinematicsParams& kinematics);

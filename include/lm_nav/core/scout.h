@@ -89,17 +89,6 @@ struct ScoutRun
 /// streams). At most `max_ticks` actions.
 ScoutRun runScout(const World& world, const SimParams& sim, const ScoutParams& params, int max_ticks, uint64_t seed);
 
-/// Random streams derived from a run seed; fixed so that runs stay reproducible across versions.
-enum RngStream : uint64_t
-{
-  kScoutSensorStream = 1,
-  kScoutControlStream = 2,
-  kFollowerSensorStream = 3,
-  kFollowerControlStream = 4,
-  kHomingSensorStream = 5,
-  kHomingControlStream = 6,
-};
-
 }  // namespace core
 }  // namespace lm_nav
 

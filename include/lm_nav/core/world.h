@@ -129,7 +129,6 @@ public:
 
   /// Throws std::invalid_argument when off the grid, on an occupied cell, or a duplicate colour.
   void addLandmark(const Landmark& lm);
-  void clearLandmarks();
   const std::vector<Landmark>& landmarks() const
   {
     return landmarks_;
