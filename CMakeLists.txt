@@ -22,57 +22,73 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES lm_nav_core lm_nav_ros
+  LIBRARIES lm_nav_core lm_nav_lab lm_nav_ros
   CATKIN_DEPENDS
     geometry_msgs message_runtime nav_msgs rosbag roscpp rosgraph_msgs std_msgs tf2 tf2_ros visualization_msgs
   DEPENDS OpenCV
 )
 
 # ---------------------------------------------------------------------------
-# lm_nav_core: the ROS-free library. It is deliberately not given the catkin
-# include directories, so a ROS header included here fails to compile.
+# lm_nav_core: the method, ROS-free and OpenCV-free: world, sensors, simulator,
+# automata, behaviours, route, scout, follower, mission. It is deliberately not
+# given the catkin include directories, so a ROS header included here fails to
+# compile. The scout and follower nodes link only this.
 # ---------------------------------------------------------------------------
 add_library(lm_nav_core
   src/lm_core/direction.cpp
   src/lm_core/rng.cpp
+  src/lm_core/streams.cpp
   src/lm_core/world.cpp
   src/lm_core/observation.cpp
   src/lm_core/sensors.cpp
-  src/lm_core/generator.cpp
-  src/lm_core/world_io.cpp
-  src/lm_core/render.cpp
   src/lm_core/route.cpp
-  src/lm_core/route_io.cpp
   src/lm_core/automaton.cpp
   src/lm_core/behaviours.cpp
   src/lm_core/simulator.cpp
   src/lm_core/scout.cpp
   src/lm_core/follower.cpp
-  src/lm_core/trial.cpp
   src/lm_core/param_text.cpp
-  src/lm_core/experiment.cpp
+  src/lm_core/trial_params.cpp
+  src/lm_core/mission.cpp
+  src/lm_core/mission_run.cpp
 )
 target_include_directories(lm_nav_core PUBLIC include)
-target_link_libraries(lm_nav_core PUBLIC ${OpenCV_LIBS} Threads::Threads PRIVATE yaml-cpp)
+
+# ---------------------------------------------------------------------------
+# lm_nav_lab: what experiments need around the method: world generation, world
+# and route files, trials, batch experiments and reports, pictures.
+# ---------------------------------------------------------------------------
+add_library(lm_nav_lab
+  src/lm_lab/generator.cpp
+  src/lm_lab/world_io.cpp
+  src/lm_lab/render.cpp
+  src/lm_lab/route_io.cpp
+  src/lm_lab/trial.cpp
+  src/lm_lab/trial_csv.cpp
+  src/lm_lab/trial_render.cpp
+  src/lm_lab/experiment.cpp
+)
+target_include_directories(lm_nav_lab PUBLIC include)
+target_link_libraries(lm_nav_lab PUBLIC lm_nav_core ${OpenCV_LIBS} Threads::Threads PRIVATE yaml-cpp)
 
 # ---------------------------------------------------------------------------
 # Command-line tools (no ROS): they land in devel/lib/lm_nav like any node.
 # ---------------------------------------------------------------------------
 add_executable(lm_world src/tools/lm_world.cpp src/tools/cli_args.cpp)
-target_link_libraries(lm_world lm_nav_core)
+target_link_libraries(lm_world lm_nav_lab)
 
 add_executable(lm_route src/tools/lm_route.cpp)
-target_link_libraries(lm_route lm_nav_core)
+target_link_libraries(lm_route lm_nav_lab)
 
 add_executable(lm_trial src/tools/lm_trial.cpp src/tools/cli_args.cpp)
-target_link_libraries(lm_trial lm_nav_core)
+target_link_libraries(lm_trial lm_nav_lab)
 
 add_executable(lm_experiment src/tools/lm_experiment.cpp src/tools/cli_args.cpp)
-target_link_libraries(lm_experiment lm_nav_core)
+target_link_libraries(lm_experiment lm_nav_lab)
 target_compile_definitions(lm_experiment PRIVATE LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 add_executable(lm_benchmark src/tools/lm_benchmark.cpp)
-target_link_libraries(lm_benchmark lm_nav_core)
+target_link_libraries(lm_benchmark lm_nav_lab)
 target_compile_definitions(lm_benchmark PRIVATE LM_NAV_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/config/worlds/default.yaml")
 
 # ---------------------------------------------------------------------------
@@ -93,7 +109,7 @@ target_link_libraries(lm_nav_route_archive lm_nav_ros)
 
 add_executable(lm_sim src/lm_sim/main.cpp src/lm_sim/sim_node.cpp)
 lm_nav_ros_target(lm_sim)
-target_link_libraries(lm_sim lm_nav_ros)
+target_link_libraries(lm_sim lm_nav_ros lm_nav_lab)
 add_executable(lm_scout src/lm_scout/scout_node.cpp)
 lm_nav_ros_target(lm_scout)
 target_link_libraries(lm_scout lm_nav_ros)
@@ -104,7 +120,7 @@ add_executable(lm_route_store src/lm_route_store/route_store_node.cpp)
 lm_nav_ros_target(lm_route_store)
 target_link_libraries(lm_route_store lm_nav_route_archive)
 
-install(TARGETS lm_nav_core
+install(TARGETS lm_nav_core lm_nav_lab
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -140,13 +156,14 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_behaviours.cpp
     test/core/test_scout.cpp
     test/core/test_follower.cpp
+    test/core/test_mission.cpp
     test/core/test_params.cpp
     test/tools/test_lm_route.cpp
     test/tools/test_tools.cpp
     test/test_main.cpp
   )
   if(TARGET lm_nav_core_test)
-    target_link_libraries(lm_nav_core_test lm_nav_core)
+    target_link_libraries(lm_nav_core_test lm_nav_lab)
     target_compile_definitions(lm_nav_core_test PRIVATE
       LM_NAV_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/test/fixtures"
       LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
@@ -167,7 +184,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest_gtest(lm_nav_experiment_test test/ros/experiment.test test/ros/test_experiment.cpp)
   lm_nav_ros_target(lm_nav_experiment_test)
-  target_link_libraries(lm_nav_experiment_test lm_nav_ros)
+  target_link_libraries(lm_nav_experiment_test lm_nav_ros lm_nav_lab)
   add_dependencies(lm_nav_experiment_test lm_sim lm_scout lm_follower lm_route_store)
 
   add_rostest_gtest(lm_nav_route_store_test test/ros/route_store.test test/ros/test_route_store.cpp)

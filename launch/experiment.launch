@@ -4,6 +4,8 @@
   <arg name="world_file" default="$(find lm_nav)/config/worlds/default.yaml" doc="world file (YAML)"/>
   <arg name="seed" default="1" doc="trial seed: the same seed gives the same run as lm_trial"/>
   <arg name="params" default="$(find lm_nav)/config/params.yaml" doc="trial parameters (every node reads the ones it uses)"/>
+  <arg name="extra_params" default="$(find lm_nav)/config/params.yaml"
+       doc="a second parameter file loaded over params (only the keys it sets change)"/>
   <arg name="homing" default="true" doc="after success, both robots go home by the reversed route"/>
   <arg name="store_directory" default="$(env HOME)/.ros/lm_nav_routes" doc="where the route store keeps its bags"/>
   <arg name="record" default="false" doc="record every topic to a bag"/>
@@ -18,6 +20,7 @@
 
   <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
+    <rosparam command="load" file="$(arg extra_params)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="start_delay" value="$(arg start_delay)"/>
@@ -27,6 +30,7 @@
 
   <node pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" output="screen">
     <rosparam command="load" file="$(arg params)"/>
+    <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="homing" value="$(arg homing)"/>
   </node>
@@ -38,6 +42,7 @@
 
   <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" output="screen">
     <rosparam command="load" file="$(arg params)"/>
+    <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="homing" value="$(arg homing)"/>
     <remap from="route" to="/scout/route"/>

@@ -1,8 +1,19 @@
 # A robot's answer to observation `tick`: the action, and which automaton chose it.
+uint8 STOP=0
+uint8 GOFWD=1
+uint8 GOBACK=2
+uint8 GOLEFT=3
+uint8 GORIGHT=4
+# Mission events: any but EVENT_NONE ends a leg at this tick, and its action is not carried out
+# (the robot stays where it is for its next leg).
+uint8 EVENT_NONE=0
+uint8 EVENT_FOUND=1    # the target is reached: the outbound leg is over
+uint8 EVENT_HOME=2     # the nest is reached: the mission is over
+uint8 EVENT_GAVE_UP=3  # the leg's budget is spent: the mission is over
 Header header
 uint32 tick            # the observation tick this answers; 0 asks the simulator to spawn the robot
-string action          # gofwd, goback, goleft, goright or stop
+uint8 action           # STOP, GOFWD, GOBACK, GOLEFT or GORIGHT
 string automaton       # e.g. Walk, Reflex, MoveTo, BypassLeft, AroundR, EndOfPath
 string state           # that automaton's state after this tick
 int32 current_point    # the follower's CurrPoint (index into its plan); -1 for the scout
-string event           # "" while under way, "goal" when its goal is reached, "gave_up" when out of time
+uint8 event            # EVENT_*

@@ -1,5 +1,11 @@
 # One object seen by the locator: a landmark, or the target or the nest.
+# Table 1 bands of the bearing (integer degrees, fractions rounded half up):
+uint8 R=0    # right, 0-22
+uint8 FR=1   # front-right, 23-67
+uint8 F=2    # front, 68-122
+uint8 FL=3   # front-left, 123-167
+uint8 L=4    # left, 168-180
 string colour      # the landmark's identifier, or the object's colour
-float64 bearing    # degrees in the robot frame: 0 straight right, 90 ahead, 180 straight left
-string direction   # Table 1 band: R, FR, F, FL or L
+float64 bearing    # degrees in the robot frame, the paper's scale: 0 straight right, 90 ahead, 180 straight left
+uint8 direction    # the Table 1 band of the bearing: R, FR, F, FL or L
 float64 distance   # rough distance, cells

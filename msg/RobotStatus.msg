@@ -6,6 +6,6 @@ float64 x              # cells
 float64 y
 float64 heading        # degrees counter-clockwise from +x
 uint32 steps           # actions applied
-string event           # the robot's last event: "", "goal" or "gave_up"
+uint8 event            # the robot's last event: Command.EVENT_*
 bool at_target         # the target is visible and within reach
 bool at_home           # the nest is visible and within reach

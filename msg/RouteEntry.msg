@@ -1,6 +1,6 @@
-# One landmark sighting of a packed route.
+# One landmark sighting of a packed route. Directions are Landmark.R, FR, F, FL or L.
 uint32 first_step
-string first_dir   # R, FR, F, FL or L
+uint8 first_dir
 uint32 last_step
-string last_dir    # R, FR, F, FL or L: what the follower acts on (Table 2)
+uint8 last_dir     # what the follower acts on (Table 2)
 string colour

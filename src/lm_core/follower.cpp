@@ -80,17 +80,14 @@ bool Follower::visible(const Observation& obs, int index) const
   return obs.findLandmark(plan_[static_cast<size_t>(index)].colour) != nullptr;
 }
 
-int Follower::choose(const Observation& obs)
+int Follower::choose(const Observation& obs) const
 {
   const int n = static_cast<int>(plan_.size());
   const int x = current_;
   const int y = current_ + 1;
   // The next record first: seeing it means the route has moved on.
   if (y < n && visible(obs, y))
-  {
-    current_ = y;
     return y;
-  }
   if (x < n && !spent_[static_cast<size_t>(x)] && visible(obs, x))
     return x;
   // Lost the thread: any later record in view cuts the path to it.
@@ -103,8 +100,6 @@ int Follower::choose(const Observation& obs)
     if (p_.cut == CutChoice::Nearest)
       break;
   }
-  if (match >= 0)
-    current_ = match;
   return match;
 }
 
@@ -131,8 +126,35 @@ Behaviour& Follower::routeBehaviour(int index)
   return *route_behaviour_;
 }
 
+bool Follower::bypassEnding() const
+{
+  return route_behaviour_ && !route_behaviour_->finished() &&
+         plan_[static_cast<size_t>(route_index_)].behaviour != RouteBehaviour::MoveTo;
+}
+
+Behaviour& Follower::routeOrSearch(const Observation& obs)
+{
+  const int index = choose(obs);
+  if (index >= 0)
+  {
+    current_ = index;
+    around_.reset();
+    return routeBehaviour(index);
+  }
+  // A bypass ends exactly when its landmark leaves the view: it takes that tick for its final arc,
+  // so the record is spent. Circling instead would bring the landmark back into view and start the
+  // same bypass again, for ever.
+  if (bypassEnding())
+    return *route_behaviour_;
+  searching_ = true;
+  if (!around_)
+    around_ = std::make_unique<Around>(rng_.bernoulli(0.5), p_.behaviours);  // AroundL or AroundR at random
+  return *around_;
+}
+
 Action Follower::step(const Observation& obs)
 {
+  searching_ = false;
   if (turn_round_ && !turn_round_->finished())
   {
     active_ = turn_round_.get();
@@ -141,31 +163,12 @@ Action Follower::step(const Observation& obs)
   // Arriving, Reflex and EndOfPath come first (whatever the route says), then the route.
   Behaviour* next = arbiter_.select(obs);
   if (!next)
-  {
-    const int index = choose(obs);
-    if (index >= 0)
-    {
-      around_.reset();
-      next = &routeBehaviour(index);
-    }
-    else if (route_behaviour_ && !route_behaviour_->finished() && dynamic_cast<Bypass*>(route_behaviour_.get()))
-    {
-      // A bypass ends exactly when its landmark leaves the view: it takes that tick for its final
-      // arc, so the record is spent. Circling instead would bring the landmark back into view and
-      // start the same bypass again, for ever.
-      next = route_behaviour_.get();
-    }
-    else
-    {
-      if (!around_)
-        around_ = std::make_unique<Around>(rng_.bernoulli(0.5), p_.behaviours);  // AroundL or AroundR at random
-      next = around_.get();
-    }
-  }
+    next = &routeOrSearch(obs);
   active_ = next;
   const Action a = next->step(obs);
   done_ = arbiter_.arrived(next, obs);
-  if (next == route_behaviour_.get() && next->finished() && dynamic_cast<SteerTo*>(next))
+  if (next == route_behaviour_.get() && next->finished() &&
+      plan_[static_cast<size_t>(route_index_)].behaviour == RouteBehaviour::MoveTo)
   {
     // A MoveTo that reached its landmark is not started again (it would stand there for ever). A
     // bypass is: its landmark seen again is "ObjX visible" and the follower acts on it again.
@@ -173,18 +176,6 @@ Action Follower::step(const Observation& obs)
     spent_[static_cast<size_t>(route_index_)] = true;
   }
   return a;
-}
-
-Episode runFollower(const World& world, const SimParams& sim_params, const FollowerParams& params,
-                    const std::vector<PlanStep>& plan, const std::string& goal_colour, Cell goal_cell,
-                    const Pose& start, int max_ticks, uint64_t seed, int turn_round_ticks, uint64_t sensor_stream,
-                    uint64_t control_stream)
-{
-  const Rng base(seed);
-  Simulator sim(world, sim_params, base.fork(sensor_stream));
-  const int id = sim.addRobot(start);
-  Follower follower(plan, goal_colour, params, base.fork(control_stream), turn_round_ticks);
-  return runEpisode(sim, id, follower, max_ticks, [&] { return sim.reached(id, goal_cell, params.reach); });
 }
 
 }  // namespace core

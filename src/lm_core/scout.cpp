@@ -42,30 +42,5 @@ Action Scout::step(const Observation& obs)
   return a;
 }
 
-ScoutRun runScout(const World& world, const SimParams& sim_params, const ScoutParams& params, int max_ticks,
-                  uint64_t seed)
-{
-  if (!world.target())
-    throw std::invalid_argument("runScout: the world has no target");
-  if (max_ticks < 1)
-    throw std::invalid_argument("parameter 'max_ticks' = " + std::to_string(max_ticks) + ": must be >= 1");
-  const Rng base(seed);
-  Simulator sim(world, sim_params, base.fork(kScoutSensorStream));
-  const int id = sim.addRobot(poseAt(world.home().cell, world.home().heading_deg));
-  ScoutParams p = params;
-  p.target_colour = world.target()->colour;
-  Scout scout(p, base.fork(kScoutControlStream));
-  const Cell target = world.target()->cell;
-  Episode e = runEpisode(sim, id, scout, max_ticks, [&] { return sim.reached(id, target, p.reach); });
-  ScoutRun run;
-  run.found = e.done;
-  run.steps = e.steps;
-  run.raw = scout.rawRoute();
-  run.packed = scout.packedRoute();
-  run.trajectory = std::move(e.trajectory);
-  run.trace = std::move(e.trace);
-  return run;
-}
-
 }  // namespace core
 }  // namespace lm_nav

@@ -1,14 +1,15 @@
 // lm_follower: the follower as a ROS node. It takes a packed route from the `route` topic or from
-// the route store, repeats it to the target and, with ~homing, goes home by the reversed route.
+// the route store and drives the core's follower mission: the route to the target, then, with
+// ~homing, home by the reversed route.
 #include <ros/ros.h>
 
 #include <memory>
 
 #include "lm_nav/GetRoute.h"
 #include "lm_nav/PackedRoute.h"
-#include "lm_nav/core/follower.h"
-#include "lm_nav/core/scout.h"
+#include "lm_nav/core/mission.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav/ros/names.h"
 #include "lm_nav/ros/node_main.h"
 #include "lm_nav/ros/robot_link.h"
 
@@ -17,16 +18,15 @@ namespace lm_nav
 class FollowerNode
 {
 public:
-  FollowerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), params_(readTrialParams(pnh))
+  FollowerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh), params_(readTrialParams(pnh)), seed_(readSeed(pnh)), goals_(readGoals(pnh))
   {
-    seed_ = readSeed(pnh);
-    pnh.param<std::string>("nest_colour", nest_colour_, "nest");
     std::string source;
     pnh.param<std::string>("route_source", source, "topic");
-    link_ = std::make_unique<RobotLink>(nh, [this](const core::Observation& obs) { return step(obs); });
+    link_ = std::make_unique<RobotLink>(nh, "lm_follower", [this](const core::Observation& obs) { return step(obs); });
     if (source == "topic")
     {
-      route_sub_ = nh.subscribe("route", 1, &FollowerNode::onRoute, this);
+      route_sub_ = nh.subscribe(names::kRoute, 1, &FollowerNode::onRoute, this);
       ROS_INFO("lm_follower: waiting for a route on %s", route_sub_.getTopic().c_str());
     }
     else if (source == "store")
@@ -44,19 +44,19 @@ public:
 private:
   void fetch(const std::string& id)
   {
-    const std::string service = "get_route";
-    ROS_INFO("lm_follower: asking %s for route '%s'", nh_.resolveName(service).c_str(), id.c_str());
-    ros::service::waitForService(nh_.resolveName(service));
+    const std::string service = nh_.resolveName(names::kGetRoute);
+    ROS_INFO("lm_follower: asking %s for route '%s'", service.c_str(), id.c_str());
+    ros::service::waitForService(service);
     GetRoute srv;
     srv.request.id = id;
-    if (!ros::service::call(nh_.resolveName(service), srv) || !srv.response.found)
+    if (!ros::service::call(service, srv) || !srv.response.found)
       throw std::runtime_error("no route '" + id + "' from the store: " + srv.response.message);
     start(srv.response.route);
   }
 
   void onRoute(const PackedRoute::ConstPtr& msg)
   {
-    if (follower_)
+    if (mission_)
     {
       ROS_INFO("lm_follower: already following a route; the new one is ignored");
       return;
@@ -66,68 +66,43 @@ private:
 
   void start(const PackedRoute& msg)
   {
+    core::PackedRoute route;
     try
     {
-      plan_ = planOf(msg);
-      route_ = fromMsg(msg);
+      route = fromMsg(msg);
     }
     catch (const MessageError& e)
     {
       ROS_ERROR("lm_follower: route '%s' rejected: %s", msg.id.c_str(), e.what());
       return;
     }
-    budget_ = params_.full_budget ? params_.max_ticks : params_.max_ticks - static_cast<int>(msg.scout_steps);
-    follower_ = std::make_unique<core::Follower>(plan_, route_.targetColour(), params_.follower,
-                                                 core::Rng(seed_).fork(core::kFollowerControlStream));
-    ROS_INFO("lm_follower: following a route of %zu records to '%s' (budget %d steps)", plan_.size(),
-             route_.targetColour().c_str(), budget_);
-    steps_ = 0;
+    // Home is the other way along whatever was followed.
+    std::vector<core::PlanStep> plan = msg.reversed ? route.reversedPlan() : route.plan();
+    std::vector<core::PlanStep> homing = msg.reversed ? route.plan() : route.reversedPlan();
+    core::MissionGoals goals = goals_;
+    goals.target_colour = route.targetColour();
+    const int scout_steps = static_cast<int>(msg.scout_steps);
+    mission_ = core::followerMission(params_, goals, std::move(plan), std::move(homing), scout_steps, seed_);
+    ROS_INFO("lm_follower: following a route of %zu records to '%s' (budget %d steps)", route.size(),
+             goals.target_colour.c_str(), params_.followerBudget(scout_steps));
     link_->hello();
   }
 
-  RobotLink::Decision step(const core::Observation& obs)
+  core::MissionStep step(const core::Observation& obs)
   {
-    RobotLink::Decision d = followerStep(*follower_, obs);
-    if (follower_->done())
-    {
-      d.event = "goal";
-      ROS_INFO("lm_follower: %s after %d steps", homing_ ? "home" : "reached the target", steps_);
-      if (!homing_ && params_.homing)
-      {
-        // The same seeds as a headless trial's follower homing.
-        follower_ = std::make_unique<core::Follower>(route_.reversedPlan(), nest_colour_, params_.follower,
-                                                     core::Rng(seed_ ^ 0x5bd1e995ULL).fork(core::kHomingControlStream),
-                                                     core::turnRoundTicks(params_.sim.kinematics));
-        homing_ = true;
-        budget_ = params_.max_ticks;
-        steps_ = 0;
-      }
-      else
-      {
-        link_->stop();
-      }
-    }
-    else if (++steps_ > budget_)
-    {
-      d.event = "gave_up";
-      ROS_WARN("lm_follower: %s not reached in %d steps", homing_ ? "home" : "the target", budget_);
+    const core::MissionStep s = mission_->step(obs);
+    if (mission_->over())
       link_->stop();
-    }
-    return d;
+    return s;
   }
 
   ros::NodeHandle nh_;
   core::TrialParams params_;
-  uint64_t seed_ = 1;
-  std::string nest_colour_;
+  uint64_t seed_;
+  core::MissionGoals goals_;
   ros::Subscriber route_sub_;
   std::unique_ptr<RobotLink> link_;
-  std::unique_ptr<core::Follower> follower_;
-  std::vector<core::PlanStep> plan_;
-  core::PackedRoute route_;
-  bool homing_ = false;
-  int budget_ = 0;
-  int steps_ = 0;
+  std::unique_ptr<core::Mission> mission_;
 };
 
 }  // namespace lm_nav

@@ -1,17 +1,30 @@
 #include "lm_nav/ros/conversions.h"
 
-#include <sstream>
+#include <tf2/LinearMath/Quaternion.h>
+
+#include <cmath>
+
+#include "lm_nav/ros/names.h"
 
 namespace lm_nav
 {
 namespace
 {
-core::Direction directionFrom(const std::string& text, const std::string& field)
+// The messages' direction constants are the core's enumeration order, R to L.
+static_assert(Landmark::R == static_cast<int>(core::Direction::R) &&
+                  Landmark::L == static_cast<int>(core::Direction::L),
+              "Landmark direction constants follow core::Direction");
+
+uint8_t directionMsg(core::Direction d)
 {
-  const auto d = core::parseDirection(text);
-  if (!d)
-    throw MessageError(field + ": unknown direction '" + text + "' (expected R, FR, F, FL or L)");
-  return *d;
+  return static_cast<uint8_t>(d);
+}
+
+core::Direction directionFrom(uint8_t value, const std::string& field)
+{
+  if (value > Landmark::L)
+    throw MessageError(field + ": unknown direction " + std::to_string(value) + " (expected 0-4: R, FR, F, FL or L)");
+  return static_cast<core::Direction>(value);
 }
 
 Landmark toMsg(const core::SeenObject& o)
@@ -19,7 +32,7 @@ Landmark toMsg(const core::SeenObject& o)
   Landmark m;
   m.colour = o.colour;
   m.bearing = o.bearing_deg;
-  m.direction = core::toString(o.direction);
+  m.direction = directionMsg(o.direction);
   m.distance = o.distance;
   return m;
 }
@@ -36,20 +49,17 @@ core::SeenObject fromMsg(const Landmark& m, const std::string& field)
   return o;
 }
 
-/// Text of an XmlRpc parameter value, as setTrialParam() parses it.
-std::string paramText(XmlRpc::XmlRpcValue& v, const std::string& name)
+/// A typed value of an XmlRpc parameter.
+core::ParamValue paramValue(XmlRpc::XmlRpcValue& v, const std::string& name)
 {
-  std::ostringstream os;
   switch (v.getType())
   {
     case XmlRpc::XmlRpcValue::TypeBoolean:
-      return static_cast<bool>(v) ? "yes" : "no";
+      return static_cast<bool>(v);
     case XmlRpc::XmlRpcValue::TypeInt:
-      return std::to_string(static_cast<int>(v));
+      return static_cast<int64_t>(static_cast<int>(v));
     case XmlRpc::XmlRpcValue::TypeDouble:
-      os.precision(17);
-      os << static_cast<double>(v);
-      return os.str();
+      return static_cast<double>(v);
     case XmlRpc::XmlRpcValue::TypeString:
       return static_cast<std::string>(v);
     default:
@@ -86,15 +96,74 @@ core::Observation fromMsg(const Observation& m)
   return obs;
 }
 
-core::Action actionFromString(const std::string& s)
+uint8_t toMsg(core::Action a)
+{
+  switch (a)
+  {
+    case core::Action::Stop:
+      return Command::STOP;
+    case core::Action::GoFwd:
+      return Command::GOFWD;
+    case core::Action::GoBack:
+      return Command::GOBACK;
+    case core::Action::GoLeft:
+      return Command::GOLEFT;
+    case core::Action::GoRight:
+      return Command::GORIGHT;
+  }
+  return Command::STOP;
+}
+
+core::Action actionFromMsg(uint8_t action)
 {
   for (core::Action a :
        {core::Action::Stop, core::Action::GoFwd, core::Action::GoBack, core::Action::GoLeft, core::Action::GoRight})
   {
-    if (s == core::toString(a))
+    if (toMsg(a) == action)
       return a;
   }
-  throw MessageError("action: unknown action '" + s + "' (expected gofwd, goback, goleft, goright or stop)");
+  throw MessageError("action: unknown action " + std::to_string(action) +
+                     " (expected 0-4: STOP, GOFWD, GOBACK, GOLEFT or GORIGHT)");
+}
+
+uint8_t toMsg(core::MissionEvent e)
+{
+  switch (e)
+  {
+    case core::MissionEvent::None:
+      return Command::EVENT_NONE;
+    case core::MissionEvent::Found:
+      return Command::EVENT_FOUND;
+    case core::MissionEvent::Home:
+      return Command::EVENT_HOME;
+    case core::MissionEvent::GaveUp:
+      return Command::EVENT_GAVE_UP;
+  }
+  return Command::EVENT_NONE;
+}
+
+core::MissionEvent eventFromMsg(uint8_t event)
+{
+  for (core::MissionEvent e :
+       {core::MissionEvent::None, core::MissionEvent::Found, core::MissionEvent::Home, core::MissionEvent::GaveUp})
+  {
+    if (toMsg(e) == event)
+      return e;
+  }
+  throw MessageError("event: unknown event " + std::to_string(event) +
+                     " (expected 0-3: EVENT_NONE, EVENT_FOUND, EVENT_HOME or EVENT_GAVE_UP)");
+}
+
+Command commandMsg(const core::MissionStep& step, uint32_t tick)
+{
+  Command c;
+  c.tick = tick;
+  c.action = toMsg(step.action);
+  c.automaton = step.automaton;
+  c.state = step.state;
+  c.current_point = step.current_point;
+  c.event = toMsg(step.event);
+  return c;
 }
 
 PackedRoute toMsg(const core::PackedRoute& route, bool reversed, size_t raw_points, int scout_steps,
@@ -110,9 +179,9 @@ PackedRoute toMsg(const core::PackedRoute& route, bool reversed, size_t raw_poin
   {
     RouteEntry e;
     e.first_step = static_cast<uint32_t>(r.first_step);
-    e.first_dir = core::toString(r.first_dir);
+    e.first_dir = directionMsg(r.first_dir);
     e.last_step = static_cast<uint32_t>(r.last_step);
-    e.last_dir = core::toString(r.last_dir);
+    e.last_dir = directionMsg(r.last_dir);
     e.colour = r.colour;
     m.entries.push_back(e);
   }
@@ -153,6 +222,73 @@ std::vector<core::PlanStep> planOf(const PackedRoute& msg)
   return msg.reversed ? route.reversedPlan() : route.plan();
 }
 
+nav_msgs::OccupancyGrid mapMsg(const core::World& world)
+{
+  nav_msgs::OccupancyGrid grid;
+  grid.header.frame_id = names::kMapFrame;
+  grid.info.resolution = 1.0;
+  grid.info.width = static_cast<uint32_t>(world.width());
+  grid.info.height = static_cast<uint32_t>(world.height());
+  grid.info.origin.orientation.w = 1.0;
+  grid.data.resize(static_cast<size_t>(grid.info.width) * grid.info.height);
+  for (int y = 0; y < world.height(); ++y)
+  {
+    for (int x = 0; x < world.width(); ++x)
+      grid.data[static_cast<size_t>(y) * world.width() + x] = world.blocksMovement({x, y}) ? 100 : 0;
+  }
+  return grid;
+}
+
+visualization_msgs::MarkerArray landmarkMarkers(const core::World& world)
+{
+  visualization_msgs::MarkerArray markers;
+  auto marker = [&](int id, const core::Cell& c, double r, double g, double b, const std::string& ns)
+  {
+    visualization_msgs::Marker m;
+    m.header.frame_id = names::kMapFrame;
+    m.ns = ns;
+    m.id = id;
+    m.type = visualization_msgs::Marker::CYLINDER;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.position.x = c.x + 0.5;
+    m.pose.position.y = c.y + 0.5;
+    m.pose.position.z = 0.5;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = m.scale.z = 1.0;
+    m.color.r = static_cast<float>(r);
+    m.color.g = static_cast<float>(g);
+    m.color.b = static_cast<float>(b);
+    m.color.a = 1.0f;
+    markers.markers.push_back(m);
+  };
+  for (size_t i = 0; i < world.landmarks().size(); ++i)
+  {
+    const core::Landmark& lm = world.landmarks()[i];
+    marker(static_cast<int>(i), lm.cell, lm.display.r / 255.0, lm.display.g / 255.0, lm.display.b / 255.0, "landmarks");
+  }
+  if (world.target())
+    marker(0, world.target()->cell, 0.9, 0.1, 0.1, "target");
+  marker(0, world.home().cell, 0.1, 0.3, 0.9, "home");
+  return markers;
+}
+
+geometry_msgs::TransformStamped poseTransform(const core::Pose& pose, const std::string& robot, const ros::Time& stamp)
+{
+  geometry_msgs::TransformStamped tf;
+  tf.header.stamp = stamp;
+  tf.header.frame_id = names::kMapFrame;
+  tf.child_frame_id = robot + names::kBaseLinkSuffix;
+  tf.transform.translation.x = pose.x;
+  tf.transform.translation.y = pose.y;
+  tf2::Quaternion q;
+  q.setRPY(0, 0, pose.heading_deg * M_PI / 180.0);
+  tf.transform.rotation.x = q.x();
+  tf.transform.rotation.y = q.y();
+  tf.transform.rotation.z = q.z();
+  tf.transform.rotation.w = q.w();
+  return tf;
+}
+
 core::TrialParams readTrialParams(const ros::NodeHandle& pnh)
 {
   core::TrialParams p;
@@ -162,10 +298,9 @@ core::TrialParams readTrialParams(const ros::NodeHandle& pnh)
     if (!pnh.getParam(key, v))
       continue;
     const std::string name = "~" + key;
-    const std::string text = paramText(v, name);
     try
     {
-      core::setTrialParam(p, key, text);
+      core::setTrialParam(p, key, paramValue(v, name));
     }
     catch (const std::invalid_argument& e)
     {

@@ -1,14 +1,15 @@
 #include "lm_nav/ros/robot_link.h"
 
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav/ros/names.h"
 
 namespace lm_nav
 {
-RobotLink::RobotLink(ros::NodeHandle nh, Step step) : step_(std::move(step))
+RobotLink::RobotLink(ros::NodeHandle nh, std::string name, Step step) : name_(std::move(name)), step_(std::move(step))
 {
   // Latched: the simulator gets the hello even when it subscribes after it was sent.
-  command_pub_ = nh.advertise<Command>("command", 1000, true);
-  observation_sub_ = nh.subscribe("observation", 10, &RobotLink::onObservation, this);
+  command_pub_ = nh.advertise<Command>(names::kCommand, names::kLockstepQueue, true);
+  observation_sub_ = nh.subscribe(names::kObservation, names::kObservationInQueue, &RobotLink::onObservation, this);
 }
 
 void RobotLink::hello()
@@ -16,11 +17,31 @@ void RobotLink::hello()
   Command c;
   c.header.stamp = ros::Time::now();
   c.tick = 0;
-  c.action = core::toString(core::Action::Stop);
+  c.action = Command::STOP;
   c.current_point = -1;
+  c.event = Command::EVENT_NONE;
   answered_ = 0;
   spawned_ = true;
   command_pub_.publish(c);
+}
+
+void RobotLink::logEvent(const core::MissionStep& s) const
+{
+  switch (s.event)
+  {
+    case core::MissionEvent::None:
+      return;
+    case core::MissionEvent::Found:
+      ROS_INFO("%s: found the target after %d steps", name_.c_str(), s.leg_steps);
+      return;
+    case core::MissionEvent::Home:
+      ROS_INFO("%s: home after %d steps", name_.c_str(), s.leg_steps);
+      return;
+    case core::MissionEvent::GaveUp:
+      ROS_WARN("%s: %s not reached in %d steps", name_.c_str(), s.leg == core::Leg::Homing ? "home" : "the target",
+               s.leg_steps);
+      return;
+  }
 }
 
 void RobotLink::onObservation(const Observation::ConstPtr& msg)
@@ -39,31 +60,16 @@ void RobotLink::onObservation(const Observation::ConstPtr& msg)
   }
   catch (const MessageError& e)
   {
-    ROS_ERROR("observation %u rejected: %s", msg->tick, e.what());
+    ROS_ERROR("%s: observation %u rejected: %s", name_.c_str(), msg->tick, e.what());
     return;
   }
-  const Decision d = step_(obs);
-  Command c;
+  const core::MissionStep s = step_(obs);
+  logEvent(s);
+  Command c = commandMsg(s, msg->tick);
   c.header.stamp = ros::Time::now();
-  c.tick = msg->tick;
-  c.action = core::toString(d.action);
-  c.automaton = d.automaton;
-  c.state = d.state;
-  c.current_point = d.current_point;
-  c.event = d.event;
   answered_ = msg->tick;
-  answered_event_ = !d.event.empty();
+  answered_event_ = s.event != core::MissionEvent::None;
   command_pub_.publish(c);
-}
-
-RobotLink::Decision followerStep(core::Follower& follower, const core::Observation& obs)
-{
-  RobotLink::Decision d;
-  d.action = follower.step(obs);
-  d.automaton = follower.activeAutomaton();
-  d.state = follower.activeState();
-  d.current_point = follower.currentPoint();
-  return d;
 }
 
 }  // namespace lm_nav

@@ -3,7 +3,6 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <rosgraph_msgs/Clock.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <boost/make_shared.hpp>
@@ -11,10 +10,11 @@
 
 #include "lm_nav/Observation.h"
 #include "lm_nav/RobotStatus.h"
-#include "lm_nav/core/generator.h"
-#include "lm_nav/core/scout.h"
-#include "lm_nav/core/world_io.h"
+#include "lm_nav/core/streams.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/world_io.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav/ros/names.h"
 #include "lm_nav/ros/node_main.h"
 
 namespace lm_nav
@@ -41,14 +41,11 @@ core::World loadOrGenerate(const ros::NodeHandle& pnh, double view_range)
   return core::generateWorld(gp, rng);
 }
 
-/// The noise streams the headless runs use, so that both agree for the same seed.
-uint64_t defaultStream(const std::string& robot, size_t index)
+/// A robot named "scout" is the trial's scout; any other is a follower. Its noise stream is the one
+/// the headless runs give that role, so that both agree for the same seed.
+core::Role roleOf(const std::string& robot)
 {
-  if (robot == "scout")
-    return core::kScoutSensorStream;
-  if (robot == "follower")
-    return core::kFollowerSensorStream;
-  return 100 + index;
+  return robot == "scout" ? core::Role::Scout : core::Role::Follower;
 }
 }  // namespace
 
@@ -78,9 +75,9 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
   if (names.empty())
     throw std::invalid_argument("parameter '~robots' is empty");
 
-  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1000);
-  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
-  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("landmarks", 1, true);
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue);
+  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>(names::kMap, 1, true);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>(names::kLandmarks, 1, true);
   for (size_t i = 0; i < names.size(); ++i)
   {
     if (names[i].empty() || names[i].find('/') != std::string::npos)
@@ -88,17 +85,17 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
                                   "': expected a plain name");
     auto r = std::make_unique<Robot>();
     r->name = names[i];
-    r->sensor_stream = defaultStream(names[i], i);
+    r->role = roleOf(names[i]);
     Robot& robot = *r;
     ros::NodeHandle rnh(nh_, names[i]);
     // Latched both ways: whichever node starts first, the other gets the last message.
     // Deep queues: a recorder must not lose ticks when a trial runs at full speed.
-    robot.observation_pub = rnh.advertise<Observation>("observation", 1000, true);
-    robot.status_pub = rnh.advertise<RobotStatus>("status", 1000, true);
-    robot.path_pub = rnh.advertise<nav_msgs::Path>("path", 1, true);
-    robot.command_sub =
-        rnh.subscribe<Command>("command", 10, [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
-    robot.path.header.frame_id = "map";
+    robot.observation_pub = rnh.advertise<Observation>(names::kObservation, names::kLockstepQueue, true);
+    robot.status_pub = rnh.advertise<RobotStatus>(names::kStatus, names::kLockstepQueue, true);
+    robot.path_pub = rnh.advertise<nav_msgs::Path>(names::kPath, 1, true);
+    robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
+                                               [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
+    robot.path.header.frame_id = names::kMapFrame;
     robots_.push_back(std::move(r));
   }
   publishMap();
@@ -120,12 +117,11 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
 
 void SimNode::spawn(Robot& robot)
 {
-  const core::Rng base(seed_);
-  robot.sim = std::make_unique<core::Simulator>(world_, params_, base.fork(robot.sensor_stream));
+  robot.sim = std::make_unique<core::Simulator>(world_, params_, core::robotStreams(seed_, robot.role).sensor);
   robot.id = robot.sim->addRobot(core::poseAt(world_.home().cell, world_.home().heading_deg));
   robot.steps = 0;
   robot.leg_start = 0;
-  robot.event.clear();
+  robot.event = core::MissionEvent::None;
   robot.path.poses.clear();
   ROS_INFO("lm_sim: %s spawned at home (%d, %d)", robot.name.c_str(), world_.home().cell.x, world_.home().cell.y);
 }
@@ -157,20 +153,20 @@ void SimNode::onCommand(const Command::ConstPtr& msg, Robot& robot)
     core::Action action;
     try
     {
-      action = actionFromString(msg->action);
+      action = actionFromMsg(msg->action);
+      robot.event = eventFromMsg(msg->event);
     }
     catch (const MessageError& e)
     {
       ROS_ERROR("lm_sim: %s: command rejected: %s", robot.name.c_str(), e.what());
       return;
     }
-    robot.event = msg->event;
-    if (!msg->event.empty())
+    if (robot.event != core::MissionEvent::None)
     {
       const bool at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, reach_);
       const bool at_home = robot.sim->reached(robot.id, world_.home().cell, reach_);
       ROS_INFO("lm_sim: %s: event '%s' after %u steps, %u since spawning (at target: %s, at home: %s)",
-               robot.name.c_str(), msg->event.c_str(), robot.steps - robot.leg_start, robot.steps,
+               robot.name.c_str(), core::toString(robot.event), robot.steps - robot.leg_start, robot.steps,
                at_target ? "yes" : "no", at_home ? "yes" : "no");
       robot.leg_start = robot.steps;
     }
@@ -199,34 +195,23 @@ void SimNode::publish(Robot& robot)
   robot.tick = static_cast<uint32_t>(obs.tick);
   Observation msg = toMsg(obs);
   msg.header.stamp = now;
-  msg.header.frame_id = robot.name + "/base_link";
+  msg.header.frame_id = robot.name + names::kBaseLinkSuffix;
 
   RobotStatus status;
   status.header.stamp = now;
-  status.header.frame_id = "map";
+  status.header.frame_id = names::kMapFrame;
   status.robot = robot.name;
   status.tick = robot.tick;
   status.x = pose.x;
   status.y = pose.y;
   status.heading = pose.heading_deg;
   status.steps = robot.steps;
-  status.event = robot.event;
+  status.event = toMsg(robot.event);
   status.at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, reach_);
   status.at_home = robot.sim->reached(robot.id, world_.home().cell, reach_);
   robot.status_pub.publish(status);
 
-  geometry_msgs::TransformStamped tf;
-  tf.header.stamp = now;
-  tf.header.frame_id = "map";
-  tf.child_frame_id = robot.name + "/base_link";
-  tf.transform.translation.x = pose.x;
-  tf.transform.translation.y = pose.y;
-  tf2::Quaternion q;
-  q.setRPY(0, 0, pose.heading_deg * M_PI / 180.0);
-  tf.transform.rotation.x = q.x();
-  tf.transform.rotation.y = q.y();
-  tf.transform.rotation.z = q.z();
-  tf.transform.rotation.w = q.w();
+  const geometry_msgs::TransformStamped tf = poseTransform(pose, robot.name, now);
   tf_.sendTransform(tf);
 
   geometry_msgs::PoseStamped ps;
@@ -238,63 +223,22 @@ void SimNode::publish(Robot& robot)
   robot.path.poses.push_back(ps);
   // The whole path is a growing message: every 10 steps and at events is enough for rviz and keeps
   // bags small.
-  if (robot.steps % 10 == 0 || !robot.event.empty())
+  const bool event = robot.event != core::MissionEvent::None;
+  if (robot.steps % 10 == 0 || event)
     robot.path_pub.publish(robot.path);
 
   // Paced for recorders and viewers when asked: at full speed a subscriber that falls behind loses
   // messages. The observation goes last: the robot's answer may come back at once.
   if (step_delay_ > 0.0)
     ros::WallDuration(step_delay_).sleep();
-  if (robot.event != "gave_up")
+  if (robot.event != core::MissionEvent::GaveUp)
     robot.observation_pub.publish(msg);
 }
 
 void SimNode::publishMap()
 {
-  nav_msgs::OccupancyGrid grid;
-  grid.header.frame_id = "map";
-  grid.info.resolution = 1.0;
-  grid.info.width = static_cast<uint32_t>(world_.width());
-  grid.info.height = static_cast<uint32_t>(world_.height());
-  grid.info.origin.orientation.w = 1.0;
-  grid.data.resize(grid.info.width * grid.info.height);
-  for (int y = 0; y < world_.height(); ++y)
-  {
-    for (int x = 0; x < world_.width(); ++x)
-      grid.data[static_cast<size_t>(y) * world_.width() + x] = world_.blocksMovement({x, y}) ? 100 : 0;
-  }
-  map_pub_.publish(grid);
-
-  visualization_msgs::MarkerArray markers;
-  auto marker = [&](int id, const core::Cell& c, double r, double g, double b, const std::string& ns)
-  {
-    visualization_msgs::Marker m;
-    m.header.frame_id = "map";
-    m.ns = ns;
-    m.id = id;
-    m.type = visualization_msgs::Marker::CYLINDER;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.position.x = c.x + 0.5;
-    m.pose.position.y = c.y + 0.5;
-    m.pose.position.z = 0.5;
-    m.pose.orientation.w = 1.0;
-    m.scale.x = m.scale.y = 1.0;
-    m.scale.z = 1.0;
-    m.color.r = static_cast<float>(r);
-    m.color.g = static_cast<float>(g);
-    m.color.b = static_cast<float>(b);
-    m.color.a = 1.0f;
-    markers.markers.push_back(m);
-  };
-  for (size_t i = 0; i < world_.landmarks().size(); ++i)
-  {
-    const core::Landmark& lm = world_.landmarks()[i];
-    marker(static_cast<int>(i), lm.cell, lm.display.r / 255.0, lm.display.g / 255.0, lm.display.b / 255.0, "landmarks");
-  }
-  if (world_.target())
-    marker(0, world_.target()->cell, 0.9, 0.1, 0.1, "target");
-  marker(0, world_.home().cell, 0.1, 0.3, 0.9, "home");
-  markers_pub_.publish(markers);
+  map_pub_.publish(mapMsg(world_));
+  markers_pub_.publish(landmarkMarkers(world_));
 }
 
 void SimNode::watchdog(const ros::WallTimerEvent&)
@@ -302,7 +246,7 @@ void SimNode::watchdog(const ros::WallTimerEvent&)
   const ros::WallTime now = ros::WallTime::now();
   for (const auto& r : robots_)
   {
-    if (r->sim && r->event.empty() && (now - r->last_heard).toSec() > command_timeout_)
+    if (r->sim && r->event == core::MissionEvent::None && (now - r->last_heard).toSec() > command_timeout_)
       ROS_WARN_THROTTLE(30, "lm_sim: %s has not answered observation %u for %.0f s", r->name.c_str(), r->tick,
                         (now - r->last_heard).toSec());
   }

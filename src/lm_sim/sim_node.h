@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "lm_nav/Command.h"
+#include "lm_nav/core/mission.h"
 #include "lm_nav/core/simulator.h"
+#include "lm_nav/core/streams.h"
 #include "lm_nav/core/world.h"
 
 namespace lm_nav
@@ -31,13 +33,13 @@ private:
   struct Robot
   {
     std::string name;
-    uint64_t sensor_stream = 0;
+    core::Role role = core::Role::Follower;
     std::unique_ptr<core::Simulator> sim;
     int id = 0;
     uint32_t tick = 0;  ///< the observation tick the robot must answer; 0 before it spawns
     uint32_t steps = 0;
     uint32_t leg_start = 0;  ///< steps at the last event: a leg is find-the-target, or homing
-    std::string event;
+    core::MissionEvent event = core::MissionEvent::None;
     ros::Subscriber command_sub;
     ros::Publisher observation_pub;
     ros::Publisher status_pub;

@@ -7,11 +7,11 @@
 
 #include <sstream>
 
-#include "lm_nav/core/generator.h"
-#include "lm_nav/core/route_io.h"
 #include "lm_nav/core/sensors.h"
-#include "lm_nav/core/trial.h"
-#include "lm_nav/core/world_io.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/route_io.h"
+#include "lm_nav/lab/trial.h"
+#include "lm_nav/lab/world_io.h"
 
 namespace
 {

@@ -10,9 +10,10 @@
 #include <thread>
 
 #include "cli_args.h"
-#include "lm_nav/core/experiment.h"
-#include "lm_nav/core/render.h"
-#include "lm_nav/core/world_io.h"
+#include "lm_nav/lab/experiment.h"
+#include "lm_nav/lab/render.h"
+#include "lm_nav/lab/trial_render.h"
+#include "lm_nav/lab/world_io.h"
 
 namespace
 {

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "lm_nav/core/route_io.h"
+#include "lm_nav/lab/route_io.h"
 
 namespace
 {

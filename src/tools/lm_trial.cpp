@@ -4,10 +4,11 @@
 #include <iostream>
 
 #include "cli_args.h"
-#include "lm_nav/core/generator.h"
-#include "lm_nav/core/render.h"
-#include "lm_nav/core/trial.h"
-#include "lm_nav/core/world_io.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/render.h"
+#include "lm_nav/lab/trial.h"
+#include "lm_nav/lab/trial_render.h"
+#include "lm_nav/lab/world_io.h"
 
 namespace
 {

@@ -4,9 +4,9 @@
 #include <iostream>
 
 #include "cli_args.h"
-#include "lm_nav/core/generator.h"
-#include "lm_nav/core/render.h"
-#include "lm_nav/core/world_io.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/render.h"
+#include "lm_nav/lab/world_io.h"
 
 namespace
 {

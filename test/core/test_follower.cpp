@@ -4,8 +4,9 @@
 
 #include "../error_of.h"
 #include "lm_nav/core/follower.h"
-#include "lm_nav/core/generator.h"
-#include "lm_nav/core/trial.h"
+#include "lm_nav/core/mission_run.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/trial.h"
 
 using lm_nav::core::Action;
 using lm_nav::core::Cell;
@@ -15,6 +16,18 @@ using lm_nav::core::RouteBehaviour;
 
 namespace
 {
+/// One follower leg from home facing north, as the tests before the mission driver ran it.
+lm_nav::core::Episode follow(const lm_nav::core::World& w, const std::vector<lm_nav::core::PlanStep>& plan,
+                             int max_ticks, uint64_t seed, const lm_nav::core::SimParams& sim,
+                             const lm_nav::core::FollowerParams& fp)
+{
+  lm_nav::core::TrialParams params;
+  params.sim = sim;
+  params.follower = fp;
+  return lm_nav::core::runFollower(
+      w, params, {plan, "food", w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), max_ticks, seed});
+}
+
 lm_nav::core::World corridorWorld()
 {
   lm_nav::core::World w(40, 60, lm_nav::core::Topology::Bounded);
@@ -83,8 +96,7 @@ TEST(Follower, PassesLandmarksOnTheSameSideAsTheScout)
   for (uint64_t seed = 1; seed <= 5; ++seed)
   {
     const lm_nav::core::Episode e =
-        lm_nav::core::runFollower(w, lm_nav::core::SimParams(), lm_nav::core::FollowerParams(), plan, "food",
-                                  w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 1000, seed);
+        follow(w, plan, 1000, seed, lm_nav::core::SimParams(), lm_nav::core::FollowerParams());
     EXPECT_TRUE(e.done) << "seed " << seed;
     EXPECT_EQ(sideAtClosestApproach(e.trajectory, {24, 20}), -1) << "A must stay on the right, seed " << seed;
     EXPECT_EQ(sideAtClosestApproach(e.trajectory, {15, 32}), +1) << "B must stay on the left, seed " << seed;
@@ -101,8 +113,7 @@ TEST(Follower, BypassOfALandmarkStraightAheadTakesTheRequiredSide)
     const lm_nav::core::PackedRoute route({{1, Direction::F, 20, keep_right ? Direction::R : Direction::L, "X"}},
                                           "food");
     const lm_nav::core::Episode e =
-        lm_nav::core::runFollower(w, lm_nav::core::SimParams(), lm_nav::core::FollowerParams(), route.plan(), "food",
-                                  w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 1000, 3);
+        follow(w, route.plan(), 1000, 3, lm_nav::core::SimParams(), lm_nav::core::FollowerParams());
     EXPECT_TRUE(e.done);
     EXPECT_EQ(sideAtClosestApproach(e.trajectory, {20, 25}), keep_right ? -1 : +1);
     // The clearance is kept: never next to X.
@@ -118,9 +129,7 @@ TEST(Follower, MoveToEndsWithinReachOfItsLandmark)
   w.setTarget({"food", {20, 55}});
   const lm_nav::core::PackedRoute route({{1, Direction::FR, 15, Direction::F, "C"}}, "food");
   lm_nav::core::FollowerParams fp;
-  const lm_nav::core::Episode e =
-      lm_nav::core::runFollower(w, lm_nav::core::SimParams(), fp, route.plan(), "food", w.target()->cell,
-                                lm_nav::core::poseAt(w.home().cell, 90.0), 400, 2);
+  const lm_nav::core::Episode e = follow(w, route.plan(), 400, 2, lm_nav::core::SimParams(), fp);
   bool ended = false;
   for (size_t i = 0; i < e.trace.size(); ++i)
   {
@@ -142,8 +151,7 @@ TEST(Follower, LostFollowerCirclesThenRecoversWhenARouteLandmarkShowsUp)
   w.setTarget({"food", {20, 55}});
   const lm_nav::core::PackedRoute route({{10, Direction::F, 30, Direction::F, "D"}}, "food");
   const lm_nav::core::Episode e =
-      lm_nav::core::runFollower(w, lm_nav::core::SimParams(), lm_nav::core::FollowerParams(), route.plan(), "food",
-                                w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 1000, 4);
+      follow(w, route.plan(), 1000, 4, lm_nav::core::SimParams(), lm_nav::core::FollowerParams());
   ASSERT_FALSE(e.trace.empty());
   EXPECT_TRUE(e.trace[0].automaton == "AroundL" || e.trace[0].automaton == "AroundR") << e.trace[0].automaton;
   size_t first_move = 0;
@@ -214,9 +222,7 @@ TEST(Follower, ReflexGetsRoundAnObstacleBetweenItAndTheNextLandmark)
   lm_nav::core::SimParams sp;
   sp.sensors.occlusion = false;  // E stays in view behind the wall
   const lm_nav::core::PackedRoute route({{1, Direction::F, 20, Direction::F, "E"}}, "food");
-  const lm_nav::core::Episode e =
-      lm_nav::core::runFollower(w, sp, lm_nav::core::FollowerParams(), route.plan(), "food", w.target()->cell,
-                                lm_nav::core::poseAt(w.home().cell, 90.0), 400, 5);
+  const lm_nav::core::Episode e = follow(w, route.plan(), 400, 5, sp, lm_nav::core::FollowerParams());
   bool reflex = false, reached = false;
   for (const auto& t : e.trace)
   {
@@ -233,9 +239,7 @@ TEST(Follower, EmptyRouteStillFindsAVisibleGoal)
 {
   lm_nav::core::World w = corridorWorld();
   w.setTarget({"food", {20, 15}});
-  const lm_nav::core::Episode e =
-      lm_nav::core::runFollower(w, lm_nav::core::SimParams(), lm_nav::core::FollowerParams(), {}, "food",
-                                w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 100, 1);
+  const lm_nav::core::Episode e = follow(w, {}, 100, 1, lm_nav::core::SimParams(), lm_nav::core::FollowerParams());
   EXPECT_TRUE(e.done);
   EXPECT_EQ(e.trace.back().automaton, "EndOfPath");
 }
@@ -250,8 +254,7 @@ TEST(Follower, HugeRouteIsFollowedWithoutTrouble)
   lm_nav::core::World w = corridorWorld();
   w.setTarget({"food", {20, 55}});
   const lm_nav::core::Episode e =
-      lm_nav::core::runFollower(w, lm_nav::core::SimParams(), lm_nav::core::FollowerParams(), route.plan(), "food",
-                                w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 200, 1);
+      follow(w, route.plan(), 200, 1, lm_nav::core::SimParams(), lm_nav::core::FollowerParams());
   EXPECT_EQ(e.trace.back().current_point, 0);
 }
 

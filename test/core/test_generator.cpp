@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "../error_of.h"
-#include "lm_nav/core/generator.h"
 #include "lm_nav/core/sensors.h"
-#include "lm_nav/core/world_io.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/world_io.h"
 
 using lm_nav::core::Cell;
 using lm_nav::core::GeneratorParams;

@@ -4,7 +4,8 @@
 #include <map>
 #include <set>
 
-#include "lm_nav/core/trial.h"
+#include "../error_of.h"
+#include "lm_nav/core/trial_params.h"
 
 namespace
 {
@@ -59,5 +60,29 @@ TEST(Params, SpecRoundTrip)
   EXPECT_EQ(back.follower.reflex.fwd_max, 6);
   EXPECT_FALSE(back.homing);
   EXPECT_EQ(lm_nav::core::trialParamValues(back).size(), lm_nav::core::trialParamKeys().size());
+}
+TEST(Params, TypedValuesAreCheckedAgainstEachParametersType)
+{
+  using lm_nav::core::ParamValue;
+  lm_nav::core::TrialParams p;
+  lm_nav::core::setTrialParam(p, "max_ticks", ParamValue{int64_t{50}});
+  EXPECT_EQ(p.max_ticks, 50);
+  lm_nav::core::setTrialParam(p, "view_range", ParamValue{int64_t{15}});
+  EXPECT_DOUBLE_EQ(p.sim.sensors.view_range, 15.0) << "a number takes an integer";
+  lm_nav::core::setTrialParam(p, "homing", ParamValue{false});
+  EXPECT_FALSE(p.homing);
+  lm_nav::core::setTrialParam(p, "cut", ParamValue{std::string("nearest")});
+  EXPECT_EQ(p.follower.cut, lm_nav::core::CutChoice::Nearest);
+  auto error = [&p](const std::string& key, const ParamValue& v)
+  { return lm_nav::test::errorOf<std::invalid_argument>([&] { lm_nav::core::setTrialParam(p, key, v); }); };
+  EXPECT_EQ(error("max_ticks", ParamValue{2.5}), "parameter 'max_ticks': expected an integer, got a number");
+  EXPECT_EQ(error("homing", ParamValue{std::string("yes")}), "parameter 'homing': expected a boolean, got a string");
+  EXPECT_EQ(error("view_range", ParamValue{true}), "parameter 'view_range': expected a number, got a boolean");
+  EXPECT_EQ(error("cut", ParamValue{int64_t{1}}), "parameter 'cut': expected a string, got an integer");
+  EXPECT_EQ(error("cut", ParamValue{std::string("left")}), "parameter 'cut' = 'left': expected furthest or nearest");
+  EXPECT_EQ(error("max_ticks", ParamValue{int64_t{1} << 40}), "parameter 'max_ticks' = 1099511627776: out of range");
+  EXPECT_EQ(error("no_such_key", ParamValue{true}), "unknown trial parameter 'no_such_key'");
+  EXPECT_EQ(lm_nav::core::trialParamType("around_growth"), lm_nav::core::ParamType::Int);
+  EXPECT_EQ(lm_nav::core::trialParamType("occlusion"), lm_nav::core::ParamType::YesNo);
 }
 }  // namespace

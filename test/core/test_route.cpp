@@ -5,7 +5,7 @@
 
 #include "../error_of.h"
 #include "lm_nav/core/route.h"
-#include "lm_nav/core/route_io.h"
+#include "lm_nav/lab/route_io.h"
 
 using lm_nav::core::Direction;
 using lm_nav::core::RouteBehaviour;

@@ -1,7 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "lm_nav/core/generator.h"
+#include "lm_nav/core/mission_run.h"
 #include "lm_nav/core/scout.h"
+#include "lm_nav/lab/generator.h"
 
 using lm_nav::core::Action;
 using lm_nav::core::Direction;
@@ -87,8 +88,7 @@ TEST(Scout, FindsTheTargetOnSeededWorldsAndPacksItsOwnRawRoute)
     gp.layout = seed % 3 == 0 ? lm_nav::core::LandmarkLayout::Irregular : lm_nav::core::LandmarkLayout::Regular;
     lm_nav::core::Rng rng(seed);
     const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
-    const lm_nav::core::ScoutRun run =
-        lm_nav::core::runScout(world, lm_nav::core::SimParams(), lm_nav::core::ScoutParams(), 1000, seed);
+    const lm_nav::core::ScoutRun run = lm_nav::core::runScout(world, lm_nav::core::TrialParams(), seed);
     found += run.found;
     EXPECT_EQ(run.packed.records(), lm_nav::core::pack(run.raw).records()) << "seed " << seed;
     EXPECT_EQ(run.trajectory.size(), static_cast<size_t>(run.steps) + 1);
@@ -113,9 +113,9 @@ TEST(Scout, SameSeedSameRun)
   gp.obstacles = true;
   lm_nav::core::Rng rng(21);
   const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
-  const auto a = lm_nav::core::runScout(world, lm_nav::core::SimParams(), lm_nav::core::ScoutParams(), 1000, 5);
-  const auto b = lm_nav::core::runScout(world, lm_nav::core::SimParams(), lm_nav::core::ScoutParams(), 1000, 5);
-  const auto c = lm_nav::core::runScout(world, lm_nav::core::SimParams(), lm_nav::core::ScoutParams(), 1000, 6);
+  const auto a = lm_nav::core::runScout(world, lm_nav::core::TrialParams(), 5);
+  const auto b = lm_nav::core::runScout(world, lm_nav::core::TrialParams(), 5);
+  const auto c = lm_nav::core::runScout(world, lm_nav::core::TrialParams(), 6);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.packed.records(), b.packed.records());
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
@@ -132,7 +132,9 @@ TEST(Scout, TimesOutWhenTheTargetCannotBeSeen)
   w.setObstacleBlocks({{20, 20, 5, 1}, {20, 24, 5, 1}, {20, 21, 1, 3}, {24, 21, 1, 3}});
   w.addLandmark({{10, 10}, "a", {}});
   w.setTarget({"food", {22, 22}});
-  const auto run = lm_nav::core::runScout(w, lm_nav::core::SimParams(), lm_nav::core::ScoutParams(), 300, 1);
+  lm_nav::core::TrialParams params;
+  params.max_ticks = 300;
+  const auto run = lm_nav::core::runScout(w, params, 1);
   EXPECT_FALSE(run.found);
   EXPECT_EQ(run.steps, 300);
   EXPECT_EQ(run.trajectory.size(), 301u);

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "lm_nav/core/generator.h"
-#include "lm_nav/core/world_io.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/world_io.h"
 
 namespace
 {

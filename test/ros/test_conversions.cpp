@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../error_of.h"
 #include "lm_nav/ros/conversions.h"
 
@@ -24,7 +26,7 @@ TEST(Conversions, ObservationRoundTrip)
   obs.obstacle_left = true;
   obs.bump = true;
   const lm_nav::Observation msg = lm_nav::toMsg(obs);
-  EXPECT_EQ(msg.landmarks[0].direction, "FR");
+  EXPECT_EQ(msg.landmarks[0].direction, lm_nav::Landmark::FR);
   const lm_nav::core::Observation back = lm_nav::fromMsg(msg);
   EXPECT_EQ(back.tick, 12);
   ASSERT_EQ(back.landmarks.size(), 2u);
@@ -40,9 +42,9 @@ TEST(Conversions, MalformedObservationNamesTheField)
   lm_nav::Observation msg;
   msg.landmarks.resize(2);
   msg.landmarks[0].colour = "a";
-  msg.landmarks[0].direction = "F";
+  msg.landmarks[0].direction = lm_nav::Landmark::F;
   msg.landmarks[1].colour = "b";
-  msg.landmarks[1].direction = "NE";
+  msg.landmarks[1].direction = 5;
   try
   {
     lm_nav::fromMsg(msg);
@@ -50,9 +52,9 @@ TEST(Conversions, MalformedObservationNamesTheField)
   }
   catch (const lm_nav::MessageError& e)
   {
-    EXPECT_STREQ(e.what(), "landmarks[1].direction: unknown direction 'NE' (expected R, FR, F, FL or L)");
+    EXPECT_STREQ(e.what(), "landmarks[1].direction: unknown direction 5 (expected 0-4: R, FR, F, FL or L)");
   }
-  msg.landmarks[1].direction = "R";
+  msg.landmarks[1].direction = lm_nav::Landmark::R;
   msg.landmarks[1].colour = "";
   EXPECT_THROW(lm_nav::fromMsg(msg), lm_nav::MessageError);
 }
@@ -79,8 +81,8 @@ TEST(Conversions, MalformedRoutesAreRefusedByField)
   auto error = [](const lm_nav::PackedRoute& m)
   { return lm_nav::test::errorOf<lm_nav::MessageError>([&] { lm_nav::fromMsg(m); }); };
   lm_nav::PackedRoute m = lm_nav::toMsg(sampleRoute(), false, 16, 9);
-  m.entries[1].last_dir = "X";
-  EXPECT_EQ(error(m), "entries[1].last_dir: unknown direction 'X' (expected R, FR, F, FL or L)");
+  m.entries[1].last_dir = 255;
+  EXPECT_EQ(error(m), "entries[1].last_dir: unknown direction 255 (expected 0-4: R, FR, F, FL or L)");
   m = lm_nav::toMsg(sampleRoute(), false, 16, 9);
   m.entries[2].last_step = 1;
   EXPECT_EQ(error(m), "entries[2]: last_step 1 is before first_step 7");
@@ -94,10 +96,73 @@ TEST(Conversions, MalformedRoutesAreRefusedByField)
   EXPECT_EQ(error(m), "") << "an empty route is a valid route";
 }
 
-TEST(Conversions, Actions)
+TEST(Conversions, DirectionConstantsAreTable1InOrder)
 {
-  EXPECT_EQ(lm_nav::actionFromString("gofwd"), lm_nav::core::Action::GoFwd);
-  EXPECT_EQ(lm_nav::actionFromString("stop"), lm_nav::core::Action::Stop);
-  EXPECT_THROW(lm_nav::actionFromString("jump"), lm_nav::MessageError);
+  const lm_nav::core::Direction all[] = {Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L};
+  const uint8_t msg[] = {lm_nav::Landmark::R, lm_nav::Landmark::FR, lm_nav::Landmark::F, lm_nav::Landmark::FL,
+                         lm_nav::Landmark::L};
+  for (int i = 0; i < 5; ++i)
+  {
+    lm_nav::core::Observation obs;
+    obs.landmarks = {{"x", 90, all[i], 1}};
+    EXPECT_EQ(lm_nav::toMsg(obs).landmarks[0].direction, msg[i]);
+    EXPECT_EQ(lm_nav::fromMsg(lm_nav::toMsg(obs)).landmarks[0].direction, all[i]);
+  }
+}
+
+TEST(Conversions, ActionsAndEventsRoundTripAndUnknownOnesAreRefused)
+{
+  using lm_nav::core::Action;
+  using lm_nav::core::MissionEvent;
+  for (Action a : {Action::Stop, Action::GoFwd, Action::GoBack, Action::GoLeft, Action::GoRight})
+    EXPECT_EQ(lm_nav::actionFromMsg(lm_nav::toMsg(a)), a);
+  EXPECT_EQ(lm_nav::toMsg(Action::GoFwd), lm_nav::Command::GOFWD);
+  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::MessageError>([] { lm_nav::actionFromMsg(5); }),
+            "action: unknown action 5 (expected 0-4: STOP, GOFWD, GOBACK, GOLEFT or GORIGHT)");
+  for (MissionEvent e : {MissionEvent::None, MissionEvent::Found, MissionEvent::Home, MissionEvent::GaveUp})
+    EXPECT_EQ(lm_nav::eventFromMsg(lm_nav::toMsg(e)), e);
+  EXPECT_EQ(lm_nav::toMsg(MissionEvent::GaveUp), lm_nav::Command::EVENT_GAVE_UP);
+  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::MessageError>([] { lm_nav::eventFromMsg(4); }),
+            "event: unknown event 4 (expected 0-3: EVENT_NONE, EVENT_FOUND, EVENT_HOME or EVENT_GAVE_UP)");
+}
+
+TEST(Conversions, CommandCarriesTheMissionStep)
+{
+  lm_nav::core::MissionStep s;
+  s.action = lm_nav::core::Action::GoLeft;
+  s.event = lm_nav::core::MissionEvent::Found;
+  s.automaton = "MoveTo";
+  s.state = "Turn";
+  s.current_point = 3;
+  const lm_nav::Command c = lm_nav::commandMsg(s, 42);
+  EXPECT_EQ(c.tick, 42u);
+  EXPECT_EQ(c.action, lm_nav::Command::GOLEFT);
+  EXPECT_EQ(c.event, lm_nav::Command::EVENT_FOUND);
+  EXPECT_EQ(c.automaton, "MoveTo");
+  EXPECT_EQ(c.state, "Turn");
+  EXPECT_EQ(c.current_point, 3);
+}
+
+TEST(Conversions, MapMarksBlockedCellsAndMarkersNameEveryObject)
+{
+  lm_nav::core::World w(4, 3, lm_nav::core::Topology::Bounded);
+  w.setObstacleBlocks({{1, 2, 2, 1}});
+  w.addLandmark({{0, 0}, "red", {}});
+  w.setTarget({"food", {3, 0}});
+  const nav_msgs::OccupancyGrid g = lm_nav::mapMsg(w);
+  ASSERT_EQ(g.data.size(), 12u);
+  EXPECT_EQ(g.data[2 * 4 + 1], 100);
+  EXPECT_EQ(g.data[2 * 4 + 2], 100);
+  EXPECT_EQ(g.data[2 * 4 + 3], 0);
+  EXPECT_EQ(g.data[0], 100) << "a landmark blocks movement";
+  const auto markers = lm_nav::landmarkMarkers(w);
+  ASSERT_EQ(markers.markers.size(), 3u);
+  EXPECT_EQ(markers.markers[0].ns, "landmarks");
+  EXPECT_EQ(markers.markers[1].ns, "target");
+  EXPECT_EQ(markers.markers[2].ns, "home");
+  const auto tf = lm_nav::poseTransform({2.5, 1.5, 90.0}, "scout", ros::Time(3.0));
+  EXPECT_EQ(tf.child_frame_id, "scout/base_link");
+  EXPECT_EQ(tf.header.frame_id, "map");
+  EXPECT_NEAR(tf.transform.rotation.z, std::sqrt(0.5), 1e-9);
 }
 }  // namespace

@@ -1,5 +1,6 @@
-// Runs inside experiment.test: waits for the ROS trial to end and compares it with the headless
-// trial of the same world and seed.
+// Runs inside experiment.test: waits for both robots' missions to end through ROS and compares
+// them, tick for tick and leg by leg (homing and sensor noise on), with the headless trial of the
+// same world, parameters and seed.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -7,17 +8,18 @@
 #include "lm_nav/GetRoute.h"
 #include "lm_nav/PackedRoute.h"
 #include "lm_nav/RobotStatus.h"
-#include "lm_nav/core/trial.h"
-#include "lm_nav/core/world_io.h"
+#include "lm_nav/lab/trial.h"
+#include "lm_nav/lab/world_io.h"
 #include "lm_nav/ros/conversions.h"
 
 namespace
 {
-struct Watch
+/// What one robot did through ROS.
+struct Robot
 {
-  lm_nav::PackedRoute::ConstPtr route;
-  lm_nav::RobotStatus::ConstPtr follower;
-  std::vector<lm_nav::Command> follower_commands;
+  std::vector<lm_nav::Command> commands;  ///< every answer to an observation (tick > 0)
+  lm_nav::RobotStatus::ConstPtr last_event;
+  bool over = false;
 };
 
 template <typename Pred>
@@ -32,54 +34,92 @@ bool waitFor(Pred done, double seconds)
   return done();
 }
 
-TEST(Experiment, RosRunAgreesWithTheHeadlessRun)
+std::vector<ros::Subscriber> watch(ros::NodeHandle& nh, const std::string& name, Robot& r)
+{
+  std::vector<ros::Subscriber> subs;
+  subs.push_back(nh.subscribe<lm_nav::Command>("/" + name + "/command", 5000,
+                                               [&r](const lm_nav::Command::ConstPtr& m)
+                                               {
+                                                 if (m->tick > 0)
+                                                   r.commands.push_back(*m);
+                                               }));
+  subs.push_back(nh.subscribe<lm_nav::RobotStatus>("/" + name + "/status", 5000,
+                                                   [&r](const lm_nav::RobotStatus::ConstPtr& m)
+                                                   {
+                                                     if (m->event == lm_nav::Command::EVENT_NONE)
+                                                       return;
+                                                     r.last_event = m;
+                                                     r.over = r.over || m->event == lm_nav::Command::EVENT_HOME ||
+                                                              m->event == lm_nav::Command::EVENT_GAVE_UP;
+                                                   }));
+  return subs;
+}
+
+/// The headless legs' traces, in order, with the event each leg ended with.
+void expectSameTicks(const std::string& robot, const std::vector<lm_nav::Command>& ros_run,
+                     const std::vector<const lm_nav::core::Episode*>& legs)
+{
+  size_t i = 0;
+  for (size_t leg = 0; leg < legs.size(); ++leg)
+  {
+    const auto& trace = legs[leg]->trace;
+    for (size_t k = 0; k < trace.size(); ++k, ++i)
+    {
+      ASSERT_LT(i, ros_run.size()) << robot << ": the ROS run is shorter than the headless run";
+      const lm_nav::Command& c = ros_run[i];
+      const auto& t = trace[k];
+      ASSERT_EQ(static_cast<int>(c.tick), t.tick) << robot << " leg " << leg << " tick " << k;
+      ASSERT_EQ(c.automaton, t.automaton) << robot << " tick " << c.tick;
+      ASSERT_EQ(c.state, t.state) << robot << " tick " << c.tick;
+      ASSERT_EQ(c.action, lm_nav::toMsg(t.action)) << robot << " tick " << c.tick;
+      ASSERT_EQ(c.current_point, t.current_point) << robot << " tick " << c.tick;
+      const bool last = k + 1 == trace.size();
+      const uint8_t event = last ? lm_nav::toMsg(legs[leg]->end) : uint8_t{lm_nav::Command::EVENT_NONE};
+      ASSERT_EQ(c.event, event) << robot << " tick " << c.tick;
+    }
+  }
+  EXPECT_EQ(i, ros_run.size()) << robot << ": the ROS run is longer than the headless run";
+}
+
+TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
 {
   ros::NodeHandle nh, pnh("~");
   std::string world_file;
   int seed = 1;
   ASSERT_TRUE(pnh.getParam("world_file", world_file));
   pnh.getParam("seed", seed);
+  const lm_nav::core::TrialParams params = lm_nav::readTrialParams(pnh);
+  ASSERT_GT(params.sim.sensors.bearing_noise_deg, 0.0) << "the test is meant to run with noise";
+  ASSERT_TRUE(params.homing);
 
-  Watch w;
+  lm_nav::PackedRoute::ConstPtr route;
   auto route_sub = nh.subscribe<lm_nav::PackedRoute>("/scout/route", 1,
-                                                     [&w](const lm_nav::PackedRoute::ConstPtr& m) { w.route = m; });
-  auto status_sub = nh.subscribe<lm_nav::RobotStatus>("/follower/status", 100,
-                                                      [&w](const lm_nav::RobotStatus::ConstPtr& m)
-                                                      {
-                                                        if (!m->event.empty())
-                                                          w.follower = m;
-                                                      });
-  auto command_sub = nh.subscribe<lm_nav::Command>(
-      "/follower/command", 2000, [&w](const lm_nav::Command::ConstPtr& m) { w.follower_commands.push_back(*m); });
+                                                     [&route](const lm_nav::PackedRoute::ConstPtr& m) { route = m; });
+  Robot scout, follower;
+  const auto scout_subs = watch(nh, "scout", scout);
+  const auto follower_subs = watch(nh, "follower", follower);
 
   const lm_nav::core::World world = lm_nav::core::loadWorld(world_file);
-  lm_nav::core::TrialParams params;
-  params.homing = false;
   const lm_nav::core::TrialResult headless = lm_nav::core::runTrial(world, params, static_cast<uint64_t>(seed));
-  ASSERT_TRUE(headless.scout_found) << "pick a seed whose scout finds the target";
+  ASSERT_TRUE(headless.scout_found && headless.success && headless.scout_homed && headless.follower_homed)
+      << "pick a seed whose robots all reach their goals";
 
-  ASSERT_TRUE(waitFor([&] { return w.route != nullptr; }, 60)) << "no route from the scout";
-  EXPECT_EQ(static_cast<int>(w.route->scout_steps), headless.scout_steps);
-  EXPECT_EQ(w.route->raw_points, headless.raw_points);
-  EXPECT_EQ(lm_nav::fromMsg(*w.route).records(), headless.scout.packed.records());
+  ASSERT_TRUE(waitFor([&] { return route != nullptr; }, 60)) << "no route from the scout";
+  EXPECT_EQ(static_cast<int>(route->scout_steps), headless.scout_steps);
+  EXPECT_EQ(route->raw_points, headless.raw_points);
+  EXPECT_EQ(lm_nav::fromMsg(*route).records(), headless.scout.packed.records());
 
-  ASSERT_TRUE(waitFor([&] { return w.follower != nullptr; }, 60)) << "the follower never finished";
-  EXPECT_EQ(w.follower->event, headless.success ? "goal" : "gave_up");
-  EXPECT_EQ(static_cast<int>(w.follower->steps), headless.follower_steps);
-  EXPECT_EQ(w.follower->at_target, headless.success) << "the simulator's judge";
-  // The same automata chose the same actions, tick for tick.
-  std::vector<lm_nav::Command> moves;
-  for (const auto& c : w.follower_commands)
-  {
-    if (c.tick > 0)
-      moves.push_back(c);
-  }
-  ASSERT_EQ(moves.size(), headless.follower.trace.size());
-  for (size_t i = 0; i < moves.size(); ++i)
-  {
-    ASSERT_EQ(moves[i].automaton, headless.follower.trace[i].automaton) << "tick " << moves[i].tick;
-    ASSERT_EQ(moves[i].action, lm_nav::core::toString(headless.follower.trace[i].action)) << "tick " << moves[i].tick;
-  }
+  ASSERT_TRUE(waitFor([&] { return scout.over && follower.over; }, 60)) << "a mission never ended";
+  EXPECT_EQ(follower.last_event->event, lm_nav::Command::EVENT_HOME);
+  EXPECT_EQ(scout.last_event->event, lm_nav::Command::EVENT_HOME);
+  EXPECT_EQ(static_cast<int>(follower.last_event->steps), headless.follower_steps + headless.follower_home_steps);
+  EXPECT_TRUE(follower.last_event->at_home) << "the simulator's judge";
+  // The scout's own exploration is an episode with no route point; its trace is in ScoutRun.
+  lm_nav::core::Episode scout_out;
+  scout_out.end = lm_nav::core::MissionEvent::Found;
+  scout_out.trace = headless.scout.trace;
+  expectSameTicks("scout", scout.commands, {&scout_out, &headless.scout_home});
+  expectSameTicks("follower", follower.commands, {&headless.follower, &headless.follower_home});
 
   // The route store kept the route and gives it back, also marked for homing.
   ASSERT_TRUE(ros::service::waitForService("/get_route", 10000));

@@ -18,7 +18,7 @@ struct NodeRun
 
 NodeRun startNode(const std::string& exe, const std::string& name)
 {
-  const std::string err = ::testing::TempDir() + "lm_nav_node_" + name + ".err";
+  const std::string err = ::testing::TempDir() + "lm_nav_node_" + std::to_string(getpid()) + "_" + name + ".err";
   // The timeout turns a node that wrongly starts spinning into a failure instead of a hang.
   const std::string cmd =
       "timeout 20 '" + std::string(LM_NAV_BIN_DIR) + "/" + exe + "' __name:=" + name + " > /dev/null 2> '" + err + "'";
@@ -72,6 +72,25 @@ TEST(NodeParams, FollowerRefusesInconsistentRanges)
   const NodeRun r = startNode("lm_follower", "bad_ranges");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("parameter 'walk_run_max' = 3: must be >= walk_run_min (9)"), std::string::npos) << r.err;
+}
+TEST(NodeParams, ScoutRefusesAParameterOfTheWrongType)
+{
+  ros::param::set("/typed_scout/homing", std::string("maybe"));
+  NodeRun r = startNode("lm_scout", "typed_scout");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~homing': expected a boolean, got a string"), std::string::npos) << r.err;
+  ros::param::set("/typed_follower/max_ticks", 12.5);
+  r = startNode("lm_follower", "typed_follower");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~max_ticks': expected an integer, got a number"), std::string::npos) << r.err;
+}
+
+TEST(NodeParams, FollowerRefusesAFractionalSeed)
+{
+  ros::param::set("/seed_follower/seed", 1.5);
+  const NodeRun r = startNode("lm_follower", "seed_follower");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~seed': expected an integer"), std::string::npos) << r.err;
 }
 }  // namespace
 

@@ -55,7 +55,7 @@ TEST(RouteArchive, MalformedRouteIsRefusedAndNothingIsWritten)
   const std::string dir = freshDir("malformed");
   lm_nav::RouteArchive a(dir);
   lm_nav::PackedRoute bad = routeMsg(2);
-  bad.entries[0].first_dir = "up";
+  bad.entries[0].first_dir = 7;
   EXPECT_THROW(a.add(bad), lm_nav::MessageError);
   EXPECT_EQ(a.size(), 0u);
   EXPECT_EQ(lm_nav::RouteArchive(dir).size(), 0u);

@@ -34,7 +34,7 @@ TEST(RouteStore, RefusesAMalformedRouteAndKeepsServing)
   ASSERT_GT(pub.getNumSubscribers(), 0u);
 
   lm_nav::PackedRoute bad = route("a");
-  bad.entries[1].last_dir = "backwards";
+  bad.entries[1].last_dir = 9;
   pub.publish(bad);
   ros::WallDuration(0.5).sleep();
   const std::string marker = "marker_" + std::to_string(ros::WallTime::now().toNSec());
@@ -49,7 +49,7 @@ TEST(RouteStore, RefusesAMalformedRouteAndKeepsServing)
   }
   ASSERT_TRUE(stored) << "the valid route after the malformed one was not stored";
   EXPECT_EQ(srv.response.route.entries.size(), 2u);
-  EXPECT_EQ(srv.response.route.entries[1].last_dir, "F");
+  EXPECT_EQ(srv.response.route.entries[1].last_dir, lm_nav::Landmark::F);
   EXPECT_FALSE(srv.response.route.reversed);
   const std::string id = srv.response.route.id;
   EXPECT_EQ(id.rfind("route_", 0), 0u);

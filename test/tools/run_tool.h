@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace lm_nav
@@ -29,10 +30,24 @@ inline std::string slurp(const std::string& path)
   return ss.str();
 }
 
+/// A folder of this test process's own, so that test runs of several checkouts at once do not
+/// share files.
+inline std::string processTempDir()
+{
+  static const std::string dir = []
+  {
+    std::string templ = ::testing::TempDir() + "lm_nav_test_XXXXXX";
+    if (!mkdtemp(templ.data()))
+      throw std::runtime_error("cannot make a temporary folder under " + ::testing::TempDir());
+    return templ + "/";
+  }();
+  return dir;
+}
+
 /// Runs `exe args` with `input` on standard input.
 inline ToolResult runTool(const std::string& exe, const std::string& args, const std::string& input = "")
 {
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = processTempDir();
   const std::string in = dir + "lm_tool_in.txt", out = dir + "lm_tool_out.txt", err = dir + "lm_tool_err.txt";
   std::ofstream(in) << input;
   const std::string cmd = "'" + exe + "' " + args + " < '" + in + "' > '" + out + "' 2> '" + err + "'";

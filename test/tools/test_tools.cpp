@@ -30,7 +30,7 @@ long fileSize(const std::string& path)
 
 TEST(LmTrial, RunsOneTrialAndWritesCsvAndPng)
 {
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = lm_nav::test::processTempDir();
   const std::string csv = dir + "trial.csv", png = dir + "trial.png", trace = dir + "trace.csv";
   std::remove(png.c_str());
   const Result r = run("lm_trial", "--world '" + kConfig + "/worlds/default.yaml' --seed 1 --csv '" + csv +
@@ -97,7 +97,7 @@ TEST(LmWorld, ShowsAndRefusesWorldFiles)
   r = run("lm_world", "generate --spec obstacle_density=2");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("parameter 'obstacle_density' = 2: must be in [0, 1]"), std::string::npos) << r.err;
-  const std::string out = ::testing::TempDir() + "gen.yaml";
+  const std::string out = lm_nav::test::processTempDir() + "gen.yaml";
   r = run("lm_world", "generate --seed 9 --spec landmarks=irregular --out '" + out + "'");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(run("lm_world", "show '" + out + "'").status, 0);
@@ -105,7 +105,7 @@ TEST(LmWorld, ShowsAndRefusesWorldFiles)
 
 TEST(LmExperiment, SmallBatchWritesTheTable)
 {
-  const std::string dir = ::testing::TempDir() + "lm_experiment_test";
+  const std::string dir = lm_nav::test::processTempDir() + "lm_experiment_test";
   const Result r = run("lm_experiment", "--trials 3 --jobs 2 --quiet --out '" + dir + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("obstacles=yes,landmarks=irregular"), std::string::npos);

@@ -8,8 +8,9 @@
 #include <vector>
 
 #include "lm_nav/core/behaviours.h"
-#include "lm_nav/core/episode.h"
+#include "lm_nav/core/controller.h"
 #include "lm_nav/core/route.h"
+#include "lm_nav/core/sensors.h"
 
 namespace lm_nav
 {
@@ -34,7 +35,7 @@ struct FollowerParams
 
 /// The follower's controller. It is built from a plan and the goal's colour, and each tick is given
 /// the robot's observation: nothing else reaches it, so it cannot read the world.
-class Follower
+class Follower : public Controller
 {
 public:
   /// `turn_round_ticks` > 0 first turns the robot round (homing starts facing away from home).
@@ -44,28 +45,38 @@ public:
   Follower& operator=(const Follower&) = delete;
   ~Follower();
 
-  Action step(const Observation& obs);
-  bool done() const
+  Action step(const Observation& obs) override;
+  bool done() const override
   {
     return done_;
   }
   /// CurrPoint: index into the plan.
-  int currentPoint() const
+  int currentPoint() const override
   {
     return current_;
   }
-  const std::string& activeAutomaton() const;
-  const std::string& activeState() const;
+  const std::string& activeAutomaton() const override;
+  const std::string& activeState() const override;
+  /// AroundL/AroundR drove the last tick: no route landmark was there to act on.
+  bool searching() const override
+  {
+    return searching_;
+  }
   const std::vector<PlanStep>& plan() const
   {
     return plan_;
   }
 
 private:
-  /// The plan index to act on this tick (section 7), or -1 when no route landmark is in view.
-  int choose(const Observation& obs);
+  /// The plan index to act on this tick (section 7), or -1 when no route landmark is in view; the
+  /// caller moves CurrPoint there.
+  int choose(const Observation& obs) const;
   bool visible(const Observation& obs, int index) const;
+  /// The route's behaviour for this tick, or the search when the route has nothing to act on.
+  Behaviour& routeOrSearch(const Observation& obs);
   Behaviour& routeBehaviour(int index);
+  /// A bypass still under way whose landmark has just left the view (it takes its final arc).
+  bool bypassEnding() const;
 
   std::vector<PlanStep> plan_;
   std::string goal_colour_;
@@ -80,13 +91,8 @@ private:
   const Behaviour* active_ = nullptr;
   int current_ = 0;
   bool done_ = false;
+  bool searching_ = false;
 };
-
-/// Headless follower run from `start`: `seed` drives its choices and the sensor noise.
-Episode runFollower(const World& world, const SimParams& sim, const FollowerParams& params,
-                    const std::vector<PlanStep>& plan, const std::string& goal_colour, Cell goal_cell,
-                    const Pose& start, int max_ticks, uint64_t seed, int turn_round_ticks = 0,
-                    uint64_t sensor_stream = kFollowerSensorStream, uint64_t control_stream = kFollowerControlStream);
 
 /// Ticks needed to turn round (180 degrees) with the robot's turn step.
 int turnRoundTicks(const KinematicsParams& kinematics);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "lm_nav/core/behaviours.h"
-#include "lm_nav/core/episode.h"
+#include "lm_nav/core/controller.h"
 #include "lm_nav/core/route.h"
 
 namespace lm_nav
@@ -24,7 +24,7 @@ struct ScoutParams
 };
 
 /// The scout's controller. It is given observations only.
-class Scout
+class Scout : public Controller
 {
 public:
   Scout(const ScoutParams& params, Rng rng);
@@ -32,24 +32,19 @@ public:
   Scout& operator=(const Scout&) = delete;
 
   /// Records the sightings of this tick and chooses the action.
-  Action step(const Observation& obs);
-  bool done() const
+  Action step(const Observation& obs) override;
+  bool done() const override
   {
     return found_;
   }
-  const std::string& activeAutomaton() const
+  const std::string& activeAutomaton() const override
   {
     return active_->name();
   }
-  const std::string& activeState() const
+  const std::string& activeState() const override
   {
     return active_->stateName();
   }
-  int currentPoint() const
-  {
-    return -1;
-  }
-
   const std::vector<RawTriple>& rawRoute() const
   {
     return raw_;
@@ -73,21 +68,6 @@ private:
   std::vector<RawTriple> raw_;
   bool found_ = false;
 };
-
-/// Everything a scout run gives.
-struct ScoutRun
-{
-  bool found = false;
-  int steps = 0;
-  std::vector<RawTriple> raw;
-  PackedRoute packed;
-  std::vector<Pose> trajectory;
-  std::vector<TraceEntry> trace;
-};
-
-/// Headless scout run from home: `seed` drives the scout's choices and the sensor noise (separate
-/// streams). At most `max_ticks` actions.
-ScoutRun runScout(const World& world, const SimParams& sim, const ScoutParams& params, int max_ticks, uint64_t seed);
 
 }  // namespace core
 }  // namespace lm_nav

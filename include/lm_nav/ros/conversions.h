@@ -3,7 +3,10 @@
 #ifndef LM_NAV_ROS_CONVERSIONS_H
 #define LM_NAV_ROS_CONVERSIONS_H
 
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <ros/node_handle.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <stdexcept>
 #include <string>
@@ -11,9 +14,12 @@
 #include "lm_nav/Command.h"
 #include "lm_nav/Observation.h"
 #include "lm_nav/PackedRoute.h"
+#include "lm_nav/RobotStatus.h"
+#include "lm_nav/core/mission.h"
 #include "lm_nav/core/observation.h"
 #include "lm_nav/core/route.h"
-#include "lm_nav/core/trial.h"
+#include "lm_nav/core/trial_params.h"
+#include "lm_nav/core/world.h"
 
 namespace lm_nav
 {
@@ -25,11 +31,20 @@ public:
 };
 
 Observation toMsg(const core::Observation& obs);
-/// Throws MessageError for an unknown direction.
+/// Throws MessageError for an unknown direction or an empty colour.
 core::Observation fromMsg(const Observation& msg);
 
-/// "gofwd" etc.; throws MessageError for anything else.
-core::Action actionFromString(const std::string& s);
+/// Command.STOP etc.
+uint8_t toMsg(core::Action a);
+/// Throws MessageError for a value that is not one of Command's actions.
+core::Action actionFromMsg(uint8_t action);
+/// Command.EVENT_*.
+uint8_t toMsg(core::MissionEvent e);
+/// Throws MessageError for a value that is not one of Command's events.
+core::MissionEvent eventFromMsg(uint8_t event);
+
+/// One mission tick as the command answering observation `tick`.
+Command commandMsg(const core::MissionStep& step, uint32_t tick);
 
 /// A route message; `reversed` marks it for homing.
 PackedRoute toMsg(const core::PackedRoute& route, bool reversed, size_t raw_points, int scout_steps,
@@ -40,9 +55,14 @@ core::PackedRoute fromMsg(const PackedRoute& msg);
 /// The plan a follower takes from a route message: forward, or the homing plan when reversed.
 std::vector<core::PlanStep> planOf(const PackedRoute& msg);
 
+/// The simulator's messages about the world and a robot (ground truth, for viewers and judges).
+nav_msgs::OccupancyGrid mapMsg(const core::World& world);
+visualization_msgs::MarkerArray landmarkMarkers(const core::World& world);
+geometry_msgs::TransformStamped poseTransform(const core::Pose& pose, const std::string& robot, const ros::Time& stamp);
+
 /// Reads every trial parameter the core knows (core::trialParamKeys()) that is set under the
-/// private namespace `pnh`, on top of the defaults, and validates the whole. Throws
-/// std::invalid_argument naming the parameter ("~cut" ...) and the value.
+/// private namespace `pnh`, on top of the defaults, and validates the whole. A value of the wrong
+/// type is refused. Throws std::invalid_argument naming the parameter ("~cut" ...) and the value.
 core::TrialParams readTrialParams(const ros::NodeHandle& pnh);
 
 }  // namespace lm_nav

@@ -10,16 +10,33 @@
 #include <stdexcept>
 #include <string>
 
+#include "lm_nav/core/mission.h"
+
 namespace lm_nav
 {
-/// ~seed: a non-negative integer, default 1.
+/// ~seed: a non-negative integer, default 1; any other type is refused.
 inline uint64_t readSeed(const ros::NodeHandle& pnh)
 {
-  int seed = 1;
-  pnh.param("seed", seed, 1);
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam("seed", v))
+    return 1;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt)
+    throw std::invalid_argument("parameter '~seed': expected an integer");
+  const int seed = static_cast<int>(v);
   if (seed < 0)
     throw std::invalid_argument("parameter '~seed' = " + std::to_string(seed) + ": must be >= 0");
   return static_cast<uint64_t>(seed);
+}
+
+/// ~target_colour (default "food") and ~nest_colour (default "nest"), neither empty.
+inline core::MissionGoals readGoals(const ros::NodeHandle& pnh)
+{
+  core::MissionGoals g;
+  pnh.param<std::string>("target_colour", g.target_colour, g.target_colour);
+  pnh.param<std::string>("nest_colour", g.nest_colour, g.nest_colour);
+  if (g.target_colour.empty() || g.nest_colour.empty())
+    throw std::invalid_argument("parameters '~target_colour' and '~nest_colour' must not be empty");
+  return g;
 }
 
 template <typename Node>

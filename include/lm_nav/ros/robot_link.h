@@ -1,4 +1,4 @@
-// A robot node's side of the simulator lockstep: observation in, command out, nothing else.
+// A robot node's side of the simulator lockstep: observation in, its mission's step, command out.
 #ifndef LM_NAV_ROS_ROBOT_LINK_H
 #define LM_NAV_ROS_ROBOT_LINK_H
 
@@ -9,7 +9,7 @@
 
 #include "lm_nav/Command.h"
 #include "lm_nav/Observation.h"
-#include "lm_nav/core/follower.h"
+#include "lm_nav/core/mission.h"
 #include "lm_nav/core/observation.h"
 
 namespace lm_nav
@@ -17,23 +17,15 @@ namespace lm_nav
 class RobotLink
 {
 public:
-  /// What the controller decides for one observation.
-  struct Decision
-  {
-    core::Action action = core::Action::Stop;
-    std::string automaton;
-    std::string state;
-    int current_point = -1;
-    std::string event;  ///< "", "goal" or "gave_up"
-  };
-  using Step = std::function<Decision(const core::Observation&)>;
+  /// Called once per observation tick; returns the mission's step for it.
+  using Step = std::function<core::MissionStep(const core::Observation&)>;
 
-  /// Subscribes `observation` and advertises `command` under `nh`; `step` is called once per tick.
-  RobotLink(ros::NodeHandle nh, Step step);
+  /// Subscribes `observation` and advertises `command` under `nh`. `name` prefixes the log lines.
+  RobotLink(ros::NodeHandle nh, std::string name, Step step);
 
   /// Asks the simulator to (re)spawn the robot at home; the first observation follows.
   void hello();
-  /// Stops answering (the robot is finished).
+  /// Stops answering (the robot's mission is over).
   void stop()
   {
     stopped_ = true;
@@ -41,7 +33,9 @@ public:
 
 private:
   void onObservation(const Observation::ConstPtr& msg);
+  void logEvent(const core::MissionStep& s) const;
 
+  std::string name_;
   ros::Publisher command_pub_;
   ros::Subscriber observation_sub_;
   Step step_;
@@ -50,9 +44,6 @@ private:
   bool spawned_ = false;
   bool stopped_ = false;
 };
-
-/// One follower tick as a decision (no event: the caller decides what done() means for it).
-RobotLink::Decision followerStep(core::Follower& follower, const core::Observation& obs);
 
 }  // namespace lm_nav
 

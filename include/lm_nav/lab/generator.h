@@ -1,6 +1,6 @@
 // Seeded world generators that guarantee landmark coverage (method section 2).
-#ifndef LM_NAV_CORE_GENERATOR_H
-#define LM_NAV_CORE_GENERATOR_H
+#ifndef LM_NAV_LAB_GENERATOR_H
+#define LM_NAV_LAB_GENERATOR_H
 
 #include <optional>
 #include <string>
@@ -73,4 +73,4 @@ Rgb landmarkDisplayColour(int index);
 }  // namespace core
 }  // namespace lm_nav
 
-#endif  // LM_NAV_CORE_GENERATOR_H
+#endif  // LM_NAV_LAB_GENERATOR_H

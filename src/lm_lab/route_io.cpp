@@ -1,4 +1,4 @@
-#include "lm_nav/core/route_io.h"
+#include "lm_nav/lab/route_io.h"
 
 #include <cctype>
 #include <cerrno>

@@ -1,4 +1,4 @@
-#include "lm_nav/core/generator.h"
+#include "lm_nav/lab/generator.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // World files (YAML): load and save.
-#ifndef LM_NAV_CORE_WORLD_IO_H
-#define LM_NAV_CORE_WORLD_IO_H
+#ifndef LM_NAV_LAB_WORLD_IO_H
+#define LM_NAV_LAB_WORLD_IO_H
 
 #include <stdexcept>
 #include <string>
@@ -48,4 +48,4 @@ void saveWorld(const World& world, const std::string& path);
 }  // namespace core
 }  // namespace lm_nav
 
-#endif  // LM_NAV_CORE_WORLD_IO_H
+#endif  // LM_NAV_LAB_WORLD_IO_H

@@ -3,8 +3,8 @@
 //   packed records: first_step,first_dir,last_step,last_dir,colour
 //   plans:          index,colour,behaviour
 // Blank lines and lines starting with '#' are ignored; fields are trimmed.
-#ifndef LM_NAV_CORE_ROUTE_IO_H
-#define LM_NAV_CORE_ROUTE_IO_H
+#ifndef LM_NAV_LAB_ROUTE_IO_H
+#define LM_NAV_LAB_ROUTE_IO_H
 
 #include <functional>
 #include <istream>
@@ -49,4 +49,4 @@ void writePlan(std::ostream& out, const std::vector<PlanStep>& plan);
 }  // namespace core
 }  // namespace lm_nav
 
-#endif  // LM_NAV_CORE_ROUTE_IO_H
+#endif  // LM_NAV_LAB_ROUTE_IO_H

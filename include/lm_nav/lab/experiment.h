@@ -1,15 +1,15 @@
 // The paper's experiment in batch (section 9): seeded trials on each kind of generated world, and
 // the Table 3 summary of them.
-#ifndef LM_NAV_CORE_EXPERIMENT_H
-#define LM_NAV_CORE_EXPERIMENT_H
+#ifndef LM_NAV_LAB_EXPERIMENT_H
+#define LM_NAV_LAB_EXPERIMENT_H
 
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "lm_nav/core/generator.h"
-#include "lm_nav/core/trial.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/trial.h"
 
 namespace lm_nav
 {
@@ -111,4 +111,4 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
 }  // namespace core
 }  // namespace lm_nav
 
-#endif  // LM_NAV_CORE_EXPERIMENT_H
+#endif  // LM_NAV_LAB_EXPERIMENT_H

@@ -1,4 +1,4 @@
-#include "lm_nav/core/experiment.h"
+#include "lm_nav/lab/experiment.h"
 
 #include <algorithm>
 #include <atomic>
@@ -68,6 +68,30 @@ std::vector<const TrialRow*> select(const std::vector<TrialRow>& rows, const Wor
 }
 
 const RouteClass kClasses[] = {RouteClass::Short, RouteClass::Medium, RouteClass::Long};
+
+/// The paper's overall figures, from its table: the range of success over its cells and the mean
+/// packed length ("-" without a table).
+struct PaperSpread
+{
+  std::string success = "-";
+  std::string packed = "-";
+};
+PaperSpread paperSpread(const std::vector<PaperRow>& paper)
+{
+  PaperSpread s;
+  if (paper.empty())
+    return s;
+  double lo = 100.0, hi = 0.0, packed = 0.0;
+  for (const PaperRow& p : paper)
+  {
+    lo = std::min(lo, 100.0 - p.failure_pct);
+    hi = std::max(hi, 100.0 - p.failure_pct);
+    packed += p.packed_pct;
+  }
+  s.success = fmt("%.0f", lo) + "-" + fmt("%.0f", hi);
+  s.packed = fmt("%.1f", packed / paper.size());
+  return s;
+}
 }  // namespace
 
 std::string WorldKind::name() const
@@ -338,12 +362,13 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
     os << line;
   }
   const GroupStats all = summarise(select(rows, nullptr, nullptr));
+  const PaperSpread spread = paperSpread(paper);
   std::snprintf(line, sizeof(line), "%-34s %6zu %5zu %15s %7s %14s %6s %7.0f %7.1f %6s %9s\n", "all", all.trials,
                 all.scout_failures,
                 (fmt("%.1f", 100.0 - all.failure_pct.mean) + " +- " + fmt("%.1f", all.failure_pct.ci95)).c_str(),
-                "92-98",
+                spread.success.c_str(),
                 (fmt("%.0f", all.step_change_pct.mean) + " +- " + fmt("%.0f", all.step_change_pct.ci95)).c_str(), "",
-                all.step_total_pct, all.packed_pct.mean, "~9", homing(all).c_str());
+                all.step_total_pct, all.packed_pct.mean, spread.packed.c_str(), homing(all).c_str());
   os << line;
 
   {

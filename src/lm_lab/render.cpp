@@ -1,4 +1,4 @@
-#include "lm_nav/core/render.h"
+#include "lm_nav/lab/render.h"
 
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>

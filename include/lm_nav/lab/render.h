@@ -1,6 +1,6 @@
 // PNG pictures of a world and of trajectories in it (OpenCV).
-#ifndef LM_NAV_CORE_RENDER_H
-#define LM_NAV_CORE_RENDER_H
+#ifndef LM_NAV_LAB_RENDER_H
+#define LM_NAV_LAB_RENDER_H
 
 #include <opencv2/core.hpp>
 #include <string>
@@ -39,4 +39,4 @@ void writePng(const std::string& path, const cv::Mat& image);
 }  // namespace core
 }  // namespace lm_nav
 
-#endif  // LM_NAV_CORE_RENDER_H
+#endif  // LM_NAV_LAB_RENDER_H

@@ -1,4 +1,4 @@
-#include "lm_nav/core/world_io.h"
+#include "lm_nav/lab/world_io.h"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,0 +1,37 @@
+// Every random stream of a trial, derived from its seed in this one place: the headless runs and
+// the ROS nodes call these, so the same seed gives the same numbers everywhere.
+#ifndef LM_NAV_CORE_STREAMS_H
+#define LM_NAV_CORE_STREAMS_H
+
+#include <cstdint>
+
+#include "lm_nav/core/rng.h"
+
+namespace lm_nav
+{
+namespace core
+{
+/// Who a robot is in a trial.
+enum class Role
+{
+  Scout,    ///< explores from home, packs the route
+  Follower  ///< repeats the scout's route
+};
+
+/// A robot's random streams. The sensor stream drives its simulator's noise for its whole mission
+/// (homing included); control drives its outbound controller, homing its homing controller.
+struct RobotStreams
+{
+  Rng sensor;
+  Rng control;
+  Rng homing;
+};
+
+/// The streams of robot `role` in the trial with seed `seed`. Fixed numbers: runs stay
+/// reproducible across versions.
+RobotStreams robotStreams(uint64_t seed, Role role);
+
+}  // namespace core
+}  // namespace lm_nav
+
+#endif  // LM_NAV_CORE_STREAMS_H

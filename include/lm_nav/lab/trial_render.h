@@ -1,0 +1,22 @@
+// A trial's picture, like the paper's figure 5.
+#ifndef LM_NAV_LAB_TRIAL_RENDER_H
+#define LM_NAV_LAB_TRIAL_RENDER_H
+
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "lm_nav/lab/trial.h"
+
+namespace lm_nav
+{
+namespace core
+{
+/// The world, the scout's trajectory in orange, the follower's in blue, the step counts in a
+/// caption under `title`.
+cv::Mat renderTrial(const World& world, const TrialResult& result, const std::string& title);
+
+}  // namespace core
+}  // namespace lm_nav
+
+#endif  // LM_NAV_LAB_TRIAL_RENDER_H

@@ -1,0 +1,35 @@
+// Topic names, frame ids and queue depths of the lm_nav graph, in one place.
+#ifndef LM_NAV_ROS_NAMES_H
+#define LM_NAV_ROS_NAMES_H
+
+namespace lm_nav
+{
+namespace names
+{
+// Per robot, relative to its namespace.
+constexpr const char* kObservation = "observation";
+constexpr const char* kCommand = "command";
+constexpr const char* kStatus = "status";
+constexpr const char* kPath = "path";
+constexpr const char* kRoute = "route";
+// The world, from the simulator.
+constexpr const char* kClock = "/clock";
+constexpr const char* kMap = "map";
+constexpr const char* kLandmarks = "landmarks";
+// The route store.
+constexpr const char* kRoutes = "routes";
+constexpr const char* kGetRoute = "get_route";
+
+constexpr const char* kMapFrame = "map";
+/// A robot's body frame is "<robot>/base_link".
+constexpr const char* kBaseLinkSuffix = "/base_link";
+
+/// Deep queues on the lockstep topics: a recorder must not lose ticks when a trial runs at full
+/// speed.
+constexpr int kLockstepQueue = 1000;
+constexpr int kCommandInQueue = 10;
+constexpr int kObservationInQueue = 10;
+}  // namespace names
+}  // namespace lm_nav
+
+#endif  // LM_NAV_ROS_NAMES_H

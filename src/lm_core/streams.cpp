@@ -1,0 +1,30 @@
+#include "lm_nav/core/streams.h"
+
+namespace lm_nav
+{
+namespace core
+{
+namespace
+{
+// Stream numbers forked from the trial seed.
+constexpr uint64_t kScoutSensorStream = 1;
+constexpr uint64_t kScoutControlStream = 2;
+constexpr uint64_t kFollowerSensorStream = 3;
+constexpr uint64_t kFollowerControlStream = 4;
+constexpr uint64_t kHomingControlStream = 6;
+// The follower's homing forks its stream from a scrambled seed, so that it is independent of the
+// scout's homing although both use kHomingControlStream.
+constexpr uint64_t kFollowerHomingSeedMask = 0x5bd1e995ULL;
+}  // namespace
+
+RobotStreams robotStreams(uint64_t seed, Role role)
+{
+  const Rng base(seed);
+  if (role == Role::Scout)
+    return {base.fork(kScoutSensorStream), base.fork(kScoutControlStream), base.fork(kHomingControlStream)};
+  return {base.fork(kFollowerSensorStream), base.fork(kFollowerControlStream),
+          Rng(seed ^ kFollowerHomingSeedMask).fork(kHomingControlStream)};
+}
+
+}  // namespace core
+}  // namespace lm_nav

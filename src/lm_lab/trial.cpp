@@ -1,0 +1,97 @@
+#include "lm_nav/lab/trial.h"
+
+#include <stdexcept>
+
+#include "lm_nav/core/streams.h"
+
+namespace lm_nav
+{
+namespace core
+{
+const char* toString(RouteClass c)
+{
+  switch (c)
+  {
+    case RouteClass::Short:
+      return "short";
+    case RouteClass::Medium:
+      return "medium";
+    case RouteClass::Long:
+      return "long";
+  }
+  return "?";
+}
+
+RouteClass routeClassOf(int steps)
+{
+  if (steps <= 150)
+    return RouteClass::Short;
+  if (steps <= 250)
+    return RouteClass::Medium;
+  return RouteClass::Long;
+}
+
+namespace
+{
+/// A robot of `role` drives `mission` from home in its own simulator (its own sensor stream), as
+/// lm_sim runs each robot; the judge checks the target on the way out and the nest on the way home.
+MissionRun runFromHome(const World& world, const TrialParams& params, uint64_t seed, Role role, Mission& mission)
+{
+  Simulator sim(world, params.sim, robotStreams(seed, role).sensor);
+  const int id = sim.addRobot(poseAt(world.home().cell, world.home().heading_deg));
+  const double reach = role == Role::Scout ? params.scout.reach : params.follower.reach;
+  return runMission(sim, id, mission,
+                    [&](Leg leg)
+                    {
+                      const Cell goal = leg == Leg::Outbound ? world.target()->cell : world.home().cell;
+                      return sim.reached(id, goal, leg == Leg::Outbound ? reach : params.follower.reach);
+                    });
+}
+}  // namespace
+
+TrialResult runTrial(const World& world, const TrialParams& params, uint64_t seed)
+{
+  params.validate();
+  if (!world.target())
+    throw std::invalid_argument("runTrial: the world has no target");
+  const MissionGoals goals{world.target()->colour, world.home().nest_colour};
+  TrialResult r;
+  r.seed = seed;
+
+  const Scout* scout = nullptr;
+  const auto scout_mission = scoutMission(params, goals, seed, &scout);
+  MissionRun s = runFromHome(world, params, seed, Role::Scout, *scout_mission);
+  r.scout.found = r.scout_found = s.outbound.done;
+  r.scout.steps = r.scout_steps = s.outbound.steps;
+  r.scout.raw = scout->rawRoute();
+  r.scout.packed = scout->packedRoute();
+  r.scout.trajectory = std::move(s.outbound.trajectory);
+  r.scout.trace = std::move(s.outbound.trace);
+  r.raw_points = r.scout.raw.size();
+  r.packed_points = r.scout.packed.size();
+  r.route_class = routeClassOf(r.scout_steps);
+  r.scout_home_run = s.homing_run;
+  r.scout_homed = s.homing.done;
+  r.scout_home_steps = s.homing.steps;
+  r.scout_home = std::move(s.homing);
+  if (!r.scout_found)
+    return r;
+
+  const PackedRoute& route = r.scout.packed;
+  MissionGoals follower_goals = goals;
+  follower_goals.target_colour = route.targetColour();
+  const auto follower_mission =
+      followerMission(params, follower_goals, route.plan(), route.reversedPlan(), r.scout_steps, seed);
+  MissionRun f = runFromHome(world, params, seed, Role::Follower, *follower_mission);
+  r.success = f.outbound.done;
+  r.follower_steps = f.outbound.steps;
+  r.follower = std::move(f.outbound);
+  r.follower_home_run = f.homing_run;
+  r.follower_homed = f.homing.done;
+  r.follower_home_steps = f.homing.steps;
+  r.follower_home = std::move(f.homing);
+  return r;
+}
+
+}  // namespace core
+}  // namespace lm_nav
