@@ -63,6 +63,10 @@ add_library(lm_nav_lab
   src/lm_lab/world_io.cpp
   src/lm_lab/render.cpp
   src/lm_lab/route_io.cpp
+  src/lm_lab/baselines.cpp
+  src/lm_lab/presets.cpp
+  src/lm_lab/studies.cpp
+  src/lm_lab/report_md.cpp
   src/lm_lab/trial.cpp
   src/lm_lab/trial_csv.cpp
   src/lm_lab/trial_render.cpp
@@ -82,6 +86,7 @@ target_link_libraries(lm_route lm_nav_lab)
 
 add_executable(lm_trial src/tools/lm_trial.cpp src/tools/cli_args.cpp)
 target_link_libraries(lm_trial lm_nav_lab)
+target_compile_definitions(lm_trial PRIVATE LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 add_executable(lm_experiment src/tools/lm_experiment.cpp src/tools/cli_args.cpp)
 target_link_libraries(lm_experiment lm_nav_lab)
@@ -157,6 +162,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_scout.cpp
     test/core/test_follower.cpp
     test/core/test_mission.cpp
+    test/core/test_baselines.cpp
     test/core/test_params.cpp
     test/tools/test_lm_route.cpp
     test/tools/test_tools.cpp

@@ -8,6 +8,8 @@ full_budget: yes         # the follower gets max_ticks (no: only what the scout 
 homing: yes              # after success, both robots go home by the reversed route
 reach: 2                 # the target (or nest) is reached when visible and this close, cells
 cut: furthest            # look-ahead cut to the furthest visible record (or nearest)
+spent: yes               # a MoveTo record that reached its landmark is not acted on again (no: the paper's reading)
+bypass_final_arc: yes    # a bypass takes one more tick when its landmark leaves the view (no: the paper's reading)
 
 # Sensors and motion
 view_range: 20           # locator range, cells
@@ -16,6 +18,7 @@ turn_step: 45            # degrees per goleft/goright
 bearing_noise: 0         # standard deviation, degrees
 distance_noise: 0        # standard deviation, % of the distance
 colour_confusion: 0      # chance that a landmark is reported with another landmark's colour
+slip: 0                  # chance that an action comes out wrong (no move; a turn of 0 or 2 steps)
 
 # Walk (the scout's random wander)
 walk_run_min: 5          # ticks forward, drawn in [min, max]

@@ -17,7 +17,7 @@ packages=(
   python3-rosbag librosbag-dev libtf2-ros-dev libopencv-dev libeigen3-dev libgtest-dev
   libyaml-cpp-dev catkin-lint clang-format ros-message-generation libstd-msgs-dev libnav-msgs-dev
   libgeometry-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev librostest-dev python3-roslaunch
-  python3-rosmaster python3-rostopic rosbash
+  python3-rosmaster python3-rostopic rosbash python3-matplotlib
 )
 
 install_deps() {
@@ -62,22 +62,31 @@ run_main() {
   local out=${LM_NAV_OUT:-${repo}/out}
   local world="${repo}/config/worlds/default.yaml"
   local trials=${LM_NAV_TRIALS:-500}
+  local sweep_trials=${LM_NAV_SWEEP_TRIALS:-100}
+  local followers=route,none,walk,replay
+  local sweeps="target_distance=20-40,40-60,60-80,80-95;obstacle_density=0.025,0.05,0.1;slip=0,0.05,0.1,0.2"
+  sweeps+=";view_range=10,15,20"
   mkdir -p "${out}"
   echo "== the default world"
   "$(bin lm_world)" show "${world}" --png "${out}/default_world.png"
   echo
-  echo "== one trial on the default world (seed 1)"
+  echo "== one trial on the default world (seed 1), the method and its baselines"
   local rc=0
-  "$(bin lm_trial)" --world "${world}" --seed 1 --png "${out}/default_trial.png" --csv "${out}/default_trial.csv" \
-    --trace "${out}/default_trial_trace.csv" || rc=$?
+  "$(bin lm_trial)" --world "${world}" --seed 1 --followers "${followers}" --png "${out}/default_trial.png" \
+    --csv "${out}/default_trial.csv" --trace "${out}/default_trial_trace.csv" || rc=$?
   [ ${rc} -le 1 ] || exit ${rc}   # 1 only says the follower missed the target
   echo "picture: ${out}/default_trial.png"
   echo
-  echo "== ${trials} seeded trials on the default world"
-  "$(bin lm_experiment)" --world "${world}" --trials "${trials}" --out "${out}/default_world_experiment" | head -4
+  echo "== ${trials} seeded trials on the default world, every follower on the same seeds"
+  "$(bin lm_experiment)" --world "${world}" --trials "${trials}" --followers "${followers}" --quiet \
+    --out "${out}/default_world_experiment" | sed -n '/^followers on the same/,/^gain:/p'
   echo
-  echo "== the paper's experiment: ${trials} seeded trials on each kind of generated world"
-  "$(bin lm_experiment)" --trials "${trials}" --out "${out}/experiment"
+  echo "== the paper's experiment: ${trials} seeded trials on each kind of generated world, every follower,"
+  echo "   each deviation from the paper, and sweeps (${sweep_trials} trials per kind and value)"
+  "$(bin lm_experiment)" --trials "${trials}" --followers "${followers}" --deviations --sweep "${sweeps}" \
+    --sweep-trials "${sweep_trials}" --quiet --out "${out}/experiment"
+  /usr/bin/python3 "${repo}/scripts/plot_sweep.py" "${out}/experiment/sweep.csv" "${out}/experiment"
+  echo "report: ${out}/experiment/report.md"
 }
 
 # Style gates: catkin_lint (warnings are errors) and clang-format against the root .clang-format.

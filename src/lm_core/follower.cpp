@@ -144,7 +144,7 @@ Behaviour& Follower::routeOrSearch(const Observation& obs)
   // A bypass ends exactly when its landmark leaves the view: it takes that tick for its final arc,
   // so the record is spent. Circling instead would bring the landmark back into view and start the
   // same bypass again, for ever.
-  if (bypassEnding())
+  if (p_.bypass_final_arc && bypassEnding())
     return *route_behaviour_;
   searching_ = true;
   if (!around_)
@@ -167,7 +167,7 @@ Action Follower::step(const Observation& obs)
   active_ = next;
   const Action a = next->step(obs);
   done_ = arbiter_.arrived(next, obs);
-  if (next == route_behaviour_.get() && next->finished() &&
+  if (p_.spent && next == route_behaviour_.get() && next->finished() &&
       plan_[static_cast<size_t>(route_index_)].behaviour == RouteBehaviour::MoveTo)
   {
     // A MoveTo that reached its landmark is not started again (it would stand there for ever). A

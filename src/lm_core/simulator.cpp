@@ -26,6 +26,21 @@ Observation Simulator::observe(int id)
 void Simulator::apply(int id, Action action)
 {
   Robot& r = robots_.at(static_cast<size_t>(id));
+  // Motion noise: no draw at all without slip, so noise-free runs keep their streams.
+  if (params_.slip > 0.0 && action != Action::Stop && rng_.bernoulli(params_.slip))
+  {
+    if (action == Action::GoFwd || action == Action::GoBack)
+    {
+      r.bump = false;  // the move did not happen, and nothing tells the robot
+      return;
+    }
+    if (rng_.bernoulli(0.5))
+    {
+      r.bump = false;  // a turn of 0 steps
+      return;
+    }
+    applyAction(world_, r.pose, action, params_.kinematics);  // a turn of 2 steps
+  }
   r.bump = applyAction(world_, r.pose, action, params_.kinematics);
 }
 

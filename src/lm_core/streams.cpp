@@ -12,6 +12,8 @@ constexpr uint64_t kScoutControlStream = 2;
 constexpr uint64_t kFollowerSensorStream = 3;
 constexpr uint64_t kFollowerControlStream = 4;
 constexpr uint64_t kHomingControlStream = 6;
+constexpr uint64_t kWalkerSensorStream = 7;
+constexpr uint64_t kWalkerControlStream = 8;
 // The follower's homing forks its stream from a scrambled seed, so that it is independent of the
 // scout's homing although both use kHomingControlStream.
 constexpr uint64_t kFollowerHomingSeedMask = 0x5bd1e995ULL;
@@ -22,6 +24,8 @@ RobotStreams robotStreams(uint64_t seed, Role role)
   const Rng base(seed);
   if (role == Role::Scout)
     return {base.fork(kScoutSensorStream), base.fork(kScoutControlStream), base.fork(kHomingControlStream)};
+  if (role == Role::Walker)
+    return {base.fork(kWalkerSensorStream), base.fork(kWalkerControlStream), base.fork(kHomingControlStream)};
   return {base.fork(kFollowerSensorStream), base.fork(kFollowerControlStream),
           Rng(seed ^ kFollowerHomingSeedMask).fork(kHomingControlStream)};
 }

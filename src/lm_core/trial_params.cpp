@@ -170,6 +170,9 @@ Table buildTable()
               [cuts](TrialParams& p, const ParamValue& v)
               { p.follower.cut = choiceOf("cut", v, cuts) == cuts[0] ? CutChoice::Furthest : CutChoice::Nearest; },
               [](const TrialParams& p) { return std::string(toString(p.follower.cut)); }};
+  addYesNo(t, "spent", [](TrialParams& p) -> bool& { return p.follower.spent; });
+  addYesNo(t, "bypass_final_arc", [](TrialParams& p) -> bool& { return p.follower.bypass_final_arc; });
+  addDouble(t, "slip", [](TrialParams& p) -> double& { return p.sim.slip; });
   addDouble(t, "view_range", [](TrialParams& p) -> double& { return p.sim.sensors.view_range; });
   addYesNo(t, "occlusion", [](TrialParams& p) -> bool& { return p.sim.sensors.occlusion; });
   addDouble(t, "turn_step", [](TrialParams& p) -> double& { return p.sim.kinematics.turn_step_deg; });

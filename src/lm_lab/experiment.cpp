@@ -119,6 +119,8 @@ void ExperimentParams::validate() const
     throw std::invalid_argument("parameter 'jobs' = " + std::to_string(jobs) + ": must be >= 1");
   if (kinds.empty())
     throw std::invalid_argument("parameter 'kinds' is empty");
+  if (followers.empty())
+    throw std::invalid_argument("parameter 'followers' is empty");
   if (fixed_world && kinds.size() != 1)
     throw std::invalid_argument("a fixed world takes exactly one kind, got " + std::to_string(kinds.size()));
 }
@@ -146,7 +148,7 @@ std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::f
         if (params.fixed_world)
         {
           row.topology = params.fixed_world->topology();
-          row.result = runTrial(*params.fixed_world, params.trial, seed);
+          row.result = runTrial(*params.fixed_world, params.trial, seed, params.followers);
         }
         else
         {
@@ -161,13 +163,13 @@ std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::f
           Rng rng(seed);
           const World world = generateWorld(gp, rng);
           row.topology = gp.topology;
-          row.result = runTrial(world, params.trial, seed);
+          row.result = runTrial(world, params.trial, seed, params.followers);
         }
         // Keep the figures only.
         row.result.scout = ScoutRun();
-        row.result.follower = Episode();
         row.result.scout_home = Episode();
-        row.result.follower_home = Episode();
+        for (FollowerOutcome& f : row.result.followers)
+          f.run = f.home = Episode();
         rows[i] = std::move(row);
       }
       catch (...)
@@ -197,11 +199,11 @@ std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::f
   return rows;
 }
 
-GroupStats summarise(const std::vector<const TrialRow*>& rows)
+GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind follower)
 {
   GroupStats s;
   std::vector<double> packed, change, fail;
-  double follower_total = 0, scout_total = 0;
+  double follower_total = 0, scout_total = 0, all_ticks = 0, lost_ticks = 0;
   for (const TrialRow* row : rows)
   {
     const TrialResult& r = row->result;
@@ -210,15 +212,21 @@ GroupStats summarise(const std::vector<const TrialRow*>& rows)
       ++s.scout_failures;
       continue;
     }
+    const FollowerOutcome* f = r.follower(follower);
+    if (!f)
+      continue;
     ++s.trials;
     if (r.raw_points > 0)
       packed.push_back(100.0 * r.packed_points / r.raw_points);
-    fail.push_back(r.success ? 0.0 : 100.0);
-    if (r.success)
+    fail.push_back(f->success ? 0.0 : 100.0);
+    all_ticks += f->steps;
+    lost_ticks += f->lost_ticks;
+    if (f->success)
     {
       ++s.successes;
-      change.push_back(100.0 * r.follower_steps / std::max(1, r.scout_steps));
-      follower_total += r.follower_steps;
+      s.success_in_remaining += f->success_in_remaining;
+      change.push_back(100.0 * f->steps / std::max(1, r.scout_steps));
+      follower_total += f->steps;
       scout_total += r.scout_steps;
     }
     if (r.scout_home_run)
@@ -226,17 +234,31 @@ GroupStats summarise(const std::vector<const TrialRow*>& rows)
       ++s.homing_trials;
       s.scout_homed += r.scout_homed;
     }
-    if (r.follower_home_run)
+    if (f->home_run)
     {
       ++s.follower_homing_trials;
-      s.follower_homed += r.follower_homed;
+      s.follower_homed += f->homed;
     }
   }
   s.packed_pct = estimate(packed);
   s.step_change_pct = estimate(change);
   s.failure_pct = estimate(fail);
   s.step_total_pct = scout_total > 0 ? 100.0 * follower_total / scout_total : 0.0;
+  s.lost_share_pct = all_ticks > 0 ? 100.0 * lost_ticks / all_ticks : 0.0;
   return s;
+}
+
+Estimate successGain(const std::vector<const TrialRow*>& rows, FollowerKind a, FollowerKind b)
+{
+  std::vector<double> d;
+  for (const TrialRow* row : rows)
+  {
+    const FollowerOutcome* fa = row->result.follower(a);
+    const FollowerOutcome* fb = row->result.follower(b);
+    if (fa && fb)
+      d.push_back(100.0 * ((fa->success ? 1 : 0) - (fb->success ? 1 : 0)));
+  }
+  return estimate(d);
 }
 
 std::vector<PaperRow> loadPaperTable(const std::string& path)
@@ -287,32 +309,92 @@ std::vector<PaperRow> loadPaperTable(const std::string& path)
   return rows;
 }
 
-std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper)
+std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
+                      const std::vector<FollowerKind>& followers)
 {
   std::ostringstream os;
-  os << "obstacles,landmarks,route_class,trials,packed_length_pct,step_change_pct,step_total_pct,failure_pct,"
-        "failure_ci95,paper_packed_length_pct,paper_step_change_pct,paper_failure_pct\n";
+  os << "obstacles,landmarks,route_class,follower,trials,packed_length_pct,step_change_pct,step_total_pct,"
+        "failure_pct,failure_ci95,lost_share_pct,paper_packed_length_pct,paper_step_change_pct,paper_failure_pct\n";
   for (const WorldKind& k : tableKinds())
   {
     for (RouteClass c : kClasses)
     {
-      const GroupStats s = summarise(select(rows, &k, &c));
-      if (s.trials == 0)
-        continue;
-      const PaperRow* p = findPaper(paper, k, c);
-      os << (k.obstacles ? "yes" : "no") << ',' << toString(k.layout) << ',' << toString(c) << ',' << s.trials << ','
-         << fmt("%.1f", s.packed_pct.mean) << ',' << fmt("%.0f", s.step_change_pct.mean) << ','
-         << fmt("%.0f", s.step_total_pct) << ',' << fmt("%.1f", s.failure_pct.mean) << ','
-         << fmt("%.1f", s.failure_pct.ci95) << ',';
-      if (p)
-        os << p->packed_pct << ',' << p->step_change_pct << ',' << p->failure_pct;
-      else
-        os << ",,";
-      os << '\n';
+      for (FollowerKind f : followers)
+      {
+        const GroupStats s = summarise(select(rows, &k, &c), f);
+        if (s.trials == 0)
+          continue;
+        const PaperRow* p = findPaper(paper, k, c);
+        os << (k.obstacles ? "yes" : "no") << ',' << toString(k.layout) << ',' << toString(c) << ',' << toString(f)
+           << ',' << s.trials << ',' << fmt("%.1f", s.packed_pct.mean) << ',' << fmt("%.0f", s.step_change_pct.mean)
+           << ',' << fmt("%.0f", s.step_total_pct) << ',' << fmt("%.1f", s.failure_pct.mean) << ','
+           << fmt("%.1f", s.failure_pct.ci95) << ',' << fmt("%.1f", s.lost_share_pct) << ',';
+        if (p)
+          os << p->packed_pct << ',' << p->step_change_pct << ',' << p->failure_pct;
+        else
+          os << ",,";
+        os << '\n';
+      }
     }
   }
   return os.str();
 }
+
+namespace
+{
+/// "99.4 +- 0.7", or "-" for no trials.
+std::string successText(const GroupStats& s)
+{
+  if (s.trials == 0)
+    return "-";
+  return fmt("%.1f", 100.0 - s.failure_pct.mean) + " +- " + fmt("%.1f", s.failure_pct.ci95);
+}
+
+bool has(const std::vector<FollowerKind>& list, FollowerKind k)
+{
+  return std::find(list.begin(), list.end(), k) != list.end();
+}
+
+/// Every follower on the same routes, per kind: success, steps, lost share, and the route's gain
+/// over the same follower without it.
+std::string baselinesSection(const std::vector<TrialRow>& rows, const ExperimentParams& params)
+{
+  std::ostringstream os;
+  char line[512];
+  os << "\nfollowers on the same worlds, seeds and routes (route: the method; none: the same follower with an "
+        "empty route;\nwalk: a fresh random walk; replay: the scout's actions replayed open-loop):\n";
+  std::snprintf(line, sizeof(line), "%-34s %-7s %6s %15s %14s %7s\n", "kind", "follower", "routes", "success %",
+                "steps %", "lost %");
+  os << line;
+  std::vector<const WorldKind*> kinds;
+  for (const WorldKind& k : params.kinds)
+    kinds.push_back(&k);
+  kinds.push_back(nullptr);  // all
+  for (const WorldKind* k : kinds)
+  {
+    const auto group = select(rows, k, nullptr);
+    for (FollowerKind f : params.followers)
+    {
+      const GroupStats s = summarise(group, f);
+      const std::string steps =
+          s.successes ? fmt("%.0f", s.step_change_pct.mean) + " +- " + fmt("%.0f", s.step_change_pct.ci95) : "-";
+      std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %15s %14s %7.1f\n", k ? k->name().c_str() : "all", toString(f),
+                    s.trials, successText(s).c_str(), steps.c_str(), s.lost_share_pct);
+      os << line;
+    }
+    if (has(params.followers, FollowerKind::Route) && has(params.followers, FollowerKind::None))
+    {
+      const Estimate g = successGain(group, FollowerKind::Route, FollowerKind::None);
+      std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %15s\n", k ? k->name().c_str() : "all", "gain", g.n,
+                    (fmt("%+.1f", g.mean) + " +- " + fmt("%.1f", g.ci95)).c_str());
+      os << line;
+    }
+  }
+  os << "gain: success of route minus success of none on the same trials, in points (paired 95 % interval).\n"
+        "lost %: follower ticks spent searching (AroundL/AroundR); walk and replay have no search state.\n";
+  return os.str();
+}
+}  // namespace
 
 std::string experimentReport(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
                              const ExperimentParams& params)
@@ -322,11 +404,12 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
                      : params.topology == TopologyMix::Mixed ? "bounded and torus alternating"
                      : params.topology == TopologyMix::Torus ? "torus"
                                                              : "bounded";
+  const FollowerKind method = has(params.followers, FollowerKind::Route) ? FollowerKind::Route : params.followers[0];
   os << "lm_nav experiment: " << params.kinds.size() << " kinds x " << params.trials_per_kind << " trials (seeds "
      << params.first_seed << ".." << params.first_seed + params.trials_per_kind - 1 << "), " << topo << ", max_ticks "
      << params.trial.max_ticks << ", follower budget " << (params.trial.full_budget ? "full" : "remainder") << ", cut "
-     << toString(params.trial.follower.cut) << "\nparameters (for --params): " << trialParamSpec(params.trial)
-     << "\n\n";
+     << toString(params.trial.follower.cut) << "\nthe method's table: follower '" << toString(method) << "'"
+     << "\nparameters (for --params): " << trialParamSpec(params.trial) << "\n\n";
   char line[512];
   std::snprintf(line, sizeof(line), "%-34s %6s %5s %15s %7s %14s %6s %7s %7s %6s %9s\n", "kind", "routes", "lost",
                 "success %", "paper", "steps %", "paper", "total %", "packed", "paper", "homing %");
@@ -352,8 +435,8 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
   };
   for (const WorldKind& k : params.kinds)
   {
-    const GroupStats s = summarise(select(rows, &k, nullptr));
-    const std::string success = fmt("%.1f", 100.0 - s.failure_pct.mean) + " +- " + fmt("%.1f", s.failure_pct.ci95);
+    const GroupStats s = summarise(select(rows, &k, nullptr), method);
+    const std::string success = successText(s);
     const std::string steps = fmt("%.0f", s.step_change_pct.mean) + " +- " + fmt("%.0f", s.step_change_pct.ci95);
     std::snprintf(line, sizeof(line), "%-34s %6zu %5zu %15s %7.1f %14s %6.0f %7.0f %7.1f %6.1f %9s\n", k.name().c_str(),
                   s.trials, s.scout_failures, success.c_str(), 100.0 - paperMean(k, &PaperRow::failure_pct),
@@ -361,12 +444,10 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
                   paperMean(k, &PaperRow::packed_pct), homing(s).c_str());
     os << line;
   }
-  const GroupStats all = summarise(select(rows, nullptr, nullptr));
+  const GroupStats all = summarise(select(rows, nullptr, nullptr), method);
   const PaperSpread spread = paperSpread(paper);
   std::snprintf(line, sizeof(line), "%-34s %6zu %5zu %15s %7s %14s %6s %7.0f %7.1f %6s %9s\n", "all", all.trials,
-                all.scout_failures,
-                (fmt("%.1f", 100.0 - all.failure_pct.mean) + " +- " + fmt("%.1f", all.failure_pct.ci95)).c_str(),
-                spread.success.c_str(),
+                all.scout_failures, successText(all).c_str(), spread.success.c_str(),
                 (fmt("%.0f", all.step_change_pct.mean) + " +- " + fmt("%.0f", all.step_change_pct.ci95)).c_str(), "",
                 all.step_total_pct, all.packed_pct.mean, spread.packed.c_str(), homing(all).c_str());
   os << line;
@@ -398,7 +479,7 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
   {
     for (RouteClass c : kClasses)
     {
-      const GroupStats s = summarise(select(rows, &k, &c));
+      const GroupStats s = summarise(select(rows, &k, &c), method);
       const PaperRow* p = findPaper(paper, k, c);
       std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %9.1f %7.1f %9.0f %6.0f %8.1f %6.1f\n", k.name().c_str(),
                     toString(c), s.trials, s.failure_pct.mean, p ? p->failure_pct : NAN, s.step_change_pct.mean,
@@ -410,6 +491,8 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
         "success/failure: the follower reached the target; steps %: mean of follower/scout steps over successful\n"
         "trials (the paper's measure), total %: sum of follower steps / sum of scout steps; +- is a 95 % interval.\n"
         "homing %: scout / follower reached home by the reversed route.\n";
+  if (params.followers.size() > 1)
+    os << baselinesSection(rows, params);
   return os.str();
 }
 

@@ -49,7 +49,8 @@ MissionRun runFromHome(const World& world, const TrialParams& params, uint64_t s
 }
 }  // namespace
 
-TrialResult runTrial(const World& world, const TrialParams& params, uint64_t seed)
+TrialResult runTrial(const World& world, const TrialParams& params, uint64_t seed,
+                     const std::vector<FollowerKind>& followers)
 {
   params.validate();
   if (!world.target())
@@ -77,20 +78,42 @@ TrialResult runTrial(const World& world, const TrialParams& params, uint64_t see
   if (!r.scout_found)
     return r;
 
-  const PackedRoute& route = r.scout.packed;
+  ScoutHandover handover;
+  handover.route = &r.scout.packed;
+  handover.scout_steps = r.scout_steps;
+  for (size_t i = 0; i < static_cast<size_t>(r.scout_steps); ++i)
+    handover.actions.push_back(r.scout.trace[i].action);
   MissionGoals follower_goals = goals;
-  follower_goals.target_colour = route.targetColour();
-  const auto follower_mission =
-      followerMission(params, follower_goals, route.plan(), route.reversedPlan(), r.scout_steps, seed);
-  MissionRun f = runFromHome(world, params, seed, Role::Follower, *follower_mission);
-  r.success = f.outbound.done;
-  r.follower_steps = f.outbound.steps;
-  r.follower = std::move(f.outbound);
-  r.follower_home_run = f.homing_run;
-  r.follower_homed = f.homing.done;
-  r.follower_home_steps = f.homing.steps;
-  r.follower_home = std::move(f.homing);
+  follower_goals.target_colour = r.scout.packed.targetColour();
+  for (FollowerKind kind : followers)
+  {
+    Role role = Role::Follower;
+    const auto mission = followerMissionOf(kind, params, follower_goals, handover, seed, &role);
+    MissionRun f = runFromHome(world, params, seed, role, *mission);
+    FollowerOutcome o;
+    o.kind = kind;
+    o.success = f.outbound.done;
+    o.steps = f.outbound.steps;
+    o.lost_ticks = f.outbound.search_ticks;
+    o.success_in_remaining = o.success && o.steps <= params.max_ticks - r.scout_steps;
+    o.home_run = f.homing_run;
+    o.homed = f.homing.done;
+    o.home_steps = f.homing.steps;
+    o.run = std::move(f.outbound);
+    o.home = std::move(f.homing);
+    r.followers.push_back(std::move(o));
+  }
   return r;
+}
+
+const FollowerOutcome* TrialResult::follower(FollowerKind kind) const
+{
+  for (const FollowerOutcome& o : followers)
+  {
+    if (o.kind == kind)
+      return &o;
+  }
+  return nullptr;
 }
 
 }  // namespace core

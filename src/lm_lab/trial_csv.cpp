@@ -8,17 +8,25 @@ namespace core
 {
 std::string trialCsvHeader()
 {
-  return "kind,seed,scout_found,scout_steps,raw_points,packed_points,follower_steps,success,route_class,"
-         "scout_homed,scout_home_steps,follower_homed,follower_home_steps";
+  return "kind,seed,follower,scout_found,scout_steps,raw_points,packed_points,follower_steps,success,"
+         "success_in_remaining,lost_ticks,route_class,scout_homed,scout_home_steps,follower_homed,follower_home_steps";
 }
 
-std::string trialCsvRow(const TrialResult& r, const std::string& kind)
+std::string trialCsvRows(const TrialResult& r, const std::string& kind, const std::string& extra)
 {
   std::ostringstream os;
-  os << kind << ',' << r.seed << ',' << (r.scout_found ? 1 : 0) << ',' << r.scout_steps << ',' << r.raw_points << ','
-     << r.packed_points << ',' << r.follower_steps << ',' << (r.success ? 1 : 0) << ',' << toString(r.route_class)
-     << ',' << (r.scout_homed ? 1 : 0) << ',' << r.scout_home_steps << ',' << (r.follower_homed ? 1 : 0) << ','
-     << r.follower_home_steps;
+  auto row = [&](const FollowerOutcome* f)
+  {
+    os << kind << ',' << r.seed << ',' << (f ? toString(f->kind) : "") << ',' << (r.scout_found ? 1 : 0) << ','
+       << r.scout_steps << ',' << r.raw_points << ',' << r.packed_points << ',' << (f ? f->steps : 0) << ','
+       << (f && f->success ? 1 : 0) << ',' << (f && f->success_in_remaining ? 1 : 0) << ',' << (f ? f->lost_ticks : 0)
+       << ',' << toString(r.route_class) << ',' << (r.scout_homed ? 1 : 0) << ',' << r.scout_home_steps << ','
+       << (f && f->homed ? 1 : 0) << ',' << (f ? f->home_steps : 0) << extra << '\n';
+  };
+  if (r.followers.empty())
+    row(nullptr);
+  for (const FollowerOutcome& f : r.followers)
+    row(&f);
   return os.str();
 }
 

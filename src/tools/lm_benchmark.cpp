@@ -103,7 +103,9 @@ void benchTrials(int n)
   for (int i = 0; i < n; ++i)
   {
     const lm_nav::core::TrialResult r = lm_nav::core::runTrial(worlds[i], lm_nav::core::TrialParams(), 500 + i);
-    ticks += r.scout_steps + r.follower_steps + r.scout_home_steps + r.follower_home_steps;
+    ticks += r.scout_steps + r.scout_home_steps;
+    for (const auto& f : r.followers)
+      ticks += f.steps + f.home_steps;
   }
   const double s = secondsSince(t0);
   std::printf(

@@ -6,20 +6,26 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <thread>
+#include <tuple>
 
 #include "cli_args.h"
 #include "lm_nav/lab/experiment.h"
+#include "lm_nav/lab/presets.h"
 #include "lm_nav/lab/render.h"
+#include "lm_nav/lab/report_md.h"
+#include "lm_nav/lab/studies.h"
 #include "lm_nav/lab/trial_render.h"
 #include "lm_nav/lab/world_io.h"
 
 namespace
 {
 const char* kUsage = R"(usage: lm_experiment [--trials N] [--seed S] [--jobs J] [--topology mixed|bounded|torus]
-                     [--kinds all|KIND;KIND...] [--params SPEC] [--world-params SPEC]
-                     [--world FILE] [--paper FILE] [--out DIR] [--quiet]
+                     [--kinds all|KIND;KIND...] [--followers LIST] [--params SPEC] [--world-params SPEC]
+                     [--preset NAME|FILE] [--deviations] [--sweep KEY=V1,V2,...[;KEY=...]]
+                     [--sweep-trials N] [--world FILE] [--paper FILE] [--out DIR] [--quiet]
 
 Runs N seeded trials (default 50) on each kind of generated world (obstacles yes/no x
 landmarks regular/irregular) and prints Table 3 beside the paper's figures.
@@ -29,13 +35,25 @@ landmarks regular/irregular) and prints Table 3 beside the paper's figures.
   --jobs J            worker threads (default: the number of cores); results do not depend on it
   --topology T        mixed (default: bounded and torus alternating by seed), bounded or torus
   --kinds K           'all' (default) or kinds like obstacles=yes,landmarks=regular separated by ';'
+  --followers LIST    followers run on every route (default route): route, none, walk, replay
+                      (see lm_trial --help); the report compares them on the same trials
+  --preset P          a parameter preset applied before --params: a name (paper, lm_nav, shipped
+                      in config/presets) or a YAML file of key: value lines
   --params SPEC       trial parameters key=value,... as for lm_trial
   --world-params SPEC generator parameters key=value,... as for lm_world generate
   --world FILE        every trial on this world file instead (seeds vary the robots only);
                       compared with the paper's row of the kind the world is (obstacles or not;
                       landmarks as --kinds gives, default regular)
   --paper FILE        the paper's Table 3 (default: the copy shipped in config/reference)
-  --out DIR           writes DIR/trials.csv, DIR/table3.csv, DIR/report.txt, DIR/trial.png
+  --deviations        also runs the batch (follower route) once per deviation from the paper, that
+                      parameter at the paper's value (config/presets/paper.yaml), and reports each
+                      one's effect on the same seeds
+  --sweep S           repeats the batch per value of a parameter (trial or generator parameter, or
+                      target_distance=LO-HI): success and step change per value and follower;
+                      several sweeps separated by ';'
+  --sweep-trials N    trials per kind for each sweep value (default: --trials)
+  --out DIR           writes DIR/trials.csv, table3.csv, report.txt, report.md, trial.png, the
+                      example pictures outcome_*.png and, with --sweep, sweep.csv
   --quiet             no progress line
 Exit status: 0 done, 2 bad arguments.
 )";
@@ -53,10 +71,10 @@ int main(int argc, char** argv)
   using lm_nav::cli::UsageError;
   try
   {
-    const lm_nav::cli::Args args(
-        argc, argv, 1,
-        {"trials", "seed", "jobs", "topology", "kinds", "params", "world-params", "paper", "out", "world"},
-        {"help", "quiet"});
+    const lm_nav::cli::Args args(argc, argv, 1,
+                                 {"trials", "seed", "jobs", "topology", "kinds", "followers", "preset", "params",
+                                  "world-params", "sweep", "sweep-trials", "paper", "out", "world"},
+                                 {"help", "quiet", "deviations"});
     if (args.flag("help"))
     {
       std::cout << kUsage;
@@ -81,6 +99,18 @@ int main(int argc, char** argv)
       p.topology = lm_nav::core::TopologyMix::Torus;
     else
       throw UsageError("--topology '" + topo + "': expected mixed, bounded or torus");
+    try
+    {
+      p.followers = lm_nav::core::parseFollowerKinds(args.get("followers", "route"));
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(std::string("--followers: ") + e.what());
+    }
+    const std::string config_dir = LM_NAV_CONFIG_DIR;
+    const std::string preset = args.get("preset", "");
+    if (!preset.empty())
+      lm_nav::core::applyParamFile(p.trial, lm_nav::core::presetPath(preset, config_dir));
     try
     {
       lm_nav::core::applyTrialSpec(p.trial, args.get("params", ""));
@@ -127,16 +157,90 @@ int main(int argc, char** argv)
     // Progress only on a terminal: a log file would fill with carriage returns.
     const bool quiet = args.flag("quiet") || !isatty(fileno(stderr));
 
-    const std::vector<lm_nav::core::TrialRow> rows =
-        lm_nav::core::runExperiment(p,
-                                    [quiet](size_t done, size_t total)
-                                    {
-                                      if (!quiet && (done % 20 == 0 || done == total))
-                                        std::fprintf(stderr, "\rtrials: %zu / %zu", done, total), std::fflush(stderr);
-                                    });
-    if (!quiet)
-      std::fprintf(stderr, "\n");
-    const std::string report = lm_nav::core::experimentReport(rows, paper, p);
+    auto progress = [quiet](const std::string& what)
+    {
+      return [quiet, what](size_t done, size_t total)
+      {
+        if (!quiet && (done % 20 == 0 || done == total))
+          std::fprintf(stderr, "\r%s: %zu / %zu", what.c_str(), done, total), std::fflush(stderr);
+        if (!quiet && done == total)
+          std::fprintf(stderr, "\n");
+      };
+    };
+    // Every check on the arguments comes before the first batch.
+    std::vector<std::pair<std::string, std::vector<std::string>>> sweeps;
+    {
+      const std::string spec = args.get("sweep", "");
+      size_t start = 0;
+      while (!spec.empty() && start <= spec.size())
+      {
+        size_t end = spec.find(';', start);
+        if (end == std::string::npos)
+          end = spec.size();
+        try
+        {
+          sweeps.push_back(lm_nav::core::parseSweep(spec.substr(start, end - start)));
+          for (const std::string& v : sweeps.back().second)
+            lm_nav::core::withSweepValue(p, sweeps.back().first, v);
+        }
+        catch (const std::invalid_argument& e)
+        {
+          throw UsageError(std::string("--sweep: ") + e.what());
+        }
+        start = end + 1;
+      }
+    }
+    const int sweep_trials = static_cast<int>(args.getInt("sweep-trials", p.trials_per_kind));
+    if (sweep_trials < 1)
+      throw UsageError("--sweep-trials " + std::to_string(sweep_trials) + ": must be >= 1");
+    std::vector<std::pair<std::string, std::string>> paper_values;
+    if (args.flag("deviations"))
+      paper_values = lm_nav::core::loadParamFile(lm_nav::core::presetPath("paper", config_dir));
+
+    const std::vector<lm_nav::core::TrialRow> rows = lm_nav::core::runExperiment(p, progress("trials"));
+    std::vector<lm_nav::core::Deviation> deviations;
+    for (const auto& [key, value] : paper_values)
+    {
+      lm_nav::core::ExperimentParams d = p;
+      d.followers = {lm_nav::core::FollowerKind::Route};
+      lm_nav::core::Deviation dev;
+      dev.key = key;
+      for (const auto& kv : lm_nav::core::trialParamValues(p.trial))
+        dev.ours = kv.first == key ? kv.second : dev.ours;
+      lm_nav::core::setTrialParam(d.trial, key, value);
+      dev.paper = value;
+      dev.rows = lm_nav::core::runExperiment(d, progress("deviation " + key));
+      deviations.push_back(std::move(dev));
+    }
+    lm_nav::core::ReportInputs report_in;
+    report_in.params = &p;
+    report_in.rows = &rows;
+    report_in.paper = &paper;
+    report_in.preset = preset;
+    report_in.deviations = &deviations;
+    std::string sweep_csv;
+    for (const auto& [key, values] : sweeps)
+    {
+      lm_nav::core::ReportInputs::Sweep sw;
+      sw.key = key;
+      sw.png = "sweep_" + key + ".png";
+      for (const std::string& v : values)
+      {
+        lm_nav::core::ExperimentParams sp = lm_nav::core::withSweepValue(p, key, v);
+        sp.trials_per_kind = sweep_trials;
+        sw.points.push_back({v, lm_nav::core::runExperiment(sp, progress("sweep " + key + "=" + v))});
+      }
+      const std::string csv = lm_nav::core::sweepCsv(key, sw.points, p);
+      sweep_csv += sweep_csv.empty() ? csv : csv.substr(csv.find('\n') + 1);
+      report_in.sweeps.push_back(std::move(sw));
+    }
+
+    std::string report = lm_nav::core::experimentReport(rows, paper, p);
+    if (!deviations.empty())
+      report +=
+          "\ndeviations from the paper (follower route, all kinds; each parameter at the paper's value, all "
+          "else default; change paired by trial):\n" +
+          lm_nav::core::deviationsTable(rows, deviations, false);
     std::cout << report;
 
     if (auto out = args.get("out"))
@@ -152,23 +256,16 @@ int main(int argc, char** argv)
       };
       std::string csv = lm_nav::core::trialCsvHeader() + ",topology\n";
       for (const auto& r : rows)
-        csv += lm_nav::core::trialCsvRow(r.result, "\"" + r.kind.name() + "\"") + "," +
-               lm_nav::core::toString(r.topology) + "\n";
+        csv += lm_nav::core::trialCsvRows(r.result, "\"" + r.kind.name() + "\"",
+                                          std::string(",") + lm_nav::core::toString(r.topology));
       write("trials.csv", csv);
-      write("table3.csv", lm_nav::core::table3Csv(rows, paper));
+      write("table3.csv", lm_nav::core::table3Csv(rows, paper, p.followers));
       write("report.txt", report);
-      // The picture: of the last kind's successful trials, the one whose scout route is closest to
-      // 300 steps (a long route, where cutting the path shows), rerun in full.
-      const lm_nav::core::TrialRow* pick = nullptr;
-      for (const auto& r : rows)
+      if (!sweep_csv.empty())
+        write("sweep.csv", sweep_csv);
+      // A trial rerun in full for its picture (the batch keeps figures only).
+      auto picture = [&](const lm_nav::core::TrialRow& r, const std::string& file)
       {
-        if (r.result.success && r.kind.name() == p.kinds.back().name() &&
-            (!pick || std::abs(r.result.scout_steps - 300) < std::abs(pick->result.scout_steps - 300)))
-          pick = &r;
-      }
-      if (pick)
-      {
-        const lm_nav::core::TrialRow& r = *pick;
         lm_nav::core::GeneratorParams gp = p.world;
         gp.obstacles = r.kind.obstacles;
         gp.layout = r.kind.layout;
@@ -176,13 +273,52 @@ int main(int argc, char** argv)
         gp.view_range = p.trial.sim.sensors.view_range;
         lm_nav::core::Rng rng(r.result.seed);
         const lm_nav::core::World world = p.fixed_world ? *p.fixed_world : lm_nav::core::generateWorld(gp, rng);
-        const lm_nav::core::TrialResult full = lm_nav::core::runTrial(world, p.trial, r.result.seed);
-        lm_nav::core::writePng(*out + "/trial.png",
+        const lm_nav::core::TrialResult full =
+            lm_nav::core::runTrial(world, p.trial, r.result.seed, {p.followers.front()});
+        lm_nav::core::writePng(*out + "/" + file,
                                lm_nav::core::renderTrial(world, full,
                                                          r.kind.name() + ", " + lm_nav::core::toString(r.topology) +
                                                              ", seed " + std::to_string(r.result.seed)));
+      };
+      // The main picture: of the last kind's successful trials, the one whose scout route is closest
+      // to 300 steps (a long route, where cutting the path shows).
+      const lm_nav::core::TrialRow* pick = nullptr;
+      for (const auto& r : rows)
+      {
+        const auto* f = r.result.followers.empty() ? nullptr : &r.result.followers.front();
+        if (f && f->success && r.kind.name() == p.kinds.back().name() &&
+            (!pick || std::abs(r.result.scout_steps - 300) < std::abs(pick->result.scout_steps - 300)))
+          pick = &r;
       }
-      std::printf("\nwritten: %s/{report.txt,table3.csv,trials.csv,trial.png}\n", out->c_str());
+      if (pick)
+        picture(*pick, "trial.png");
+      // One example of each outcome, in the style of the paper's figure 5.
+      using Outcome = std::function<bool(const lm_nav::core::TrialResult&, const lm_nav::core::FollowerOutcome&)>;
+      const std::vector<std::tuple<std::string, std::string, Outcome>> outcomes = {
+          {"repeats the route", "outcome_repeats.png",
+           [](const auto& r, const auto& f)
+           { return f.success && f.lost_ticks == 0 && f.steps * 10 >= r.scout_steps * 8; }},
+          {"cuts the path", "outcome_cuts.png",
+           [](const auto& r, const auto& f)
+           { return f.success && r.scout_steps > 250 && f.steps * 2 < r.scout_steps; }},
+          {"lost and recovers", "outcome_recovers.png",
+           [](const auto&, const auto& f) { return f.success && f.lost_ticks >= 50; }},
+          {"fails", "outcome_fails.png", [](const auto&, const auto& f) { return !f.success; }}};
+      for (const auto& [what, file, is] : outcomes)
+      {
+        for (const auto& r : rows)
+        {
+          if (!r.result.followers.empty() && is(r.result, r.result.followers.front()))
+          {
+            picture(r, file);
+            report_in.pictures.emplace_back(what, file);
+            break;
+          }
+        }
+      }
+      write("report.md", lm_nav::core::reportMarkdown(report_in));
+      std::printf("\nwritten: %s/{report.txt,report.md,table3.csv,trials.csv,trial.png,outcome_*.png%s}\n",
+                  out->c_str(), sweep_csv.empty() ? "" : ",sweep.csv");
     }
     return 0;
   }

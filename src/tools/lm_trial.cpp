@@ -5,6 +5,7 @@
 
 #include "cli_args.h"
 #include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/presets.h"
 #include "lm_nav/lab/render.h"
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/lab/trial_render.h"
@@ -12,8 +13,8 @@
 
 namespace
 {
-const char* kUsage = R"(usage: lm_trial (--world FILE | --generate SPEC) [--seed S] [--params SPEC]
-                [--png FILE] [--csv FILE] [--trace FILE]
+const char* kUsage = R"(usage: lm_trial (--world FILE | --generate SPEC) [--seed S] [--preset P] [--params SPEC]
+                [--followers LIST] [--png FILE] [--csv FILE] [--trace FILE]
 
 Runs one trial: the scout random-walks from home until it finds the target, its packed route
 goes to a follower that starts at home with the same heading, and (unless homing=no) both go
@@ -23,14 +24,21 @@ home by the reversed route afterwards.
   --generate SPEC    a generated world, e.g. obstacles=yes,landmarks=irregular,topology=bounded
                      (keys as in lm_world generate); the world is generated from the seed
   --seed S           the trial seed (default 1): same seed, same trial
+  --preset P         a parameter preset applied before --params: paper or lm_nav (config/presets),
+                     or a YAML file of key: value lines
+  --preset P         a parameter preset applied before --params: paper or lm_nav (config/presets),
+                     or a YAML file of key: value lines
   --params SPEC      trial parameters key=value,... (max_ticks, full_budget, homing, reach, cut,
-                     view_range, occlusion, turn_step, bearing_noise, distance_noise,
-                     colour_confusion, walk_*, reflex_*, moveto_reach, bypass_far,
-                     bypass_clearance, around_fwd, around_turn, around_growth)
-  --png FILE         the world with the scout's (orange) and the follower's (blue) trajectories
-  --csv FILE         the trial's figures as CSV (header and one row)
-  --trace FILE       the automaton trace of both robots as CSV
-Exit status: 0 the follower reached the target, 1 it did not, 2 bad arguments or input.
+                     spent, bypass_final_arc, view_range, occlusion, turn_step, bearing_noise,
+                     distance_noise, colour_confusion, slip, walk_*, reflex_*, moveto_reach,
+                     bypass_far, bypass_clearance, around_fwd, around_turn, around_growth)
+  --followers LIST   followers run on the scout's route, in order (default route): route (the
+                     method), none (the same follower, empty route), walk (a fresh random walk),
+                     replay (the scout's actions replayed open-loop)
+  --png FILE         the world with the scout's (orange) and the first follower's (blue) trajectories
+  --csv FILE         the trial's figures as CSV (header and one row per follower)
+  --trace FILE       the automaton trace of every robot as CSV
+Exit status: 0 the first follower reached the target, 1 it did not, 2 bad arguments or input.
 )";
 
 void writeTrace(const std::string& path, const lm_nav::core::TrialResult& r)
@@ -46,9 +54,15 @@ void writeTrace(const std::string& path, const lm_nav::core::TrialResult& r)
           << ',' << e.current_point << '\n';
   };
   dump("scout", r.scout.trace);
-  dump("follower", r.follower.trace);
+  for (const auto& f : r.followers)
+  {
+    // The route follower keeps its plain name; a baseline is named by its kind.
+    const std::string name = f.kind == lm_nav::core::FollowerKind::Route ? "follower" : toString(f.kind);
+    dump(name.c_str(), f.run.trace);
+    if (f.home_run)
+      dump((name + "_home").c_str(), f.home.trace);
+  }
   dump("scout_home", r.scout_home.trace);
-  dump("follower_home", r.follower_home.trace);
 }
 }  // namespace
 
@@ -57,8 +71,8 @@ int main(int argc, char** argv)
   using lm_nav::cli::UsageError;
   try
   {
-    const lm_nav::cli::Args args(argc, argv, 1, {"world", "generate", "seed", "params", "png", "csv", "trace"},
-                                 {"help"});
+    const lm_nav::cli::Args args(
+        argc, argv, 1, {"world", "generate", "seed", "preset", "params", "followers", "png", "csv", "trace"}, {"help"});
     if (args.flag("help"))
     {
       std::cout << kUsage;
@@ -70,6 +84,8 @@ int main(int argc, char** argv)
       throw UsageError("give exactly one of --world FILE and --generate SPEC");
     const uint64_t seed = args.getSeed("seed", 1);
     lm_nav::core::TrialParams params;
+    if (auto preset = args.get("preset"))
+      lm_nav::core::applyParamFile(params, lm_nav::core::presetPath(*preset, LM_NAV_CONFIG_DIR));
     try
     {
       lm_nav::core::applyTrialSpec(params, args.get("params", ""));
@@ -77,6 +93,15 @@ int main(int argc, char** argv)
     catch (const std::invalid_argument& e)
     {
       throw UsageError(std::string("--params: ") + e.what());
+    }
+    std::vector<lm_nav::core::FollowerKind> followers;
+    try
+    {
+      followers = lm_nav::core::parseFollowerKinds(args.get("followers", "route"));
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(std::string("--followers: ") + e.what());
     }
     lm_nav::core::World world(1, 1, lm_nav::core::Topology::Bounded);
     std::string world_name;
@@ -102,33 +127,36 @@ int main(int argc, char** argv)
       world_name = "generated (" + *args.get("generate") + ")";
     }
 
-    const lm_nav::core::TrialResult r = lm_nav::core::runTrial(world, params, seed);
+    const lm_nav::core::TrialResult r = lm_nav::core::runTrial(world, params, seed, followers);
     std::printf("world: %s, %d x %d %s, %zu landmarks\n", world_name.c_str(), world.width(), world.height(),
                 lm_nav::core::toString(world.topology()), world.landmarks().size());
     std::printf("scout: %s after %d steps; raw route %zu triples, packed %zu records (%.1f %%); %s route\n",
                 r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.raw_points,
                 r.packed_points, r.raw_points ? 100.0 * r.packed_points / r.raw_points : 0.0,
                 lm_nav::core::toString(r.route_class));
-    if (r.scout_found)
+    for (const auto& f : r.followers)
     {
-      std::printf("follower: %s after %d steps (%.0f %% of the scout's), cut=%s, budget %s\n",
-                  r.success ? "reached the target" : "did not reach the target", r.follower_steps,
-                  100.0 * r.follower_steps / std::max(1, r.scout_steps), lm_nav::core::toString(params.follower.cut),
-                  params.full_budget ? "full" : "remainder");
-      if (params.homing)
+      std::printf("follower %s: %s after %d steps (%.0f %% of the scout's), %d searching, cut=%s, budget %s\n",
+                  toString(f.kind), f.success ? "reached the target" : "did not reach the target", f.steps,
+                  100.0 * f.steps / std::max(1, r.scout_steps), f.lost_ticks,
+                  lm_nav::core::toString(params.follower.cut), params.full_budget ? "full" : "remainder");
+    }
+    if (r.scout_found && params.homing)
+    {
+      std::printf("homing: scout %s (%d steps)", r.scout_homed ? "home" : "not home", r.scout_home_steps);
+      for (const auto& f : r.followers)
       {
-        std::printf("homing: scout %s (%d steps)", r.scout_homed ? "home" : "not home", r.scout_home_steps);
-        if (r.success)
-          std::printf(", follower %s (%d steps)", r.follower_homed ? "home" : "not home", r.follower_home_steps);
-        std::printf("\n");
+        if (f.home_run)
+          std::printf(", follower %s (%d steps)", f.homed ? "home" : "not home", f.home_steps);
       }
+      std::printf("\n");
     }
     if (auto csv = args.get("csv"))
     {
       std::ofstream out(*csv);
       if (!out)
         throw std::runtime_error(*csv + ": cannot write the file");
-      out << lm_nav::core::trialCsvHeader() << '\n' << lm_nav::core::trialCsvRow(r, "trial") << '\n';
+      out << lm_nav::core::trialCsvHeader() << '\n' << lm_nav::core::trialCsvRows(r, "trial");
     }
     if (auto trace = args.get("trace"))
       writeTrace(*trace, r);
@@ -140,7 +168,7 @@ int main(int argc, char** argv)
         lm_nav::core::writePng(*png, lm_nav::core::renderTrial(world, r, name + ", seed " + std::to_string(seed)));
       }
     }
-    return r.success ? 0 : 1;
+    return !r.followers.empty() && r.followers.front().success ? 0 : 1;
   }
   catch (const UsageError& e)
   {

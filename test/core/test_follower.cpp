@@ -292,10 +292,10 @@ TEST(Homing, ReturnsHomeOnSeededWorlds)
       EXPECT_LE(std::hypot(end.x - world.home().cell.x - 0.5, end.y - world.home().cell.y - 0.5), 2.5);
       EXPECT_EQ(r.scout_home.trace.front().automaton, "TurnRound");
     }
-    if (r.follower_home_run)
+    if (r.followers.front().home_run)
     {
       ++follower_tried;
-      follower_homed += r.follower_homed;
+      follower_homed += r.followers.front().homed;
     }
   }
   ASSERT_GE(tried, 8);
@@ -312,15 +312,17 @@ TEST(Trial, SameSeedSameTrialFigureForFigure)
   const lm_nav::core::World w1 = lm_nav::core::generateWorld(gp, r1), w2 = lm_nav::core::generateWorld(gp, r2);
   const auto a = lm_nav::core::runTrial(w1, lm_nav::core::TrialParams(), 8);
   const auto b = lm_nav::core::runTrial(w2, lm_nav::core::TrialParams(), 8);
-  EXPECT_EQ(lm_nav::core::trialCsvRow(a), lm_nav::core::trialCsvRow(b));
-  ASSERT_EQ(a.follower.trajectory.size(), b.follower.trajectory.size());
-  for (size_t i = 0; i < a.follower.trajectory.size(); ++i)
+  EXPECT_EQ(lm_nav::core::trialCsvRows(a), lm_nav::core::trialCsvRows(b));
+  const auto& fa = a.followers.at(0).run.trajectory;
+  const auto& fb = b.followers.at(0).run.trajectory;
+  ASSERT_EQ(fa.size(), fb.size());
+  for (size_t i = 0; i < fa.size(); ++i)
   {
-    ASSERT_EQ(a.follower.trajectory[i].x, b.follower.trajectory[i].x);
-    ASSERT_EQ(a.follower.trajectory[i].heading_deg, b.follower.trajectory[i].heading_deg);
+    ASSERT_EQ(fa[i].x, fb[i].x);
+    ASSERT_EQ(fa[i].heading_deg, fb[i].heading_deg);
   }
   const auto c = lm_nav::core::runTrial(w1, lm_nav::core::TrialParams(), 9);
-  EXPECT_NE(lm_nav::core::trialCsvRow(a), lm_nav::core::trialCsvRow(c));
+  EXPECT_NE(lm_nav::core::trialCsvRows(a), lm_nav::core::trialCsvRows(c));
 }
 
 TEST(Trial, RouteClassesAndBudget)

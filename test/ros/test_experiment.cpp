@@ -101,7 +101,9 @@ TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
 
   const lm_nav::core::World world = lm_nav::core::loadWorld(world_file);
   const lm_nav::core::TrialResult headless = lm_nav::core::runTrial(world, params, static_cast<uint64_t>(seed));
-  ASSERT_TRUE(headless.scout_found && headless.success && headless.scout_homed && headless.follower_homed)
+  ASSERT_EQ(headless.followers.size(), 1u);
+  const lm_nav::core::FollowerOutcome& hf = headless.followers[0];
+  ASSERT_TRUE(headless.scout_found && hf.success && headless.scout_homed && hf.homed)
       << "pick a seed whose robots all reach their goals";
 
   ASSERT_TRUE(waitFor([&] { return route != nullptr; }, 60)) << "no route from the scout";
@@ -112,14 +114,14 @@ TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
   ASSERT_TRUE(waitFor([&] { return scout.over && follower.over; }, 60)) << "a mission never ended";
   EXPECT_EQ(follower.last_event->event, lm_nav::Command::EVENT_HOME);
   EXPECT_EQ(scout.last_event->event, lm_nav::Command::EVENT_HOME);
-  EXPECT_EQ(static_cast<int>(follower.last_event->steps), headless.follower_steps + headless.follower_home_steps);
+  EXPECT_EQ(static_cast<int>(follower.last_event->steps), hf.steps + hf.home_steps);
   EXPECT_TRUE(follower.last_event->at_home) << "the simulator's judge";
   // The scout's own exploration is an episode with no route point; its trace is in ScoutRun.
   lm_nav::core::Episode scout_out;
   scout_out.end = lm_nav::core::MissionEvent::Found;
   scout_out.trace = headless.scout.trace;
   expectSameTicks("scout", scout.commands, {&scout_out, &headless.scout_home});
-  expectSameTicks("follower", follower.commands, {&headless.follower, &headless.follower_home});
+  expectSameTicks("follower", follower.commands, {&hf.run, &hf.home});
 
   // The route store kept the route and gives it back, also marked for homing.
   ASSERT_TRUE(ros::service::waitForService("/get_route", 10000));

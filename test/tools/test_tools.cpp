@@ -112,11 +112,43 @@ TEST(LmExperiment, SmallBatchWritesTheTable)
   EXPECT_NE(r.out.find("by route class (Table 3)"), std::string::npos);
   const std::string trials = slurp(dir + "/trials.csv");
   EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 1 + 4 * 3);
-  EXPECT_EQ(slurp(dir + "/table3.csv").rfind("obstacles,landmarks,route_class,trials,", 0), 0u);
+  EXPECT_EQ(slurp(dir + "/table3.csv").rfind("obstacles,landmarks,route_class,follower,trials,", 0), 0u);
+  EXPECT_NE(slurp(dir + "/report.md").find("## Table 3, per cell"), std::string::npos);
   // The number of worker threads does not change a figure.
   const Result one = run("lm_experiment", "--trials 3 --jobs 1 --quiet");
   EXPECT_EQ(one.out.substr(0, one.out.find("\nwritten")), r.out.substr(0, r.out.find("\nwritten")));
   EXPECT_EQ(run("lm_experiment", "--trials 0").status, 2);
   EXPECT_EQ(run("lm_experiment", "--topology sphere").status, 2);
+}
+
+TEST(LmExperiment, BaselinesSweepsAndDeviationsOnTheSameSeeds)
+{
+  const std::string dir = lm_nav::test::processTempDir() + "lm_experiment_studies";
+  const Result r = run("lm_experiment",
+                       "--trials 4 --jobs 2 --quiet --kinds 'obstacles=no,landmarks=regular' "
+                       "--followers route,none,replay --deviations --sweep 'slip=0,0.2' "
+                       "--sweep-trials 2 --out '" +
+                           dir + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("followers on the same worlds"), std::string::npos);
+  EXPECT_NE(r.out.find("deviations from the paper"), std::string::npos);
+  const std::string trials = slurp(dir + "/trials.csv");
+  EXPECT_NE(trials.find(",none,"), std::string::npos);
+  EXPECT_NE(trials.find(",replay,"), std::string::npos);
+  const std::string sweep = slurp(dir + "/sweep.csv");
+  EXPECT_EQ(sweep.rfind("key,value,follower,kind,trials,success_pct,success_ci95,step_change_pct,lost_share_pct\n", 0),
+            0u);
+  // 2 values x 3 followers x (1 kind + all).
+  EXPECT_EQ(std::count(sweep.begin(), sweep.end(), '\n'), 1 + 2 * 3 * 2);
+  const std::string md = slurp(dir + "/report.md");
+  for (const char* part : {"## What the route buys", "## Deviations from the paper", "`spent`", "## Sweep: `slip`"})
+    EXPECT_NE(md.find(part), std::string::npos) << part;
+  for (const char* bad : {"--sweep slip", "--sweep 'target_distance=80'", "--followers route,ghost", "--sweep-trials 0",
+                          "--preset no_such_preset"})
+  {
+    const Result b = run("lm_experiment", std::string("--trials 1 --quiet ") + bad);
+    EXPECT_EQ(b.status, 2) << bad;
+    EXPECT_EQ(b.out, "") << bad;
+  }
 }
 }  // namespace

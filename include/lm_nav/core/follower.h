@@ -30,6 +30,12 @@ struct FollowerParams
   ReflexParams reflex;
   double reach = 2.0;  ///< the goal object is reached when visible and this close
   CutChoice cut = CutChoice::Furthest;
+  /// A MoveTo record whose automaton reached T is never acted on again (method section 7). The
+  /// paper has no such rule (no: the record stays current, and MoveTo starts again on it).
+  bool spent = true;
+  /// A bypass whose landmark has just left the view takes that tick for its final arc instead of
+  /// handing over to the search (no: the paper's literal reading).
+  bool bypass_final_arc = true;
   void validate() const;
 };
 

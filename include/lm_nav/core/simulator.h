@@ -3,6 +3,8 @@
 #ifndef LM_NAV_CORE_SIMULATOR_H
 #define LM_NAV_CORE_SIMULATOR_H
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "lm_nav/core/sensors.h"
@@ -15,17 +17,23 @@ struct SimParams
 {
   SensorParams sensors;
   KinematicsParams kinematics;
+  /// Motion noise: the chance that an action comes out wrong (a move that does not happen, a
+  /// turn of 0 or 2 steps instead of 1), drawn from the simulator's stream; the robot is not told.
+  /// 0 is the paper's world.
+  double slip = 0.0;
   void validate() const
   {
     sensors.validate();
     kinematics.validate();
+    if (!(slip >= 0.0 && slip <= 1.0))
+      throw std::invalid_argument("parameter 'slip' = " + std::to_string(slip) + ": must be in [0, 1]");
   }
 };
 
 class Simulator
 {
 public:
-  /// `rng` drives sensor noise only.
+  /// `rng` drives sensor noise and motion noise (slip).
   Simulator(const World& world, const SimParams& params, Rng rng);
 
   /// Adds a robot at a pose; robots do not block each other. Returns its id.

@@ -14,8 +14,9 @@ namespace core
 /// Who a robot is in a trial.
 enum class Role
 {
-  Scout,    ///< explores from home, packs the route
-  Follower  ///< repeats the scout's route
+  Scout,     ///< explores from home, packs the route
+  Follower,  ///< repeats the scout's route (and the baselines that stand in for it)
+  Walker     ///< the fresh random walk baseline: a second scout with streams of its own
 };
 
 /// A robot's random streams. The sensor stream drives its simulator's noise for its whole mission

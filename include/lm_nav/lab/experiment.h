@@ -37,6 +37,7 @@ struct ExperimentParams
 {
   GeneratorParams world;  ///< base generator settings; obstacles and layout come from the kind
   TrialParams trial;
+  std::vector<FollowerKind> followers = {FollowerKind::Route};  ///< each runs on every route
   std::vector<WorldKind> kinds = tableKinds();
   int trials_per_kind = 50;
   uint64_t first_seed = 1;
@@ -84,9 +85,15 @@ struct GroupStats
   size_t scout_homed = 0;
   size_t follower_homing_trials = 0;
   size_t follower_homed = 0;
+  size_t success_in_remaining = 0;  ///< successes within max_ticks - scout_steps
+  double lost_share_pct = 0.0;      ///< follower ticks spent searching / all follower ticks
 };
 
-GroupStats summarise(const std::vector<const TrialRow*>& rows);
+/// The figures of follower `follower` over `rows`.
+GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind follower = FollowerKind::Route);
+/// Route gain: success of `a` minus success of `b` on the same trials, in points, with a 95 %
+/// interval of the paired differences.
+Estimate successGain(const std::vector<const TrialRow*>& rows, FollowerKind a, FollowerKind b);
 
 /// One row of Table 3 as the paper gives it.
 struct PaperRow
@@ -102,8 +109,9 @@ struct PaperRow
 /// failure_pct). Throws std::runtime_error naming the file and line.
 std::vector<PaperRow> loadPaperTable(const std::string& path);
 
-/// Table 3 beside the paper: one line per kind and route class, CSV.
-std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper);
+/// Table 3 beside the paper: one line per kind, route class and follower, CSV.
+std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
+                      const std::vector<FollowerKind>& followers = {FollowerKind::Route});
 /// A readable report: per kind, then per kind and route class, ours beside the paper's.
 std::string experimentReport(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
                              const ExperimentParams& params);

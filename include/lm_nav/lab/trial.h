@@ -4,10 +4,12 @@
 #define LM_NAV_LAB_TRIAL_H
 
 #include <string>
+#include <vector>
 
 #include "lm_nav/core/mission_run.h"
 #include "lm_nav/core/trial_params.h"
 #include "lm_nav/core/world.h"
+#include "lm_nav/lab/baselines.h"
 
 namespace lm_nav
 {
@@ -23,6 +25,21 @@ enum class RouteClass
 const char* toString(RouteClass c);
 RouteClass routeClassOf(int scout_steps);
 
+/// One follower's run on the scout's route (or beside it, for a baseline).
+struct FollowerOutcome
+{
+  FollowerKind kind = FollowerKind::Route;
+  bool success = false;  ///< it reached the target within its budget
+  int steps = 0;
+  int lost_ticks = 0;                 ///< ticks spent searching (AroundL/AroundR)
+  bool success_in_remaining = false;  ///< reached within max_ticks - scout_steps, the paper's accounting
+  bool home_run = false;              ///< homing was attempted
+  bool homed = false;
+  int home_steps = 0;
+  Episode run;
+  Episode home;
+};
+
 struct TrialResult
 {
   uint64_t seed = 0;
@@ -30,28 +47,30 @@ struct TrialResult
   int scout_steps = 0;
   size_t raw_points = 0;
   size_t packed_points = 0;
-  bool success = false;  ///< the follower reached the target
-  int follower_steps = 0;
   RouteClass route_class = RouteClass::Short;
   bool scout_home_run = false;  ///< homing was attempted
   bool scout_homed = false;
   int scout_home_steps = 0;
-  bool follower_home_run = false;
-  bool follower_homed = false;
-  int follower_home_steps = 0;
 
   ScoutRun scout;
-  Episode follower;
   Episode scout_home;
-  Episode follower_home;
+  /// One per follower asked for, in that order; empty when the scout did not find the target.
+  std::vector<FollowerOutcome> followers;
+
+  /// The outcome of follower `kind`, or nullptr when it did not run.
+  const FollowerOutcome* follower(FollowerKind kind) const;
 };
 
-/// Runs one trial on `world` (which must have a target). Deterministic in (world, params, seed).
-TrialResult runTrial(const World& world, const TrialParams& params, uint64_t seed);
+/// Runs one trial on `world` (which must have a target): the scout, then each of `followers` on
+/// its route from home. Deterministic in (world, params, seed); each follower's result does not
+/// depend on which others run.
+TrialResult runTrial(const World& world, const TrialParams& params, uint64_t seed,
+                     const std::vector<FollowerKind>& followers = {FollowerKind::Route});
 
-/// CSV header and one row of a trial's figures.
+/// CSV header and the rows of a trial's figures: one per follower, or one with an empty follower
+/// when the scout found no route.
 std::string trialCsvHeader();
-std::string trialCsvRow(const TrialResult& r, const std::string& kind = "");
+std::string trialCsvRows(const TrialResult& r, const std::string& kind = "", const std::string& extra = "");
 
 }  // namespace core
 }  // namespace lm_nav

@@ -12,7 +12,7 @@ namespace lm_nav
 {
 namespace core
 {
-/// The world, the scout's trajectory in orange, the follower's in blue, the step counts in a
+/// The world, the scout's trajectory in orange, the first follower's in blue, the step counts in a
 /// caption under `title`.
 cv::Mat renderTrial(const World& world, const TrialResult& result, const std::string& title);
 

@@ -1,0 +1,6 @@
+# lm_nav's defaults (config/params.yaml holds every parameter with its default); a preset file sets
+# only the keys it lists, over those defaults.
+around_growth: 3
+full_budget: yes
+spent: yes
+bypass_final_arc: yes

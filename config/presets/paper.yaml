@@ -1,0 +1,7 @@
+# The paper's choices, read literally (doc/method.md): each key is a place where lm_nav's default
+# deviates from the paper. lm_experiment --preset paper runs with all of them; its deviations table
+# sets each one back to the paper's value in turn, all else at lm_nav's defaults.
+around_growth: 0        # AroundL/AroundR circle on the spot (lm_nav: a spiral widening by 3 each lap)
+full_budget: no         # the follower gets what the scout left of max_ticks (lm_nav: all of max_ticks)
+spent: no               # a reached MoveTo record stays current (lm_nav: it is not acted on again)
+bypass_final_arc: no    # a bypass hands over as soon as its landmark leaves the view (lm_nav: one more tick)

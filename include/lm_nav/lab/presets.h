@@ -1,0 +1,30 @@
+// Parameter presets: flat YAML files of trial parameters (config/presets/), applied over the
+// defaults. The paper's preset lists every place where lm_nav deviates from the paper.
+#ifndef LM_NAV_LAB_PRESETS_H
+#define LM_NAV_LAB_PRESETS_H
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lm_nav/core/trial_params.h"
+
+namespace lm_nav
+{
+namespace core
+{
+/// The keys and values of a flat parameter file, in file order. Throws std::runtime_error
+/// "<file>: ..." for an unreadable file, a value that is not a scalar, a repeated key.
+std::vector<std::pair<std::string, std::string>> loadParamFile(const std::string& path);
+/// Applies a parameter file over `params` and validates; errors name the file and the field.
+void applyParamFile(TrialParams& params, const std::string& path);
+/// A preset by name (`<config_dir>/presets/<name>.yaml`) or, when `name` holds a '/' or ends in
+/// .yaml, by path.
+std::string presetPath(const std::string& name, const std::string& config_dir);
+/// The preset names shipped in `<config_dir>/presets`, sorted.
+std::vector<std::string> presetNames(const std::string& config_dir);
+
+}  // namespace core
+}  // namespace lm_nav
+
+#endif  // LM_NAV_LAB_PRESETS_H

@@ -1,0 +1,164 @@
+#include "lm_nav/lab/report_md.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace lm_nav
+{
+namespace core
+{
+namespace
+{
+std::string fmt(const char* f, double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+
+const RouteClass kClasses[] = {RouteClass::Short, RouteClass::Medium, RouteClass::Long};
+
+std::vector<const TrialRow*> select(const std::vector<TrialRow>& rows, const WorldKind* kind, const RouteClass* cls)
+{
+  std::vector<const TrialRow*> out;
+  for (const TrialRow& r : rows)
+  {
+    if (kind && r.kind.name() != kind->name())
+      continue;
+    if (cls && (!r.result.scout_found || r.result.route_class != *cls))
+      continue;
+    out.push_back(&r);
+  }
+  return out;
+}
+
+std::string success(const GroupStats& s)
+{
+  if (s.trials == 0)
+    return "-";
+  return fmt("%.1f", 100.0 - s.failure_pct.mean) + " ± " + fmt("%.1f", s.failure_pct.ci95);
+}
+
+void table3(std::ostringstream& os, const ReportInputs& in)
+{
+  os << "## Table 3, per cell (follower `route`)\n\n"
+        "| obstacles | landmarks | route | routes | success % | paper | steps % (mean) | paper | packed % | paper | "
+        "lost % |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const WorldKind& k : in.params->kinds)
+  {
+    for (RouteClass c : kClasses)
+    {
+      const GroupStats s = summarise(select(*in.rows, &k, &c), FollowerKind::Route);
+      const PaperRow* p = nullptr;
+      for (const PaperRow& r : *in.paper)
+      {
+        if (r.obstacles == k.obstacles && r.layout == k.layout && r.route_class == c)
+          p = &r;
+      }
+      os << "| " << (k.obstacles ? "yes" : "no") << " | " << toString(k.layout) << " | " << toString(c) << " | "
+         << s.trials << " | " << success(s) << " | " << (p ? fmt("%.1f", 100.0 - p->failure_pct) : "-") << " | "
+         << (s.successes ? fmt("%.0f", s.step_change_pct.mean) : "-") << " | "
+         << (p ? fmt("%.0f", p->step_change_pct) : "-") << " | " << fmt("%.1f", s.packed_pct.mean) << " | "
+         << (p ? fmt("%.1f", p->packed_pct) : "-") << " | " << fmt("%.0f", s.lost_share_pct) << " |\n";
+    }
+  }
+  os << "\n";
+}
+
+void baselines(std::ostringstream& os, const ReportInputs& in)
+{
+  const auto& f = in.params->followers;
+  os << "## What the route buys: every follower on the same worlds, seeds and routes\n\n"
+        "`route` is the method; `none` the same follower given an empty route; `walk` a fresh random walk; "
+        "`replay` the scout's actions replayed open-loop. Gain is `route` minus `none`, paired on the same "
+        "trials.\n\n| kind |";
+  for (FollowerKind k : f)
+    os << " " << toString(k) << " % |";
+  const bool gain =
+      std::count(f.begin(), f.end(), FollowerKind::Route) && std::count(f.begin(), f.end(), FollowerKind::None);
+  if (gain)
+    os << " gain (points) |";
+  os << " lost % (route) |\n|---|";
+  for (size_t i = 0; i < f.size() + (gain ? 1 : 0) + 1; ++i)
+    os << "---:|";
+  os << "\n";
+  std::vector<const WorldKind*> kinds;
+  for (const WorldKind& k : in.params->kinds)
+    kinds.push_back(&k);
+  kinds.push_back(nullptr);
+  for (const WorldKind* k : kinds)
+  {
+    const auto group = select(*in.rows, k, nullptr);
+    os << "| " << (k ? k->name() : "all") << " |";
+    for (FollowerKind x : f)
+      os << " " << success(summarise(group, x)) << " |";
+    if (gain)
+    {
+      const Estimate g = successGain(group, FollowerKind::Route, FollowerKind::None);
+      os << " " << fmt("%+.1f", g.mean) << " ± " << fmt("%.1f", g.ci95) << " |";
+    }
+    os << " " << fmt("%.0f", summarise(group, FollowerKind::Route).lost_share_pct) << " |\n";
+  }
+  os << "\n";
+}
+
+void sweeps(std::ostringstream& os, const ReportInputs& in)
+{
+  for (const auto& sw : in.sweeps)
+  {
+    os << "## Sweep: `" << sw.key << "`\n\n![success and step change against " << sw.key << "](" << sw.png << ")\n\n| "
+       << sw.key << " |";
+    for (FollowerKind k : in.params->followers)
+      os << " " << toString(k) << " % |";
+    os << "\n|---|";
+    for (size_t i = 0; i < in.params->followers.size(); ++i)
+      os << "---:|";
+    os << "\n";
+    for (const SweepPoint& pt : sw.points)
+    {
+      os << "| " << pt.value << " |";
+      for (FollowerKind k : in.params->followers)
+        os << " " << success(summarise(select(pt.rows, nullptr, nullptr), k)) << " |";
+      os << "\n";
+    }
+    os << "\n";
+  }
+}
+}  // namespace
+
+std::string reportMarkdown(const ReportInputs& in)
+{
+  std::ostringstream os;
+  const ExperimentParams& p = *in.params;
+  os << "# lm_nav experiment\n\n"
+     << p.kinds.size() << " kinds of world x " << p.trials_per_kind << " trials (seeds " << p.first_seed << "-"
+     << p.first_seed + p.trials_per_kind - 1 << "), max_ticks " << p.trial.max_ticks << ", preset `"
+     << (in.preset.empty() ? "lm_nav" : in.preset) << "`, obstacle density " << fmt("%.3f", p.world.obstacle_density)
+     << ", target " << fmt("%.0f", p.world.target_min_distance) << "-" << fmt("%.0f", p.world.target_max_distance)
+     << " cells from home.\n\nEvery parameter: `" << trialParamSpec(p.trial)
+     << "`\n\nSuccess is the share of trials with a route in which the follower reached the target, ± a 95 % "
+        "interval; steps % is the mean of follower/scout steps over successful trials (the paper's measure); lost % "
+        "is the share of the follower's ticks spent searching.\n\n";
+  table3(os, in);
+  if (p.followers.size() > 1)
+    baselines(os, in);
+  if (in.deviations && !in.deviations->empty())
+  {
+    os << "## Deviations from the paper\n\nEach row sets one parameter back to the paper's value "
+          "(`config/presets/paper.yaml`), all else at lm_nav's defaults, on the same seeds; the change is paired "
+          "by trial.\n\n"
+       << deviationsTable(*in.rows, *in.deviations, true) << "\n";
+  }
+  sweeps(os, in);
+  if (!in.pictures.empty())
+  {
+    os << "## Example trials\n\nThe scout in orange, the follower in blue.\n\n";
+    for (const auto& [what, file] : in.pictures)
+      os << "### " << what << "\n\n![" << what << "](" << file << ")\n\n";
+  }
+  return os.str();
+}
+
+}  // namespace core
+}  // namespace lm_nav

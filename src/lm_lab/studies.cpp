@@ -1,0 +1,181 @@
+#include "lm_nav/lab/studies.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "lm_nav/core/param_text.h"
+
+namespace lm_nav
+{
+namespace core
+{
+namespace
+{
+std::string fmt(const char* f, double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+
+bool isTrialParam(const std::string& key)
+{
+  for (const std::string& k : trialParamKeys())
+  {
+    if (k == key)
+      return true;
+  }
+  return false;
+}
+
+std::vector<const TrialRow*> ofKind(const std::vector<TrialRow>& rows, const WorldKind* kind)
+{
+  std::vector<const TrialRow*> out;
+  for (const TrialRow& r : rows)
+  {
+    if (!kind || r.kind.name() == kind->name())
+      out.push_back(&r);
+  }
+  return out;
+}
+}  // namespace
+
+ExperimentParams withSweepValue(const ExperimentParams& params, const std::string& key, const std::string& value)
+{
+  ExperimentParams p = params;
+  if (key == "target_distance")
+  {
+    const size_t dash = value.find('-');
+    if (dash == std::string::npos)
+      throw std::invalid_argument("sweep 'target_distance' value '" + value + "': expected LO-HI, e.g. 20-40");
+    setGeneratorParam(p.world, "target_min_distance", value.substr(0, dash));
+    setGeneratorParam(p.world, "target_max_distance", value.substr(dash + 1));
+    // Bounded worlds with home near a corner (off the lattice), so that every band of distances exists.
+    p.topology = TopologyMix::Bounded;
+    p.world.home = Cell{5, 5};
+  }
+  else if (isTrialParam(key))
+  {
+    setTrialParam(p.trial, key, value);
+  }
+  else
+  {
+    setGeneratorParam(p.world, key, value);
+  }
+  p.validate();
+  return p;
+}
+
+std::pair<std::string, std::vector<std::string>> parseSweep(const std::string& spec)
+{
+  const size_t eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 >= spec.size())
+    throw std::invalid_argument("sweep '" + spec + "': expected KEY=V1,V2,...");
+  std::vector<std::string> values;
+  std::stringstream ss(spec.substr(eq + 1));
+  std::string v;
+  while (std::getline(ss, v, ','))
+  {
+    if (v.empty())
+      throw std::invalid_argument("sweep '" + spec + "': an empty value");
+    values.push_back(v);
+  }
+  return {spec.substr(0, eq), values};
+}
+
+std::string sweepCsv(const std::string& key, const std::vector<SweepPoint>& points, const ExperimentParams& params)
+{
+  std::ostringstream os;
+  os << "key,value,follower,kind,trials,success_pct,success_ci95,step_change_pct,lost_share_pct\n";
+  for (const SweepPoint& pt : points)
+  {
+    std::vector<const WorldKind*> kinds;
+    for (const WorldKind& k : params.kinds)
+      kinds.push_back(&k);
+    kinds.push_back(nullptr);
+    for (FollowerKind f : params.followers)
+    {
+      for (const WorldKind* k : kinds)
+      {
+        const GroupStats s = summarise(ofKind(pt.rows, k), f);
+        os << key << ',' << pt.value << ',' << toString(f) << ",\"" << (k ? k->name() : "all") << "\"," << s.trials
+           << ',' << (s.trials ? fmt("%.1f", 100.0 - s.failure_pct.mean) : "") << ','
+           << (s.trials ? fmt("%.1f", s.failure_pct.ci95) : "") << ','
+           << (s.successes ? fmt("%.0f", s.step_change_pct.mean) : "") << ',' << fmt("%.1f", s.lost_share_pct) << '\n';
+      }
+    }
+  }
+  return os.str();
+}
+
+std::string deviationsTable(const std::vector<TrialRow>& defaults, const std::vector<Deviation>& deviations,
+                            bool markdown)
+{
+  std::ostringstream os;
+  auto success = [](const std::vector<TrialRow>& rows)
+  {
+    const GroupStats s = summarise(ofKind(rows, nullptr), FollowerKind::Route);
+    return fmt("%.1f", 100.0 - s.failure_pct.mean) + " +- " + fmt("%.1f", s.failure_pct.ci95);
+  };
+  // Paired by kind and seed: the same world and scout in both batches.
+  auto paired = [&defaults](const std::vector<TrialRow>& rows)
+  {
+    std::map<std::pair<std::string, uint64_t>, bool> base;
+    for (const TrialRow& r : defaults)
+    {
+      if (const FollowerOutcome* f = r.result.follower(FollowerKind::Route))
+        base[{r.kind.name(), r.result.seed}] = f->success;
+    }
+    std::vector<const TrialRow*> both;
+    double sum = 0, sum2 = 0;
+    size_t n = 0;
+    for (const TrialRow& r : rows)
+    {
+      const FollowerOutcome* f = r.result.follower(FollowerKind::Route);
+      const auto it = base.find({r.kind.name(), r.result.seed});
+      if (!f || it == base.end())
+        continue;
+      const double d = 100.0 * ((f->success ? 1 : 0) - (it->second ? 1 : 0));
+      sum += d, sum2 += d * d, ++n;
+    }
+    if (n < 2)
+      return std::string("-");
+    const double mean = sum / n;
+    const double var = (sum2 - n * mean * mean) / (n - 1);
+    return fmt("%+.1f", mean) + " +- " + fmt("%.1f", 1.96 * std::sqrt(std::max(0.0, var) / n));
+  };
+  char line[256];
+  if (markdown)
+    os << "| parameter | lm_nav | paper | success % with the paper's value | change (points) |\n"
+          "|---|---|---|---:|---:|\n| (lm_nav defaults) | | | "
+       << success(defaults) << " | |\n";
+  else
+  {
+    std::snprintf(line, sizeof(line), "%-18s %-8s %-8s %16s %16s\n", "parameter", "lm_nav", "paper", "success %",
+                  "change");
+    os << line;
+    std::snprintf(line, sizeof(line), "%-18s %-8s %-8s %16s %16s\n", "(defaults)", "", "", success(defaults).c_str(),
+                  "");
+    os << line;
+  }
+  for (const Deviation& d : deviations)
+  {
+    if (markdown)
+      os << "| `" << d.key << "` | " << d.ours << " | " << d.paper << " | " << success(d.rows) << " | "
+         << paired(d.rows) << " |\n";
+    else
+    {
+      std::snprintf(line, sizeof(line), "%-18s %-8s %-8s %16s %16s\n", d.key.c_str(), d.ours.c_str(), d.paper.c_str(),
+                    success(d.rows).c_str(), paired(d.rows).c_str());
+      os << line;
+    }
+  }
+  return os.str();
+}
+
+}  // namespace core
+}  // namespace lm_nav

@@ -1,0 +1,248 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "../error_of.h"
+#include "lm_nav/core/mission_run.h"
+#include "lm_nav/lab/baselines.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/presets.h"
+#include "lm_nav/lab/studies.h"
+#include "lm_nav/lab/trial.h"
+#include "lm_nav/lab/world_io.h"
+
+namespace
+{
+using lm_nav::core::FollowerKind;
+
+const std::string kConfig = LM_NAV_CONFIG_DIR;
+const std::string kFixtures = LM_NAV_TEST_FIXTURES;
+
+lm_nav::core::World defaultWorld()
+{
+  return lm_nav::core::loadWorld(kConfig + "/worlds/default.yaml");
+}
+
+TEST(Baselines, ReplayWithoutSlipRetracesTheScoutExactly)
+{
+  const lm_nav::core::World w = defaultWorld();
+  int checked = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed)
+  {
+    const auto r = lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), seed, {FollowerKind::Replay});
+    if (!r.scout_found)
+      continue;
+    ++checked;
+    const auto& f = r.followers.at(0);
+    EXPECT_TRUE(f.success) << "seed " << seed;
+    EXPECT_EQ(f.steps, r.scout_steps) << "seed " << seed;
+    ASSERT_EQ(f.run.trajectory.size(), r.scout.trajectory.size());
+    for (size_t i = 0; i < f.run.trajectory.size(); ++i)
+    {
+      ASSERT_EQ(f.run.trajectory[i].x, r.scout.trajectory[i].x) << "seed " << seed << " step " << i;
+      ASSERT_EQ(f.run.trajectory[i].y, r.scout.trajectory[i].y) << "seed " << seed << " step " << i;
+      ASSERT_EQ(f.run.trajectory[i].heading_deg, r.scout.trajectory[i].heading_deg);
+    }
+  }
+  EXPECT_GE(checked, 3);
+}
+
+TEST(Baselines, ReplayDriftsWithSlipWhileTheScoutIsUnchangedInKind)
+{
+  const lm_nav::core::World w = defaultWorld();
+  lm_nav::core::TrialParams p;
+  p.sim.slip = 0.1;
+  int drifted = 0, found = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed)
+  {
+    const auto r = lm_nav::core::runTrial(w, p, seed, {FollowerKind::Replay});
+    if (!r.scout_found)
+      continue;
+    ++found;
+    const auto& t = r.followers.at(0).run.trajectory;
+    drifted += t.size() != r.scout.trajectory.size() || t.back().x != r.scout.trajectory.back().x ||
+               t.back().y != r.scout.trajectory.back().y;
+  }
+  ASSERT_GE(found, 3);
+  EXPECT_EQ(drifted, found) << "open-loop replay cannot undo a slip";
+}
+
+TEST(Baselines, EveryFollowerIsIndependentOfTheOthers)
+{
+  const lm_nav::core::World w = defaultWorld();
+  const auto all =
+      lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), 3,
+                             {FollowerKind::Route, FollowerKind::None, FollowerKind::Walk, FollowerKind::Replay});
+  for (FollowerKind k : {FollowerKind::Route, FollowerKind::None, FollowerKind::Walk, FollowerKind::Replay})
+  {
+    const auto one = lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), 3, {k});
+    ASSERT_NE(all.follower(k), nullptr);
+    EXPECT_EQ(all.follower(k)->steps, one.followers.at(0).steps) << toString(k);
+    EXPECT_EQ(all.follower(k)->success, one.followers.at(0).success) << toString(k);
+  }
+  // The empty-route follower searches; the walker is a second scout of its own.
+  EXPECT_GT(all.follower(FollowerKind::None)->lost_ticks, 0);
+  EXPECT_EQ(all.follower(FollowerKind::Walk)->run.trace.front().automaton, "Walk");
+  EXPECT_FALSE(all.follower(FollowerKind::None)->home_run) << "a baseline has no route to home by";
+}
+
+TEST(Baselines, SuccessInRemainingUsesWhatTheScoutLeft)
+{
+  const lm_nav::core::World w = defaultWorld();
+  for (uint64_t seed = 1; seed <= 10; ++seed)
+  {
+    const auto r = lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), seed);
+    for (const auto& f : r.followers)
+      EXPECT_EQ(f.success_in_remaining, f.success && f.steps <= 1000 - r.scout_steps) << seed;
+  }
+}
+
+TEST(Baselines, FollowerListsAreCheckedByName)
+{
+  EXPECT_EQ(lm_nav::core::parseFollowerKinds("route,replay"),
+            (std::vector<FollowerKind>{FollowerKind::Route, FollowerKind::Replay}));
+  auto error = [](const std::string& s)
+  { return lm_nav::test::errorOf<std::invalid_argument>([&] { lm_nav::core::parseFollowerKinds(s); }); };
+  EXPECT_EQ(error("route,ghost"), "unknown follower 'ghost' (expected route, none, walk or replay)");
+  EXPECT_EQ(error("none,none"), "follower 'none' is listed twice");
+  EXPECT_EQ(error(""), "unknown follower '' (expected route, none, walk or replay)");
+}
+
+TEST(Slip, AMoveThatSlipsDoesNotHappenAndTheRobotIsNotTold)
+{
+  lm_nav::core::World w(20, 20, lm_nav::core::Topology::Bounded);
+  w.setHome(lm_nav::core::Home{{10, 10}, 90.0, "nest"});
+  lm_nav::core::SimParams sp;
+  sp.slip = 1.0;
+  lm_nav::core::Simulator sim(w, sp, lm_nav::core::Rng(1));
+  const int id = sim.addRobot(lm_nav::core::poseAt({10, 10}, 90.0));
+  sim.apply(id, lm_nav::core::Action::GoFwd);
+  EXPECT_EQ(sim.pose(id).y, 10.5);
+  EXPECT_FALSE(sim.observe(id).bump);
+  std::set<double> headings;
+  for (int i = 0; i < 40; ++i)
+  {
+    const double before = sim.pose(id).heading_deg;
+    sim.apply(id, lm_nav::core::Action::GoLeft);
+    double turned = sim.pose(id).heading_deg - before;
+    turned = std::fmod(turned + 360.0, 360.0);
+    headings.insert(turned);
+  }
+  EXPECT_EQ(headings, (std::set<double>{0.0, 90.0})) << "a slipped turn is 0 or 2 steps of 45 degrees";
+  sp.slip = 1.5;
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([&] { sp.validate(); }),
+            "parameter 'slip' = 1.500000: must be in [0, 1]");
+}
+
+TEST(Follower, SpentMarkingDecidesWhetherAReachedMoveToStartsAgain)
+{
+  lm_nav::core::World w(40, 60, lm_nav::core::Topology::Bounded);
+  w.setHome(lm_nav::core::Home{{20, 5}, 90.0, "nest"});
+  w.addLandmark({{27, 22}, "C", {}});
+  w.setTarget({"food", {20, 55}});
+  const lm_nav::core::PackedRoute route({{1, lm_nav::core::Direction::FR, 15, lm_nav::core::Direction::F, "C"}},
+                                        "food");
+  for (const bool spent : {true, false})
+  {
+    lm_nav::core::TrialParams p;
+    p.follower.spent = spent;
+    const auto e = lm_nav::core::runFollower(
+        w, p, {route.plan(), "food", w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 300, 2});
+    size_t t = 0;
+    while (t < e.trace.size() && !(e.trace[t].automaton == "MoveTo" && e.trace[t].state == "T"))
+      ++t;
+    ASSERT_LT(t + 1, e.trace.size()) << "MoveTo never reached C";
+    // The tick after: a spent record is not acted on, so the robot searches; otherwise MoveTo
+    // starts again on the same record, still in view.
+    size_t again = 0;
+    for (size_t k = t + 1; k < e.trace.size(); ++k)
+      again += e.trace[k].automaton == "MoveTo";
+    if (spent)
+      EXPECT_EQ(again, 0u);
+    else
+      EXPECT_GT(again, 0u);
+  }
+}
+
+TEST(Follower, ThePapersPlainCircleStaysInASmallBox)
+{
+  // around_growth = 0: AroundL/AroundR on the spot; with no landmark in view the follower circles
+  // within a few cells of where it started, for the whole budget.
+  lm_nav::core::World w(60, 60, lm_nav::core::Topology::Bounded);
+  w.setHome(lm_nav::core::Home{{30, 30}, 90.0, "nest"});
+  w.setTarget({"food", {55, 55}});
+  lm_nav::core::TrialParams p;
+  p.follower.behaviours.around_growth = 0;
+  const auto e = lm_nav::core::runFollower(
+      w, p, {{}, "food", w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 400, 1});
+  EXPECT_FALSE(e.done);
+  EXPECT_EQ(e.steps, 400);
+  EXPECT_EQ(e.search_ticks, 401) << "every tick, the last observation included, is a search";
+  for (const auto& pose : e.trajectory)
+    EXPECT_LT(std::hypot(pose.x - 30.5, pose.y - 30.5), 6.0);
+  p.follower.behaviours.around_growth = 3;
+  const auto spiral = lm_nav::core::runFollower(
+      w, p, {{}, "food", w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 400, 1});
+  double far = 0;
+  for (const auto& pose : spiral.trajectory)
+    far = std::max(far, std::hypot(pose.x - 30.5, pose.y - 30.5));
+  EXPECT_GT(far, 10.0) << "the spiral widens";
+}
+
+TEST(Presets, ThePapersPresetSetsEachDeviationToThePapersValue)
+{
+  lm_nav::core::TrialParams p;
+  lm_nav::core::applyParamFile(p, lm_nav::core::presetPath("paper", kConfig));
+  EXPECT_EQ(p.follower.behaviours.around_growth, 0);
+  EXPECT_FALSE(p.full_budget);
+  EXPECT_FALSE(p.follower.spent);
+  EXPECT_FALSE(p.follower.bypass_final_arc);
+  lm_nav::core::TrialParams q;
+  lm_nav::core::applyParamFile(q, lm_nav::core::presetPath("lm_nav", kConfig));
+  EXPECT_EQ(lm_nav::core::trialParamSpec(q), lm_nav::core::trialParamSpec(lm_nav::core::TrialParams()))
+      << "the lm_nav preset is the defaults";
+  EXPECT_EQ(lm_nav::core::presetNames(kConfig), (std::vector<std::string>{"lm_nav", "paper"}));
+}
+
+TEST(Presets, EachBadFileIsRefusedNamingTheFileAndField)
+{
+  const std::string dir = kFixtures + "/presets/invalid/";
+  auto error = [](const std::string& path)
+  {
+    lm_nav::core::TrialParams p;
+    return lm_nav::test::errorOf<std::runtime_error>([&] { lm_nav::core::applyParamFile(p, path); });
+  };
+  EXPECT_EQ(error(dir + "unknown_key.yaml"),
+            dir + "unknown_key.yaml: field 'no_such_parameter': unknown trial parameter 'no_such_parameter'");
+  EXPECT_EQ(error(dir + "bad_value.yaml"),
+            dir + "bad_value.yaml: field 'spent': parameter 'spent' = 'perhaps': expected yes or no");
+  EXPECT_EQ(error(dir + "repeated_key.yaml"), dir + "repeated_key.yaml: field 'slip': given twice");
+  EXPECT_EQ(error(dir + "not_a_scalar.yaml"),
+            dir + "not_a_scalar.yaml: field 'reflex_fwd_max': expected a single value");
+  EXPECT_EQ(error(dir + "missing.yaml"), dir + "missing.yaml: cannot open the file");
+}
+
+TEST(Sweeps, ValuesGoToTheirParameters)
+{
+  lm_nav::core::ExperimentParams p;
+  auto q = lm_nav::core::withSweepValue(p, "slip", "0.2");
+  EXPECT_DOUBLE_EQ(q.trial.sim.slip, 0.2);
+  q = lm_nav::core::withSweepValue(p, "obstacle_density", "0.025");
+  EXPECT_DOUBLE_EQ(q.world.obstacle_density, 0.025);
+  q = lm_nav::core::withSweepValue(p, "target_distance", "80-95");
+  EXPECT_DOUBLE_EQ(q.world.target_min_distance, 80);
+  EXPECT_DOUBLE_EQ(q.world.target_max_distance, 95);
+  EXPECT_EQ(q.topology, lm_nav::core::TopologyMix::Bounded);
+  const auto [key, values] = lm_nav::core::parseSweep("view_range=10,15,20");
+  EXPECT_EQ(key, "view_range");
+  EXPECT_EQ(values, (std::vector<std::string>{"10", "15", "20"}));
+  auto error = [&p](const std::string& k, const std::string& v)
+  { return lm_nav::test::errorOf<std::invalid_argument>([&] { lm_nav::core::withSweepValue(p, k, v); }); };
+  EXPECT_EQ(error("target_distance", "80"), "sweep 'target_distance' value '80': expected LO-HI, e.g. 20-40");
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([] { lm_nav::core::parseSweep("slip"); }),
+            "sweep 'slip': expected KEY=V1,V2,...");
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([] { lm_nav::core::parseSweep("slip=0,,1"); }),
+            "sweep 'slip=0,,1': an empty value");
+}
+}  // namespace
