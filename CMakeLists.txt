@@ -42,6 +42,7 @@ add_library(lm_nav_core
   src/lm_core/observation.cpp
   src/lm_core/sensors.cpp
   src/lm_core/route.cpp
+  src/lm_core/route_codec.cpp
   src/lm_core/automaton.cpp
   src/lm_core/behaviours.cpp
   src/lm_core/simulator.cpp
@@ -152,6 +153,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_world_io.cpp
     test/core/test_rng.cpp
     test/core/test_route.cpp
+    test/core/test_route_codec.cpp
     test/core/test_automaton.cpp
     test/core/test_behaviours.cpp
     test/core/test_scout.cpp
@@ -159,6 +161,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_mission.cpp
     test/core/test_params.cpp
     test/tools/test_lm_route.cpp
+    test/tools/test_lm_route_codec.cpp
     test/tools/test_tools.cpp
     test/test_main.cpp
   )
@@ -174,6 +177,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # Message conversion and the route archive: no master needed.
   catkin_add_gtest(lm_nav_ros_unit_test test/ros/test_conversions.cpp test/ros/test_route_archive.cpp
+    test/ros/test_route_wire.cpp
     test/test_main.cpp)
   if(TARGET lm_nav_ros_unit_test)
     lm_nav_ros_target(lm_nav_ros_unit_test)

@@ -1,10 +1,17 @@
-// lm_route: inspect routes without ROS (pack raw triples, print plans, packing statistics).
+// lm_route: inspect routes without ROS (pack raw triples, print plans, packing statistics, the
+// compact binary format and what a route costs on the wire).
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "lm_nav/core/route_codec.h"
 #include "lm_nav/lab/route_io.h"
 
 namespace
@@ -13,6 +20,10 @@ const char* kHelp = R"(usage:
   lm_route pack [FILE|-]             pack raw triples into sighting records
   lm_route plan [--reverse] [FILE|-] the follower's plan of packed records (--reverse: homing)
   lm_route stats [FILE|-]            raw count, packed count and their ratio
+  lm_route stats --wire [FILE|-]     what the route packed from raw triples costs on the wire
+  lm_route encode [--target COLOUR] [FILE|-]
+                                     packed records to the compact binary format
+  lm_route decode [FILE|-]           the compact binary format back to packed records
   lm_route --help
 
 Input is FILE, or standard input when FILE is '-' or missing. Blank lines and lines starting
@@ -38,8 +49,23 @@ Plans (plan writes them):
 
 stats prints 'raw: N', 'packed: M' and 'ratio: X.XX %' (M / N).
 
+stats --wire packs the raw triples and prints, in bytes: the raw triples as CSV lines, the
+PackedRoute message as ROS serialises it, the compact format, and a trajectory replay (the
+scout's poses, 2 x float32 a step, taking the last step seen as the scout's step count).
+
+The compact binary format (doc/route_format.md): magic "LR", version 1, length, counts, the
+target colour, a colour table, 4 bytes a record when steps are less than 128 apart, CRC-32.
+  encode   reads packed records (as plan does) and writes the binary to standard output; it
+           refuses to write to a terminal. --target COLOUR sets the route's target colour.
+  decode   reads the binary and writes packed records, preceded by '# target: COLOUR' when
+           the route has a target. decode of encode gives the records back unchanged.
+  Limits: 100000 records, 4096 colours, colours of 1 to 255 bytes from '!'..'~' without ',',
+  steps up to 2147483647, 16 MiB of input. Damaged input is refused with one message:
+  bad magic, unknown version N, truncated at byte N, bad CRC, or what else is wrong.
+
 Exit status: 0 ok; 2 bad arguments or bad input, with one message 'line N: what is wrong' on
-standard error and nothing on standard output.
+standard error (decode: 'FILE: what is wrong') and nothing on standard output; 2 also when
+encode or decode cannot write their output.
 )";
 
 int usage(const std::string& problem)
@@ -47,13 +73,131 @@ int usage(const std::string& problem)
   std::cerr << "lm_route: " << problem << "\n(see lm_route --help)\n";
   return 2;
 }
+
+std::string inputName(const std::string& file)
+{
+  return file == "-" ? "standard input" : file;
+}
+
+/// Reads the whole of `file` (or standard input) as bytes, refusing more than the format's limit
+/// before reading it all.
+bool readBytes(const std::string& file, std::vector<uint8_t>& out, std::string& problem)
+{
+  FILE* f = file == "-" ? stdin : std::fopen(file.c_str(), "rb");
+  if (!f)
+  {
+    problem = file + ": cannot open the file";
+    return false;
+  }
+  uint8_t buf[65536];
+  size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0)
+  {
+    if (out.size() + n > lm_nav::core::kRouteMaxBytes)
+    {
+      problem = inputName(file) + ": more than the limit of " + std::to_string(lm_nav::core::kRouteMaxBytes) + " bytes";
+      break;
+    }
+    out.insert(out.end(), buf, buf + n);
+  }
+  if (problem.empty() && std::ferror(f))
+    problem = "lm_route: read error on " + inputName(file);
+  if (f != stdin)
+    std::fclose(f);
+  return problem.empty();
+}
+
+/// Writes everything to standard output; false (with a message) when any byte could not be written.
+bool writeOut(const void* data, size_t size)
+{
+  if ((size > 0 && std::fwrite(data, 1, size, stdout) != size) || std::fflush(stdout) != 0)
+  {
+    std::cerr << "lm_route: write error on standard output: " << std::strerror(errno) << "\n";
+    return false;
+  }
+  return true;
+}
+
+int encode(std::istream& in, const std::string& target)
+{
+  if (isatty(STDOUT_FILENO))
+  {
+    std::cerr << "lm_route: refusing to write binary to a terminal (redirect standard output to a file)\n";
+    return 2;
+  }
+  std::vector<uint8_t> bytes;
+  try
+  {
+    bytes = lm_nav::core::encodeRoute(lm_nav::core::PackedRoute(lm_nav::core::readRecords(in), target));
+  }
+  catch (const std::runtime_error& e)  // RouteFormatError, RouteCodecError
+  {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  return writeOut(bytes.data(), bytes.size()) ? 0 : 2;
+}
+
+int decode(const std::string& file)
+{
+  std::vector<uint8_t> bytes;
+  std::string problem;
+  if (!readBytes(file, bytes, problem))
+  {
+    std::cerr << problem << "\n";
+    return 2;
+  }
+  std::ostringstream out;
+  try
+  {
+    const lm_nav::core::PackedRoute route = lm_nav::core::decodeRoute(bytes);
+    if (!route.targetColour().empty())
+      out << "# target: " << route.targetColour() << '\n';
+    lm_nav::core::writeRecords(out, route.records());
+  }
+  catch (const lm_nav::core::RouteCodecError& e)
+  {
+    std::cerr << inputName(file) << ": " << e.what() << "\n";
+    return 2;
+  }
+  const std::string text = out.str();
+  return writeOut(text.data(), text.size()) ? 0 : 2;
+}
+
+std::string perRecord(size_t bytes, size_t records)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.1f", records ? static_cast<double>(bytes) / records : 0.0);
+  return buf;
+}
+
+int wireStats(std::istream& in, std::ostream& out)
+{
+  std::vector<lm_nav::core::RawTriple> raw;
+  lm_nav::core::WireCost w;
+  try
+  {
+    raw = lm_nav::core::readRawTriples(in);
+    w = lm_nav::core::wireCost(lm_nav::core::pack(raw), raw, raw.empty() ? 0 : raw.back().step);
+  }
+  catch (const std::runtime_error& e)
+  {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  out << "records: " << w.records << "\nraw triples: " << w.raw_points << "\nscout steps: " << w.scout_steps
+      << "\nraw CSV: " << w.raw_csv << " bytes\nPackedRoute message: " << w.packed_message << " bytes ("
+      << perRecord(w.packed_message, w.records) << " a record)\ncompact: " << w.compact << " bytes ("
+      << perRecord(w.compact, w.records) << " a record)\ntrajectory replay: " << w.trajectory << " bytes\n";
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv)
 {
   std::ios::sync_with_stdio(false);
   if (argc < 2)
-    return usage("missing subcommand (pack, plan or stats)");
+    return usage("missing subcommand (pack, plan, stats, encode or decode)");
   const std::string cmd = argv[1];
   if (cmd == "--help" || cmd == "-h" || cmd == "help")
   {
@@ -61,6 +205,8 @@ int main(int argc, char** argv)
     return 0;
   }
   bool reverse = false;
+  bool wire = false;
+  std::string target;
   std::string file = "-";
   int files = 0;
   for (int i = 2; i < argc; ++i)
@@ -73,6 +219,10 @@ int main(int argc, char** argv)
     }
     if (a == "--reverse" && cmd == "plan")
       reverse = true;
+    else if (a == "--wire" && cmd == "stats")
+      wire = true;
+    else if (a == "--target" && cmd == "encode" && i + 1 < argc)
+      target = argv[++i];
     else if (a.size() > 1 && a[0] == '-')
       return usage("unknown option '" + a + "' for " + cmd);
     else if (++files > 1)
@@ -80,8 +230,10 @@ int main(int argc, char** argv)
     else
       file = a;
   }
-  if (cmd != "pack" && cmd != "plan" && cmd != "stats")
-    return usage("unknown subcommand '" + cmd + "' (expected pack, plan or stats)");
+  if (cmd != "pack" && cmd != "plan" && cmd != "stats" && cmd != "encode" && cmd != "decode")
+    return usage("unknown subcommand '" + cmd + "' (expected pack, plan, stats, encode or decode)");
+  if (cmd == "decode")
+    return decode(file);
 
   std::ifstream fin;
   if (file != "-")
@@ -91,13 +243,20 @@ int main(int argc, char** argv)
       return usage(file + ": cannot open the file");
   }
   std::istream& in = file == "-" ? std::cin : fin;
+  if (cmd == "encode")
+    return encode(in, target);
 
   // Output is built in memory and written only once the whole input has been read, so bad input
   // prints nothing on stdout.
   std::ostringstream out;
   try
   {
-    if (cmd == "pack" || cmd == "stats")
+    if (wire)
+    {
+      if (wireStats(in, out) != 0)
+        return 2;
+    }
+    else if (cmd == "pack" || cmd == "stats")
     {
       lm_nav::core::RoutePacker packer;
       lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
