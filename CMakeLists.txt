@@ -81,6 +81,9 @@ target_link_libraries(lm_world lm_nav_lab)
 add_executable(lm_route src/tools/lm_route.cpp)
 target_link_libraries(lm_route lm_nav_lab)
 
+add_executable(lm_wire_survey src/tools/lm_wire_survey.cpp src/tools/cli_args.cpp)
+target_link_libraries(lm_wire_survey lm_nav_lab)
+
 add_executable(lm_trial src/tools/lm_trial.cpp src/tools/cli_args.cpp)
 target_link_libraries(lm_trial lm_nav_lab)
 
@@ -131,7 +134,8 @@ install(TARGETS lm_nav_ros lm_nav_route_archive
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_benchmark lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_world
+install(TARGETS lm_benchmark lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_wire_survey
+  lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -169,6 +173,7 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(lm_nav_core_test lm_nav_lab)
     target_compile_definitions(lm_nav_core_test PRIVATE
       LM_NAV_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/test/fixtures"
+      LM_NAV_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/fuzz/corpus/route_codec"
       LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
       LM_ROUTE_EXE="$<TARGET_FILE:lm_route>"
       LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")

@@ -4,6 +4,7 @@
 #   scripts/run.sh main    a full experiment on the built-in default world
 #   scripts/run.sh test    the whole test suite (gtest + rostest), with a summary
 #   scripts/run.sh build   install and build only
+#   scripts/run.sh fuzz    the route decoder's fuzz run, 10^6 executions (scripts/fuzz.sh)
 set -euo pipefail
 
 # ROS on Debian needs the system Python, not a pyenv one earlier on PATH.
@@ -19,10 +20,12 @@ packages=(
   libgeometry-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev librostest-dev python3-roslaunch
   python3-rosmaster python3-rostopic rosbash
 )
+# Only the route decoder's fuzz build (scripts/fuzz.sh: test and fuzz) needs clang and its fuzzer runtime.
+fuzz_packages=(clang libclang-rt-14-dev)
 
 install_deps() {
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "$@"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi
@@ -113,6 +116,8 @@ run_tests() {
   catkin_test_results "${results}" > "${ws}/test_results.txt" 2>&1 || status=1
   grep -E "^[^ ].*(failure|error)" "${ws}/test_results.txt" | grep -v "0 errors, 0 failures" || true
   lint || status=1
+  # A few seconds of fuzzing the route decoder: any crash fails the suite.
+  bash "${repo}/scripts/fuzz.sh" --seconds 5 || status=1
   # One plain closing line, counted from the JUnit files.
   /usr/bin/python3 "${repo}/scripts/test_summary.py" "${results}" || status=1
   return ${status}
@@ -120,8 +125,11 @@ run_tests() {
 
 cmd=${1:-main}
 case "${cmd}" in
-  main) install_deps; build; run_main ;;
-  test) install_deps; build; status=0; run_tests || status=1; check_warnings || status=1; exit ${status} ;;
-  build) install_deps; build ;;
-  *) echo "usage: $0 main|test|build" >&2; exit 2 ;;
+  main) install_deps "${packages[@]}"; build; run_main ;;
+  test)
+    install_deps "${packages[@]}" "${fuzz_packages[@]}"; build; status=0
+    run_tests || status=1; check_warnings || status=1; exit ${status} ;;
+  build) install_deps "${packages[@]}"; build ;;
+  fuzz) install_deps "${fuzz_packages[@]}"; bash "${repo}/scripts/fuzz.sh" "${@:2}" ;;
+  *) echo "usage: $0 main|test|build|fuzz" >&2; exit 2 ;;
 esac

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -256,5 +259,30 @@ TEST(RouteCodec, ChecksBehindTheCrcHoldOnTheirOwn)
   EXPECT_EQ(decodeError(seal({0, 0, 5, 'a'})), "truncated at byte 8: the target colour at byte 7 needs 5 more");
   EXPECT_EQ(decodeError({'L', 'R', 1, 6, 0, 0}), "length 6 is shorter than the header and the CRC");
   EXPECT_EQ(decodeError({'L', 'R', 1, 0x81, 0x80, 0x80, 0x08}), "length 16777217 is over the limit of 16777216 bytes");
+}
+TEST(RouteCodec, TheFuzzCorpusDecodesOrIsRefused)
+{
+  // The fuzzer's seeds and any input that once crashed it (kept there as regressions): each either
+  // decodes to a route that encodes back to the same bytes, or is refused.
+  size_t files = 0, routes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(LM_NAV_FUZZ_CORPUS))
+  {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const Bytes b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ++files;
+    PackedRoute route;
+    try
+    {
+      route = decodeRoute(b);
+    }
+    catch (const RouteCodecError&)
+    {
+      continue;
+    }
+    ++routes;
+    EXPECT_EQ(encodeRoute(route), b) << entry.path();
+  }
+  EXPECT_GE(files, 5u);
+  EXPECT_GE(routes, 4u);
 }
 }  // namespace

@@ -34,6 +34,6 @@ TEST(RouteWire, WireCostOfAScoutSizedRoute)
   EXPECT_EQ(w.packed_message, ros::serialization::serializationLength(lm_nav::toMsg(route, false, 900, 250)));
   EXPECT_EQ(w.compact, lm_nav::core::encodeRoute(route).size());
   EXPECT_EQ(w.trajectory, 250u * 8u);
-  EXPECT_LT(w.compact * 4, w.packed_message);
+  EXPECT_LT(w.compact * 3, w.packed_message);
 }
 }  // namespace

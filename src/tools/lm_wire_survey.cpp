@@ -1,0 +1,166 @@
+// lm_wire_survey: what the scout's routes cost on the wire, per kind of world and route class, over
+// seeded scout runs on the experiment's worlds (the same seeds give the same worlds and routes as
+// lm_experiment). Prints figures; asserts nothing.
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cli_args.h"
+#include "lm_nav/core/mission_run.h"
+#include "lm_nav/core/route_codec.h"
+#include "lm_nav/lab/experiment.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/trial.h"
+
+namespace
+{
+const char* kHelp = R"(usage: lm_wire_survey [--trials N] [--first-seed S] [--max-ticks T]
+
+Runs N seeded scouts (default 500, seeds S.., default 1) on each kind of generated world of the
+paper's experiment (bounded and torus alternating, as lm_experiment), and prints per kind and route
+class what the routes of the scouts that found the target cost on the wire, in bytes:
+  records         records a route, mean and max
+  compact         the compact binary format (doc/route_format.md), a route and a record
+  records only    the compact format's record section alone (no header, no colour table), a record
+  message         the PackedRoute message as ROS serialises it, a route and a record
+  raw CSV         the raw triples as step,direction,colour lines, a route
+  trajectory      a trajectory replay: the scout's poses, 2 x float32 a step, a route
+Exit status: 0 ok, 2 bad arguments.
+)";
+
+struct Tally
+{
+  size_t routes = 0;
+  double records = 0, compact = 0, message = 0, raw = 0, trajectory = 0;
+  double per_record_compact = 0, per_record_message = 0;
+  size_t max_records = 0, max_compact = 0, max_message = 0;
+  double max_per_record_compact = 0, max_per_record_message = 0;
+  double per_record_only = 0, max_per_record_only = 0;
+  size_t with_records = 0;
+
+  /// `overhead`: the compact bytes that are not records (header, colour table, CRC).
+  void add(const lm_nav::core::WireCost& w, size_t overhead)
+  {
+    ++routes;
+    records += w.records;
+    compact += w.compact;
+    message += w.packed_message;
+    raw += w.raw_csv;
+    trajectory += w.trajectory;
+    max_records = std::max(max_records, w.records);
+    max_compact = std::max(max_compact, w.compact);
+    max_message = std::max(max_message, w.packed_message);
+    if (w.records == 0)
+      return;
+    ++with_records;
+    const double c = static_cast<double>(w.compact) / w.records, m = static_cast<double>(w.packed_message) / w.records;
+    const double only = static_cast<double>(w.compact - overhead) / w.records;
+    per_record_compact += c;
+    per_record_message += m;
+    per_record_only += only;
+    max_per_record_only = std::max(max_per_record_only, only);
+    max_per_record_compact = std::max(max_per_record_compact, c);
+    max_per_record_message = std::max(max_per_record_message, m);
+  }
+};
+
+size_t varintBytes(size_t v)
+{
+  size_t n = 1;
+  for (; v >= 0x80; v >>= 7)
+    ++n;
+  return n;
+}
+
+/// The bytes of the route's compact form that are not records: header, colour table and CRC
+/// (doc/route_format.md).
+size_t compactOverhead(const lm_nav::core::PackedRoute& route, size_t compact)
+{
+  std::set<std::string> colours;
+  size_t table = 0;
+  for (const lm_nav::core::RouteRecord& r : route.records())
+  {
+    if (colours.insert(r.colour).second)
+      table += varintBytes(r.colour.size()) + r.colour.size();
+  }
+  const std::string& target = route.targetColour();
+  return 3 + varintBytes(compact) + varintBytes(route.size()) + varintBytes(colours.size()) +
+         varintBytes(target.size()) + target.size() + table + 4;
+}
+
+void printRow(const std::string& kind, const std::string& cls, const Tally& t)
+{
+  const double n = t.routes ? static_cast<double>(t.routes) : 1.0, k = t.with_records ? t.with_records : 1.0;
+  std::printf(
+      "%-36s %-6s %6zu %7.1f %5zu | %7.1f %5zu %5.2f %5.2f | %5.2f %5.2f | %7.1f %5zu %5.1f %5.1f | %7.0f | "
+      "%7.0f\n",
+      kind.c_str(), cls.c_str(), t.routes, t.records / n, t.max_records, t.compact / n, t.max_compact,
+      t.per_record_compact / k, t.max_per_record_compact, t.per_record_only / k, t.max_per_record_only, t.message / n,
+      t.max_message, t.per_record_message / k, t.max_per_record_message, t.raw / n, t.trajectory / n);
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  long trials = 500, max_ticks = 1000;
+  uint64_t first_seed = 1;
+  try
+  {
+    const lm_nav::cli::Args args(argc, argv, 1, {"trials", "first-seed", "max-ticks"}, {"help"});
+    if (args.flag("help"))
+    {
+      std::cout << kHelp;
+      return 0;
+    }
+    if (!args.positional().empty())
+      throw lm_nav::cli::UsageError("unexpected argument '" + args.positional()[0] + "'");
+    trials = args.getInt("trials", trials);
+    max_ticks = args.getInt("max-ticks", max_ticks);
+    first_seed = args.getSeed("first-seed", first_seed);
+    if (trials < 1 || max_ticks < 1)
+      throw lm_nav::cli::UsageError("--trials and --max-ticks must be at least 1");
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "lm_wire_survey: " << e.what() << "\n(see lm_wire_survey --help)\n";
+    return 2;
+  }
+  lm_nav::core::TrialParams tp;
+  tp.max_ticks = static_cast<int>(max_ticks);
+  std::map<std::string, Tally> all_by_class;
+  std::printf("%-36s %-6s %6s %7s %5s | %7s %5s %5s %5s | %5s %5s | %7s %5s %5s %5s | %7s | %7s\n", "kind", "class",
+              "routes", "records", "max", "compact", "max", "/rec", "max", "only", "max", "message", "max", "/rec",
+              "max", "raw CSV", "traj");
+  for (const lm_nav::core::WorldKind& kind : lm_nav::core::tableKinds())
+  {
+    std::map<std::string, Tally> by_class;
+    for (long i = 0; i < trials; ++i)
+    {
+      const uint64_t seed = first_seed + static_cast<uint64_t>(i);
+      lm_nav::core::GeneratorParams gp;
+      gp.obstacles = kind.obstacles;
+      gp.layout = kind.layout;
+      gp.topology = seed % 2 == 0 ? lm_nav::core::Topology::Torus : lm_nav::core::Topology::Bounded;
+      gp.view_range = tp.sim.sensors.view_range;
+      lm_nav::core::Rng rng(seed);
+      const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
+      const lm_nav::core::ScoutRun run = lm_nav::core::runScout(world, tp, seed);
+      if (!run.found)
+        continue;
+      const lm_nav::core::WireCost w = lm_nav::core::wireCost(run.packed, run.raw, run.steps);
+      const std::string cls = lm_nav::core::toString(lm_nav::core::routeClassOf(run.steps));
+      const size_t overhead = compactOverhead(run.packed, w.compact);
+      for (Tally* t : {&by_class[cls], &by_class["all"], &all_by_class[cls], &all_by_class["all"]})
+        t->add(w, overhead);
+    }
+    for (const char* cls : {"short", "medium", "long", "all"})
+      printRow(kind.name(), cls, by_class[cls]);
+  }
+  for (const char* cls : {"short", "medium", "long", "all"})
+    printRow("all kinds", cls, all_by_class[cls]);
+  return 0;
+}
