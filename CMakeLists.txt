@@ -16,7 +16,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-add_message_files(FILES Command.msg Landmark.msg Observation.msg PackedRoute.msg RobotStatus.msg RouteEntry.msg)
+add_message_files(FILES Command.msg CompactRoute.msg Landmark.msg Observation.msg PackedRoute.msg RobotStatus.msg RouteEntry.msg)
 add_service_files(FILES GetRoute.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -105,7 +105,7 @@ macro(lm_nav_ros_target target)
   add_dependencies(${target} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 endmacro()
 
-add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/robot_link.cpp)
+add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/robot_link.cpp src/lm_ros/compact_route.cpp)
 lm_nav_ros_target(lm_nav_ros)
 add_library(lm_nav_route_archive src/lm_route_store/route_archive.cpp)
 lm_nav_ros_target(lm_nav_route_archive)
@@ -182,7 +182,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # Message conversion and the route archive: no master needed.
   catkin_add_gtest(lm_nav_ros_unit_test test/ros/test_conversions.cpp test/ros/test_route_archive.cpp
-    test/ros/test_route_wire.cpp
+    test/ros/test_route_wire.cpp test/ros/test_compact_route.cpp
     test/test_main.cpp)
   if(TARGET lm_nav_ros_unit_test)
     lm_nav_ros_target(lm_nav_ros_unit_test)

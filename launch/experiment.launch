@@ -46,6 +46,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="homing" value="$(arg homing)"/>
     <remap from="route" to="/scout/route"/>
+    <remap from="route_compact" to="/scout/route_compact"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find lm_nav)/config/lm_nav.rviz"/>

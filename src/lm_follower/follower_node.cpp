@@ -1,6 +1,6 @@
-// lm_follower: the follower as a ROS node. It takes a packed route from the `route` topic or from
-// the route store and drives the core's follower mission: the route to the target, then, with
-// ~homing, home by the reversed route.
+// lm_follower: the follower as a ROS node. It takes a packed route from the `route` topic (or
+// `route_compact`, whichever comes first) or from the route store and drives the core's follower mission: the route to
+// the target, then, with ~homing, home by the reversed route.
 #include <ros/ros.h>
 
 #include <memory>
@@ -8,6 +8,7 @@
 #include "lm_nav/GetRoute.h"
 #include "lm_nav/PackedRoute.h"
 #include "lm_nav/core/mission.h"
+#include "lm_nav/ros/compact_route.h"
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/names.h"
 #include "lm_nav/ros/node_main.h"
@@ -27,6 +28,7 @@ public:
     if (source == "topic")
     {
       route_sub_ = nh.subscribe(names::kRoute, 1, &FollowerNode::onRoute, this);
+      compact_sub_ = nh.subscribe(names::kRouteCompact, 1, &FollowerNode::onCompactRoute, this);
       ROS_INFO("lm_follower: waiting for a route on %s", route_sub_.getTopic().c_str());
     }
     else if (source == "store")
@@ -62,6 +64,20 @@ private:
       return;
     }
     start(*msg);
+  }
+
+  void onCompactRoute(const CompactRoute::ConstPtr& msg)
+  {
+    if (mission_)
+      return;  // the same route came as PackedRoute first
+    try
+    {
+      start(packedMsgOf(*msg));
+    }
+    catch (const MessageError& e)
+    {
+      ROS_ERROR("lm_follower: compact route rejected: %s", e.what());
+    }
   }
 
   void start(const PackedRoute& msg)
@@ -101,6 +117,7 @@ private:
   uint64_t seed_;
   core::MissionGoals goals_;
   ros::Subscriber route_sub_;
+  ros::Subscriber compact_sub_;
   std::unique_ptr<RobotLink> link_;
   std::unique_ptr<core::Mission> mission_;
 };

@@ -1,12 +1,16 @@
-// lm_route_store: keeps every route it is sent (topic `routes`) in bag files under ~directory and
-// answers `get_route` by id or latest, optionally marked reversed for homing. Routes survive a
-// restart; a malformed route is refused and logged, and the node keeps running.
+// lm_route_store: keeps every route it is sent (topic `routes`, or `routes_compact` in the compact
+// format) in bag files under ~directory and answers `get_route` by id or latest, optionally marked
+// reversed for homing. Routes survive a restart; a malformed route is refused and logged, and the
+// node keeps running.
 #include <ros/ros.h>
+
+#include <boost/make_shared.hpp>
 
 #include <cstdlib>
 #include <memory>
 
 #include "lm_nav/GetRoute.h"
+#include "lm_nav/ros/compact_route.h"
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/node_main.h"
 #include "route_archive.h"
@@ -28,6 +32,7 @@ public:
     if (auto latest = archive_->get(""))
       latest_pub_.publish(*latest);
     route_sub_ = nh.subscribe("routes", 10, &RouteStoreNode::onRoute, this);
+    compact_sub_ = nh.subscribe("routes_compact", 10, &RouteStoreNode::onCompactRoute, this);
     service_ = nh.advertiseService("get_route", &RouteStoreNode::onGet, this);
     ROS_INFO("lm_route_store: %zu routes in %s", archive_->size(), dir.c_str());
   }
@@ -52,6 +57,18 @@ private:
     }
   }
 
+  void onCompactRoute(const CompactRoute::ConstPtr& msg)
+  {
+    try
+    {
+      onRoute(boost::make_shared<const PackedRoute>(packedMsgOf(*msg)));
+    }
+    catch (const MessageError& e)
+    {
+      ROS_ERROR("lm_route_store: compact route rejected: %s", e.what());
+    }
+  }
+
   bool onGet(GetRoute::Request& req, GetRoute::Response& res)
   {
     const auto route = archive_->get(req.id);
@@ -68,6 +85,7 @@ private:
 
   std::unique_ptr<RouteArchive> archive_;
   ros::Subscriber route_sub_;
+  ros::Subscriber compact_sub_;
   ros::Publisher latest_pub_;
   ros::ServiceServer service_;
 };

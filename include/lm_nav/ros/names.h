@@ -12,6 +12,7 @@ constexpr const char* kCommand = "command";
 constexpr const char* kStatus = "status";
 constexpr const char* kPath = "path";
 constexpr const char* kRoute = "route";
+constexpr const char* kRouteCompact = "route_compact";  ///< the same route as CompactRoute
 // The world, from the simulator.
 constexpr const char* kClock = "/clock";
 constexpr const char* kMap = "map";

@@ -1,0 +1,22 @@
+// CompactRoute messages: a packed route in the compact binary format (doc/route_format.md), beside
+// PackedRoute for low-bandwidth links.
+#ifndef LM_NAV_ROS_COMPACT_ROUTE_H
+#define LM_NAV_ROS_COMPACT_ROUTE_H
+
+#include "lm_nav/CompactRoute.h"
+#include "lm_nav/PackedRoute.h"
+#include "lm_nav/core/route.h"
+
+namespace lm_nav
+{
+/// Throws MessageError naming what the format cannot carry.
+CompactRoute toCompactMsg(const core::PackedRoute& route);
+/// Throws MessageError "data: <what is wrong>" for bytes that are not a valid route.
+core::PackedRoute fromMsg(const CompactRoute& msg);
+/// The same route as a PackedRoute message with the same header (not reversed; raw_points and
+/// scout_steps 0: the compact format does not carry them).
+PackedRoute packedMsgOf(const CompactRoute& msg);
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_ROS_COMPACT_ROUTE_H
