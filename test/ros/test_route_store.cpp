@@ -4,6 +4,7 @@
 
 #include "lm_nav/GetRoute.h"
 #include "lm_nav/PackedRoute.h"
+#include "lm_nav/ros/compact_route.h"
 #include "lm_nav/ros/conversions.h"
 
 namespace
@@ -64,6 +65,36 @@ TEST(RouteStore, RefusesAMalformedRouteAndKeepsServing)
   ASSERT_TRUE(ros::service::call("/get_route", srv));
   EXPECT_FALSE(srv.response.found);
   EXPECT_EQ(srv.response.message, "no route 'route_does_not_exist'");
+}
+
+TEST(RouteStore, StoresACompactRouteAndKeepsServingAfterADamagedOne)
+{
+  ros::NodeHandle nh;
+  ASSERT_TRUE(ros::service::waitForService("/get_route", 20000));
+  ros::Publisher pub = nh.advertise<lm_nav::CompactRoute>("/routes_compact", 10, true);
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20);
+  while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < end)
+    ros::WallDuration(0.05).sleep();
+  ASSERT_GT(pub.getNumSubscribers(), 0u);
+
+  const std::string marker = "compact_" + std::to_string(ros::WallTime::now().toNSec());
+  const lm_nav::core::PackedRoute sent = lm_nav::fromMsg(route(marker));
+  lm_nav::CompactRoute bad = lm_nav::toCompactMsg(sent);
+  bad.data.back() ^= 1;  // the CRC no longer matches
+  pub.publish(bad);
+  ros::WallDuration(0.5).sleep();
+  pub.publish(lm_nav::toCompactMsg(sent));
+
+  lm_nav::GetRoute srv;
+  bool stored = false;
+  while (!stored && ros::WallTime::now() < end)
+  {
+    stored = latest(srv) && srv.response.route.entries[0].colour == marker;
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_TRUE(stored) << "the compact route was not stored";
+  EXPECT_EQ(lm_nav::fromMsg(srv.response.route).records(), sent.records());
+  EXPECT_EQ(srv.response.route.target_colour, "food");
 }
 }  // namespace
 
