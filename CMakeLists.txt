@@ -16,7 +16,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-add_message_files(FILES Command.msg Landmark.msg Observation.msg PackedRoute.msg RobotStatus.msg RouteEntry.msg)
+add_message_files(FILES Command.msg CompactRoute.msg Landmark.msg Observation.msg PackedRoute.msg RobotStatus.msg RouteEntry.msg)
 add_service_files(FILES GetRoute.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -42,6 +42,7 @@ add_library(lm_nav_core
   src/lm_core/observation.cpp
   src/lm_core/sensors.cpp
   src/lm_core/route.cpp
+  src/lm_core/route_codec.cpp
   src/lm_core/automaton.cpp
   src/lm_core/behaviours.cpp
   src/lm_core/simulator.cpp
@@ -84,6 +85,9 @@ target_link_libraries(lm_world lm_nav_lab)
 add_executable(lm_route src/tools/lm_route.cpp)
 target_link_libraries(lm_route lm_nav_lab)
 
+add_executable(lm_wire_survey src/tools/lm_wire_survey.cpp src/tools/cli_args.cpp)
+target_link_libraries(lm_wire_survey lm_nav_lab)
+
 add_executable(lm_trial src/tools/lm_trial.cpp src/tools/cli_args.cpp)
 target_link_libraries(lm_trial lm_nav_lab)
 target_compile_definitions(lm_trial PRIVATE LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
@@ -106,7 +110,7 @@ macro(lm_nav_ros_target target)
   add_dependencies(${target} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 endmacro()
 
-add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/robot_link.cpp)
+add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/robot_link.cpp src/lm_ros/compact_route.cpp)
 lm_nav_ros_target(lm_nav_ros)
 add_library(lm_nav_route_archive src/lm_route_store/route_archive.cpp)
 lm_nav_ros_target(lm_nav_route_archive)
@@ -135,7 +139,8 @@ install(TARGETS lm_nav_ros lm_nav_route_archive
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_benchmark lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_world
+install(TARGETS lm_benchmark lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_wire_survey
+  lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
@@ -157,6 +162,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_world_io.cpp
     test/core/test_rng.cpp
     test/core/test_route.cpp
+    test/core/test_route_codec.cpp
     test/core/test_automaton.cpp
     test/core/test_behaviours.cpp
     test/core/test_scout.cpp
@@ -165,6 +171,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_baselines.cpp
     test/core/test_params.cpp
     test/tools/test_lm_route.cpp
+    test/tools/test_lm_route_codec.cpp
     test/tools/test_tools.cpp
     test/test_main.cpp
   )
@@ -172,6 +179,7 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(lm_nav_core_test lm_nav_lab)
     target_compile_definitions(lm_nav_core_test PRIVATE
       LM_NAV_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/test/fixtures"
+      LM_NAV_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/fuzz/corpus/route_codec"
       LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
       LM_ROUTE_EXE="$<TARGET_FILE:lm_route>"
       LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")
@@ -180,6 +188,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # Message conversion and the route archive: no master needed.
   catkin_add_gtest(lm_nav_ros_unit_test test/ros/test_conversions.cpp test/ros/test_route_archive.cpp
+    test/ros/test_route_wire.cpp test/ros/test_compact_route.cpp
     test/test_main.cpp)
   if(TARGET lm_nav_ros_unit_test)
     lm_nav_ros_target(lm_nav_ros_unit_test)
