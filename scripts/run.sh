@@ -65,7 +65,7 @@ run_main() {
   local out=${LM_NAV_OUT:-${repo}/out}
   local world="${repo}/config/worlds/default.yaml"
   local trials=${LM_NAV_TRIALS:-500}
-  local sweep_trials=${LM_NAV_SWEEP_TRIALS:-100}
+  local sweep_trials=${LM_NAV_SWEEP_TRIALS:-40}
   local followers=route,none,walk,replay
   local sweeps="target_distance=20-40,40-60,60-80,80-95;obstacle_density=0.025,0.05,0.1;slip=0,0.05,0.1,0.2"
   sweeps+=";view_range=10,15,20"

@@ -355,6 +355,37 @@ bool has(const std::vector<FollowerKind>& list, FollowerKind k)
   return std::find(list.begin(), list.end(), k) != list.end();
 }
 
+/// What a route costs on the wire, per route class: mean bytes (and the largest compact route).
+std::string wireSection(const std::vector<TrialRow>& rows)
+{
+  std::ostringstream os;
+  char line[256];
+  os << "\nwire cost of a route (mean bytes; compact: doc/route_format.md; trajectory: the scout's poses, 2 x "
+        "float32 a step):\n";
+  std::snprintf(line, sizeof(line), "%-7s %6s %8s %9s %14s %8s %11s %11s\n", "route", "routes", "records", "raw CSV",
+                "PackedRoute", "compact", "max compact", "trajectory");
+  os << line;
+  for (RouteClass c : kClasses)
+  {
+    double n = 0, rec = 0, raw = 0, msg = 0, compact = 0, traj = 0;
+    size_t max_compact = 0;
+    for (const TrialRow& r : rows)
+    {
+      const WireCost& w = r.result.wire;
+      if (!r.result.scout_found || r.result.route_class != c || w.compact == 0)
+        continue;
+      ++n, rec += w.records, raw += w.raw_csv, msg += w.packed_message, compact += w.compact, traj += w.trajectory;
+      max_compact = std::max(max_compact, w.compact);
+    }
+    if (n == 0)
+      continue;
+    std::snprintf(line, sizeof(line), "%-7s %6.0f %8.1f %9.0f %14.0f %8.0f %11zu %11.0f\n", toString(c), n, rec / n,
+                  raw / n, msg / n, compact / n, max_compact, traj / n);
+    os << line;
+  }
+  return os.str();
+}
+
 /// Every follower on the same routes, per kind: success, steps, lost share, and the route's gain
 /// over the same follower without it.
 std::string baselinesSection(const std::vector<TrialRow>& rows, const ExperimentParams& params)
@@ -493,6 +524,7 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
         "homing %: scout / follower reached home by the reversed route.\n";
   if (params.followers.size() > 1)
     os << baselinesSection(rows, params);
+  os << wireSection(rows);
   return os.str();
 }
 

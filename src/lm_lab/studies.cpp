@@ -61,12 +61,18 @@ ExperimentParams withSweepValue(const ExperimentParams& params, const std::strin
   else if (isTrialParam(key))
   {
     setTrialParam(p.trial, key, value);
+    // A shorter view needs a denser lattice to keep every cell in sight of a landmark.
+    if (key == "view_range")
+      p.world.spacing = std::min(p.world.spacing, static_cast<int>(p.trial.sim.sensors.view_range));
   }
   else
   {
     setGeneratorParam(p.world, key, value);
   }
-  p.validate();
+  // The generator's checks see the view range the batch will give it.
+  ExperimentParams check = p;
+  check.world.view_range = p.trial.sim.sensors.view_range;
+  check.validate();
   return p;
 }
 

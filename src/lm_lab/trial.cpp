@@ -78,6 +78,14 @@ TrialResult runTrial(const World& world, const TrialParams& params, uint64_t see
   if (!r.scout_found)
     return r;
 
+  try
+  {
+    r.wire = wireCost(r.scout.packed, r.scout.raw, r.scout_steps);
+  }
+  catch (const std::invalid_argument&)
+  {
+    r.wire = WireCost();  // beyond the compact format's limits: not measured
+  }
   ScoutHandover handover;
   handover.route = &r.scout.packed;
   handover.scout_steps = r.scout_steps;

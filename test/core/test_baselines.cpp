@@ -234,6 +234,8 @@ TEST(Sweeps, ValuesGoToTheirParameters)
   EXPECT_DOUBLE_EQ(q.world.target_min_distance, 80);
   EXPECT_DOUBLE_EQ(q.world.target_max_distance, 95);
   EXPECT_EQ(q.topology, lm_nav::core::TopologyMix::Bounded);
+  q = lm_nav::core::withSweepValue(p, "view_range", "10");
+  EXPECT_EQ(q.world.spacing, 10) << "a denser lattice for a shorter view";
   const auto [key, values] = lm_nav::core::parseSweep("view_range=10,15,20");
   EXPECT_EQ(key, "view_range");
   EXPECT_EQ(values, (std::vector<std::string>{"10", "15", "20"}));

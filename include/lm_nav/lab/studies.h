@@ -15,7 +15,8 @@ namespace core
 {
 /// Sets one swept value on a copy of the batch: a trial parameter, a generator parameter, or
 /// target_distance=LO-HI (the target's distance from home, cells; on bounded worlds with home at
-/// (5, 5), so that every band exists). Throws std::invalid_argument
+/// (5, 5), so that every band exists). A view_range shorter than the lattice allows makes the
+/// lattice denser (spacing <= view_range). Throws std::invalid_argument
 /// naming the key and the value.
 ExperimentParams withSweepValue(const ExperimentParams& params, const std::string& key, const std::string& value);
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lm_nav/core/mission_run.h"
+#include "lm_nav/core/route_codec.h"
 #include "lm_nav/core/trial_params.h"
 #include "lm_nav/core/world.h"
 #include "lm_nav/lab/baselines.h"
@@ -51,6 +52,9 @@ struct TrialResult
   bool scout_home_run = false;  ///< homing was attempted
   bool scout_homed = false;
   int scout_home_steps = 0;
+
+  /// What the route costs on the wire (zero when there is no route or it cannot be encoded).
+  WireCost wire;
 
   ScoutRun scout;
   Episode scout_home;
