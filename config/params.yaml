@@ -41,3 +41,8 @@ bypass_clearance: 3      # Bypass swerves again when its landmark is this close 
 around_fwd: 2            # AroundL/R: ticks forward per segment
 around_turn: 1           # AroundL/R: ticks turning per segment
 around_growth: 3         # AroundL/R: forward ticks added each lap (0 = the paper's circle)
+home_walk_cap: 30        # on the way out, straight ahead until the scout's first sighting, at most this many ticks (0 = off)
+search_keeps_phase: yes  # the spiral keeps widening while the follower returns to the same record (no: restarts)
+search_last_side: no     # circle towards where the last landmark acted on was seen (no: a random side)
+target_lookback: 4       # ticks turning towards a target lost from view, before any search (0 = off)
+target_memory: 20        # a target seen this many ticks ago or less is looked back for

@@ -4,3 +4,7 @@ around_growth: 3
 full_budget: yes
 spent: yes
 bypass_final_arc: yes
+home_walk_cap: 30
+search_last_side: no
+target_lookback: 4
+search_keeps_phase: yes

@@ -5,3 +5,6 @@ around_growth: 0        # AroundL/AroundR circle on the spot (lm_nav: a spiral w
 full_budget: no         # the follower gets what the scout left of max_ticks (lm_nav: all of max_ticks)
 spent: no               # a reached MoveTo record stays current (lm_nav: it is not acted on again)
 bypass_final_arc: no    # a bypass hands over as soon as its landmark leaves the view (lm_nav: one more tick)
+home_walk_cap: 0        # search at once when nothing is in view (lm_nav: go straight as the scout left home)
+search_keeps_phase: no  # every return to a record restarts the smallest circle (lm_nav: the spiral keeps widening)
+target_lookback: 0      # no look-back for a target lost from view (lm_nav: 4 ticks turning towards it)

@@ -1,5 +1,6 @@
 #include "lm_nav/core/follower.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,19 +10,20 @@ namespace core
 {
 namespace
 {
-/// Turns on the spot a fixed number of ticks, then T.
-class TurnRound : public Behaviour
+/// One action a fixed number of ticks, then T: turning round for homing (GoLeft), the home walk
+/// (GoFwd), the target look-back (towards its side).
+class Repeat : public Behaviour
 {
 public:
-  explicit TurnRound(int ticks) : Behaviour("TurnRound"), left_(ticks)
+  Repeat(const std::string& name, const std::string& state, Action action, int ticks) : Behaviour(name), left_(ticks)
   {
-    const int turn = automaton_.addState("Turn");
+    const int s1 = automaton_.addState(state);
     auto last = [this](const Observation&) { return left_ <= 1; };
     auto dec = [this](const Observation&) { --left_; };
-    for (int s : {static_cast<int>(Automaton::kStart), turn})
+    for (int s : {static_cast<int>(Automaton::kStart), s1})
     {
-      automaton_.addArc(s, Automaton::kFinal, last, Action::GoLeft, {}, "N=1");
-      automaton_.addArc(s, turn, {}, Action::GoLeft, dec, "N>1");
+      automaton_.addArc(s, Automaton::kFinal, last, action, {}, "N=1");
+      automaton_.addArc(s, s1, {}, action, dec, "N>1");
     }
   }
 
@@ -41,6 +43,12 @@ void FollowerParams::validate() const
   reflex.validate();
   if (!(reach > 0.0))
     throw std::invalid_argument("parameter 'reach' = " + std::to_string(reach) + ": must be > 0");
+  if (home_walk_cap < 0)
+    throw std::invalid_argument("parameter 'home_walk_cap' = " + std::to_string(home_walk_cap) + ": must be >= 0");
+  if (target_lookback < 0)
+    throw std::invalid_argument("parameter 'target_lookback' = " + std::to_string(target_lookback) + ": must be >= 0");
+  if (target_memory < 1)
+    throw std::invalid_argument("parameter 'target_memory' = " + std::to_string(target_memory) + ": must be >= 1");
 }
 
 int turnRoundTicks(const KinematicsParams& kinematics)
@@ -59,7 +67,16 @@ Follower::Follower(std::vector<PlanStep> plan, std::string goal_colour, const Fo
 {
   p_.validate();
   if (turn_round_ticks > 0)
-    turn_round_ = std::make_unique<TurnRound>(turn_round_ticks);
+    turn_round_ = std::make_unique<Repeat>("TurnRound", "Turn", Action::GoLeft, turn_round_ticks);
+  else if (p_.home_walk_cap > 0 && !plan_.empty())
+  {
+    // On the way out the follower starts where and as the scout did: the scout saw nothing of its
+    // route before its first sighting.
+    int first = plan_.front().first_step;
+    for (const PlanStep& s : plan_)
+      first = std::min(first, s.first_step);
+    home_walk_ = std::clamp(first - 1, 0, p_.home_walk_cap);
+  }
   active_ = &arbiter_.idle();
 }
 
@@ -137,8 +154,14 @@ Behaviour& Follower::routeOrSearch(const Observation& obs)
   const int index = choose(obs);
   if (index >= 0)
   {
+    // The search starts afresh once the route moves on; while the follower keeps coming back to
+    // the same record, the spiral keeps widening instead of restarting at its smallest circle.
+    if (!p_.search_keeps_phase || index != current_ || !acted_)
+      around_.reset();
     current_ = index;
-    around_.reset();
+    acted_ = true;
+    home_walk_ = 0;
+    walk_.reset();
     return routeBehaviour(index);
   }
   // A bypass ends exactly when its landmark leaves the view: it takes that tick for its final arc,
@@ -146,15 +169,63 @@ Behaviour& Follower::routeOrSearch(const Observation& obs)
   // same bypass again, for ever.
   if (p_.bypass_final_arc && bypassEnding())
     return *route_behaviour_;
+  return lost();
+}
+
+Behaviour& Follower::lost()
+{
+  if (walk_ && !walk_->finished())
+    return *walk_;
+  if (!acted_ && home_walk_ > 0)
+  {
+    walk_ = std::make_unique<Repeat>("HomeWalk", "Forward", Action::GoFwd, home_walk_);
+    home_walk_ = 0;
+    return *walk_;
+  }
+  if (p_.target_lookback > 0 && !looked_back_ && target_seen_tick_ >= 0 &&
+      ticks_ - target_seen_tick_ <= p_.target_memory)
+  {
+    looked_back_ = true;
+    const Action towards = target_bearing_ > 90.0 ? Action::GoLeft : Action::GoRight;
+    walk_ = std::make_unique<Repeat>("LookBack", "Turn", towards, p_.target_lookback);
+    return *walk_;
+  }
   searching_ = true;
   if (!around_)
-    around_ = std::make_unique<Around>(rng_.bernoulli(0.5), p_.behaviours);  // AroundL or AroundR at random
+  {
+    // AroundL or AroundR: towards where a MoveTo's landmark was last seen, away from the side of
+    // a bypassed one (circling towards it would bypass it again); at random before anything was.
+    bool left = rng_.bernoulli(0.5);
+    if (p_.search_last_side && last_side_bearing_ >= 0.0)
+    {
+      const bool bypassed = plan_[static_cast<size_t>(route_index_)].behaviour != RouteBehaviour::MoveTo;
+      left = (last_side_bearing_ > 90.0) != bypassed;
+    }
+    around_ = std::make_unique<Around>(left, p_.behaviours);
+  }
   return *around_;
+}
+
+void Follower::remember(const Observation& obs)
+{
+  if (route_index_ >= 0)
+  {
+    if (const SeenObject* lm = obs.findLandmark(plan_[static_cast<size_t>(route_index_)].colour))
+      last_side_bearing_ = lm->bearing_deg;
+  }
+  if (const SeenObject* goal = obs.findObject(goal_colour_))
+  {
+    target_seen_tick_ = ticks_;
+    target_bearing_ = goal->bearing_deg;
+    looked_back_ = false;
+  }
 }
 
 Action Follower::step(const Observation& obs)
 {
   searching_ = false;
+  ++ticks_;
+  remember(obs);
   if (turn_round_ && !turn_round_->finished())
   {
     active_ = turn_round_.get();

@@ -61,7 +61,7 @@ std::vector<PlanStep> PackedRoute::plan() const
   std::vector<PlanStep> out;
   out.reserve(records_.size());
   for (size_t i = 0; i < records_.size(); ++i)
-    out.push_back(PlanStep{i, records_[i].colour, behaviourFor(records_[i].last_dir)});
+    out.push_back(PlanStep{i, records_[i].colour, behaviourFor(records_[i].last_dir), records_[i].first_step});
   return out;
 }
 

@@ -173,6 +173,11 @@ Table buildTable()
   addYesNo(t, "spent", [](TrialParams& p) -> bool& { return p.follower.spent; });
   addYesNo(t, "bypass_final_arc", [](TrialParams& p) -> bool& { return p.follower.bypass_final_arc; });
   addDouble(t, "slip", [](TrialParams& p) -> double& { return p.sim.slip; });
+  addInt(t, "home_walk_cap", [](TrialParams& p) -> int& { return p.follower.home_walk_cap; });
+  addYesNo(t, "search_last_side", [](TrialParams& p) -> bool& { return p.follower.search_last_side; });
+  addYesNo(t, "search_keeps_phase", [](TrialParams& p) -> bool& { return p.follower.search_keeps_phase; });
+  addInt(t, "target_lookback", [](TrialParams& p) -> int& { return p.follower.target_lookback; });
+  addInt(t, "target_memory", [](TrialParams& p) -> int& { return p.follower.target_memory; });
   addDouble(t, "view_range", [](TrialParams& p) -> double& { return p.sim.sensors.view_range; });
   addYesNo(t, "occlusion", [](TrialParams& p) -> bool& { return p.sim.sensors.occlusion; });
   addDouble(t, "turn_step", [](TrialParams& p) -> double& { return p.sim.kinematics.turn_step_deg; });

@@ -248,3 +248,57 @@ TEST(Sweeps, ValuesGoToTheirParameters)
             "sweep 'slip=0,,1': an empty value");
 }
 }  // namespace
+
+namespace
+{
+TEST(Follower, HomeWalkGoesStraightUntilTheScoutsFirstSighting)
+{
+  // The route's first sighting began at step 6: the follower walks 5 ticks straight out of home
+  // before anything else, and not at all with the rule off.
+  lm_nav::core::World w(40, 60, lm_nav::core::Topology::Bounded);
+  w.setHome(lm_nav::core::Home{{20, 5}, 90.0, "nest"});
+  w.addLandmark({{20, 40}, "far", {}});
+  w.setTarget({"food", {20, 55}});
+  const lm_nav::core::PackedRoute route({{6, lm_nav::core::Direction::F, 30, lm_nav::core::Direction::F, "far"}},
+                                        "food");
+  for (const int cap : {30, 3, 0})
+  {
+    lm_nav::core::TrialParams p;
+    p.follower.home_walk_cap = cap;
+    p.sim.sensors.view_range = 10;  // "far" is out of view from home
+    const auto e = lm_nav::core::runFollower(
+        w, p, {route.plan(), "food", w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 10, 1});
+    const size_t walked = static_cast<size_t>(std::min(cap, 5));
+    for (size_t i = 0; i < walked; ++i)
+    {
+      EXPECT_EQ(e.trace[i].automaton, "HomeWalk") << "cap " << cap << " tick " << i;
+      EXPECT_EQ(e.trace[i].action, lm_nav::core::Action::GoFwd);
+    }
+    EXPECT_NE(e.trace[walked].automaton, "HomeWalk") << "cap " << cap;
+    EXPECT_DOUBLE_EQ(e.trajectory[walked].y, 5.5 + static_cast<double>(walked));
+  }
+}
+
+TEST(Follower, TheSpiralKeepsWideningWhileTheFollowerReturnsToTheSameRecord)
+{
+  // A follower that keeps coming back to one bypassed landmark: with the phase kept, its search
+  // reaches farther than with every return restarting the smallest circle.
+  lm_nav::core::World w(80, 80, lm_nav::core::Topology::Bounded);
+  w.setHome(lm_nav::core::Home{{40, 30}, 90.0, "nest"});
+  w.addLandmark({{40, 40}, "X", {}});
+  w.setTarget({"food", {75, 75}});
+  const lm_nav::core::PackedRoute route({{1, lm_nav::core::Direction::F, 20, lm_nav::core::Direction::R, "X"}}, "food");
+  double reach[2] = {0, 0};
+  for (const bool keep : {false, true})
+  {
+    lm_nav::core::TrialParams p;
+    p.follower.search_keeps_phase = keep;
+    p.sim.sensors.view_range = 12;
+    const auto e = lm_nav::core::runFollower(
+        w, p, {route.plan(), "food", w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 600, 2});
+    for (const auto& pose : e.trajectory)
+      reach[keep] = std::max(reach[keep], std::hypot(pose.x - 40.5, pose.y - 40.5));
+  }
+  EXPECT_GT(reach[1], reach[0] + 3.0) << "kept " << reach[1] << ", restarted " << reach[0];
+}
+}  // namespace

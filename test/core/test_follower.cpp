@@ -150,8 +150,9 @@ TEST(Follower, LostFollowerCirclesThenRecoversWhenARouteLandmarkShowsUp)
   w.addLandmark({{20, 30}, "D", {}});  // 25 cells from home: out of view at the start
   w.setTarget({"food", {20, 55}});
   const lm_nav::core::PackedRoute route({{10, Direction::F, 30, Direction::F, "D"}}, "food");
-  const lm_nav::core::Episode e =
-      follow(w, route.plan(), 1000, 4, lm_nav::core::SimParams(), lm_nav::core::FollowerParams());
+  lm_nav::core::FollowerParams fp;
+  fp.home_walk_cap = 0;  // no home walk: lost from the first tick
+  const lm_nav::core::Episode e = follow(w, route.plan(), 1000, 4, lm_nav::core::SimParams(), fp);
   ASSERT_FALSE(e.trace.empty());
   EXPECT_TRUE(e.trace[0].automaton == "AroundL" || e.trace[0].automaton == "AroundR") << e.trace[0].automaton;
   size_t first_move = 0;

@@ -36,6 +36,20 @@ struct FollowerParams
   /// A bypass whose landmark has just left the view takes that tick for its final arc instead of
   /// handing over to the search (no: the paper's literal reading).
   bool bypass_final_arc = true;
+  /// Home walk: on the way out, until a record has been acted on, go straight as the scout left
+  /// home, for the ticks before the scout's first sighting and at most this many (0: search at
+  /// once, the paper's reading).
+  int home_walk_cap = 30;
+  /// The search circles towards the side where the last landmark acted on was last seen (no: a
+  /// random side, the paper's AroundL or AroundR).
+  bool search_last_side = false;
+  /// The spiral search keeps its phase while the follower keeps returning to the same record (no:
+  /// every return restarts the circle, the paper's reading).
+  bool search_keeps_phase = true;
+  /// Target look-back: a target seen within `target_memory` ticks and now out of view gets this
+  /// many ticks of turning towards its last side before any search (0: none, the paper's reading).
+  int target_lookback = 4;
+  int target_memory = 20;
   void validate() const;
 };
 
@@ -83,6 +97,11 @@ private:
   Behaviour& routeBehaviour(int index);
   /// A bypass still under way whose landmark has just left the view (it takes its final arc).
   bool bypassEnding() const;
+  /// What the follower does when the route has nothing to act on: the home walk, the target
+  /// look-back, or the search.
+  Behaviour& lost();
+  /// Remembers where the landmark acted on and the target were last seen.
+  void remember(const Observation& obs);
 
   std::vector<PlanStep> plan_;
   std::string goal_colour_;
@@ -98,6 +117,14 @@ private:
   int current_ = 0;
   bool done_ = false;
   bool searching_ = false;
+  int ticks_ = 0;                    ///< steps taken (observations answered)
+  bool acted_ = false;               ///< some record has been acted on
+  int home_walk_ = 0;                ///< home walk ticks left
+  std::unique_ptr<Behaviour> walk_;  ///< the home walk or the look-back under way
+  double last_side_bearing_ = -1.0;  ///< bearing of the last landmark acted on when last seen
+  int target_seen_tick_ = -1;        ///< when the goal object was last in view
+  double target_bearing_ = 90.0;
+  bool looked_back_ = false;  ///< one look-back per loss of the target
 };
 
 /// Ticks needed to turn round (180 degrees) with the robot's turn step.

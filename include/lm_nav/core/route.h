@@ -60,6 +60,7 @@ struct PlanStep
   size_t record = 0;
   std::string colour;
   RouteBehaviour behaviour = RouteBehaviour::MoveTo;
+  int first_step = 0;  ///< the scout's step at which the sighting began
 };
 
 /// The packed route P': records sorted by last_step (ties in recording order), plus the colour of
