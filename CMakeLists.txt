@@ -173,6 +173,7 @@ if(CATKIN_ENABLE_TESTING)
     test/tools/test_lm_route.cpp
     test/tools/test_lm_route_codec.cpp
     test/tools/test_tools.cpp
+    test/tools/test_pin.cpp
     test/test_main.cpp
   )
   if(TARGET lm_nav_core_test)
