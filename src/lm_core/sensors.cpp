@@ -146,22 +146,35 @@ bool lineOfSight(const World& world, double ax, double ay, double bx, double by)
                      });
 }
 
+void appendSegmentCells(double ax, double ay, double bx, double by, std::vector<Cell>& out)
+{
+  const Cell end = World::cellOf(bx, by);
+  walkSegment(ax, ay, bx, by,
+              [&](Cell c)
+              {
+                if (c != end)
+                  out.push_back(c);
+                return true;
+              });
+}
+
+std::vector<Cell> segmentCells(double ax, double ay, double bx, double by)
+{
+  std::vector<Cell> cells;
+  appendSegmentCells(ax, ay, bx, by, cells);
+  return cells;
+}
+
 std::vector<Cell> cellsBetween(const World& world, double ax, double ay, double bx, double by)
 {
   double dx, dy;
   world.displacement(ax, ay, bx, by, dx, dy);
-  const Cell end = World::cellOf(ax + dx, ay + dy);
   std::vector<Cell> cells;
-  walkSegment(ax, ay, ax + dx, ay + dy,
-              [&](Cell c)
-              {
-                if (c != end)
-                {
-                  if (auto w = world.wrap(c))
-                    cells.push_back(*w);
-                }
-                return true;
-              });
+  for (Cell c : segmentCells(ax, ay, ax + dx, ay + dy))
+  {
+    if (auto w = world.wrap(c))
+      cells.push_back(*w);
+  }
   return cells;
 }
 
@@ -172,6 +185,15 @@ Sighting sight(const World& world, const Pose& pose, Cell object, const SensorPa
   const double oy = object.y + 0.5;
   double dx, dy;
   world.displacement(pose.x, pose.y, ox, oy, dx, dy);
+  // Most objects are far off: a squared distance clearly beyond the range (margin for rounding)
+  // rejects them without hypot; the rest get the exact test below.
+  const double d2 = dx * dx + dy * dy;
+  const double r = params.view_range;
+  if (d2 > r * r * (1.0 + 1e-9) + 1e-9)
+  {
+    s.distance = std::sqrt(d2);
+    return s;
+  }
   s.distance = std::hypot(dx, dy);
   if (s.distance > params.view_range)
     return s;

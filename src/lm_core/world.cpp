@@ -1,7 +1,7 @@
 #include "lm_nav/core/world.h"
 
+#include <algorithm>
 #include <cmath>
-#include <deque>
 #include <stdexcept>
 
 namespace lm_nav
@@ -10,12 +10,6 @@ namespace core
 {
 namespace
 {
-int floorMod(int a, int m)
-{
-  const int r = a % m;
-  return r < 0 ? r + m : r;
-}
-
 std::string cellText(Cell c)
 {
   return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
@@ -45,37 +39,13 @@ World::World(int width, int height, Topology topology) : width_(width), height_(
   const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
   obstacle_.assign(n, 0);
   landmark_index_.assign(n, -1);
+  sight_.assign(n, 0);
   home_.cell = Cell{width / 2, height / 2};
-}
-
-bool World::inside(Cell c) const
-{
-  return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_;
-}
-
-std::optional<Cell> World::wrap(Cell c) const
-{
-  if (topology_ == Topology::Torus)
-    return Cell{floorMod(c.x, width_), floorMod(c.y, height_)};
-  if (!inside(c))
-    return std::nullopt;
-  return c;
 }
 
 Cell World::cellOf(double x, double y)
 {
   return Cell{static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y))};
-}
-
-void World::displacement(double ax, double ay, double bx, double by, double& dx, double& dy) const
-{
-  dx = bx - ax;
-  dy = by - ay;
-  if (topology_ == Topology::Torus)
-  {
-    dx -= width_ * std::round(dx / width_);
-    dy -= height_ * std::round(dy / height_);
-  }
 }
 
 void World::checkInside(Cell c, const std::string& what) const
@@ -85,30 +55,11 @@ void World::checkInside(Cell c, const std::string& what) const
                                 std::to_string(height_) + " grid");
 }
 
-bool World::isObstacle(Cell c) const
-{
-  return obstacle_[index(c)] != 0;
-}
-
-int World::landmarkAt(Cell c) const
-{
-  return landmark_index_[index(c)];
-}
-
-bool World::blocksSight(Cell c) const
-{
-  const size_t i = index(c);
-  return obstacle_[i] != 0 || landmark_index_[i] >= 0;
-}
-
-bool World::blocksMovement(Cell c) const
-{
-  return blocksSight(c) || (target_ && target_->cell == c);
-}
-
 std::vector<Cell> World::blockCells(const ObstacleBlock& b) const
 {
   std::vector<Cell> cells;
+  cells.reserve(
+      std::min(obstacle_.size(), static_cast<size_t>(std::max(b.w, 0)) * static_cast<size_t>(std::max(b.h, 0))));
   for (int j = 0; j < b.h; ++j)
   {
     for (int i = 0; i < b.w; ++i)
@@ -131,7 +82,7 @@ void World::setObstacleBlocks(const std::vector<ObstacleBlock>& blocks)
                                   std::to_string(b.w) + " x " + std::to_string(b.h));
     for (Cell c : blockCells(b))
     {
-      const int lm = landmark_index_[index(c)];
+      const int lm = landmark_index_[cellIndex(c)];
       if (lm >= 0)
         throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers landmark '" +
                                     landmarks_[lm].colour + "' at " + cellText(c));
@@ -139,9 +90,13 @@ void World::setObstacleBlocks(const std::vector<ObstacleBlock>& blocks)
         throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers the target at " + cellText(c));
       if (home_.cell == c)
         throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers home at " + cellText(c));
-      grid[index(c)] = 1;
+      grid[cellIndex(c)] = 1;
     }
   }
+  // Obstacles never cover a landmark (refused above), so sight is obstacle | landmark.
+  sight_ = grid;
+  for (const Landmark& lm : landmarks_)
+    sight_[cellIndex(lm.cell)] = 1;
   obstacle_.swap(grid);
   blocks_ = blocks;
 }
@@ -172,7 +127,8 @@ void World::addLandmark(const Landmark& lm)
     throw std::invalid_argument("landmark colour '" + lm.colour + "' is the target's colour");
   if (lm.colour == home_.nest_colour)
     throw std::invalid_argument("landmark colour '" + lm.colour + "' is the nest's colour");
-  landmark_index_[index(lm.cell)] = static_cast<int>(landmarks_.size());
+  landmark_index_[cellIndex(lm.cell)] = static_cast<int>(landmarks_.size());
+  sight_[cellIndex(lm.cell)] = 1;
   landmarks_.push_back(lm);
 }
 
@@ -208,20 +164,21 @@ std::vector<uint8_t> World::reachableFrom(Cell from) const
   std::vector<uint8_t> seen(obstacle_.size(), 0);
   if (!inside(from) || blocksMovement(from))
     return seen;
-  std::deque<Cell> queue{from};
-  seen[index(from)] = 1;
+  // Breadth first; the queue is the visit order itself.
+  std::vector<Cell> queue{from};
+  queue.reserve(obstacle_.size());
+  seen[cellIndex(from)] = 1;
   const int dx[4] = {1, -1, 0, 0};
   const int dy[4] = {0, 0, 1, -1};
-  while (!queue.empty())
+  for (size_t head = 0; head < queue.size(); ++head)
   {
-    const Cell c = queue.front();
-    queue.pop_front();
+    const Cell c = queue[head];
     for (int k = 0; k < 4; ++k)
     {
       auto n = wrap(Cell{c.x + dx[k], c.y + dy[k]});
-      if (!n || seen[index(*n)] || blocksMovement(*n))
+      if (!n || seen[cellIndex(*n)] || blocksMovement(*n))
         continue;
-      seen[index(*n)] = 1;
+      seen[cellIndex(*n)] = 1;
       queue.push_back(*n);
     }
   }

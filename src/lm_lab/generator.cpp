@@ -33,27 +33,270 @@ double distanceBetween(const World& w, Cell a, Cell b)
   return std::hypot(dx, dy);
 }
 
-/// Marks every cell that sees landmark `lm` into `covered`.
-void markCoverage(const World& w, const Landmark& lm, double range, bool occlusion, std::vector<uint8_t>& covered)
+/// Where distanceBetween(a, b) lies against [lo, hi], from the squared distance with a margin for
+/// rounding: Outside and Inside are certain, Near needs the exact hypot.
+enum class Band
 {
-  const int r = static_cast<int>(std::ceil(range));
-  for (int dy = -r; dy <= r; ++dy)
+  Outside,
+  Near,
+  Inside
+};
+Band bandOf(const World& w, Cell a, Cell b, double lo, double hi)
+{
+  double dx, dy;
+  w.displacement(a.x + 0.5, a.y + 0.5, b.x + 0.5, b.y + 0.5, dx, dy);
+  const double d2 = dx * dx + dy * dy;
+  constexpr double kMargin = 1e-9;
+  if (d2 > hi * hi * (1.0 + kMargin) + kMargin || d2 < lo * lo * (1.0 - kMargin) - kMargin)
+    return Band::Outside;
+  if (d2 < hi * hi * (1.0 - kMargin) - kMargin && d2 > lo * lo * (1.0 + kMargin) + kMargin)
+    return Band::Inside;
+  return Band::Near;
+}
+
+/// distanceBetween(a, b) in [lo, hi], exactly as hypot decides it.
+bool liesBetween(const World& w, Cell a, Cell b, double lo, double hi)
+{
+  switch (bandOf(w, a, b, lo, hi))
   {
-    for (int dx = -r; dx <= r; ++dx)
+    case Band::Outside:
+      return false;
+    case Band::Inside:
+      return true;
+    case Band::Near:
+      break;
+  }
+  const double d = distanceBetween(w, a, b);
+  return d >= lo && d <= hi;
+}
+
+/// Coverage by cell-centre lines of sight, as lineOfSight() decides them, without walking: between
+/// two cell centres the crossed cells depend only on the offset, so they are tabulated once per
+/// range (as index steps in a copy of the sight mask padded by the range: no wrapping or clipping
+/// on the way). Ranges too large for a table fall back to lineOfSight().
+class CoverageGrid
+{
+public:
+  CoverageGrid(const World& w, double range, bool occlusion)
+    : range_(range), occlusion_(occlusion), reach_(static_cast<int>(std::ceil(range)))
+  {
+    if (!occlusion_ || reach_ > kMaxTabulatedReach)
+      return;
+    pad_ = reach_ + 1;
+    stride_ = w.width() + 2 * pad_;
+    const int side = 2 * reach_ + 1;
+    span_.assign(static_cast<size_t>(side) * side, Span{});
+    std::vector<Cell> cells;
+    for (int dy = -reach_; dy <= reach_; ++dy)
     {
-      if (dx * dx + dy * dy > range * range)
+      for (int dx = -reach_; dx <= reach_; ++dx)
+      {
+        if (dx * dx + dy * dy > range * range)
+          continue;
+        cells.clear();
+        appendSegmentCells(0.5, 0.5, 0.5 + dx, 0.5 + dy, cells);
+        Span& sp = span_[static_cast<size_t>(dy + reach_) * side + (dx + reach_)];
+        sp.begin = static_cast<uint32_t>(steps_.size());
+        for (Cell c : cells)
+          steps_.push_back(c.y * stride_ + c.x);
+        sp.end = static_cast<uint32_t>(steps_.size());
+        sp.tabulated = true;
+      }
+    }
+    // The disk around a landmark, each cell with the span of its line towards the landmark.
+    for (int dy = -reach_; dy <= reach_; ++dy)
+    {
+      for (int dx = -reach_; dx <= reach_; ++dx)
+      {
+        if (dx * dx + dy * dy > range * range)
+          continue;
+        const Span& sp = span_[static_cast<size_t>(reach_ - dy) * side + (reach_ - dx)];
+        disk_.push_back(DiskCell{dx, dy, sp.begin, sp.end});
+      }
+    }
+    // Within half a lap on a torus (always on a bounded grid) the line from a disk cell to the
+    // landmark is the plain offset back.
+    inner_ = 2 * reach_ < w.width() && 2 * reach_ < w.height();
+    refresh(w);
+  }
+
+  /// Takes in the world's obstacles and landmarks after they changed.
+  void refresh(const World& w)
+  {
+    if (span_.empty())
+      return;
+    const int padded_height = w.height() + 2 * pad_;
+    padded_.assign(static_cast<size_t>(stride_) * padded_height, 0);
+    const std::vector<uint8_t>& sight = w.sightMask();
+    const bool torus = w.topology() == Topology::Torus;
+    for (int py = 0; py < padded_height; ++py)
+    {
+      const int y = py - pad_;
+      if (!torus && (y < 0 || y >= w.height()))
         continue;
-      auto c = w.wrap(Cell{lm.cell.x + dx, lm.cell.y + dy});
-      if (!c)
+      const uint8_t* row = &sight[w.cellIndex(Cell{0, torus ? wrapIndex(y, w.height()) : y})];
+      uint8_t* out = &padded_[static_cast<size_t>(py) * stride_];
+      std::copy(row, row + w.width(), out + pad_);
+      if (!torus)
         continue;
-      const size_t i = static_cast<size_t>(c->y) * w.width() + c->x;
-      if (covered[i])
-        continue;
-      if (!occlusion || lineOfSight(w, c->x + 0.5, c->y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5))
-        covered[i] = 1;
+      for (int px = 0; px < pad_; ++px)
+      {
+        out[px] = row[wrapIndex(px - pad_, w.width())];
+        out[pad_ + w.width() + px] = row[wrapIndex(w.width() + px, w.width())];
+      }
     }
   }
-}
+
+  /// Marks a landmark added since the last refresh().
+  void addBlocker(const World& w, Cell c)
+  {
+    if (span_.empty())
+      return;
+    if (w.topology() == Topology::Bounded)
+    {
+      padded_[static_cast<size_t>(c.y + pad_) * stride_ + (c.x + pad_)] = 1;
+      return;
+    }
+    // On a torus the cell has copies in the padding: every padded position that wraps to it.
+    for (int py = 0; py < w.height() + 2 * pad_; ++py)
+    {
+      if (wrapIndex(py - pad_, w.height()) != c.y)
+        continue;
+      for (int px = 0; px < stride_; ++px)
+      {
+        if (wrapIndex(px - pad_, w.width()) == c.x)
+          padded_[static_cast<size_t>(py) * stride_ + px] = 1;
+      }
+    }
+  }
+
+  /// lineOfSight() between the centres of two cells inside the grid.
+  bool visible(const World& w, Cell from, Cell to) const
+  {
+    if (!occlusion_)
+      return true;
+    double ddx, ddy;
+    w.displacement(from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5, ddx, ddy);
+    const int dx = static_cast<int>(ddx), dy = static_cast<int>(ddy);
+    if (span_.empty() || std::abs(dx) > reach_ || std::abs(dy) > reach_)
+      return lineOfSight(w, from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5);
+    const Span& sp = span_[static_cast<size_t>(dy + reach_) * (2 * reach_ + 1) + (dx + reach_)];
+    if (!sp.tabulated)
+      return lineOfSight(w, from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5);
+    const uint8_t* start = &padded_[static_cast<size_t>(from.y + pad_) * stride_ + (from.x + pad_)];
+    for (uint32_t k = sp.begin; k < sp.end; ++k)
+    {
+      if (start[steps_[k]])
+        return false;
+    }
+    return true;
+  }
+
+  /// Marks every cell that sees landmark `lm` into `covered` (cells already marked are skipped).
+  void mark(const World& w, const Landmark& lm, std::vector<uint8_t>& covered) const
+  {
+    if (inner_)
+    {
+      markTabulated(w, lm.cell, covered);
+      return;
+    }
+    for (int dy = -reach_; dy <= reach_; ++dy)
+    {
+      for (int dx = -reach_; dx <= reach_; ++dx)
+      {
+        if (dx * dx + dy * dy > range_ * range_)
+          continue;
+        auto c = w.wrap(Cell{lm.cell.x + dx, lm.cell.y + dy});
+        if (!c)
+          continue;
+        uint8_t& m = covered[w.cellIndex(*c)];
+        if (!m && visible(w, *c, lm.cell))
+          m = 1;
+      }
+    }
+  }
+
+  /// Free cells that see no landmark, row by row.
+  std::vector<Cell> uncovered(const World& w) const
+  {
+    std::vector<uint8_t> covered(w.cellCount(), 0);
+    for (const Landmark& lm : w.landmarks())
+      mark(w, lm, covered);
+    std::vector<Cell> out;
+    for (int y = 0; y < w.height(); ++y)
+    {
+      for (int x = 0; x < w.width(); ++x)
+      {
+        const Cell c{x, y};
+        if (!covered[w.cellIndex(c)] && w.isFree(c))
+          out.push_back(c);
+      }
+    }
+    return out;
+  }
+
+private:
+  static constexpr int kMaxTabulatedReach = 64;  ///< about 4 MB of steps at most
+  struct Span
+  {
+    uint32_t begin = 0;
+    uint32_t end = 0;
+    bool tabulated = false;
+  };
+  struct DiskCell
+  {
+    int dx;  ///< offset from the landmark
+    int dy;
+    uint32_t begin;  ///< the span of steps from this cell to the landmark
+    uint32_t end;
+  };
+  /// mark() over the tabulated disk: cells wrapped (torus) or clipped (bounded) by hand, lines
+  /// walked as index steps.
+  void markTabulated(const World& w, Cell l, std::vector<uint8_t>& covered) const
+  {
+    const bool torus = w.topology() == Topology::Torus;
+    const int width = w.width(), height = w.height();
+    const int* steps = steps_.data();
+    for (const DiskCell& d : disk_)
+    {
+      int x = l.x + d.dx, y = l.y + d.dy;
+      if (torus)
+      {
+        x += x < 0 ? width : (x >= width ? -width : 0);
+        y += y < 0 ? height : (y >= height ? -height : 0);
+      }
+      else if (x < 0 || y < 0 || x >= width || y >= height)
+      {
+        continue;
+      }
+      uint8_t& m = covered[w.cellIndex(Cell{x, y})];
+      if (m)
+        continue;
+      const uint8_t* start = &padded_[static_cast<size_t>(y + pad_) * stride_ + (x + pad_)];
+      const int* k = steps + d.begin;
+      const int* end = steps + d.end;
+      while (k != end && !start[*k])
+        ++k;
+      m = k == end;
+    }
+  }
+  static int wrapIndex(int v, int n)
+  {
+    const int r = v % n;
+    return r < 0 ? r + n : r;
+  }
+
+  double range_;
+  bool occlusion_;
+  int reach_;
+  int pad_ = 0;
+  int stride_ = 0;
+  std::vector<Span> span_;  ///< by offset (dy, dx) from the start cell to the end cell
+  std::vector<int> steps_;  ///< index steps in padded_ from the start cell, span by span
+  std::vector<uint8_t> padded_;
+  std::vector<DiskCell> disk_;
+  bool inner_ = false;
+};
 
 std::vector<Cell> latticeCells(const GeneratorParams& p)
 {
@@ -80,41 +323,64 @@ bool blockContains(const World& w, const ObstacleBlock& b, Cell c)
   return dx >= 0 && dy >= 0 && dx < b.w && dy < b.h;
 }
 
-/// Indices of the blocks crossed by the line of sight between two cell centres.
-std::set<size_t> blocksOnSegment(const World& w, Cell a, Cell b)
+/// Which blocks cover each cell, for the many lookups of one repair round.
+class BlockOwners
 {
-  std::set<size_t> hit;
-  const std::vector<ObstacleBlock>& blocks = w.obstacleBlocks();
-  for (Cell c : cellsBetween(w, a.x + 0.5, a.y + 0.5, b.x + 0.5, b.y + 0.5))
+public:
+  explicit BlockOwners(const World& w) : first_(w.cellCount() + 1, 0)
   {
-    if (!w.isObstacle(c))
-      continue;
+    const std::vector<ObstacleBlock>& blocks = w.obstacleBlocks();
+    std::vector<std::vector<Cell>> cells(blocks.size());
     for (size_t i = 0; i < blocks.size(); ++i)
     {
-      if (blockContains(w, blocks[i], c))
-        hit.insert(i);
+      cells[i] = w.blockCells(blocks[i]);
+      for (Cell c : cells[i])
+        ++first_[w.cellIndex(c) + 1];
     }
+    for (size_t k = 1; k < first_.size(); ++k)
+      first_[k] += first_[k - 1];
+    owners_.resize(first_.back());
+    std::vector<uint32_t> next(first_.begin(), first_.end() - 1);
+    for (size_t i = 0; i < blocks.size(); ++i)
+    {
+      for (Cell c : cells[i])
+        owners_[next[w.cellIndex(c)]++] = static_cast<uint32_t>(i);
+    }
+  }
+  void addOwners(const World& w, Cell c, std::set<size_t>& out) const
+  {
+    const size_t k = w.cellIndex(c);
+    out.insert(owners_.begin() + first_[k], owners_.begin() + first_[k + 1]);
+  }
+
+private:
+  std::vector<uint32_t> first_;  ///< by cell index: where its owners start in owners_
+  std::vector<uint32_t> owners_;
+};
+
+/// Indices of the blocks crossed by the line of sight between two cell centres.
+std::set<size_t> blocksOnSegment(const World& w, const BlockOwners& owners, Cell a, Cell b)
+{
+  std::set<size_t> hit;
+  for (Cell c : cellsBetween(w, a.x + 0.5, a.y + 0.5, b.x + 0.5, b.y + 0.5))
+  {
+    if (w.isObstacle(c))
+      owners.addOwners(w, c, hit);
   }
   return hit;
 }
 
 /// Indices of the blocks that hold one of the 8 neighbours of `c`.
-std::set<size_t> blocksNear(const World& w, Cell c)
+std::set<size_t> blocksNear(const World& w, const BlockOwners& owners, Cell c)
 {
   std::set<size_t> hit;
-  const std::vector<ObstacleBlock>& blocks = w.obstacleBlocks();
   for (int dy = -1; dy <= 1; ++dy)
   {
     for (int dx = -1; dx <= 1; ++dx)
     {
       auto n = w.wrap(Cell{c.x + dx, c.y + dy});
-      if (!n || !w.isObstacle(*n))
-        continue;
-      for (size_t i = 0; i < blocks.size(); ++i)
-      {
-        if (blockContains(w, blocks[i], *n))
-          hit.insert(i);
-      }
+      if (n && w.isObstacle(*n))
+        owners.addOwners(w, *n, hit);
     }
   }
   return hit;
@@ -179,7 +445,7 @@ void relocateBlocks(World& w, const std::set<size_t>& which, const GeneratorPara
 void placeObstacles(World& w, const GeneratorParams& p, Rng& rng)
 {
   const double goal = p.obstacle_density * p.width * p.height;
-  std::vector<uint8_t> mask(static_cast<size_t>(p.width) * p.height, 0);
+  std::vector<uint8_t> mask(w.cellCount(), 0);
   std::vector<ObstacleBlock> blocks;
   int cells = 0;
   // A bounded number of tries: high densities near the home clearance may never reach the goal.
@@ -196,7 +462,7 @@ void placeObstacles(World& w, const GeneratorParams& p, Rng& rng)
     blocks.push_back(b);
     for (Cell c : bc)
     {
-      uint8_t& m = mask[static_cast<size_t>(c.y) * p.width + c.x];
+      uint8_t& m = mask[w.cellIndex(c)];
       cells += m == 0;
       m = 1;
     }
@@ -213,6 +479,210 @@ void addLandmarkAt(World& w, Cell c)
 bool canHoldLandmark(const World& w, Cell c)
 {
   return w.isFree(c) && c != w.home().cell;
+}
+
+/// Home: given, or a random cell that is not a lattice point (that landmark would be missing).
+void placeHome(World& w, const GeneratorParams& p, const std::vector<Cell>& lattice, Rng& rng)
+{
+  Home home;
+  if (p.home)
+  {
+    home.cell = *p.home;
+  }
+  else
+  {
+    do
+    {
+      home.cell = Cell{rng.uniformInt(0, p.width - 1), rng.uniformInt(0, p.height - 1)};
+    } while (p.layout == LandmarkLayout::Regular &&
+             std::find(lattice.begin(), lattice.end(), home.cell) != lattice.end());
+  }
+  home.heading_deg = p.home_heading_deg;
+  w.setHome(home);
+}
+
+/// The lattice stays regular: blocks on a lattice point give way, then every point but home gets
+/// a landmark.
+void placeLattice(World& w, const std::vector<Cell>& lattice)
+{
+  std::set<size_t> drop;
+  for (Cell c : lattice)
+  {
+    for (size_t i = 0; i < w.obstacleBlocks().size(); ++i)
+    {
+      if (blockContains(w, w.obstacleBlocks()[i], c))
+        drop.insert(i);
+    }
+  }
+  dropBlocks(w, drop);
+  for (Cell c : lattice)
+  {
+    if (c != w.home().cell)
+      addLandmarkAt(w, c);
+  }
+}
+
+/// Random free cells: irregular_count of them, or as many as the lattice would have.
+void placeIrregular(World& w, const GeneratorParams& p, size_t lattice_size, Rng& rng)
+{
+  const int count = p.irregular_count > 0 ? p.irregular_count : static_cast<int>(lattice_size);
+  for (int placed = 0, tries = 0; placed < count && tries < 100 * count + 1000; ++tries)
+  {
+    const Cell c{rng.uniformInt(0, p.width - 1), rng.uniformInt(0, p.height - 1)};
+    if (!canHoldLandmark(w, c))
+      continue;
+    addLandmarkAt(w, c);
+    ++placed;
+  }
+}
+
+std::invalid_argument noLandmarkInRange(const GeneratorParams& p, Cell u)
+{
+  const std::string what = "impossible coverage: cell (" + std::to_string(u.x) + ", " + std::to_string(u.y) +
+                           ") has no landmark within view_range";
+  if (p.layout == LandmarkLayout::Irregular)
+    return std::invalid_argument(paramError("max_extra_landmarks", p.max_extra_landmarks, what));
+  return std::invalid_argument(paramError("spacing", p.spacing, what));
+}
+
+/// One round of coverage repair, shared by its steps.
+struct Repair
+{
+  World& w;
+  const GeneratorParams& p;
+  Rng& rng;
+  CoverageGrid& grid;
+  int& extra;                          ///< landmarks added for coverage so far
+  std::vector<uint8_t> handled;        ///< cells already seen by a landmark added this round
+  std::set<size_t> drop;               ///< blocks in the way
+  std::optional<BlockOwners> owners_;  ///< of the blocks as the round started, when first needed
+
+  const BlockOwners& owners()
+  {
+    if (!owners_)
+      owners_.emplace(w);
+    return *owners_;
+  }
+
+  /// Irregular: a new landmark in sight of `u`, if one fits nearby.
+  bool addLandmarkNear(Cell u)
+  {
+    const int r = std::max(1, static_cast<int>(p.view_range / 2));
+    for (int t = 0; t < 60; ++t)
+    {
+      auto c = w.wrap(Cell{u.x + rng.uniformInt(-r, r), u.y + rng.uniformInt(-r, r)});
+      if (!c || *c == u || !canHoldLandmark(w, *c) || distanceBetween(w, u, *c) > p.view_range)
+        continue;
+      if (!grid.visible(w, u, *c))
+        continue;
+      addLandmarkAt(w, *c);
+      grid.addBlocker(w, *c);
+      ++extra;
+      grid.mark(w, w.landmarks().back(), handled);
+      return true;
+    }
+    return false;
+  }
+
+  /// Finds the blocks to move so that `u` sees its nearest landmark in range.
+  void blocksInTheWay(Cell u)
+  {
+    const Landmark* best = nullptr;
+    double best_d = p.view_range;
+    for (const Landmark& lm : w.landmarks())
+    {
+      if (bandOf(w, u, lm.cell, 0.0, best_d) == Band::Outside)
+        continue;
+      const double d = distanceBetween(w, u, lm.cell);
+      if (d <= best_d)
+      {
+        best_d = d;
+        best = &lm;
+      }
+    }
+    if (!best && p.layout == LandmarkLayout::Irregular && extra < p.max_extra_landmarks)
+    {
+      // A pocket walled in by obstacles: no landmark can be placed in sight of it, so the blocks
+      // around it give way.
+      const std::set<size_t> around = blocksNear(w, owners(), u);
+      if (!around.empty())
+      {
+        drop.insert(around.begin(), around.end());
+        return;
+      }
+    }
+    if (!best)
+      throw noLandmarkInRange(p, u);
+    const std::set<size_t> hit = blocksOnSegment(w, owners(), u, best->cell);
+    if (hit.empty())
+    {
+      // Shadowed by another landmark only: nothing to drop; an irregular world adds one above,
+      // a lattice cannot change.
+      throw std::invalid_argument(paramError("spacing", p.spacing,
+                                             "impossible coverage: cell (" + std::to_string(u.x) + ", " +
+                                                 std::to_string(u.y) + ") is shadowed by landmarks"));
+    }
+    drop.insert(hit.begin(), hit.end());
+  }
+
+  void fix(Cell u)
+  {
+    if (handled[w.cellIndex(u)])
+      return;
+    if (p.layout == LandmarkLayout::Irregular && extra < p.max_extra_landmarks && addLandmarkNear(u))
+      return;
+    blocksInTheWay(u);
+  }
+};
+
+/// Repairs until every free cell sees a landmark. Adding a landmark can shadow cells that were
+/// covered, so coverage is recomputed after every round.
+void repairCoverage(World& w, const GeneratorParams& p, Rng& rng)
+{
+  CoverageGrid grid(w, p.view_range, p.occlusion);
+  int extra = 0;
+  for (int round = 0;; ++round)
+  {
+    const std::vector<Cell> uncovered = grid.uncovered(w);
+    if (uncovered.empty())
+      break;
+    if (round > 200)
+      throw std::invalid_argument(
+          paramError("view_range", p.view_range,
+                     "impossible coverage: " + std::to_string(uncovered.size()) + " cells still see no landmark"));
+    Repair repair{w, p, rng, grid, extra, std::vector<uint8_t>(w.cellCount(), 0), {}, {}};
+    for (Cell u : uncovered)
+      repair.fix(u);
+    // Moving the shadowing blocks keeps the obstacle density; after a few rounds that did not
+    // settle, dropping them guarantees an end.
+    if (!repair.drop.empty() && round < kMoveRounds)
+      relocateBlocks(w, repair.drop, p, rng);
+    else if (!repair.drop.empty())
+      dropBlocks(w, repair.drop);
+    grid.refresh(w);
+  }
+}
+
+/// The target goes last, on a free cell reachable from home, so home and target stay connected.
+void placeTarget(World& w, const GeneratorParams& p, Rng& rng)
+{
+  const std::vector<uint8_t> reach = w.reachableFrom(w.home().cell);
+  std::vector<Cell> candidates;
+  for (int y = 0; y < p.height; ++y)
+  {
+    for (int x = 0; x < p.width; ++x)
+    {
+      const Cell c{x, y};
+      if (reach[w.cellIndex(c)] && c != w.home().cell &&
+          liesBetween(w, w.home().cell, c, p.target_min_distance, p.target_max_distance))
+        candidates.push_back(c);
+    }
+  }
+  if (candidates.empty())
+    throw std::runtime_error(
+        "no free cell reachable from home lies between target_min_distance = " + std::to_string(p.target_min_distance) +
+        " and target_max_distance = " + std::to_string(p.target_max_distance));
+  w.setTarget(Target{p.target_colour, candidates[static_cast<size_t>(rng.uniformInt(0, candidates.size() - 1))]});
 }
 }  // namespace
 
@@ -372,190 +842,23 @@ void GeneratorParams::validate() const
 
 std::vector<Cell> uncoveredCells(const World& w, double view_range, bool occlusion)
 {
-  std::vector<uint8_t> covered(static_cast<size_t>(w.width()) * w.height(), 0);
-  for (const Landmark& lm : w.landmarks())
-    markCoverage(w, lm, view_range, occlusion, covered);
-  std::vector<Cell> out;
-  for (int y = 0; y < w.height(); ++y)
-  {
-    for (int x = 0; x < w.width(); ++x)
-    {
-      const Cell c{x, y};
-      if (!covered[static_cast<size_t>(y) * w.width() + x] && w.isFree(c))
-        out.push_back(c);
-    }
-  }
-  return out;
+  return CoverageGrid(w, view_range, occlusion).uncovered(w);
 }
 
 World generateWorld(const GeneratorParams& p, Rng& rng)
 {
   p.validate();
   World w(p.width, p.height, p.topology);
-  Home home;
   const std::vector<Cell> lattice = latticeCells(p);
-  if (p.home)
-  {
-    home.cell = *p.home;
-  }
-  else
-  {
-    // A random home, never on a lattice point (that landmark would be missing).
-    do
-    {
-      home.cell = Cell{rng.uniformInt(0, p.width - 1), rng.uniformInt(0, p.height - 1)};
-    } while (p.layout == LandmarkLayout::Regular &&
-             std::find(lattice.begin(), lattice.end(), home.cell) != lattice.end());
-  }
-  home.heading_deg = p.home_heading_deg;
-  w.setHome(home);
+  placeHome(w, p, lattice, rng);
   if (p.obstacles && p.obstacle_density > 0.0)
     placeObstacles(w, p, rng);
-
   if (p.layout == LandmarkLayout::Regular)
-  {
-    // The lattice stays regular: blocks on a lattice point give way.
-    std::set<size_t> drop;
-    for (Cell c : lattice)
-    {
-      for (size_t i = 0; i < w.obstacleBlocks().size(); ++i)
-      {
-        if (blockContains(w, w.obstacleBlocks()[i], c))
-          drop.insert(i);
-      }
-    }
-    dropBlocks(w, drop);
-    for (Cell c : lattice)
-    {
-      if (c != w.home().cell)
-        addLandmarkAt(w, c);
-    }
-  }
+    placeLattice(w, lattice);
   else
-  {
-    const int count = p.irregular_count > 0 ? p.irregular_count : static_cast<int>(lattice.size());
-    for (int placed = 0, tries = 0; placed < count && tries < 100 * count + 1000; ++tries)
-    {
-      const Cell c{rng.uniformInt(0, p.width - 1), rng.uniformInt(0, p.height - 1)};
-      if (!canHoldLandmark(w, c))
-        continue;
-      addLandmarkAt(w, c);
-      ++placed;
-    }
-  }
-
-  // Repair until every free cell sees a landmark. Adding a landmark can shadow cells that were
-  // covered, so coverage is recomputed after every round.
-  int extra = 0;
-  for (int round = 0;; ++round)
-  {
-    const std::vector<Cell> uncovered = uncoveredCells(w, p.view_range, p.occlusion);
-    if (uncovered.empty())
-      break;
-    if (round > 200)
-      throw std::invalid_argument(
-          paramError("view_range", p.view_range,
-                     "impossible coverage: " + std::to_string(uncovered.size()) + " cells still see no landmark"));
-    std::vector<uint8_t> handled(static_cast<size_t>(p.width) * p.height, 0);
-    std::set<size_t> drop;
-    for (Cell u : uncovered)
-    {
-      if (handled[static_cast<size_t>(u.y) * p.width + u.x])
-        continue;
-      bool fixed = false;
-      if (p.layout == LandmarkLayout::Irregular && extra < p.max_extra_landmarks)
-      {
-        const int r = std::max(1, static_cast<int>(p.view_range / 2));
-        for (int t = 0; t < 60 && !fixed; ++t)
-        {
-          auto c = w.wrap(Cell{u.x + rng.uniformInt(-r, r), u.y + rng.uniformInt(-r, r)});
-          if (!c || *c == u || !canHoldLandmark(w, *c) || distanceBetween(w, u, *c) > p.view_range)
-            continue;
-          if (p.occlusion && !lineOfSight(w, u.x + 0.5, u.y + 0.5, c->x + 0.5, c->y + 0.5))
-            continue;
-          addLandmarkAt(w, *c);
-          ++extra;
-          std::vector<uint8_t> now(handled.size(), 0);
-          markCoverage(w, w.landmarks().back(), p.view_range, p.occlusion, now);
-          for (size_t i = 0; i < now.size(); ++i)
-            handled[i] |= now[i];
-          fixed = true;
-        }
-      }
-      if (fixed)
-        continue;
-      // Drop the blocks that shadow u from its nearest landmark in range.
-      const Landmark* best = nullptr;
-      double best_d = p.view_range;
-      for (const Landmark& lm : w.landmarks())
-      {
-        const double d = distanceBetween(w, u, lm.cell);
-        if (d <= best_d)
-        {
-          best_d = d;
-          best = &lm;
-        }
-      }
-      if (!best && p.layout == LandmarkLayout::Irregular && extra < p.max_extra_landmarks)
-      {
-        // A pocket walled in by obstacles: no landmark can be placed in sight of it, so the blocks
-        // around it give way.
-        const std::set<size_t> around = blocksNear(w, u);
-        if (!around.empty())
-        {
-          drop.insert(around.begin(), around.end());
-          continue;
-        }
-      }
-      if (!best)
-      {
-        if (p.layout == LandmarkLayout::Irregular)
-          throw std::invalid_argument(paramError("max_extra_landmarks", p.max_extra_landmarks,
-                                                 "impossible coverage: cell (" + std::to_string(u.x) + ", " +
-                                                     std::to_string(u.y) + ") has no landmark within view_range"));
-        throw std::invalid_argument(paramError("spacing", p.spacing,
-                                               "impossible coverage: cell (" + std::to_string(u.x) + ", " +
-                                                   std::to_string(u.y) + ") has no landmark within view_range"));
-      }
-      const std::set<size_t> hit = blocksOnSegment(w, u, best->cell);
-      if (hit.empty())
-      {
-        // Shadowed by another landmark only: nothing to drop; an irregular world adds one above,
-        // a lattice cannot change.
-        throw std::invalid_argument(paramError("spacing", p.spacing,
-                                               "impossible coverage: cell (" + std::to_string(u.x) + ", " +
-                                                   std::to_string(u.y) + ") is shadowed by landmarks"));
-      }
-      drop.insert(hit.begin(), hit.end());
-    }
-    // Moving the shadowing blocks keeps the obstacle density; after a few rounds that did not
-    // settle, dropping them guarantees an end.
-    if (!drop.empty() && round < kMoveRounds)
-      relocateBlocks(w, drop, p, rng);
-    else if (!drop.empty())
-      dropBlocks(w, drop);
-  }
-
-  // The target goes last, on a free cell reachable from home, so home and target stay connected.
-  const std::vector<uint8_t> reach = w.reachableFrom(w.home().cell);
-  std::vector<Cell> candidates;
-  for (int y = 0; y < p.height; ++y)
-  {
-    for (int x = 0; x < p.width; ++x)
-    {
-      const Cell c{x, y};
-      if (!reach[static_cast<size_t>(y) * p.width + x] || c == w.home().cell)
-        continue;
-      const double d = distanceBetween(w, w.home().cell, c);
-      if (d >= p.target_min_distance && d <= p.target_max_distance)
-        candidates.push_back(c);
-    }
-  }
-  if (candidates.empty())
-    throw std::runtime_error(
-        "no free cell reachable from home lies between target_min_distance = " + std::to_string(p.target_min_distance) +
-        " and target_max_distance = " + std::to_string(p.target_max_distance));
-  w.setTarget(Target{p.target_colour, candidates[static_cast<size_t>(rng.uniformInt(0, candidates.size() - 1))]});
+    placeIrregular(w, p, lattice.size(), rng);
+  repairCoverage(w, p, rng);
+  placeTarget(w, p, rng);
   return w;
 }
 

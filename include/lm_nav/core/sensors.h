@@ -57,6 +57,12 @@ bool lineOfSight(const World& world, double ax, double ay, double bx, double by)
 /// lineOfSight() examines.
 std::vector<Cell> cellsBetween(const World& world, double ax, double ay, double bx, double by);
 
+/// The cells (not wrapped) that the segment crosses strictly between its end cells, in order. For
+/// end points at cell centres they depend only on the offset between the two cells.
+std::vector<Cell> segmentCells(double ax, double ay, double bx, double by);
+/// As segmentCells(), appending to `out`.
+void appendSegmentCells(double ax, double ay, double bx, double by, std::vector<Cell>& out);
+
 /// Where an object lies from a pose: visibility by range, field of view and (optional) occlusion.
 struct Sighting
 {

@@ -2,6 +2,7 @@
 #ifndef LM_NAV_CORE_WORLD_H
 #define LM_NAV_CORE_WORLD_H
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -96,24 +97,74 @@ public:
     return topology_;
   }
 
-  bool inside(Cell c) const;
-  /// The canonical cell for `c`: wrapped on a torus, empty when off a bounded grid.
-  std::optional<Cell> wrap(Cell c) const;
+  bool inside(Cell c) const
+  {
+    return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_;
+  }
+  /// The canonical cell for `c`: wrapped on a torus, empty when off the bounded grid.
+  std::optional<Cell> wrap(Cell c) const
+  {
+    if (topology_ == Topology::Torus)
+      return Cell{wrapCoordinate(c.x, width_), wrapCoordinate(c.y, height_)};
+    if (!inside(c))
+      return std::nullopt;
+    return c;
+  }
   /// Cell containing a continuous point (not wrapped).
   static Cell cellOf(double x, double y);
   /// Shortest displacement from (ax, ay) to (bx, by): straight on a bounded grid, across the seam
   /// when shorter on a torus.
-  void displacement(double ax, double ay, double bx, double by, double& dx, double& dy) const;
+  void displacement(double ax, double ay, double bx, double by, double& dx, double& dy) const
+  {
+    dx = bx - ax;
+    dy = by - ay;
+    if (topology_ == Topology::Torus)
+    {
+      // Within half a lap the rounded lap count is 0: skip the division (same result).
+      if (!(std::fabs(dx) < 0.5 * width_))
+        dx -= width_ * std::round(dx / width_);
+      if (!(std::fabs(dy) < 0.5 * height_))
+        dy -= height_ * std::round(dy / height_);
+    }
+  }
+
+  /// The one row-major index of a cell inside the grid: y * width + x. Grids over the cells
+  /// (masks, counts) are laid out by it and hold cellCount() entries.
+  size_t cellIndex(Cell c) const
+  {
+    return static_cast<size_t>(c.y) * static_cast<size_t>(width_) + static_cast<size_t>(c.x);
+  }
+  size_t cellCount() const
+  {
+    return obstacle_.size();
+  }
 
   /// Cell queries take a cell inside the grid (use wrap() first).
-  bool isObstacle(Cell c) const;
-  bool blocksMovement(Cell c) const;
-  bool blocksSight(Cell c) const;
+  bool isObstacle(Cell c) const
+  {
+    return obstacle_[cellIndex(c)] != 0;
+  }
+  bool blocksMovement(Cell c) const
+  {
+    return blocksSight(c) || (target_ && target_->cell == c);
+  }
+  bool blocksSight(Cell c) const
+  {
+    return sight_[cellIndex(c)] != 0;
+  }
   /// Index of the landmark on `c`, or -1.
-  int landmarkAt(Cell c) const;
+  int landmarkAt(Cell c) const
+  {
+    return landmark_index_[cellIndex(c)];
+  }
   bool isFree(Cell c) const
   {
     return !blocksMovement(c);
+  }
+  /// Per cell (by cellIndex()), 1 where an obstacle or a landmark blocks sight, else 0.
+  const std::vector<uint8_t>& sightMask() const
+  {
+    return sight_;
   }
 
   /// Replace the obstacle blocks (rasterised at once). Blocks over a landmark, the target or home
@@ -149,9 +200,17 @@ public:
   std::vector<uint8_t> reachableFrom(Cell from) const;
 
 private:
-  size_t index(Cell c) const
+  /// floorMod(v, n) for any v; the common cases (inside, or one lap off) without a division.
+  static int wrapCoordinate(int v, int n)
   {
-    return static_cast<size_t>(c.y) * static_cast<size_t>(width_) + static_cast<size_t>(c.x);
+    if (v >= 0 && v < n)
+      return v;
+    if (v < 0 && v >= -n)
+      return v + n;
+    if (v >= n && v < 2 * n)
+      return v - n;
+    const int r = v % n;
+    return r < 0 ? r + n : r;
   }
   void checkInside(Cell c, const std::string& what) const;
 
@@ -160,6 +219,7 @@ private:
   Topology topology_;
   std::vector<uint8_t> obstacle_;
   std::vector<int> landmark_index_;
+  std::vector<uint8_t> sight_;  ///< obstacle or landmark, kept in step with both
   std::vector<ObstacleBlock> blocks_;
   std::vector<Landmark> landmarks_;
   std::optional<Target> target_;
