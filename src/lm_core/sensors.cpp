@@ -14,6 +14,21 @@ namespace
 {
 constexpr double kDegToRad = M_PI / 180.0;
 
+/// A squared distance clearly beyond the range, with a margin for rounding: such objects are out
+/// of range whatever hypot says, so they need no further test.
+bool clearlyOutOfRange(double d2, double range)
+{
+  return d2 > range * range * (1.0 + 1e-9) + 1e-9;
+}
+
+/// clearlyOutOfRange() for the centre of `object` seen from `pose`.
+bool clearlyOutOfRange(const World& world, const Pose& pose, Cell object, double range)
+{
+  double dx, dy;
+  world.displacement(pose.x, pose.y, object.x + 0.5, object.y + 0.5, dx, dy);
+  return clearlyOutOfRange(dx * dx + dy * dy, range);
+}
+
 std::string paramError(const std::string& name, double value, const std::string& rule)
 {
   std::ostringstream os;
@@ -136,13 +151,29 @@ bool lineOfSight(const World& world, double ax, double ay, double bx, double by)
   const double ex = ax + dx;
   const double ey = ay + dy;
   const Cell end = World::cellOf(ex, ey);
+  const std::vector<uint8_t>& sight = world.sightMask();
+  const int width = world.width(), height = world.height();
+  const bool torus = world.topology() == Topology::Torus;
+  // The walk's cells are unwrapped; they stay within a lap of the grid, so one add or subtract
+  // wraps them (wrap() does the rare rest).
   return walkSegment(ax, ay, ex, ey,
                      [&](Cell c)
                      {
                        if (c == end)
                          return true;
-                       auto w = world.wrap(c);
-                       return !w || !world.blocksSight(*w);
+                       int x = c.x, y = c.y;
+                       if (torus)
+                       {
+                         x += x < 0 ? width : (x >= width ? -width : 0);
+                         y += y < 0 ? height : (y >= height ? -height : 0);
+                         if (x < 0 || y < 0 || x >= width || y >= height)
+                           return !world.blocksSight(*world.wrap(c));
+                       }
+                       else if (x < 0 || y < 0 || x >= width || y >= height)
+                       {
+                         return true;
+                       }
+                       return sight[world.cellIndex(Cell{x, y})] == 0;
                      });
 }
 
@@ -185,11 +216,9 @@ Sighting sight(const World& world, const Pose& pose, Cell object, const SensorPa
   const double oy = object.y + 0.5;
   double dx, dy;
   world.displacement(pose.x, pose.y, ox, oy, dx, dy);
-  // Most objects are far off: a squared distance clearly beyond the range (margin for rounding)
-  // rejects them without hypot; the rest get the exact test below.
+  // Most objects are far off: they are rejected without hypot; the rest get the exact test below.
   const double d2 = dx * dx + dy * dy;
-  const double r = params.view_range;
-  if (d2 > r * r * (1.0 + 1e-9) + 1e-9)
+  if (clearlyOutOfRange(d2, params.view_range))
   {
     s.distance = std::sqrt(d2);
     return s;
@@ -254,6 +283,8 @@ Observation observe(const World& world, const Pose& pose, bool bump, int tick, c
   const std::vector<Landmark>& lms = world.landmarks();
   for (size_t i = 0; i < lms.size(); ++i)
   {
+    if (clearlyOutOfRange(world, pose, lms[i].cell, params.view_range))
+      continue;
     const Sighting s = sight(world, pose, lms[i].cell, params);
     if (!s.visible)
       continue;

@@ -43,11 +43,6 @@ World::World(int width, int height, Topology topology) : width_(width), height_(
   home_.cell = Cell{width / 2, height / 2};
 }
 
-Cell World::cellOf(double x, double y)
-{
-  return Cell{static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y))};
-}
-
 void World::checkInside(Cell c, const std::string& what) const
 {
   if (!inside(c))

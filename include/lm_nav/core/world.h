@@ -111,7 +111,10 @@ public:
     return c;
   }
   /// Cell containing a continuous point (not wrapped).
-  static Cell cellOf(double x, double y);
+  static Cell cellOf(double x, double y)
+  {
+    return Cell{static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y))};
+  }
   /// Shortest displacement from (ax, ay) to (bx, by): straight on a bounded grid, across the seam
   /// when shorter on a torus.
   void displacement(double ax, double ay, double bx, double by, double& dx, double& dy) const
