@@ -74,24 +74,35 @@ std::vector<PlanStep> PackedRoute::reversedPlan() const
   return out;
 }
 
+namespace
+{
+void checkStepOrder(bool any, int last_step, int step)
+{
+  if (any && step < last_step)
+    throw std::invalid_argument("step " + std::to_string(step) + " comes after step " + std::to_string(last_step));
+}
+
+/// A colour seen at `step` continues its sighting `r` when it was seen this step or the one before;
+/// then `r` is extended and true returned.
+bool continueSighting(RouteRecord& r, int step, Direction dir)
+{
+  if (r.last_step != step - 1 && r.last_step != step)
+    return false;
+  r.last_step = step;
+  r.last_dir = dir;
+  return true;
+}
+}  // namespace
+
 void RoutePacker::add(int step, Direction dir, const std::string& colour)
 {
-  if (any_ && step < last_step_)
-    throw std::invalid_argument("step " + std::to_string(step) + " comes after step " + std::to_string(last_step_));
+  checkStepOrder(any_, last_step_, step);
   any_ = true;
   last_step_ = step;
   ++raw_count_;
   const auto it = latest_.find(colour);
-  if (it != latest_.end())
-  {
-    RouteRecord& r = records_[it->second];
-    if (r.last_step == step - 1 || r.last_step == step)
-    {
-      r.last_step = step;
-      r.last_dir = dir;
-      return;
-    }
-  }
+  if (it != latest_.end() && continueSighting(records_[it->second], step, dir))
+    return;
   latest_[colour] = records_.size();
   records_.push_back(RouteRecord{step, dir, step, dir, colour});
 }
@@ -99,6 +110,101 @@ void RoutePacker::add(int step, Direction dir, const std::string& colour)
 PackedRoute RoutePacker::packed(const std::string& target_colour) const
 {
   return PackedRoute(records_, target_colour);
+}
+
+StreamingRoutePacker::StreamingRoutePacker(Sink sink) : sink_(std::move(sink))
+{
+}
+
+void StreamingRoutePacker::emit(std::vector<size_t>& bucket, int step)
+{
+  // A slot can sit in a bucket twice or have moved on to a later step: each open one that still
+  // ends at `step` is emitted once.
+  done_.clear();
+  for (size_t slot : bucket)
+  {
+    Open& o = slots_[slot];
+    if (o.open && o.record.last_step == step)
+    {
+      o.open = false;
+      done_.push_back(slot);
+    }
+  }
+  bucket.clear();
+  std::sort(done_.begin(), done_.end(), [this](size_t a, size_t b) { return slots_[a].seq < slots_[b].seq; });
+  for (size_t slot : done_)
+    sink_(slots_[slot].record);
+  open_count_ -= done_.size();
+}
+
+void StreamingRoutePacker::forgetClosedColours()
+{
+  for (auto it = by_colour_.begin(); it != by_colour_.end();)
+  {
+    if (slots_[it->second].open)
+    {
+      ++it;
+      continue;
+    }
+    free_.push_back(it->second);
+    it = by_colour_.erase(it);
+  }
+}
+
+void StreamingRoutePacker::add(int step, Direction dir, const std::string& colour)
+{
+  checkStepOrder(any_, last_step_, step);
+  if (any_ && step > last_step_)
+  {
+    // Sightings that ended before step - 1 can no longer continue.
+    emit(previous_, last_step_ - 1);
+    if (step > last_step_ + 1)
+      emit(current_, last_step_);
+    else
+      previous_.swap(current_);
+    // Colours stay known after their sighting ends (the next one reuses the slot), but only a
+    // bounded number of them, whatever the route's length.
+    if (by_colour_.size() > 2 * open_count_ + kKeptClosed)
+      forgetClosedColours();
+  }
+  any_ = true;
+  last_step_ = step;
+  ++raw_count_;
+  auto it = by_colour_.find(colour);
+  if (it == by_colour_.end())
+  {
+    size_t slot = slots_.size();
+    if (free_.empty())
+    {
+      slots_.emplace_back();
+    }
+    else
+    {
+      slot = free_.back();
+      free_.pop_back();
+    }
+    it = by_colour_.emplace(colour, slot).first;
+  }
+  Open& o = slots_[it->second];
+  current_.push_back(it->second);
+  // An open sighting ended at step - 1 or later, so it always continues.
+  if (o.open && continueSighting(o.record, step, dir))
+    return;
+  o.record = RouteRecord{step, dir, step, dir, colour};
+  o.seq = record_count_++;
+  o.open = true;
+  ++open_count_;
+}
+
+void StreamingRoutePacker::finish()
+{
+  if (any_)
+  {
+    emit(previous_, last_step_ - 1);
+    emit(current_, last_step_);
+  }
+  any_ = false;
+  last_step_ = 0;
 }
 
 PackedRoute pack(const std::vector<RawTriple>& raw, const std::string& target_colour)

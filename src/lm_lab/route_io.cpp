@@ -1,9 +1,11 @@
 #include "lm_nav/lab/route_io.h"
 
-#include <cctype>
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <climits>
 #include <cstdlib>
+#include <string_view>
 
 namespace lm_nav
 {
@@ -11,32 +13,50 @@ namespace core
 {
 namespace
 {
-std::string trim(const std::string& s)
+/// isspace() of the "C" locale, which the tools keep: space, \t \n \v \f \r.
+bool isSpace(char c)
+{
+  return c == ' ' || (c >= '\t' && c <= '\r');
+}
+
+// Lines are read into one buffer and cut into views: no copies but the colour that is kept.
+std::string_view trim(std::string_view s)
 {
   size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a])))
+  while (a < b && isSpace(s[a]))
     ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1])))
+  while (b > a && isSpace(s[b - 1]))
     --b;
   return s.substr(a, b - a);
 }
 
-void split(const std::string& line, std::vector<std::string>& fields)
+void split(std::string_view line, std::vector<std::string_view>& fields)
 {
   fields.clear();
   size_t start = 0;
   while (true)
   {
     const size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos)
+    fields.push_back(
+        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (comma == std::string_view::npos)
       break;
     start = comma + 1;
   }
 }
 
-int parseStep(const std::string& field, const char* name, int line)
+int parseStep(std::string_view view, const char* name, int line)
 {
+  // Up to 9 plain digits cannot overflow: the common case, without strtol.
+  if (!view.empty() && view.size() <= 9 &&
+      std::all_of(view.begin(), view.end(), [](char c) { return c >= '0' && c <= '9'; }))
+  {
+    int v = 0;
+    for (char c : view)
+      v = v * 10 + (c - '0');
+    return v;
+  }
+  const std::string field(view);
   if (field.empty())
     throw RouteFormatError(line, std::string("empty ") + name);
   errno = 0;
@@ -51,12 +71,14 @@ int parseStep(const std::string& field, const char* name, int line)
   return static_cast<int>(v);
 }
 
-Direction parseDir(const std::string& field, int line)
+Direction parseDir(std::string_view field, int line)
 {
-  const auto d = parseDirection(field);
-  if (!d)
-    throw RouteFormatError(line, "unknown direction '" + field + "' (expected R, FR, F, FL or L)");
-  return *d;
+  for (Direction d : {Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L})
+  {
+    if (field == toString(d))
+      return d;
+  }
+  throw RouteFormatError(line, "unknown direction '" + std::string(field) + "' (expected R, FR, F, FL or L)");
 }
 
 /// Calls fn(fields, line_number) for every content line, skipping the optional header.
@@ -64,7 +86,7 @@ template <typename Fn>
 void forEachLine(std::istream& in, const char* header, size_t field_count, Fn fn)
 {
   std::string line;
-  std::vector<std::string> fields;
+  std::vector<std::string_view> fields;
   int n = 0;
   bool first_content = true;
   while (std::getline(in, line))
@@ -72,7 +94,7 @@ void forEachLine(std::istream& in, const char* header, size_t field_count, Fn fn
     ++n;
     if (!line.empty() && line.back() == '\r')
       line.pop_back();
-    const std::string t = trim(line);
+    const std::string_view t = trim(line);
     if (t.empty() || t[0] == '#')
       continue;
     if (first_content)
@@ -81,7 +103,7 @@ void forEachLine(std::istream& in, const char* header, size_t field_count, Fn fn
       std::string compact;
       for (char c : t)
       {
-        if (!std::isspace(static_cast<unsigned char>(c)))
+        if (!isSpace(c))
           compact += c;
       }
       if (compact == header)
@@ -107,7 +129,7 @@ void readRawTriples(std::istream& in, const std::function<void(const RawTriple&)
   int last = 0;
   RawTriple t;
   forEachLine(in, kRawHeader, 3,
-              [&](const std::vector<std::string>& f, int n)
+              [&](const std::vector<std::string_view>& f, int n)
               {
                 t.step = parseStep(f[0], "step", n);
                 t.dir = parseDir(f[1], n);
@@ -118,7 +140,7 @@ void readRawTriples(std::istream& in, const std::function<void(const RawTriple&)
                                                 std::to_string(last) + " (steps must not go backwards)");
                 any = true;
                 last = t.step;
-                t.colour = f[2];
+                t.colour.assign(f[2].data(), f[2].size());
                 sink(t);
               });
 }
@@ -134,7 +156,7 @@ std::vector<RouteRecord> readRecords(std::istream& in)
 {
   std::vector<RouteRecord> out;
   forEachLine(in, kRecordHeader, 5,
-              [&](const std::vector<std::string>& f, int n)
+              [&](const std::vector<std::string_view>& f, int n)
               {
                 RouteRecord r;
                 r.first_step = parseStep(f[0], "first_step", n);
@@ -143,7 +165,7 @@ std::vector<RouteRecord> readRecords(std::istream& in)
                 r.last_dir = parseDir(f[3], n);
                 if (f[4].empty())
                   throw RouteFormatError(n, "empty colour");
-                r.colour = f[4];
+                r.colour.assign(f[4].data(), f[4].size());
                 if (r.last_step < r.first_step)
                   throw RouteFormatError(n, "last_step " + std::to_string(r.last_step) + " is before first_step " +
                                                 std::to_string(r.first_step));
@@ -155,14 +177,36 @@ std::vector<RouteRecord> readRecords(std::istream& in)
   return out;
 }
 
+void appendRecord(std::string& out, const RouteRecord& r)
+{
+  char buf[64];
+  char* p = std::to_chars(buf, buf + 16, r.first_step).ptr;
+  *p++ = ',';
+  for (const char* d = toString(r.first_dir); *d;)
+    *p++ = *d++;
+  *p++ = ',';
+  p = std::to_chars(p, p + 16, r.last_step).ptr;
+  *p++ = ',';
+  for (const char* d = toString(r.last_dir); *d;)
+    *p++ = *d++;
+  *p++ = ',';
+  out.append(buf, p);
+  out += r.colour;
+  out += '\n';
+}
+
+void writeRecord(std::ostream& out, const RouteRecord& r)
+{
+  std::string line;
+  appendRecord(line, r);
+  out << line;
+}
+
 void writeRecords(std::ostream& out, const std::vector<RouteRecord>& records)
 {
   out << kRecordHeader << '\n';
   for (const RouteRecord& r : records)
-  {
-    out << r.first_step << ',' << toString(r.first_dir) << ',' << r.last_step << ',' << toString(r.last_dir) << ','
-        << r.colour << '\n';
-  }
+    writeRecord(out, r);
 }
 
 void writePlan(std::ostream& out, const std::vector<PlanStep>& plan)

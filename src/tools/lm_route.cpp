@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -191,6 +192,67 @@ int wireStats(std::istream& in, std::ostream& out)
       << perRecord(w.compact, w.records) << " a record)\ntrajectory replay: " << w.trajectory << " bytes\n";
   return 0;
 }
+
+/// pack, streaming: finished records go to an anonymous temporary file as they come, and reach
+/// standard output only once the whole input has been read and found good. Memory follows the
+/// landmarks in view at once, whatever the route's length.
+int packStreaming(std::istream& in, const std::string& file)
+{
+  std::unique_ptr<FILE, int (*)(FILE*)> spool(std::tmpfile(), &std::fclose);
+  if (!spool)
+  {
+    std::cerr << "lm_route: cannot create a temporary file for the output: " << std::strerror(errno) << "\n";
+    return 1;
+  }
+  std::string chunk = std::string(lm_nav::core::kRecordHeader) + "\n";
+  bool spooled = true;
+  auto flush = [&]()
+  {
+    spooled = spooled && std::fwrite(chunk.data(), 1, chunk.size(), spool.get()) == chunk.size();
+    chunk.clear();
+  };
+  lm_nav::core::StreamingRoutePacker packer(
+      [&](const lm_nav::core::RouteRecord& r)
+      {
+        lm_nav::core::appendRecord(chunk, r);
+        if (chunk.size() >= (1u << 16))
+          flush();
+      });
+  try
+  {
+    lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
+  }
+  catch (const lm_nav::core::RouteFormatError& e)
+  {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  if (in.bad())
+  {
+    std::cerr << "lm_route: read error on " << inputName(file) << "\n";
+    return 2;
+  }
+  packer.finish();
+  flush();
+  if (!spooled || std::fflush(spool.get()) != 0 || std::fseek(spool.get(), 0, SEEK_SET) != 0)
+  {
+    std::cerr << "lm_route: cannot write the temporary output file: " << std::strerror(errno) << "\n";
+    return 1;
+  }
+  std::vector<char> buf(1 << 16);
+  size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), spool.get())) > 0)
+  {
+    if (!writeOut(buf.data(), n))
+      return 1;
+  }
+  if (std::ferror(spool.get()))
+  {
+    std::cerr << "lm_route: cannot read back the temporary output file\n";
+    return 1;
+  }
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -245,6 +307,8 @@ int main(int argc, char** argv)
   std::istream& in = file == "-" ? std::cin : fin;
   if (cmd == "encode")
     return encode(in, target);
+  if (cmd == "pack")
+    return packStreaming(in, file);
 
   // Output is built in memory and written only once the whole input has been read, so bad input
   // prints nothing on stdout.
@@ -256,22 +320,16 @@ int main(int argc, char** argv)
       if (wireStats(in, out) != 0)
         return 2;
     }
-    else if (cmd == "pack" || cmd == "stats")
+    else if (cmd == "stats")
     {
-      lm_nav::core::RoutePacker packer;
+      // Only the counts are needed: nothing is kept of the records.
+      lm_nav::core::StreamingRoutePacker packer([](const lm_nav::core::RouteRecord&) {});
       lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
-      if (cmd == "pack")
-      {
-        lm_nav::core::writeRecords(out, packer.packed().records());
-      }
-      else
-      {
-        const size_t raw = packer.rawCount();
-        const size_t packed = packer.records().size();
-        char ratio[64];
-        std::snprintf(ratio, sizeof(ratio), "%.2f", raw ? 100.0 * packed / raw : 0.0);
-        out << "raw: " << raw << "\npacked: " << packed << "\nratio: " << ratio << " %\n";
-      }
+      const size_t raw = packer.rawCount();
+      const size_t packed = packer.recordCount();
+      char ratio[64];
+      std::snprintf(ratio, sizeof(ratio), "%.2f", raw ? 100.0 * packed / raw : 0.0);
+      out << "raw: " << raw << "\npacked: " << packed << "\nratio: " << ratio << " %\n";
     }
     else
     {

@@ -3,6 +3,7 @@
 #ifndef LM_NAV_CORE_ROUTE_H
 #define LM_NAV_CORE_ROUTE_H
 
+#include <functional>
 #include <ostream>
 #include <string>
 #include <unordered_map>
@@ -126,6 +127,66 @@ private:
   std::vector<RouteRecord> records_;
   std::unordered_map<std::string, size_t> latest_;  ///< colour -> its most recent record
   size_t raw_count_ = 0;
+  int last_step_ = 0;
+  bool any_ = false;
+};
+
+/// Packs a raw route online like RoutePacker, but hands each record to `sink` as soon as it is
+/// finished, already in route order (last_step, ties in recording order: PackedRoute's order).
+/// A sighting is finished once a step passes without it, so only the sightings of the last two
+/// steps are held: memory follows the colours in view at once, not the route's length.
+class StreamingRoutePacker
+{
+public:
+  using Sink = std::function<void(const RouteRecord&)>;
+  explicit StreamingRoutePacker(Sink sink);
+
+  /// As RoutePacker::add(); may emit finished records.
+  void add(int step, Direction dir, const std::string& colour);
+  void add(const RawTriple& t)
+  {
+    add(t.step, t.dir, t.colour);
+  }
+  /// Emits the sightings still open; the route ends here (further adds start afresh).
+  void finish();
+
+  size_t rawCount() const
+  {
+    return raw_count_;
+  }
+  /// Records created so far, emitted or open.
+  size_t recordCount() const
+  {
+    return record_count_;
+  }
+  /// Sightings not yet emitted.
+  size_t openCount() const
+  {
+    return open_count_;
+  }
+
+private:
+  struct Open
+  {
+    RouteRecord record;
+    size_t seq = 0;     ///< creation order, for ties
+    bool open = false;  ///< false once emitted: the slot waits for its colour's next sighting
+  };
+  static constexpr size_t kKeptClosed = 1024;  ///< colours remembered beyond the open ones
+  /// Emits the records of `bucket` that still end at `step`, in creation order.
+  void emit(std::vector<size_t>& bucket, int step);
+  void forgetClosedColours();
+
+  Sink sink_;
+  std::vector<Open> slots_;
+  std::vector<size_t> free_;
+  std::unordered_map<std::string, size_t> by_colour_;  ///< colour -> its slot
+  std::vector<size_t> previous_;                       ///< slots last touched at last_step_ - 1 (stale entries skipped)
+  std::vector<size_t> current_;                        ///< slots last touched at last_step_
+  std::vector<size_t> done_;                           ///< scratch for emit()
+  size_t raw_count_ = 0;
+  size_t record_count_ = 0;
+  size_t open_count_ = 0;
   int last_step_ = 0;
   bool any_ = false;
 };

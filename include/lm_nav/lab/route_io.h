@@ -43,7 +43,12 @@ std::vector<RawTriple> readRawTriples(std::istream& in);
 /// Packed records in route order (sorted by last_step, as written by writeRecords()).
 std::vector<RouteRecord> readRecords(std::istream& in);
 
+/// The header line, then one line per record.
 void writeRecords(std::ostream& out, const std::vector<RouteRecord>& records);
+/// One record's line, without the header.
+void writeRecord(std::ostream& out, const RouteRecord& record);
+/// The same line appended to a string.
+void appendRecord(std::string& out, const RouteRecord& record);
 void writePlan(std::ostream& out, const std::vector<PlanStep>& plan);
 
 }  // namespace core

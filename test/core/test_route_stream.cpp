@@ -1,0 +1,152 @@
+// The streaming packer gives PackedRoute's records, in its order, while holding only the open
+// sightings; lm_route pack streams through it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../error_of.h"
+#include "../tools/run_tool.h"
+#include "lm_nav/core/rng.h"
+#include "lm_nav/core/route.h"
+#include "lm_nav/lab/route_io.h"
+
+using lm_nav::core::Direction;
+using lm_nav::core::RawTriple;
+using lm_nav::core::RouteRecord;
+
+namespace
+{
+/// A route where `colours` landmarks drift in and out of view, steps advance by 0 to `max_gap`,
+/// and a colour may repeat within a step (colour confusion).
+std::vector<RawTriple> randomRoute(uint64_t seed, size_t triples, int colours, int max_gap)
+{
+  lm_nav::core::Rng rng(seed);
+  std::vector<RawTriple> raw;
+  int step = rng.uniformInt(0, 3);
+  while (raw.size() < triples)
+  {
+    step += rng.uniformInt(0, max_gap);
+    const int seen = rng.uniformInt(1, 4);
+    for (int k = 0; k < seen && raw.size() < triples; ++k)
+      raw.push_back(RawTriple{step, static_cast<Direction>(rng.uniformInt(0, 4)),
+                              "c" + std::to_string(rng.uniformInt(0, colours - 1)), 0.0});
+  }
+  return raw;
+}
+
+std::vector<RouteRecord> streamed(const std::vector<RawTriple>& raw)
+{
+  std::vector<RouteRecord> out;
+  lm_nav::core::StreamingRoutePacker packer([&out](const RouteRecord& r) { out.push_back(r); });
+  for (const RawTriple& t : raw)
+    packer.add(t);
+  packer.finish();
+  return out;
+}
+
+TEST(StreamingPacker, SameRecordsInTheSameOrderAsPackedRoute)
+{
+  for (uint64_t seed = 1; seed <= 40; ++seed)
+  {
+    for (int max_gap : {1, 2, 5})
+    {
+      const std::vector<RawTriple> raw = randomRoute(seed, 2000, 2 + static_cast<int>(seed % 9), max_gap);
+      const std::vector<RouteRecord> expected = lm_nav::core::pack(raw).records();
+      ASSERT_EQ(streamed(raw), expected) << "seed " << seed << " max_gap " << max_gap;
+    }
+  }
+}
+
+TEST(StreamingPacker, EmptySingleAndTies)
+{
+  EXPECT_TRUE(streamed({}).empty());
+  const std::vector<RouteRecord> one = streamed({RawTriple{7, Direction::L, "x", 0.0}});
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0], (RouteRecord{7, Direction::L, 7, Direction::L, "x"}));
+  // b and a both end at step 2: recording order (b first) breaks the tie; c ends later.
+  const std::vector<RouteRecord> ties = streamed({{1, Direction::F, "b", 0.0},
+                                                  {2, Direction::F, "a", 0.0},
+                                                  {2, Direction::R, "b", 0.0},
+                                                  {2, Direction::R, "c", 0.0},
+                                                  {3, Direction::L, "c", 0.0}});
+  ASSERT_EQ(ties.size(), 3u);
+  EXPECT_EQ(ties[0], (RouteRecord{1, Direction::F, 2, Direction::R, "b"}));
+  EXPECT_EQ(ties[1], (RouteRecord{2, Direction::F, 2, Direction::F, "a"}));
+  EXPECT_EQ(ties[2], (RouteRecord{2, Direction::R, 3, Direction::L, "c"}));
+}
+
+TEST(StreamingPacker, EmitsARecordOnceAStepPassesWithoutIt)
+{
+  std::vector<RouteRecord> out;
+  lm_nav::core::StreamingRoutePacker packer([&out](const RouteRecord& r) { out.push_back(r); });
+  packer.add(1, Direction::F, "a");
+  packer.add(2, Direction::F, "b");
+  EXPECT_TRUE(out.empty());  // a may still be seen at step 2
+  packer.add(3, Direction::F, "b");
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].colour, "a");
+  packer.add(9, Direction::F, "a");  // a gap: b is finished, a starts a new sighting
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1], (RouteRecord{2, Direction::F, 3, Direction::F, "b"}));
+  EXPECT_EQ(packer.openCount(), 1u);
+  EXPECT_EQ(lm_nav::test::errorOf([&] { packer.add(8, Direction::F, "a"); }), "step 8 comes after step 9");
+  packer.finish();
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(packer.recordCount(), 3u);
+  EXPECT_EQ(packer.rawCount(), 4u);
+  EXPECT_EQ(packer.openCount(), 0u);
+}
+
+TEST(StreamingPacker, HugeRouteHoldsOnlyTheColoursInView)
+{
+  // 10^6 triples over 10 landmarks that come and go: never more open sightings than colours, and
+  // records leave as the route goes on.
+  size_t emitted = 0;
+  int last = -1;
+  lm_nav::core::StreamingRoutePacker packer(
+      [&](const RouteRecord& r)
+      {
+        EXPECT_GE(r.last_step, last);
+        last = r.last_step;
+        ++emitted;
+      });
+  size_t most_open = 0;
+  for (int s = 0; s < 100000; ++s)
+  {
+    for (int k = 0; k < 10; ++k)
+    {
+      if ((s / (k + 5)) % 2 == 0)
+        packer.add(s, Direction::F, "lm" + std::to_string(k));
+    }
+    most_open = std::max(most_open, packer.openCount());
+  }
+  EXPECT_LE(most_open, 10u);
+  EXPECT_GT(emitted, packer.recordCount() - 11);
+  packer.finish();
+  EXPECT_EQ(emitted, packer.recordCount());
+}
+
+TEST(LmRoutePack, StreamsTheSameOutputAsTheWholeRoutePacked)
+{
+  const std::vector<RawTriple> raw = randomRoute(77, 50000, 12, 3);
+  std::ostringstream in;
+  in << lm_nav::core::kRawHeader << "\n";
+  for (const RawTriple& t : raw)
+    in << t.step << "," << lm_nav::core::toString(t.dir) << "," << t.colour << "\n";
+  std::ostringstream expected;
+  lm_nav::core::writeRecords(expected, lm_nav::core::pack(raw).records());
+  const lm_nav::test::ToolResult r = lm_nav::test::runTool(LM_ROUTE_EXE, "pack", in.str());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, expected.str());
+  // Bad input late in a long route: nothing on standard output.
+  const lm_nav::test::ToolResult bad = lm_nav::test::runTool(LM_ROUTE_EXE, "pack", in.str() + "1,F,late\n");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.out, "");
+  EXPECT_EQ(bad.err, "line 50002: step 1 comes after step " + std::to_string(raw.back().step) +
+                         " (steps must not go backwards)\n");
+}
+
+}  // namespace
