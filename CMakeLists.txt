@@ -100,6 +100,11 @@ add_executable(lm_benchmark src/tools/lm_benchmark.cpp)
 target_link_libraries(lm_benchmark lm_nav_lab)
 target_compile_definitions(lm_benchmark PRIVATE LM_NAV_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/config/worlds/default.yaml")
 
+# Micro-benchmarks (Google Benchmark), run by scripts/bench.sh; never part of the tests.
+find_package(benchmark REQUIRED)
+add_executable(lm_micro_benchmarks bench/micro_benchmarks.cpp)
+target_link_libraries(lm_micro_benchmarks lm_nav_lab benchmark::benchmark)
+
 # ---------------------------------------------------------------------------
 # ROS nodes: thin wrappers over the core. Only they get the catkin include
 # directories; message conversion lives in one place (lm_nav_ros).
@@ -139,7 +144,7 @@ install(TARGETS lm_nav_ros lm_nav_route_archive
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_benchmark lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_wire_survey
+install(TARGETS lm_benchmark lm_micro_benchmarks lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_wire_survey
   lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )

@@ -29,6 +29,7 @@
 
   <exec_depend>roslaunch</exec_depend>
 
+  <build_depend>libbenchmark-dev</build_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -1,0 +1,162 @@
+// Micro-benchmarks of the hot paths (Google Benchmark): one observation, one scout tick, one
+// follower tick, one generated world of each kind, and packing a raw route as lm_route does.
+// scripts/bench.sh runs them and compares each figure with bench/baseline.json.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "lm_nav/core/follower.h"
+#include "lm_nav/core/mission_run.h"
+#include "lm_nav/core/scout.h"
+#include "lm_nav/core/sensors.h"
+#include "lm_nav/core/simulator.h"
+#include "lm_nav/core/trial_params.h"
+#include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/route_io.h"
+
+namespace
+{
+using namespace lm_nav::core;
+
+/// The world the tick benchmarks run on: obstacles, regular landmarks, as in the batch.
+World benchWorld()
+{
+  GeneratorParams p;
+  p.obstacles = true;
+  Rng rng(500);
+  return generateWorld(p, rng);
+}
+
+void BM_Observe(benchmark::State& state)
+{
+  const World w = benchWorld();
+  SensorParams sp;
+  Rng rng(7);
+  // Random poses on free cells, drawn before timing.
+  std::vector<Pose> poses;
+  while (poses.size() < 4096)
+  {
+    const Cell c{rng.uniformInt(0, w.width() - 1), rng.uniformInt(0, w.height() - 1)};
+    if (w.isFree(c))
+      poses.push_back(poseAt(c, rng.uniformInt(0, 7) * 45.0));
+  }
+  size_t i = 0;
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(observe(w, poses[i % poses.size()], false, static_cast<int>(i), sp, rng));
+    ++i;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_Observe);
+
+/// One tick of a robot: observe, the controller's step, the action. A fresh robot and controller
+/// start from home every `kLeg` ticks or when the controller is done.
+template <typename MakeController>
+void runTicks(benchmark::State& state, const World& w, MakeController make)
+{
+  constexpr int kLeg = 2000;
+  const TrialParams tp;
+  std::unique_ptr<Simulator> sim;
+  std::unique_ptr<Controller> controller;
+  int id = 0, ticks = kLeg;
+  for (auto _ : state)
+  {
+    if (ticks >= kLeg || controller->done())
+    {
+      sim = std::make_unique<Simulator>(w, tp.sim, Rng(11));
+      id = sim->addRobot(poseAt(w.home().cell, w.home().heading_deg));
+      controller = make();
+      ticks = 0;
+    }
+    const Observation obs = sim->observe(id);
+    sim->apply(id, controller->step(obs));
+    sim->advance();
+    ++ticks;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+
+void BM_ScoutTick(benchmark::State& state)
+{
+  const World w = benchWorld();
+  ScoutParams sp;
+  sp.target_colour = w.target()->colour;
+  uint64_t seed = 1;
+  runTicks(state, w, [&] { return std::make_unique<Scout>(sp, Rng(seed++)); });
+}
+BENCHMARK(BM_ScoutTick);
+
+void BM_FollowerTick(benchmark::State& state)
+{
+  const World w = benchWorld();
+  const TrialParams tp;
+  // The route of the first seed whose scout finds the target.
+  ScoutRun scout;
+  for (uint64_t seed = 1; !scout.found && seed < 100; ++seed)
+    scout = runScout(w, tp, seed);
+  if (!scout.found)
+  {
+    state.SkipWithError("no scout found the target");
+    return;
+  }
+  const std::vector<PlanStep> plan = scout.packed.plan();
+  uint64_t seed = 1;
+  runTicks(state, w, [&] { return std::make_unique<Follower>(plan, w.target()->colour, tp.follower, Rng(seed++)); });
+}
+BENCHMARK(BM_FollowerTick);
+
+void BM_Generate(benchmark::State& state, const char* spec)
+{
+  GeneratorParams p;
+  applyGeneratorSpec(p, spec);
+  uint64_t seed = 1000;
+  for (auto _ : state)
+  {
+    Rng rng(seed++);
+    benchmark::DoNotOptimize(generateWorld(p, rng));
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK_CAPTURE(BM_Generate, no_regular, "obstacles=no,landmarks=regular")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Generate, no_irregular, "obstacles=no,landmarks=irregular")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Generate, yes_regular, "obstacles=yes,landmarks=regular")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Generate, yes_irregular, "obstacles=yes,landmarks=irregular")->Unit(benchmark::kMicrosecond);
+
+void BM_Pack(benchmark::State& state)
+{
+  // 10^5 raw triples as lm_route reads them: 25 landmarks drifting in and out of view; read,
+  // packed as a stream and written, as lm_route pack does.
+  std::string text = std::string(kRawHeader) + "\n";
+  const char* dirs[] = {"R", "FR", "F", "FL", "L"};
+  int64_t triples = 0;
+  for (int step = 1; triples < 100000; ++step)
+  {
+    for (int k = 0; k < 25 && triples < 100000; ++k)
+    {
+      if (((step / (7 + k)) + k) % 3 == 0)
+      {
+        text += std::to_string(step) + "," + dirs[(step + k) % 5] + ",lm_" + std::to_string(k) + "\n";
+        ++triples;
+      }
+    }
+  }
+  for (auto _ : state)
+  {
+    std::istringstream in(text);
+    std::string out;
+    StreamingRoutePacker packer([&out](const RouteRecord& r) { appendRecord(out, r); });
+    readRawTriples(in, [&](const RawTriple& t) { packer.add(t); });
+    packer.finish();
+    benchmark::DoNotOptimize(out);
+  }
+  state.SetItemsProcessed(state.iterations() * triples);
+}
+BENCHMARK(BM_Pack)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
