@@ -1,10 +1,12 @@
 #include "lm_nav/lab/route_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <climits>
 #include <cstdlib>
+#include <cstring>
 #include <string_view>
 
 namespace lm_nav
@@ -48,13 +50,17 @@ void split(std::string_view line, std::vector<std::string_view>& fields)
 int parseStep(std::string_view view, const char* name, int line)
 {
   // Up to 9 plain digits cannot overflow: the common case, without strtol.
-  if (!view.empty() && view.size() <= 9 &&
-      std::all_of(view.begin(), view.end(), [](char c) { return c >= '0' && c <= '9'; }))
+  if (!view.empty() && view.size() <= 9)
   {
-    int v = 0;
+    long v = 0;  // wide enough for 9 characters of any kind
+    bool digits = true;
     for (char c : view)
+    {
+      digits = digits && c >= '0' && c <= '9';
       v = v * 10 + (c - '0');
-    return v;
+    }
+    if (digits)
+      return static_cast<int>(v);
   }
   const std::string field(view);
   if (field.empty())
@@ -71,50 +77,102 @@ int parseStep(std::string_view view, const char* name, int line)
   return static_cast<int>(v);
 }
 
+constexpr Direction kDirections[] = {Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L};
+
+/// toString() of every direction, by its enum value: looked up once, not per line.
+const std::string_view* directionNames()
+{
+  static const auto names = []
+  {
+    std::array<std::string_view, 5> n;
+    for (Direction d : kDirections)
+      n[static_cast<size_t>(d)] = toString(d);
+    return n;
+  }();
+  return names.data();
+}
+
 Direction parseDir(std::string_view field, int line)
 {
-  for (Direction d : {Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L})
+  const std::string_view* names = directionNames();
+  for (Direction d : kDirections)
   {
-    if (field == toString(d))
+    if (field == names[static_cast<size_t>(d)])
       return d;
   }
   throw RouteFormatError(line, "unknown direction '" + std::string(field) + "' (expected R, FR, F, FL or L)");
+}
+
+/// Calls fn(line) for every line of `in`, as std::getline() splits them, reading in blocks.
+template <typename Fn>
+void forEachRawLine(std::istream& in, Fn fn)
+{
+  std::vector<char> block(1 << 16);
+  std::string carry;  ///< a line cut by the end of a block
+  while (in)
+  {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    const char* p = block.data();
+    const char* const end = p + in.gcount();
+    while (p < end)
+    {
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
+      if (!nl)
+      {
+        carry.append(p, end);
+        break;
+      }
+      if (carry.empty())
+      {
+        fn(std::string_view(p, static_cast<size_t>(nl - p)));
+      }
+      else
+      {
+        carry.append(p, nl);
+        fn(std::string_view(carry));
+        carry.clear();
+      }
+      p = nl + 1;
+    }
+  }
+  if (!carry.empty())
+    fn(std::string_view(carry));
 }
 
 /// Calls fn(fields, line_number) for every content line, skipping the optional header.
 template <typename Fn>
 void forEachLine(std::istream& in, const char* header, size_t field_count, Fn fn)
 {
-  std::string line;
   std::vector<std::string_view> fields;
   int n = 0;
   bool first_content = true;
-  while (std::getline(in, line))
-  {
-    ++n;
-    if (!line.empty() && line.back() == '\r')
-      line.pop_back();
-    const std::string_view t = trim(line);
-    if (t.empty() || t[0] == '#')
-      continue;
-    if (first_content)
-    {
-      first_content = false;
-      std::string compact;
-      for (char c : t)
-      {
-        if (!isSpace(c))
-          compact += c;
-      }
-      if (compact == header)
-        continue;
-    }
-    split(t, fields);
-    if (fields.size() != field_count)
-      throw RouteFormatError(n, "expected " + std::to_string(field_count) + " fields " + header + ", got " +
-                                    std::to_string(fields.size()));
-    fn(fields, n);
-  }
+  forEachRawLine(in,
+                 [&](std::string_view line)
+                 {
+                   ++n;
+                   if (!line.empty() && line.back() == '\r')
+                     line.remove_suffix(1);
+                   const std::string_view t = trim(line);
+                   if (t.empty() || t[0] == '#')
+                     return;
+                   if (first_content)
+                   {
+                     first_content = false;
+                     std::string compact;
+                     for (char c : t)
+                     {
+                       if (!isSpace(c))
+                         compact += c;
+                     }
+                     if (compact == header)
+                       return;
+                   }
+                   split(t, fields);
+                   if (fields.size() != field_count)
+                     throw RouteFormatError(n, "expected " + std::to_string(field_count) + " fields " + header +
+                                                   ", got " + std::to_string(fields.size()));
+                   fn(fields, n);
+                 });
 }
 }  // namespace
 
@@ -179,17 +237,24 @@ std::vector<RouteRecord> readRecords(std::istream& in)
 
 void appendRecord(std::string& out, const RouteRecord& r)
 {
-  char buf[64];
-  char* p = std::to_chars(buf, buf + 16, r.first_step).ptr;
+  // Built in place, then appended at once: this runs for every record of a long route.
+  const std::string_view* names = directionNames();
+  char buf[96];
+  char* p = std::to_chars(buf, buf + 12, r.first_step).ptr;
   *p++ = ',';
-  for (const char* d = toString(r.first_dir); *d;)
-    *p++ = *d++;
+  p = std::copy(names[static_cast<size_t>(r.first_dir)].begin(), names[static_cast<size_t>(r.first_dir)].end(), p);
   *p++ = ',';
-  p = std::to_chars(p, p + 16, r.last_step).ptr;
+  p = std::to_chars(p, p + 12, r.last_step).ptr;
   *p++ = ',';
-  for (const char* d = toString(r.last_dir); *d;)
-    *p++ = *d++;
+  p = std::copy(names[static_cast<size_t>(r.last_dir)].begin(), names[static_cast<size_t>(r.last_dir)].end(), p);
   *p++ = ',';
+  if (r.colour.size() < static_cast<size_t>(buf + sizeof(buf) - p))
+  {
+    p = std::copy(r.colour.begin(), r.colour.end(), p);
+    *p++ = '\n';
+    out.append(buf, p);
+    return;
+  }
   out.append(buf, p);
   out += r.colour;
   out += '\n';
