@@ -169,6 +169,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_route.cpp
     test/core/test_route_codec.cpp
     test/core/test_route_stream.cpp
+    test/core/test_coverage.cpp
     test/core/test_automaton.cpp
     test/core/test_behaviours.cpp
     test/core/test_scout.cpp

@@ -55,14 +55,7 @@ std::vector<Cell> World::blockCells(const ObstacleBlock& b) const
   std::vector<Cell> cells;
   cells.reserve(
       std::min(obstacle_.size(), static_cast<size_t>(std::max(b.w, 0)) * static_cast<size_t>(std::max(b.h, 0))));
-  for (int j = 0; j < b.h; ++j)
-  {
-    for (int i = 0; i < b.w; ++i)
-    {
-      if (auto c = wrap(Cell{b.x + i, b.y + j}))
-        cells.push_back(*c);
-    }
-  }
+  forEachBlockCell(b, [&cells](Cell c) { cells.push_back(c); });
   return cells;
 }
 

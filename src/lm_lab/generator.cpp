@@ -98,7 +98,10 @@ public:
         Span& sp = span_[static_cast<size_t>(dy + reach_) * side + (dx + reach_)];
         sp.begin = static_cast<uint32_t>(steps_.size());
         for (Cell c : cells)
+        {
           steps_.push_back(c.y * stride_ + c.x);
+          offsets_.push_back(c);
+        }
         sp.end = static_cast<uint32_t>(steps_.size());
         sp.tabulated = true;
       }
@@ -190,6 +193,29 @@ public:
         return false;
     }
     return true;
+  }
+
+  /// Calls fn(cell) for each of cellsBetween() the centres of two cells inside the grid.
+  template <typename Fn>
+  void forEachCellBetween(const World& w, Cell from, Cell to, Fn fn) const
+  {
+    double ddx, ddy;
+    w.displacement(from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5, ddx, ddy);
+    const int dx = static_cast<int>(ddx), dy = static_cast<int>(ddy);
+    const Span* sp = nullptr;
+    if (!span_.empty() && std::abs(dx) <= reach_ && std::abs(dy) <= reach_)
+      sp = &span_[static_cast<size_t>(dy + reach_) * (2 * reach_ + 1) + (dx + reach_)];
+    if (!sp || !sp->tabulated)
+    {
+      for (Cell c : cellsBetween(w, from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5))
+        fn(c);
+      return;
+    }
+    for (uint32_t k = sp->begin; k < sp->end; ++k)
+    {
+      if (auto c = w.wrap(Cell{from.x + offsets_[k].x, from.y + offsets_[k].y}))
+        fn(*c);
+    }
   }
 
   /// Marks every cell that sees landmark `lm` into `covered` (cells already marked are skipped).
@@ -291,8 +317,9 @@ private:
   int reach_;
   int pad_ = 0;
   int stride_ = 0;
-  std::vector<Span> span_;  ///< by offset (dy, dx) from the start cell to the end cell
-  std::vector<int> steps_;  ///< index steps in padded_ from the start cell, span by span
+  std::vector<Span> span_;     ///< by offset (dy, dx) from the start cell to the end cell
+  std::vector<int> steps_;     ///< index steps in padded_ from the start cell, span by span
+  std::vector<Cell> offsets_;  ///< the same steps as cell offsets
   std::vector<uint8_t> padded_;
   std::vector<DiskCell> disk_;
   bool inner_ = false;
@@ -330,22 +357,14 @@ public:
   explicit BlockOwners(const World& w) : first_(w.cellCount() + 1, 0)
   {
     const std::vector<ObstacleBlock>& blocks = w.obstacleBlocks();
-    std::vector<std::vector<Cell>> cells(blocks.size());
-    for (size_t i = 0; i < blocks.size(); ++i)
-    {
-      cells[i] = w.blockCells(blocks[i]);
-      for (Cell c : cells[i])
-        ++first_[w.cellIndex(c) + 1];
-    }
+    for (const ObstacleBlock& b : blocks)
+      w.forEachBlockCell(b, [&](Cell c) { ++first_[w.cellIndex(c) + 1]; });
     for (size_t k = 1; k < first_.size(); ++k)
       first_[k] += first_[k - 1];
     owners_.resize(first_.back());
     std::vector<uint32_t> next(first_.begin(), first_.end() - 1);
     for (size_t i = 0; i < blocks.size(); ++i)
-    {
-      for (Cell c : cells[i])
-        owners_[next[w.cellIndex(c)]++] = static_cast<uint32_t>(i);
-    }
+      w.forEachBlockCell(blocks[i], [&](Cell c) { owners_[next[w.cellIndex(c)]++] = static_cast<uint32_t>(i); });
   }
   void addOwners(const World& w, Cell c, std::set<size_t>& out) const
   {
@@ -359,14 +378,15 @@ private:
 };
 
 /// Indices of the blocks crossed by the line of sight between two cell centres.
-std::set<size_t> blocksOnSegment(const World& w, const BlockOwners& owners, Cell a, Cell b)
+std::set<size_t> blocksOnSegment(const World& w, const CoverageGrid& grid, const BlockOwners& owners, Cell a, Cell b)
 {
   std::set<size_t> hit;
-  for (Cell c : cellsBetween(w, a.x + 0.5, a.y + 0.5, b.x + 0.5, b.y + 0.5))
-  {
-    if (w.isObstacle(c))
-      owners.addOwners(w, c, hit);
-  }
+  grid.forEachCellBetween(w, a, b,
+                          [&](Cell c)
+                          {
+                            if (w.isObstacle(c))
+                              owners.addOwners(w, c, hit);
+                          });
   return hit;
 }
 
@@ -613,7 +633,7 @@ struct Repair
     }
     if (!best)
       throw noLandmarkInRange(p, u);
-    const std::set<size_t> hit = blocksOnSegment(w, owners(), u, best->cell);
+    const std::set<size_t> hit = blocksOnSegment(w, grid, owners(), u, best->cell);
     if (hit.empty())
     {
       // Shadowed by another landmark only: nothing to drop; an irregular world adds one above,

@@ -129,6 +129,27 @@ TEST(StreamingPacker, HugeRouteHoldsOnlyTheColoursInView)
   EXPECT_EQ(emitted, packer.recordCount());
 }
 
+TEST(RouteText, LinesAcrossReadBlocksCrlfAndNoFinalNewline)
+{
+  // About 300 KB: lines are cut by the reader's 64 KB blocks; CRLF endings; the last line has no
+  // newline; an error past the first block names its line.
+  std::string text = "step,direction,colour\r\n";
+  const int lines = 20000;
+  for (int i = 0; i < lines; ++i)
+    text += std::to_string(i) + " , FL , landmark_with_a_long_name_" + std::to_string(i % 7) + "\r\n";
+  text += "20000,R,last";
+  std::istringstream in(text);
+  const std::vector<RawTriple> raw = lm_nav::core::readRawTriples(in);
+  ASSERT_EQ(raw.size(), static_cast<size_t>(lines) + 1);
+  EXPECT_EQ(raw[12345].step, 12345);
+  EXPECT_EQ(raw[12345].dir, Direction::FL);
+  EXPECT_EQ(raw[12345].colour, "landmark_with_a_long_name_4");
+  EXPECT_EQ(raw.back().colour, "last");
+  std::istringstream bad(text.substr(0, text.size() - 13) + "\n5,F,x\n");
+  EXPECT_EQ(lm_nav::test::errorOf([&] { lm_nav::core::readRawTriples(bad); }),
+            "line 20002: step 5 comes after step 19999 (steps must not go backwards)");
+}
+
 TEST(LmRoutePack, StreamsTheSameOutputAsTheWholeRoutePacked)
 {
   const std::vector<RawTriple> raw = randomRoute(77, 50000, 12, 3);

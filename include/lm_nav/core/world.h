@@ -179,6 +179,19 @@ public:
   }
   /// Cells of one block, wrapped or clipped.
   std::vector<Cell> blockCells(const ObstacleBlock& b) const;
+  /// Calls fn(cell) for each of blockCells(b), in the same order, without building the list.
+  template <typename Fn>
+  void forEachBlockCell(const ObstacleBlock& b, Fn fn) const
+  {
+    for (int j = 0; j < b.h; ++j)
+    {
+      for (int i = 0; i < b.w; ++i)
+      {
+        if (auto c = wrap(Cell{b.x + i, b.y + j}))
+          fn(*c);
+      }
+    }
+  }
   int obstacleCellCount() const;
 
   /// Throws std::invalid_argument when off the grid, on an occupied cell, or a duplicate colour.

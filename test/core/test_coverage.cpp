@@ -1,0 +1,112 @@
+// uncoveredCells() (tabulated lines of sight over a padded mask) against a brute force that walks
+// every line with lineOfSight(): bounded and torus, small grids where the range wraps, occlusion
+// on and off, crowded obstacles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "lm_nav/core/rng.h"
+#include "lm_nav/core/sensors.h"
+#include "lm_nav/lab/generator.h"
+
+using lm_nav::core::Cell;
+using lm_nav::core::Topology;
+using lm_nav::core::World;
+
+namespace
+{
+std::vector<Cell> bruteForceUncovered(const World& w, double range, bool occlusion)
+{
+  std::vector<Cell> out;
+  for (int y = 0; y < w.height(); ++y)
+  {
+    for (int x = 0; x < w.width(); ++x)
+    {
+      const Cell c{x, y};
+      if (!w.isFree(c))
+        continue;
+      bool seen = false;
+      for (const auto& lm : w.landmarks())
+      {
+        double dx, dy;
+        w.displacement(x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5, dx, dy);
+        seen = std::hypot(dx, dy) <= range &&
+               (!occlusion || lm_nav::core::lineOfSight(w, x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5));
+        if (seen)
+          break;
+      }
+      if (!seen)
+        out.push_back(c);
+    }
+  }
+  return out;
+}
+
+/// Random blocks and landmarks, with no coverage repair: plenty of shadowed cells.
+World randomWorld(int width, int height, Topology topology, int blocks, int landmarks, uint64_t seed)
+{
+  lm_nav::core::Rng rng(seed);
+  World w(width, height, topology);
+  w.setHome(lm_nav::core::Home{Cell{0, 0}, 90.0, "nest"});
+  std::vector<lm_nav::core::ObstacleBlock> bs;
+  for (int i = 0; i < blocks; ++i)
+  {
+    lm_nav::core::ObstacleBlock b{rng.uniformInt(0, width - 1), rng.uniformInt(0, height - 1), rng.uniformInt(1, 5),
+                                  rng.uniformInt(1, 5)};
+    bool clear = true;
+    w.forEachBlockCell(b, [&](Cell c) { clear = clear && c != w.home().cell; });
+    if (clear)
+      bs.push_back(b);
+  }
+  w.setObstacleBlocks(bs);
+  for (int i = 0, tries = 0; i < landmarks && tries < 1000; ++tries)
+  {
+    const Cell c{rng.uniformInt(0, width - 1), rng.uniformInt(0, height - 1)};
+    if (!w.isFree(c) || c == w.home().cell)
+      continue;
+    w.addLandmark(lm_nav::core::Landmark{c, lm_nav::core::landmarkColourName(i), {}});
+    ++i;
+  }
+  return w;
+}
+
+struct Case
+{
+  int width;
+  int height;
+  Topology topology;
+  int blocks;
+  int landmarks;
+  double range;
+  bool occlusion;
+};
+
+TEST(Coverage, TabulatedLinesAgreeWithWalkingEveryLine)
+{
+  const Case cases[] = {
+      {100, 100, Topology::Bounded, 60, 25, 20.0, true}, {100, 100, Topology::Torus, 60, 25, 20.0, true},
+      {60, 40, Topology::Bounded, 80, 12, 7.5, true},    {60, 40, Topology::Torus, 80, 12, 7.5, true},
+      {15, 9, Topology::Torus, 6, 3, 20.0, true},        {15, 9, Topology::Bounded, 6, 3, 20.0, true},
+      {30, 30, Topology::Torus, 20, 4, 14.0, true},      {50, 50, Topology::Bounded, 40, 6, 10.0, false},
+      {1, 1, Topology::Torus, 0, 0, 3.0, true},          {200, 3, Topology::Torus, 10, 5, 70.0, true},
+  };
+  size_t shadowed = 0;
+  for (const Case& k : cases)
+  {
+    for (uint64_t seed = 1; seed <= 4; ++seed)
+    {
+      const World w = randomWorld(k.width, k.height, k.topology, k.blocks, k.landmarks, seed);
+      const std::vector<Cell> expected = bruteForceUncovered(w, k.range, k.occlusion);
+      const std::vector<Cell> got = lm_nav::core::uncoveredCells(w, k.range, k.occlusion);
+      ASSERT_EQ(got.size(), expected.size()) << k.width << "x" << k.height << " seed " << seed;
+      for (size_t i = 0; i < got.size(); ++i)
+        ASSERT_TRUE(got[i] == expected[i]) << k.width << "x" << k.height << " seed " << seed << " cell " << i;
+      shadowed += got.size();
+    }
+  }
+  EXPECT_GT(shadowed, 100u);  // the cases do exercise uncovered cells
+}
+
+}  // namespace
