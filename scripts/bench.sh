@@ -6,6 +6,8 @@
 #   scripts/bench.sh --update-baseline  measure, compare, then store these figures as the baseline
 #   scripts/bench.sh --quick            micro-benchmarks only
 # LM_NAV_WS picks the catkin workspace whose tools are measured (default: <repo>/.ws).
+# LM_NAV_BENCH_TRIALS sets the trials per kind of the batch (default 450: with 600, one seed's
+# irregular world cannot be generated and lm_experiment stops with status 2).
 # Figures depend on the machine and its load: compare runs made on the same machine.
 set -euo pipefail
 
@@ -53,7 +55,7 @@ timed() {
 }
 
 if [ ${quick} -eq 0 ]; then
-  trials=600
+  trials=${LM_NAV_BENCH_TRIALS:-450}
   for jobs in 1 2; do
     echo "== lm_experiment --trials ${trials} --jobs ${jobs} (4 kinds: $((4 * trials)) trials)"
     read -r s _ < <(timed "${bin}/lm_experiment" --trials ${trials} --jobs ${jobs} --quiet)
