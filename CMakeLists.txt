@@ -100,6 +100,11 @@ add_executable(lm_benchmark src/tools/lm_benchmark.cpp)
 target_link_libraries(lm_benchmark lm_nav_lab)
 target_compile_definitions(lm_benchmark PRIVATE LM_NAV_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/config/worlds/default.yaml")
 
+# Micro-benchmarks (Google Benchmark), run by scripts/bench.sh; never part of the tests.
+find_package(benchmark REQUIRED)
+add_executable(lm_micro_benchmarks bench/micro_benchmarks.cpp)
+target_link_libraries(lm_micro_benchmarks lm_nav_lab benchmark::benchmark)
+
 # ---------------------------------------------------------------------------
 # ROS nodes: thin wrappers over the core. Only they get the catkin include
 # directories; message conversion lives in one place (lm_nav_ros).
@@ -139,7 +144,7 @@ install(TARGETS lm_nav_ros lm_nav_route_archive
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_benchmark lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_wire_survey
+install(TARGETS lm_benchmark lm_micro_benchmarks lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_wire_survey
   lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
@@ -163,6 +168,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_rng.cpp
     test/core/test_route.cpp
     test/core/test_route_codec.cpp
+    test/core/test_route_stream.cpp
+    test/core/test_coverage.cpp
     test/core/test_automaton.cpp
     test/core/test_behaviours.cpp
     test/core/test_scout.cpp
@@ -173,6 +180,7 @@ if(CATKIN_ENABLE_TESTING)
     test/tools/test_lm_route.cpp
     test/tools/test_lm_route_codec.cpp
     test/tools/test_tools.cpp
+    test/tools/test_pin.cpp
     test/test_main.cpp
   )
   if(TARGET lm_nav_core_test)

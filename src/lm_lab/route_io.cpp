@@ -1,9 +1,13 @@
 #include "lm_nav/lab/route_io.h"
 
-#include <cctype>
+#include <algorithm>
+#include <array>
 #include <cerrno>
+#include <charconv>
 #include <climits>
 #include <cstdlib>
+#include <cstring>
+#include <string_view>
 
 namespace lm_nav
 {
@@ -11,32 +15,54 @@ namespace core
 {
 namespace
 {
-std::string trim(const std::string& s)
+/// isspace() of the "C" locale, which the tools keep: space, \t \n \v \f \r.
+bool isSpace(char c)
+{
+  return c == ' ' || (c >= '\t' && c <= '\r');
+}
+
+// Lines are read into one buffer and cut into views: no copies but the colour that is kept.
+std::string_view trim(std::string_view s)
 {
   size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a])))
+  while (a < b && isSpace(s[a]))
     ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1])))
+  while (b > a && isSpace(s[b - 1]))
     --b;
   return s.substr(a, b - a);
 }
 
-void split(const std::string& line, std::vector<std::string>& fields)
+void split(std::string_view line, std::vector<std::string_view>& fields)
 {
   fields.clear();
   size_t start = 0;
   while (true)
   {
     const size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos)
+    fields.push_back(
+        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (comma == std::string_view::npos)
       break;
     start = comma + 1;
   }
 }
 
-int parseStep(const std::string& field, const char* name, int line)
+int parseStep(std::string_view view, const char* name, int line)
 {
+  // Up to 9 plain digits cannot overflow: the common case, without strtol.
+  if (!view.empty() && view.size() <= 9)
+  {
+    long v = 0;  // wide enough for 9 characters of any kind
+    bool digits = true;
+    for (char c : view)
+    {
+      digits = digits && c >= '0' && c <= '9';
+      v = v * 10 + (c - '0');
+    }
+    if (digits)
+      return static_cast<int>(v);
+  }
+  const std::string field(view);
   if (field.empty())
     throw RouteFormatError(line, std::string("empty ") + name);
   errno = 0;
@@ -51,48 +77,102 @@ int parseStep(const std::string& field, const char* name, int line)
   return static_cast<int>(v);
 }
 
-Direction parseDir(const std::string& field, int line)
+constexpr Direction kDirections[] = {Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L};
+
+/// toString() of every direction, by its enum value: looked up once, not per line.
+const std::string_view* directionNames()
 {
-  const auto d = parseDirection(field);
-  if (!d)
-    throw RouteFormatError(line, "unknown direction '" + field + "' (expected R, FR, F, FL or L)");
-  return *d;
+  static const auto names = []
+  {
+    std::array<std::string_view, 5> n;
+    for (Direction d : kDirections)
+      n[static_cast<size_t>(d)] = toString(d);
+    return n;
+  }();
+  return names.data();
+}
+
+Direction parseDir(std::string_view field, int line)
+{
+  const std::string_view* names = directionNames();
+  for (Direction d : kDirections)
+  {
+    if (field == names[static_cast<size_t>(d)])
+      return d;
+  }
+  throw RouteFormatError(line, "unknown direction '" + std::string(field) + "' (expected R, FR, F, FL or L)");
+}
+
+/// Calls fn(line) for every line of `in`, as std::getline() splits them, reading in blocks.
+template <typename Fn>
+void forEachRawLine(std::istream& in, Fn fn)
+{
+  std::vector<char> block(1 << 16);
+  std::string carry;  ///< a line cut by the end of a block
+  while (in)
+  {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    const char* p = block.data();
+    const char* const end = p + in.gcount();
+    while (p < end)
+    {
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
+      if (!nl)
+      {
+        carry.append(p, end);
+        break;
+      }
+      if (carry.empty())
+      {
+        fn(std::string_view(p, static_cast<size_t>(nl - p)));
+      }
+      else
+      {
+        carry.append(p, nl);
+        fn(std::string_view(carry));
+        carry.clear();
+      }
+      p = nl + 1;
+    }
+  }
+  if (!carry.empty())
+    fn(std::string_view(carry));
 }
 
 /// Calls fn(fields, line_number) for every content line, skipping the optional header.
 template <typename Fn>
 void forEachLine(std::istream& in, const char* header, size_t field_count, Fn fn)
 {
-  std::string line;
-  std::vector<std::string> fields;
+  std::vector<std::string_view> fields;
   int n = 0;
   bool first_content = true;
-  while (std::getline(in, line))
-  {
-    ++n;
-    if (!line.empty() && line.back() == '\r')
-      line.pop_back();
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#')
-      continue;
-    if (first_content)
-    {
-      first_content = false;
-      std::string compact;
-      for (char c : t)
-      {
-        if (!std::isspace(static_cast<unsigned char>(c)))
-          compact += c;
-      }
-      if (compact == header)
-        continue;
-    }
-    split(t, fields);
-    if (fields.size() != field_count)
-      throw RouteFormatError(n, "expected " + std::to_string(field_count) + " fields " + header + ", got " +
-                                    std::to_string(fields.size()));
-    fn(fields, n);
-  }
+  forEachRawLine(in,
+                 [&](std::string_view line)
+                 {
+                   ++n;
+                   if (!line.empty() && line.back() == '\r')
+                     line.remove_suffix(1);
+                   const std::string_view t = trim(line);
+                   if (t.empty() || t[0] == '#')
+                     return;
+                   if (first_content)
+                   {
+                     first_content = false;
+                     std::string compact;
+                     for (char c : t)
+                     {
+                       if (!isSpace(c))
+                         compact += c;
+                     }
+                     if (compact == header)
+                       return;
+                   }
+                   split(t, fields);
+                   if (fields.size() != field_count)
+                     throw RouteFormatError(n, "expected " + std::to_string(field_count) + " fields " + header +
+                                                   ", got " + std::to_string(fields.size()));
+                   fn(fields, n);
+                 });
 }
 }  // namespace
 
@@ -107,7 +187,7 @@ void readRawTriples(std::istream& in, const std::function<void(const RawTriple&)
   int last = 0;
   RawTriple t;
   forEachLine(in, kRawHeader, 3,
-              [&](const std::vector<std::string>& f, int n)
+              [&](const std::vector<std::string_view>& f, int n)
               {
                 t.step = parseStep(f[0], "step", n);
                 t.dir = parseDir(f[1], n);
@@ -118,7 +198,7 @@ void readRawTriples(std::istream& in, const std::function<void(const RawTriple&)
                                                 std::to_string(last) + " (steps must not go backwards)");
                 any = true;
                 last = t.step;
-                t.colour = f[2];
+                t.colour.assign(f[2].data(), f[2].size());
                 sink(t);
               });
 }
@@ -134,7 +214,7 @@ std::vector<RouteRecord> readRecords(std::istream& in)
 {
   std::vector<RouteRecord> out;
   forEachLine(in, kRecordHeader, 5,
-              [&](const std::vector<std::string>& f, int n)
+              [&](const std::vector<std::string_view>& f, int n)
               {
                 RouteRecord r;
                 r.first_step = parseStep(f[0], "first_step", n);
@@ -143,7 +223,7 @@ std::vector<RouteRecord> readRecords(std::istream& in)
                 r.last_dir = parseDir(f[3], n);
                 if (f[4].empty())
                   throw RouteFormatError(n, "empty colour");
-                r.colour = f[4];
+                r.colour.assign(f[4].data(), f[4].size());
                 if (r.last_step < r.first_step)
                   throw RouteFormatError(n, "last_step " + std::to_string(r.last_step) + " is before first_step " +
                                                 std::to_string(r.first_step));
@@ -155,14 +235,43 @@ std::vector<RouteRecord> readRecords(std::istream& in)
   return out;
 }
 
+void appendRecord(std::string& out, const RouteRecord& r)
+{
+  // Built in place, then appended at once: this runs for every record of a long route.
+  const std::string_view* names = directionNames();
+  char buf[96];
+  char* p = std::to_chars(buf, buf + 12, r.first_step).ptr;
+  *p++ = ',';
+  p = std::copy(names[static_cast<size_t>(r.first_dir)].begin(), names[static_cast<size_t>(r.first_dir)].end(), p);
+  *p++ = ',';
+  p = std::to_chars(p, p + 12, r.last_step).ptr;
+  *p++ = ',';
+  p = std::copy(names[static_cast<size_t>(r.last_dir)].begin(), names[static_cast<size_t>(r.last_dir)].end(), p);
+  *p++ = ',';
+  if (r.colour.size() < static_cast<size_t>(buf + sizeof(buf) - p))
+  {
+    p = std::copy(r.colour.begin(), r.colour.end(), p);
+    *p++ = '\n';
+    out.append(buf, p);
+    return;
+  }
+  out.append(buf, p);
+  out += r.colour;
+  out += '\n';
+}
+
+void writeRecord(std::ostream& out, const RouteRecord& r)
+{
+  std::string line;
+  appendRecord(line, r);
+  out << line;
+}
+
 void writeRecords(std::ostream& out, const std::vector<RouteRecord>& records)
 {
   out << kRecordHeader << '\n';
   for (const RouteRecord& r : records)
-  {
-    out << r.first_step << ',' << toString(r.first_dir) << ',' << r.last_step << ',' << toString(r.last_dir) << ','
-        << r.colour << '\n';
-  }
+    writeRecord(out, r);
 }
 
 void writePlan(std::ostream& out, const std::vector<PlanStep>& plan)
