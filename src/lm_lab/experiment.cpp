@@ -36,13 +36,6 @@ Estimate estimate(const std::vector<double>& xs)
   return e;
 }
 
-std::string fmt(const char* f, double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), f, v);
-  return buf;
-}
-
 const PaperRow* findPaper(const std::vector<PaperRow>& paper, const WorldKind& k, RouteClass c)
 {
   for (const PaperRow& p : paper)
@@ -51,20 +44,6 @@ const PaperRow* findPaper(const std::vector<PaperRow>& paper, const WorldKind& k
       return &p;
   }
   return nullptr;
-}
-
-std::vector<const TrialRow*> select(const std::vector<TrialRow>& rows, const WorldKind* kind, const RouteClass* cls)
-{
-  std::vector<const TrialRow*> out;
-  for (const TrialRow& r : rows)
-  {
-    if (kind && (r.kind.obstacles != kind->obstacles || r.kind.layout != kind->layout))
-      continue;
-    if (cls && (!r.result.scout_found || r.result.route_class != *cls))
-      continue;
-    out.push_back(&r);
-  }
-  return out;
 }
 
 const RouteClass kClasses[] = {RouteClass::Short, RouteClass::Medium, RouteClass::Long};
@@ -88,11 +67,32 @@ PaperSpread paperSpread(const std::vector<PaperRow>& paper)
     hi = std::max(hi, 100.0 - p.failure_pct);
     packed += p.packed_pct;
   }
-  s.success = fmt("%.0f", lo) + "-" + fmt("%.0f", hi);
-  s.packed = fmt("%.1f", packed / paper.size());
+  s.success = formatNumber("%.0f", lo) + "-" + formatNumber("%.0f", hi);
+  s.packed = formatNumber("%.1f", packed / paper.size());
   return s;
 }
 }  // namespace
+
+std::string formatNumber(const char* format, double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, v);
+  return buf;
+}
+
+std::vector<const TrialRow*> selectRows(const std::vector<TrialRow>& rows, const WorldKind* kind, const RouteClass* cls)
+{
+  std::vector<const TrialRow*> out;
+  for (const TrialRow& r : rows)
+  {
+    if (kind && (r.kind.obstacles != kind->obstacles || r.kind.layout != kind->layout))
+      continue;
+    if (cls && (!r.result.scout_found || r.result.route_class != *cls))
+      continue;
+    out.push_back(&r);
+  }
+  return out;
+}
 
 std::string WorldKind::name() const
 {
@@ -321,14 +321,15 @@ std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<Paper
     {
       for (FollowerKind f : followers)
       {
-        const GroupStats s = summarise(select(rows, &k, &c), f);
+        const GroupStats s = summarise(selectRows(rows, &k, &c), f);
         if (s.trials == 0)
           continue;
         const PaperRow* p = findPaper(paper, k, c);
         os << (k.obstacles ? "yes" : "no") << ',' << toString(k.layout) << ',' << toString(c) << ',' << toString(f)
-           << ',' << s.trials << ',' << fmt("%.1f", s.packed_pct.mean) << ',' << fmt("%.0f", s.step_change_pct.mean)
-           << ',' << fmt("%.0f", s.step_total_pct) << ',' << fmt("%.1f", s.failure_pct.mean) << ','
-           << fmt("%.1f", s.failure_pct.ci95) << ',' << fmt("%.1f", s.lost_share_pct) << ',';
+           << ',' << s.trials << ',' << formatNumber("%.1f", s.packed_pct.mean) << ','
+           << formatNumber("%.0f", s.step_change_pct.mean) << ',' << formatNumber("%.0f", s.step_total_pct) << ','
+           << formatNumber("%.1f", s.failure_pct.mean) << ',' << formatNumber("%.1f", s.failure_pct.ci95) << ','
+           << formatNumber("%.1f", s.lost_share_pct) << ',';
         if (p)
           os << p->packed_pct << ',' << p->step_change_pct << ',' << p->failure_pct;
         else
@@ -347,7 +348,7 @@ std::string successText(const GroupStats& s)
 {
   if (s.trials == 0)
     return "-";
-  return fmt("%.1f", 100.0 - s.failure_pct.mean) + " +- " + fmt("%.1f", s.failure_pct.ci95);
+  return formatNumber("%.1f", 100.0 - s.failure_pct.mean) + " +- " + formatNumber("%.1f", s.failure_pct.ci95);
 }
 
 bool has(const std::vector<FollowerKind>& list, FollowerKind k)
@@ -403,12 +404,13 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
   kinds.push_back(nullptr);  // all
   for (const WorldKind* k : kinds)
   {
-    const auto group = select(rows, k, nullptr);
+    const auto group = selectRows(rows, k, nullptr);
     for (FollowerKind f : params.followers)
     {
       const GroupStats s = summarise(group, f);
-      const std::string steps =
-          s.successes ? fmt("%.0f", s.step_change_pct.mean) + " +- " + fmt("%.0f", s.step_change_pct.ci95) : "-";
+      const std::string steps = s.successes ? formatNumber("%.0f", s.step_change_pct.mean) + " +- " +
+                                                  formatNumber("%.0f", s.step_change_pct.ci95)
+                                            : "-";
       std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %15s %14s %7.1f\n", k ? k->name().c_str() : "all", toString(f),
                     s.trials, successText(s).c_str(), steps.c_str(), s.lost_share_pct);
       os << line;
@@ -417,7 +419,7 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
     {
       const Estimate g = successGain(group, FollowerKind::Route, FollowerKind::None);
       std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %15s\n", k ? k->name().c_str() : "all", "gain", g.n,
-                    (fmt("%+.1f", g.mean) + " +- " + fmt("%.1f", g.ci95)).c_str());
+                    (formatNumber("%+.1f", g.mean) + " +- " + formatNumber("%.1f", g.ci95)).c_str());
       os << line;
     }
   }
@@ -460,27 +462,31 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
   {
     if (s.homing_trials == 0)
       return std::string("-");
-    std::string h = fmt("%.0f", 100.0 * s.scout_homed / s.homing_trials);
-    h += "/" + (s.follower_homing_trials ? fmt("%.0f", 100.0 * s.follower_homed / s.follower_homing_trials) : "-");
+    std::string h = formatNumber("%.0f", 100.0 * s.scout_homed / s.homing_trials);
+    h += "/" +
+         (s.follower_homing_trials ? formatNumber("%.0f", 100.0 * s.follower_homed / s.follower_homing_trials) : "-");
     return h;
   };
   for (const WorldKind& k : params.kinds)
   {
-    const GroupStats s = summarise(select(rows, &k, nullptr), method);
+    const GroupStats s = summarise(selectRows(rows, &k, nullptr), method);
     const std::string success = successText(s);
-    const std::string steps = fmt("%.0f", s.step_change_pct.mean) + " +- " + fmt("%.0f", s.step_change_pct.ci95);
+    const std::string steps =
+        formatNumber("%.0f", s.step_change_pct.mean) + " +- " + formatNumber("%.0f", s.step_change_pct.ci95);
     std::snprintf(line, sizeof(line), "%-34s %6zu %5zu %15s %7.1f %14s %6.0f %7.0f %7.1f %6.1f %9s\n", k.name().c_str(),
                   s.trials, s.scout_failures, success.c_str(), 100.0 - paperMean(k, &PaperRow::failure_pct),
                   steps.c_str(), paperMean(k, &PaperRow::step_change_pct), s.step_total_pct, s.packed_pct.mean,
                   paperMean(k, &PaperRow::packed_pct), homing(s).c_str());
     os << line;
   }
-  const GroupStats all = summarise(select(rows, nullptr, nullptr), method);
+  const GroupStats all = summarise(selectRows(rows, nullptr, nullptr), method);
   const PaperSpread spread = paperSpread(paper);
-  std::snprintf(line, sizeof(line), "%-34s %6zu %5zu %15s %7s %14s %6s %7.0f %7.1f %6s %9s\n", "all", all.trials,
-                all.scout_failures, successText(all).c_str(), spread.success.c_str(),
-                (fmt("%.0f", all.step_change_pct.mean) + " +- " + fmt("%.0f", all.step_change_pct.ci95)).c_str(), "",
-                all.step_total_pct, all.packed_pct.mean, spread.packed.c_str(), homing(all).c_str());
+  std::snprintf(
+      line, sizeof(line), "%-34s %6zu %5zu %15s %7s %14s %6s %7.0f %7.1f %6s %9s\n", "all", all.trials,
+      all.scout_failures, successText(all).c_str(), spread.success.c_str(),
+      (formatNumber("%.0f", all.step_change_pct.mean) + " +- " + formatNumber("%.0f", all.step_change_pct.ci95))
+          .c_str(),
+      "", all.step_total_pct, all.packed_pct.mean, spread.packed.c_str(), homing(all).c_str());
   os << line;
 
   {
@@ -510,7 +516,7 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
   {
     for (RouteClass c : kClasses)
     {
-      const GroupStats s = summarise(select(rows, &k, &c), method);
+      const GroupStats s = summarise(selectRows(rows, &k, &c), method);
       const PaperRow* p = findPaper(paper, k, c);
       std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %9.1f %7.1f %9.0f %6.0f %8.1f %6.1f\n", k.name().c_str(),
                     toString(c), s.trials, s.failure_pct.mean, p ? p->failure_pct : NAN, s.step_change_pct.mean,

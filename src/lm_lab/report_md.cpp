@@ -10,34 +10,14 @@ namespace core
 {
 namespace
 {
-std::string fmt(const char* f, double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), f, v);
-  return buf;
-}
 
 const RouteClass kClasses[] = {RouteClass::Short, RouteClass::Medium, RouteClass::Long};
-
-std::vector<const TrialRow*> select(const std::vector<TrialRow>& rows, const WorldKind* kind, const RouteClass* cls)
-{
-  std::vector<const TrialRow*> out;
-  for (const TrialRow& r : rows)
-  {
-    if (kind && r.kind.name() != kind->name())
-      continue;
-    if (cls && (!r.result.scout_found || r.result.route_class != *cls))
-      continue;
-    out.push_back(&r);
-  }
-  return out;
-}
 
 std::string success(const GroupStats& s)
 {
   if (s.trials == 0)
     return "-";
-  return fmt("%.1f", 100.0 - s.failure_pct.mean) + " ± " + fmt("%.1f", s.failure_pct.ci95);
+  return formatNumber("%.1f", 100.0 - s.failure_pct.mean) + " ± " + formatNumber("%.1f", s.failure_pct.ci95);
 }
 
 void table3(std::ostringstream& os, const ReportInputs& in)
@@ -49,7 +29,7 @@ void table3(std::ostringstream& os, const ReportInputs& in)
   {
     for (RouteClass c : kClasses)
     {
-      const GroupStats s = summarise(select(*in.rows, &k, &c), FollowerKind::Route);
+      const GroupStats s = summarise(selectRows(*in.rows, &k, &c), FollowerKind::Route);
       const PaperRow* p = nullptr;
       for (const PaperRow& r : *in.paper)
       {
@@ -57,10 +37,11 @@ void table3(std::ostringstream& os, const ReportInputs& in)
           p = &r;
       }
       os << "| " << (k.obstacles ? "yes" : "no") << " | " << toString(k.layout) << " | " << toString(c) << " | "
-         << s.trials << " | " << success(s) << " | " << (p ? fmt("%.1f", 100.0 - p->failure_pct) : "-") << " | "
-         << (s.successes ? fmt("%.0f", s.step_change_pct.mean) : "-") << " | "
-         << (p ? fmt("%.0f", p->step_change_pct) : "-") << " | " << fmt("%.1f", s.packed_pct.mean) << " | "
-         << (p ? fmt("%.1f", p->packed_pct) : "-") << " | " << fmt("%.0f", s.lost_share_pct) << " |\n";
+         << s.trials << " | " << success(s) << " | " << (p ? formatNumber("%.1f", 100.0 - p->failure_pct) : "-")
+         << " | " << (s.successes ? formatNumber("%.0f", s.step_change_pct.mean) : "-") << " | "
+         << (p ? formatNumber("%.0f", p->step_change_pct) : "-") << " | " << formatNumber("%.1f", s.packed_pct.mean)
+         << " | " << (p ? formatNumber("%.1f", p->packed_pct) : "-") << " | " << formatNumber("%.0f", s.lost_share_pct)
+         << " |\n";
     }
   }
   os << "\n";
@@ -89,16 +70,16 @@ void baselines(std::ostringstream& os, const ReportInputs& in)
   kinds.push_back(nullptr);
   for (const WorldKind* k : kinds)
   {
-    const auto group = select(*in.rows, k, nullptr);
+    const auto group = selectRows(*in.rows, k, nullptr);
     os << "| " << (k ? k->name() : "all") << " |";
     for (FollowerKind x : f)
       os << " " << success(summarise(group, x)) << " |";
     if (gain)
     {
       const Estimate g = successGain(group, FollowerKind::Route, FollowerKind::None);
-      os << " " << fmt("%+.1f", g.mean) << " ± " << fmt("%.1f", g.ci95) << " |";
+      os << " " << formatNumber("%+.1f", g.mean) << " ± " << formatNumber("%.1f", g.ci95) << " |";
     }
-    os << " " << fmt("%.0f", summarise(group, FollowerKind::Route).lost_share_pct) << " |\n";
+    os << " " << formatNumber("%.0f", summarise(group, FollowerKind::Route).lost_share_pct) << " |\n";
   }
   os << "\n";
 }
@@ -119,7 +100,7 @@ void sweeps(std::ostringstream& os, const ReportInputs& in)
     {
       os << "| " << pt.value << " |";
       for (FollowerKind k : in.params->followers)
-        os << " " << success(summarise(select(pt.rows, nullptr, nullptr), k)) << " |";
+        os << " " << success(summarise(selectRows(pt.rows, nullptr, nullptr), k)) << " |";
       os << "\n";
     }
     os << "\n";
@@ -134,8 +115,9 @@ std::string reportMarkdown(const ReportInputs& in)
   os << "# lm_nav experiment\n\n"
      << p.kinds.size() << " kinds of world x " << p.trials_per_kind << " trials (seeds " << p.first_seed << "-"
      << p.first_seed + p.trials_per_kind - 1 << "), max_ticks " << p.trial.max_ticks << ", preset `"
-     << (in.preset.empty() ? "lm_nav" : in.preset) << "`, obstacle density " << fmt("%.3f", p.world.obstacle_density)
-     << ", target " << fmt("%.0f", p.world.target_min_distance) << "-" << fmt("%.0f", p.world.target_max_distance)
+     << (in.preset.empty() ? "lm_nav" : in.preset) << "`, obstacle density "
+     << formatNumber("%.3f", p.world.obstacle_density) << ", target "
+     << formatNumber("%.0f", p.world.target_min_distance) << "-" << formatNumber("%.0f", p.world.target_max_distance)
      << " cells from home.\n\nEvery parameter: `" << trialParamSpec(p.trial)
      << "`\n\nSuccess is the share of trials with a route in which the follower reached the target, ± a 95 % "
         "interval; steps % is the mean of follower/scout steps over successful trials (the paper's measure); lost % "

@@ -15,12 +15,6 @@ namespace core
 {
 namespace
 {
-std::string fmt(const char* f, double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), f, v);
-  return buf;
-}
 
 bool isTrialParam(const std::string& key)
 {
@@ -32,16 +26,6 @@ bool isTrialParam(const std::string& key)
   return false;
 }
 
-std::vector<const TrialRow*> ofKind(const std::vector<TrialRow>& rows, const WorldKind* kind)
-{
-  std::vector<const TrialRow*> out;
-  for (const TrialRow& r : rows)
-  {
-    if (!kind || r.kind.name() == kind->name())
-      out.push_back(&r);
-  }
-  return out;
-}
 }  // namespace
 
 ExperimentParams withSweepValue(const ExperimentParams& params, const std::string& key, const std::string& value)
@@ -107,11 +91,12 @@ std::string sweepCsv(const std::string& key, const std::vector<SweepPoint>& poin
     {
       for (const WorldKind* k : kinds)
       {
-        const GroupStats s = summarise(ofKind(pt.rows, k), f);
+        const GroupStats s = summarise(selectRows(pt.rows, k, nullptr), f);
         os << key << ',' << pt.value << ',' << toString(f) << ",\"" << (k ? k->name() : "all") << "\"," << s.trials
-           << ',' << (s.trials ? fmt("%.1f", 100.0 - s.failure_pct.mean) : "") << ','
-           << (s.trials ? fmt("%.1f", s.failure_pct.ci95) : "") << ','
-           << (s.successes ? fmt("%.0f", s.step_change_pct.mean) : "") << ',' << fmt("%.1f", s.lost_share_pct) << '\n';
+           << ',' << (s.trials ? formatNumber("%.1f", 100.0 - s.failure_pct.mean) : "") << ','
+           << (s.trials ? formatNumber("%.1f", s.failure_pct.ci95) : "") << ','
+           << (s.successes ? formatNumber("%.0f", s.step_change_pct.mean) : "") << ','
+           << formatNumber("%.1f", s.lost_share_pct) << '\n';
       }
     }
   }
@@ -124,8 +109,8 @@ std::string deviationsTable(const std::vector<TrialRow>& defaults, const std::ve
   std::ostringstream os;
   auto success = [](const std::vector<TrialRow>& rows)
   {
-    const GroupStats s = summarise(ofKind(rows, nullptr), FollowerKind::Route);
-    return fmt("%.1f", 100.0 - s.failure_pct.mean) + " +- " + fmt("%.1f", s.failure_pct.ci95);
+    const GroupStats s = summarise(selectRows(rows, nullptr, nullptr), FollowerKind::Route);
+    return formatNumber("%.1f", 100.0 - s.failure_pct.mean) + " +- " + formatNumber("%.1f", s.failure_pct.ci95);
   };
   // Paired by kind and seed: the same world and scout in both batches.
   auto paired = [&defaults](const std::vector<TrialRow>& rows)
@@ -152,7 +137,7 @@ std::string deviationsTable(const std::vector<TrialRow>& defaults, const std::ve
       return std::string("-");
     const double mean = sum / n;
     const double var = (sum2 - n * mean * mean) / (n - 1);
-    return fmt("%+.1f", mean) + " +- " + fmt("%.1f", 1.96 * std::sqrt(std::max(0.0, var) / n));
+    return formatNumber("%+.1f", mean) + " +- " + formatNumber("%.1f", 1.96 * std::sqrt(std::max(0.0, var) / n));
   };
   char line[256];
   if (markdown)

@@ -89,6 +89,13 @@ struct GroupStats
   double lost_share_pct = 0.0;      ///< follower ticks spent searching / all follower ticks
 };
 
+/// The rows of `kind` (all when null) and, when `cls` is set, of that route class (only rows with
+/// a route then).
+std::vector<const TrialRow*> selectRows(const std::vector<TrialRow>& rows, const WorldKind* kind,
+                                        const RouteClass* cls);
+/// One number with a printf format ("%.1f"), for reports.
+std::string formatNumber(const char* format, double v);
+
 /// The figures of follower `follower` over `rows`.
 GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind follower = FollowerKind::Route);
 /// Route gain: success of `a` minus success of `b` on the same trials, in points, with a 95 %
