@@ -11,12 +11,14 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  geometry_msgs message_generation nav_msgs rosbag roscpp rosgraph_msgs std_msgs tf2 tf2_ros visualization_msgs)
+  geometry_msgs message_generation nav_msgs rosbag roscpp rosgraph_msgs std_msgs std_srvs tf2 tf2_ros
+  visualization_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-add_message_files(FILES Command.msg CompactRoute.msg Landmark.msg Observation.msg PackedRoute.msg RobotStatus.msg RouteEntry.msg)
+add_message_files(FILES Command.msg CompactRoute.msg FollowerResult.msg Landmark.msg Observation.msg PackedRoute.msg
+  RobotStatus.msg RouteEntry.msg TrialResult.msg)
 add_service_files(FILES GetRoute.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -24,7 +26,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES lm_nav_core lm_nav_lab lm_nav_ros
   CATKIN_DEPENDS
-    geometry_msgs message_runtime nav_msgs rosbag roscpp rosgraph_msgs std_msgs tf2 tf2_ros visualization_msgs
+    geometry_msgs message_runtime nav_msgs rosbag roscpp rosgraph_msgs std_msgs std_srvs tf2 tf2_ros
+    visualization_msgs
   DEPENDS OpenCV
 )
 
@@ -148,6 +151,8 @@ install(TARGETS lm_benchmark lm_micro_benchmarks lm_experiment lm_follower lm_ro
   lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
+# roslaunch with an exit status that says whether every node ended well.
+catkin_install_python(PROGRAMS scripts/lm_launch DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
@@ -209,6 +214,14 @@ if(CATKIN_ENABLE_TESTING)
   lm_nav_ros_target(lm_nav_experiment_test)
   target_link_libraries(lm_nav_experiment_test lm_nav_ros lm_nav_lab)
   add_dependencies(lm_nav_experiment_test lm_sim lm_scout lm_follower lm_route_store)
+
+  # Whole launches end by themselves with the headless trial's figures; a failed node fails lm_launch.
+  add_rostest_gtest(lm_nav_launch_ends_test test/ros/launch_ends.test test/ros/test_launch_ends.cpp)
+  lm_nav_ros_target(lm_nav_launch_ends_test)
+  target_compile_definitions(lm_nav_launch_ends_test PRIVATE LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>"
+    LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config" LM_NAV_TEST_DIR="${PROJECT_SOURCE_DIR}/test/ros"
+    LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+  add_dependencies(lm_nav_launch_ends_test lm_sim lm_scout lm_follower lm_route_store lm_trial)
 
   add_rostest_gtest(lm_nav_route_store_test test/ros/route_store.test test/ros/test_route_store.cpp)
   lm_nav_ros_target(lm_nav_route_store_test)

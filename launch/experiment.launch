@@ -1,5 +1,8 @@
-<!-- One full trial through ROS: simulator, scout, route store, follower (method section 9).
-     roslaunch lm_nav experiment.launch seed:=3 record:=true -->
+<!-- One full trial through ROS: simulator, scout, route store, follower (method section 9). It ends
+     by itself when both missions are over, with the trial's figures on /result (latched) and, with
+     out:=FILE, in FILE as the CSV that lm_trial writes. Every node is required: one that fails ends
+     the launch.
+     roslaunch lm_nav experiment.launch seed:=3 out:=/tmp/trial.csv -->
 <launch>
   <arg name="world_file" default="$(find lm_nav)/config/worlds/default.yaml" doc="world file (YAML)"/>
   <arg name="seed" default="1" doc="trial seed: the same seed gives the same run as lm_trial"/>
@@ -11,8 +14,11 @@
   <arg name="record" default="false" doc="record every topic to a bag"/>
   <arg name="bag" default="$(env HOME)/.ros/lm_nav_experiment.bag" doc="the bag written with record:=true"/>
   <arg name="rviz" default="false" doc="watch it in rviz (needs the rviz package)"/>
-  <arg name="start_delay" default="$(eval 3.0 if arg('record') or arg('rviz') else 0.0)"
-       doc="wall seconds the simulator waits before the first step, so that recorders and viewers see it all"/>
+  <arg name="out" default="" doc="write the trial's figures to this CSV file (as lm_trial --csv)"/>
+  <arg name="wait_for" default="$(eval '[' + ', '.join((['record'] if arg('record') else []) + (['rviz'] if arg('rviz') else [])) + ']')"
+       doc="nodes the first tick waits for (they must subscribe to /clock), so that recorders and viewers see it all"/>
+  <arg name="wait_for_start" default="false" doc="the first tick waits for a call of /lm_sim/start"/>
+  <arg name="exit_when_over" default="true" doc="the simulator (and so the launch) ends when the trial is over"/>
   <arg name="step_delay" default="$(eval 0.05 if arg('rviz') else (0.003 if arg('record') else 0.0))"
        doc="wall seconds before each observation: 0 runs at full speed"/>
 
@@ -23,24 +29,27 @@
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
-    <param name="start_delay" value="$(arg start_delay)"/>
     <param name="step_delay" value="$(arg step_delay)"/>
+    <param name="out" value="$(arg out)"/>
+    <param name="wait_for_start" value="$(arg wait_for_start)"/>
+    <param name="exit_when_over" value="$(arg exit_when_over)"/>
     <rosparam param="robots">[scout, follower]</rosparam>
+    <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
   </node>
 
-  <node pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" output="screen">
+  <node pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="homing" value="$(arg homing)"/>
   </node>
 
-  <node pkg="lm_nav" type="lm_route_store" name="route_store" output="screen">
+  <node pkg="lm_nav" type="lm_route_store" name="route_store" required="true" output="screen">
     <param name="directory" value="$(arg store_directory)"/>
     <remap from="routes" to="/scout/route"/>
   </node>
 
-  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" output="screen">
+  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>

@@ -1,5 +1,6 @@
 <!-- A fresh follower repeats a route kept in a bag (the route store's, or one recorded with
-     experiment.launch record:=true):
+     experiment.launch record:=true); the launch ends when its mission is over (out:=FILE writes
+     its figures), and the follower warns when no route arrives within route_timeout seconds:
      roslaunch lm_nav replay.launch bag:=$HOME/.ros/lm_nav_routes/route_0001.bag topic:=route -->
 <launch>
   <arg name="bag" doc="a bag holding an lm_nav/PackedRoute message"/>
@@ -8,6 +9,8 @@
   <arg name="seed" default="1"/>
   <arg name="homing" default="false"/>
   <arg name="params" default="$(find lm_nav)/config/params.yaml"/>
+  <arg name="out" default="" doc="write the follower's figures to this CSV file"/>
+  <arg name="route_timeout" default="5" doc="wall seconds before the follower warns that no route came"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -15,12 +18,14 @@
     <rosparam command="load" file="$(arg params)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="out" value="$(arg out)"/>
     <rosparam param="robots">[follower]</rosparam>
   </node>
 
-  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" output="screen">
+  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="route_timeout" value="$(arg route_timeout)"/>
     <param name="homing" value="$(arg homing)"/>
     <remap from="route" to="/replayed_route"/>
   </node>

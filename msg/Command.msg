@@ -1,4 +1,5 @@
-# A robot's answer to observation `tick`: the action, and which automaton chose it.
+# A robot's answer to observation `tick`: the action, and which automaton chose it. The header's
+# stamp is the observation's (the world tick's time).
 uint8 STOP=0
 uint8 GOFWD=1
 uint8 GOBACK=2
@@ -17,3 +18,5 @@ string automaton       # e.g. Walk, Reflex, MoveTo, BypassLeft, AroundR, EndOfPa
 string state           # that automaton's state after this tick
 int32 current_point    # the follower's CurrPoint (index into its plan); -1 for the scout
 uint8 event            # EVENT_*
+bool searching         # the controller was searching for a route landmark (a lost tick)
+bool over              # the robot's mission ends with this answer: it sends no more commands

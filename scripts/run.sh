@@ -17,7 +17,7 @@ packages=(
   build-essential cmake ros-base-dev catkin python3-catkin-pkg python3-rospkg python3-rostest
   python3-rosbag librosbag-dev libtf2-ros-dev libopencv-dev libeigen3-dev libgtest-dev
   libyaml-cpp-dev catkin-lint clang-format ros-message-generation libstd-msgs-dev libnav-msgs-dev
-  libgeometry-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev librostest-dev python3-roslaunch
+  libstd-srvs-dev libgeometry-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev librostest-dev python3-roslaunch
   python3-rosmaster python3-rostopic rosbash libbenchmark-dev python3-matplotlib
 )
 # Only the route decoder's fuzz build (scripts/fuzz.sh: test and fuzz) needs clang and its fuzzer runtime.

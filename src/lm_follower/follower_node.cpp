@@ -30,6 +30,19 @@ public:
       route_sub_ = nh.subscribe(names::kRoute, 1, &FollowerNode::onRoute, this);
       compact_sub_ = nh.subscribe(names::kRouteCompact, 1, &FollowerNode::onCompactRoute, this);
       ROS_INFO("lm_follower: waiting for a route on %s", route_sub_.getTopic().c_str());
+      // A bag or a scout without a route would otherwise leave it waiting without a word.
+      double patience = 5.0;
+      pnh.param("route_timeout", patience, 5.0);
+      if (!(patience > 0.0))
+        throw std::invalid_argument("parameter '~route_timeout' = " + std::to_string(patience) + ": must be > 0");
+      wait_timer_ =
+          nh.createWallTimer(ros::WallDuration(patience),
+                             [this, patience](const ros::WallTimerEvent&)
+                             {
+                               if (!mission_)
+                                 ROS_WARN("lm_follower: no route on %s or %s after %.0f s",
+                                          route_sub_.getTopic().c_str(), compact_sub_.getTopic().c_str(), patience);
+                             });
     }
     else if (source == "store")
     {
@@ -99,6 +112,7 @@ private:
     goals.target_colour = route.targetColour();
     const int scout_steps = static_cast<int>(msg.scout_steps);
     mission_ = core::followerMission(params_, goals, std::move(plan), std::move(homing), scout_steps, seed_);
+    wait_timer_.stop();
     ROS_INFO("lm_follower: following a route of %zu records to '%s' (budget %d steps)", route.size(),
              goals.target_colour.c_str(), params_.followerBudget(scout_steps));
     link_->hello();
@@ -118,6 +132,7 @@ private:
   core::MissionGoals goals_;
   ros::Subscriber route_sub_;
   ros::Subscriber compact_sub_;
+  ros::WallTimer wait_timer_;
   std::unique_ptr<RobotLink> link_;
   std::unique_ptr<core::Mission> mission_;
 };

@@ -163,6 +163,7 @@ Command commandMsg(const core::MissionStep& step, uint32_t tick)
   c.state = step.state;
   c.current_point = step.current_point;
   c.event = toMsg(step.event);
+  c.searching = step.searching;
   return c;
 }
 

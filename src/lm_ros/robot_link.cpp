@@ -15,7 +15,7 @@ RobotLink::RobotLink(ros::NodeHandle nh, std::string name, Step step) : name_(st
 void RobotLink::hello()
 {
   Command c;
-  c.header.stamp = ros::Time::now();
+  c.header.stamp = stamp_;
   c.tick = 0;
   c.action = Command::STOP;
   c.current_point = -1;
@@ -63,10 +63,13 @@ void RobotLink::onObservation(const Observation::ConstPtr& msg)
     ROS_ERROR("%s: observation %u rejected: %s", name_.c_str(), msg->tick, e.what());
     return;
   }
+  stamp_ = msg->header.stamp;
   const core::MissionStep s = step_(obs);
   logEvent(s);
   Command c = commandMsg(s, msg->tick);
-  c.header.stamp = ros::Time::now();
+  // The answer belongs to the observation's tick: the simulator's clock, not this node's.
+  c.header.stamp = stamp_;
+  c.over = stopped_;
   answered_ = msg->tick;
   answered_event_ = s.event != core::MissionEvent::None;
   command_pub_.publish(c);

@@ -46,7 +46,7 @@ private:
   {
     const core::PackedRoute route = scout_->packedRoute();
     PackedRoute msg = toMsg(route, false, scout_->rawRoute().size(), steps);
-    msg.header.stamp = ros::Time::now();
+    msg.header.stamp = link_->stamp();
     route_pub_.publish(msg);
     try
     {

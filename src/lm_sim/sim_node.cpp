@@ -5,11 +5,14 @@
 #include <rosgraph_msgs/Clock.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include <boost/make_shared.hpp>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 
 #include "lm_nav/Observation.h"
 #include "lm_nav/RobotStatus.h"
+#include "lm_nav/TrialResult.h"
 #include "lm_nav/core/streams.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/world_io.h"
@@ -47,149 +50,322 @@ core::Role roleOf(const std::string& robot)
 {
   return robot == "scout" ? core::Role::Scout : core::Role::Follower;
 }
+
+double nonNegative(const ros::NodeHandle& pnh, const std::string& key, double fallback, bool zero_ok)
+{
+  double v = fallback;
+  pnh.param(key, v, fallback);
+  if (!(zero_ok ? v >= 0.0 : v > 0.0))
+    throw std::invalid_argument("parameter '~" + key + "' = " + std::to_string(v) +
+                                (zero_ok ? ": must be >= 0" : ": must be > 0"));
+  return v;
+}
+
+/// A list of plain names (no '/'), as ~robots and ~wait_for take them; anything else is refused.
+std::vector<std::string> readNames(const ros::NodeHandle& pnh, const std::string& key, std::vector<std::string> names)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam(key, v))
+    return names;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
+    throw std::invalid_argument("parameter '~" + key + "': expected a list of names");
+  names.clear();
+  for (int i = 0; i < v.size(); ++i)
+  {
+    if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw std::invalid_argument("parameter '~" + key + "' item " + std::to_string(i) + ": expected a name");
+    const std::string name = static_cast<std::string>(v[i]);
+    if (name.empty() || name.find('/') != std::string::npos)
+      throw std::invalid_argument("parameter '~" + key + "' item " + std::to_string(i) + " = '" + name +
+                                  "': expected a plain name");
+    names.push_back(name);
+  }
+  return names;
+}
+
+/// Writes `text` to `path` through a temporary file renamed over it, every step checked.
+void writeAtomically(const std::string& path, const std::string& text)
+{
+  const std::string tmp = path + ".part";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out)
+    {
+      std::remove(tmp.c_str());
+      throw std::runtime_error(path + ": cannot write the file");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+  {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot write the file");
+  }
+}
 }  // namespace
 
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1, core::Topology::Bounded)
 {
-  const core::TrialParams tp = readTrialParams(pnh);
-  params_ = tp.sim;
-  reach_ = tp.follower.reach;
-  world_ = loadOrGenerate(pnh, params_.sensors.view_range);
-  seed_ = readSeed(pnh);
-  pnh.param("tick_period", tick_period_, 0.1);
-  if (!(tick_period_ > 0.0))
-    throw std::invalid_argument("parameter '~tick_period' = " + std::to_string(tick_period_) + ": must be > 0");
-  double start_delay = 0.0;
-  pnh.param("start_delay", start_delay, 0.0);
-  if (!(start_delay >= 0.0))
-    throw std::invalid_argument("parameter '~start_delay' = " + std::to_string(start_delay) + ": must be >= 0");
-  ready_at_ = ros::WallTime::now() + ros::WallDuration(start_delay);
-  pnh.param("step_delay", step_delay_, 0.0);
-  if (!(step_delay_ >= 0.0))
-    throw std::invalid_argument("parameter '~step_delay' = " + std::to_string(step_delay_) + ": must be >= 0");
-  pnh.param("command_timeout", command_timeout_, 5.0);
-  if (!(command_timeout_ > 0.0))
-    throw std::invalid_argument("parameter '~command_timeout' = " + std::to_string(command_timeout_) + ": must be > 0");
-  std::vector<std::string> names{"scout", "follower"};
-  pnh.getParam("robots", names);
+  readParams(pnh);
+  const std::vector<std::string> names = readNames(pnh, "robots", {"scout", "follower"});
   if (names.empty())
     throw std::invalid_argument("parameter '~robots' is empty");
 
-  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue);
+  // Who subscribes to /clock: ~wait_for names nodes (a recorder, a viewer) the first tick waits for.
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue,
+                                                   [this](const ros::SingleSubscriberPublisher& p)
+                                                   { clock_subscribers_.insert(p.getSubscriberName()); });
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>(names::kMap, 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>(names::kLandmarks, 1, true);
-  for (size_t i = 0; i < names.size(); ++i)
-  {
-    if (names[i].empty() || names[i].find('/') != std::string::npos)
-      throw std::invalid_argument("parameter '~robots' item " + std::to_string(i) + " = '" + names[i] +
-                                  "': expected a plain name");
-    auto r = std::make_unique<Robot>();
-    r->name = names[i];
-    r->role = roleOf(names[i]);
-    Robot& robot = *r;
-    ros::NodeHandle rnh(nh_, names[i]);
-    // Latched both ways: whichever node starts first, the other gets the last message.
-    // Deep queues: a recorder must not lose ticks when a trial runs at full speed.
-    robot.observation_pub = rnh.advertise<Observation>(names::kObservation, names::kLockstepQueue, true);
-    robot.status_pub = rnh.advertise<RobotStatus>(names::kStatus, names::kLockstepQueue, true);
-    robot.path_pub = rnh.advertise<nav_msgs::Path>(names::kPath, 1, true);
-    robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
-                                               [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
-    robot.path.header.frame_id = names::kMapFrame;
-    robots_.push_back(std::move(r));
-  }
-  publishMap();
-  // Sim time starts at one tick, published until the first robot moves: nodes and recorders that wait
-  // for a valid time (rosbag record does) start before the trial does.
-  clock_ticks_ = 1;
-  clock_timer_ = nh_.createWallTimer(ros::WallDuration(0.1),
-                                     [this](const ros::WallTimerEvent&)
-                                     {
-                                       rosgraph_msgs::Clock clock;
-                                       clock.clock.fromSec(clock_ticks_ * tick_period_);
-                                       clock_pub_.publish(clock);
-                                     });
+  result_pub_ = nh_.advertise<TrialResult>(names::kResult, 1, true);
+  start_srv_ = pnh.advertiseService<std_srvs::Trigger::Request, std_srvs::Trigger::Response>(
+      "start",
+      [this](std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+      {
+        res.success = !started_;
+        res.message = started_ ? "already started" : "started";
+        if (!started_)
+          start();
+        return true;
+      });
+  for (const std::string& name : names)
+    addRobot(name);
+  map_pub_.publish(mapMsg(world_));
+  markers_pub_.publish(landmarkMarkers(world_));
+  publishClock();
+  // Until the first tick, /clock is repeated: nodes and recorders that wait for a valid time (rosbag
+  // record does) start before the trial does.
+  gate_timer_ = nh_.createWallTimer(ros::WallDuration(0.05),
+                                    [this](const ros::WallTimerEvent&)
+                                    {
+                                      if (started_)
+                                        return;
+                                      publishClock();
+                                      if (!wait_for_start_ && gateOpen())
+                                        start();
+                                    });
   watchdog_timer_ = nh_.createWallTimer(ros::WallDuration(command_timeout_), &SimNode::watchdog, this);
   ROS_INFO("lm_sim: %d x %d %s world, %zu landmarks, %zu robots, seed %lu", world_.width(), world_.height(),
            core::toString(world_.topology()), world_.landmarks().size(), robots_.size(),
            static_cast<unsigned long>(seed_));
 }
 
+void SimNode::readParams(ros::NodeHandle& pnh)
+{
+  trial_ = readTrialParams(pnh);
+  world_ = loadOrGenerate(pnh, trial_.sim.sensors.view_range);
+  if (!world_.target())
+    throw std::invalid_argument("the world has no target");
+  seed_ = readSeed(pnh);
+  tick_period_ = nonNegative(pnh, "tick_period", 0.1, false);
+  step_delay_ = nonNegative(pnh, "step_delay", 0.0, true);
+  command_timeout_ = nonNegative(pnh, "command_timeout", 5.0, false);
+  linger_ = nonNegative(pnh, "linger", 1.0, true);
+  pnh.param("exit_when_over", exit_when_over_, true);
+  pnh.param("wait_for_start", wait_for_start_, false);
+  pnh.param<std::string>("out", out_, "");
+  wait_for_ = readNames(pnh, "wait_for", {});
+}
+
+void SimNode::addRobot(const std::string& name)
+{
+  auto r = std::make_unique<Robot>();
+  r->name = name;
+  r->role = roleOf(name);
+  Robot& robot = *r;
+  ros::NodeHandle rnh(nh_, name);
+  // Latched both ways: whichever node starts first, the other gets the last message.
+  // Deep queues: a recorder must not lose ticks when a trial runs at full speed.
+  robot.observation_pub = rnh.advertise<Observation>(names::kObservation, names::kLockstepQueue, true);
+  robot.status_pub = rnh.advertise<RobotStatus>(names::kStatus, names::kLockstepQueue, true);
+  robot.path_pub = rnh.advertise<nav_msgs::Path>(names::kPath, 1, true);
+  robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
+                                             [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
+  robot.path.header.frame_id = names::kMapFrame;
+  if (robot.role == core::Role::Scout && !route_sub_)
+    route_sub_ = rnh.subscribe<PackedRoute>(names::kRoute, 1, [this](const PackedRoute::ConstPtr& m) { route_ = m; });
+  robots_.push_back(std::move(r));
+}
+
+bool SimNode::gateOpen() const
+{
+  for (const auto& r : robots_)
+  {
+    if (r->command_sub.getNumPublishers() == 0 || r->observation_pub.getNumSubscribers() == 0)
+      return false;
+  }
+  for (const std::string& name : wait_for_)
+  {
+    if (clock_subscribers_.count("/" + name) == 0 && clock_subscribers_.count(name) == 0)
+      return false;
+  }
+  return true;
+}
+
+void SimNode::start()
+{
+  started_ = true;
+  ROS_INFO("lm_sim: started at tick %lu", static_cast<unsigned long>(tick_));
+  publishClock();
+  for (const auto& r : robots_)
+  {
+    if (r->hello_pending)
+    {
+      r->hello_pending = false;
+      spawn(*r);
+      publish(*r);
+    }
+  }
+}
+
 void SimNode::spawn(Robot& robot)
 {
-  robot.sim = std::make_unique<core::Simulator>(world_, params_, core::robotStreams(seed_, robot.role).sensor);
+  robot.sim = std::make_unique<core::Simulator>(world_, trial_.sim, core::robotStreams(seed_, robot.role).sensor);
   robot.id = robot.sim->addRobot(core::poseAt(world_.home().cell, world_.home().heading_deg));
+  robot.state = State::Active;
+  robot.answer.reset();
   robot.steps = 0;
   robot.leg_start = 0;
+  robot.leg = 0;
+  robot.homing_run = false;
+  robot.legs[0] = robot.legs[1] = LegTally();
   robot.event = core::MissionEvent::None;
   robot.path.poses.clear();
-  ROS_INFO("lm_sim: %s spawned at home (%d, %d)", robot.name.c_str(), world_.home().cell.x, world_.home().cell.y);
+  ROS_INFO("lm_sim: %s spawned at home (%d, %d) at tick %lu", robot.name.c_str(), world_.home().cell.x,
+           world_.home().cell.y, static_cast<unsigned long>(tick_));
 }
 
 void SimNode::onCommand(const Command::ConstPtr& msg, Robot& robot)
 {
   robot.last_heard = ros::WallTime::now();
-  if (msg->tick == 0 && robot.last_heard < ready_at_)
-  {
-    // Give recorders time to subscribe: a whole trial takes well under a second.
-    const Command hello = *msg;
-    deferred_.push_back(nh_.createWallTimer(
-        ready_at_ - robot.last_heard,
-        [this, hello, &robot](const ros::WallTimerEvent&) { onCommand(boost::make_shared<Command>(hello), robot); },
-        true));
+  if (over_)
     return;
-  }
   if (msg->tick == 0)
   {
+    if (!started_)
+    {
+      robot.hello_pending = true;
+      return;
+    }
     spawn(robot);
+    publish(robot);
+    return;
+  }
+  if (robot.state != State::Active || robot.answer || msg->tick != robot.tick)
+  {
+    ROS_WARN("lm_sim: %s: command for tick %u ignored (expected tick %u)", robot.name.c_str(), msg->tick, robot.tick);
+    return;
+  }
+  try
+  {
+    actionFromMsg(msg->action);
+    eventFromMsg(msg->event);
+  }
+  catch (const MessageError& e)
+  {
+    ROS_ERROR("lm_sim: %s: command rejected: %s", robot.name.c_str(), e.what());
+    return;
+  }
+  robot.answer = msg;
+  tryStep();
+}
+
+bool SimNode::holding() const
+{
+  if (!found_)
+    return false;
+  for (const auto& r : robots_)
+  {
+    if (r->state == State::Waiting)
+      return true;
+  }
+  return false;
+}
+
+void SimNode::tryStep()
+{
+  bool any_active = false;
+  for (const auto& r : robots_)
+  {
+    if (r->state != State::Active)
+      continue;
+    if (!r->answer)
+      return;
+    any_active = true;
+  }
+  if (any_active && !holding())
+    step();
+}
+
+void SimNode::step()
+{
+  for (const auto& r : robots_)
+  {
+    if (r->state == State::Active)
+      settle(*r);
+  }
+  ++tick_;
+  if (step_delay_ > 0.0)
+    ros::WallDuration(step_delay_).sleep();
+  publishClock();
+  for (const auto& r : robots_)
+  {
+    if (r->state != State::Waiting)
+      publish(*r);
+  }
+  checkOver();
+}
+
+/// Carries out a robot's answer for this tick and keeps its legs' figures as the headless run does.
+void SimNode::settle(Robot& robot)
+{
+  const Command& c = *robot.answer;
+  robot.answer.reset();
+  robot.event = eventFromMsg(c.event);
+  LegTally& leg = robot.legs[robot.leg];
+  leg.search_ticks += c.searching ? 1 : 0;
+  if (robot.event == core::MissionEvent::None)
+  {
+    robot.sim->apply(robot.id, actionFromMsg(c.action));
+    robot.sim->advance();
+    ++robot.steps;
   }
   else
   {
-    if (!robot.sim || msg->tick != robot.tick)
+    const bool outbound = robot.leg == 0;
+    const double reach = outbound && robot.role == core::Role::Scout ? trial_.scout.reach : trial_.follower.reach;
+    const core::Cell goal = outbound ? world_.target()->cell : world_.home().cell;
+    leg.steps = static_cast<int>(robot.steps - robot.leg_start);
+    leg.done = robot.event != core::MissionEvent::GaveUp && robot.sim->reached(robot.id, goal, reach);
+    ROS_INFO("lm_sim: %s: event '%s' after %d steps, %u since spawning (reached %s: %s)", robot.name.c_str(),
+             core::toString(robot.event), leg.steps, robot.steps, outbound ? "the target" : "home",
+             leg.done ? "yes" : "no");
+    robot.leg_start = robot.steps;
+    if (robot.role == core::Role::Scout && outbound && robot.event == core::MissionEvent::Found)
+      found_ = true;
+    if (!c.over && outbound)
     {
-      ROS_WARN("lm_sim: %s: command for tick %u ignored (expected tick %u)", robot.name.c_str(), msg->tick, robot.tick);
-      return;
-    }
-    core::Action action;
-    try
-    {
-      action = actionFromMsg(msg->action);
-      robot.event = eventFromMsg(msg->event);
-    }
-    catch (const MessageError& e)
-    {
-      ROS_ERROR("lm_sim: %s: command rejected: %s", robot.name.c_str(), e.what());
-      return;
-    }
-    if (robot.event != core::MissionEvent::None)
-    {
-      const bool at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, reach_);
-      const bool at_home = robot.sim->reached(robot.id, world_.home().cell, reach_);
-      ROS_INFO("lm_sim: %s: event '%s' after %u steps, %u since spawning (at target: %s, at home: %s)",
-               robot.name.c_str(), core::toString(robot.event), robot.steps - robot.leg_start, robot.steps,
-               at_target ? "yes" : "no", at_home ? "yes" : "no");
-      robot.leg_start = robot.steps;
-    }
-    else
-    {
-      robot.sim->apply(robot.id, action);
-      robot.sim->advance();
-      ++robot.steps;
+      robot.leg = 1;
+      robot.homing_run = true;
     }
   }
-  if (ros::WallTime::now() >= ready_at_)
-    clock_timer_.stop();
-  ++clock_ticks_;
+  if (c.over)
+    robot.state = State::Done;
+}
+
+void SimNode::publishClock()
+{
   rosgraph_msgs::Clock clock;
-  clock.clock.fromSec(clock_ticks_ * tick_period_);
+  clock.clock.fromSec(static_cast<double>(tick_) * tick_period_);
   clock_pub_.publish(clock);
-  publish(robot);
 }
 
 void SimNode::publish(Robot& robot)
 {
   const core::Pose& pose = robot.sim->pose(robot.id);
-  const ros::Time now = ros::Time::now();
+  ros::Time now;
+  now.fromSec(static_cast<double>(tick_) * tick_period_);
 
   core::Observation obs = robot.sim->observe(robot.id);
   robot.tick = static_cast<uint32_t>(obs.tick);
@@ -207,8 +383,8 @@ void SimNode::publish(Robot& robot)
   status.heading = pose.heading_deg;
   status.steps = robot.steps;
   status.event = toMsg(robot.event);
-  status.at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, reach_);
-  status.at_home = robot.sim->reached(robot.id, world_.home().cell, reach_);
+  status.at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, trial_.follower.reach);
+  status.at_home = robot.sim->reached(robot.id, world_.home().cell, trial_.follower.reach);
   robot.status_pub.publish(status);
 
   const geometry_msgs::TransformStamped tf = poseTransform(pose, robot.name, now);
@@ -224,21 +400,124 @@ void SimNode::publish(Robot& robot)
   // The whole path is a growing message: every 10 steps and at events is enough for rviz and keeps
   // bags small.
   const bool event = robot.event != core::MissionEvent::None;
-  if (robot.steps % 10 == 0 || event)
+  if (robot.steps % 10 == 0 || event || robot.state == State::Done)
     robot.path_pub.publish(robot.path);
-
-  // Paced for recorders and viewers when asked: at full speed a subscriber that falls behind loses
-  // messages. The observation goes last: the robot's answer may come back at once.
-  if (step_delay_ > 0.0)
-    ros::WallDuration(step_delay_).sleep();
-  if (robot.event != core::MissionEvent::GaveUp)
+  if (robot.state == State::Active)
     robot.observation_pub.publish(msg);
 }
 
-void SimNode::publishMap()
+void SimNode::checkOver()
 {
-  map_pub_.publish(mapMsg(world_));
-  markers_pub_.publish(landmarkMarkers(world_));
+  if (over_ || holding())
+    return;
+  bool any_done = false;
+  for (const auto& r : robots_)
+  {
+    if (r->state == State::Active)
+      return;
+    any_done = any_done || r->state == State::Done;
+  }
+  if (!any_done)
+    return;
+  over_ = true;
+  // The route was published before the scout's Found answer, on its own connection: wait for it.
+  end_timer_ = nh_.createWallTimer(ros::WallDuration(0.05),
+                                   [this](const ros::WallTimerEvent&)
+                                   {
+                                     if (found_ && !route_)
+                                       return;
+                                     end_timer_.stop();
+                                     finish();
+                                   });
+}
+
+core::TrialResult SimNode::tally() const
+{
+  core::TrialResult r;
+  r.seed = seed_;
+  for (const auto& robot : robots_)
+  {
+    if (robot->role != core::Role::Scout || robot->state == State::Waiting)
+      continue;
+    r.scout_found = robot->legs[0].done;
+    r.scout_steps = robot->legs[0].steps;
+    r.route_class = core::routeClassOf(r.scout_steps);
+    r.scout_home_run = robot->homing_run;
+    r.scout_homed = robot->legs[1].done;
+    r.scout_home_steps = robot->legs[1].steps;
+    if (route_)
+    {
+      r.raw_points = route_->raw_points;
+      r.packed_points = route_->entries.size();
+    }
+    break;
+  }
+  for (const auto& robot : robots_)
+  {
+    if (robot->role == core::Role::Scout || robot->state == State::Waiting)
+      continue;
+    core::FollowerOutcome o;
+    o.kind = core::FollowerKind::Route;
+    o.success = robot->legs[0].done;
+    o.steps = robot->legs[0].steps;
+    o.lost_ticks = robot->legs[0].search_ticks;
+    o.success_in_remaining = o.success && o.steps <= trial_.max_ticks - r.scout_steps;
+    o.home_run = robot->homing_run;
+    o.homed = robot->legs[1].done;
+    o.home_steps = robot->legs[1].steps;
+    r.followers.push_back(o);
+  }
+  return r;
+}
+
+void SimNode::finish()
+{
+  const core::TrialResult r = tally();
+  TrialResult msg;
+  msg.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
+  msg.seed = r.seed;
+  msg.ticks = static_cast<uint32_t>(tick_);
+  msg.scout_found = r.scout_found;
+  msg.scout_steps = static_cast<uint32_t>(r.scout_steps);
+  msg.raw_points = static_cast<uint32_t>(r.raw_points);
+  msg.packed_points = static_cast<uint32_t>(r.packed_points);
+  msg.route_class = core::toString(r.route_class);
+  msg.scout_homed = r.scout_homed;
+  msg.scout_home_steps = static_cast<uint32_t>(r.scout_home_steps);
+  size_t k = 0;
+  for (const auto& robot : robots_)
+  {
+    if (robot->role == core::Role::Scout || robot->state == State::Waiting)
+      continue;
+    const core::FollowerOutcome& o = r.followers[k++];
+    FollowerResult f;
+    f.robot = robot->name;
+    f.steps = static_cast<uint32_t>(o.steps);
+    f.success = o.success;
+    f.success_in_remaining = o.success_in_remaining;
+    f.lost_ticks = static_cast<uint32_t>(o.lost_ticks);
+    f.homed = o.homed;
+    f.home_steps = static_cast<uint32_t>(o.home_steps);
+    msg.followers.push_back(f);
+  }
+  // As lm_trial --csv: no follower row when the trial's scout found no route.
+  core::TrialResult rows = r;
+  const bool has_scout =
+      std::any_of(robots_.begin(), robots_.end(), [](const auto& robot) { return robot->role == core::Role::Scout; });
+  if (has_scout && !rows.scout_found)
+    rows.followers.clear();
+  msg.csv = core::trialCsvHeader() + "\n" + core::trialCsvRows(rows, "trial");
+  result_pub_.publish(msg);
+  ROS_INFO("lm_sim: trial over at tick %lu: scout %s in %d steps, %zu follower(s)%s", static_cast<unsigned long>(tick_),
+           r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.followers.size(),
+           out_.empty() ? "" : (", figures in " + out_).c_str());
+  if (!out_.empty())
+    writeAtomically(out_, msg.csv);
+  if (!exit_when_over_)
+    return;
+  // Long enough for the latched result to reach the subscribers already connected.
+  end_timer_ = nh_.createWallTimer(
+      ros::WallDuration(std::max(linger_, 0.01)), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
 }
 
 void SimNode::watchdog(const ros::WallTimerEvent&)
@@ -246,10 +525,15 @@ void SimNode::watchdog(const ros::WallTimerEvent&)
   const ros::WallTime now = ros::WallTime::now();
   for (const auto& r : robots_)
   {
-    if (r->sim && r->event == core::MissionEvent::None && (now - r->last_heard).toSec() > command_timeout_)
+    if (r->state == State::Active && !r->answer && (now - r->last_heard).toSec() > command_timeout_)
       ROS_WARN_THROTTLE(30, "lm_sim: %s has not answered observation %u for %.0f s", r->name.c_str(), r->tick,
                         (now - r->last_heard).toSec());
   }
+  if (!started_)
+    ROS_WARN_THROTTLE(30, "lm_sim: waiting to start (%s)",
+                      wait_for_start_ ? "call ~start" : "every robot in ~robots and node in ~wait_for must connect");
+  if (holding())
+    ROS_WARN_THROTTLE(30, "lm_sim: the target is found; waiting for every robot in ~robots to say hello");
 }
 
 }  // namespace lm_nav

@@ -1,28 +1,41 @@
-// lm_sim: the grid simulator as a ROS node. It owns the world and the robots' true poses; robots
-// see only the observations it publishes to them.
+// lm_sim: the grid simulator as a ROS node. It owns the world, the robots' true poses and the
+// world's clock; robots see only the observations it publishes to them.
 #ifndef LM_NAV_SIM_SIM_NODE_H
 #define LM_NAV_SIM_SIM_NODE_H
 
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "lm_nav/Command.h"
+#include "lm_nav/PackedRoute.h"
 #include "lm_nav/core/mission.h"
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/core/streams.h"
 #include "lm_nav/core/world.h"
+#include "lm_nav/lab/trial.h"
 
 namespace lm_nav
 {
-/// Per robot, a request/response lockstep: the robot sends a Command for the observation it got
-/// (tick 0 spawns it at home), the simulator applies it and sends the next observation. Each robot
-/// has its own simulator state and noise stream, exactly as a headless run has, so a ROS run and a
-/// headless run with the same seed agree; a silent robot holds up nobody.
+/// One tick counter for the whole world: at world tick W every active robot gets its observation
+/// stamped W x ~tick_period and the world moves on to W + 1 only when all of them have answered,
+/// so stamps and /clock are the same in every run of a seed. Each robot keeps its own simulator
+/// state and noise stream, exactly as a headless run has, so a ROS run and a headless run with the
+/// same seed agree step for step.
+///
+/// Start: the first tick waits until every robot in ~robots is connected and every node in
+/// ~wait_for subscribes to /clock (or, with ~wait_for_start, until the `~start` service is called).
+/// A robot spawns at home when it says hello (a command for tick 0). Once a scout has found the
+/// target the world holds until every robot not yet spawned has spawned (a follower starts when
+/// it gets the route), so that it joins at the same tick in every run. When every spawned robot's
+/// mission is over, the trial's figures go out on `result` (latched) and to ~out as
+/// lm_trial --csv writes them, and, with ~exit_when_over, the node ends.
 class SimNode
 {
 public:
@@ -30,15 +43,34 @@ public:
   SimNode(ros::NodeHandle nh, ros::NodeHandle pnh);
 
 private:
+  enum class State
+  {
+    Waiting,  ///< not spawned yet
+    Active,   ///< has an observation to answer at the current world tick
+    Done      ///< its mission is over
+  };
+  /// One leg of a robot's mission as the simulator judged it (the headless Episode's figures).
+  struct LegTally
+  {
+    int steps = 0;
+    int search_ticks = 0;
+    bool done = false;
+  };
   struct Robot
   {
     std::string name;
     core::Role role = core::Role::Follower;
     std::unique_ptr<core::Simulator> sim;
     int id = 0;
-    uint32_t tick = 0;  ///< the observation tick the robot must answer; 0 before it spawns
+    State state = State::Waiting;
+    bool hello_pending = false;  ///< said hello before the start
+    uint32_t tick = 0;           ///< the observation tick the robot must answer
+    Command::ConstPtr answer;    ///< its answer for the current world tick, if any
     uint32_t steps = 0;
     uint32_t leg_start = 0;  ///< steps at the last event: a leg is find-the-target, or homing
+    int leg = 0;             ///< 0 outbound, 1 homing
+    bool homing_run = false;
+    LegTally legs[2];
     core::MissionEvent event = core::MissionEvent::None;
     ros::Subscriber command_sub;
     ros::Publisher observation_pub;
@@ -48,30 +80,53 @@ private:
     ros::WallTime last_heard;
   };
 
+  void readParams(ros::NodeHandle& pnh);
+  void addRobot(const std::string& name);
   void onCommand(const Command::ConstPtr& msg, Robot& robot);
   void spawn(Robot& robot);
+  void start();
+  bool gateOpen() const;
+  bool holding() const;
+  void tryStep();
+  void step();
+  void settle(Robot& robot);
   void publish(Robot& robot);
-  void publishMap();
+  void publishClock();
+  void checkOver();
+  core::TrialResult tally() const;
+  void finish();
   void watchdog(const ros::WallTimerEvent&);
 
   ros::NodeHandle nh_;
   core::World world_;
-  core::SimParams params_;
+  core::TrialParams trial_;
   uint64_t seed_ = 1;
-  double reach_ = 2.0;
   double tick_period_ = 0.1;
   double command_timeout_ = 5.0;
-  double step_delay_ = 0.0;  ///< wall seconds before each observation (~step_delay)
-  uint64_t clock_ticks_ = 0;
+  double step_delay_ = 0.0;  ///< wall seconds before each world tick's observations (~step_delay)
+  double linger_ = 1.0;      ///< wall seconds between the result and the node's end
+  bool exit_when_over_ = true;
+  bool wait_for_start_ = false;
+  std::string out_;
+  std::vector<std::string> wait_for_;
+  std::set<std::string> clock_subscribers_;
+
+  uint64_t tick_ = 1;  ///< the world tick: /clock is tick_ x tick_period_
+  bool started_ = false;
+  bool found_ = false;  ///< a scout has found the target
+  bool over_ = false;
   std::vector<std::unique_ptr<Robot>> robots_;
+  PackedRoute::ConstPtr route_;  ///< the scout's, for the result's route figures
+  ros::Subscriber route_sub_;
   ros::Publisher clock_pub_;
   ros::Publisher map_pub_;
   ros::Publisher markers_pub_;
+  ros::Publisher result_pub_;
+  ros::ServiceServer start_srv_;
   tf2_ros::TransformBroadcaster tf_;
   ros::WallTimer watchdog_timer_;
-  ros::WallTimer clock_timer_;
-  ros::WallTime ready_at_;  ///< hellos before this wait (~start_delay)
-  std::vector<ros::WallTimer> deferred_;
+  ros::WallTimer gate_timer_;
+  ros::WallTimer end_timer_;
 };
 
 }  // namespace lm_nav

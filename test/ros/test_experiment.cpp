@@ -1,13 +1,19 @@
-// Runs inside experiment.test: waits for both robots' missions to end through ROS and compares
-// them, tick for tick and leg by leg (homing and sensor noise on), with the headless trial of the
-// same world, parameters and seed.
+// Runs inside experiment.test: subscribes, starts the simulator, waits for both robots' missions to
+// end through ROS and compares them, tick for tick and leg by leg (homing and sensor noise on), with
+// the headless trial of the same world, parameters and seed; every stamp is its world tick's time.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <map>
+#include <set>
 
 #include "lm_nav/Command.h"
 #include "lm_nav/GetRoute.h"
 #include "lm_nav/PackedRoute.h"
 #include "lm_nav/RobotStatus.h"
+#include "lm_nav/TrialResult.h"
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/lab/world_io.h"
 #include "lm_nav/ros/conversions.h"
@@ -81,6 +87,21 @@ void expectSameTicks(const std::string& robot, const std::vector<lm_nav::Command
   EXPECT_EQ(i, ros_run.size()) << robot << ": the ROS run is longer than the headless run";
 }
 
+/// The time of world tick `tick`, computed as the simulator computes it.
+ros::Time tickTime(uint64_t tick, double period)
+{
+  ros::Time t;
+  t.fromSec(static_cast<double>(tick) * period);
+  return t;
+}
+
+/// One world tick per answer: the robot's k-th answer carries the stamp of world tick first + k.
+void expectStamps(const std::string& robot, const std::vector<lm_nav::Command>& ros_run, uint64_t first, double period)
+{
+  for (size_t k = 0; k < ros_run.size(); ++k)
+    ASSERT_EQ(ros_run[k].header.stamp, tickTime(first + k, period)) << robot << " answer " << k;
+}
+
 TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
 {
   ros::NodeHandle nh, pnh("~");
@@ -98,6 +119,41 @@ TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
   Robot scout, follower;
   const auto scout_subs = watch(nh, "scout", scout);
   const auto follower_subs = watch(nh, "follower", follower);
+  lm_nav::TrialResult::ConstPtr result;
+  auto result_sub = nh.subscribe<lm_nav::TrialResult>(
+      "/result", 1, [&result](const lm_nav::TrialResult::ConstPtr& m) { result = m; });
+  // Each (frame, stamp) once: a tf2 listener warns TF_REPEATED_DATA about any other.
+  std::map<std::string, std::set<ros::Time>> tf_stamps;
+  int tf_repeats = 0;
+  auto tf_sub = nh.subscribe<tf2_msgs::TFMessage>(
+      "/tf", 5000,
+      [&](const tf2_msgs::TFMessage::ConstPtr& m)
+      {
+        for (const auto& t : m->transforms)
+          tf_repeats += tf_stamps[t.child_frame_id].insert(t.header.stamp).second ? 0 : 1;
+      });
+  double period = 0.1;
+  ros::param::get("/lm_sim/tick_period", period);
+
+  // The handshake: once every subscription is connected, the simulator is told to start.
+  std::vector<const ros::Subscriber*> subs{&route_sub, &result_sub, &tf_sub};
+  for (const auto& v : {&scout_subs, &follower_subs})
+    for (const auto& sub : *v)
+      subs.push_back(&sub);
+  ASSERT_TRUE(waitFor(
+      [&]
+      {
+        for (const ros::Subscriber* sub : subs)
+          if (sub->getNumPublishers() == 0)
+            return false;
+        return true;
+      },
+      60))
+      << "the graph never connected";
+  ASSERT_TRUE(ros::service::waitForService("/lm_sim/start", 10000));
+  std_srvs::Trigger start;
+  ASSERT_TRUE(ros::service::call("/lm_sim/start", start));
+  ASSERT_TRUE(start.response.success) << start.response.message;
 
   const lm_nav::core::World world = lm_nav::core::loadWorld(world_file);
   const lm_nav::core::TrialResult headless = lm_nav::core::runTrial(world, params, static_cast<uint64_t>(seed));
@@ -122,6 +178,20 @@ TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
   scout_out.trace = headless.scout.trace;
   expectSameTicks("scout", scout.commands, {&scout_out, &headless.scout_home});
   expectSameTicks("follower", follower.commands, {&hf.run, &hf.home});
+
+  // Exact sim time: the scout answers from world tick 1, its Found answer at tick 1 + scout_steps;
+  // the world then holds at the next tick until the follower (which starts on the route) has
+  // spawned, so the follower starts at that very tick in every run.
+  expectStamps("scout", scout.commands, 1, period);
+  expectStamps("follower", follower.commands, 2 + static_cast<uint64_t>(headless.scout_steps), period);
+  ASSERT_TRUE(waitFor([&] { return result != nullptr; }, 10)) << "no result";
+  EXPECT_EQ(tf_repeats, 0);
+  const size_t scout_steps = static_cast<size_t>(headless.scout_steps);
+  const size_t ticks = std::max(1 + scout.commands.size(), 2 + scout_steps + follower.commands.size());
+  EXPECT_EQ(result->ticks, ticks);
+  EXPECT_EQ(tf_stamps["scout/base_link"].size(), ticks) << "one transform a tick from the scout's spawning on";
+  EXPECT_EQ(tf_stamps["follower/base_link"].size(), ticks - scout_steps - 1);
+  EXPECT_EQ(result->csv, lm_nav::core::trialCsvHeader() + "\n" + lm_nav::core::trialCsvRows(headless, "trial"));
 
   // The route store kept the route and gives it back, also marked for homing.
   ASSERT_TRUE(ros::service::waitForService("/get_route", 10000));

@@ -17,6 +17,7 @@ constexpr const char* kRouteCompact = "route_compact";  ///< the same route as C
 constexpr const char* kClock = "/clock";
 constexpr const char* kMap = "map";
 constexpr const char* kLandmarks = "landmarks";
+constexpr const char* kResult = "result";  ///< the trial's figures when it is over (latched)
 // The route store.
 constexpr const char* kRoutes = "routes";
 constexpr const char* kGetRoute = "get_route";

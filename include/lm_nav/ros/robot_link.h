@@ -25,10 +25,15 @@ public:
 
   /// Asks the simulator to (re)spawn the robot at home; the first observation follows.
   void hello();
-  /// Stops answering (the robot's mission is over).
+  /// Stops answering (the robot's mission is over); the answer being made tells the simulator so.
   void stop()
   {
     stopped_ = true;
+  }
+  /// The stamp of the observation being answered (the world tick's time).
+  const ros::Time& stamp() const
+  {
+    return stamp_;
   }
 
 private:
@@ -43,6 +48,7 @@ private:
   bool answered_event_ = false;
   bool spawned_ = false;
   bool stopped_ = false;
+  ros::Time stamp_;
 };
 
 }  // namespace lm_nav
