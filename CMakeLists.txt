@@ -19,7 +19,7 @@ find_package(Threads REQUIRED)
 
 add_message_files(FILES Command.msg CompactRoute.msg FollowerResult.msg Landmark.msg Observation.msg PackedRoute.msg
   RobotStatus.msg RouteEntry.msg TrialResult.msg)
-add_service_files(FILES GetRoute.srv)
+add_service_files(FILES GetRoute.srv StoreRoute.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -91,17 +91,18 @@ target_link_libraries(lm_route lm_nav_lab)
 add_executable(lm_wire_survey src/tools/lm_wire_survey.cpp src/tools/cli_args.cpp)
 target_link_libraries(lm_wire_survey lm_nav_lab)
 
-add_executable(lm_trial src/tools/lm_trial.cpp src/tools/cli_args.cpp)
+# The tools find config/ at run time beside their own lib/lm_nav directory: the devel space gets a
+# link to the source tree's, the install space a copy. No source path is compiled in.
+file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/config ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/config SYMBOLIC)
+add_executable(lm_trial src/tools/lm_trial.cpp src/tools/cli_args.cpp src/tools/config_dir.cpp)
 target_link_libraries(lm_trial lm_nav_lab)
-target_compile_definitions(lm_trial PRIVATE LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
-add_executable(lm_experiment src/tools/lm_experiment.cpp src/tools/cli_args.cpp)
+add_executable(lm_experiment src/tools/lm_experiment.cpp src/tools/cli_args.cpp src/tools/config_dir.cpp)
 target_link_libraries(lm_experiment lm_nav_lab)
-target_compile_definitions(lm_experiment PRIVATE LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
-add_executable(lm_benchmark src/tools/lm_benchmark.cpp)
+add_executable(lm_benchmark src/tools/lm_benchmark.cpp src/tools/config_dir.cpp)
 target_link_libraries(lm_benchmark lm_nav_lab)
-target_compile_definitions(lm_benchmark PRIVATE LM_NAV_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/config/worlds/default.yaml")
 
 # Micro-benchmarks (Google Benchmark), run by scripts/bench.sh; never part of the tests.
 find_package(benchmark REQUIRED)
@@ -222,6 +223,12 @@ if(CATKIN_ENABLE_TESTING)
     LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config" LM_NAV_TEST_DIR="${PROJECT_SOURCE_DIR}/test/ros"
     LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
   add_dependencies(lm_nav_launch_ends_test lm_sim lm_scout lm_follower lm_route_store lm_trial)
+
+  # The route store under SIGKILL: a short run of scripts/store_crash_test.sh.
+  add_rostest_gtest(lm_nav_store_crash_test test/ros/store_crash.test test/ros/test_store_crash.cpp)
+  target_compile_definitions(lm_nav_store_crash_test PRIVATE LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>"
+    LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+  add_dependencies(lm_nav_store_crash_test lm_route_store)
 
   add_rostest_gtest(lm_nav_route_store_test test/ros/route_store.test test/ros/test_route_store.cpp)
   lm_nav_ros_target(lm_nav_route_store_test)

@@ -42,6 +42,7 @@
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="homing" value="$(arg homing)"/>
+    <remap from="store_route" to="/store_route"/>
   </node>
 
   <node pkg="lm_nav" type="lm_route_store" name="route_store" required="true" output="screen">

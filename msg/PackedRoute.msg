@@ -1,6 +1,6 @@
 # A packed route P': one entry per landmark sighting, sorted by last_step.
 Header header
-string id              # given by the route store; empty when the scout publishes it
+string id              # given by the scout, one per route it found (the store keeps one route per id); when empty, by the store
 string target_colour   # what the route leads to
 bool reversed          # follow it backwards (homing): reverse order, bypass sides swapped
 uint32 raw_points      # |P|, the raw triples it was packed from

@@ -125,6 +125,8 @@ run_tests() {
   catkin_test_results "${results}" > "${ws}/test_results.txt" 2>&1 || status=1
   grep -E "^[^ ].*(failure|error)" "${ws}/test_results.txt" | grep -v "0 errors, 0 failures" || true
   lint || status=1
+  # The install space on its own: no source paths in binaries, tools and a launch from elsewhere.
+  bash "${repo}/scripts/install_test.sh" || status=1
   # A few seconds of fuzzing the route decoder: any crash fails the suite.
   bash "${repo}/scripts/fuzz.sh" --seconds 5 || status=1
   # One plain closing line, counted from the JUnit files.

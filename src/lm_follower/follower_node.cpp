@@ -22,6 +22,7 @@ public:
   FollowerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), params_(readTrialParams(pnh)), seed_(readSeed(pnh)), goals_(readGoals(pnh))
   {
+    warnUnknownParams(pnh, {"seed", "target_colour", "nest_colour", "route_source", "route_id", "route_timeout"});
     std::string source;
     pnh.param<std::string>("route_source", source, "topic");
     link_ = std::make_unique<RobotLink>(nh, "lm_follower", [this](const core::Observation& obs) { return step(obs); });

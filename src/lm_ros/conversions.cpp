@@ -1,8 +1,12 @@
 #include "lm_nav/ros/conversions.h"
 
+#include <ros/param.h>
+#include <ros/this_node.h>
 #include <tf2/LinearMath/Quaternion.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "lm_nav/ros/names.h"
 
@@ -321,6 +325,32 @@ core::TrialParams readTrialParams(const ros::NodeHandle& pnh)
     throw std::invalid_argument(std::string(e.what()) + " (set under " + pnh.getNamespace() + ")");
   }
   return p;
+}
+
+std::vector<std::string> unknownParams(const ros::NodeHandle& pnh, const std::vector<std::string>& own)
+{
+  std::set<std::string> known(own.begin(), own.end());
+  for (const std::string& key : core::trialParamKeys())
+    known.insert(key);
+  const std::string prefix = pnh.getNamespace() + "/";
+  std::vector<std::string> all;
+  ros::param::getParamNames(all);
+  std::set<std::string> unknown;
+  for (const std::string& name : all)
+  {
+    if (name.compare(0, prefix.size(), prefix) != 0)
+      continue;
+    const std::string key = name.substr(prefix.size(), name.find('/', prefix.size()) - prefix.size());
+    if (!known.count(key))
+      unknown.insert(key);
+  }
+  return {unknown.begin(), unknown.end()};
+}
+
+void warnUnknownParams(const ros::NodeHandle& pnh, const std::vector<std::string>& own)
+{
+  for (const std::string& key : unknownParams(pnh, own))
+    ROS_WARN("%s: unknown parameter '~%s' ignored", ros::this_node::getName().c_str(), key.c_str());
 }
 
 }  // namespace lm_nav

@@ -1,6 +1,7 @@
-// lm_route_store: keeps every route it is sent (topic `routes`, or `routes_compact` in the compact
-// format) in bag files under ~directory and answers `get_route` by id or latest, optionally marked
-// reversed for homing. Routes survive a restart; a malformed route is refused and logged, and the
+// lm_route_store: keeps every route it is sent (service `store_route`, answered once the route is
+// on disk; topic `routes`, or `routes_compact` in the compact format) in bag files under ~directory
+// and answers `get_route` by id or latest, optionally marked reversed for homing. Routes survive a
+// restart or a crash; one id is stored once; a malformed route is refused and logged, and the
 // node keeps running.
 #include <ros/ros.h>
 
@@ -10,6 +11,7 @@
 #include <memory>
 
 #include "lm_nav/GetRoute.h"
+#include "lm_nav/StoreRoute.h"
 #include "lm_nav/ros/compact_route.h"
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/node_main.h"
@@ -22,39 +24,69 @@ class RouteStoreNode
 public:
   RouteStoreNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   {
+    warnUnknownParams(pnh, {"directory"});
     const char* home = std::getenv("HOME");
     std::string dir;
     pnh.param<std::string>("directory", dir, std::string(home ? home : ".") + "/.ros/lm_nav_routes");
     archive_ = std::make_unique<RouteArchive>(dir);
     for (const std::string& p : archive_->problems())
       ROS_ERROR("lm_route_store: skipped %s", p.c_str());
+    for (const std::string& r : archive_->recovery())
+      ROS_WARN("lm_route_store: %s", r.c_str());
     latest_pub_ = pnh.advertise<PackedRoute>("latest", 1, true);
     if (auto latest = archive_->get(""))
       latest_pub_.publish(*latest);
     route_sub_ = nh.subscribe("routes", 10, &RouteStoreNode::onRoute, this);
     compact_sub_ = nh.subscribe("routes_compact", 10, &RouteStoreNode::onCompactRoute, this);
     service_ = nh.advertiseService("get_route", &RouteStoreNode::onGet, this);
+    store_service_ = nh.advertiseService("store_route", &RouteStoreNode::onStore, this);
     ROS_INFO("lm_route_store: %zu routes in %s", archive_->size(), dir.c_str());
   }
 
 private:
-  void onRoute(const PackedRoute::ConstPtr& msg)
+  /// Stores the route unless its id is stored already; false, with the reason, when it
+  /// could not be.
+  bool store(const PackedRoute& msg, StoreRoute::Response& res)
   {
     try
     {
-      const PackedRoute stored = archive_->add(*msg);
+      bool already = false;
+      const PackedRoute stored = archive_->add(msg, &already);
+      res.duplicate = already;
+      res.stored = true;
+      res.id = stored.id;
+      if (res.duplicate)
+        return true;
       latest_pub_.publish(stored);
-      ROS_INFO("lm_route_store: stored %s (%zu records) as %s", stored.id.c_str(), stored.entries.size(),
+      ROS_INFO("lm_route_store: stored '%s' (%zu records) as %s", stored.id.c_str(), stored.entries.size(),
                archive_->pathOf(stored.id).c_str());
     }
     catch (const MessageError& e)
     {
-      ROS_ERROR("lm_route_store: route rejected: %s", e.what());
+      res.message = std::string("route rejected: ") + e.what();
+      ROS_ERROR("lm_route_store: %s", res.message.c_str());
     }
     catch (const std::exception& e)
     {
+      res.message = e.what();
       ROS_ERROR("lm_route_store: %s", e.what());
     }
+    return res.stored;
+  }
+
+  void onRoute(const PackedRoute::ConstPtr& msg)
+  {
+    StoreRoute::Response res;
+    store(*msg, res);
+  }
+
+  bool onStore(StoreRoute::Request& req, StoreRoute::Response& res)
+  {
+    if (req.route.id.empty())
+      res.message = "route.id is empty: the store keeps one route per id";
+    else
+      store(req.route, res);
+    return true;
   }
 
   void onCompactRoute(const CompactRoute::ConstPtr& msg)
@@ -88,6 +120,7 @@ private:
   ros::Subscriber compact_sub_;
   ros::Publisher latest_pub_;
   ros::ServiceServer service_;
+  ros::ServiceServer store_service_;
 };
 
 }  // namespace lm_nav

@@ -1,11 +1,14 @@
 // lm_scout: the scout as a ROS node. It drives the core's scout mission: Reflex over Walk until the
 // target is found, the route packed online and published on `route` (latched), and in the compact
-// format on `route_compact` (latched); then, with ~homing, home by the reversed route.
+// format on `route_compact` (latched), and stored through the route store's `store_route` service,
+// retried until the store acknowledges it (~store, default on); then, with ~homing, home by the
+// reversed route.
 #include <ros/ros.h>
 
 #include <memory>
 
 #include "lm_nav/PackedRoute.h"
+#include "lm_nav/StoreRoute.h"
 #include "lm_nav/core/mission.h"
 #include "lm_nav/ros/compact_route.h"
 #include "lm_nav/ros/conversions.h"
@@ -20,9 +23,14 @@ class ScoutNode
 public:
   ScoutNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   {
+    warnUnknownParams(pnh, {"seed", "target_colour", "nest_colour", "store"});
     const core::TrialParams params = readTrialParams(pnh);
     const uint64_t seed = readSeed(pnh);
     const core::MissionGoals goals = readGoals(pnh);
+    pnh.param("store", store_, true);
+    // One id per route this process finds: the store keeps a relatched or retried route once.
+    source_prefix_ = ros::this_node::getName() + "/seed_" + std::to_string(seed) + "/" +
+                     std::to_string(ros::WallTime::now().toNSec() / 1000);
     mission_ = core::scoutMission(params, goals, seed, &scout_);
     route_pub_ = nh.advertise<PackedRoute>(names::kRoute, 1, true);
     compact_pub_ = nh.advertise<CompactRoute>(names::kRouteCompact, 1, true);
@@ -47,7 +55,10 @@ private:
     const core::PackedRoute route = scout_->packedRoute();
     PackedRoute msg = toMsg(route, false, scout_->rawRoute().size(), steps);
     msg.header.stamp = link_->stamp();
+    msg.id = source_prefix_ + "/" + std::to_string(++routes_found_);
     route_pub_.publish(msg);
+    if (store_)
+      storeUntilAcknowledged(msg);
     try
     {
       CompactRoute compact = toCompactMsg(route);
@@ -61,8 +72,41 @@ private:
     ROS_INFO("lm_scout: route of %zu records (%zu raw triples)", route.size(), scout_->rawRoute().size());
   }
 
+  /// Calls the store until it says the route is on disk; the lockstep goes on meanwhile.
+  void storeUntilAcknowledged(const PackedRoute& msg)
+  {
+    store_srv_.request.route = msg;
+    store_timer_ =
+        ros::NodeHandle().createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { tryStore(); });
+    tryStore();
+  }
+
+  void tryStore()
+  {
+    const std::string service = ros::names::resolve(names::kStoreRoute);
+    std::string why = "the store is not running";
+    if (ros::service::exists(service, false))
+    {
+      store_srv_.response = StoreRoute::Response();
+      if (ros::service::call(service, store_srv_) && store_srv_.response.stored)
+      {
+        store_timer_.stop();
+        ROS_INFO("lm_scout: route '%s' stored%s", store_srv_.response.id.c_str(),
+                 store_srv_.response.duplicate ? " (it was already)" : "");
+        return;
+      }
+      why = store_srv_.response.message.empty() ? "the call failed" : store_srv_.response.message;
+    }
+    ROS_WARN_THROTTLE(10, "lm_scout: route not stored yet (%s on %s); retrying", why.c_str(), service.c_str());
+  }
+
   std::unique_ptr<core::Mission> mission_;
   const core::Scout* scout_ = nullptr;
+  bool store_ = true;
+  std::string source_prefix_;
+  int routes_found_ = 0;
+  StoreRoute store_srv_;
+  ros::WallTimer store_timer_;
   std::unique_ptr<RobotLink> link_;
   ros::Publisher route_pub_;
   ros::Publisher compact_pub_;

@@ -153,6 +153,9 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
 
 void SimNode::readParams(ros::NodeHandle& pnh)
 {
+  warnUnknownParams(
+      pnh, {"world_file", "generate", "world_seed", "seed", "tick_period", "step_delay", "command_timeout", "linger",
+            "exit_when_over", "wait_for_start", "out", "robots", "wait_for"});
   trial_ = readTrialParams(pnh);
   world_ = loadOrGenerate(pnh, trial_.sim.sensors.view_range);
   if (!world_.target())
@@ -243,13 +246,19 @@ void SimNode::onCommand(const Command::ConstPtr& msg, Robot& robot)
     return;
   if (msg->tick == 0)
   {
-    if (!started_)
+    // A robot joins between ticks, never in the middle of one, so that it joins at the same tick in
+    // every run: at the start, at the next tick, or at once while the world waits for it.
+    const bool between_ticks = holding() || std::none_of(robots_.begin(), robots_.end(),
+                                                         [](const auto& r) { return r->state == State::Active; });
+    if (started_ && between_ticks)
+    {
+      spawn(robot);
+      publish(robot);
+    }
+    else
     {
       robot.hello_pending = true;
-      return;
     }
-    spawn(robot);
-    publish(robot);
     return;
   }
   if (robot.state != State::Active || robot.answer || msg->tick != robot.tick)
@@ -311,6 +320,11 @@ void SimNode::step()
   publishClock();
   for (const auto& r : robots_)
   {
+    if (r->hello_pending)
+    {
+      r->hello_pending = false;
+      spawn(*r);
+    }
     if (r->state != State::Waiting)
       publish(*r);
   }

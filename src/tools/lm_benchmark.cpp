@@ -7,6 +7,7 @@
 
 #include <sstream>
 
+#include "config_dir.h"
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/route_io.h"
@@ -116,7 +117,7 @@ void benchTrials(int n)
 
 int main(int argc, char** argv)
 {
-  std::string world_file = LM_NAV_DEFAULT_WORLD;
+  std::string world_file;
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--world") && i + 1 < argc)
@@ -129,6 +130,8 @@ int main(int argc, char** argv)
   }
   try
   {
+    if (world_file.empty())
+      world_file = lm_nav::tools::configDir() + "/worlds/default.yaml";
     benchLocator(lm_nav::core::loadWorld(world_file), world_file);
     for (const char* spec : {"obstacles=no,landmarks=regular", "obstacles=no,landmarks=irregular",
                              "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})

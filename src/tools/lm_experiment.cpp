@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "cli_args.h"
+#include "config_dir.h"
 #include "lm_nav/lab/experiment.h"
 #include "lm_nav/lab/presets.h"
 #include "lm_nav/lab/render.h"
@@ -107,7 +108,7 @@ int main(int argc, char** argv)
     {
       throw UsageError(std::string("--followers: ") + e.what());
     }
-    const std::string config_dir = LM_NAV_CONFIG_DIR;
+    const std::string config_dir = lm_nav::tools::configDir();
     const std::string preset = args.get("preset", "");
     if (!preset.empty())
       lm_nav::core::applyParamFile(p.trial, lm_nav::core::presetPath(preset, config_dir));
@@ -152,7 +153,7 @@ int main(int argc, char** argv)
       p.kinds = {kind};
       p.fixed_world = world;
     }
-    const std::string paper_file = args.get("paper", std::string(LM_NAV_CONFIG_DIR) + "/reference/paper_table3.csv");
+    const std::string paper_file = args.get("paper", lm_nav::tools::configDir() + "/reference/paper_table3.csv");
     const std::vector<lm_nav::core::PaperRow> paper = lm_nav::core::loadPaperTable(paper_file);
     // Progress only on a terminal: a log file would fill with carriage returns.
     const bool quiet = args.flag("quiet") || !isatty(fileno(stderr));

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli_args.h"
+#include "config_dir.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/presets.h"
 #include "lm_nav/lab/render.h"
@@ -85,7 +86,7 @@ int main(int argc, char** argv)
     const uint64_t seed = args.getSeed("seed", 1);
     lm_nav::core::TrialParams params;
     if (auto preset = args.get("preset"))
-      lm_nav::core::applyParamFile(params, lm_nav::core::presetPath(*preset, LM_NAV_CONFIG_DIR));
+      lm_nav::core::applyParamFile(params, lm_nav::core::presetPath(*preset, lm_nav::tools::configDir()));
     try
     {
       lm_nav::core::applyTrialSpec(params, args.get("params", ""));

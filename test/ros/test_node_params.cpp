@@ -92,6 +92,26 @@ TEST(NodeParams, FollowerRefusesAFractionalSeed)
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("parameter '~seed': expected an integer"), std::string::npos) << r.err;
 }
+TEST(NodeParams, UnknownPrivateKeysAreWarnedAboutByName)
+{
+  ros::param::set("/unknown_scout/cutt", std::string("nearest"));
+  ros::param::set("/unknown_scout/deep/colour", std::string("red"));
+  ros::param::set("/unknown_scout/homing", std::string("maybe"));  // stops it once the warnings are out
+  const NodeRun r = startNode("lm_scout", "unknown_scout");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("/unknown_scout: unknown parameter '~cutt' ignored"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/unknown_scout: unknown parameter '~deep' ignored"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("'~homing' ignored"), std::string::npos) << r.err;
+}
+
+TEST(NodeParams, SimRefusesRobotsGivenAsAString)
+{
+  ros::param::set("/string_robots/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  ros::param::set("/string_robots/robots", std::string("[scout]"));
+  const NodeRun r = startNode("lm_sim", "string_robots");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~robots': expected a list of names"), std::string::npos) << r.err;
+}
 }  // namespace
 
 int main(int argc, char** argv)

@@ -4,6 +4,7 @@
 
 #include "lm_nav/GetRoute.h"
 #include "lm_nav/PackedRoute.h"
+#include "lm_nav/StoreRoute.h"
 #include "lm_nav/ros/compact_route.h"
 #include "lm_nav/ros/conversions.h"
 
@@ -95,6 +96,37 @@ TEST(RouteStore, StoresACompactRouteAndKeepsServingAfterADamagedOne)
   ASSERT_TRUE(stored) << "the compact route was not stored";
   EXPECT_EQ(lm_nav::fromMsg(srv.response.route).records(), sent.records());
   EXPECT_EQ(srv.response.route.target_colour, "food");
+}
+TEST(RouteStore, StoreRouteAnswersOnDiskAndStoresOneRoutePerSourceId)
+{
+  ros::NodeHandle nh;  // keeps the node up for the service calls
+  ASSERT_TRUE(ros::service::waitForService("/store_route", 20000));
+  lm_nav::StoreRoute srv;
+  srv.request.route = route("service");
+  ASSERT_TRUE(ros::service::call("/store_route", srv));
+  EXPECT_FALSE(srv.response.stored);
+  EXPECT_EQ(srv.response.message, "route.id is empty: the store keeps one route per id");
+
+  srv.request.route.id = "test/" + std::to_string(ros::WallTime::now().toNSec());
+  ASSERT_TRUE(ros::service::call("/store_route", srv));
+  ASSERT_TRUE(srv.response.stored) << srv.response.message;
+  EXPECT_FALSE(srv.response.duplicate);
+  const std::string id = srv.response.id;
+  lm_nav::GetRoute get;
+  get.request.id = id;
+  ASSERT_TRUE(ros::service::call("/get_route", get));
+  EXPECT_TRUE(get.response.found) << "acknowledged, so stored";
+
+  ASSERT_TRUE(ros::service::call("/store_route", srv));
+  EXPECT_TRUE(srv.response.stored);
+  EXPECT_TRUE(srv.response.duplicate) << "a retried route is stored once";
+  EXPECT_EQ(srv.response.id, id);
+
+  srv.request.route.id += "/other";
+  srv.request.route.entries[0].first_dir = 9;
+  ASSERT_TRUE(ros::service::call("/store_route", srv));
+  EXPECT_FALSE(srv.response.stored);
+  EXPECT_EQ(srv.response.message.rfind("route rejected: ", 0), 0u) << srv.response.message;
 }
 }  // namespace
 

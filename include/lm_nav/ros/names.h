@@ -21,6 +21,7 @@ constexpr const char* kResult = "result";  ///< the trial's figures when it is o
 // The route store.
 constexpr const char* kRoutes = "routes";
 constexpr const char* kGetRoute = "get_route";
+constexpr const char* kStoreRoute = "store_route";  ///< answers once the route is on disk
 
 constexpr const char* kMapFrame = "map";
 /// A robot's body frame is "<robot>/base_link".
