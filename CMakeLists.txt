@@ -72,6 +72,7 @@ add_library(lm_nav_lab
   src/lm_lab/trial_csv.cpp
   src/lm_lab/trial_render.cpp
   src/lm_lab/experiment.cpp
+  src/lm_lab/output_files.cpp
 )
 target_include_directories(lm_nav_lab PUBLIC include)
 target_link_libraries(lm_nav_lab PUBLIC lm_nav_core ${OpenCV_LIBS} Threads::Threads PRIVATE yaml-cpp)
@@ -96,7 +97,7 @@ add_executable(lm_experiment src/tools/lm_experiment.cpp src/tools/cli_args.cpp)
 target_link_libraries(lm_experiment lm_nav_lab)
 target_compile_definitions(lm_experiment PRIVATE LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
-add_executable(lm_benchmark src/tools/lm_benchmark.cpp)
+add_executable(lm_benchmark src/tools/lm_benchmark.cpp src/tools/cli_args.cpp)
 target_link_libraries(lm_benchmark lm_nav_lab)
 target_compile_definitions(lm_benchmark PRIVATE LM_NAV_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/config/worlds/default.yaml")
 
@@ -181,6 +182,8 @@ if(CATKIN_ENABLE_TESTING)
     test/tools/test_lm_route_codec.cpp
     test/tools/test_tools.cpp
     test/tools/test_pin.cpp
+    test/tools/test_reliability.cpp
+    test/core/test_output_files.cpp
     test/test_main.cpp
   )
   if(TARGET lm_nav_core_test)
@@ -191,7 +194,7 @@ if(CATKIN_ENABLE_TESTING)
       LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
       LM_ROUTE_EXE="$<TARGET_FILE:lm_route>"
       LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")
-    add_dependencies(lm_nav_core_test lm_route lm_trial lm_world lm_experiment)
+    add_dependencies(lm_nav_core_test lm_route lm_trial lm_world lm_experiment lm_benchmark lm_wire_survey)
   endif()
 
   # Message conversion and the route archive: no master needed.

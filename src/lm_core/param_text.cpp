@@ -1,5 +1,6 @@
 #include "lm_nav/core/param_text.h"
 
+#include <climits>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,21 +8,52 @@ namespace lm_nav
 {
 namespace core
 {
+std::optional<uint64_t> parseUint64(const std::string& text)
+{
+  if (text.empty() || text.size() > 20)
+    return std::nullopt;
+  uint64_t v = 0;
+  for (char c : text)
+  {
+    if (c < '0' || c > '9')
+      return std::nullopt;
+    const uint64_t d = static_cast<uint64_t>(c - '0');
+    if (v > (UINT64_MAX - d) / 10)
+      return std::nullopt;
+    v = v * 10 + d;
+  }
+  return v;
+}
+
+std::optional<int64_t> parseInt64(const std::string& text)
+{
+  const bool negative = !text.empty() && text[0] == '-';
+  const auto magnitude = parseUint64(negative ? text.substr(1) : text);
+  if (!magnitude)
+    return std::nullopt;
+  const uint64_t limit = negative ? static_cast<uint64_t>(INT64_MAX) + 1 : static_cast<uint64_t>(INT64_MAX);
+  if (*magnitude > limit)
+    return std::nullopt;
+  if (negative)
+    return *magnitude == limit ? INT64_MIN : -static_cast<int64_t>(*magnitude);
+  return static_cast<int64_t>(*magnitude);
+}
+
+std::optional<int64_t> parseIntIn(const std::string& text, int64_t lo, int64_t hi)
+{
+  const auto v = parseInt64(text);
+  if (!v || *v < lo || *v > hi)
+    return std::nullopt;
+  return v;
+}
+
 int parseIntParam(const std::string& key, const std::string& v)
 {
-  size_t used = 0;
-  int out = 0;
-  try
-  {
-    out = std::stoi(v, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used == 0 || used != v.size())
-    throw std::invalid_argument("parameter '" + key + "' = '" + v + "': expected an integer");
-  return out;
+  const auto out = parseIntIn(v, INT32_MIN, INT32_MAX);
+  if (!out)
+    throw std::invalid_argument("parameter '" + key + "' = '" + v + "': expected " +
+                                (parseInt64(v) ? "a 32-bit integer" : "an integer"));
+  return static_cast<int>(*out);
 }
 
 double parseDoubleParam(const std::string& key, const std::string& v)

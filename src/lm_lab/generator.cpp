@@ -9,6 +9,7 @@
 
 #include "lm_nav/core/param_text.h"
 #include "lm_nav/core/sensors.h"
+#include "lm_nav/lab/limits.h"
 
 namespace lm_nav
 {
@@ -826,8 +827,20 @@ void GeneratorParams::validate() const
     throw std::invalid_argument(paramError("width", width, "must be >= 1"));
   if (height < 1)
     throw std::invalid_argument(paramError("height", height, "must be >= 1"));
+  if (width > kMaxWorldSide)
+    throw std::invalid_argument(
+        paramError("width", width, "must be <= " + std::to_string(kMaxWorldSide) + " (the limit)"));
+  if (height > kMaxWorldSide)
+    throw std::invalid_argument(
+        paramError("height", height, "must be <= " + std::to_string(kMaxWorldSide) + " (the limit)"));
+  if (static_cast<int64_t>(width) * height > kMaxWorldCells)
+    throw std::invalid_argument("parameters 'width' x 'height' = " + std::to_string(width) + " x " +
+                                std::to_string(height) + ": more than the limit of " + std::to_string(kMaxWorldCells) +
+                                " cells");
   if (!(view_range > 0.0))
     throw std::invalid_argument(paramError("view_range", view_range, "must be > 0"));
+  if (view_range > kMaxViewRange)
+    throw std::invalid_argument(paramError("view_range", view_range, "must be <= 1000 (the limit)"));
   if (spacing < 1)
     throw std::invalid_argument(paramError("spacing", spacing, "must be >= 1"));
   if (layout == LandmarkLayout::Regular && spacing < 2)
@@ -838,14 +851,24 @@ void GeneratorParams::validate() const
                                            "view_range from every landmark (need spacing <= view_range * 1.41)"));
   if (irregular_count < 0)
     throw std::invalid_argument(paramError("irregular_count", irregular_count, "must be >= 0"));
+  if (irregular_count > kMaxLandmarks || irregular_count > static_cast<int64_t>(width) * height)
+    throw std::invalid_argument(
+        paramError("irregular_count", irregular_count,
+                   "must be <= the cells of the grid and <= " + std::to_string(kMaxLandmarks) + " (the limit)"));
   if (max_extra_landmarks < 0)
     throw std::invalid_argument(paramError("max_extra_landmarks", max_extra_landmarks, "must be >= 0"));
+  if (max_extra_landmarks > kMaxLandmarks)
+    throw std::invalid_argument(paramError("max_extra_landmarks", max_extra_landmarks,
+                                           "must be <= " + std::to_string(kMaxLandmarks) + " (the limit)"));
   if (!(obstacle_density >= 0.0 && obstacle_density <= 1.0))
     throw std::invalid_argument(paramError("obstacle_density", obstacle_density, "must be in [0, 1]"));
   if (block_min < 1)
     throw std::invalid_argument(paramError("block_min", block_min, "must be >= 1"));
   if (block_max < block_min)
     throw std::invalid_argument(paramError("block_max", block_max, "must be >= block_min"));
+  if (block_max > kMaxBlockSide)
+    throw std::invalid_argument(
+        paramError("block_max", block_max, "must be <= " + std::to_string(kMaxBlockSide) + " (the limit)"));
   if (!(target_min_distance >= 0.0))
     throw std::invalid_argument(paramError("target_min_distance", target_min_distance, "must be >= 0"));
   if (!(target_max_distance >= target_min_distance))

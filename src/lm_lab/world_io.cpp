@@ -2,12 +2,18 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <climits>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "lm_nav/core/param_text.h"
+#include "lm_nav/lab/limits.h"
+#include "lm_nav/lab/output_files.h"
 
 namespace lm_nav
 {
@@ -52,26 +58,29 @@ public:
       fail(path, "expected a mapping");
   }
 
+  /// Refuses unknown and repeated keys (yaml-cpp keeps a repeated key and reads the first).
   void onlyKeys(const YAML::Node& map, const std::set<std::string>& keys, const std::string& prefix) const
   {
+    std::set<std::string> seen;
     for (const auto& kv : map)
     {
       const std::string k = kv.first.as<std::string>();
       if (!keys.count(k))
         fail("", "unknown field '" + prefix + k + "'");
+      if (!seen.insert(k).second)
+        fail(prefix + k, "given twice");
     }
   }
 
-  long asInt(const YAML::Node& n, const std::string& path) const
+  int64_t asInt(const YAML::Node& n, const std::string& path) const
   {
     if (!n.IsScalar())
       fail(path, "expected an integer");
     const std::string s = n.Scalar();
-    char* end = nullptr;
-    const long v = std::strtol(s.c_str(), &end, 10);
-    if (s.empty() || *end != '\0')
+    const auto v = parseInt64(s);
+    if (!v)
       fail(path, "expected an integer, got '" + s + "'");
-    return v;
+    return *v;
   }
 
   double asDouble(const YAML::Node& n, const std::string& path) const
@@ -95,29 +104,33 @@ public:
     return n.Scalar();
   }
 
-  std::vector<long> asInts(const YAML::Node& n, size_t count, const std::string& path, const std::string& shape) const
+  /// `count` integers, each checked against [lo, hi] before it is narrowed.
+  std::vector<int> asInts(const YAML::Node& n, size_t count, const std::string& path, const std::string& shape,
+                          int64_t lo, int64_t hi) const
   {
     if (!n.IsSequence() || n.size() != count)
       fail(path, "expected " + shape);
-    std::vector<long> out;
+    std::vector<int> out;
     for (size_t i = 0; i < count; ++i)
     {
       const YAML::Node e = n[i];
       if (!e.IsScalar())
         fail(path, "expected " + shape);
-      char* end = nullptr;
-      const long v = std::strtol(e.Scalar().c_str(), &end, 10);
-      if (e.Scalar().empty() || *end != '\0')
+      const auto v = parseInt64(e.Scalar());
+      if (!v)
         fail(path, "expected " + shape + ", got '" + e.Scalar() + "'");
-      out.push_back(v);
+      if (*v < lo || *v > hi)
+        fail(path, "value " + e.Scalar() + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+      out.push_back(static_cast<int>(*v));
     }
     return out;
   }
 
+  /// Cells are range-checked against the grid by the caller; this only keeps them from wrapping.
   Cell asCell(const YAML::Node& n, const std::string& path) const
   {
-    const std::vector<long> v = asInts(n, 2, path, "[x, y]");
-    return Cell{static_cast<int>(v[0]), static_cast<int>(v[1])};
+    const std::vector<int> v = asInts(n, 2, path, "[x, y]", INT32_MIN, INT32_MAX);
+    return Cell{v[0], v[1]};
   }
 
 private:
@@ -162,12 +175,15 @@ World build(const YAML::Node& root, const std::string& file)
     r.fail("", "expected a mapping at the top level");
   r.onlyKeys(root, {"width", "height", "topology", "home", "target", "landmarks", "obstacles"}, "");
 
-  const long width = r.asInt(r.require(root, "width", "width"), "width");
-  if (width < 1 || width > 100000)
-    r.fail("width", "must be in 1..100000, got " + std::to_string(width));
-  const long height = r.asInt(r.require(root, "height", "height"), "height");
-  if (height < 1 || height > 100000)
-    r.fail("height", "must be in 1..100000, got " + std::to_string(height));
+  const int64_t width = r.asInt(r.require(root, "width", "width"), "width");
+  if (width < 1 || width > kMaxWorldSide)
+    r.fail("width", "must be in 1.." + std::to_string(kMaxWorldSide) + ", got " + std::to_string(width));
+  const int64_t height = r.asInt(r.require(root, "height", "height"), "height");
+  if (height < 1 || height > kMaxWorldSide)
+    r.fail("height", "must be in 1.." + std::to_string(kMaxWorldSide) + ", got " + std::to_string(height));
+  if (width * height > kMaxWorldCells)
+    r.fail("", std::to_string(width) + " x " + std::to_string(height) + " = " + std::to_string(width * height) +
+                   " cells is more than the limit of " + std::to_string(kMaxWorldCells));
   const std::string topo_text = r.asString(r.require(root, "topology", "topology"), "topology");
   const auto topology = parseTopology(topo_text);
   if (!topology)
@@ -198,13 +214,24 @@ World build(const YAML::Node& root, const std::string& file)
   {
     if (!obs.IsSequence())
       r.fail("obstacles", "expected a list of [x, y, w, h]");
+    if (static_cast<int64_t>(obs.size()) > kMaxObstacleBlocks)
+      r.fail("obstacles",
+             std::to_string(obs.size()) + " blocks is more than the limit of " + std::to_string(kMaxObstacleBlocks));
+    int64_t block_cells = 0;
     for (size_t i = 0; i < obs.size(); ++i)
     {
       const std::string path = "obstacles[" + std::to_string(i) + "]";
-      const std::vector<long> v = r.asInts(obs[i], 4, path, "[x, y, w, h]");
-      ObstacleBlock b{static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])};
+      const std::vector<int> v = r.asInts(obs[i], 4, path, "[x, y, w, h]", INT32_MIN, INT32_MAX);
+      ObstacleBlock b{v[0], v[1], v[2], v[3]};
       if (b.w < 1 || b.h < 1)
         r.fail(path, "size must be at least 1 x 1, got " + std::to_string(b.w) + " x " + std::to_string(b.h));
+      // A block wraps on a torus and is clipped when bounded: no side longer than the grid's.
+      if (b.w > width || b.h > height)
+        r.fail(path, "size " + std::to_string(b.w) + " x " + std::to_string(b.h) + " is larger than the " + grid);
+      block_cells += static_cast<int64_t>(b.w) * b.h;
+      if (block_cells > kMaxBlockCells)
+        r.fail(path, "the blocks up to this one cover " + std::to_string(block_cells) +
+                         " cells, more than the limit of " + std::to_string(kMaxBlockCells));
       if (!w.inside(Cell{b.x, b.y}))
         r.fail(path, "corner " + cellText(Cell{b.x, b.y}) + " is off the " + grid);
       for (Cell c : w.blockCells(b))
@@ -215,13 +242,17 @@ World build(const YAML::Node& root, const std::string& file)
       blocks.push_back(b);
     }
   }
-  w.setObstacleBlocks(blocks);
+  // The real home before the blocks: the world's default home is not the file's.
   w.setHome(home);
+  w.setObstacleBlocks(blocks);
   const Occupancy occupied(w);
 
   const YAML::Node lms = r.require(root, "landmarks", "landmarks");
   if (!lms.IsSequence())
     r.fail("landmarks", "expected a list");
+  if (static_cast<int64_t>(lms.size()) > kMaxLandmarks)
+    r.fail("landmarks",
+           std::to_string(lms.size()) + " landmarks is more than the limit of " + std::to_string(kMaxLandmarks));
   std::map<std::string, size_t> colours;
   for (size_t i = 0; i < lms.size(); ++i)
   {
@@ -245,12 +276,7 @@ World build(const YAML::Node& root, const std::string& file)
       r.fail(path + ".cell", cellText(lm.cell) + " is home");
     if (const YAML::Node d = lms[i]["display"])
     {
-      const std::vector<long> rgb = r.asInts(d, 3, path + ".display", "[r, g, b]");
-      for (long v : rgb)
-      {
-        if (v < 0 || v > 255)
-          r.fail(path + ".display", "value " + std::to_string(v) + " is outside 0..255");
-      }
+      const std::vector<int> rgb = r.asInts(d, 3, path + ".display", "[r, g, b]", 0, 255);
       lm.display = Rgb{static_cast<uint8_t>(rgb[0]), static_cast<uint8_t>(rgb[1]), static_cast<uint8_t>(rgb[2])};
     }
     else
@@ -365,18 +391,9 @@ std::string worldToYaml(const World& w)
 
 void saveWorld(const World& world, const std::string& path)
 {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out)
-      throw std::runtime_error(path + ": cannot write the file");
-    out << worldToYaml(world);
-    out.flush();
-    if (!out)
-      throw std::runtime_error(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": cannot replace the file");
+  OutputFiles out;
+  out.add(path, worldToYaml(world));
+  out.commit();
 }
 
 }  // namespace core

@@ -3,6 +3,8 @@
 #include <tf2/LinearMath/Quaternion.h>
 
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 #include "lm_nav/ros/names.h"
 
@@ -85,6 +87,8 @@ Observation toMsg(const core::Observation& obs)
 core::Observation fromMsg(const Observation& m)
 {
   core::Observation obs;
+  if (m.tick > static_cast<uint32_t>(INT32_MAX))
+    throw MessageError("tick: " + std::to_string(m.tick) + " is above 2147483647");
   obs.tick = static_cast<int>(m.tick);
   for (size_t i = 0; i < m.landmarks.size(); ++i)
     obs.landmarks.push_back(fromMsg(m.landmarks[i], "landmarks[" + std::to_string(i) + "]"));
@@ -198,6 +202,13 @@ core::PackedRoute fromMsg(const PackedRoute& m)
     const RouteEntry& e = m.entries[i];
     const std::string field = "entries[" + std::to_string(i) + "]";
     core::RouteRecord r;
+    // Steps are ints in the core: a larger one would wrap, so it is refused.
+    for (const auto& [value, name] :
+         {std::make_pair(e.first_step, ".first_step"), std::make_pair(e.last_step, ".last_step")})
+    {
+      if (value > static_cast<uint32_t>(INT32_MAX))
+        throw MessageError(field + name + ": step " + std::to_string(value) + " is above 2147483647");
+    }
     r.first_step = static_cast<int>(e.first_step);
     r.first_dir = directionFrom(e.first_dir, field + ".first_dir");
     r.last_step = static_cast<int>(e.last_step);

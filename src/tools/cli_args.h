@@ -2,6 +2,7 @@
 #ifndef LM_NAV_TOOLS_CLI_ARGS_H
 #define LM_NAV_TOOLS_CLI_ARGS_H
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -29,9 +30,11 @@ public:
   bool flag(const std::string& name) const;
   std::optional<std::string> get(const std::string& name) const;
   std::string get(const std::string& name, const std::string& fallback) const;
-  long getInt(const std::string& name, long fallback) const;
+  /// A checked integer in [lo, hi]; out of range is refused with "--NAME V: must be in LO..HI".
+  long getInt(const std::string& name, long fallback, long lo, long hi) const;
   uint64_t getSeed(const std::string& name, uint64_t fallback) const;
-  double getDouble(const std::string& name, double fallback) const;
+  /// A finite number in (lo, hi] (lo excluded: a range or size that must be positive).
+  double getDouble(const std::string& name, double fallback, double lo, double hi) const;
   const std::vector<std::string>& positional() const
   {
     return positional_;
@@ -42,6 +45,9 @@ private:
   std::set<std::string> flags_;
   std::vector<std::string> positional_;
 };
+
+/// printf into a string (output is prepared in full before any of it is written).
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 
 }  // namespace cli
 }  // namespace lm_nav

@@ -6,9 +6,12 @@
 #include <string>
 
 #include <sstream>
+#include <stdexcept>
 
+#include "cli_args.h"
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/route_io.h"
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/lab/world_io.h"
@@ -28,8 +31,10 @@ void benchLocator(const lm_nav::core::World& w, const std::string& label)
   lm_nav::core::Rng rng(7);
   // Random poses on free cells, drawn before timing.
   std::vector<lm_nav::core::Pose> poses;
-  while (poses.size() < 4096)
+  for (int tries = 0; poses.size() < 4096; ++tries)
   {
+    if (tries > 10000000)
+      throw std::runtime_error(label + ": hardly a free cell to place a robot on");
     const lm_nav::core::Cell c{rng.uniformInt(0, w.width() - 1), rng.uniformInt(0, w.height() - 1)};
     if (w.isFree(c))
       poses.push_back(lm_nav::core::poseAt(c, rng.uniformInt(0, 7) * 45.0));
@@ -114,27 +119,41 @@ void benchTrials(int n)
 }
 }  // namespace
 
+const char* kUsage = R"(usage: lm_benchmark [--world FILE]
+
+Prints throughput figures of the core, as they are measured: the landmark locator on FILE
+(default: the shipped default world), the world generator on each kind of world, lm_route's
+packing of 10^6 raw triples, and whole trials. The figures depend on the machine; nothing is
+asserted.
+Exit status: 0 done, 2 bad arguments, a bad world file or standard output that cannot be written.
+)";
+
 int main(int argc, char** argv)
 {
-  std::string world_file = LM_NAV_DEFAULT_WORLD;
-  for (int i = 1; i < argc; ++i)
-  {
-    if (!std::strcmp(argv[i], "--world") && i + 1 < argc)
-      world_file = argv[++i];
-    else
-    {
-      std::fprintf(stderr, "usage: lm_benchmark [--world FILE]\n");
-      return 2;
-    }
-  }
+  using lm_nav::cli::UsageError;
   try
   {
+    const lm_nav::cli::Args args(argc, argv, 1, {"world"}, {"help"});
+    if (args.flag("help"))
+    {
+      lm_nav::core::writeStdout(kUsage);
+      return 0;
+    }
+    if (!args.positional().empty())
+      throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+    const std::string world_file = args.get("world", LM_NAV_DEFAULT_WORLD);
     benchLocator(lm_nav::core::loadWorld(world_file), world_file);
     for (const char* spec : {"obstacles=no,landmarks=regular", "obstacles=no,landmarks=irregular",
                              "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
       benchGenerator(spec, 40);
     benchPack();
     benchTrials(100);
+    lm_nav::core::writeStdout("");  // flushes and checks what was printed
+  }
+  catch (const UsageError& e)
+  {
+    std::fprintf(stderr, "lm_benchmark: %s\n%s", e.what(), kUsage);
+    return 2;
   }
   catch (const std::exception& e)
   {

@@ -1,11 +1,10 @@
 // lm_experiment: the paper's whole table of experiments in batch, with the table, a picture of one
 // trial and the per-trial CSV written to an output folder.
-#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <thread>
@@ -13,6 +12,8 @@
 
 #include "cli_args.h"
 #include "lm_nav/lab/experiment.h"
+#include "lm_nav/lab/limits.h"
+#include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/presets.h"
 #include "lm_nav/lab/render.h"
 #include "lm_nav/lab/report_md.h"
@@ -55,7 +56,10 @@ landmarks regular/irregular) and prints Table 3 beside the paper's figures.
   --out DIR           writes DIR/trials.csv, table3.csv, report.txt, report.md, trial.png, the
                       example pictures outcome_*.png and, with --sweep, sweep.csv
   --quiet             no progress line
-Exit status: 0 done, 2 bad arguments.
+Limits: --trials and --sweep-trials 1..100000, --jobs 1..256, seeds below 2^64; generated worlds
+as lm_world's. The report and every file of --out are written only when the whole batch has run,
+all together (nothing is left behind when one of them fails).
+Exit status: 0 done, 2 bad arguments or input, or an output that cannot be written.
 )";
 
 lm_nav::core::WorldKind parseKind(const std::string& text)
@@ -83,13 +87,10 @@ int main(int argc, char** argv)
     if (!args.positional().empty())
       throw UsageError("unexpected argument '" + args.positional()[0] + "'");
     lm_nav::core::ExperimentParams p;
-    p.trials_per_kind = static_cast<int>(args.getInt("trials", 50));
-    if (p.trials_per_kind < 1)
-      throw UsageError("--trials " + std::to_string(p.trials_per_kind) + ": must be >= 1");
+    p.trials_per_kind = static_cast<int>(args.getInt("trials", 50, 1, lm_nav::core::kMaxTrials));
     p.first_seed = args.getSeed("seed", 1);
-    p.jobs = static_cast<int>(args.getInt("jobs", std::max(1u, std::thread::hardware_concurrency())));
-    if (p.jobs < 1)
-      throw UsageError("--jobs " + std::to_string(p.jobs) + ": must be >= 1");
+    const long cores = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), lm_nav::core::kMaxJobs);
+    p.jobs = static_cast<int>(args.getInt("jobs", cores, 1, lm_nav::core::kMaxJobs));
     const std::string topo = args.get("topology", "mixed");
     if (topo == "mixed")
       p.topology = lm_nav::core::TopologyMix::Mixed;
@@ -190,12 +191,17 @@ int main(int argc, char** argv)
         start = end + 1;
       }
     }
-    const int sweep_trials = static_cast<int>(args.getInt("sweep-trials", p.trials_per_kind));
-    if (sweep_trials < 1)
-      throw UsageError("--sweep-trials " + std::to_string(sweep_trials) + ": must be >= 1");
+    const int sweep_trials =
+        static_cast<int>(args.getInt("sweep-trials", p.trials_per_kind, 1, lm_nav::core::kMaxTrials));
     std::vector<std::pair<std::string, std::string>> paper_values;
     if (args.flag("deviations"))
       paper_values = lm_nav::core::loadParamFile(lm_nav::core::presetPath("paper", config_dir));
+
+    // Every output is prepared first and committed together once every check has passed; the
+    // folder is made (and checked) before the batch, and removed again if nothing goes in it.
+    lm_nav::core::OutputFiles files;
+    if (auto out = args.get("out"))
+      files.makeFolder(*out);
 
     const std::vector<lm_nav::core::TrialRow> rows = lm_nav::core::runExperiment(p, progress("trials"));
     std::vector<lm_nav::core::Deviation> deviations;
@@ -241,19 +247,10 @@ int main(int argc, char** argv)
           "\ndeviations from the paper (follower route, all kinds; each parameter at the paper's value, all "
           "else default; change paired by trial):\n" +
           lm_nav::core::deviationsTable(rows, deviations, false);
-    std::cout << report;
-
+    std::string printed = report;
     if (auto out = args.get("out"))
     {
-      mkdir(out->c_str(), 0755);
-      auto write = [&](const std::string& name, const std::string& text)
-      {
-        const std::string path = *out + "/" + name;
-        std::ofstream f(path);
-        f << text;
-        if (!f)
-          throw std::runtime_error(path + ": cannot write the file");
-      };
+      auto write = [&](const std::string& name, const std::string& text) { files.add(*out + "/" + name, text); };
       std::string csv = lm_nav::core::trialCsvHeader() + ",topology\n";
       for (const auto& r : rows)
         csv += lm_nav::core::trialCsvRows(r.result, "\"" + r.kind.name() + "\"",
@@ -275,10 +272,10 @@ int main(int argc, char** argv)
         const lm_nav::core::World world = p.fixed_world ? *p.fixed_world : lm_nav::core::generateWorld(gp, rng);
         const lm_nav::core::TrialResult full =
             lm_nav::core::runTrial(world, p.trial, r.result.seed, {p.followers.front()});
-        lm_nav::core::writePng(*out + "/" + file,
-                               lm_nav::core::renderTrial(world, full,
-                                                         r.kind.name() + ", " + lm_nav::core::toString(r.topology) +
-                                                             ", seed " + std::to_string(r.result.seed)));
+        write(file, lm_nav::core::encodePng(lm_nav::core::renderTrial(world, full,
+                                                                      r.kind.name() + ", " +
+                                                                          lm_nav::core::toString(r.topology) +
+                                                                          ", seed " + std::to_string(r.result.seed))));
       };
       // The main picture: of the last kind's successful trials, the one whose scout route is closest
       // to 300 steps (a long route, where cutting the path shows).
@@ -317,9 +314,11 @@ int main(int argc, char** argv)
         }
       }
       write("report.md", lm_nav::core::reportMarkdown(report_in));
-      std::printf("\nwritten: %s/{report.txt,report.md,table3.csv,trials.csv,trial.png,outcome_*.png%s}\n",
-                  out->c_str(), sweep_csv.empty() ? "" : ",sweep.csv");
+      printed +=
+          lm_nav::cli::format("\nwritten: %s/{report.txt,report.md,table3.csv,trials.csv,trial.png,outcome_*.png%s}\n",
+                              out->c_str(), sweep_csv.empty() ? "" : ",sweep.csv");
     }
+    files.commit(printed);
     return 0;
   }
   catch (const UsageError& e)

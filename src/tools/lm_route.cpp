@@ -66,7 +66,7 @@ target colour, a colour table, 4 bytes a record when steps are less than 128 apa
 
 Exit status: 0 ok; 2 bad arguments or bad input, with one message 'line N: what is wrong' on
 standard error (decode: 'FILE: what is wrong') and nothing on standard output; 2 also when
-encode or decode cannot write their output.
+standard output cannot be written (a full disk), with a message.
 )";
 
 int usage(const std::string& problem)
@@ -255,16 +255,14 @@ int packStreaming(std::istream& in, const std::string& file)
 }
 }  // namespace
 
-int main(int argc, char** argv)
+int run(int argc, char** argv)
 {
-  std::ios::sync_with_stdio(false);
   if (argc < 2)
     return usage("missing subcommand (pack, plan, stats, encode or decode)");
   const std::string cmd = argv[1];
   if (cmd == "--help" || cmd == "-h" || cmd == "help")
   {
-    std::cout << kHelp;
-    return 0;
+    return writeOut(kHelp, std::strlen(kHelp)) ? 0 : 2;
   }
   bool reverse = false;
   bool wire = false;
@@ -276,8 +274,7 @@ int main(int argc, char** argv)
     const std::string a = argv[i];
     if (a == "--help" || a == "-h")
     {
-      std::cout << kHelp;
-      return 0;
+      return writeOut(kHelp, std::strlen(kHelp)) ? 0 : 2;
     }
     if (a == "--reverse" && cmd == "plan")
       reverse = true;
@@ -347,6 +344,19 @@ int main(int argc, char** argv)
     std::cerr << "lm_route: read error on " << (file == "-" ? "standard input" : file) << "\n";
     return 2;
   }
-  std::cout << out.str();
-  return std::cout.good() ? 0 : 1;
+  const std::string text = out.str();
+  return writeOut(text.data(), text.size()) ? 0 : 2;
+}
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(argc, argv);
+  }
+  catch (const std::exception& e)  // out of memory, or what else the checks above did not foresee
+  {
+    std::cerr << "lm_route: " << e.what() << "\n";
+    return 2;
+  }
 }

@@ -1,10 +1,12 @@
 // lm_trial: one headless trial (scout, follower, homing) on a world file or a generated world.
+#include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "cli_args.h"
 #include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/presets.h"
 #include "lm_nav/lab/render.h"
 #include "lm_nav/lab/trial.h"
@@ -26,8 +28,6 @@ home by the reversed route afterwards.
   --seed S           the trial seed (default 1): same seed, same trial
   --preset P         a parameter preset applied before --params: paper or lm_nav (config/presets),
                      or a YAML file of key: value lines
-  --preset P         a parameter preset applied before --params: paper or lm_nav (config/presets),
-                     or a YAML file of key: value lines
   --params SPEC      trial parameters key=value,... (max_ticks, full_budget, homing, reach, cut,
                      spent, bypass_final_arc, view_range, occlusion, turn_step, bearing_noise,
                      distance_noise, colour_confusion, slip, walk_*, reflex_*, moveto_reach,
@@ -38,14 +38,15 @@ home by the reversed route afterwards.
   --png FILE         the world with the scout's (orange) and the first follower's (blue) trajectories
   --csv FILE         the trial's figures as CSV (header and one row per follower)
   --trace FILE       the automaton trace of every robot as CSV
-Exit status: 0 the first follower reached the target, 1 it did not, 2 bad arguments or input.
+Outputs are written only when the whole trial has run and every check has passed, all together
+(an existing file is replaced atomically, a symbolic link written through, a folder refused).
+Exit status: 0 the first follower reached the target, 1 it did not, 2 bad arguments or input, or
+an output that cannot be written (then no output is changed).
 )";
 
-void writeTrace(const std::string& path, const lm_nav::core::TrialResult& r)
+std::string traceCsv(const lm_nav::core::TrialResult& r)
 {
-  std::ofstream out(path);
-  if (!out)
-    throw std::runtime_error(path + ": cannot write the file");
+  std::ostringstream out;
   out << "robot,tick,automaton,state,action,current_point\n";
   auto dump = [&out](const char* robot, const std::vector<lm_nav::core::TraceEntry>& trace)
   {
@@ -63,6 +64,37 @@ void writeTrace(const std::string& path, const lm_nav::core::TrialResult& r)
       dump((name + "_home").c_str(), f.home.trace);
   }
   dump("scout_home", r.scout_home.trace);
+  return out.str();
+}
+
+std::string summary(const std::string& world_name, const lm_nav::core::World& world,
+                    const lm_nav::core::TrialParams& params, const lm_nav::core::TrialResult& r)
+{
+  using lm_nav::cli::format;
+  std::string out = format("world: %s, %d x %d %s, %zu landmarks\n", world_name.c_str(), world.width(), world.height(),
+                           lm_nav::core::toString(world.topology()), world.landmarks().size());
+  out += format("scout: %s after %d steps; raw route %zu triples, packed %zu records (%.1f %%); %s route\n",
+                r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.raw_points,
+                r.packed_points, r.raw_points ? 100.0 * r.packed_points / r.raw_points : 0.0,
+                lm_nav::core::toString(r.route_class));
+  for (const auto& f : r.followers)
+  {
+    out += format("follower %s: %s after %d steps (%.0f %% of the scout's), %d searching, cut=%s, budget %s\n",
+                  toString(f.kind), f.success ? "reached the target" : "did not reach the target", f.steps,
+                  100.0 * f.steps / std::max(1, r.scout_steps), f.lost_ticks,
+                  lm_nav::core::toString(params.follower.cut), params.full_budget ? "full" : "remainder");
+  }
+  if (r.scout_found && params.homing)
+  {
+    out += format("homing: scout %s (%d steps)", r.scout_homed ? "home" : "not home", r.scout_home_steps);
+    for (const auto& f : r.followers)
+    {
+      if (f.home_run)
+        out += format(", follower %s (%d steps)", f.homed ? "home" : "not home", f.home_steps);
+    }
+    out += "\n";
+  }
+  return out;
 }
 }  // namespace
 
@@ -128,46 +160,20 @@ int main(int argc, char** argv)
     }
 
     const lm_nav::core::TrialResult r = lm_nav::core::runTrial(world, params, seed, followers);
-    std::printf("world: %s, %d x %d %s, %zu landmarks\n", world_name.c_str(), world.width(), world.height(),
-                lm_nav::core::toString(world.topology()), world.landmarks().size());
-    std::printf("scout: %s after %d steps; raw route %zu triples, packed %zu records (%.1f %%); %s route\n",
-                r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.raw_points,
-                r.packed_points, r.raw_points ? 100.0 * r.packed_points / r.raw_points : 0.0,
-                lm_nav::core::toString(r.route_class));
-    for (const auto& f : r.followers)
-    {
-      std::printf("follower %s: %s after %d steps (%.0f %% of the scout's), %d searching, cut=%s, budget %s\n",
-                  toString(f.kind), f.success ? "reached the target" : "did not reach the target", f.steps,
-                  100.0 * f.steps / std::max(1, r.scout_steps), f.lost_ticks,
-                  lm_nav::core::toString(params.follower.cut), params.full_budget ? "full" : "remainder");
-    }
-    if (r.scout_found && params.homing)
-    {
-      std::printf("homing: scout %s (%d steps)", r.scout_homed ? "home" : "not home", r.scout_home_steps);
-      for (const auto& f : r.followers)
-      {
-        if (f.home_run)
-          std::printf(", follower %s (%d steps)", f.homed ? "home" : "not home", f.home_steps);
-      }
-      std::printf("\n");
-    }
+    // Every output is prepared first and committed together once every check has passed.
+    lm_nav::core::OutputFiles files;
     if (auto csv = args.get("csv"))
-    {
-      std::ofstream out(*csv);
-      if (!out)
-        throw std::runtime_error(*csv + ": cannot write the file");
-      out << lm_nav::core::trialCsvHeader() << '\n' << lm_nav::core::trialCsvRows(r, "trial");
-    }
+      files.add(*csv, lm_nav::core::trialCsvHeader() + "\n" + lm_nav::core::trialCsvRows(r, "trial"));
     if (auto trace = args.get("trace"))
-      writeTrace(*trace, r);
+      files.add(*trace, traceCsv(r));
     if (auto png = args.get("png"))
     {
-      {
-        const size_t slash = world_name.find_last_of('/');
-        const std::string name = slash == std::string::npos ? world_name : world_name.substr(slash + 1);
-        lm_nav::core::writePng(*png, lm_nav::core::renderTrial(world, r, name + ", seed " + std::to_string(seed)));
-      }
+      const size_t slash = world_name.find_last_of('/');
+      const std::string name = slash == std::string::npos ? world_name : world_name.substr(slash + 1);
+      files.add(*png,
+                lm_nav::core::encodePng(lm_nav::core::renderTrial(world, r, name + ", seed " + std::to_string(seed))));
     }
+    files.commit(summary(world_name, world, params, r));
     return !r.followers.empty() && r.followers.front().success ? 0 : 1;
   }
   catch (const UsageError& e)

@@ -14,6 +14,8 @@
 #include "lm_nav/core/route_codec.h"
 #include "lm_nav/lab/experiment.h"
 #include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/limits.h"
+#include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/trial.h"
 
 namespace
@@ -29,7 +31,9 @@ class what the routes of the scouts that found the target cost on the wire, in b
   message         the PackedRoute message as ROS serialises it, a route and a record
   raw CSV         the raw triples as step,direction,colour lines, a route
   trajectory      a trajectory replay: the scout's poses, 2 x float32 a step, a route
-Exit status: 0 ok, 2 bad arguments.
+Limits: --trials 1..100000, --max-ticks 1..1000000, seeds below 2^64.
+Exit status: 0 ok, 2 bad arguments or standard output cannot be written (nothing is printed
+before the survey is done).
 )";
 
 struct Tally
@@ -92,16 +96,18 @@ size_t compactOverhead(const lm_nav::core::PackedRoute& route, size_t compact)
          varintBytes(target.size()) + target.size() + table + 4;
 }
 
-void printRow(const std::string& kind, const std::string& cls, const Tally& t)
+void printRow(std::string& out, const std::string& kind, const std::string& cls, const Tally& t)
 {
   const double n = t.routes ? static_cast<double>(t.routes) : 1.0, k = t.with_records ? t.with_records : 1.0;
-  std::printf(
+  out += lm_nav::cli::format(
       "%-36s %-6s %6zu %7.1f %5zu | %7.1f %5zu %5.2f %5.2f | %5.2f %5.2f | %7.1f %5zu %5.1f %5.1f | %7.0f | "
       "%7.0f\n",
       kind.c_str(), cls.c_str(), t.routes, t.records / n, t.max_records, t.compact / n, t.max_compact,
       t.per_record_compact / k, t.max_per_record_compact, t.per_record_only / k, t.max_per_record_only, t.message / n,
       t.max_message, t.per_record_message / k, t.max_per_record_message, t.raw / n, t.trajectory / n);
 }
+/// A scout's tick budget: the survey's work grows with it.
+constexpr long kMaxTicks = 1000000;
 }  // namespace
 
 int main(int argc, char** argv)
@@ -118,11 +124,9 @@ int main(int argc, char** argv)
     }
     if (!args.positional().empty())
       throw lm_nav::cli::UsageError("unexpected argument '" + args.positional()[0] + "'");
-    trials = args.getInt("trials", trials);
-    max_ticks = args.getInt("max-ticks", max_ticks);
+    trials = args.getInt("trials", trials, 1, lm_nav::core::kMaxTrials);
+    max_ticks = args.getInt("max-ticks", max_ticks, 1, kMaxTicks);
     first_seed = args.getSeed("first-seed", first_seed);
-    if (trials < 1 || max_ticks < 1)
-      throw lm_nav::cli::UsageError("--trials and --max-ticks must be at least 1");
   }
   catch (const std::exception& e)
   {
@@ -132,9 +136,10 @@ int main(int argc, char** argv)
   lm_nav::core::TrialParams tp;
   tp.max_ticks = static_cast<int>(max_ticks);
   std::map<std::string, Tally> all_by_class;
-  std::printf("%-36s %-6s %6s %7s %5s | %7s %5s %5s %5s | %5s %5s | %7s %5s %5s %5s | %7s | %7s\n", "kind", "class",
-              "routes", "records", "max", "compact", "max", "/rec", "max", "only", "max", "message", "max", "/rec",
-              "max", "raw CSV", "traj");
+  std::string out =
+      lm_nav::cli::format("%-36s %-6s %6s %7s %5s | %7s %5s %5s %5s | %5s %5s | %7s %5s %5s %5s | %7s | %7s\n", "kind",
+                          "class", "routes", "records", "max", "compact", "max", "/rec", "max", "only", "max",
+                          "message", "max", "/rec", "max", "raw CSV", "traj");
   for (const lm_nav::core::WorldKind& kind : lm_nav::core::tableKinds())
   {
     std::map<std::string, Tally> by_class;
@@ -158,9 +163,18 @@ int main(int argc, char** argv)
         t->add(w, overhead);
     }
     for (const char* cls : {"short", "medium", "long", "all"})
-      printRow(kind.name(), cls, by_class[cls]);
+      printRow(out, kind.name(), cls, by_class[cls]);
   }
   for (const char* cls : {"short", "medium", "long", "all"})
-    printRow("all kinds", cls, all_by_class[cls]);
+    printRow(out, "all kinds", cls, all_by_class[cls]);
+  try
+  {
+    lm_nav::core::writeStdout(out);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "lm_wire_survey: " << e.what() << "\n";
+    return 2;
+  }
   return 0;
 }

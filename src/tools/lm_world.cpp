@@ -5,6 +5,8 @@
 
 #include "cli_args.h"
 #include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/limits.h"
+#include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/render.h"
 #include "lm_nav/lab/world_io.h"
 
@@ -21,28 +23,37 @@ generate  makes a seeded world and prints its summary; --spec sets generator par
           home (x:y), home_heading.
 show      loads a world file, checks it (including landmark coverage) and prints its summary.
 --png     draws the world (north up) to a PNG file.
-Exit status: 0 ok, 1 the world fails its checks, 2 bad arguments or file.
+--view-range R  the range the coverage check (and generate) uses, in (0, 1000], default 20.
+Limits: width and height 1..100000, at most 1000000 cells, 100000 obstacle blocks (each no larger
+than the grid, 4000000 block cells in all), 100000 landmarks; generated blocks up to 1000 cells
+a side; seeds below 2^64. Outputs are written only when every check has passed, all together.
+Exit status: 0 ok, 1 the world fails its checks, 2 bad arguments or file, or an output that
+cannot be written (then no output is changed).
 )";
 
-int summarise(const lm_nav::core::World& w, double view_range)
+/// The world's summary; `status` is 1 when some free cell sees no landmark.
+using lm_nav::cli::format;
+
+std::string summarise(const lm_nav::core::World& w, double view_range, int& status)
 {
-  const int cells = w.width() * w.height();
-  std::printf("world: %d x %d, %s\n", w.width(), w.height(), lm_nav::core::toString(w.topology()));
-  std::printf("obstacles: %zu blocks, %d cells (%.1f %%)\n", w.obstacleBlocks().size(), w.obstacleCellCount(),
-              100.0 * w.obstacleCellCount() / cells);
-  std::printf("landmarks: %zu\n", w.landmarks().size());
-  std::printf("home: (%d, %d) heading %.0f, nest '%s'\n", w.home().cell.x, w.home().cell.y, w.home().heading_deg,
-              w.home().nest_colour.c_str());
+  const double cells = static_cast<double>(w.width()) * w.height();
+  std::string out = format("world: %d x %d, %s\n", w.width(), w.height(), lm_nav::core::toString(w.topology()));
+  out += format("obstacles: %zu blocks, %d cells (%.1f %%)\n", w.obstacleBlocks().size(), w.obstacleCellCount(),
+                100.0 * w.obstacleCellCount() / cells);
+  out += format("landmarks: %zu\n", w.landmarks().size());
+  out += format("home: (%d, %d) heading %.0f, nest '%s'\n", w.home().cell.x, w.home().cell.y, w.home().heading_deg,
+                w.home().nest_colour.c_str());
   if (w.target())
   {
     double dx, dy;
     w.displacement(w.home().cell.x, w.home().cell.y, w.target()->cell.x, w.target()->cell.y, dx, dy);
-    std::printf("target: '%s' at (%d, %d), %.1f cells from home\n", w.target()->colour.c_str(), w.target()->cell.x,
-                w.target()->cell.y, std::hypot(dx, dy));
+    out += format("target: '%s' at (%d, %d), %.1f cells from home\n", w.target()->colour.c_str(), w.target()->cell.x,
+                  w.target()->cell.y, std::hypot(dx, dy));
   }
   const auto uncovered = lm_nav::core::uncoveredCells(w, view_range, true);
-  std::printf("coverage: %zu free cells see no landmark within %.0f cells\n", uncovered.size(), view_range);
-  return uncovered.empty() ? 0 : 1;
+  out += format("coverage: %zu free cells see no landmark within %.0f cells\n", uncovered.size(), view_range);
+  status = uncovered.empty() ? 0 : 1;
+  return out;
 }
 }  // namespace
 
@@ -51,20 +62,24 @@ int main(int argc, char** argv)
   using lm_nav::cli::UsageError;
   try
   {
-    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
+    if (argc < 2)
+      throw UsageError("missing command (generate or show)");
+    if (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
     {
-      std::cout << kUsage;
-      return argc < 2 ? 2 : 0;
+      lm_nav::core::writeStdout(kUsage);
+      return 0;
     }
     const std::string cmd = argv[1];
     const lm_nav::cli::Args args(argc, argv, 2, {"seed", "spec", "out", "png", "view-range"}, {"help"});
     if (args.flag("help"))
     {
-      std::cout << kUsage;
+      lm_nav::core::writeStdout(kUsage);
       return 0;
     }
-    const double view_range = args.getDouble("view-range", 20.0);
+    const double view_range = args.getDouble("view-range", 20.0, 0.0, lm_nav::core::kMaxViewRange);
     lm_nav::core::World world(1, 1, lm_nav::core::Topology::Bounded);
+    // Every output is prepared first and committed together once every check has passed.
+    lm_nav::core::OutputFiles files;
     if (cmd == "generate")
     {
       lm_nav::core::GeneratorParams params;
@@ -74,7 +89,7 @@ int main(int argc, char** argv)
       lm_nav::core::Rng rng(args.getSeed("seed", 1));
       world = lm_nav::core::generateWorld(params, rng);
       if (auto out = args.get("out"))
-        lm_nav::core::saveWorld(world, *out);
+        files.add(*out, lm_nav::core::worldToYaml(world));
     }
     else if (cmd == "show")
     {
@@ -86,12 +101,14 @@ int main(int argc, char** argv)
     {
       throw UsageError("unknown command '" + cmd + "'");
     }
-    const int status = summarise(world, view_range);
+    int status = 0;
+    std::string summary = summarise(world, view_range, status);
     if (auto png = args.get("png"))
     {
-      lm_nav::core::writePng(*png, lm_nav::core::renderWorld(world));
-      std::printf("picture: %s\n", png->c_str());
+      files.add(*png, lm_nav::core::encodePng(lm_nav::core::renderWorld(world)));
+      summary += "picture: " + *png + "\n";
     }
+    files.commit(summary);
     return status;
   }
   catch (const UsageError& e)

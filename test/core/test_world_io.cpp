@@ -131,4 +131,14 @@ TEST(WorldFile, DefaultWorldShipsAndIsCovered)
   EXPECT_TRUE(w.target().has_value());
   EXPECT_TRUE(lm_nav::core::uncoveredCells(w, 20.0, true).empty());
 }
+// The home is placed before the obstacle blocks: a block over the grid's centre (where a world
+// starts its home) is fine when the file's home is elsewhere.
+TEST(WorldFile, ObstaclesOverTheGridCentreWithTheHomeElsewhere)
+{
+  const lm_nav::core::World w = lm_nav::core::loadWorld(kFixtures + "/worlds/valid/obstacles_on_centre.yaml");
+  EXPECT_EQ(w.home().cell, (lm_nav::core::Cell{2, 2}));
+  EXPECT_TRUE(w.isObstacle(lm_nav::core::Cell{10, 10}));
+  EXPECT_EQ(w.obstacleCellCount(), 25);
+}
+
 }  // namespace

@@ -2,13 +2,23 @@
 #ifndef LM_NAV_CORE_PARAM_TEXT_H
 #define LM_NAV_CORE_PARAM_TEXT_H
 
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace lm_nav
 {
 namespace core
 {
+/// Decimal integers, checked: an optional '-' and digits only (no spaces, no '+', no base prefix);
+/// nullopt for anything else and for a value outside the type's range, never a wrapped or
+/// saturated one.
+std::optional<int64_t> parseInt64(const std::string& text);
+std::optional<uint64_t> parseUint64(const std::string& text);
+/// As parseInt64, nullopt also outside [lo, hi].
+std::optional<int64_t> parseIntIn(const std::string& text, int64_t lo, int64_t hi);
+
 /// Each throws std::invalid_argument "parameter '<key>' = '<value>': expected ...".
 int parseIntParam(const std::string& key, const std::string& value);
 double parseDoubleParam(const std::string& key, const std::string& value);

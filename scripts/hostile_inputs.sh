@@ -1,0 +1,224 @@
+#!/usr/bin/env bash
+# Runs the command-line tools on a list of bad and edge inputs, as a hostile user would, and
+# counts the outcomes:
+#   scripts/hostile_inputs.sh [BIN_DIR]      (default: the workspace's devel/lib/lm_nav)
+# Each case names the exit status it must end with. A case is
+#   clean   the expected status; on status 2 a message on standard error and nothing on standard
+#           output; its extra check (files left behind or kept) holds
+#   crash   killed by a signal, or an abort or sanitizer report on standard error
+#   hang    still running after HOSTILE_TIMEOUT seconds (default 20)
+#   wrong   anything else (wrong status, output after an error, a file left or replaced)
+# Every case runs in a temporary folder under an address-space limit of HOSTILE_MEMORY_KB (default
+# 4 GB), so a runaway allocation ends as an abort rather than swapping. Exit status 1 unless every
+# case is clean (HOSTILE_VERBOSE=1 prints each case).
+set -uo pipefail
+
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:${PATH}
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+bin=${1:-${LM_NAV_WS:-${repo}/.ws}/devel/lib/lm_nav}
+timeout_s=${HOSTILE_TIMEOUT:-20}
+memory_kb=${HOSTILE_MEMORY_KB:-4000000}
+T=$(mktemp -d "${TMPDIR:-/tmp}/lm_nav_hostile_XXXXXX")
+trap 'rm -rf "${T}"' EXIT
+W="${bin}/lm_world" R="${bin}/lm_route" TR="${bin}/lm_trial" E="${bin}/lm_experiment"
+B="${bin}/lm_benchmark" S="${bin}/lm_wire_survey"
+DEF="${repo}/config/worlds/default.yaml"
+export W R TR E B S T DEF
+
+tried=0 clean=0 crash=0 hang=0 wrong=0
+failed_names=()
+
+# world NAME SIZE OBSTACLES [EXTRA]: a small world file T/NAME.yaml.
+world() {
+  local name=$1 size=$2 obstacles=$3 extra=${4:-}
+  cat > "${T}/${name}.yaml" << EOF
+width: ${size%,*}
+height: ${size#*,}
+topology: bounded
+home: {cell: [2, 2], heading: 0, nest_colour: hive}
+target: {colour: food, cell: [15, 15]}
+landmarks:
+  - {colour: red, cell: [5, 5]}
+  - {colour: blue, cell: [15, 5]}
+  - {colour: green, cell: [5, 15]}
+obstacles: ${obstacles}
+${extra}
+EOF
+}
+
+# check NAME EXPECTED CHECK COMMAND: runs COMMAND (bash) in a fresh folder T/work; EXPECTED is a
+# status or statuses like 0|1; CHECK is a bash condition run afterwards in the same folder.
+check() {
+  local name=$1 expected=$2 extra=$3 cmd=$4
+  rm -rf "${T}/work" && mkdir -p "${T}/work"
+  local rc=0
+  # The outer braces keep the shell's own "Killed" / "Aborted" notices off the report.
+  { (cd "${T}/work" && ulimit -v "${memory_kb}" && timeout -s KILL "${timeout_s}" bash -c "${cmd}" \
+    > "${T}/out" 2> "${T}/err") || rc=$?; } 2> /dev/null
+  local verdict=clean
+  if [ ${rc} -eq 137 ] && [ ! -s "${T}/err" ]; then
+    verdict=hang
+  elif [ ${rc} -ge 128 ] || grep -qE 'terminate called|Aborted|AddressSanitizer|runtime error:|Segmentation' "${T}/err"; then
+    verdict=crash
+  elif ! [[ "|${expected}|" == *"|${rc}|"* ]]; then
+    verdict=wrong
+  elif [ ${rc} -eq 2 ] && { [ -s "${T}/out" ] || [ ! -s "${T}/err" ]; }; then
+    verdict=wrong
+  elif [ -n "${extra}" ] && ! (cd "${T}/work" && eval "${extra}"); then
+    verdict=wrong
+  fi
+  tried=$((tried + 1))
+  case ${verdict} in
+    clean) clean=$((clean + 1)) ;;
+    crash) crash=$((crash + 1)) ;;
+    hang) hang=$((hang + 1)) ;;
+    wrong) wrong=$((wrong + 1)) ;;
+  esac
+  if [ "${verdict}" != clean ]; then
+    failed_names+=("${verdict}: ${name} (status ${rc}, expected ${expected}): $(head -c 160 "${T}/err" | tr '\n' ' ')")
+  fi
+  [ -n "${HOSTILE_VERBOSE:-}" ] && echo "${verdict} ${name} (status ${rc})"
+}
+
+# --- worlds ---------------------------------------------------------------------------------------
+world ok 20,20 "[]"
+world huge_block 20,20 "[[19, 19, 2147483647, 2147483647]]"
+world wide_block 20,20 "[[0, 0, 21, 1]]"
+world huge_grid 100000,100000 "[]"
+world big_grid 20000,20000 "[]"
+world wrapped_cell 20,20 "[]"
+sed -i 's/cell: \[5, 5\]/cell: [4294967301, 5]/' "${T}/wrapped_cell.yaml"
+world wrapped_width 20,20 "[]"
+sed -i 's/^width: 20/width: 4294967316/' "${T}/wrapped_width.yaml"
+world wrapped_block 20,20 "[[4294967298, 8, 1, 1]]"
+world duplicate_key 20,20 "[]" "width: 30"
+world duplicate_home_key 20,20 "[]"
+sed -i 's/heading: 0,/heading: 0, heading: 90,/' "${T}/duplicate_home_key.yaml"
+world centre_covered 20,20 "[[8, 8, 5, 5]]"
+world many_blocks 20,20 "[$(for i in $(seq 1 3000); do printf '[0, 19, 1, 1], '; done)[0, 19, 1, 1]]"
+world heading_inf 20,20 "[]"
+sed -i 's/heading: 0,/heading: .inf,/' "${T}/heading_inf.yaml"
+world display_wrap 20,20 "[]"
+sed -i 's/cell: \[5, 5\]}/cell: [5, 5], display: [4294967296, 0, 0]}/' "${T}/display_wrap.yaml"
+
+check "world show: a valid world" "0|1" "" '"$W" show "$T/ok.yaml"'
+check "world show: a block of 2^31 cells" 2 "" '"$W" show "$T/huge_block.yaml"'
+check "world show: a block wider than the grid" 2 "" '"$W" show "$T/wide_block.yaml"'
+check "world show: 100000 x 100000" 2 "" '"$W" show "$T/huge_grid.yaml"'
+check "world show: 20000 x 20000" 2 "" '"$W" show "$T/big_grid.yaml"'
+check "world show: a cell above 2^32" 2 "" '"$W" show "$T/wrapped_cell.yaml"'
+check "world show: a width above 2^32" 2 "" '"$W" show "$T/wrapped_width.yaml"'
+check "world show: a block corner above 2^32" 2 "" '"$W" show "$T/wrapped_block.yaml"'
+check "world show: a display value 2^32" 2 "" '"$W" show "$T/display_wrap.yaml"'
+check "world show: a duplicate top-level key" 2 "" '"$W" show "$T/duplicate_key.yaml"'
+check "world show: a duplicate key in home" 2 "" '"$W" show "$T/duplicate_home_key.yaml"'
+check "world show: obstacles on the grid centre, home elsewhere" "0|1" "" '"$W" show "$T/centre_covered.yaml"'
+check "world show: 3001 blocks" "0|1" "" '"$W" show "$T/many_blocks.yaml"'
+check "world show: heading .inf" 2 "" '"$W" show "$T/heading_inf.yaml"'
+check "world show: a missing file" 2 "" '"$W" show "$T/none.yaml"'
+check "world show: a folder" 2 "" '"$W" show "$T"'
+check "world show: --view-range 0" 2 "" '"$W" show "$DEF" --view-range 0'
+check "world show: --view-range -5" 2 "" '"$W" show "$DEF" --view-range -5'
+check "world show: --view-range nan" 2 "" '"$W" show "$DEF" --view-range nan'
+check "world show: --view-range 1e9" 2 "" '"$W" show "$DEF" --view-range 1e9'
+check "world show: stdout on a full disk" 2 "" '"$W" show "$DEF" > /dev/full'
+check "world show: --png in a missing folder" 2 "" '"$W" show "$DEF" --png nodir/w.png'
+check "world generate: --seed 2^64" 2 "" '"$W" generate --seed 18446744073709551616'
+check "world generate: --seed -1" 2 "" '"$W" generate --seed -1'
+check "world generate: width 2^32 + 20" 2 "" '"$W" generate --spec width=4294967316'
+check "world generate: width 100000 x 100000" 2 "" '"$W" generate --spec width=100000,height=100000'
+check "world generate: block_max 1000000" 2 "" '"$W" generate --spec block_min=1000000,block_max=1000000'
+check "world generate: irregular_count 10^9" 2 "" '"$W" generate --spec landmarks=irregular,irregular_count=1000000000'
+check "world generate: spacing 2^32 + 2" 2 "" '"$W" generate --spec spacing=4294967298'
+check "world generate: width 0" 2 "" '"$W" generate --spec width=0'
+check "world generate: stdout on a full disk" 2 "" '"$W" generate > /dev/full'
+check "world generate: --out through a symlink" 0 '[ -L link.yaml ] && grep -q width real.yaml' \
+  'touch real.yaml && ln -s real.yaml link.yaml && "$W" generate --out link.yaml'
+check "world generate: --out onto a folder" 2 '[ -d adir ] && [ -z "$(ls -A)" -o "$(ls -A)" = adir ]' \
+  'mkdir adir && "$W" generate --out adir'
+check "world generate: --out in a missing folder" 2 '[ -z "$(ls -A)" ]' '"$W" generate --out nodir/w.yaml'
+check "world generate: --out kept when --png fails" 2 '[ -z "$(ls -A)" ]' \
+  '"$W" generate --out w.yaml --png nodir/w.png'
+
+# --- routes ---------------------------------------------------------------------------------------
+printf '1,R,red\n2,R,red\n3,F,blue\n' > "${T}/raw.csv"
+printf '1,R,red\n2,X,red\n' > "${T}/bad_dir.csv"
+printf '4294967297,R,red\n' > "${T}/wrapped_step.csv"
+printf '99999999999999999999,R,red\n' > "${T}/huge_step.csv"
+printf '1,R,red,extra\n' > "${T}/extra_field.csv"
+printf '1,R,red\n0,R,red\n' > "${T}/backwards.csv"
+"${R}" pack "${T}/raw.csv" > "${T}/packed.csv" 2> /dev/null
+check "route pack: a valid file" 0 "" '"$R" pack "$T/raw.csv"'
+check "route pack: under a 200 MB address-space limit" 0 "" '(ulimit -v 200000; "$R" pack "$T/raw.csv")'
+check "route pack: an unknown direction" 2 "" '"$R" pack "$T/bad_dir.csv"'
+check "route pack: a step above 2^32" 2 "" '"$R" pack "$T/wrapped_step.csv"'
+check "route pack: a step of 20 digits" 2 "" '"$R" pack "$T/huge_step.csv"'
+check "route pack: four fields" 2 "" '"$R" pack "$T/extra_field.csv"'
+check "route pack: steps going back" 2 "" '"$R" pack "$T/backwards.csv"'
+check "route pack: a missing file" 2 "" '"$R" pack "$T/none.csv"'
+check "route pack: a folder" 2 "" '"$R" pack "$T"'
+check "route pack: stdout on a full disk" 2 "" '"$R" pack "$T/raw.csv" > /dev/full'
+check "route plan: stdout on a full disk" 2 "" '"$R" plan "$T/packed.csv" > /dev/full'
+check "route stats: stdout on a full disk" 2 "" '"$R" stats "$T/raw.csv" > /dev/full'
+check "route stats --wire: stdout on a full disk" 2 "" '"$R" stats --wire "$T/raw.csv" > /dev/full'
+check "route encode: stdout on a full disk" 2 "" '"$R" encode "$T/packed.csv" > /dev/full'
+check "route encode: --target without a value" 2 "" '"$R" encode --target < "$T/packed.csv" > x.lrt'
+check "route decode: not a route" 2 "" '"$R" decode "$T/raw.csv"'
+check "route: an unknown subcommand" 2 "" '"$R" frobnicate'
+check "route: --help" 0 "" '"$R" --help'
+
+# --- trials ---------------------------------------------------------------------------------------
+check "trial: a valid world" "0|1" "" '"$TR" --world "$DEF" --seed 1'
+check "trial: --seed 2^64" 2 "" '"$TR" --world "$DEF" --seed 18446744073709551616'
+check "trial: --params max_ticks 2^32 + 1" 2 "" '"$TR" --world "$DEF" --params max_ticks=4294967297'
+check "trial: --params view_range 0" 2 "" '"$TR" --world "$DEF" --params view_range=0'
+check "trial: --generate width 2^32 + 20" 2 "" '"$TR" --generate width=4294967316'
+check "trial: --generate 100000 x 100000" 2 "" '"$TR" --generate width=100000,height=100000'
+check "trial: a block of 2^31 cells" 2 "" '"$TR" --world "$T/huge_block.yaml"'
+check "trial: stdout on a full disk" 2 "" '"$TR" --world "$DEF" > /dev/full'
+check "trial: --csv on a full disk" 2 "" '"$TR" --world "$DEF" --csv /dev/full'
+check "trial: --trace on a full disk" 2 "" '"$TR" --world "$DEF" --trace /dev/full'
+check "trial: --csv in a missing folder" 2 '[ -z "$(ls -A)" ]' '"$TR" --world "$DEF" --csv nodir/t.csv'
+check "trial: --trace in a missing folder, --csv given" 2 '[ -z "$(ls -A)" ]' \
+  '"$TR" --world "$DEF" --csv t.csv --trace nodir/t.csv'
+check "trial: --png in a missing folder, --csv given" 2 '[ -z "$(ls -A)" ]' \
+  '"$TR" --world "$DEF" --csv t.csv --png nodir/t.png'
+check "trial: --csv through a symlink" "0|1" '[ -L link.csv ] && grep -q seed real.csv' \
+  'touch real.csv && ln -s real.csv link.csv && "$TR" --world "$DEF" --csv link.csv'
+check "trial: --csv onto a folder" 2 '[ -d adir ]' 'mkdir adir && "$TR" --world "$DEF" --csv adir'
+check "trial: --preset a missing file" 2 "" '"$TR" --world "$DEF" --preset "$T/none.yaml"'
+
+# --- experiments ----------------------------------------------------------------------------------
+K="--kinds obstacles=no,landmarks=regular --quiet"
+export K
+check "experiment: a small valid batch" 0 "" '"$E" --trials 2 $K'
+check "experiment: --jobs 100000" 2 "" '"$E" --trials 1 --jobs 100000 $K'
+check "experiment: --jobs 2^32 + 1" 2 "" '"$E" --trials 1 --jobs 4294967297 $K'
+check "experiment: --trials 10^7" 2 "" '"$E" --trials 10000000 $K'
+check "experiment: --trials 2^32 + 1" 2 "" '"$E" --trials 4294967297 $K'
+check "experiment: --trials 0" 2 "" '"$E" --trials 0 $K'
+check "experiment: --sweep-trials 10^7" 2 "" '"$E" --trials 1 --sweep view_range=10 --sweep-trials 10000000 $K'
+check "experiment: --seed 2^64" 2 "" '"$E" --trials 1 --seed 18446744073709551616 $K'
+check "experiment: --world-params block_max 10^6" 2 "" \
+  '"$E" --trials 1 --world-params block_min=1000000,block_max=1000000 $K'
+check "experiment: stdout on a full disk" 2 "" '"$E" --trials 1 $K > /dev/full'
+check "experiment: --out is a file" 2 '[ "$(cat afile)" = old ]' 'echo old > afile && "$E" --trials 1 $K --out afile'
+check "experiment: --out in a missing folder" 2 '[ -z "$(ls -A)" ]' '"$E" --trials 1 $K --out nodir/x'
+check "experiment: --out writes its files" 0 '[ -s o/report.txt ] && [ -s o/trials.csv ] && [ -z "$(ls o | grep tmp)" ]' \
+  '"$E" --trials 2 $K --out o'
+check "experiment: a kind with no routes reports no success" 0 '! grep -q "100.0 +- 0.0" ../out' \
+  '"$E" --trials 2 $K --params max_ticks=1'
+
+# --- the other tools ------------------------------------------------------------------------------
+check "benchmark: --help" 0 "" '"$B" --help'
+check "benchmark: an unknown option" 2 "" '"$B" --frobnicate'
+check "wire survey: --trials 10^7" 2 "" '"$S" --trials 10000000'
+check "wire survey: --trials 2^32 + 1" 2 "" '"$S" --trials 4294967297'
+check "wire survey: --first-seed 2^64" 2 "" '"$S" --trials 1 --first-seed 18446744073709551616'
+check "wire survey: stdout on a full disk" 2 "" '"$S" --trials 1 > /dev/full'
+
+for f in "${failed_names[@]}"; do
+  echo "  ${f}"
+done
+echo "hostile inputs: tried ${tried}, clean ${clean}, crash ${crash}, hang ${hang}, wrong ${wrong}"
+[ ${clean} -eq ${tried} ]
