@@ -3,10 +3,13 @@
 #ifndef LM_NAV_LAB_OUTPUT_FILES_H
 #define LM_NAV_LAB_OUTPUT_FILES_H
 
-#include <opencv2/core.hpp>
-
 #include <string>
 #include <vector>
+
+namespace cv
+{
+class Mat;
+}
 
 namespace lm_nav
 {

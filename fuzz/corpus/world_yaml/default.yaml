@@ -1,0 +1,104 @@
+# The default world: lm_world generate --seed 3 --spec obstacles=yes,landmarks=regular,topology=bounded
+# (a target 42 cells from home, the middle of the generator's 20-60 range).
+# lm_nav world: x grows east, y north; cells are [x, y]; obstacles are blocks [x, y, w, h]
+width: 100
+height: 100
+topology: bounded
+home: {cell: [8, 10], heading: 90, nest_colour: nest}
+target: {colour: food, cell: [48, 22]}
+landmarks:
+  - {colour: lm_00, cell: [10, 10], display: [230, 34, 34]}
+  - {colour: lm_01, cell: [30, 10], display: [34, 91, 230]}
+  - {colour: lm_02, cell: [50, 10], display: [148, 230, 34]}
+  - {colour: lm_03, cell: [70, 10], display: [230, 34, 205]}
+  - {colour: lm_04, cell: [90, 10], display: [34, 230, 197]}
+  - {colour: lm_05, cell: [10, 30], display: [230, 140, 34]}
+  - {colour: lm_06, cell: [30, 30], display: [83, 34, 230]}
+  - {colour: lm_07, cell: [50, 30], display: [42, 230, 34]}
+  - {colour: lm_08, cell: [70, 30], display: [230, 34, 99]}
+  - {colour: lm_09, cell: [90, 30], display: [34, 156, 230]}
+  - {colour: lm_10, cell: [10, 50], display: [213, 230, 34]}
+  - {colour: lm_11, cell: [30, 50], display: [188, 34, 230]}
+  - {colour: lm_12, cell: [50, 50], display: [34, 230, 131]}
+  - {colour: lm_13, cell: [70, 50], display: [230, 74, 34]}
+  - {colour: lm_14, cell: [90, 50], display: [34, 51, 230]}
+  - {colour: lm_15, cell: [10, 70], display: [108, 230, 34]}
+  - {colour: lm_16, cell: [30, 70], display: [230, 34, 165]}
+  - {colour: lm_17, cell: [50, 70], display: [34, 222, 230]}
+  - {colour: lm_18, cell: [70, 70], display: [230, 180, 34]}
+  - {colour: lm_19, cell: [90, 70], display: [123, 34, 230]}
+  - {colour: lm_20, cell: [10, 90], display: [34, 230, 66]}
+  - {colour: lm_21, cell: [30, 90], display: [230, 34, 59]}
+  - {colour: lm_22, cell: [50, 90], display: [34, 116, 230]}
+  - {colour: lm_23, cell: [70, 90], display: [173, 230, 34]}
+  - {colour: lm_24, cell: [90, 90], display: [229, 34, 230]}
+obstacles:
+  - [59, 18, 2, 4]
+  - [60, 16, 5, 5]
+  - [76, 63, 4, 6]
+  - [38, 57, 3, 5]
+  - [88, 53, 3, 6]
+  - [36, 96, 4, 6]
+  - [44, 88, 6, 2]
+  - [37, 40, 6, 3]
+  - [82, 47, 5, 5]
+  - [31, 53, 6, 5]
+  - [36, 97, 4, 5]
+  - [14, 2, 2, 4]
+  - [25, 63, 3, 5]
+  - [8, 19, 3, 3]
+  - [96, 39, 5, 5]
+  - [55, 75, 5, 6]
+  - [40, 36, 5, 6]
+  - [75, 70, 3, 3]
+  - [17, 7, 2, 3]
+  - [69, 58, 2, 4]
+  - [47, 99, 5, 4]
+  - [51, 0, 2, 5]
+  - [39, 99, 6, 2]
+  - [65, 82, 4, 4]
+  - [80, 99, 4, 3]
+  - [9, 57, 6, 2]
+  - [58, 78, 6, 5]
+  - [83, 15, 3, 4]
+  - [80, 12, 5, 4]
+  - [12, 16, 5, 3]
+  - [37, 56, 6, 5]
+  - [31, 99, 4, 6]
+  - [77, 72, 3, 5]
+  - [43, 19, 3, 3]
+  - [62, 31, 5, 4]
+  - [73, 69, 2, 6]
+  - [51, 46, 4, 3]
+  - [97, 19, 3, 4]
+  - [15, 16, 2, 2]
+  - [60, 38, 2, 2]
+  - [83, 0, 6, 4]
+  - [39, 18, 5, 4]
+  - [81, 32, 5, 3]
+  - [37, 98, 3, 5]
+  - [62, 57, 3, 2]
+  - [38, 99, 5, 5]
+  - [58, 24, 2, 6]
+  - [48, 99, 5, 6]
+  - [16, 61, 5, 3]
+  - [99, 66, 2, 5]
+  - [47, 58, 2, 6]
+  - [10, 0, 5, 3]
+  - [21, 83, 4, 2]
+  - [80, 30, 5, 6]
+  - [39, 96, 6, 5]
+  - [76, 99, 6, 3]
+  - [30, 53, 2, 3]
+  - [39, 18, 4, 2]
+  - [86, 79, 5, 4]
+  - [62, 57, 4, 3]
+  - [77, 61, 6, 2]
+  - [46, 58, 4, 3]
+  - [74, 18, 2, 2]
+  - [37, 98, 3, 6]
+  - [36, 91, 2, 5]
+  - [77, 31, 4, 6]
+  - [63, 19, 3, 2]
+  - [62, 80, 6, 6]
+  - [27, 84, 5, 6]
