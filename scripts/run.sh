@@ -4,7 +4,7 @@
 #   scripts/run.sh main    a full experiment on the built-in default world
 #   scripts/run.sh test    the whole test suite (gtest + rostest), with a summary
 #   scripts/run.sh build   install and build only
-#   scripts/run.sh fuzz    the route decoder's fuzz run, 10^6 executions (scripts/fuzz.sh)
+#   scripts/run.sh fuzz    every parser's fuzz run, 10^6 executions each (scripts/fuzz.sh)
 set -euo pipefail
 
 # ROS on Debian needs the system Python, not a pyenv one earlier on PATH.
@@ -20,7 +20,7 @@ packages=(
   libgeometry-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev librostest-dev python3-roslaunch
   python3-rosmaster python3-rostopic rosbash libbenchmark-dev python3-matplotlib
 )
-# Only the route decoder's fuzz build (scripts/fuzz.sh: test and fuzz) needs clang and its fuzzer runtime.
+# Only the fuzz builds (scripts/fuzz.sh: test and fuzz) need clang and its fuzzer runtime.
 fuzz_packages=(clang libclang-rt-14-dev)
 
 install_deps() {
@@ -109,6 +109,29 @@ lint() {
   return ${ok}
 }
 
+# The core and tool tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer in a
+# workspace of their own (${ws}/asan); any report fails the suite.
+run_sanitized_tests() {
+  local asan="${ws}/asan"
+  local flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  mkdir -p "${asan}/src"
+  ln -sfn "${repo}" "${asan}/src/lm_nav"
+  if ! (cd "${asan}" && catkin_make -j"${jobs}" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_CXX_FLAGS="${flags}" -DCMAKE_EXE_LINKER_FLAGS="${flags}" -DCMAKE_SHARED_LINKER_FLAGS="${flags}" \
+      lm_nav_core_test > "${asan}/build.log" 2>&1); then
+    tail -30 "${asan}/build.log"; echo "lm_nav: the sanitizer build failed (log: ${asan}/build.log)"; return 1
+  fi
+  local rc=0
+  (cd "${asan}" && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    "${asan}/devel/lib/lm_nav/lm_nav_core_test" > "${asan}/test.log" 2>&1) || rc=$?
+  grep -E '^\[==========\] [0-9]+ tests? from .* ran|^\[  FAILED  \]' "${asan}/test.log" | sed 's/^/sanitized: /' || true
+  if [ ${rc} -ne 0 ] || grep -qE 'runtime error:|ERROR: (Address|Leak)Sanitizer' "${asan}/test.log"; then
+    grep -E -A8 'runtime error:|ERROR: (Address|Leak)Sanitizer' "${asan}/test.log" | head -40
+    echo "lm_nav: the sanitized tests failed (log: ${asan}/test.log)"; return 1
+  fi
+  echo "lm_nav: sanitized core and tool tests clean (AddressSanitizer, UndefinedBehaviorSanitizer)"
+}
+
 run_tests() {
   local results="${ws}/build/test_results"
   rm -rf "${results}"
@@ -125,8 +148,11 @@ run_tests() {
   catkin_test_results "${results}" > "${ws}/test_results.txt" 2>&1 || status=1
   grep -E "^[^ ].*(failure|error)" "${ws}/test_results.txt" | grep -v "0 errors, 0 failures" || true
   lint || status=1
-  # A few seconds of fuzzing the route decoder: any crash fails the suite.
-  bash "${repo}/scripts/fuzz.sh" --seconds 5 || status=1
+  run_sanitized_tests || status=1
+  # A few seconds of fuzzing each parser on its corpus: any crash fails the suite.
+  bash "${repo}/scripts/fuzz.sh" --seconds 3 || status=1
+  # The tools on the list of hostile inputs: any crash, hang or wrong status fails the suite.
+  bash "${repo}/scripts/hostile_inputs.sh" "${ws}/devel/lib/lm_nav" || status=1
   # One plain closing line, counted from the JUnit files.
   /usr/bin/python3 "${repo}/scripts/test_summary.py" "${results}" || status=1
   return ${status}
