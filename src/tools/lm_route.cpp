@@ -202,7 +202,7 @@ int packStreaming(std::istream& in, const std::string& file)
   if (!spool)
   {
     std::cerr << "lm_route: cannot create a temporary file for the output: " << std::strerror(errno) << "\n";
-    return 1;
+    return 2;
   }
   std::string chunk = std::string(lm_nav::core::kRecordHeader) + "\n";
   bool spooled = true;
@@ -237,19 +237,19 @@ int packStreaming(std::istream& in, const std::string& file)
   if (!spooled || std::fflush(spool.get()) != 0 || std::fseek(spool.get(), 0, SEEK_SET) != 0)
   {
     std::cerr << "lm_route: cannot write the temporary output file: " << std::strerror(errno) << "\n";
-    return 1;
+    return 2;
   }
   std::vector<char> buf(1 << 16);
   size_t n;
   while ((n = std::fread(buf.data(), 1, buf.size(), spool.get())) > 0)
   {
     if (!writeOut(buf.data(), n))
-      return 1;
+      return 2;
   }
   if (std::ferror(spool.get()))
   {
     std::cerr << "lm_route: cannot read back the temporary output file\n";
-    return 1;
+    return 2;
   }
   return 0;
 }
