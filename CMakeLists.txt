@@ -75,6 +75,7 @@ add_library(lm_nav_lab
   src/lm_lab/trial_csv.cpp
   src/lm_lab/trial_render.cpp
   src/lm_lab/experiment.cpp
+  src/lm_lab/output_files.cpp
 )
 target_include_directories(lm_nav_lab PUBLIC include)
 target_link_libraries(lm_nav_lab PUBLIC lm_nav_core ${OpenCV_LIBS} Threads::Threads PRIVATE yaml-cpp)
@@ -101,7 +102,7 @@ target_link_libraries(lm_trial lm_nav_lab)
 add_executable(lm_experiment src/tools/lm_experiment.cpp src/tools/cli_args.cpp src/tools/config_dir.cpp)
 target_link_libraries(lm_experiment lm_nav_lab)
 
-add_executable(lm_benchmark src/tools/lm_benchmark.cpp src/tools/config_dir.cpp)
+add_executable(lm_benchmark src/tools/lm_benchmark.cpp src/tools/cli_args.cpp src/tools/config_dir.cpp)
 target_link_libraries(lm_benchmark lm_nav_lab)
 
 # Micro-benchmarks (Google Benchmark), run by scripts/bench.sh; never part of the tests.
@@ -187,6 +188,8 @@ if(CATKIN_ENABLE_TESTING)
     test/tools/test_lm_route_codec.cpp
     test/tools/test_tools.cpp
     test/tools/test_pin.cpp
+    test/tools/test_reliability.cpp
+    test/core/test_output_files.cpp
     test/test_main.cpp
   )
   if(TARGET lm_nav_core_test)
@@ -197,7 +200,7 @@ if(CATKIN_ENABLE_TESTING)
       LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
       LM_ROUTE_EXE="$<TARGET_FILE:lm_route>"
       LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")
-    add_dependencies(lm_nav_core_test lm_route lm_trial lm_world lm_experiment)
+    add_dependencies(lm_nav_core_test lm_route lm_trial lm_world lm_experiment lm_benchmark lm_wire_survey)
   endif()
 
   # Message conversion and the route archive: no master needed.
