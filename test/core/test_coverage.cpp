@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "coverage_oracle.h"
 #include "lm_nav/core/rng.h"
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/lab/generator.h"
@@ -17,33 +18,6 @@ using lm_nav::core::World;
 
 namespace
 {
-std::vector<Cell> bruteForceUncovered(const World& w, double range, bool occlusion)
-{
-  std::vector<Cell> out;
-  for (int y = 0; y < w.height(); ++y)
-  {
-    for (int x = 0; x < w.width(); ++x)
-    {
-      const Cell c{x, y};
-      if (!w.isFree(c))
-        continue;
-      bool seen = false;
-      for (const auto& lm : w.landmarks())
-      {
-        double dx, dy;
-        w.displacement(x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5, dx, dy);
-        seen = std::hypot(dx, dy) <= range &&
-               (!occlusion || lm_nav::core::lineOfSight(w, x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5));
-        if (seen)
-          break;
-      }
-      if (!seen)
-        out.push_back(c);
-    }
-  }
-  return out;
-}
-
 /// Random blocks and landmarks, with no coverage repair: plenty of shadowed cells.
 World randomWorld(int width, int height, Topology topology, int blocks, int landmarks, uint64_t seed)
 {
@@ -98,7 +72,7 @@ TEST(Coverage, TabulatedLinesAgreeWithWalkingEveryLine)
     for (uint64_t seed = 1; seed <= 4; ++seed)
     {
       const World w = randomWorld(k.width, k.height, k.topology, k.blocks, k.landmarks, seed);
-      const std::vector<Cell> expected = bruteForceUncovered(w, k.range, k.occlusion);
+      const std::vector<Cell> expected = lm_nav::test::bruteForceUncovered(w, k.range, k.occlusion);
       const std::vector<Cell> got = lm_nav::core::uncoveredCells(w, k.range, k.occlusion);
       ASSERT_EQ(got.size(), expected.size()) << k.width << "x" << k.height << " seed " << seed;
       for (size_t i = 0; i < got.size(); ++i)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "../error_of.h"
+#include "coverage_oracle.h"
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/world_io.h"
@@ -14,35 +15,6 @@ using lm_nav::core::World;
 
 namespace
 {
-/// Independent of the generator's own bookkeeping: every free cell, every landmark.
-int uncoveredByBruteForce(const World& w, double range)
-{
-  int uncovered = 0;
-  for (int y = 0; y < w.height(); ++y)
-  {
-    for (int x = 0; x < w.width(); ++x)
-    {
-      const Cell c{x, y};
-      if (!w.isFree(c))
-        continue;
-      bool seen = false;
-      for (const auto& lm : w.landmarks())
-      {
-        double dx, dy;
-        w.displacement(x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5, dx, dy);
-        if (std::hypot(dx, dy) <= range &&
-            lm_nav::core::lineOfSight(w, x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5))
-        {
-          seen = true;
-          break;
-        }
-      }
-      uncovered += !seen;
-    }
-  }
-  return uncovered;
-}
-
 struct Kind
 {
   const char* spec;
@@ -60,7 +32,7 @@ TEST_P(GeneratedWorlds, EveryFreeCellSeesALandmarkAndTheTargetIsReachable)
   {
     lm_nav::core::Rng rng(seed);
     const World w = lm_nav::core::generateWorld(p, rng);
-    EXPECT_EQ(uncoveredByBruteForce(w, p.view_range), 0) << GetParam().spec << " seed " << seed;
+    EXPECT_EQ(lm_nav::test::bruteForceUncovered(w, p.view_range).size(), 0u) << GetParam().spec << " seed " << seed;
     ASSERT_TRUE(w.target().has_value());
     // The target blocks movement: some 4-neighbour of it must be reachable from home.
     const auto reach = w.reachableFrom(w.home().cell);
@@ -197,7 +169,7 @@ TEST(Generator, SmallAndNonSquareWorlds)
   {
     lm_nav::core::Rng rng(seed);
     const World w = lm_nav::core::generateWorld(p, rng);
-    EXPECT_EQ(uncoveredByBruteForce(w, p.view_range), 0);
+    EXPECT_EQ(lm_nav::test::bruteForceUncovered(w, p.view_range).size(), 0u);
     EXPECT_EQ(w.landmarks().size(), 3u);
   }
 }
