@@ -83,27 +83,19 @@ target_link_libraries(lm_nav_lab PUBLIC lm_nav_core ${OpenCV_LIBS} Threads::Thre
 # ---------------------------------------------------------------------------
 # Command-line tools (no ROS): they land in devel/lib/lm_nav like any node.
 # ---------------------------------------------------------------------------
-add_executable(lm_world src/tools/lm_world.cpp src/tools/cli_args.cpp)
-target_link_libraries(lm_world lm_nav_lab)
-
-add_executable(lm_route src/tools/lm_route.cpp)
-target_link_libraries(lm_route lm_nav_lab)
-
-add_executable(lm_wire_survey src/tools/lm_wire_survey.cpp src/tools/cli_args.cpp)
-target_link_libraries(lm_wire_survey lm_nav_lab)
+# The tools' command lines (CLI11, header-only, compiled once here) and where config/ is.
+find_package(CLI11 REQUIRED)
+add_library(lm_nav_cli STATIC src/tools/cli.cpp src/tools/config_dir.cpp)
+target_link_libraries(lm_nav_cli PUBLIC lm_nav_lab PRIVATE CLI11::CLI11)
 
 # The tools find config/ at run time beside their own lib/lm_nav directory: the devel space gets a
 # link to the source tree's, the install space a copy. No source path is compiled in.
 file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION})
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/config ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/config SYMBOLIC)
-add_executable(lm_trial src/tools/lm_trial.cpp src/tools/cli_args.cpp src/tools/config_dir.cpp)
-target_link_libraries(lm_trial lm_nav_lab)
-
-add_executable(lm_experiment src/tools/lm_experiment.cpp src/tools/cli_args.cpp src/tools/config_dir.cpp)
-target_link_libraries(lm_experiment lm_nav_lab)
-
-add_executable(lm_benchmark src/tools/lm_benchmark.cpp src/tools/cli_args.cpp src/tools/config_dir.cpp)
-target_link_libraries(lm_benchmark lm_nav_lab)
+foreach(tool lm_world lm_route lm_wire_survey lm_trial lm_experiment lm_benchmark)
+  add_executable(${tool} src/tools/${tool}.cpp)
+  target_link_libraries(${tool} lm_nav_cli)
+endforeach()
 
 # Micro-benchmarks (Google Benchmark), run by scripts/bench.sh; never part of the tests.
 find_package(benchmark REQUIRED)
@@ -139,7 +131,7 @@ add_executable(lm_route_store src/lm_route_store/route_store_node.cpp)
 lm_nav_ros_target(lm_route_store)
 target_link_libraries(lm_route_store lm_nav_route_archive)
 
-install(TARGETS lm_nav_core lm_nav_lab
+install(TARGETS lm_nav_core lm_nav_lab lm_nav_cli
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -189,6 +181,7 @@ if(CATKIN_ENABLE_TESTING)
     test/tools/test_tools.cpp
     test/tools/test_pin.cpp
     test/tools/test_reliability.cpp
+    test/tools/test_cli.cpp
     test/core/test_output_files.cpp
     test/test_main.cpp
   )

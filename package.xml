@@ -31,6 +31,7 @@
   <exec_depend>roslaunch</exec_depend>
 
   <build_depend>libbenchmark-dev</build_depend>
+  <build_depend>libcli11-dev</build_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -18,7 +18,7 @@ packages=(
   python3-rosbag librosbag-dev libtf2-ros-dev libopencv-dev libeigen3-dev libgtest-dev
   libyaml-cpp-dev catkin-lint clang-format ros-message-generation libstd-msgs-dev libnav-msgs-dev
   libstd-srvs-dev libgeometry-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev librostest-dev python3-roslaunch
-  python3-rosmaster python3-rostopic rosbash libbenchmark-dev python3-matplotlib
+  python3-rosmaster python3-rostopic rosbash libbenchmark-dev python3-matplotlib libcli11-dev parallel
 )
 # Only the fuzz builds (scripts/fuzz.sh: test and fuzz) need clang and its fuzzer runtime.
 fuzz_packages=(clang libclang-rt-14-dev)

@@ -3,12 +3,13 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include <sstream>
 #include <stdexcept>
 
-#include "cli_args.h"
+#include "cli.h"
 #include "config_dir.h"
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/lab/generator.h"
@@ -120,29 +121,25 @@ void benchTrials(int n)
 }
 }  // namespace
 
-const char* kUsage = R"(usage: lm_benchmark [--world FILE]
-
-Prints throughput figures of the core, as they are measured: the landmark locator on FILE
+const char* kDescription = R"(Prints throughput figures of the core, as they are measured: the landmark locator on FILE
 (default: the shipped default world), the world generator on each kind of world, lm_route's
 packing of 10^6 raw triples, and whole trials. The figures depend on the machine; nothing is
-asserted.
-Exit status: 0 done, 2 bad arguments, a bad world file or standard output that cannot be written.
-)";
+asserted.)";
+
+const char* kFooter =
+    "Exit status: 0 done, 2 bad arguments, a bad world file or standard output that cannot be written.\n";
 
 int main(int argc, char** argv)
 {
   using lm_nav::cli::UsageError;
   try
   {
-    const lm_nav::cli::Args args(argc, argv, 1, {"world"}, {"help"});
-    if (args.flag("help"))
-    {
-      lm_nav::core::writeStdout(kUsage);
+    lm_nav::cli::CommandLine cl("lm_benchmark", kDescription, kFooter);
+    std::optional<std::string> world_opt;
+    cl.root().text("world", "FILE", world_opt, "the world the locator is measured on");
+    if (!cl.parse(argc, argv))
       return 0;
-    }
-    if (!args.positional().empty())
-      throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-    const std::string world_file = args.get("world", lm_nav::tools::configDir() + "/worlds/default.yaml");
+    const std::string world_file = world_opt.value_or(lm_nav::tools::configDir() + "/worlds/default.yaml");
     benchLocator(lm_nav::core::loadWorld(world_file), world_file);
     for (const char* spec : {"obstacles=no,landmarks=regular", "obstacles=no,landmarks=irregular",
                              "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
@@ -153,7 +150,7 @@ int main(int argc, char** argv)
   }
   catch (const UsageError& e)
   {
-    std::fprintf(stderr, "lm_benchmark: %s\n%s", e.what(), kUsage);
+    std::fprintf(stderr, "lm_benchmark: %s\n(see lm_benchmark --help)\n", e.what());
     return 2;
   }
   catch (const std::exception& e)

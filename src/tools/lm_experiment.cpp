@@ -7,10 +7,11 @@
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <thread>
 #include <tuple>
 
-#include "cli_args.h"
+#include "cli.h"
 #include "config_dir.h"
 #include "lm_nav/lab/experiment.h"
 #include "lm_nav/lab/limits.h"
@@ -24,40 +25,11 @@
 
 namespace
 {
-const char* kUsage = R"(usage: lm_experiment [--trials N] [--seed S] [--jobs J] [--topology mixed|bounded|torus]
-                     [--kinds all|KIND;KIND...] [--followers LIST] [--params SPEC] [--world-params SPEC]
-                     [--preset NAME|FILE] [--deviations] [--sweep KEY=V1,V2,...[;KEY=...]]
-                     [--sweep-trials N] [--world FILE] [--paper FILE] [--out DIR] [--quiet]
+const char* kDescription = R"(Runs N seeded trials (default 50) on each kind of generated world (obstacles yes/no x
+landmarks regular/irregular) and prints Table 3 beside the paper's figures.)";
 
-Runs N seeded trials (default 50) on each kind of generated world (obstacles yes/no x
-landmarks regular/irregular) and prints Table 3 beside the paper's figures.
-
-  --trials N          trials per kind; trial i uses seed S + i for its world and its robots
-  --seed S            first seed (default 1)
-  --jobs J            worker threads (default: the number of cores); results do not depend on it
-  --topology T        mixed (default: bounded and torus alternating by seed), bounded or torus
-  --kinds K           'all' (default) or kinds like obstacles=yes,landmarks=regular separated by ';'
-  --followers LIST    followers run on every route (default route): route, none, walk, replay
-                      (see lm_trial --help); the report compares them on the same trials
-  --preset P          a parameter preset applied before --params: a name (paper, lm_nav, shipped
-                      in config/presets) or a YAML file of key: value lines
-  --params SPEC       trial parameters key=value,... as for lm_trial
-  --world-params SPEC generator parameters key=value,... as for lm_world generate
-  --world FILE        every trial on this world file instead (seeds vary the robots only);
-                      compared with the paper's row of the kind the world is (obstacles or not;
-                      landmarks as --kinds gives, default regular)
-  --paper FILE        the paper's Table 3 (default: the copy shipped in config/reference)
-  --deviations        also runs the batch (follower route) once per deviation from the paper, that
-                      parameter at the paper's value (config/presets/paper.yaml), and reports each
-                      one's effect on the same seeds
-  --sweep S           repeats the batch per value of a parameter (trial or generator parameter, or
-                      target_distance=LO-HI): success and step change per value and follower;
-                      several sweeps separated by ';'
-  --sweep-trials N    trials per kind for each sweep value (default: --trials)
-  --out DIR           writes DIR/trials.csv, table3.csv, report.txt, report.md, trial.png, the
-                      example pictures outcome_*.png and, with --sweep, sweep.csv
-  --quiet             no progress line
-Limits: --trials and --sweep-trials 1..100000, --jobs 1..256, seeds below 2^64; generated worlds
+const char* kFooter =
+    R"(Limits: --trials and --sweep-trials 1..100000, --jobs 1..256, seeds below 2^64; generated worlds
 as lm_world's. The report and every file of --out are written only when the whole batch has run,
 all together (nothing is left behind when one of them fails).
 Exit status: 0 done, 2 bad arguments or input, or an output that cannot be written.
@@ -76,23 +48,54 @@ int main(int argc, char** argv)
   using lm_nav::cli::UsageError;
   try
   {
-    const lm_nav::cli::Args args(argc, argv, 1,
-                                 {"trials", "seed", "jobs", "topology", "kinds", "followers", "preset", "params",
-                                  "world-params", "sweep", "sweep-trials", "paper", "out", "world"},
-                                 {"help", "quiet", "deviations"});
-    if (args.flag("help"))
-    {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (!args.positional().empty())
-      throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+    lm_nav::cli::CommandLine cl("lm_experiment", kDescription, kFooter);
     lm_nav::core::ExperimentParams p;
-    p.trials_per_kind = static_cast<int>(args.getInt("trials", 50, 1, lm_nav::core::kMaxTrials));
-    p.first_seed = args.getSeed("seed", 1);
-    const long cores = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), lm_nav::core::kMaxJobs);
-    p.jobs = static_cast<int>(args.getInt("jobs", cores, 1, lm_nav::core::kMaxJobs));
-    const std::string topo = args.get("topology", "mixed");
+    long trials = 50, sweep_trials = 0;
+    long jobs = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), lm_nav::core::kMaxJobs);
+    std::optional<std::string> topology, kinds_text, followers_text, preset_opt, params_spec, world_params, sweep_spec,
+        world_file, paper_opt, out;
+    bool quiet_flag = false, deviations_flag = false;
+    cl.root()
+        .integer("trials", "N", trials, 1, lm_nav::core::kMaxTrials,
+                 "trials per kind; trial i uses seed S + i for its world and its robots")
+        .seed("seed", "S", p.first_seed, "first seed (default 1)")
+        .integer("jobs", "J", jobs, 1, lm_nav::core::kMaxJobs,
+                 "worker threads (default: the number of cores); results do not depend on it")
+        .text("topology", "T", topology, "mixed (default: bounded and torus alternating by seed), bounded or torus")
+        .text("kinds", "K", kinds_text,
+              "'all' (default) or kinds like obstacles=yes,landmarks=regular separated by ';'")
+        .text("followers", "LIST", followers_text,
+              "followers run on every route (default route): route, none, walk, replay\n"
+              "(see lm_trial --help); the report compares them on the same trials")
+        .text("preset", "P", preset_opt,
+              "a parameter preset applied before --params: a name (paper, lm_nav, shipped\n"
+              "in config/presets) or a YAML file of key: value lines")
+        .text("params", "SPEC", params_spec, "trial parameters key=value,... as for lm_trial")
+        .text("world-params", "SPEC", world_params, "generator parameters key=value,... as for lm_world generate")
+        .text("world", "FILE", world_file,
+              "every trial on this world file instead (seeds vary the robots only);\n"
+              "compared with the paper's row of the kind the world is (obstacles or not;\n"
+              "landmarks as --kinds gives, default regular)")
+        .text("paper", "FILE", paper_opt, "the paper's Table 3 (default: the copy shipped in config/reference)")
+        .flag("deviations", deviations_flag,
+              "also runs the batch (follower route) once per deviation from the paper, that\n"
+              "parameter at the paper's value (config/presets/paper.yaml), and reports each\n"
+              "one's effect on the same seeds")
+        .text("sweep", "KEY=V1,V2,...[;KEY=...]", sweep_spec,
+              "repeats the batch per value of a parameter (trial or generator parameter, or\n"
+              "target_distance=LO-HI): success and step change per value and follower;\n"
+              "several sweeps separated by ';'")
+        .integer("sweep-trials", "N", sweep_trials, 1, lm_nav::core::kMaxTrials,
+                 "trials per kind for each sweep value (default: --trials)")
+        .text("out", "DIR", out,
+              "writes DIR/trials.csv, table3.csv, report.txt, report.md, trial.png, the\n"
+              "example pictures outcome_*.png and, with --sweep, sweep.csv")
+        .flag("quiet", quiet_flag, "no progress line");
+    if (!cl.parse(argc, argv))
+      return 0;
+    p.trials_per_kind = static_cast<int>(trials);
+    p.jobs = static_cast<int>(jobs);
+    const std::string topo = topology.value_or("mixed");
     if (topo == "mixed")
       p.topology = lm_nav::core::TopologyMix::Mixed;
     else if (topo == "bounded")
@@ -103,19 +106,19 @@ int main(int argc, char** argv)
       throw UsageError("--topology '" + topo + "': expected mixed, bounded or torus");
     try
     {
-      p.followers = lm_nav::core::parseFollowerKinds(args.get("followers", "route"));
+      p.followers = lm_nav::core::parseFollowerKinds(followers_text.value_or("route"));
     }
     catch (const std::invalid_argument& e)
     {
       throw UsageError(std::string("--followers: ") + e.what());
     }
     const std::string config_dir = lm_nav::tools::configDir();
-    const std::string preset = args.get("preset", "");
+    const std::string preset = preset_opt.value_or("");
     if (!preset.empty())
       lm_nav::core::applyParamFile(p.trial, lm_nav::core::presetPath(preset, config_dir));
     try
     {
-      lm_nav::core::applyTrialSpec(p.trial, args.get("params", ""));
+      lm_nav::core::applyTrialSpec(p.trial, params_spec.value_or(""));
     }
     catch (const std::invalid_argument& e)
     {
@@ -123,8 +126,8 @@ int main(int argc, char** argv)
     }
     try
     {
-      lm_nav::core::applyGeneratorSpec(p.world, args.get("world-params", ""));
-      const std::string kinds = args.get("kinds", "all");
+      lm_nav::core::applyGeneratorSpec(p.world, world_params.value_or(""));
+      const std::string kinds = kinds_text.value_or("all");
       if (kinds != "all")
       {
         p.kinds.clear();
@@ -144,7 +147,7 @@ int main(int argc, char** argv)
     {
       throw UsageError(std::string("--world-params/--kinds: ") + e.what());
     }
-    if (auto file = args.get("world"))
+    if (const auto& file = world_file)
     {
       auto world = std::make_shared<lm_nav::core::World>(lm_nav::core::loadWorld(*file));
       lm_nav::core::WorldKind kind = p.kinds.size() == 1 ? p.kinds[0] : lm_nav::core::WorldKind();
@@ -154,10 +157,10 @@ int main(int argc, char** argv)
       p.kinds = {kind};
       p.fixed_world = world;
     }
-    const std::string paper_file = args.get("paper", lm_nav::tools::configDir() + "/reference/paper_table3.csv");
+    const std::string paper_file = paper_opt.value_or(config_dir + "/reference/paper_table3.csv");
     const std::vector<lm_nav::core::PaperRow> paper = lm_nav::core::loadPaperTable(paper_file);
     // Progress only on a terminal: a log file would fill with carriage returns.
-    const bool quiet = args.flag("quiet") || !isatty(fileno(stderr));
+    const bool quiet = quiet_flag || !isatty(fileno(stderr));
 
     auto progress = [quiet](const std::string& what)
     {
@@ -172,7 +175,7 @@ int main(int argc, char** argv)
     // Every check on the arguments comes before the first batch.
     std::vector<std::pair<std::string, std::vector<std::string>>> sweeps;
     {
-      const std::string spec = args.get("sweep", "");
+      const std::string spec = sweep_spec.value_or("");
       size_t start = 0;
       while (!spec.empty() && start <= spec.size())
       {
@@ -192,16 +195,14 @@ int main(int argc, char** argv)
         start = end + 1;
       }
     }
-    const int sweep_trials =
-        static_cast<int>(args.getInt("sweep-trials", p.trials_per_kind, 1, lm_nav::core::kMaxTrials));
     std::vector<std::pair<std::string, std::string>> paper_values;
-    if (args.flag("deviations"))
+    if (deviations_flag)
       paper_values = lm_nav::core::loadParamFile(lm_nav::core::presetPath("paper", config_dir));
 
     // Every output is prepared first and committed together once every check has passed; the
     // folder is made (and checked) before the batch, and removed again if nothing goes in it.
     lm_nav::core::OutputFiles files;
-    if (auto out = args.get("out"))
+    if (out)
       files.makeFolder(*out);
 
     const std::vector<lm_nav::core::TrialRow> rows = lm_nav::core::runExperiment(p, progress("trials"));
@@ -234,7 +235,7 @@ int main(int argc, char** argv)
       for (const std::string& v : values)
       {
         lm_nav::core::ExperimentParams sp = lm_nav::core::withSweepValue(p, key, v);
-        sp.trials_per_kind = sweep_trials;
+        sp.trials_per_kind = sweep_trials > 0 ? static_cast<int>(sweep_trials) : p.trials_per_kind;
         sw.points.push_back({v, lm_nav::core::runExperiment(sp, progress("sweep " + key + "=" + v))});
       }
       const std::string csv = lm_nav::core::sweepCsv(key, sw.points, p);
@@ -249,7 +250,7 @@ int main(int argc, char** argv)
           "else default; change paired by trial):\n" +
           lm_nav::core::deviationsTable(rows, deviations, false);
     std::string printed = report;
-    if (auto out = args.get("out"))
+    if (out)
     {
       auto write = [&](const std::string& name, const std::string& text) { files.add(*out + "/" + name, text); };
       std::string csv = lm_nav::core::trialCsvHeader() + ",topology\n";

@@ -8,26 +8,22 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli.h"
 #include "lm_nav/core/route_codec.h"
 #include "lm_nav/lab/route_io.h"
 
 namespace
 {
-const char* kHelp = R"(usage:
-  lm_route pack [FILE|-]             pack raw triples into sighting records
-  lm_route plan [--reverse] [FILE|-] the follower's plan of packed records (--reverse: homing)
-  lm_route stats [FILE|-]            raw count, packed count and their ratio
-  lm_route stats --wire [FILE|-]     what the route packed from raw triples costs on the wire
-  lm_route encode [--target COLOUR] [FILE|-]
-                                     packed records to the compact binary format
-  lm_route decode [FILE|-]           the compact binary format back to packed records
-  lm_route --help
+const char* kDescription =
+    R"(Inspects routes without ROS: packs raw triples into sighting records, prints the follower's
+plans, packing statistics, the compact binary format and what a route costs on the wire.)";
 
-Input is FILE, or standard input when FILE is '-' or missing. Blank lines and lines starting
+const char* kHelp = R"(Input is FILE, or standard input when FILE is '-' or missing. Blank lines and lines starting
 with '#' are ignored; fields are comma-separated and trimmed.
 
 Raw triples (pack, stats): one sighting of one landmark per line
@@ -257,40 +253,42 @@ int packStreaming(std::istream& in, const std::string& file)
 
 int run(int argc, char** argv)
 {
-  if (argc < 2)
-    return usage("missing subcommand (pack, plan, stats, encode or decode)");
-  const std::string cmd = argv[1];
-  if (cmd == "--help" || cmd == "-h" || cmd == "help")
-  {
-    return writeOut(kHelp, std::strlen(kHelp)) ? 0 : 2;
-  }
+  lm_nav::cli::CommandLine cl("lm_route", kDescription, kHelp);
   bool reverse = false;
   bool wire = false;
-  std::string target;
-  std::string file = "-";
-  int files = 0;
-  for (int i = 2; i < argc; ++i)
+  std::optional<std::string> target_opt;
+  std::vector<std::string> inputs;
+  const std::string input_help = "the input, standard input when '-' or missing";
+  lm_nav::cli::Command pack = cl.root().subcommand("pack", "pack raw triples into sighting records");
+  lm_nav::cli::Command plan = cl.root().subcommand("plan", "the follower's plan of packed records");
+  lm_nav::cli::Command stats = cl.root().subcommand("stats", "raw count, packed count and their ratio");
+  lm_nav::cli::Command encode_cmd = cl.root().subcommand("encode", "packed records to the compact binary format");
+  lm_nav::cli::Command decode_cmd = cl.root().subcommand("decode", "the compact binary format back to packed records");
+  pack.positional("FILE", inputs, input_help);
+  plan.flag("reverse", reverse, "the homing plan").positional("FILE", inputs, input_help);
+  stats.flag("wire", wire, "what the route packed from raw triples costs on the wire")
+      .positional("FILE", inputs, input_help);
+  encode_cmd.text("target", "COLOUR", target_opt, "the route's target colour").positional("FILE", inputs, input_help);
+  decode_cmd.positional("FILE", inputs, input_help);
+  cl.requireSubcommand("subcommand", "pack, plan, stats, encode or decode");
+  try
   {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h")
-    {
-      return writeOut(kHelp, std::strlen(kHelp)) ? 0 : 2;
-    }
-    if (a == "--reverse" && cmd == "plan")
-      reverse = true;
-    else if (a == "--wire" && cmd == "stats")
-      wire = true;
-    else if (a == "--target" && cmd == "encode" && i + 1 < argc)
-      target = argv[++i];
-    else if (a.size() > 1 && a[0] == '-')
-      return usage("unknown option '" + a + "' for " + cmd);
-    else if (++files > 1)
-      return usage("more than one input file");
-    else
-      file = a;
+    if (!cl.parse(argc, argv))
+      return 0;
   }
-  if (cmd != "pack" && cmd != "plan" && cmd != "stats" && cmd != "encode" && cmd != "decode")
-    return usage("unknown subcommand '" + cmd + "' (expected pack, plan, stats, encode or decode)");
+  catch (const lm_nav::cli::UsageError& e)
+  {
+    return usage(e.what());
+  }
+  if (inputs.size() > 1)
+    return usage("more than one input file");
+  const std::string file = inputs.empty() ? "-" : inputs.front();
+  const std::string target = target_opt.value_or("");
+  const std::string cmd = pack.chosen()         ? "pack"
+                          : plan.chosen()       ? "plan"
+                          : stats.chosen()      ? "stats"
+                          : encode_cmd.chosen() ? "encode"
+                                                : "decode";
   if (cmd == "decode")
     return decode(file);
 

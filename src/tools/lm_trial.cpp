@@ -2,9 +2,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
-#include "cli_args.h"
+#include "cli.h"
 #include "config_dir.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/output_files.h"
@@ -16,31 +17,14 @@
 
 namespace
 {
-const char* kUsage = R"(usage: lm_trial (--world FILE | --generate SPEC) [--seed S] [--preset P] [--params SPEC]
-                [--followers LIST] [--png FILE] [--csv FILE] [--trace FILE]
-
-Runs one trial: the scout random-walks from home until it finds the target, its packed route
+const char* kDescription =
+    R"(Runs one trial: the scout random-walks from home until it finds the target, its packed route
 goes to a follower that starts at home with the same heading, and (unless homing=no) both go
-home by the reversed route afterwards.
+home by the reversed route afterwards. Give exactly one of --world and --generate.)";
 
-  --world FILE       a world file (YAML)
-  --generate SPEC    a generated world, e.g. obstacles=yes,landmarks=irregular,topology=bounded
-                     (keys as in lm_world generate); the world is generated from the seed
-  --seed S           the trial seed (default 1): same seed, same trial
-  --preset P         a parameter preset applied before --params: paper or lm_nav (config/presets),
-                     or a YAML file of key: value lines
-  --params SPEC      trial parameters key=value,... (max_ticks, full_budget, homing, reach, cut,
-                     spent, bypass_final_arc, view_range, occlusion, turn_step, bearing_noise,
-                     distance_noise, colour_confusion, slip, walk_*, reflex_*, moveto_reach,
-                     bypass_far, bypass_clearance, around_fwd, around_turn, around_growth)
-  --followers LIST   followers run on the scout's route, in order (default route): route (the
-                     method), none (the same follower, empty route), walk (a fresh random walk),
-                     replay (the scout's actions replayed open-loop)
-  --png FILE         the world with the scout's (orange) and the first follower's (blue) trajectories
-  --csv FILE         the trial's figures as CSV (header and one row per follower)
-  --trace FILE       the automaton trace of every robot as CSV
-Outputs are written only when the whole trial has run and every check has passed, all together
+const char* kFooter = R"(Outputs are written only when the whole trial has run and every check has passed, all together
 (an existing file is replaced atomically, a symbolic link written through, a folder refused).
+Limits: seeds below 2^64; worlds as lm_world's.
 Exit status: 0 the first follower reached the target, 1 it did not, 2 bad arguments or input, or
 an output that cannot be written (then no output is changed).
 )";
@@ -104,24 +88,40 @@ int main(int argc, char** argv)
   using lm_nav::cli::UsageError;
   try
   {
-    const lm_nav::cli::Args args(
-        argc, argv, 1, {"world", "generate", "seed", "preset", "params", "followers", "png", "csv", "trace"}, {"help"});
-    if (args.flag("help"))
-    {
-      std::cout << kUsage;
+    lm_nav::cli::CommandLine cl("lm_trial", kDescription, kFooter);
+    uint64_t seed = 1;
+    std::optional<std::string> world_file, generate, preset, params_spec, followers_list, png, csv, trace;
+    cl.root()
+        .text("world", "FILE", world_file, "a world file (YAML)")
+        .text("generate", "SPEC", generate,
+              "a generated world, e.g. obstacles=yes,landmarks=irregular,topology=bounded\n"
+              "(keys as in lm_world generate); the world is generated from the seed")
+        .seed("seed", "S", seed, "the trial seed (default 1): same seed, same trial")
+        .text("preset", "P", preset,
+              "a parameter preset applied before --params: paper or lm_nav (config/presets),\n"
+              "or a YAML file of key: value lines")
+        .text("params", "SPEC", params_spec,
+              "trial parameters key=value,... (max_ticks, full_budget, homing, reach, cut,\n"
+              "spent, bypass_final_arc, view_range, occlusion, turn_step, bearing_noise,\n"
+              "distance_noise, colour_confusion, slip, walk_*, reflex_*, moveto_reach,\n"
+              "bypass_far, bypass_clearance, around_fwd, around_turn, around_growth)")
+        .text("followers", "LIST", followers_list,
+              "followers run on the scout's route, in order (default route): route (the\n"
+              "method), none (the same follower, empty route), walk (a fresh random walk),\n"
+              "replay (the scout's actions replayed open-loop)")
+        .text("png", "FILE", png, "the world with the scout's (orange) and the first follower's (blue) trajectories")
+        .text("csv", "FILE", csv, "the trial's figures as CSV (header and one row per follower)")
+        .text("trace", "FILE", trace, "the automaton trace of every robot as CSV");
+    if (!cl.parse(argc, argv))
       return 0;
-    }
-    if (!args.positional().empty())
-      throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-    if (args.get("world").has_value() == args.get("generate").has_value())
+    if (world_file.has_value() == generate.has_value())
       throw UsageError("give exactly one of --world FILE and --generate SPEC");
-    const uint64_t seed = args.getSeed("seed", 1);
     lm_nav::core::TrialParams params;
-    if (auto preset = args.get("preset"))
+    if (preset)
       lm_nav::core::applyParamFile(params, lm_nav::core::presetPath(*preset, lm_nav::tools::configDir()));
     try
     {
-      lm_nav::core::applyTrialSpec(params, args.get("params", ""));
+      lm_nav::core::applyTrialSpec(params, params_spec.value_or(""));
     }
     catch (const std::invalid_argument& e)
     {
@@ -130,7 +130,7 @@ int main(int argc, char** argv)
     std::vector<lm_nav::core::FollowerKind> followers;
     try
     {
-      followers = lm_nav::core::parseFollowerKinds(args.get("followers", "route"));
+      followers = lm_nav::core::parseFollowerKinds(followers_list.value_or("route"));
     }
     catch (const std::invalid_argument& e)
     {
@@ -138,17 +138,17 @@ int main(int argc, char** argv)
     }
     lm_nav::core::World world(1, 1, lm_nav::core::Topology::Bounded);
     std::string world_name;
-    if (auto file = args.get("world"))
+    if (world_file)
     {
-      world = lm_nav::core::loadWorld(*file);
-      world_name = *file;
+      world = lm_nav::core::loadWorld(*world_file);
+      world_name = *world_file;
     }
     else
     {
       lm_nav::core::GeneratorParams gp;
       try
       {
-        lm_nav::core::applyGeneratorSpec(gp, *args.get("generate"));
+        lm_nav::core::applyGeneratorSpec(gp, *generate);
       }
       catch (const std::invalid_argument& e)
       {
@@ -157,17 +157,17 @@ int main(int argc, char** argv)
       gp.view_range = params.sim.sensors.view_range;
       lm_nav::core::Rng rng(seed);
       world = lm_nav::core::generateWorld(gp, rng);
-      world_name = "generated (" + *args.get("generate") + ")";
+      world_name = "generated (" + *generate + ")";
     }
 
     const lm_nav::core::TrialResult r = lm_nav::core::runTrial(world, params, seed, followers);
     // Every output is prepared first and committed together once every check has passed.
     lm_nav::core::OutputFiles files;
-    if (auto csv = args.get("csv"))
+    if (csv)
       files.add(*csv, lm_nav::core::trialCsvHeader() + "\n" + lm_nav::core::trialCsvRows(r, "trial"));
-    if (auto trace = args.get("trace"))
+    if (trace)
       files.add(*trace, traceCsv(r));
-    if (auto png = args.get("png"))
+    if (png)
     {
       const size_t slash = world_name.find_last_of('/');
       const std::string name = slash == std::string::npos ? world_name : world_name.substr(slash + 1);

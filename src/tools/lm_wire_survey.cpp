@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cli_args.h"
+#include "cli.h"
 #include "lm_nav/core/mission_run.h"
 #include "lm_nav/core/route_codec.h"
 #include "lm_nav/lab/experiment.h"
@@ -20,9 +20,8 @@
 
 namespace
 {
-const char* kHelp = R"(usage: lm_wire_survey [--trials N] [--first-seed S] [--max-ticks T]
-
-Runs N seeded scouts (default 500, seeds S.., default 1) on each kind of generated world of the
+const char* kDescription =
+    R"(Runs N seeded scouts (default 500, seeds S.., default 1) on each kind of generated world of the
 paper's experiment (bounded and torus alternating, as lm_experiment), and prints per kind and route
 class what the routes of the scouts that found the target cost on the wire, in bytes:
   records         records a route, mean and max
@@ -30,8 +29,9 @@ class what the routes of the scouts that found the target cost on the wire, in b
   records only    the compact format's record section alone (no header, no colour table), a record
   message         the PackedRoute message as ROS serialises it, a route and a record
   raw CSV         the raw triples as step,direction,colour lines, a route
-  trajectory      a trajectory replay: the scout's poses, 2 x float32 a step, a route
-Limits: --trials 1..100000, --max-ticks 1..1000000, seeds below 2^64.
+  trajectory      a trajectory replay: the scout's poses, 2 x float32 a step, a route)";
+
+const char* kFooter = R"(Limits: --trials 1..100000, --max-ticks 1..1000000, seeds below 2^64.
 Exit status: 0 ok, 2 bad arguments or standard output cannot be written (nothing is printed
 before the survey is done).
 )";
@@ -116,17 +116,13 @@ int main(int argc, char** argv)
   uint64_t first_seed = 1;
   try
   {
-    const lm_nav::cli::Args args(argc, argv, 1, {"trials", "first-seed", "max-ticks"}, {"help"});
-    if (args.flag("help"))
-    {
-      std::cout << kHelp;
+    lm_nav::cli::CommandLine cl("lm_wire_survey", kDescription, kFooter);
+    cl.root()
+        .integer("trials", "N", trials, 1, lm_nav::core::kMaxTrials, "scouts per kind of world (default 500)")
+        .seed("first-seed", "S", first_seed, "the first seed (default 1)")
+        .integer("max-ticks", "T", max_ticks, 1, kMaxTicks, "each scout's tick budget (default 1000)");
+    if (!cl.parse(argc, argv))
       return 0;
-    }
-    if (!args.positional().empty())
-      throw lm_nav::cli::UsageError("unexpected argument '" + args.positional()[0] + "'");
-    trials = args.getInt("trials", trials, 1, lm_nav::core::kMaxTrials);
-    max_ticks = args.getInt("max-ticks", max_ticks, 1, kMaxTicks);
-    first_seed = args.getSeed("first-seed", first_seed);
   }
   catch (const std::exception& e)
   {

@@ -2,8 +2,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <vector>
 
-#include "cli_args.h"
+#include "cli.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/limits.h"
 #include "lm_nav/lab/output_files.h"
@@ -12,18 +14,14 @@
 
 namespace
 {
-const char* kUsage = R"(usage:
-  lm_world generate [--seed S] [--spec key=value,...] [--out FILE.yaml] [--png FILE.png]
-  lm_world show FILE.yaml [--png FILE.png]
+const char* kDescription = R"(Generates, checks and draws world files.
+  generate  makes a seeded world and prints its summary
+  show      loads a world file, checks it (including landmark coverage) and prints its summary)";
 
-generate  makes a seeded world and prints its summary; --spec sets generator parameters:
-          width, height, topology (bounded|torus), landmarks (regular|irregular), spacing,
-          irregular_count, obstacles (yes|no), obstacle_density, block_min, block_max,
-          view_range, occlusion (yes|no), target_min_distance, target_max_distance,
-          home (x:y), home_heading.
-show      loads a world file, checks it (including landmark coverage) and prints its summary.
---png     draws the world (north up) to a PNG file.
---view-range R  the range the coverage check (and generate) uses, in (0, 1000], default 20.
+const char* kFooter = R"(Generator parameters (--spec): width, height, topology (bounded|torus), landmarks
+(regular|irregular), spacing, irregular_count, obstacles (yes|no), obstacle_density, block_min,
+block_max, view_range, occlusion (yes|no), target_min_distance, target_max_distance, home (x:y),
+home_heading.
 Limits: width and height 1..100000, at most 1000000 cells, 100000 obstacle blocks (each no larger
 than the grid, 4000000 block cells in all), 100000 landmarks; generated blocks up to 1000 cells
 a side; seeds below 2^64. Outputs are written only when every check has passed, all together.
@@ -62,48 +60,49 @@ int main(int argc, char** argv)
   using lm_nav::cli::UsageError;
   try
   {
-    if (argc < 2)
-      throw UsageError("missing command (generate or show)");
-    if (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
-    {
-      lm_nav::core::writeStdout(kUsage);
+    lm_nav::cli::CommandLine cl("lm_world", kDescription, kFooter);
+    uint64_t seed = 1;
+    double view_range = 20.0;
+    std::optional<std::string> spec, out, png;
+    std::vector<std::string> files_in;
+    const std::string range_help = "the range the coverage check (and generate) uses, in (0, 1000], default 20";
+    const std::string png_help = "draws the world (north up) to a PNG file";
+    lm_nav::cli::Command generate = cl.root().subcommand("generate", "makes a seeded world and prints its summary");
+    generate.seed("seed", "S", seed, "the world's seed (default 1)")
+        .text("spec", "key=value,...", spec, "generator parameters (below)")
+        .text("out", "FILE.yaml", out, "writes the world file")
+        .text("png", "FILE.png", png, png_help)
+        .number("view-range", "R", view_range, 0.0, lm_nav::core::kMaxViewRange, range_help);
+    lm_nav::cli::Command show = cl.root().subcommand("show", "loads a world file, checks it and prints its summary");
+    show.positional("FILE.yaml", files_in, "the world file")
+        .text("png", "FILE.png", png, png_help)
+        .number("view-range", "R", view_range, 0.0, lm_nav::core::kMaxViewRange, range_help);
+    cl.requireSubcommand("command", "generate or show");
+    if (!cl.parse(argc, argv))
       return 0;
-    }
-    const std::string cmd = argv[1];
-    const lm_nav::cli::Args args(argc, argv, 2, {"seed", "spec", "out", "png", "view-range"}, {"help"});
-    if (args.flag("help"))
-    {
-      lm_nav::core::writeStdout(kUsage);
-      return 0;
-    }
-    const double view_range = args.getDouble("view-range", 20.0, 0.0, lm_nav::core::kMaxViewRange);
     lm_nav::core::World world(1, 1, lm_nav::core::Topology::Bounded);
     // Every output is prepared first and committed together once every check has passed.
     lm_nav::core::OutputFiles files;
-    if (cmd == "generate")
+    if (generate.chosen())
     {
       lm_nav::core::GeneratorParams params;
       params.view_range = view_range;
-      if (auto spec = args.get("spec"))
+      if (spec)
         lm_nav::core::applyGeneratorSpec(params, *spec);
-      lm_nav::core::Rng rng(args.getSeed("seed", 1));
+      lm_nav::core::Rng rng(seed);
       world = lm_nav::core::generateWorld(params, rng);
-      if (auto out = args.get("out"))
+      if (out)
         files.add(*out, lm_nav::core::worldToYaml(world));
-    }
-    else if (cmd == "show")
-    {
-      if (args.positional().size() != 1)
-        throw UsageError("show needs exactly one world file");
-      world = lm_nav::core::loadWorld(args.positional()[0]);
     }
     else
     {
-      throw UsageError("unknown command '" + cmd + "'");
+      if (files_in.size() != 1)
+        throw UsageError("show needs exactly one world file");
+      world = lm_nav::core::loadWorld(files_in[0]);
     }
     int status = 0;
     std::string summary = summarise(world, view_range, status);
-    if (auto png = args.get("png"))
+    if (png)
     {
       files.add(*png, lm_nav::core::encodePng(lm_nav::core::renderWorld(world)));
       summary += "picture: " + *png + "\n";
@@ -113,7 +112,7 @@ int main(int argc, char** argv)
   }
   catch (const UsageError& e)
   {
-    std::cerr << "lm_world: " << e.what() << "\n" << kUsage;
+    std::cerr << "lm_world: " << e.what() << "\n(see lm_world --help)\n";
     return 2;
   }
   catch (const std::exception& e)

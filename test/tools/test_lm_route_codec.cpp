@@ -136,9 +136,13 @@ TEST(LmRouteCodec, EncodeRefusesBadRecordsAndWhatTheFormatCannotCarry)
   r = run("encode --target 'a b'", "");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "target colour 'a b' has byte 0x20 at 1 (only '!'..'~' except ',' are allowed)\n");
+  // The option parser knows --target takes a value: a missing one is named as such.
   r = run("encode --target", "");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "lm_route: unknown option '--target' for encode\n(see lm_route --help)\n");
+  EXPECT_EQ(r.err, "lm_route: --target needs a value\n(see lm_route --help)\n");
+  r = run("plan --target red", "");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "lm_route: unknown option '--target' for plan\n(see lm_route --help)\n");
 }
 
 TEST(LmRouteCodec, WriteErrorsExitTwoWithAMessage)

@@ -1,0 +1,111 @@
+// The tools' command lines (CLI11 behind src/tools/cli.h): every value CLI11's own conversions
+// would take but the documented syntax does not is refused, CLI11's errors are exit status 2 with
+// the tools' messages, and --help is status 0 on standard output with every option and limit.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "run_tool.h"
+
+namespace
+{
+using Result = lm_nav::test::ToolResult;
+
+Result run(const std::string& tool, const std::string& args)
+{
+  return lm_nav::test::runTool(std::string(LM_NAV_BIN_DIR) + "/" + tool, args);
+}
+
+struct BadCommandLine
+{
+  const char* tool;
+  const char* args;
+  const char* message;  // the whole first line of standard error, after "TOOL: "
+};
+
+class CommandLine : public ::testing::TestWithParam<BadCommandLine>
+{
+};
+
+TEST_P(CommandLine, IsRefusedWithStatus2AndOneMessage)
+{
+  const BadCommandLine& c = GetParam();
+  const Result r = run(c.tool, c.args);
+  EXPECT_EQ(r.status, 2) << c.args;
+  EXPECT_EQ(r.out, "") << c.args;
+  EXPECT_EQ(r.err, std::string(c.tool) + ": " + c.message + "\n(see " + c.tool + " --help)\n") << c.args;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Values, CommandLine,
+    ::testing::Values(
+        // Accepted by CLI11's integer conversion (strtoll with base 0, or a float read), never by the tools.
+        BadCommandLine{"lm_experiment", "--trials 1e3", "--trials '1e3': expected an integer"},
+        BadCommandLine{"lm_experiment", "--trials +5", "--trials '+5': expected an integer"},
+        BadCommandLine{"lm_experiment", "--trials 0x10", "--trials '0x10': expected an integer"},
+        BadCommandLine{"lm_experiment", "--trials ' 5'", "--trials ' 5': expected an integer"},
+        BadCommandLine{"lm_experiment", "--trials '5 '", "--trials '5 ': expected an integer"},
+        BadCommandLine{"lm_experiment", "--seed 1.5", "--seed '1.5': expected a non-negative integer"},
+        BadCommandLine{"lm_experiment", "--seed +1", "--seed '+1': expected a non-negative integer"},
+        BadCommandLine{"lm_world", "generate --seed 0x10", "--seed '0x10': expected a non-negative integer"},
+        BadCommandLine{"lm_world", "generate --seed -1", "--seed '-1': expected a non-negative integer"},
+        BadCommandLine{"lm_world", "generate --view-range inf", "--view-range 'inf': expected a number"},
+        // Ranges: the documented limits.
+        BadCommandLine{"lm_experiment", "--jobs -1", "--jobs -1: must be in 1..256"},
+        BadCommandLine{"lm_experiment", "--jobs=257", "--jobs 257: must be in 1..256"},
+        BadCommandLine{"lm_experiment", "--sweep-trials 100001", "--sweep-trials 100001: must be in 1..100000"},
+        BadCommandLine{"lm_wire_survey", "--max-ticks 1000001", "--max-ticks 1000001: must be in 1..1000000"},
+        BadCommandLine{"lm_world", "show x.yaml --view-range 1000.5", "--view-range 1000.5: must be > 0 and <= 1000"},
+        // CLI11's own errors, in the tools' words.
+        BadCommandLine{"lm_experiment", "--trials", "--trials needs a value"},
+        BadCommandLine{"lm_wire_survey", "--trials=", "--trials needs a value"},
+        BadCommandLine{"lm_experiment", "--trials 1 --trials 2", "--trials given more than once"},
+        BadCommandLine{"lm_experiment", "--quiet=yes", "--quiet takes no value"},
+        BadCommandLine{"lm_experiment", "-x", "unknown option '-x'"},
+        BadCommandLine{"lm_experiment", "extra", "unexpected argument 'extra'"},
+        BadCommandLine{"lm_benchmark", "--world a b", "unexpected argument 'b'"},
+        BadCommandLine{"lm_trial", "--world", "--world needs a value"},
+        BadCommandLine{"lm_world", "", "missing command (generate or show)"},
+        BadCommandLine{"lm_world", "draw", "unknown command 'draw' (expected generate or show)"},
+        BadCommandLine{"lm_world", "generate --frob", "unknown option '--frob' for generate"},
+        BadCommandLine{"lm_world", "show", "show needs exactly one world file"},
+        BadCommandLine{"lm_route", "", "missing subcommand (pack, plan, stats, encode or decode)"},
+        BadCommandLine{"lm_route", "stats --reverse", "unknown option '--reverse' for stats"},
+        BadCommandLine{"lm_route", "pack a b", "more than one input file"}));
+
+struct HelpCase
+{
+  const char* args;
+  std::vector<const char*> words;
+};
+
+TEST(CommandLine, HelpIsStatus0OnStandardOutputWithEveryOptionAndLimit)
+{
+  const std::vector<std::pair<std::string, HelpCase>> tools = {
+      {"lm_world", {"--help", {"generate", "show", "--seed", "--spec", "--out", "--png", "--view-range", "Limits:"}}},
+      {"lm_world", {"generate -h", {"usage: lm_world generate", "--seed", "--view-range", "Limits:"}}},
+      {"lm_route", {"-h", {"pack", "plan", "--reverse", "stats", "--wire", "encode", "--target", "decode"}}},
+      {"lm_trial",
+       {"--help",
+        {"--world", "--generate", "--seed", "--preset", "--params", "--followers", "--png", "--csv", "--trace"}}},
+      {"lm_experiment",
+       {"--help",
+        {"--trials", "--seed", "--jobs", "--topology", "--kinds", "--followers", "--preset", "--params",
+         "--world-params", "--world", "--paper", "--deviations", "--sweep", "--sweep-trials", "--out", "--quiet",
+         "--trials and --sweep-trials 1..100000, --jobs 1..256"}}},
+      {"lm_benchmark", {"--help", {"--world", "Exit status"}}},
+      {"lm_wire_survey",
+       {"--help", {"--trials", "--first-seed", "--max-ticks", "--trials 1..100000, --max-ticks 1..1000000"}}}};
+  for (const auto& [tool, c] : tools)
+  {
+    const Result r = run(tool, c.args);
+    EXPECT_EQ(r.status, 0) << tool << " " << c.args << ": " << r.err;
+    EXPECT_EQ(r.err, "") << tool;
+    EXPECT_EQ(r.out.compare(0, 7 + tool.size(), "usage: " + tool), 0) << r.out;
+    EXPECT_NE(r.out.find("Exit status"), std::string::npos) << tool;
+    for (const char* w : c.words)
+      EXPECT_NE(r.out.find(w), std::string::npos) << tool << " " << c.args << ": " << w;
+  }
+}
+}  // namespace
