@@ -96,6 +96,7 @@ foreach(tool lm_world lm_route lm_wire_survey lm_trial lm_experiment lm_benchmar
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} lm_nav_cli)
 endforeach()
+target_sources(lm_experiment PRIVATE src/tools/experiment_shards.cpp)
 
 # Micro-benchmarks (Google Benchmark), run by scripts/bench.sh; never part of the tests.
 find_package(benchmark REQUIRED)
@@ -182,6 +183,7 @@ if(CATKIN_ENABLE_TESTING)
     test/tools/test_pin.cpp
     test/tools/test_reliability.cpp
     test/tools/test_cli.cpp
+    test/tools/test_shards.cpp
     test/core/test_output_files.cpp
     test/test_main.cpp
   )

@@ -117,6 +117,7 @@ void ExperimentParams::validate() const
     throw std::invalid_argument("parameter 'trials' = " + std::to_string(trials_per_kind) + ": must be >= 1");
   if (jobs < 1)
     throw std::invalid_argument("parameter 'jobs' = " + std::to_string(jobs) + ": must be >= 1");
+  shardTrials(static_cast<size_t>(trials_per_kind), shard_index, shard_count);
   if (kinds.empty())
     throw std::invalid_argument("parameter 'kinds' is empty");
   if (followers.empty())
@@ -125,10 +126,22 @@ void ExperimentParams::validate() const
     throw std::invalid_argument("a fixed world takes exactly one kind, got " + std::to_string(kinds.size()));
 }
 
+std::pair<size_t, size_t> shardTrials(size_t trials, int index, int count)
+{
+  if (count < 1 || index < 1 || index > count)
+    throw std::invalid_argument("shard " + std::to_string(index) + "/" + std::to_string(count) +
+                                ": expected 1 <= K <= N");
+  const auto n = static_cast<size_t>(count);
+  return {static_cast<size_t>(index - 1) * trials / n, static_cast<size_t>(index) * trials / n};
+}
+
 std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::function<void(size_t, size_t)>& progress)
 {
   params.validate();
-  const size_t per_kind = static_cast<size_t>(params.trials_per_kind);
+  const std::pair<size_t, size_t> range =
+      shardTrials(static_cast<size_t>(params.trials_per_kind), params.shard_index, params.shard_count);
+  const size_t first = range.first;
+  const size_t per_kind = range.second - range.first;
   const size_t total = per_kind * params.kinds.size();
   std::vector<TrialRow> rows(total);
   std::atomic<size_t> next{0};
@@ -142,7 +155,7 @@ std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::f
       try
       {
         const WorldKind& kind = params.kinds[i / per_kind];
-        const uint64_t seed = params.first_seed + i % per_kind;
+        const uint64_t seed = params.first_seed + first + i % per_kind;
         TrialRow row;
         row.kind = kind;
         if (params.fixed_world)

@@ -1,5 +1,6 @@
 // lm_experiment: the paper's whole table of experiments in batch, with the table, a picture of one
-// trial and the per-trial CSV written to an output folder.
+// trial and the per-trial CSV written to an output folder; a batch split into shards (one per
+// machine or core) and the shards merged into exactly the files one run writes.
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 
 #include "cli.h"
 #include "config_dir.h"
+#include "experiment_shards.h"
 #include "lm_nav/lab/experiment.h"
 #include "lm_nav/lab/limits.h"
 #include "lm_nav/lab/output_files.h"
@@ -25,302 +27,508 @@
 
 namespace
 {
-const char* kDescription = R"(Runs N seeded trials (default 50) on each kind of generated world (obstacles yes/no x
-landmarks regular/irregular) and prints Table 3 beside the paper's figures.)";
+namespace core = lm_nav::core;
+using lm_nav::cli::UsageError;
 
-const char* kFooter =
-    R"(Limits: --trials and --sweep-trials 1..100000, --jobs 1..256, seeds below 2^64; generated worlds
-as lm_world's. The report and every file of --out are written only when the whole batch has run,
-all together (nothing is left behind when one of them fails).
+const char* kDescription = R"(Runs N seeded trials (default 50) on each kind of generated world (obstacles yes/no x
+landmarks regular/irregular) and prints Table 3 beside the paper's figures.
+  lm_experiment [OPTIONS]                      the whole batch
+  lm_experiment [OPTIONS] --shard K/N --out D  part K of N of it, to be merged (D/shard.txt, D/rows.csv)
+  lm_experiment merge D1 D2 ... [--out DIR]    the shards' parts together: the report and files of
+                                               one run with the same options, byte for byte)";
+
+const char* kFooter = R"(Shards: part K of N runs trials floor((K-1)T/N) .. floor(KT/N)-1 of each kind (T = --trials,
+or --sweep-trials for the sweeps), i.e. seeds S + those; the N parts cover every trial once.
+merge needs every part of one configuration (the same options but --shard, --out, --jobs and
+--quiet) and refuses anything else, naming the folder and the field; it reads --world, --paper
+and --preset files again, which must be where the shards found them.
+Limits: --trials and --sweep-trials 1..100000, --jobs 1..256, --shard N 1..100000, seeds below
+2^64; generated worlds as lm_world's. The report and every file of --out are written only when
+the whole batch has run, all together (nothing is left behind when one of them fails).
 Exit status: 0 done, 2 bad arguments or input, or an output that cannot be written.
 )";
 
-lm_nav::core::WorldKind parseKind(const std::string& text)
+/// The options that define a batch, as given: what a shard records and a merge checks.
+struct BatchOptions
 {
-  lm_nav::core::GeneratorParams gp;
-  lm_nav::core::applyGeneratorSpec(gp, text);
-  return lm_nav::core::WorldKind{gp.obstacles, gp.layout, {}};
+  long trials = 50;
+  long sweep_trials = 0;  ///< 0: as trials
+  uint64_t seed = 1;
+  std::optional<std::string> topology, kinds, followers, preset, params, world_params, world, paper, sweep;
+  bool deviations = false;
+};
+
+lm_nav::tools::Fields fields(const BatchOptions& o)
+{
+  lm_nav::tools::Fields f = {{"trials", std::to_string(o.trials)},
+                             {"sweep-trials", std::to_string(o.sweep_trials)},
+                             {"seed", std::to_string(o.seed)},
+                             {"deviations", o.deviations ? "yes" : "no"}};
+  const std::vector<std::pair<std::string, const std::optional<std::string>*>> texts = {
+      {"topology", &o.topology}, {"kinds", &o.kinds},   {"followers", &o.followers},
+      {"preset", &o.preset},     {"params", &o.params}, {"world-params", &o.world_params},
+      {"world", &o.world},       {"paper", &o.paper},   {"sweep", &o.sweep}};
+  for (const auto& [key, value] : texts)
+  {
+    if (*value)
+      f.emplace_back(key, **value);
+  }
+  return f;
+}
+
+BatchOptions fromFields(const lm_nav::tools::ShardManifest& m)
+{
+  BatchOptions o;
+  const std::string where = m.dir + "/shard.txt: ";
+  for (const auto& [key, value] : m.fields)
+  {
+    std::optional<std::string>* text = key == "topology"       ? &o.topology
+                                       : key == "kinds"        ? &o.kinds
+                                       : key == "followers"    ? &o.followers
+                                       : key == "preset"       ? &o.preset
+                                       : key == "params"       ? &o.params
+                                       : key == "world-params" ? &o.world_params
+                                       : key == "world"        ? &o.world
+                                       : key == "paper"        ? &o.paper
+                                       : key == "sweep"        ? &o.sweep
+                                                               : nullptr;
+    try
+    {
+      if (text)
+        *text = value;
+      else if (key == "trials")
+        o.trials = lm_nav::cli::parseInt("field 'trials'", value, 1, core::kMaxTrials);
+      else if (key == "sweep-trials")
+        o.sweep_trials = lm_nav::cli::parseInt("field 'sweep-trials'", value, 0, core::kMaxTrials);
+      else if (key == "seed")
+        o.seed = lm_nav::cli::parseSeed("field 'seed'", value);
+      else if (key == "deviations" && (value == "yes" || value == "no"))
+        o.deviations = value == "yes";
+      else
+        throw std::runtime_error("field '" + key + "' = '" + value + "' is not one lm_experiment writes");
+    }
+    catch (const std::exception& e)
+    {
+      throw std::runtime_error(where + e.what());
+    }
+  }
+  return o;
+}
+
+core::WorldKind parseKind(const std::string& text)
+{
+  core::GeneratorParams gp;
+  core::applyGeneratorSpec(gp, text);
+  return core::WorldKind{gp.obstacles, gp.layout, {}};
+}
+
+/// A batch configured from its options, every check on them done.
+struct Batch
+{
+  core::ExperimentParams p;
+  std::vector<core::PaperRow> paper;
+  std::string preset;
+  std::vector<std::pair<std::string, std::vector<std::string>>> sweeps;
+  std::vector<std::pair<std::string, std::string>> paper_values;  ///< with --deviations
+  int sweep_trials = 0;
+};
+
+std::vector<core::WorldKind> parseKinds(const std::string& kinds)
+{
+  if (kinds == "all")
+    return core::tableKinds();
+  std::vector<core::WorldKind> out;
+  size_t start = 0;
+  while (start <= kinds.size())
+  {
+    size_t end = kinds.find(';', start);
+    if (end == std::string::npos)
+      end = kinds.size();
+    if (end > start)
+      out.push_back(parseKind(kinds.substr(start, end - start)));
+    start = end + 1;
+  }
+  return out;
+}
+
+void configureWorlds(core::ExperimentParams& p, const BatchOptions& o)
+{
+  try
+  {
+    core::applyGeneratorSpec(p.world, o.world_params.value_or(""));
+    p.kinds = parseKinds(o.kinds.value_or("all"));
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw UsageError(std::string("--world-params/--kinds: ") + e.what());
+  }
+  if (const auto& file = o.world)
+  {
+    auto world = std::make_shared<core::World>(core::loadWorld(*file));
+    core::WorldKind kind = p.kinds.size() == 1 ? p.kinds[0] : core::WorldKind();
+    kind.obstacles = world->obstacleCellCount() > 0;
+    const size_t slash = file->find_last_of('/');
+    kind.label = "world " + (slash == std::string::npos ? *file : file->substr(slash + 1));
+    p.kinds = {kind};
+    p.fixed_world = world;
+  }
+}
+
+std::vector<std::pair<std::string, std::vector<std::string>>> parseSweeps(const core::ExperimentParams& p,
+                                                                          const std::string& spec)
+{
+  std::vector<std::pair<std::string, std::vector<std::string>>> sweeps;
+  size_t start = 0;
+  while (!spec.empty() && start <= spec.size())
+  {
+    size_t end = spec.find(';', start);
+    if (end == std::string::npos)
+      end = spec.size();
+    try
+    {
+      sweeps.push_back(core::parseSweep(spec.substr(start, end - start)));
+      for (const std::string& v : sweeps.back().second)
+        core::withSweepValue(p, sweeps.back().first, v);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(std::string("--sweep: ") + e.what());
+    }
+    start = end + 1;
+  }
+  return sweeps;
+}
+
+Batch configure(const BatchOptions& o)
+{
+  Batch b;
+  core::ExperimentParams& p = b.p;
+  p.trials_per_kind = static_cast<int>(o.trials);
+  p.first_seed = o.seed;
+  const std::string topo = o.topology.value_or("mixed");
+  if (topo == "mixed")
+    p.topology = core::TopologyMix::Mixed;
+  else if (topo == "bounded")
+    p.topology = core::TopologyMix::Bounded;
+  else if (topo == "torus")
+    p.topology = core::TopologyMix::Torus;
+  else
+    throw UsageError("--topology '" + topo + "': expected mixed, bounded or torus");
+  try
+  {
+    p.followers = core::parseFollowerKinds(o.followers.value_or("route"));
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw UsageError(std::string("--followers: ") + e.what());
+  }
+  const std::string config_dir = lm_nav::tools::configDir();
+  b.preset = o.preset.value_or("");
+  if (!b.preset.empty())
+    core::applyParamFile(p.trial, core::presetPath(b.preset, config_dir));
+  try
+  {
+    core::applyTrialSpec(p.trial, o.params.value_or(""));
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw UsageError(std::string("--params: ") + e.what());
+  }
+  configureWorlds(p, o);
+  b.paper = core::loadPaperTable(o.paper.value_or(config_dir + "/reference/paper_table3.csv"));
+  b.sweeps = parseSweeps(p, o.sweep.value_or(""));
+  b.sweep_trials = o.sweep_trials > 0 ? static_cast<int>(o.sweep_trials) : p.trials_per_kind;
+  if (o.deviations)
+    b.paper_values = core::loadParamFile(core::presetPath("paper", config_dir));
+  return b;
+}
+
+/// One batch of trials the experiment runs: the main one, a deviation or a sweep value.
+struct Planned
+{
+  lm_nav::tools::BatchShape shape;  ///< its name in a shard's rows.csv
+  std::string progress;
+  core::ExperimentParams params;
+};
+
+std::vector<Planned> plan(const Batch& b)
+{
+  std::vector<Planned> out = {{{"main", static_cast<size_t>(b.p.trials_per_kind)}, "trials", b.p}};
+  for (const auto& [key, value] : b.paper_values)
+  {
+    core::ExperimentParams d = b.p;
+    d.followers = {core::FollowerKind::Route};
+    core::setTrialParam(d.trial, key, value);
+    out.push_back({{"deviation " + key, static_cast<size_t>(d.trials_per_kind)}, "deviation " + key, d});
+  }
+  for (const auto& [key, values] : b.sweeps)
+  {
+    for (const std::string& v : values)
+    {
+      core::ExperimentParams sp = core::withSweepValue(b.p, key, v);
+      sp.trials_per_kind = b.sweep_trials;
+      out.push_back(
+          {{"sweep " + key + "=" + v, static_cast<size_t>(sp.trials_per_kind)}, "sweep " + key + "=" + v, sp});
+    }
+  }
+  return out;
+}
+
+/// A trial rerun in full for its picture (the batch keeps figures only).
+std::string picture(const core::ExperimentParams& p, const core::TrialRow& r)
+{
+  core::GeneratorParams gp = p.world;
+  gp.obstacles = r.kind.obstacles;
+  gp.layout = r.kind.layout;
+  gp.topology = r.topology;
+  gp.view_range = p.trial.sim.sensors.view_range;
+  core::Rng rng(r.result.seed);
+  const core::World world = p.fixed_world ? *p.fixed_world : core::generateWorld(gp, rng);
+  const core::TrialResult full = core::runTrial(world, p.trial, r.result.seed, {p.followers.front()});
+  return core::encodePng(core::renderTrial(
+      world, full, r.kind.name() + ", " + core::toString(r.topology) + ", seed " + std::to_string(r.result.seed)));
+}
+
+/// The main picture and one example of each outcome, in the style of the paper's figure 5.
+void pictures(const core::ExperimentParams& p, const std::vector<core::TrialRow>& rows,
+              const std::function<void(const std::string&, const std::string&)>& write,
+              std::vector<std::pair<std::string, std::string>>& listed)
+{
+  // The main picture: of the last kind's successful trials, the one whose scout route is closest
+  // to 300 steps (a long route, where cutting the path shows).
+  const core::TrialRow* pick = nullptr;
+  for (const auto& r : rows)
+  {
+    const auto* f = r.result.followers.empty() ? nullptr : &r.result.followers.front();
+    if (f && f->success && r.kind.name() == p.kinds.back().name() &&
+        (!pick || std::abs(r.result.scout_steps - 300) < std::abs(pick->result.scout_steps - 300)))
+      pick = &r;
+  }
+  if (pick)
+    write("trial.png", picture(p, *pick));
+  using Outcome = std::function<bool(const core::TrialResult&, const core::FollowerOutcome&)>;
+  const std::vector<std::tuple<std::string, std::string, Outcome>> outcomes = {
+      {"repeats the route", "outcome_repeats.png",
+       [](const auto& r, const auto& f)
+       { return f.success && f.lost_ticks == 0 && f.steps * 10 >= r.scout_steps * 8; }},
+      {"cuts the path", "outcome_cuts.png",
+       [](const auto& r, const auto& f) { return f.success && r.scout_steps > 250 && f.steps * 2 < r.scout_steps; }},
+      {"lost and recovers", "outcome_recovers.png",
+       [](const auto&, const auto& f) { return f.success && f.lost_ticks >= 50; }},
+      {"fails", "outcome_fails.png", [](const auto&, const auto& f) { return !f.success; }}};
+  for (const auto& [what, file, is] : outcomes)
+  {
+    for (const auto& r : rows)
+    {
+      if (!r.result.followers.empty() && is(r.result, r.result.followers.front()))
+      {
+        write(file, picture(p, r));
+        listed.emplace_back(what, file);
+        break;
+      }
+    }
+  }
+}
+
+/// The report and, with `out`, every file of the folder, from the rows of every planned batch;
+/// returns what goes to standard output.
+std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows, const std::optional<std::string>& out,
+                   core::OutputFiles& files)
+{
+  const core::ExperimentParams& p = b.p;
+  const std::vector<core::TrialRow>& main_rows = rows[0];
+  std::vector<core::Deviation> deviations;
+  size_t next = 1;
+  for (const auto& [key, value] : b.paper_values)
+  {
+    core::Deviation dev;
+    dev.key = key;
+    for (const auto& kv : core::trialParamValues(p.trial))
+      dev.ours = kv.first == key ? kv.second : dev.ours;
+    dev.paper = value;
+    dev.rows = std::move(rows[next++]);
+    deviations.push_back(std::move(dev));
+  }
+  core::ReportInputs report_in;
+  report_in.params = &p;
+  report_in.rows = &main_rows;
+  report_in.paper = &b.paper;
+  report_in.preset = b.preset;
+  report_in.deviations = &deviations;
+  std::string sweep_csv;
+  for (const auto& [key, values] : b.sweeps)
+  {
+    core::ReportInputs::Sweep sw;
+    sw.key = key;
+    sw.png = "sweep_" + key + ".png";
+    for (const std::string& v : values)
+      sw.points.push_back({v, std::move(rows[next++])});
+    const std::string csv = core::sweepCsv(key, sw.points, p);
+    sweep_csv += sweep_csv.empty() ? csv : csv.substr(csv.find('\n') + 1);
+    report_in.sweeps.push_back(std::move(sw));
+  }
+
+  std::string text = core::experimentReport(main_rows, b.paper, p);
+  if (!deviations.empty())
+    text +=
+        "\ndeviations from the paper (follower route, all kinds; each parameter at the paper's value, all "
+        "else default; change paired by trial):\n" +
+        core::deviationsTable(main_rows, deviations, false);
+  std::string printed = text;
+  if (!out)
+    return printed;
+  auto write = [&](const std::string& name, const std::string& content) { files.add(*out + "/" + name, content); };
+  std::string csv = core::trialCsvHeader() + ",topology\n";
+  for (const auto& r : main_rows)
+    csv += core::trialCsvRows(r.result, "\"" + r.kind.name() + "\"", std::string(",") + core::toString(r.topology));
+  write("trials.csv", csv);
+  write("table3.csv", core::table3Csv(main_rows, b.paper, p.followers));
+  write("report.txt", text);
+  if (!sweep_csv.empty())
+    write("sweep.csv", sweep_csv);
+  pictures(p, main_rows, write, report_in.pictures);
+  write("report.md", core::reportMarkdown(report_in));
+  printed +=
+      lm_nav::cli::format("\nwritten: %s/{report.txt,report.md,table3.csv,trials.csv,trial.png,outcome_*.png%s}\n",
+                          out->c_str(), sweep_csv.empty() ? "" : ",sweep.csv");
+  return printed;
+}
+
+/// Progress only on a terminal: a log file would fill with carriage returns.
+std::function<void(size_t, size_t)> progress(bool quiet, const std::string& what)
+{
+  return [quiet, what](size_t done, size_t total)
+  {
+    if (!quiet && (done % 20 == 0 || done == total))
+      std::fprintf(stderr, "\r%s: %zu / %zu", what.c_str(), done, total), std::fflush(stderr);
+    if (!quiet && done == total)
+      std::fprintf(stderr, "\n");
+  };
+}
+
+void addBatchOptions(lm_nav::cli::Command& c, BatchOptions& o)
+{
+  c.integer("trials", "N", o.trials, 1, core::kMaxTrials,
+            "trials per kind; trial i uses seed S + i for its world and its robots")
+      .seed("seed", "S", o.seed, "first seed (default 1)")
+      .text("topology", "T", o.topology, "mixed (default: bounded and torus alternating by seed), bounded or torus")
+      .text("kinds", "K", o.kinds, "'all' (default) or kinds like obstacles=yes,landmarks=regular separated by ';'")
+      .text("followers", "LIST", o.followers,
+            "followers run on every route (default route): route, none, walk, replay\n"
+            "(see lm_trial --help); the report compares them on the same trials")
+      .text("preset", "P", o.preset,
+            "a parameter preset applied before --params: a name (paper, lm_nav, shipped\n"
+            "in config/presets) or a YAML file of key: value lines")
+      .text("params", "SPEC", o.params, "trial parameters key=value,... as for lm_trial")
+      .text("world-params", "SPEC", o.world_params, "generator parameters key=value,... as for lm_world generate")
+      .text("world", "FILE", o.world,
+            "every trial on this world file instead (seeds vary the robots only);\n"
+            "compared with the paper's row of the kind the world is (obstacles or not;\n"
+            "landmarks as --kinds gives, default regular)")
+      .text("paper", "FILE", o.paper, "the paper's Table 3 (default: the copy shipped in config/reference)")
+      .flag("deviations", o.deviations,
+            "also runs the batch (follower route) once per deviation from the paper, that\n"
+            "parameter at the paper's value (config/presets/paper.yaml), and reports each\n"
+            "one's effect on the same seeds")
+      .text("sweep", "KEY=V1,V2,...[;KEY=...]", o.sweep,
+            "repeats the batch per value of a parameter (trial or generator parameter, or\n"
+            "target_distance=LO-HI): success and step change per value and follower;\n"
+            "several sweeps separated by ';'")
+      .integer("sweep-trials", "N", o.sweep_trials, 1, core::kMaxTrials,
+               "trials per kind for each sweep value (default: --trials)");
+}
+
+/// Reads and checks the shards of `dirs`, and prepares the merged run's report and files.
+std::string merge(const std::vector<std::string>& dirs, const std::optional<std::string>& out, core::OutputFiles& files)
+{
+  std::vector<lm_nav::tools::ShardManifest> shards;
+  for (const std::string& dir : dirs)
+    shards.push_back(lm_nav::tools::readManifest(dir));
+  lm_nav::tools::checkShards(shards);
+  const Batch b = configure(fromFields(shards.front()));
+  const std::vector<Planned> planned = plan(b);
+  std::vector<lm_nav::tools::BatchShape> shapes;
+  for (const Planned& pl : planned)
+    shapes.push_back(pl.shape);
+  if (out)
+    files.makeFolder(*out);
+  return report(b, lm_nav::tools::mergeRows(shards, shapes, b.p.kinds, b.p.first_seed), out, files);
 }
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  using lm_nav::cli::UsageError;
   try
   {
     lm_nav::cli::CommandLine cl("lm_experiment", kDescription, kFooter);
-    lm_nav::core::ExperimentParams p;
-    long trials = 50, sweep_trials = 0;
-    long jobs = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), lm_nav::core::kMaxJobs);
-    std::optional<std::string> topology, kinds_text, followers_text, preset_opt, params_spec, world_params, sweep_spec,
-        world_file, paper_opt, out;
-    bool quiet_flag = false, deviations_flag = false;
+    BatchOptions o;
+    long jobs = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), core::kMaxJobs);
+    std::optional<std::string> out, shard_text, merge_out;
+    bool quiet_flag = false;
+    std::vector<std::string> merge_dirs;
+    addBatchOptions(cl.root(), o);
     cl.root()
-        .integer("trials", "N", trials, 1, lm_nav::core::kMaxTrials,
-                 "trials per kind; trial i uses seed S + i for its world and its robots")
-        .seed("seed", "S", p.first_seed, "first seed (default 1)")
-        .integer("jobs", "J", jobs, 1, lm_nav::core::kMaxJobs,
+        .integer("jobs", "J", jobs, 1, core::kMaxJobs,
                  "worker threads (default: the number of cores); results do not depend on it")
-        .text("topology", "T", topology, "mixed (default: bounded and torus alternating by seed), bounded or torus")
-        .text("kinds", "K", kinds_text,
-              "'all' (default) or kinds like obstacles=yes,landmarks=regular separated by ';'")
-        .text("followers", "LIST", followers_text,
-              "followers run on every route (default route): route, none, walk, replay\n"
-              "(see lm_trial --help); the report compares them on the same trials")
-        .text("preset", "P", preset_opt,
-              "a parameter preset applied before --params: a name (paper, lm_nav, shipped\n"
-              "in config/presets) or a YAML file of key: value lines")
-        .text("params", "SPEC", params_spec, "trial parameters key=value,... as for lm_trial")
-        .text("world-params", "SPEC", world_params, "generator parameters key=value,... as for lm_world generate")
-        .text("world", "FILE", world_file,
-              "every trial on this world file instead (seeds vary the robots only);\n"
-              "compared with the paper's row of the kind the world is (obstacles or not;\n"
-              "landmarks as --kinds gives, default regular)")
-        .text("paper", "FILE", paper_opt, "the paper's Table 3 (default: the copy shipped in config/reference)")
-        .flag("deviations", deviations_flag,
-              "also runs the batch (follower route) once per deviation from the paper, that\n"
-              "parameter at the paper's value (config/presets/paper.yaml), and reports each\n"
-              "one's effect on the same seeds")
-        .text("sweep", "KEY=V1,V2,...[;KEY=...]", sweep_spec,
-              "repeats the batch per value of a parameter (trial or generator parameter, or\n"
-              "target_distance=LO-HI): success and step change per value and follower;\n"
-              "several sweeps separated by ';'")
-        .integer("sweep-trials", "N", sweep_trials, 1, lm_nav::core::kMaxTrials,
-                 "trials per kind for each sweep value (default: --trials)")
+        .text("shard", "K/N", shard_text, "runs part K of N of every batch only, for merge (needs --out)")
         .text("out", "DIR", out,
               "writes DIR/trials.csv, table3.csv, report.txt, report.md, trial.png, the\n"
-              "example pictures outcome_*.png and, with --sweep, sweep.csv")
+              "example pictures outcome_*.png and, with --sweep, sweep.csv (with --shard:\n"
+              "DIR/shard.txt and DIR/rows.csv)")
         .flag("quiet", quiet_flag, "no progress line");
+    lm_nav::cli::Command merge_cmd =
+        cl.root().subcommand("merge", "merges the shards in the folders DIR... into one run's report and files");
+    merge_cmd.positional("DIR", merge_dirs, "a shard's --out folder")
+        .text("out", "DIR", merge_out, "writes the files one run's --out writes");
     if (!cl.parse(argc, argv))
       return 0;
-    p.trials_per_kind = static_cast<int>(trials);
-    p.jobs = static_cast<int>(jobs);
-    const std::string topo = topology.value_or("mixed");
-    if (topo == "mixed")
-      p.topology = lm_nav::core::TopologyMix::Mixed;
-    else if (topo == "bounded")
-      p.topology = lm_nav::core::TopologyMix::Bounded;
-    else if (topo == "torus")
-      p.topology = lm_nav::core::TopologyMix::Torus;
-    else
-      throw UsageError("--topology '" + topo + "': expected mixed, bounded or torus");
-    try
-    {
-      p.followers = lm_nav::core::parseFollowerKinds(followers_text.value_or("route"));
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw UsageError(std::string("--followers: ") + e.what());
-    }
-    const std::string config_dir = lm_nav::tools::configDir();
-    const std::string preset = preset_opt.value_or("");
-    if (!preset.empty())
-      lm_nav::core::applyParamFile(p.trial, lm_nav::core::presetPath(preset, config_dir));
-    try
-    {
-      lm_nav::core::applyTrialSpec(p.trial, params_spec.value_or(""));
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw UsageError(std::string("--params: ") + e.what());
-    }
-    try
-    {
-      lm_nav::core::applyGeneratorSpec(p.world, world_params.value_or(""));
-      const std::string kinds = kinds_text.value_or("all");
-      if (kinds != "all")
-      {
-        p.kinds.clear();
-        size_t start = 0;
-        while (start <= kinds.size())
-        {
-          size_t end = kinds.find(';', start);
-          if (end == std::string::npos)
-            end = kinds.size();
-          if (end > start)
-            p.kinds.push_back(parseKind(kinds.substr(start, end - start)));
-          start = end + 1;
-        }
-      }
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw UsageError(std::string("--world-params/--kinds: ") + e.what());
-    }
-    if (const auto& file = world_file)
-    {
-      auto world = std::make_shared<lm_nav::core::World>(lm_nav::core::loadWorld(*file));
-      lm_nav::core::WorldKind kind = p.kinds.size() == 1 ? p.kinds[0] : lm_nav::core::WorldKind();
-      kind.obstacles = world->obstacleCellCount() > 0;
-      const size_t slash = file->find_last_of('/');
-      kind.label = "world " + (slash == std::string::npos ? *file : file->substr(slash + 1));
-      p.kinds = {kind};
-      p.fixed_world = world;
-    }
-    const std::string paper_file = paper_opt.value_or(config_dir + "/reference/paper_table3.csv");
-    const std::vector<lm_nav::core::PaperRow> paper = lm_nav::core::loadPaperTable(paper_file);
-    // Progress only on a terminal: a log file would fill with carriage returns.
-    const bool quiet = quiet_flag || !isatty(fileno(stderr));
 
-    auto progress = [quiet](const std::string& what)
+    core::OutputFiles files;
+    if (merge_cmd.chosen())
     {
-      return [quiet, what](size_t done, size_t total)
-      {
-        if (!quiet && (done % 20 == 0 || done == total))
-          std::fprintf(stderr, "\r%s: %zu / %zu", what.c_str(), done, total), std::fflush(stderr);
-        if (!quiet && done == total)
-          std::fprintf(stderr, "\n");
-      };
-    };
-    // Every check on the arguments comes before the first batch.
-    std::vector<std::pair<std::string, std::vector<std::string>>> sweeps;
-    {
-      const std::string spec = sweep_spec.value_or("");
-      size_t start = 0;
-      while (!spec.empty() && start <= spec.size())
-      {
-        size_t end = spec.find(';', start);
-        if (end == std::string::npos)
-          end = spec.size();
-        try
-        {
-          sweeps.push_back(lm_nav::core::parseSweep(spec.substr(start, end - start)));
-          for (const std::string& v : sweeps.back().second)
-            lm_nav::core::withSweepValue(p, sweeps.back().first, v);
-        }
-        catch (const std::invalid_argument& e)
-        {
-          throw UsageError(std::string("--sweep: ") + e.what());
-        }
-        start = end + 1;
-      }
+      files.commit(merge(merge_dirs, merge_out, files));
+      return 0;
     }
-    std::vector<std::pair<std::string, std::string>> paper_values;
-    if (deviations_flag)
-      paper_values = lm_nav::core::loadParamFile(lm_nav::core::presetPath("paper", config_dir));
-
+    Batch b = configure(o);
+    b.p.jobs = static_cast<int>(jobs);
+    if (shard_text)
+    {
+      std::tie(b.p.shard_index, b.p.shard_count) = lm_nav::tools::parseShard("--shard", *shard_text);
+      if (!out)
+        throw UsageError("--shard needs --out DIR (the shard's part goes there)");
+    }
+    std::vector<Planned> planned = plan(b);
+    const lm_nav::tools::ShardManifest manifest{"", b.p.shard_index, b.p.shard_count, fields(o)};
+    const std::string manifest_text = shard_text ? lm_nav::tools::manifestText(manifest) : "";
     // Every output is prepared first and committed together once every check has passed; the
     // folder is made (and checked) before the batch, and removed again if nothing goes in it.
-    lm_nav::core::OutputFiles files;
     if (out)
       files.makeFolder(*out);
-
-    const std::vector<lm_nav::core::TrialRow> rows = lm_nav::core::runExperiment(p, progress("trials"));
-    std::vector<lm_nav::core::Deviation> deviations;
-    for (const auto& [key, value] : paper_values)
+    const bool quiet = quiet_flag || !isatty(fileno(stderr));
+    std::vector<std::vector<core::TrialRow>> rows;
+    for (Planned& pl : planned)
     {
-      lm_nav::core::ExperimentParams d = p;
-      d.followers = {lm_nav::core::FollowerKind::Route};
-      lm_nav::core::Deviation dev;
-      dev.key = key;
-      for (const auto& kv : lm_nav::core::trialParamValues(p.trial))
-        dev.ours = kv.first == key ? kv.second : dev.ours;
-      lm_nav::core::setTrialParam(d.trial, key, value);
-      dev.paper = value;
-      dev.rows = lm_nav::core::runExperiment(d, progress("deviation " + key));
-      deviations.push_back(std::move(dev));
+      pl.params.jobs = b.p.jobs;
+      pl.params.shard_index = b.p.shard_index;
+      pl.params.shard_count = b.p.shard_count;
+      rows.push_back(core::runExperiment(pl.params, progress(quiet, pl.progress)));
     }
-    lm_nav::core::ReportInputs report_in;
-    report_in.params = &p;
-    report_in.rows = &rows;
-    report_in.paper = &paper;
-    report_in.preset = preset;
-    report_in.deviations = &deviations;
-    std::string sweep_csv;
-    for (const auto& [key, values] : sweeps)
+    if (!shard_text)
     {
-      lm_nav::core::ReportInputs::Sweep sw;
-      sw.key = key;
-      sw.png = "sweep_" + key + ".png";
-      for (const std::string& v : values)
-      {
-        lm_nav::core::ExperimentParams sp = lm_nav::core::withSweepValue(p, key, v);
-        sp.trials_per_kind = sweep_trials > 0 ? static_cast<int>(sweep_trials) : p.trials_per_kind;
-        sw.points.push_back({v, lm_nav::core::runExperiment(sp, progress("sweep " + key + "=" + v))});
-      }
-      const std::string csv = lm_nav::core::sweepCsv(key, sw.points, p);
-      sweep_csv += sweep_csv.empty() ? csv : csv.substr(csv.find('\n') + 1);
-      report_in.sweeps.push_back(std::move(sw));
+      files.commit(report(b, std::move(rows), out, files));
+      return 0;
     }
-
-    std::string report = lm_nav::core::experimentReport(rows, paper, p);
-    if (!deviations.empty())
-      report +=
-          "\ndeviations from the paper (follower route, all kinds; each parameter at the paper's value, all "
-          "else default; change paired by trial):\n" +
-          lm_nav::core::deviationsTable(rows, deviations, false);
-    std::string printed = report;
-    if (out)
+    std::string text = lm_nav::tools::rowsHeader();
+    size_t trials = 0;
+    for (size_t i = 0; i < planned.size(); ++i)
     {
-      auto write = [&](const std::string& name, const std::string& text) { files.add(*out + "/" + name, text); };
-      std::string csv = lm_nav::core::trialCsvHeader() + ",topology\n";
-      for (const auto& r : rows)
-        csv += lm_nav::core::trialCsvRows(r.result, "\"" + r.kind.name() + "\"",
-                                          std::string(",") + lm_nav::core::toString(r.topology));
-      write("trials.csv", csv);
-      write("table3.csv", lm_nav::core::table3Csv(rows, paper, p.followers));
-      write("report.txt", report);
-      if (!sweep_csv.empty())
-        write("sweep.csv", sweep_csv);
-      // A trial rerun in full for its picture (the batch keeps figures only).
-      auto picture = [&](const lm_nav::core::TrialRow& r, const std::string& file)
-      {
-        lm_nav::core::GeneratorParams gp = p.world;
-        gp.obstacles = r.kind.obstacles;
-        gp.layout = r.kind.layout;
-        gp.topology = r.topology;
-        gp.view_range = p.trial.sim.sensors.view_range;
-        lm_nav::core::Rng rng(r.result.seed);
-        const lm_nav::core::World world = p.fixed_world ? *p.fixed_world : lm_nav::core::generateWorld(gp, rng);
-        const lm_nav::core::TrialResult full =
-            lm_nav::core::runTrial(world, p.trial, r.result.seed, {p.followers.front()});
-        write(file, lm_nav::core::encodePng(lm_nav::core::renderTrial(world, full,
-                                                                      r.kind.name() + ", " +
-                                                                          lm_nav::core::toString(r.topology) +
-                                                                          ", seed " + std::to_string(r.result.seed))));
-      };
-      // The main picture: of the last kind's successful trials, the one whose scout route is closest
-      // to 300 steps (a long route, where cutting the path shows).
-      const lm_nav::core::TrialRow* pick = nullptr;
-      for (const auto& r : rows)
-      {
-        const auto* f = r.result.followers.empty() ? nullptr : &r.result.followers.front();
-        if (f && f->success && r.kind.name() == p.kinds.back().name() &&
-            (!pick || std::abs(r.result.scout_steps - 300) < std::abs(pick->result.scout_steps - 300)))
-          pick = &r;
-      }
-      if (pick)
-        picture(*pick, "trial.png");
-      // One example of each outcome, in the style of the paper's figure 5.
-      using Outcome = std::function<bool(const lm_nav::core::TrialResult&, const lm_nav::core::FollowerOutcome&)>;
-      const std::vector<std::tuple<std::string, std::string, Outcome>> outcomes = {
-          {"repeats the route", "outcome_repeats.png",
-           [](const auto& r, const auto& f)
-           { return f.success && f.lost_ticks == 0 && f.steps * 10 >= r.scout_steps * 8; }},
-          {"cuts the path", "outcome_cuts.png",
-           [](const auto& r, const auto& f)
-           { return f.success && r.scout_steps > 250 && f.steps * 2 < r.scout_steps; }},
-          {"lost and recovers", "outcome_recovers.png",
-           [](const auto&, const auto& f) { return f.success && f.lost_ticks >= 50; }},
-          {"fails", "outcome_fails.png", [](const auto&, const auto& f) { return !f.success; }}};
-      for (const auto& [what, file, is] : outcomes)
-      {
-        for (const auto& r : rows)
-        {
-          if (!r.result.followers.empty() && is(r.result, r.result.followers.front()))
-          {
-            picture(r, file);
-            report_in.pictures.emplace_back(what, file);
-            break;
-          }
-        }
-      }
-      write("report.md", lm_nav::core::reportMarkdown(report_in));
-      printed +=
-          lm_nav::cli::format("\nwritten: %s/{report.txt,report.md,table3.csv,trials.csv,trial.png,outcome_*.png%s}\n",
-                              out->c_str(), sweep_csv.empty() ? "" : ",sweep.csv");
+      text += lm_nav::tools::rowsText(planned[i].shape.name, rows[i], b.p.kinds);
+      trials += rows[i].size();
     }
-    files.commit(printed);
+    files.add(*out + "/shard.txt", manifest_text);
+    files.add(*out + "/rows.csv", text);
+    files.commit(lm_nav::cli::format("shard %d/%d: %zu trials; written: %s/{shard.txt,rows.csv}\n", b.p.shard_index,
+                                     b.p.shard_count, trials, out->c_str()));
     return 0;
   }
   catch (const UsageError& e)

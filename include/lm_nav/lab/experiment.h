@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lm_nav/lab/generator.h"
@@ -46,8 +47,16 @@ struct ExperimentParams
   /// When set, every trial runs on this world (seeds vary the robots only) and `kinds` must hold
   /// the one kind that describes it.
   std::shared_ptr<const World> fixed_world;
+  /// Only part shard_index (1-based) of shard_count runs: see shardTrials.
+  int shard_index = 1;
+  int shard_count = 1;
   void validate() const;
 };
+
+/// The trials (indices from 0, per kind) that shard `index` of `count` runs: the contiguous block
+/// floor((index - 1) * trials / count) up to floor(index * trials / count), excluded. The shards
+/// of one count cover every trial once, in order; a shard may be empty when count > trials.
+std::pair<size_t, size_t> shardTrials(size_t trials, int index, int count);
 
 /// A trial's figures with its kind; the trajectories and traces are dropped to keep batches small.
 struct TrialRow
@@ -57,9 +66,10 @@ struct TrialRow
   TrialResult result;
 };
 
-/// Runs trials_per_kind trials on each kind. Trial i of kind k has seed first_seed + i, which seeds
-/// both its world and its robots, so any row can be rerun alone with lm_trial. `progress` (may be
-/// empty) is called after each finished trial with the count done and the total.
+/// Runs trials_per_kind trials on each kind (of them, the shard's). Trial i of kind k has seed
+/// first_seed + i, which seeds both its world and its robots, so any row can be rerun alone with
+/// lm_trial. `progress` (may be empty) is called after each finished trial with the count done and
+/// the total.
 std::vector<TrialRow> runExperiment(const ExperimentParams& params,
                                     const std::function<void(size_t, size_t)>& progress = {});
 
