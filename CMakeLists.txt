@@ -193,6 +193,7 @@ if(CATKIN_ENABLE_TESTING)
       LM_NAV_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/test/fixtures"
       LM_NAV_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/fuzz/corpus/route_codec"
       LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+      LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
       LM_ROUTE_EXE="$<TARGET_FILE:lm_route>"
       LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")
     add_dependencies(lm_nav_core_test lm_route lm_trial lm_world lm_experiment lm_benchmark lm_wire_survey)

@@ -36,13 +36,31 @@ std::string replaceAll(std::string text, const std::string& from, const std::str
   return text;
 }
 
-/// Runs `args` once into one folder and as `parts` shards merged (given in reverse) into another,
-/// and expects the same files, byte for byte, and the same report on standard output.
-void expectMergedIsOneRun(const std::string& name, const std::string& args, int parts)
+/// A fresh folder for one test.
+std::string freshDir(const std::string& name)
 {
   const std::string dir = lm_nav::test::processTempDir() + name + "/";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// The same files in dir/one and dir/merged, byte for byte, and the same report printed.
+void expectSameFiles(const std::string& dir, const Result& one, const Result& merged)
+{
+  EXPECT_EQ(replaceAll(merged.out, dir + "merged", dir + "one"), one.out);
+  const std::set<std::string> files = listing(dir + "one");
+  EXPECT_EQ(listing(dir + "merged"), files);
+  EXPECT_TRUE(files.count("trials.csv") && files.count("report.md") && files.count("trial.png")) << files.size();
+  for (const std::string& f : files)
+    EXPECT_EQ(lm_nav::test::slurp(dir + "merged/" + f), lm_nav::test::slurp(dir + "one/" + f)) << f;
+}
+
+/// Runs `args` once into one folder and as `parts` shards merged (given in reverse) into another,
+/// and expects the same files, byte for byte, and the same report on standard output.
+void expectMergedIsOneRun(const std::string& name, const std::string& args, int parts)
+{
+  const std::string dir = freshDir(name);
   const Result one = experiment(args + " --out '" + dir + "one'");
   ASSERT_EQ(one.status, 0) << one.err;
   std::string shard_dirs;
@@ -57,12 +75,7 @@ void expectMergedIsOneRun(const std::string& name, const std::string& args, int 
   }
   const Result merged = experiment("merge" + shard_dirs + " --out '" + dir + "merged'");
   ASSERT_EQ(merged.status, 0) << merged.err;
-  EXPECT_EQ(replaceAll(merged.out, dir + "merged", dir + "one"), one.out);
-  const std::set<std::string> files = listing(dir + "one");
-  EXPECT_EQ(listing(dir + "merged"), files);
-  EXPECT_TRUE(files.count("trials.csv") && files.count("report.md") && files.count("trial.png")) << files.size();
-  for (const std::string& f : files)
-    EXPECT_EQ(lm_nav::test::slurp(dir + "merged/" + f), lm_nav::test::slurp(dir + "one/" + f)) << f;
+  expectSameFiles(dir, one, merged);
 }
 
 TEST(Shards, PartsCoverEveryTrialOnceInOrder)
@@ -107,6 +120,68 @@ TEST(Shards, AWorldFileMerges)
 {
   expectMergedIsOneRun("shards_world",
                        "--trials 3 --world '" + std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml' --quiet", 2);
+}
+
+const char* kScriptBatch = "--trials 3 --followers route,none --sweep 'slip=0,0.1' --sweep-trials 2 --quiet";
+
+/// Runs scripts/NAME with the tools under test, and this process's own fake Slurm state.
+Result script(const std::string& name, const std::string& dir, const std::string& args)
+{
+  std::filesystem::create_directories(dir + "slurm_state");
+  return lm_nav::test::runTool("/usr/bin/env", "PATH='" + std::string(LM_NAV_SCRIPTS_DIR) +
+                                                   "/../test/tools/fake_slurm':/usr/bin:/bin LM_EXPERIMENT='" +
+                                                   LM_NAV_BIN_DIR + "/lm_experiment' FAKE_SLURM_STATE='" + dir +
+                                                   "slurm_state' bash '" + LM_NAV_SCRIPTS_DIR + "/" + name + "' " +
+                                                   args);
+}
+
+TEST(ShardScripts, GnuParallelOnLocalCoresGivesOneRun)
+{
+  const std::string dir = freshDir("shards_parallel");
+  const Result one = experiment(std::string(kScriptBatch) + " --out '" + dir + "one'");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const Result merged = script("shards_parallel.sh", dir, "--shards 3 --out '" + dir + "merged' -- " + kScriptBatch);
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  expectSameFiles(dir, one, merged);
+  EXPECT_FALSE(std::filesystem::exists(dir + "merged.parts"));
+  EXPECT_NE(merged.err.find("shard 3/3"), std::string::npos) << merged.err;
+}
+
+TEST(ShardScripts, SlurmArrayAndMergeJobsGiveOneRun)
+{
+  // sbatch is test/tools/fake_slurm/sbatch: the jobs run at once, in order.
+  const std::string dir = freshDir("shards_slurm");
+  const Result one = experiment(std::string(kScriptBatch) + " --out '" + dir + "one'");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const Result submitted = script("shards_slurm.sh", dir, "--shards 2 --out '" + dir + "merged' " + kScriptBatch);
+  ASSERT_EQ(submitted.status, 0) << submitted.err;
+  EXPECT_EQ(submitted.out, "shards: job 1001 (2 array tasks); merge: job 1002, into " + dir + "merged\n");
+  Result merged;
+  merged.status = 0;
+  merged.out = lm_nav::test::slurp(dir + "merged.merge.log");
+  expectSameFiles(dir, one, merged);
+  EXPECT_EQ(listing(dir + "merged.parts"), (std::set<std::string>{"slurm_1.log", "slurm_2.log"}));
+}
+
+TEST(ShardScripts, BadArgumentsAreStatus2)
+{
+  const std::string dir = freshDir("shards_scripts_bad");
+  for (const std::string name : {"shards_parallel.sh", "shards_slurm.sh"})
+  {
+    Result r = script(name, dir, "--trials 1");
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_NE(r.err.find("--out DIR is needed"), std::string::npos) << r.err;
+    r = script(name, dir, "--shards 0 --out '" + dir + "x'");
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_NE(r.err.find("--shards '0': expected a positive integer"), std::string::npos) << r.err;
+  }
+  const Result r = script("shards_parallel.sh", dir, "--sshlogin 2/: --out '" + dir + "x' --trials 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("':' cannot be mixed with --return"), std::string::npos) << r.err;
+  // A failing shard: parallel stops, nothing is merged.
+  const Result failed = script("shards_parallel.sh", dir, "--shards 2 --out '" + dir + "y' --trials 0");
+  EXPECT_NE(failed.status, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir + "y"));
 }
 
 struct BadMerge
