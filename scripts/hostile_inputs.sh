@@ -206,6 +206,18 @@ check "experiment: --out is a file" 2 '[ "$(cat afile)" = old ]' 'echo old > afi
 check "experiment: --out in a missing folder" 2 '[ -z "$(ls -A)" ]' '"$E" --trials 1 $K --out nodir/x'
 check "experiment: --out writes its files" 0 '[ -s o/report.txt ] && [ -s o/trials.csv ] && [ -z "$(ls o | grep tmp)" ]' \
   '"$E" --trials 2 $K --out o'
+check "experiment: --trials 1e3 (a float for an integer)" 2 "" '"$E" --trials 1e3 $K'
+check "experiment: --trials 0x10 (hexadecimal)" 2 "" '"$E" --trials 0x10 $K'
+check "experiment: --trials given twice" 2 "" '"$E" --trials 1 --trials 2 $K'
+check "experiment: --shard 4/3" 2 '[ -z "$(ls -A)" ]' '"$E" --trials 3 $K --shard 4/3 --out p'
+check "experiment: --shard without --out" 2 "" '"$E" --trials 3 $K --shard 1/3'
+check "experiment: --shard writes only its part" 0 '[ "$(ls p)" = "$(printf "rows.csv\nshard.txt")" ]' \
+  '"$E" --trials 3 $K --shard 2/3 --out p'
+check "experiment merge: a folder that is no shard" 2 '[ "$(ls -A)" = adir ]' 'mkdir adir && "$E" merge adir --out m'
+check "experiment merge: parts of different batches" 2 '[ ! -e m ]' \
+  '"$E" --trials 3 $K --shard 1/2 --out a > /dev/null && "$E" --trials 4 $K --shard 2/2 --out b > /dev/null &&
+   "$E" merge a b --out m'
+check "experiment merge: a part missing" 2 '[ ! -e m ]' '"$E" --trials 3 $K --shard 1/2 --out a > /dev/null && "$E" merge a --out m'
 check "experiment: a kind with no routes reports no success" 0 '! grep -q "100.0 +- 0.0" ../out' \
   '"$E" --trials 2 $K --params max_ticks=1'
 
