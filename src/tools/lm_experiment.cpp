@@ -486,6 +486,15 @@ int main(int argc, char** argv)
     core::OutputFiles files;
     if (merge_cmd.chosen())
     {
+      // The batch's options come from the shards: one given here would be silently ignored.
+      const lm_nav::tools::Fields defaults = fields(BatchOptions());
+      for (const auto& kv : fields(o))
+      {
+        if (std::find(defaults.begin(), defaults.end(), kv) == defaults.end())
+          throw UsageError("--" + kv.first + ": merge takes the batch's options from the shards");
+      }
+      if (out || shard_text)
+        throw UsageError(std::string(out ? "--out" : "--shard") + " before merge: give merge's --out after it");
       files.commit(merge(merge_dirs, merge_out, files));
       return 0;
     }

@@ -261,11 +261,15 @@ TEST(Shards, ABadShardOptionIsRefused)
       {"--shard 1/0 --out x", "--shard count 0: must be in 1..100000"},
       {"--shard 1/100001 --out x", "--shard count 100001: must be in 1..100000"},
       {"--shard a/3 --out x", "--shard part 'a': expected an integer"},
-      {"--shard 1/3", "--shard needs --out DIR (the shard's part goes there)"},
-      {"merge", "merge needs the shards' folders"}};
+      {"--trials 1 --shard 1/3", "--shard needs --out DIR (the shard's part goes there)"},
+      {"merge", "merge needs the shards' folders"},
+      {"--trials 2 merge a b", "--trials: merge takes the batch's options from the shards"},
+      {"--kinds all merge a b", "--kinds: merge takes the batch's options from the shards"},
+      {"--out x merge a b", "--out before merge: give merge's --out after it"},
+      {"merge a --trials 2", "unknown option '--trials' for merge"}};
   for (const auto& [args, message] : cases)
   {
-    const Result r = experiment("--trials 1 --quiet " + args);
+    const Result r = experiment("--quiet " + args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_EQ(r.out, "") << args;
     EXPECT_EQ(r.err, "lm_experiment: " + message + "\n(see lm_experiment --help)\n") << args;
