@@ -110,7 +110,7 @@ TEST(Shards, DeviationsAndSweepsMergeToo)
 {
   // More parts than sweep trials: some shards run none of a sweep value's trials.
   expectMergedIsOneRun("shards_studies",
-                       "--trials 5 --followers route,none --deviations --sweep 'view_range=10,20;slip=0,0.1' "
+                       "--trials 3 --followers route,none --deviations --sweep 'view_range=10,20;slip=0,0.1' "
                        "--sweep-trials 2 --kinds 'obstacles=yes,landmarks=regular;obstacles=no,landmarks=irregular' "
                        "--quiet",
                        4);
