@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -41,7 +42,8 @@ const char* kFooter = R"(Shards: part K of N runs trials floor((K-1)T/N) .. floo
 or --sweep-trials for the sweeps), i.e. seeds S + those; the N parts cover every trial once.
 merge needs every part of one configuration (the same options but --shard, --out, --jobs and
 --quiet) and refuses anything else, naming the folder and the field; it reads --world, --paper
-and --preset files again, which must be where the shards found them.
+and --preset files again, which must be where the shards found them, unchanged (shard.txt
+holds a digest of each).
 Limits: --trials and --sweep-trials 1..100000, --jobs 1..256, --shard N 1..100000, seeds below
 2^64; generated worlds as lm_world's. The report and every file of --out are written only when
 the whole batch has run, all together (nothing is left behind when one of them fails).
@@ -76,6 +78,33 @@ lm_nav::tools::Fields fields(const BatchOptions& o)
   return f;
 }
 
+/// A digest of every file a batch reads (world, paper table, presets), so that a merge notices a
+/// file changed since the shards ran: FNV-1a, 64 bits, in hex.
+lm_nav::tools::Fields digests(const BatchOptions& o)
+{
+  const std::string config_dir = lm_nav::tools::configDir();
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"digest-paper", o.paper.value_or(config_dir + "/reference/paper_table3.csv")}};
+  if (o.world)
+    files.emplace_back("digest-world", *o.world);
+  if (o.preset && !o.preset->empty())
+    files.emplace_back("digest-preset", core::presetPath(*o.preset, config_dir));
+  if (o.deviations)
+    files.emplace_back("digest-paper-preset", core::presetPath("paper", config_dir));
+  lm_nav::tools::Fields out;
+  for (const auto& [key, path] : files)
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+      throw std::runtime_error(path + ": cannot open the file");
+    uint64_t h = 14695981039346656037ull;
+    for (char ch; in.get(ch);)
+      h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
+    out.emplace_back(key, lm_nav::cli::format("%016llx", static_cast<unsigned long long>(h)));
+  }
+  return out;
+}
+
 BatchOptions fromFields(const lm_nav::tools::ShardManifest& m)
 {
   BatchOptions o;
@@ -92,6 +121,8 @@ BatchOptions fromFields(const lm_nav::tools::ShardManifest& m)
                                        : key == "paper"        ? &o.paper
                                        : key == "sweep"        ? &o.sweep
                                                                : nullptr;
+    if (key.compare(0, 7, "digest-") == 0)
+      continue;  // checked by merge against the files as they are now
     try
     {
       if (text)
@@ -445,7 +476,17 @@ std::string merge(const std::vector<std::string>& dirs, const std::optional<std:
   for (const std::string& dir : dirs)
     shards.push_back(lm_nav::tools::readManifest(dir));
   lm_nav::tools::checkShards(shards);
-  const Batch b = configure(fromFields(shards.front()));
+  const BatchOptions o = fromFields(shards.front());
+  const Batch b = configure(o);
+  for (const auto& [key, value] : digests(o))
+  {
+    const auto& recorded = shards.front().fields;
+    const auto it = std::find_if(recorded.begin(), recorded.end(), [&](const auto& kv) { return kv.first == key; });
+    if (it == recorded.end() || it->second != value)
+      throw std::runtime_error(shards.front().dir + ": field '" + key + "' is '" +
+                               (it == recorded.end() ? "" : it->second) + "', but the file now reads '" + value +
+                               "' (it changed since the shards ran)");
+  }
   const std::vector<Planned> planned = plan(b);
   std::vector<lm_nav::tools::BatchShape> shapes;
   for (const Planned& pl : planned)
@@ -507,7 +548,12 @@ int main(int argc, char** argv)
         throw UsageError("--shard needs --out DIR (the shard's part goes there)");
     }
     std::vector<Planned> planned = plan(b);
-    const lm_nav::tools::ShardManifest manifest{"", b.p.shard_index, b.p.shard_count, fields(o)};
+    lm_nav::tools::ShardManifest manifest{"", b.p.shard_index, b.p.shard_count, fields(o)};
+    if (shard_text)
+    {
+      for (auto& kv : digests(o))
+        manifest.fields.push_back(std::move(kv));
+    }
     const std::string manifest_text = shard_text ? lm_nav::tools::manifestText(manifest) : "";
     // Every output is prepared first and committed together once every check has passed; the
     // folder is made (and checked) before the batch, and removed again if nothing goes in it.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -184,6 +185,25 @@ TEST(ShardScripts, BadArgumentsAreStatus2)
   EXPECT_FALSE(std::filesystem::exists(dir + "y"));
 }
 
+TEST(Shards, AWorldFileChangedBeforeTheMergeIsRefused)
+{
+  const std::string dir = freshDir("shards_changed_world");
+  std::filesystem::copy_file(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml", dir + "w.yaml");
+  for (const char* k : {"1", "2"})
+    ASSERT_EQ(
+        experiment("--trials 2 --quiet --world '" + dir + "w.yaml' --shard " + k + "/2 --out '" + dir + "s" + k + "'")
+            .status,
+        0);
+  std::ofstream(dir + "w.yaml", std::ios::app) << "# edited\n";
+  const Result r = experiment("merge '" + dir + "s1' '" + dir + "s2' --out '" + dir + "m'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, "");
+  const std::string prefix = "lm_experiment: " + dir + "s1: field 'digest-world' is '";
+  EXPECT_EQ(r.err.compare(0, prefix.size(), prefix), 0) << r.err;
+  EXPECT_NE(r.err.find("(it changed since the shards ran)"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "m"));
+}
+
 struct BadMerge
 {
   std::string dirs;     // folders under test/fixtures/shards
@@ -242,6 +262,11 @@ INSTANTIATE_TEST_SUITE_P(
                  "@invalid/row_outside_part/rows.csv line 3: field 'seed': 1 is not in shard 2/2 (seeds 3..4)"},
         BadMerge{"valid/part1 invalid/row_twice",
                  "@invalid/row_twice/rows.csv line 3: field 'seed': 3 of kind 0 given twice"},
+        // The fixtures' digest-paper is that of config/reference/paper_table3.csv: they are made
+        // again (lm_experiment --trials 4 --kinds obstacles=no,landmarks=regular --shard K/2) when it changes.
+        BadMerge{"invalid/changed_paper/part1 invalid/changed_paper/part2",
+                 "@invalid/changed_paper/part1: field 'digest-paper' is '0123456789abcdef', but the file now reads "
+                 "'e831c5f14f31c12a' (it changed since the shards ran)"},
         BadMerge{"valid/part1 invalid/row_missing",
                  "@invalid/row_missing/rows.csv: field 'batch': 'main' has 1 rows, shard 2/2 runs 2"}));
 
