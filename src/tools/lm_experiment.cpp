@@ -495,6 +495,23 @@ std::string merge(const std::vector<std::string>& dirs, const std::optional<std:
     files.makeFolder(*out);
   return report(b, lm_nav::tools::mergeRows(shards, shapes, b.p.kinds, b.p.first_seed), out, files);
 }
+/// A shard's folder: its manifest and the rows of every planned batch; returns the note printed.
+std::string shardOutput(const Batch& b, const std::vector<Planned>& planned,
+                        const std::vector<std::vector<core::TrialRow>>& rows, const std::string& manifest_text,
+                        const std::string& out, core::OutputFiles& files)
+{
+  std::string text = lm_nav::tools::rowsHeader();
+  size_t trials = 0;
+  for (size_t i = 0; i < planned.size(); ++i)
+  {
+    text += lm_nav::tools::rowsText(planned[i].shape.name, rows[i], b.p.kinds);
+    trials += rows[i].size();
+  }
+  files.add(out + "/shard.txt", manifest_text);
+  files.add(out + "/rows.csv", text);
+  return lm_nav::cli::format("shard %d/%d: %zu trials; written: %s/{shard.txt,rows.csv}\n", b.p.shard_index,
+                             b.p.shard_count, trials, out.c_str());
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -528,14 +545,8 @@ int main(int argc, char** argv)
     if (merge_cmd.chosen())
     {
       // The batch's options come from the shards: one given here would be silently ignored.
-      const lm_nav::tools::Fields defaults = fields(BatchOptions());
-      for (const auto& kv : fields(o))
-      {
-        if (std::find(defaults.begin(), defaults.end(), kv) == defaults.end())
-          throw UsageError("--" + kv.first + ": merge takes the batch's options from the shards");
-      }
-      if (out || shard_text)
-        throw UsageError(std::string(out ? "--out" : "--shard") + " before merge: give merge's --out after it");
+      if (fields(o) != fields(BatchOptions()) || out || shard_text)
+        throw UsageError("merge takes the batch's options from the shards, and its --out after 'merge'");
       files.commit(merge(merge_dirs, merge_out, files));
       return 0;
     }
@@ -573,17 +584,7 @@ int main(int argc, char** argv)
       files.commit(report(b, std::move(rows), out, files));
       return 0;
     }
-    std::string text = lm_nav::tools::rowsHeader();
-    size_t trials = 0;
-    for (size_t i = 0; i < planned.size(); ++i)
-    {
-      text += lm_nav::tools::rowsText(planned[i].shape.name, rows[i], b.p.kinds);
-      trials += rows[i].size();
-    }
-    files.add(*out + "/shard.txt", manifest_text);
-    files.add(*out + "/rows.csv", text);
-    files.commit(lm_nav::cli::format("shard %d/%d: %zu trials; written: %s/{shard.txt,rows.csv}\n", b.p.shard_index,
-                                     b.p.shard_count, trials, out->c_str()));
+    files.commit(shardOutput(b, planned, rows, manifest_text, *out, files));
     return 0;
   }
   catch (const UsageError& e)

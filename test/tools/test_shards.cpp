@@ -288,9 +288,9 @@ TEST(Shards, ABadShardOptionIsRefused)
       {"--shard a/3 --out x", "--shard part 'a': expected an integer"},
       {"--trials 1 --shard 1/3", "--shard needs --out DIR (the shard's part goes there)"},
       {"merge", "merge needs the shards' folders"},
-      {"--trials 2 merge a b", "--trials: merge takes the batch's options from the shards"},
-      {"--kinds all merge a b", "--kinds: merge takes the batch's options from the shards"},
-      {"--out x merge a b", "--out before merge: give merge's --out after it"},
+      {"--trials 2 merge a b", "merge takes the batch's options from the shards, and its --out after 'merge'"},
+      {"--kinds all merge a b", "merge takes the batch's options from the shards, and its --out after 'merge'"},
+      {"--out x merge a b", "merge takes the batch's options from the shards, and its --out after 'merge'"},
       {"merge a --trials 2", "unknown option '--trials' for merge"}};
   for (const auto& [args, message] : cases)
   {
