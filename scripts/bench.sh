@@ -6,8 +6,9 @@
 #   scripts/bench.sh --update-baseline  measure, compare, then store these figures as the baseline
 #   scripts/bench.sh --quick            micro-benchmarks only
 # LM_NAV_WS picks the catkin workspace whose tools are measured (default: <repo>/.ws).
-# LM_NAV_BENCH_TRIALS sets the trials per kind of the batch (default 450: with 600, one seed's
-# irregular world cannot be generated and lm_experiment stops with status 2).
+# LM_NAV_BENCH_TRIALS sets the trials per kind of the batch (default 600: 2400 trials),
+# LM_NAV_BENCH_SEED its first seed (default 1; builds before the corner-cell repair of the
+# generator stop at seed 589 with status 2, so compare them from seed 601).
 # Figures depend on the machine and its load: compare runs made on the same machine.
 set -euo pipefail
 
@@ -55,10 +56,11 @@ timed() {
 }
 
 if [ ${quick} -eq 0 ]; then
-  trials=${LM_NAV_BENCH_TRIALS:-450}
+  trials=${LM_NAV_BENCH_TRIALS:-600}
+  seed=${LM_NAV_BENCH_SEED:-1}
   for jobs in 1 2; do
-    echo "== lm_experiment --trials ${trials} --jobs ${jobs} (4 kinds: $((4 * trials)) trials)"
-    read -r s _ < <(timed "${bin}/lm_experiment" --trials ${trials} --jobs ${jobs} --quiet)
+    echo "== lm_experiment --trials ${trials} --seed ${seed} --jobs ${jobs} (4 kinds: $((4 * trials)) trials)"
+    read -r s _ < <(timed "${bin}/lm_experiment" --trials ${trials} --seed ${seed} --jobs ${jobs} --quiet)
     echo "${s} s"
     echo "batch_${trials}x4_jobs${jobs} ${s} s lower" >> "${figures}"
   done

@@ -596,13 +596,45 @@ struct Repair
         continue;
       if (!grid.visible(w, u, *c))
         continue;
-      addLandmarkAt(w, *c);
-      grid.addBlocker(w, *c);
-      ++extra;
-      grid.mark(w, w.landmarks().back(), handled);
+      add(*c);
       return true;
     }
     return false;
+  }
+
+  /// Irregular, when the random tries above missed and no block is near: a landmark on one of
+  /// every cell in sight of `u`, drawn uniformly. Near an edge or a corner most tries fall off the
+  /// grid, so they can all miss although such cells exist.
+  bool addLandmarkInSight(Cell u)
+  {
+    const int reach = static_cast<int>(std::ceil(p.view_range));
+    std::vector<Cell> fits;
+    std::vector<uint8_t> listed(w.cellCount(), 0);  // a small torus wraps the square onto itself
+    for (int dy = -reach; dy <= reach; ++dy)
+    {
+      for (int dx = -reach; dx <= reach; ++dx)
+      {
+        auto c = w.wrap(Cell{u.x + dx, u.y + dy});
+        if (c && *c != u && canHoldLandmark(w, *c) && distanceBetween(w, u, *c) <= p.view_range &&
+            !listed[w.cellIndex(*c)] && grid.visible(w, u, *c))
+        {
+          listed[w.cellIndex(*c)] = 1;
+          fits.push_back(*c);
+        }
+      }
+    }
+    if (fits.empty())
+      return false;
+    add(fits[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(fits.size()) - 1))]);
+    return true;
+  }
+
+  void add(Cell c)
+  {
+    addLandmarkAt(w, c);
+    grid.addBlocker(w, c);
+    ++extra;
+    grid.mark(w, w.landmarks().back(), handled);
   }
 
   /// Finds the blocks to move so that `u` sees its nearest landmark in range.
@@ -631,14 +663,18 @@ struct Repair
         drop.insert(around.begin(), around.end());
         return;
       }
+      if (addLandmarkInSight(u))
+        return;
     }
     if (!best)
       throw noLandmarkInRange(p, u);
     const std::set<size_t> hit = blocksOnSegment(w, grid, owners(), u, best->cell);
     if (hit.empty())
     {
-      // Shadowed by another landmark only: nothing to drop; an irregular world adds one above,
-      // a lattice cannot change.
+      // Shadowed by another landmark only: nothing to drop; an irregular world adds one (above,
+      // or here when every random try missed), a lattice cannot change.
+      if (p.layout == LandmarkLayout::Irregular && extra < p.max_extra_landmarks && addLandmarkInSight(u))
+        return;
       throw std::invalid_argument(paramError("spacing", p.spacing,
                                              "impossible coverage: cell (" + std::to_string(u.x) + ", " +
                                                  std::to_string(u.y) + ") is shadowed by landmarks"));

@@ -91,6 +91,22 @@ TEST(Generator, IrregularStartsWithTheLatticeCount)
   EXPECT_GE(lm_nav::core::generateWorld(p, rng2).landmarks().size(), 40u);
 }
 
+TEST(Generator, IrregularCellNearACornerGetsALandmarkWhenEveryRandomTryMisses)
+{
+  // On these seeds a cell by the edge ((99, 99) and (94, 0)) has no landmark in range and most of
+  // the random tries around it fall off the grid: the repair draws from every cell in sight of it.
+  GeneratorParams p;
+  lm_nav::core::applyGeneratorSpec(p, "obstacles=yes,landmarks=irregular,topology=bounded");
+  for (uint64_t seed : {402u, 589u})
+  {
+    lm_nav::core::Rng rng(seed), again(seed);
+    const World w = lm_nav::core::generateWorld(p, rng);
+    EXPECT_EQ(lm_nav::test::bruteForceUncovered(w, p.view_range).size(), 0u) << "seed " << seed;
+    EXPECT_EQ(lm_nav::core::worldToYaml(w), lm_nav::core::worldToYaml(lm_nav::core::generateWorld(p, again)))
+        << "seed " << seed;
+  }
+}
+
 TEST(Generator, SameSeedSameWorldDifferentSeedDifferentWorld)
 {
   for (const char* spec : {"obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
