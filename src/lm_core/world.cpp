@@ -68,18 +68,20 @@ void World::setObstacleBlocks(const std::vector<ObstacleBlock>& blocks)
     if (b.w < 1 || b.h < 1)
       throw std::invalid_argument("obstacle block " + std::to_string(k) + " has a non-positive size " +
                                   std::to_string(b.w) + " x " + std::to_string(b.h));
-    for (Cell c : blockCells(b))
-    {
-      const int lm = landmark_index_[cellIndex(c)];
-      if (lm >= 0)
-        throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers landmark '" +
-                                    landmarks_[lm].colour + "' at " + cellText(c));
-      if (target_ && target_->cell == c)
-        throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers the target at " + cellText(c));
-      if (home_.cell == c)
-        throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers home at " + cellText(c));
-      grid[cellIndex(c)] = 1;
-    }
+    forEachBlockCell(
+        b,
+        [&](Cell c)
+        {
+          const int lm = landmark_index_[cellIndex(c)];
+          if (lm >= 0)
+            throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers landmark '" +
+                                        landmarks_[lm].colour + "' at " + cellText(c));
+          if (target_ && target_->cell == c)
+            throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers the target at " + cellText(c));
+          if (home_.cell == c)
+            throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers home at " + cellText(c));
+          grid[cellIndex(c)] = 1;
+        });
   }
   // Obstacles never cover a landmark (refused above), so sight is obstacle | landmark.
   sight_ = grid;
@@ -152,23 +154,47 @@ std::vector<uint8_t> World::reachableFrom(Cell from) const
   std::vector<uint8_t> seen(obstacle_.size(), 0);
   if (!inside(from) || blocksMovement(from))
     return seen;
-  // Breadth first; the queue is the visit order itself.
-  std::vector<Cell> queue{from};
+  // Breadth first over cell indices; the queue is the visit order itself. The target is the one
+  // cell that blocks movement without blocking sight: it is marked seen up front so that it is
+  // never entered.
+  std::vector<uint32_t> queue;
   queue.reserve(obstacle_.size());
-  seen[cellIndex(from)] = 1;
-  const int dx[4] = {1, -1, 0, 0};
-  const int dy[4] = {0, 0, 1, -1};
+  const size_t start = cellIndex(from);
+  std::vector<uint8_t> closed(sight_);
+  if (target_)
+    closed[cellIndex(target_->cell)] = 1;
+  const bool torus = topology_ == Topology::Torus;
+  const uint32_t w = static_cast<uint32_t>(width_), h = static_cast<uint32_t>(height_);
+  auto visit = [&](uint32_t k)
+  {
+    if (!closed[k])
+    {
+      closed[k] = 1;
+      seen[k] = 1;
+      queue.push_back(k);
+    }
+  };
+  visit(static_cast<uint32_t>(start));
   for (size_t head = 0; head < queue.size(); ++head)
   {
-    const Cell c = queue[head];
-    for (int k = 0; k < 4; ++k)
-    {
-      auto n = wrap(Cell{c.x + dx[k], c.y + dy[k]});
-      if (!n || seen[cellIndex(*n)] || blocksMovement(*n))
-        continue;
-      seen[cellIndex(*n)] = 1;
-      queue.push_back(*n);
-    }
+    const uint32_t k = queue[head];
+    const uint32_t x = k % w, row = k - x;
+    if (x + 1 < w)
+      visit(k + 1);
+    else if (torus)
+      visit(row);
+    if (x > 0)
+      visit(k - 1);
+    else if (torus)
+      visit(row + w - 1);
+    if (k + w < w * h)
+      visit(k + w);
+    else if (torus)
+      visit(x);
+    if (k >= w)
+      visit(k - w);
+    else if (torus)
+      visit((h - 1) * w + x);
   }
   return seen;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -42,11 +43,20 @@ enum class Band
   Near,
   Inside
 };
+/// The offset from the centre of `a` to that of `b` (cells inside the grid) as displacement()
+/// gives it, in whole numbers: across the seam of a torus once it is half a lap or more.
+int seamOffset(int d, int n, bool torus)
+{
+  if (torus && !(2 * std::abs(d) < n))
+    d -= d > 0 ? n : -n;
+  return d;
+}
+
 Band bandOf(const World& w, Cell a, Cell b, double lo, double hi)
 {
-  double dx, dy;
-  w.displacement(a.x + 0.5, a.y + 0.5, b.x + 0.5, b.y + 0.5, dx, dy);
-  const double d2 = dx * dx + dy * dy;
+  const bool torus = w.topology() == Topology::Torus;
+  const int dx = seamOffset(b.x - a.x, w.width(), torus), dy = seamOffset(b.y - a.y, w.height(), torus);
+  const double d2 = static_cast<double>(static_cast<int64_t>(dx) * dx + static_cast<int64_t>(dy) * dy);
   constexpr double kMargin = 1e-9;
   if (d2 > hi * hi * (1.0 + kMargin) + kMargin || d2 < lo * lo * (1.0 - kMargin) - kMargin)
     return Band::Outside;
@@ -73,8 +83,9 @@ bool liesBetween(const World& w, Cell a, Cell b, double lo, double hi)
 
 /// Coverage by cell-centre lines of sight, as lineOfSight() decides them, without walking: between
 /// two cell centres the crossed cells depend only on the offset, so they are tabulated once per
-/// range (as index steps in a copy of the sight mask padded by the range: no wrapping or clipping
-/// on the way). Ranges too large for a table fall back to lineOfSight().
+/// range (as small offsets read in a copy of the sight mask padded by the range: no wrapping or
+/// clipping on the way). A landmark's coverage is its disk minus the shadow of every blocking cell
+/// in it, each shadow tabulated too. Ranges too large for a table fall back to lineOfSight().
 class CoverageGrid
 {
 public:
@@ -87,37 +98,40 @@ public:
     stride_ = w.width() + 2 * pad_;
     const int side = 2 * reach_ + 1;
     span_.assign(static_cast<size_t>(side) * side, Span{});
-    std::vector<Cell> cells;
+    // A line from a cell centre and its mirror images in x and y cross mirrored cells (the walk
+    // compares the same distances), so only one quadrant is walked.
+    std::vector<Cell> quadrant_cells;
+    std::vector<uint32_t> quadrant_first(static_cast<size_t>(reach_ + 1) * (reach_ + 1) + 1, 0);
+    for (int dy = 0; dy <= reach_; ++dy)
+    {
+      for (int dx = 0; dx <= reach_; ++dx)
+      {
+        if (dx * dx + dy * dy <= range * range)
+          appendSegmentCells(0.5, 0.5, 0.5 + dx, 0.5 + dy, quadrant_cells);
+        quadrant_first[static_cast<size_t>(dy) * (reach_ + 1) + dx + 1] = static_cast<uint32_t>(quadrant_cells.size());
+      }
+    }
+    offsets_.reserve(4 * quadrant_cells.size());
     for (int dy = -reach_; dy <= reach_; ++dy)
     {
       for (int dx = -reach_; dx <= reach_; ++dx)
       {
         if (dx * dx + dy * dy > range * range)
           continue;
-        cells.clear();
-        appendSegmentCells(0.5, 0.5, 0.5 + dx, 0.5 + dy, cells);
+        const size_t q = static_cast<size_t>(std::abs(dy)) * (reach_ + 1) + std::abs(dx);
+        const int sx = dx < 0 ? -1 : 1, sy = dy < 0 ? -1 : 1;
         Span& sp = span_[static_cast<size_t>(dy + reach_) * side + (dx + reach_)];
-        sp.begin = static_cast<uint32_t>(steps_.size());
-        for (Cell c : cells)
+        sp.begin = static_cast<uint32_t>(offsets_.size());
+        for (uint32_t k = quadrant_first[q]; k < quadrant_first[q + 1]; ++k)
         {
-          steps_.push_back(c.y * stride_ + c.x);
-          offsets_.push_back(c);
+          const Cell c{sx * quadrant_cells[k].x, sy * quadrant_cells[k].y};
+          offsets_.push_back(Offset{static_cast<int8_t>(c.x), static_cast<int8_t>(c.y)});
         }
-        sp.end = static_cast<uint32_t>(steps_.size());
+        sp.end = static_cast<uint32_t>(offsets_.size());
         sp.tabulated = true;
       }
     }
-    // The disk around a landmark, each cell with the span of its line towards the landmark.
-    for (int dy = -reach_; dy <= reach_; ++dy)
-    {
-      for (int dx = -reach_; dx <= reach_; ++dx)
-      {
-        if (dx * dx + dy * dy > range * range)
-          continue;
-        const Span& sp = span_[static_cast<size_t>(reach_ - dy) * side + (reach_ - dx)];
-        disk_.push_back(DiskCell{dx, dy, sp.begin, sp.end});
-      }
-    }
+    tabulateDisk(range, side);
     // Within half a lap on a torus (always on a bounded grid) the line from a disk cell to the
     // landmark is the plain offset back.
     inner_ = 2 * reach_ < w.width() && 2 * reach_ < w.height();
@@ -190,7 +204,7 @@ public:
     const uint8_t* start = &padded_[static_cast<size_t>(from.y + pad_) * stride_ + (from.x + pad_)];
     for (uint32_t k = sp.begin; k < sp.end; ++k)
     {
-      if (start[steps_[k]])
+      if (start[offsets_[k].y * stride_ + offsets_[k].x])
         return false;
     }
     return true;
@@ -220,7 +234,7 @@ public:
   }
 
   /// Marks every cell that sees landmark `lm` into `covered` (cells already marked are skipped).
-  void mark(const World& w, const Landmark& lm, std::vector<uint8_t>& covered) const
+  void mark(const World& w, const Landmark& lm, std::vector<uint8_t>& covered)
   {
     if (inner_)
     {
@@ -244,9 +258,10 @@ public:
   }
 
   /// Free cells that see no landmark, row by row.
-  std::vector<Cell> uncovered(const World& w) const
+  std::vector<Cell> uncovered(const World& w)
   {
-    std::vector<uint8_t> covered(w.cellCount(), 0);
+    std::vector<uint8_t>& covered = covered_;
+    covered.assign(w.cellCount(), 0);
     for (const Landmark& lm : w.landmarks())
       mark(w, lm, covered);
     std::vector<Cell> out;
@@ -263,7 +278,7 @@ public:
   }
 
 private:
-  static constexpr int kMaxTabulatedReach = 64;  ///< about 4 MB of steps at most
+  static constexpr int kMaxTabulatedReach = 64;  ///< about 2 MB of tables at most
   struct Span
   {
     uint32_t begin = 0;
@@ -274,39 +289,148 @@ private:
   {
     int dx;  ///< offset from the landmark
     int dy;
-    uint32_t begin;  ///< the span of steps from this cell to the landmark
-    uint32_t end;
   };
-  /// mark() over the tabulated disk: cells wrapped (torus) or clipped (bounded) by hand, lines
-  /// walked as index steps.
-  void markTabulated(const World& w, Cell l, std::vector<uint8_t>& covered) const
+  /// The disk row by row: cells dx = -half..half, one after the other in disk_.
+  struct DiskRow
+  {
+    int dy;
+    int half;
+    uint32_t first;
+  };
+
+  /// The disk around a landmark and, for each of its cells, the disk cells whose line towards the
+  /// landmark crosses it (its shadow). Every cell of such a line is at most as far off in x and in
+  /// y as the line's start, so shadows stay inside the disk.
+  void tabulateDisk(double range, int side)
+  {
+    std::vector<int> disk_index(static_cast<size_t>(side) * side, -1);
+    for (int dy = -reach_; dy <= reach_; ++dy)
+    {
+      for (int dx = -reach_; dx <= reach_; ++dx)
+      {
+        if (dx * dx + dy * dy > range * range)
+          continue;
+        if (rows_.empty() || rows_.back().dy != dy)
+          rows_.push_back(DiskRow{dy, -dx, static_cast<uint32_t>(disk_.size())});
+        disk_index[static_cast<size_t>(dy + reach_) * side + (dx + reach_)] = static_cast<int>(disk_.size());
+        disk_.push_back(DiskCell{dx, dy});
+      }
+    }
+    // Shadows as one array, cell by cell (counted, then filled).
+    shadow_first_.assign(disk_.size() + 1, 0);
+    auto forEachBlocker = [&](auto fn)
+    {
+      for (size_t j = 0; j < disk_.size(); ++j)
+      {
+        const DiskCell& d = disk_[j];
+        const Span& sp = span_[static_cast<size_t>(reach_ - d.dy) * side + (reach_ - d.dx)];
+        for (uint32_t k = sp.begin; k < sp.end; ++k)
+        {
+          const Cell o{d.dx + offsets_[k].x, d.dy + offsets_[k].y};
+          fn(static_cast<size_t>(disk_index[static_cast<size_t>(o.y + reach_) * side + (o.x + reach_)]), j);
+        }
+      }
+    };
+    forEachBlocker([&](size_t blocker, size_t) { ++shadow_first_[blocker + 1]; });
+    for (size_t k = 1; k < shadow_first_.size(); ++k)
+      shadow_first_[k] += shadow_first_[k - 1];
+    shadow_.resize(shadow_first_.back());
+    std::vector<uint32_t> next(shadow_first_.begin(), shadow_first_.end() - 1);
+    forEachBlocker([&](size_t blocker, size_t j) { shadow_[next[blocker]++] = static_cast<uint16_t>(j); });
+    in_sight_.resize(disk_.size());
+  }
+
+  /// What landmark cell `l` sees of its tabulated disk, into in_sight (by disk cell): every
+  /// blocking cell in the disk hides its shadow.
+  void inSight(Cell l, uint8_t* in_sight) const
+  {
+    const uint8_t* centre = &padded_[static_cast<size_t>(l.y + pad_) * stride_ + (l.x + pad_)];
+    std::fill(in_sight, in_sight + disk_.size(), 1);
+    // Plain pointers: byte stores may alias anything, so vector members would be reloaded.
+    const uint32_t* first = shadow_first_.data();
+    const uint16_t* shadow = shadow_.data();
+    auto hide = [&](uint32_t a)
+    {
+      for (const uint16_t *k = shadow + first[a], *end = shadow + first[a + 1]; k != end; ++k)
+        in_sight[*k] = 0;
+    };
+    for (const DiskRow& r : rows_)
+    {
+      const uint8_t* row = centre + static_cast<ptrdiff_t>(r.dy) * stride_ - r.half;
+      const int len = 2 * r.half + 1;
+      int i = 0;
+      // Most cells block nothing: eight at a time are skipped while they are all clear.
+      for (; i + 8 <= len; i += 8)
+      {
+        uint64_t eight;
+        std::memcpy(&eight, row + i, sizeof(eight));
+        if (!eight)
+          continue;
+        for (int b = i; b < i + 8; ++b)
+        {
+          if (row[b])
+            hide(r.first + static_cast<uint32_t>(b));
+        }
+      }
+      for (; i < len; ++i)
+      {
+        if (row[i])
+          hide(r.first + static_cast<uint32_t>(i));
+      }
+    }
+  }
+
+  /// Calls fn(out, seen, n) for each run of the disk around `l` that lies in one grid row: n cells
+  /// from cell index `out` on, disk cells from `seen` on; wrapped (torus) or clipped (bounded).
+  template <typename Fn>
+  void forEachDiskRun(const World& w, Cell l, Fn fn) const
   {
     const bool torus = w.topology() == Topology::Torus;
     const int width = w.width(), height = w.height();
-    const int* steps = steps_.data();
-    for (const DiskCell& d : disk_)
+    for (const DiskRow& r : rows_)
     {
-      int x = l.x + d.dx, y = l.y + d.dy;
+      int y = l.y + r.dy;
       if (torus)
-      {
-        x += x < 0 ? width : (x >= width ? -width : 0);
         y += y < 0 ? height : (y >= height ? -height : 0);
-      }
-      else if (x < 0 || y < 0 || x >= width || y >= height)
+      else if (y < 0 || y >= height)
+        continue;
+      const size_t row = w.cellIndex(Cell{0, y});
+      const int len = 2 * r.half + 1;
+      int x = l.x - r.half;
+      int i = 0;
+      if (!torus && x < 0)
       {
-        continue;
+        i = -x;
+        x = 0;
       }
-      uint8_t& m = covered[w.cellIndex(Cell{x, y})];
-      if (m)
-        continue;
-      const uint8_t* start = &padded_[static_cast<size_t>(y + pad_) * stride_ + (x + pad_)];
-      const int* k = steps + d.begin;
-      const int* end = steps + d.end;
-      while (k != end && !start[*k])
-        ++k;
-      m = k == end;
+      while (i < len)
+      {
+        if (torus)
+          x += x < 0 ? width : (x >= width ? -width : 0);
+        else if (x >= width)
+          break;
+        const int n = std::min(len - i, width - x);
+        fn(row + x, r.first + i, n);
+        i += n;
+        x += n;
+      }
     }
   }
+
+  /// mark() over the tabulated disk.
+  void markTabulated(const World& w, Cell l, std::vector<uint8_t>& covered)
+  {
+    inSight(l, in_sight_.data());
+    uint8_t* out = covered.data();
+    const uint8_t* seen = in_sight_.data();
+    forEachDiskRun(w, l,
+                   [&](size_t o, size_t d, int n)
+                   {
+                     for (int k = 0; k < n; ++k)
+                       out[o + k] |= seen[d + k];
+                   });
+  }
+
   static int wrapIndex(int v, int n)
   {
     const int r = v % n;
@@ -318,11 +442,21 @@ private:
   int reach_;
   int pad_ = 0;
   int stride_ = 0;
-  std::vector<Span> span_;     ///< by offset (dy, dx) from the start cell to the end cell
-  std::vector<int> steps_;     ///< index steps in padded_ from the start cell, span by span
-  std::vector<Cell> offsets_;  ///< the same steps as cell offsets
+  std::vector<Span> span_;  ///< by offset (dy, dx) from the start cell to the end cell
+  /// An offset of at most kMaxTabulatedReach cells: small entries keep the tables small.
+  struct Offset
+  {
+    int8_t x;
+    int8_t y;
+  };
+  std::vector<Offset> offsets_;  ///< from the start cell, span by span
   std::vector<uint8_t> padded_;
   std::vector<DiskCell> disk_;
+  std::vector<DiskRow> rows_;
+  std::vector<uint32_t> shadow_first_;  ///< by disk cell: where its shadow starts in shadow_
+  std::vector<uint16_t> shadow_;        ///< disk cells, shadow by shadow (fewer than 2^16)
+  std::vector<uint8_t> in_sight_;       ///< markTabulated()'s scratch, by disk cell
+  std::vector<uint8_t> covered_;        ///< uncovered()'s scratch, by cell index
   bool inner_ = false;
 };
 
@@ -355,17 +489,19 @@ bool blockContains(const World& w, const ObstacleBlock& b, Cell c)
 class BlockOwners
 {
 public:
-  explicit BlockOwners(const World& w) : first_(w.cellCount() + 1, 0)
+  /// Takes in the world's blocks; the tables keep their memory from one round to the next.
+  void rebuild(const World& w)
   {
+    first_.assign(w.cellCount() + 1, 0);
     const std::vector<ObstacleBlock>& blocks = w.obstacleBlocks();
     for (const ObstacleBlock& b : blocks)
       w.forEachBlockCell(b, [&](Cell c) { ++first_[w.cellIndex(c) + 1]; });
     for (size_t k = 1; k < first_.size(); ++k)
       first_[k] += first_[k - 1];
     owners_.resize(first_.back());
-    std::vector<uint32_t> next(first_.begin(), first_.end() - 1);
+    next_.assign(first_.begin(), first_.end() - 1);
     for (size_t i = 0; i < blocks.size(); ++i)
-      w.forEachBlockCell(blocks[i], [&](Cell c) { owners_[next[w.cellIndex(c)]++] = static_cast<uint32_t>(i); });
+      w.forEachBlockCell(blocks[i], [&](Cell c) { owners_[next_[w.cellIndex(c)]++] = static_cast<uint32_t>(i); });
   }
   void addOwners(const World& w, Cell c, std::set<size_t>& out) const
   {
@@ -376,6 +512,7 @@ public:
 private:
   std::vector<uint32_t> first_;  ///< by cell index: where its owners start in owners_
   std::vector<uint32_t> owners_;
+  std::vector<uint32_t> next_;  ///< rebuild()'s fill position, by cell index
 };
 
 /// Indices of the blocks crossed by the line of sight between two cell centres.
@@ -422,14 +559,15 @@ void dropBlocks(World& w, const std::set<size_t>& drop)
 bool nearHome(const World& w, const ObstacleBlock& b, int clearance)
 {
   const Cell home = w.home().cell;
-  for (Cell c : w.blockCells(b))
-  {
-    double dx, dy;
-    w.displacement(home.x, home.y, c.x, c.y, dx, dy);
-    if (std::fabs(dx) <= clearance && std::fabs(dy) <= clearance)
-      return true;
-  }
-  return false;
+  bool near = false;
+  w.forEachBlockCell(b,
+                     [&](Cell c)
+                     {
+                       double dx, dy;
+                       w.displacement(home.x, home.y, c.x, c.y, dx, dy);
+                       near = near || (std::fabs(dx) <= clearance && std::fabs(dy) <= clearance);
+                     });
+  return near;
 }
 
 /// Moves the given blocks to random places clear of landmarks, the target and home; a block that
@@ -451,8 +589,8 @@ void relocateBlocks(World& w, const std::set<size_t>& which, const GeneratorPara
       b.x = rng.uniformInt(0, p.width - 1);
       b.y = rng.uniformInt(0, p.height - 1);
       bool clear = !nearHome(w, b, p.home_clearance);
-      for (Cell c : w.blockCells(b))
-        clear = clear && w.landmarkAt(c) < 0 && !(w.target() && w.target()->cell == c);
+      w.forEachBlockCell(
+          b, [&](Cell c) { clear = clear && w.landmarkAt(c) < 0 && !(w.target() && w.target()->cell == c); });
       if (clear)
       {
         kept.push_back(b);
@@ -477,16 +615,16 @@ void placeObstacles(World& w, const GeneratorParams& p, Rng& rng)
     b.h = rng.uniformInt(p.block_min, p.block_max);
     b.x = rng.uniformInt(0, p.width - 1);
     b.y = rng.uniformInt(0, p.height - 1);
-    const std::vector<Cell> bc = w.blockCells(b);
-    if (bc.empty() || nearHome(w, b, p.home_clearance))
+    if (nearHome(w, b, p.home_clearance))
       continue;
     blocks.push_back(b);
-    for (Cell c : bc)
-    {
-      uint8_t& m = mask[w.cellIndex(c)];
-      cells += m == 0;
-      m = 1;
-    }
+    w.forEachBlockCell(b,
+                       [&](Cell c)
+                       {
+                         uint8_t& m = mask[w.cellIndex(c)];
+                         cells += m == 0;
+                         m = 1;
+                       });
   }
   w.setObstacleBlocks(blocks);
 }
@@ -573,16 +711,18 @@ struct Repair
   const GeneratorParams& p;
   Rng& rng;
   CoverageGrid& grid;
-  int& extra;                          ///< landmarks added for coverage so far
-  std::vector<uint8_t> handled;        ///< cells already seen by a landmark added this round
-  std::set<size_t> drop;               ///< blocks in the way
-  std::optional<BlockOwners> owners_;  ///< of the blocks as the round started, when first needed
+  int& extra;                     ///< landmarks added for coverage so far
+  std::vector<uint8_t>& handled;  ///< cells already seen by a landmark added this round
+  BlockOwners& owners_;           ///< of the blocks as the round started, when first needed
+  std::set<size_t> drop;          ///< blocks in the way
+  bool owners_built = false;
 
   const BlockOwners& owners()
   {
-    if (!owners_)
-      owners_.emplace(w);
-    return *owners_;
+    if (!owners_built)
+      owners_.rebuild(w);
+    owners_built = true;
+    return owners_;
   }
 
   /// Irregular: a new landmark in sight of `u`, if one fits nearby.
@@ -698,6 +838,10 @@ void repairCoverage(World& w, const GeneratorParams& p, Rng& rng)
 {
   CoverageGrid grid(w, p.view_range, p.occlusion);
   int extra = 0;
+  // Kept for every round: freeing and taking back this much memory each round costs more than
+  // the round's work.
+  std::vector<uint8_t> handled;
+  BlockOwners owners;
   for (int round = 0;; ++round)
   {
     const std::vector<Cell> uncovered = grid.uncovered(w);
@@ -707,7 +851,8 @@ void repairCoverage(World& w, const GeneratorParams& p, Rng& rng)
       throw std::invalid_argument(
           paramError("view_range", p.view_range,
                      "impossible coverage: " + std::to_string(uncovered.size()) + " cells still see no landmark"));
-    Repair repair{w, p, rng, grid, extra, std::vector<uint8_t>(w.cellCount(), 0), {}, {}};
+    handled.assign(w.cellCount(), 0);
+    Repair repair{w, p, rng, grid, extra, handled, owners, {}};
     for (Cell u : uncovered)
       repair.fix(u);
     // Moving the shadowing blocks keeps the obstacle density; after a few rounds that did not
