@@ -242,22 +242,64 @@ Sighting sight(const World& world, const Pose& pose, Cell object, const SensorPa
   return s;
 }
 
-std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const SensorParams& params)
+void ProbeDirections::aim(double heading, const SensorParams& params)
 {
-  auto blocked = [&](double offset_deg)
+  if (heading == heading_deg)
+    return;
+  heading_deg = heading;
+  const double offsets[4] = {params.probe_near_deg, params.probe_far_deg, -params.probe_near_deg,
+                             -params.probe_far_deg};
+  for (int k = 0; k < 4; ++k)
   {
-    const double a = (pose.heading_deg + offset_deg) * kDegToRad;
-    const Cell c =
-        World::cellOf(pose.x + params.probe_distance * std::cos(a), pose.y + params.probe_distance * std::sin(a));
+    const double a = (heading + offsets[k]) * kDegToRad;
+    cos_[k] = std::cos(a);
+    sin_[k] = std::sin(a);
+  }
+}
+
+std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const SensorParams& params,
+                                     ProbeDirections& directions)
+{
+  directions.aim(pose.heading_deg, params);
+  auto blocked = [&](int k)
+  {
+    const Cell c = World::cellOf(pose.x + params.probe_distance * directions.cos_[k],
+                                 pose.y + params.probe_distance * directions.sin_[k]);
     auto w = world.wrap(c);
     return !w || world.blocksMovement(*w);
   };
-  const bool left = blocked(params.probe_near_deg) || blocked(params.probe_far_deg);
-  const bool right = blocked(-params.probe_near_deg) || blocked(-params.probe_far_deg);
+  const bool left = blocked(0) || blocked(1);
+  const bool right = blocked(2) || blocked(3);
   return {left, right};
 }
 
-Observation observe(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params, Rng& rng)
+std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const SensorParams& params)
+{
+  ProbeDirections directions;
+  return obstacleProbes(world, pose, params, directions);
+}
+
+std::vector<uint32_t> landmarksNear(const World& world, double x, double y, double radius, double range)
+{
+  const double reach = range + radius + 0.05;  // the rest is a margin for rounding
+  std::vector<uint32_t> near;
+  const std::vector<Landmark>& lms = world.landmarks();
+  for (size_t i = 0; i < lms.size(); ++i)
+  {
+    double dx, dy;
+    world.displacement(x, y, lms[i].cell.x + 0.5, lms[i].cell.y + 0.5, dx, dy);
+    if (dx * dx + dy * dy <= reach * reach)
+      near.push_back(static_cast<uint32_t>(i));
+  }
+  return near;
+}
+
+namespace
+{
+/// observe() over `count` landmarks, the n-th being landmark index_of(n).
+template <typename IndexOf>
+Observation observeWith(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params, Rng& rng,
+                        ProbeDirections& directions, size_t count, IndexOf index_of)
 {
   Observation obs;
   obs.tick = tick;
@@ -281,8 +323,10 @@ Observation observe(const World& world, const Pose& pose, bool bump, int tick, c
   };
 
   const std::vector<Landmark>& lms = world.landmarks();
-  for (size_t i = 0; i < lms.size(); ++i)
+  obs.landmarks.reserve(8);
+  for (size_t n = 0; n < count; ++n)
   {
+    const size_t i = index_of(n);
     if (clearlyOutOfRange(world, pose, lms[i].cell, params.view_range))
       continue;
     const Sighting s = sight(world, pose, lms[i].cell, params);
@@ -307,11 +351,26 @@ Observation observe(const World& world, const Pose& pose, bool bump, int tick, c
   if (nest.visible)
     obs.objects.push_back(report(world.home().nest_colour, nest));
 
-  const auto probes = obstacleProbes(world, pose, params);
+  const auto probes = obstacleProbes(world, pose, params, directions);
   obs.obstacle_left = probes.first || bump;
   obs.obstacle_right = probes.second || bump;
   obs.bump = bump;
   return obs;
+}
+}  // namespace
+
+Observation observe(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params, Rng& rng)
+{
+  ProbeDirections directions;
+  return observeWith(world, pose, bump, tick, params, rng, directions, world.landmarks().size(),
+                     [](size_t n) { return n; });
+}
+
+Observation observeAmong(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params,
+                         Rng& rng, ProbeDirections& directions, const uint32_t* near, size_t count)
+{
+  return observeWith(world, pose, bump, tick, params, rng, directions, count,
+                     [near](size_t n) { return size_t{near[n]}; });
 }
 
 }  // namespace core

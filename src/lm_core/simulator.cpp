@@ -13,14 +13,38 @@ Simulator::Simulator(const World& world, const SimParams& params, Rng rng) : wor
 
 int Simulator::addRobot(const Pose& pose)
 {
-  robots_.push_back(Robot{pose, false});
+  robots_.push_back(Robot{pose, false, ProbeDirections()});
   return static_cast<int>(robots_.size()) - 1;
+}
+
+std::pair<uint32_t, uint32_t> Simulator::landmarksNearSquare(Cell c)
+{
+  const int across = (world_.width() + kNearSide - 1) / kNearSide;
+  if (near_.empty())
+    near_.assign(static_cast<size_t>(across) * ((world_.height() + kNearSide - 1) / kNearSide), {kUnknown, 0});
+  const int sx = c.x / kNearSide, sy = c.y / kNearSide;
+  std::pair<uint32_t, uint32_t>& n = near_[static_cast<size_t>(sy) * across + sx];
+  if (n.first == kUnknown)
+  {
+    // Every point of the square is within half its diagonal of its centre.
+    const double half = 0.5 * kNearSide;
+    const std::vector<uint32_t> near = landmarksNear(world_, sx * kNearSide + half, sy * kNearSide + half,
+                                                     half * std::sqrt(2.0), params_.sensors.view_range);
+    n = {static_cast<uint32_t>(near_pool_.size()), static_cast<uint32_t>(near.size())};
+    near_pool_.insert(near_pool_.end(), near.begin(), near.end());
+  }
+  return n;
 }
 
 Observation Simulator::observe(int id)
 {
-  const Robot& r = robots_.at(static_cast<size_t>(id));
-  return core::observe(world_, r.pose, r.bump, tick_, params_.sensors, rng_);
+  Robot& r = robots_.at(static_cast<size_t>(id));
+  const Cell c = World::cellOf(r.pose.x, r.pose.y);
+  if (!world_.inside(c))  // a pose rounded onto the far edge: every landmark is looked at
+    return core::observe(world_, r.pose, r.bump, tick_, params_.sensors, rng_);
+  const std::pair<uint32_t, uint32_t> near = landmarksNearSquare(c);
+  return observeAmong(world_, r.pose, r.bump, tick_, params_.sensors, rng_, r.probes, near_pool_.data() + near.first,
+                      near.second);
 }
 
 void Simulator::apply(int id, Action action)

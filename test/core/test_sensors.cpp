@@ -289,3 +289,71 @@ TEST(Noise, SeededAndBounded)
   EXPECT_TRUE(any_noise);
 }
 }  // namespace
+
+namespace
+{
+void expectSameObservation(const lm_nav::core::Observation& a, const lm_nav::core::Observation& b)
+{
+  ASSERT_EQ(a.landmarks.size(), b.landmarks.size());
+  for (size_t i = 0; i < a.landmarks.size(); ++i)
+  {
+    EXPECT_EQ(a.landmarks[i].colour, b.landmarks[i].colour);
+    EXPECT_EQ(a.landmarks[i].bearing_deg, b.landmarks[i].bearing_deg);
+    EXPECT_EQ(a.landmarks[i].distance, b.landmarks[i].distance);
+    EXPECT_EQ(a.landmarks[i].direction, b.landmarks[i].direction);
+  }
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (size_t i = 0; i < a.objects.size(); ++i)
+  {
+    EXPECT_EQ(a.objects[i].colour, b.objects[i].colour);
+    EXPECT_EQ(a.objects[i].bearing_deg, b.objects[i].bearing_deg);
+  }
+  EXPECT_EQ(a.obstacle_left, b.obstacle_left);
+  EXPECT_EQ(a.obstacle_right, b.obstacle_right);
+}
+}  // namespace
+
+TEST(Locator, LookingOnlyAtNearbyLandmarksGivesTheSameObservation)
+{
+  // Poses anywhere in a cell (off centre, on its edges), any heading, noise and colour mix-ups
+  // on: observeAmong() over landmarksNear() of the cell must see what observe() sees.
+  lm_nav::core::SensorParams sp;
+  sp.bearing_noise_deg = 4.0;
+  sp.distance_noise_pct = 5.0;
+  sp.colour_confusion_prob = 0.1;
+  size_t filtered = 0, seen = 0;
+  for (const Topology t : {Topology::Bounded, Topology::Torus})
+  {
+    for (int size : {100, 25})
+    {
+      World w(size, size, t);
+      w.setHome(lm_nav::core::Home{Cell{1, 1}, 90.0, "nest"});
+      lm_nav::core::Rng place(3);
+      for (int i = 0; i < 60; ++i)
+      {
+        const Cell c{place.uniformInt(0, size - 1), place.uniformInt(0, size - 1)};
+        if (w.isFree(c) && c != w.home().cell)
+          w.addLandmark(lm_nav::core::Landmark{c, "lm_" + std::to_string(i), {}});
+      }
+      lm_nav::core::ProbeDirections directions;
+      for (int k = 0; k < 3000; ++k)
+      {
+        const Pose p{place.uniformInt(0, size * 4 - 1) / 4.0 + (k % 3) * 0.1, place.uniformInt(0, size * 4 - 1) / 4.0,
+                     place.uniformInt(0, 15) * 22.5};
+        const Cell c = World::cellOf(p.x, p.y);
+        if (!w.inside(c))
+          continue;
+        const std::vector<uint32_t> near = lm_nav::core::landmarksNear(w, c.x + 0.5, c.y + 0.5, std::sqrt(0.5), 20.0);
+        filtered += near.size() < w.landmarks().size();
+        lm_nav::core::Rng a(k), b(k);
+        const auto all = lm_nav::core::observe(w, p, k % 2 == 0, k, sp, a);
+        seen += all.landmarks.size();
+        expectSameObservation(
+            all, lm_nav::core::observeAmong(w, p, k % 2 == 0, k, sp, b, directions, near.data(), near.size()));
+        EXPECT_EQ(a.uniformInt(0, 1000000), b.uniformInt(0, 1000000)) << "the same draws";
+      }
+    }
+  }
+  EXPECT_GT(filtered, 0u);
+  EXPECT_GT(seen, 0u);
+}

@@ -2,6 +2,9 @@
 #ifndef LM_NAV_CORE_SENSORS_H
 #define LM_NAV_CORE_SENSORS_H
 
+#include <cstdint>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "lm_nav/core/observation.h"
@@ -76,8 +79,36 @@ Sighting sight(const World& world, const Pose& pose, Cell object, const SensorPa
 /// `rng` is used only when noise is switched on.
 Observation observe(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params, Rng& rng);
 
+/// The directions of the obstacle probes for one heading, computed again only when the heading
+/// changes (a robot turns on a few ticks in ten).
+class ProbeDirections
+{
+public:
+  void aim(double heading_deg, const SensorParams& params);
+
+private:
+  friend std::pair<bool, bool> obstacleProbes(const World&, const Pose&, const SensorParams&, ProbeDirections&);
+  double heading_deg = std::numeric_limits<double>::quiet_NaN();  ///< NaN: none yet
+  double cos_[4] = {};                                            ///< +near, +far, -near, -far
+  double sin_[4] = {};
+};
+
+/// observe() looking only at the `count` landmarks with the indices at `near` (increasing), the
+/// obstacle probes from `directions` (kept by the caller for the same sensor parameters). The
+/// observation is the same as observe()'s when every landmark that can be within `view_range` of
+/// the pose is among them, as landmarksNear() gives them.
+Observation observeAmong(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params,
+                         Rng& rng, ProbeDirections& directions, const uint32_t* near, size_t count);
+
+/// Indices (increasing) of the landmarks whose centres can be within `range` of some point within
+/// `radius` of (x, y).
+std::vector<uint32_t> landmarksNear(const World& world, double x, double y, double radius, double range);
+
 /// The obstacle probes alone: {IsLF, IsRF}.
 std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const SensorParams& params);
+/// The same with directions kept by the caller (for the same sensor parameters).
+std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const SensorParams& params,
+                                     ProbeDirections& directions);
 
 }  // namespace core
 }  // namespace lm_nav

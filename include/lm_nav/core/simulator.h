@@ -3,8 +3,10 @@
 #ifndef LM_NAV_CORE_SIMULATOR_H
 #define LM_NAV_CORE_SIMULATOR_H
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lm_nav/core/sensors.h"
@@ -73,11 +75,22 @@ private:
   {
     Pose pose;
     bool bump = false;
+    ProbeDirections probes;
   };
+  /// Where the landmarks near the square of kNearSide cells holding `c` (inside the grid) lie in
+  /// near_pool_, found when a robot first observes from the square.
+  std::pair<uint32_t, uint32_t> landmarksNearSquare(Cell c);
+  static constexpr int kNearSide = 4;
+
   const World& world_;
   SimParams params_;
   Rng rng_;
   std::vector<Robot> robots_;
+  /// Squares of kNearSide x kNearSide cells, row by row: each one's first entry in near_pool_ and
+  /// its count, or kUnknown before its first observation. Robots visit a small part of the grid.
+  static constexpr uint32_t kUnknown = UINT32_MAX;
+  std::vector<std::pair<uint32_t, uint32_t>> near_;
+  std::vector<uint32_t> near_pool_;
   int tick_ = 1;  ///< steps are numbered from 1, as in the paper's example
 };
 
