@@ -4,6 +4,7 @@
 # baseline (bench/baseline.json); a ratio above 1 is faster than the baseline.
 #   scripts/bench.sh                    measure and compare
 #   scripts/bench.sh --update-baseline  measure, compare, then store these figures as the baseline
+#                                       (replacing it, with the machine's load from uptime beside it)
 #   scripts/bench.sh --quick            micro-benchmarks only
 # LM_NAV_WS picks the catkin workspace whose tools are measured (default: <repo>/.ws).
 # LM_NAV_BENCH_TRIALS sets the trials per kind of the batch (default 600: 2400 trials),
@@ -77,14 +78,16 @@ fi
 
 echo
 echo "== figures against ${baseline#"${repo}/"}"
-/usr/bin/python3 - "${figures}" "${baseline}" "${update}" <<'PY'
+/usr/bin/python3 - "${figures}" "${baseline}" "${update}" "$(uptime)" <<'PY'
 import json, os, sys
-figures_file, baseline_file, update = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
+figures_file, baseline_file, update, load = sys.argv[1], sys.argv[2], sys.argv[3] == "1", sys.argv[4]
 figures = {}
 for line in open(figures_file):
     name, value, unit, better = line.split()
     figures[name] = {"value": float(value), "unit": unit, "better": better}
 base = json.load(open(baseline_file)) if os.path.exists(baseline_file) else {}
+if "recorded" in base:
+    print("baseline recorded with: " + base["recorded"]["uptime"])
 print("%-34s %16s %10s %16s %8s" % ("figure", "now", "unit", "baseline", "ratio"))
 for name, f in figures.items():
     b = base.get(name, {}).get("value")
@@ -94,7 +97,8 @@ for name, f in figures.items():
         ratio = "%.2fx" % r
     print("%-34s %16.6g %10s %16s %8s" % (name, f["value"], f["unit"], "%.6g" % b if b else "-", ratio))
 if update:
-    base.update(figures)
+    base = dict(figures)
+    base["recorded"] = {"uptime": load.strip()}
     with open(baseline_file + ".tmp", "w") as out:
         json.dump(base, out, indent=2, sort_keys=True)
         out.write("\n")

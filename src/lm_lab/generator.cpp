@@ -97,40 +97,7 @@ public:
     pad_ = reach_ + 1;
     stride_ = w.width() + 2 * pad_;
     const int side = 2 * reach_ + 1;
-    span_.assign(static_cast<size_t>(side) * side, Span{});
-    // A line from a cell centre and its mirror images in x and y cross mirrored cells (the walk
-    // compares the same distances), so only one quadrant is walked.
-    std::vector<Cell> quadrant_cells;
-    std::vector<uint32_t> quadrant_first(static_cast<size_t>(reach_ + 1) * (reach_ + 1) + 1, 0);
-    for (int dy = 0; dy <= reach_; ++dy)
-    {
-      for (int dx = 0; dx <= reach_; ++dx)
-      {
-        if (dx * dx + dy * dy <= range * range)
-          appendSegmentCells(0.5, 0.5, 0.5 + dx, 0.5 + dy, quadrant_cells);
-        quadrant_first[static_cast<size_t>(dy) * (reach_ + 1) + dx + 1] = static_cast<uint32_t>(quadrant_cells.size());
-      }
-    }
-    offsets_.reserve(4 * quadrant_cells.size());
-    for (int dy = -reach_; dy <= reach_; ++dy)
-    {
-      for (int dx = -reach_; dx <= reach_; ++dx)
-      {
-        if (dx * dx + dy * dy > range * range)
-          continue;
-        const size_t q = static_cast<size_t>(std::abs(dy)) * (reach_ + 1) + std::abs(dx);
-        const int sx = dx < 0 ? -1 : 1, sy = dy < 0 ? -1 : 1;
-        Span& sp = span_[static_cast<size_t>(dy + reach_) * side + (dx + reach_)];
-        sp.begin = static_cast<uint32_t>(offsets_.size());
-        for (uint32_t k = quadrant_first[q]; k < quadrant_first[q + 1]; ++k)
-        {
-          const Cell c{sx * quadrant_cells[k].x, sy * quadrant_cells[k].y};
-          offsets_.push_back(Offset{static_cast<int8_t>(c.x), static_cast<int8_t>(c.y)});
-        }
-        sp.end = static_cast<uint32_t>(offsets_.size());
-        sp.tabulated = true;
-      }
-    }
+    tabulateLines(range, side);
     tabulateDisk(range, side);
     // Within half a lap on a torus (always on a bounded grid) the line from a disk cell to the
     // landmark is the plain offset back.
@@ -297,6 +264,45 @@ private:
     int half;
     uint32_t first;
   };
+
+  /// The cells between the centre of a cell and the centre of each cell in range of it.
+  void tabulateLines(double range, int side)
+  {
+    span_.assign(static_cast<size_t>(side) * side, Span{});
+    // A line from a cell centre and its mirror images in x and y cross mirrored cells (the walk
+    // compares the same distances), so only one quadrant is walked.
+    std::vector<Cell> quadrant_cells;
+    std::vector<uint32_t> quadrant_first(static_cast<size_t>(reach_ + 1) * (reach_ + 1) + 1, 0);
+    for (int dy = 0; dy <= reach_; ++dy)
+    {
+      for (int dx = 0; dx <= reach_; ++dx)
+      {
+        if (dx * dx + dy * dy <= range * range)
+          appendSegmentCells(0.5, 0.5, 0.5 + dx, 0.5 + dy, quadrant_cells);
+        quadrant_first[static_cast<size_t>(dy) * (reach_ + 1) + dx + 1] = static_cast<uint32_t>(quadrant_cells.size());
+      }
+    }
+    offsets_.reserve(4 * quadrant_cells.size());
+    for (int dy = -reach_; dy <= reach_; ++dy)
+    {
+      for (int dx = -reach_; dx <= reach_; ++dx)
+      {
+        if (dx * dx + dy * dy > range * range)
+          continue;
+        const size_t q = static_cast<size_t>(std::abs(dy)) * (reach_ + 1) + std::abs(dx);
+        const int sx = dx < 0 ? -1 : 1, sy = dy < 0 ? -1 : 1;
+        Span& sp = span_[static_cast<size_t>(dy + reach_) * side + (dx + reach_)];
+        sp.begin = static_cast<uint32_t>(offsets_.size());
+        for (uint32_t k = quadrant_first[q]; k < quadrant_first[q + 1]; ++k)
+        {
+          const Cell c{sx * quadrant_cells[k].x, sy * quadrant_cells[k].y};
+          offsets_.push_back(Offset{static_cast<int8_t>(c.x), static_cast<int8_t>(c.y)});
+        }
+        sp.end = static_cast<uint32_t>(offsets_.size());
+        sp.tabulated = true;
+      }
+    }
+  }
 
   /// The disk around a landmark and, for each of its cells, the disk cells whose line towards the
   /// landmark crosses it (its shadow). Every cell of such a line is at most as far off in x and in
