@@ -120,7 +120,8 @@ macro(lm_nav_ros_target target)
   add_dependencies(${target} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 endmacro()
 
-add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/robot_link.cpp src/lm_ros/compact_route.cpp)
+add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/robot_link.cpp src/lm_ros/compact_route.cpp
+  src/lm_ros/frames.cpp)
 lm_nav_ros_target(lm_nav_ros)
 add_library(lm_nav_route_archive src/lm_route_store/route_archive.cpp)
 lm_nav_ros_target(lm_nav_route_archive)
@@ -205,7 +206,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # Message conversion and the route archive: no master needed.
   catkin_add_gtest(lm_nav_ros_unit_test test/ros/test_conversions.cpp test/ros/test_route_archive.cpp
-    test/ros/test_route_wire.cpp test/ros/test_compact_route.cpp
+    test/ros/test_route_wire.cpp test/ros/test_compact_route.cpp test/ros/test_frames.cpp
     test/test_main.cpp)
   if(TARGET lm_nav_ros_unit_test)
     lm_nav_ros_target(lm_nav_ros_unit_test)
@@ -218,6 +219,11 @@ if(CATKIN_ENABLE_TESTING)
   lm_nav_ros_target(lm_nav_experiment_test)
   target_link_libraries(lm_nav_experiment_test lm_nav_ros lm_nav_lab)
   add_dependencies(lm_nav_experiment_test lm_sim lm_scout lm_follower lm_route_store)
+
+  # REP-105 frames and odometry drift under slip, through tf2.
+  add_rostest_gtest(lm_nav_frames_test test/ros/frames.test test/ros/test_frames_ros.cpp)
+  lm_nav_ros_target(lm_nav_frames_test)
+  add_dependencies(lm_nav_frames_test lm_sim lm_scout lm_follower lm_route_store)
 
   # Whole launches end by themselves with the headless trial's figures; a failed node fails lm_launch.
   add_rostest_gtest(lm_nav_launch_ends_test test/ros/launch_ends.test test/ros/test_launch_ends.cpp)

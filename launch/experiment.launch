@@ -17,6 +17,7 @@
   <arg name="out" default="" doc="write the trial's figures to this CSV file (as lm_trial --csv)"/>
   <arg name="wait_for" default="$(eval '[' + ', '.join((['record'] if arg('record') else []) + (['rviz'] if arg('rviz') else [])) + ']')"
        doc="nodes the first tick waits for (they must subscribe to /clock), so that recorders and viewers see it all"/>
+  <arg name="cell_size" default="1.0" doc="metres per grid cell: the map, tf, odometry and paths are in metres"/>
   <arg name="wait_for_start" default="false" doc="the first tick waits for a call of /lm_sim/start"/>
   <arg name="exit_when_over" default="true" doc="the simulator (and so the launch) ends when the trial is over"/>
   <arg name="step_delay" default="$(eval 0.05 if arg('rviz') else (0.003 if arg('record') else 0.0))"
@@ -30,6 +31,7 @@
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="step_delay" value="$(arg step_delay)"/>
+    <param name="cell_size" value="$(arg cell_size)"/>
     <param name="out" value="$(arg out)"/>
     <param name="wait_for_start" value="$(arg wait_for_start)"/>
     <param name="exit_when_over" value="$(arg exit_when_over)"/>

@@ -2,9 +2,9 @@
 Header header
 string robot
 uint32 tick
-float64 x              # cells
+float64 x              # the true pose in the header's frame (map), metres (REP-103)
 float64 y
-float64 heading        # degrees counter-clockwise from +x
+float64 yaw            # radians counter-clockwise from +x, in (-pi, pi]
 uint32 steps           # actions applied
 uint8 event            # the robot's last event: Command.EVENT_*
 bool at_target         # the target is visible and within reach

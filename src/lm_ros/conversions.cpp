@@ -2,7 +2,6 @@
 
 #include <ros/param.h>
 #include <ros/this_node.h>
-#include <tf2/LinearMath/Quaternion.h>
 
 #include <algorithm>
 #include <cmath>
@@ -238,11 +237,11 @@ std::vector<core::PlanStep> planOf(const PackedRoute& msg)
   return msg.reversed ? route.reversedPlan() : route.plan();
 }
 
-nav_msgs::OccupancyGrid mapMsg(const core::World& world)
+nav_msgs::OccupancyGrid mapMsg(const core::World& world, const Frames& frames)
 {
   nav_msgs::OccupancyGrid grid;
-  grid.header.frame_id = names::kMapFrame;
-  grid.info.resolution = 1.0;
+  grid.header.frame_id = frames.map;
+  grid.info.resolution = static_cast<float>(frames.cell_size);
   grid.info.width = static_cast<uint32_t>(world.width());
   grid.info.height = static_cast<uint32_t>(world.height());
   grid.info.origin.orientation.w = 1.0;
@@ -255,22 +254,23 @@ nav_msgs::OccupancyGrid mapMsg(const core::World& world)
   return grid;
 }
 
-visualization_msgs::MarkerArray landmarkMarkers(const core::World& world)
+visualization_msgs::MarkerArray landmarkMarkers(const core::World& world, const Frames& frames)
 {
   visualization_msgs::MarkerArray markers;
+  const double s = frames.cell_size;
   auto marker = [&](int id, const core::Cell& c, double r, double g, double b, const std::string& ns)
   {
     visualization_msgs::Marker m;
-    m.header.frame_id = names::kMapFrame;
+    m.header.frame_id = frames.map;
     m.ns = ns;
     m.id = id;
     m.type = visualization_msgs::Marker::CYLINDER;
     m.action = visualization_msgs::Marker::ADD;
-    m.pose.position.x = c.x + 0.5;
-    m.pose.position.y = c.y + 0.5;
-    m.pose.position.z = 0.5;
+    m.pose.position.x = (c.x + 0.5) * s;
+    m.pose.position.y = (c.y + 0.5) * s;
+    m.pose.position.z = 0.5 * s;
     m.pose.orientation.w = 1.0;
-    m.scale.x = m.scale.y = m.scale.z = 1.0;
+    m.scale.x = m.scale.y = m.scale.z = s;
     m.color.r = static_cast<float>(r);
     m.color.g = static_cast<float>(g);
     m.color.b = static_cast<float>(b);
@@ -286,23 +286,6 @@ visualization_msgs::MarkerArray landmarkMarkers(const core::World& world)
     marker(0, world.target()->cell, 0.9, 0.1, 0.1, "target");
   marker(0, world.home().cell, 0.1, 0.3, 0.9, "home");
   return markers;
-}
-
-geometry_msgs::TransformStamped poseTransform(const core::Pose& pose, const std::string& robot, const ros::Time& stamp)
-{
-  geometry_msgs::TransformStamped tf;
-  tf.header.stamp = stamp;
-  tf.header.frame_id = names::kMapFrame;
-  tf.child_frame_id = robot + names::kBaseLinkSuffix;
-  tf.transform.translation.x = pose.x;
-  tf.transform.translation.y = pose.y;
-  tf2::Quaternion q;
-  q.setRPY(0, 0, pose.heading_deg * M_PI / 180.0);
-  tf.transform.rotation.x = q.x();
-  tf.transform.rotation.y = q.y();
-  tf.transform.rotation.z = q.z();
-  tf.transform.rotation.w = q.w();
-  return tf;
 }
 
 core::TrialParams readTrialParams(const ros::NodeHandle& pnh)

@@ -2,6 +2,7 @@
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -131,8 +132,8 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
       });
   for (const std::string& name : names)
     addRobot(name);
-  map_pub_.publish(mapMsg(world_));
-  markers_pub_.publish(landmarkMarkers(world_));
+  map_pub_.publish(mapMsg(world_, frames_));
+  markers_pub_.publish(landmarkMarkers(world_, frames_));
   publishClock();
   // Until the first tick, /clock is repeated: nodes and recorders that wait for a valid time (rosbag
   // record does) start before the trial does.
@@ -153,10 +154,14 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
 
 void SimNode::readParams(ros::NodeHandle& pnh)
 {
-  warnUnknownParams(
-      pnh, {"world_file", "generate", "world_seed", "seed", "tick_period", "step_delay", "command_timeout", "linger",
-            "exit_when_over", "wait_for_start", "out", "robots", "wait_for"});
+  std::vector<std::string> own{"world_file", "generate",        "world_seed", "seed",           "tick_period",
+                               "step_delay", "command_timeout", "linger",     "exit_when_over", "wait_for_start",
+                               "out",        "robots",          "wait_for"};
+  for (const std::string& key : frameParamKeys())
+    own.push_back(key);
+  warnUnknownParams(pnh, own);
   trial_ = readTrialParams(pnh);
+  frames_ = readFrames(pnh);
   world_ = loadOrGenerate(pnh, trial_.sim.sensors.view_range);
   if (!world_.target())
     throw std::invalid_argument("the world has no target");
@@ -183,9 +188,11 @@ void SimNode::addRobot(const std::string& name)
   robot.observation_pub = rnh.advertise<Observation>(names::kObservation, names::kLockstepQueue, true);
   robot.status_pub = rnh.advertise<RobotStatus>(names::kStatus, names::kLockstepQueue, true);
   robot.path_pub = rnh.advertise<nav_msgs::Path>(names::kPath, 1, true);
+  robot.odom_pub = rnh.advertise<nav_msgs::Odometry>(names::kOdom, names::kLockstepQueue);
   robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
                                              [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
-  robot.path.header.frame_id = names::kMapFrame;
+  robot.path.header.frame_id = frames_.map;
+  robot.odometer = Odometer(trial_.sim.kinematics, frames_.cell_size);
   if (robot.role == core::Role::Scout && !route_sub_)
     route_sub_ = rnh.subscribe<PackedRoute>(names::kRoute, 1, [this](const PackedRoute::ConstPtr& m) { route_ = m; });
   robots_.push_back(std::move(r));
@@ -235,6 +242,8 @@ void SimNode::spawn(Robot& robot)
   robot.legs[0] = robot.legs[1] = LegTally();
   robot.event = core::MissionEvent::None;
   robot.path.poses.clear();
+  robot.odometer.reset();
+  robot.moved = false;
   ROS_INFO("lm_sim: %s spawned at home (%d, %d) at tick %lu", robot.name.c_str(), world_.home().cell.x,
            world_.home().cell.y, static_cast<unsigned long>(tick_));
 }
@@ -341,8 +350,10 @@ void SimNode::settle(Robot& robot)
   leg.search_ticks += c.searching ? 1 : 0;
   if (robot.event == core::MissionEvent::None)
   {
-    robot.sim->apply(robot.id, actionFromMsg(c.action));
+    robot.action = actionFromMsg(c.action);
+    robot.sim->apply(robot.id, robot.action);
     robot.sim->advance();
+    robot.moved = true;
     ++robot.steps;
   }
   else
@@ -385,30 +396,31 @@ void SimNode::publish(Robot& robot)
   robot.tick = static_cast<uint32_t>(obs.tick);
   Observation msg = toMsg(obs);
   msg.header.stamp = now;
-  msg.header.frame_id = robot.name + names::kBaseLinkSuffix;
+  msg.header.frame_id = frames_.baseOf(robot.name);
+  // The odometer counts the action just carried out as the robot's bump sensor saw it.
+  robot.odometer.count(robot.moved ? robot.action : core::Action::Stop, obs.bump);
+  robot.moved = false;
 
+  const tf2::Transform truth = frames_.toTf(pose);
   RobotStatus status;
   status.header.stamp = now;
-  status.header.frame_id = names::kMapFrame;
+  status.header.frame_id = frames_.map;
   status.robot = robot.name;
   status.tick = robot.tick;
-  status.x = pose.x;
-  status.y = pose.y;
-  status.heading = pose.heading_deg;
+  status.x = truth.getOrigin().x();
+  status.y = truth.getOrigin().y();
+  status.yaw = std::remainder(pose.heading_deg * M_PI / 180.0, 2.0 * M_PI);
   status.steps = robot.steps;
   status.event = toMsg(robot.event);
   status.at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, trial_.follower.reach);
   status.at_home = robot.sim->reached(robot.id, world_.home().cell, trial_.follower.reach);
   robot.status_pub.publish(status);
-
-  const geometry_msgs::TransformStamped tf = poseTransform(pose, robot.name, now);
-  tf_.sendTransform(tf);
+  publishFrames(robot, truth, now);
 
   geometry_msgs::PoseStamped ps;
-  ps.header = tf.header;
-  ps.pose.position.x = pose.x;
-  ps.pose.position.y = pose.y;
-  ps.pose.orientation = tf.transform.rotation;
+  ps.header.stamp = now;
+  ps.header.frame_id = frames_.map;
+  ps.pose = poseMsg(truth);
   robot.path.header.stamp = now;
   robot.path.poses.push_back(ps);
   // The whole path is a growing message: every 10 steps and at events is enough for rviz and keeps
@@ -418,6 +430,32 @@ void SimNode::publish(Robot& robot)
     robot.path_pub.publish(robot.path);
   if (robot.state == State::Active)
     robot.observation_pub.publish(msg);
+}
+
+/// map -> odom (the truth's correction of the odometry) and odom -> base_link (the odometry), one
+/// pair a tick, and the odometry as nav_msgs/Odometry.
+void SimNode::publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now)
+{
+  const tf2::Transform odom = robot.odometer.pose();
+  std::vector<geometry_msgs::TransformStamped> tfs(2);
+  tfs[0].header.stamp = now;
+  tfs[0].header.frame_id = frames_.map;
+  tfs[0].child_frame_id = frames_.odomOf(robot.name);
+  tfs[0].transform = toMsg(truth * odom.inverse());
+  tfs[1].header.stamp = now;
+  tfs[1].header.frame_id = frames_.odomOf(robot.name);
+  tfs[1].child_frame_id = frames_.baseOf(robot.name);
+  tfs[1].transform = toMsg(odom);
+  tf_.sendTransform(tfs);
+
+  nav_msgs::Odometry o;
+  o.header.stamp = now;
+  o.header.frame_id = tfs[1].header.frame_id;
+  o.child_frame_id = tfs[1].child_frame_id;
+  o.pose.pose = poseMsg(odom);
+  o.twist.twist.linear.x = robot.odometer.lastForward() / tick_period_;
+  o.twist.twist.angular.z = robot.odometer.lastTurn() / tick_period_;
+  robot.odom_pub.publish(o);
 }
 
 void SimNode::checkOver()

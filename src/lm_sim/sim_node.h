@@ -20,6 +20,7 @@
 #include "lm_nav/core/streams.h"
 #include "lm_nav/core/world.h"
 #include "lm_nav/lab/trial.h"
+#include "lm_nav/ros/frames.h"
 
 namespace lm_nav
 {
@@ -36,6 +37,12 @@ namespace lm_nav
 /// it gets the route), so that it joins at the same tick in every run. When every spawned robot's
 /// mission is over, the trial's figures go out on `result` (latched) and to ~out as
 /// lm_trial --csv writes them, and, with ~exit_when_over, the node ends.
+///
+/// Frames (REP-105): map -> <robot>/odom -> <robot>/base_link, in metres and radians (a cell is
+/// ~cell_size metres). The odometry is the dead reckoning of the robot's commanded actions, so
+/// motion noise shows as drift; map -> odom is the correction from the simulator's true pose, as a
+/// simulator publishes its ground truth. Only the simulator knows the truth: the robots see
+/// observations only.
 class SimNode
 {
 public:
@@ -76,7 +83,11 @@ private:
     ros::Publisher observation_pub;
     ros::Publisher status_pub;
     ros::Publisher path_pub;
+    ros::Publisher odom_pub;
     nav_msgs::Path path;
+    Odometer odometer;
+    bool moved = false;  ///< carried out an action this tick: the odometer counts it once observed
+    core::Action action = core::Action::Stop;
     ros::WallTime last_heard;
   };
 
@@ -91,6 +102,7 @@ private:
   void step();
   void settle(Robot& robot);
   void publish(Robot& robot);
+  void publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now);
   void publishClock();
   void checkOver();
   core::TrialResult tally() const;
@@ -100,6 +112,7 @@ private:
   ros::NodeHandle nh_;
   core::World world_;
   core::TrialParams trial_;
+  Frames frames_;
   uint64_t seed_ = 1;
   double tick_period_ = 0.1;
   double command_timeout_ = 5.0;

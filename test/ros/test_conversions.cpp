@@ -149,20 +149,24 @@ TEST(Conversions, MapMarksBlockedCellsAndMarkersNameEveryObject)
   w.setObstacleBlocks({{1, 2, 2, 1}});
   w.addLandmark({{0, 0}, "red", {}});
   w.setTarget({"food", {3, 0}});
-  const nav_msgs::OccupancyGrid g = lm_nav::mapMsg(w);
+  lm_nav::Frames frames;
+  frames.map = "world";
+  frames.cell_size = 0.5;
+  const nav_msgs::OccupancyGrid g = lm_nav::mapMsg(w, frames);
+  EXPECT_EQ(g.header.frame_id, "world");
+  EXPECT_FLOAT_EQ(g.info.resolution, 0.5f);
   ASSERT_EQ(g.data.size(), 12u);
   EXPECT_EQ(g.data[2 * 4 + 1], 100);
   EXPECT_EQ(g.data[2 * 4 + 2], 100);
   EXPECT_EQ(g.data[2 * 4 + 3], 0);
   EXPECT_EQ(g.data[0], 100) << "a landmark blocks movement";
-  const auto markers = lm_nav::landmarkMarkers(w);
+  const auto markers = lm_nav::landmarkMarkers(w, frames);
   ASSERT_EQ(markers.markers.size(), 3u);
   EXPECT_EQ(markers.markers[0].ns, "landmarks");
   EXPECT_EQ(markers.markers[1].ns, "target");
   EXPECT_EQ(markers.markers[2].ns, "home");
-  const auto tf = lm_nav::poseTransform({2.5, 1.5, 90.0}, "scout", ros::Time(3.0));
-  EXPECT_EQ(tf.child_frame_id, "scout/base_link");
-  EXPECT_EQ(tf.header.frame_id, "map");
-  EXPECT_NEAR(tf.transform.rotation.z, std::sqrt(0.5), 1e-9);
+  EXPECT_EQ(markers.markers[1].header.frame_id, "world");
+  EXPECT_DOUBLE_EQ(markers.markers[1].pose.position.x, 1.75) << "the target's cell (3, 0) centre, in metres";
+  EXPECT_DOUBLE_EQ(markers.markers[1].scale.x, 0.5);
 }
 }  // namespace

@@ -41,6 +41,29 @@ TEST(NodeParams, SimRefusesANegativeTickPeriod)
   EXPECT_NE(r.err.find("parameter '~tick_period' = -1"), std::string::npos) << r.err;
 }
 
+TEST(NodeParams, SimRefusesANonPositiveCellSize)
+{
+  ros::param::set("/bad_cell/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  ros::param::set("/bad_cell/cell_size", 0.0);
+  const NodeRun r = startNode("lm_sim", "bad_cell");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~cell_size' = 0.000000: must be > 0"), std::string::npos) << r.err;
+}
+
+TEST(NodeParams, SimRefusesAFrameIdWithASlashOrOfTheWrongType)
+{
+  ros::param::set("/bad_frame/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  ros::param::set("/bad_frame/odom_frame", std::string("a/odom"));
+  NodeRun r = startNode("lm_sim", "bad_frame");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~odom_frame' = 'a/odom': expected a plain frame id (no '/')"), std::string::npos)
+      << r.err;
+  ros::param::set("/bad_frame/odom_frame", 3);
+  r = startNode("lm_sim", "bad_frame");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~odom_frame': expected a string"), std::string::npos) << r.err;
+}
+
 TEST(NodeParams, SimRefusesABadWorldFile)
 {
   ros::param::set("/bad_world/world_file", std::string(LM_NAV_CONFIG_DIR) + "/no_such_world.yaml");

@@ -3,7 +3,6 @@
 #ifndef LM_NAV_ROS_CONVERSIONS_H
 #define LM_NAV_ROS_CONVERSIONS_H
 
-#include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/node_handle.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -20,6 +19,7 @@
 #include "lm_nav/core/route.h"
 #include "lm_nav/core/trial_params.h"
 #include "lm_nav/core/world.h"
+#include "lm_nav/ros/frames.h"
 
 namespace lm_nav
 {
@@ -55,10 +55,9 @@ core::PackedRoute fromMsg(const PackedRoute& msg);
 /// The plan a follower takes from a route message: forward, or the homing plan when reversed.
 std::vector<core::PlanStep> planOf(const PackedRoute& msg);
 
-/// The simulator's messages about the world and a robot (ground truth, for viewers and judges).
-nav_msgs::OccupancyGrid mapMsg(const core::World& world);
-visualization_msgs::MarkerArray landmarkMarkers(const core::World& world);
-geometry_msgs::TransformStamped poseTransform(const core::Pose& pose, const std::string& robot, const ros::Time& stamp);
+/// The simulator's messages about the world (ground truth, for viewers), in `frames.map`, metres.
+nav_msgs::OccupancyGrid mapMsg(const core::World& world, const Frames& frames);
+visualization_msgs::MarkerArray landmarkMarkers(const core::World& world, const Frames& frames);
 
 /// Reads every trial parameter the core knows (core::trialParamKeys()) that is set under the
 /// private namespace `pnh`, on top of the defaults, and validates the whole. A value of the wrong

@@ -23,9 +23,7 @@ constexpr const char* kRoutes = "routes";
 constexpr const char* kGetRoute = "get_route";
 constexpr const char* kStoreRoute = "store_route";  ///< answers once the route is on disk
 
-constexpr const char* kMapFrame = "map";
-/// A robot's body frame is "<robot>/base_link".
-constexpr const char* kBaseLinkSuffix = "/base_link";
+constexpr const char* kOdom = "odom";  ///< nav_msgs/Odometry of the robot's commanded motion
 
 /// Deep queues on the lockstep topics: a recorder must not lose ticks when a trial runs at full
 /// speed.

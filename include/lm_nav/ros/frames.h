@@ -1,0 +1,90 @@
+// REP-103/105 frames of the simulated robots: map -> <robot>/odom -> <robot>/base_link, in metres
+// and radians. The grid's cells are ~cell_size metres; the core's poses are in cells and degrees.
+#ifndef LM_NAV_ROS_FRAMES_H
+#define LM_NAV_ROS_FRAMES_H
+
+#include <geometry_msgs/Pose.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/node_handle.h>
+#include <tf2/LinearMath/Transform.h>
+
+#include <string>
+#include <vector>
+
+#include "lm_nav/core/observation.h"
+#include "lm_nav/core/sensors.h"
+
+namespace lm_nav
+{
+/// The frame ids, as the simulator's parameters ~map_frame, ~odom_frame and ~base_frame give them;
+/// a robot's own frames are prefixed with its name.
+struct Frames
+{
+  std::string map = "map";
+  std::string odom = "odom";
+  std::string base = "base_link";
+  double cell_size = 1.0;  ///< metres per grid cell
+
+  std::string odomOf(const std::string& robot) const
+  {
+    return robot + "/" + odom;
+  }
+  std::string baseOf(const std::string& robot) const
+  {
+    return robot + "/" + base;
+  }
+  /// A core pose (cells, degrees counter-clockwise from +x) as a transform in metres and radians.
+  tf2::Transform toTf(const core::Pose& pose) const;
+};
+
+/// Reads ~map_frame, ~odom_frame, ~base_frame (plain names: no '/', not empty) and ~cell_size (> 0);
+/// throws std::invalid_argument naming a bad one. Wrong types are refused by name and type too.
+Frames readFrames(const ros::NodeHandle& pnh);
+/// The parameter keys readFrames reads, for the node's list of known keys.
+std::vector<std::string> frameParamKeys();
+
+/// A robot's odometry: dead reckoning of the actions it was commanded, as a wheel odometer
+/// would count them. A move its bump sensor reports as blocked is not counted; a move or turn that
+/// slipped (core::SimParams::slip) is, which is the drift a map -> odom correction takes out. The
+/// odom frame starts at the robot's spawning pose: the odometer starts at the origin.
+class Odometer
+{
+public:
+  Odometer() = default;
+  Odometer(const core::KinematicsParams& kinematics, double cell_size) : kinematics_(kinematics), cell_size_(cell_size)
+  {
+  }
+  /// Back to the origin.
+  void reset()
+  {
+    x_ = y_ = yaw_ = 0.0;
+    dx_ = dyaw_ = 0.0;
+  }
+  /// Counts one commanded action; `blocked` is what the bump sensor then reported.
+  void count(core::Action action, bool blocked);
+  /// The pose in the odom frame, metres and radians.
+  tf2::Transform pose() const;
+  /// The last counted action's motion in the body frame: metres and radians per tick.
+  double lastForward() const
+  {
+    return dx_;
+  }
+  double lastTurn() const
+  {
+    return dyaw_;
+  }
+
+private:
+  core::KinematicsParams kinematics_;
+  double cell_size_ = 1.0;
+  double x_ = 0.0, y_ = 0.0, yaw_ = 0.0;
+  double dx_ = 0.0, dyaw_ = 0.0;
+};
+
+/// `t` as a message transform / pose.
+geometry_msgs::Transform toMsg(const tf2::Transform& t);
+geometry_msgs::Pose poseMsg(const tf2::Transform& t);
+
+}  // namespace lm_nav
+
+#endif  // LM_NAV_ROS_FRAMES_H

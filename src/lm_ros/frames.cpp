@@ -1,0 +1,121 @@
+#include "lm_nav/ros/frames.h"
+
+#include <tf2/LinearMath/Quaternion.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace lm_nav
+{
+namespace
+{
+constexpr double kDegToRad = M_PI / 180.0;
+
+std::string readFrameId(const ros::NodeHandle& pnh, const std::string& key, const std::string& fallback)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam(key, v))
+    return fallback;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeString)
+    throw std::invalid_argument("parameter '~" + key + "': expected a string");
+  const std::string id = static_cast<std::string>(v);
+  // A robot's frames are "<robot>/<id>": a '/' in the id would make them ambiguous.
+  if (id.empty() || id.find('/') != std::string::npos)
+    throw std::invalid_argument("parameter '~" + key + "' = '" + id + "': expected a plain frame id (no '/')");
+  return id;
+}
+}  // namespace
+
+tf2::Transform Frames::toTf(const core::Pose& pose) const
+{
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, pose.heading_deg * kDegToRad);
+  return tf2::Transform(q, tf2::Vector3(pose.x * cell_size, pose.y * cell_size, 0.0));
+}
+
+Frames readFrames(const ros::NodeHandle& pnh)
+{
+  Frames f;
+  f.map = readFrameId(pnh, "map_frame", f.map);
+  f.odom = readFrameId(pnh, "odom_frame", f.odom);
+  f.base = readFrameId(pnh, "base_frame", f.base);
+  if (f.odom == f.base)
+    throw std::invalid_argument("parameters '~odom_frame' and '~base_frame' are both '" + f.odom + "'");
+  XmlRpc::XmlRpcValue v;
+  if (pnh.getParam("cell_size", v))
+  {
+    if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble)
+      f.cell_size = static_cast<double>(v);
+    else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt)
+      f.cell_size = static_cast<int>(v);
+    else
+      throw std::invalid_argument("parameter '~cell_size': expected a number");
+    if (!(f.cell_size > 0.0 && std::isfinite(f.cell_size)))
+      throw std::invalid_argument("parameter '~cell_size' = " + std::to_string(f.cell_size) + ": must be > 0");
+  }
+  return f;
+}
+
+std::vector<std::string> frameParamKeys()
+{
+  return {"map_frame", "odom_frame", "base_frame", "cell_size"};
+}
+
+void Odometer::count(core::Action action, bool blocked)
+{
+  dx_ = dyaw_ = 0.0;
+  switch (action)
+  {
+    case core::Action::Stop:
+      return;
+    case core::Action::GoLeft:
+      dyaw_ = kinematics_.turn_step_deg * kDegToRad;
+      break;
+    case core::Action::GoRight:
+      dyaw_ = -kinematics_.turn_step_deg * kDegToRad;
+      break;
+    case core::Action::GoFwd:
+    case core::Action::GoBack:
+      if (!blocked)
+        dx_ = (action == core::Action::GoFwd ? 1.0 : -1.0) * kinematics_.step_length * cell_size_;
+      break;
+  }
+  x_ += dx_ * std::cos(yaw_);
+  y_ += dx_ * std::sin(yaw_);
+  // Kept in (-pi, pi]: REP-103 yaw, and no drift of the angle's magnitude over long runs.
+  yaw_ = std::remainder(yaw_ + dyaw_, 2.0 * M_PI);
+}
+
+tf2::Transform Odometer::pose() const
+{
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, yaw_);
+  return tf2::Transform(q, tf2::Vector3(x_, y_, 0.0));
+}
+
+geometry_msgs::Transform toMsg(const tf2::Transform& t)
+{
+  geometry_msgs::Transform m;
+  m.translation.x = t.getOrigin().x();
+  m.translation.y = t.getOrigin().y();
+  m.translation.z = t.getOrigin().z();
+  const tf2::Quaternion q = t.getRotation();
+  m.rotation.x = q.x();
+  m.rotation.y = q.y();
+  m.rotation.z = q.z();
+  m.rotation.w = q.w();
+  return m;
+}
+
+geometry_msgs::Pose poseMsg(const tf2::Transform& t)
+{
+  const geometry_msgs::Transform m = toMsg(t);
+  geometry_msgs::Pose p;
+  p.position.x = m.translation.x;
+  p.position.y = m.translation.y;
+  p.position.z = m.translation.z;
+  p.orientation = m.rotation;
+  return p;
+}
+
+}  // namespace lm_nav
