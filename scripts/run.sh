@@ -40,9 +40,31 @@ install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# The package in a workspace's source space: a directory of links to the repository's entries, not
+# one link to the repository. The workspace may sit inside the repository (.ws/), and a link to
+# the repository would put the package inside itself: rosrun walks the package with find -L and
+# printed "File system loop detected" at every call. Entries that hold the workspace are left out.
+link_package() {
+  local pkg="$1/src/lm_nav"
+  mkdir -p "$1/src"
+  [ -L "${pkg}" ] && rm "${pkg}"
+  mkdir -p "${pkg}"
+  local real_ws entry name
+  real_ws=$(realpath -m "$1")
+  for entry in "${pkg}"/* "${pkg}"/.[!.]*; do
+    [ -L "${entry}" ] && [ ! -e "${entry}" ] && rm "${entry}"   # an entry the repository no longer has
+  done
+  for entry in "${repo}"/* "${repo}"/.[!.]*; do
+    [ -e "${entry}" ] || continue
+    name=$(basename "${entry}")
+    [ "${name}" = .git ] && continue
+    case "${real_ws}/" in "$(realpath "${entry}")/"*) continue ;; esac
+    ln -sfn "${entry}" "${pkg}/${name}"
+  done
+}
+
 build() {
-  mkdir -p "${ws}/src"
-  ln -sfn "${repo}" "${ws}/src/lm_nav"
+  link_package "${ws}"
   (cd "${ws}" && catkin_make -j"${jobs}" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
     > "${ws}/build.log" 2>&1) || { tail -50 "${ws}/build.log"; echo "lm_nav: build failed (log: ${ws}/build.log)"; exit 1; }
   echo "lm_nav: built in ${ws}"
@@ -114,8 +136,7 @@ lint() {
 run_sanitized_tests() {
   local asan="${ws}/asan"
   local flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-  mkdir -p "${asan}/src"
-  ln -sfn "${repo}" "${asan}/src/lm_nav"
+  link_package "${asan}"
   if ! (cd "${asan}" && catkin_make -j"${jobs}" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_CXX_FLAGS="${flags}" -DCMAKE_EXE_LINKER_FLAGS="${flags}" -DCMAKE_SHARED_LINKER_FLAGS="${flags}" \
       lm_nav_core_test > "${asan}/build.log" 2>&1); then

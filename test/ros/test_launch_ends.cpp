@@ -67,6 +67,23 @@ TEST(LaunchEnds, ExperimentEndsAndWritesTheHeadlessTrialsCsv)
   ASSERT_EQ(replay, 0) << slurp(dir + "/replay.log");
   const std::string replay_csv = slurp(dir + "/replay.csv");
   EXPECT_NE(replay_csv.find("\ntrial,1,route,0,0,0,0,"), std::string::npos) << replay_csv;
+
+  // A bag without the route's topic: the follower says within seconds which topics it waits on.
+  const int silent = run("timeout 6 roslaunch lm_nav replay.launch bag:=" + bag +
+                         " topic:=no_such_topic route_timeout:=1 > " + dir + "/silent.log 2>&1");
+  const std::string silent_log = slurp(dir + "/silent.log");
+  EXPECT_EQ(silent, 124) << "the follower must keep waiting\n" << silent_log;
+  EXPECT_NE(silent_log.find("no route on /replayed_route or /follower/route_compact after 1 s"), std::string::npos)
+      << silent_log;
+}
+
+TEST(LaunchEnds, RosrunFindsTheToolsWithoutAFileSystemLoop)
+{
+  const std::string dir = tempDir("rosrun");
+  ASSERT_EQ(run("rosrun lm_nav lm_trial --help > " + dir + "/out.log 2> " + dir + "/err.log"), 0)
+      << slurp(dir + "/err.log");
+  EXPECT_NE(slurp(dir + "/out.log").find("usage: lm_trial"), std::string::npos);
+  EXPECT_EQ(slurp(dir + "/err.log"), "") << "rosrun walks the package: nothing in it may lead back into itself";
 }
 
 TEST(LaunchEnds, AFailedNodeEndsTheLaunchAndLmLaunchSaysSo)
