@@ -18,8 +18,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
 add_message_files(FILES Command.msg CompactRoute.msg FollowerResult.msg Landmark.msg Observation.msg PackedRoute.msg
-  RobotStatus.msg RouteEntry.msg TrialResult.msg)
-add_service_files(FILES GetRoute.srv StoreRoute.srv)
+  RobotStatus.msg RouteEntry.msg Trial.msg TrialResult.msg)
+add_service_files(FILES GetRoute.srv LoadWorld.srv Reset.srv StoreRoute.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -127,9 +127,17 @@ add_library(lm_nav_route_archive src/lm_route_store/route_archive.cpp)
 lm_nav_ros_target(lm_nav_route_archive)
 target_link_libraries(lm_nav_route_archive lm_nav_ros)
 
+# The trial's figures as a message: for the simulator and the batch driver.
+add_library(lm_nav_ros_lab src/lm_ros/trial_result.cpp)
+lm_nav_ros_target(lm_nav_ros_lab)
+target_link_libraries(lm_nav_ros_lab lm_nav_ros lm_nav_lab)
+
 add_executable(lm_sim src/lm_sim/main.cpp src/lm_sim/sim_node.cpp)
 lm_nav_ros_target(lm_sim)
-target_link_libraries(lm_sim lm_nav_ros lm_nav_lab)
+target_link_libraries(lm_sim lm_nav_ros_lab)
+add_executable(lm_batch src/lm_batch/batch_node.cpp)
+lm_nav_ros_target(lm_batch)
+target_link_libraries(lm_batch lm_nav_ros_lab)
 add_executable(lm_scout src/lm_scout/scout_node.cpp)
 lm_nav_ros_target(lm_scout)
 target_link_libraries(lm_scout lm_nav_ros)
@@ -145,12 +153,12 @@ install(TARGETS lm_nav_core lm_nav_lab
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_nav_ros lm_nav_route_archive
+install(TARGETS lm_nav_ros lm_nav_route_archive lm_nav_ros_lab
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_benchmark lm_micro_benchmarks lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_wire_survey
+install(TARGETS lm_batch lm_benchmark lm_micro_benchmarks lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_wire_survey
   lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
@@ -207,10 +215,11 @@ if(CATKIN_ENABLE_TESTING)
   # Message conversion and the route archive: no master needed.
   catkin_add_gtest(lm_nav_ros_unit_test test/ros/test_conversions.cpp test/ros/test_route_archive.cpp
     test/ros/test_route_wire.cpp test/ros/test_compact_route.cpp test/ros/test_frames.cpp
-    test/test_main.cpp)
+    test/ros/test_trial_result.cpp test/test_main.cpp)
   if(TARGET lm_nav_ros_unit_test)
     lm_nav_ros_target(lm_nav_ros_unit_test)
-    target_link_libraries(lm_nav_ros_unit_test lm_nav_route_archive)
+    target_link_libraries(lm_nav_ros_unit_test lm_nav_route_archive lm_nav_ros_lab)
+    target_compile_definitions(lm_nav_ros_unit_test PRIVATE LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   endif()
 
   # The whole experiment through ROS, checked against the headless run with the same seed.
@@ -224,6 +233,13 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(lm_nav_frames_test test/ros/frames.test test/ros/test_frames_ros.cpp)
   lm_nav_ros_target(lm_nav_frames_test)
   add_dependencies(lm_nav_frames_test lm_sim lm_scout lm_follower lm_route_store)
+
+  # The experiment through the nodes writes lm_experiment's CSVs.
+  add_rostest_gtest(lm_nav_table3_test test/ros/table3.test test/ros/test_table3.cpp)
+  target_compile_definitions(lm_nav_table3_test PRIVATE LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>")
+  target_include_directories(lm_nav_table3_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(lm_nav_table3_test ${catkin_LIBRARIES})
+  add_dependencies(lm_nav_table3_test lm_sim lm_scout lm_follower lm_batch lm_experiment)
 
   # Whole launches end by themselves with the headless trial's figures; a failed node fails lm_launch.
   add_rostest_gtest(lm_nav_launch_ends_test test/ros/launch_ends.test test/ros/test_launch_ends.cpp)

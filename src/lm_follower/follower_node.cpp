@@ -7,6 +7,7 @@
 
 #include "lm_nav/GetRoute.h"
 #include "lm_nav/PackedRoute.h"
+#include "lm_nav/Trial.h"
 #include "lm_nav/core/mission.h"
 #include "lm_nav/ros/compact_route.h"
 #include "lm_nav/ros/conversions.h"
@@ -23,6 +24,16 @@ public:
     : nh_(nh), params_(readTrialParams(pnh)), seed_(readSeed(pnh)), goals_(readGoals(pnh))
   {
     warnUnknownParams(pnh, {"seed", "target_colour", "nest_colour", "route_source", "route_id", "route_timeout"});
+    // A new trial (the simulator's reset): the next route starts a new mission with its seed.
+    trial_sub_ = nh.subscribe<Trial>(names::kTrial, 1,
+                                     [this](const Trial::ConstPtr& t)
+                                     {
+                                       if (t->number <= trial_)
+                                         return;
+                                       trial_ = t->number;
+                                       seed_ = t->seed;
+                                       mission_.reset();
+                                     });
     std::string source;
     pnh.param<std::string>("route_source", source, "topic");
     link_ = std::make_unique<RobotLink>(nh, "lm_follower", [this](const core::Observation& obs) { return step(obs); });
@@ -121,6 +132,8 @@ private:
 
   core::MissionStep step(const core::Observation& obs)
   {
+    if (!mission_)
+      return core::MissionStep();  // an observation of the last trial, after a reset: not answered
     const core::MissionStep s = mission_->step(obs);
     if (mission_->over())
       link_->stop();
@@ -136,6 +149,8 @@ private:
   ros::WallTimer wait_timer_;
   std::unique_ptr<RobotLink> link_;
   std::unique_ptr<core::Mission> mission_;
+  uint32_t trial_ = 0;  ///< the simulator's last trial number seen on /trial
+  ros::Subscriber trial_sub_;
 };
 
 }  // namespace lm_nav

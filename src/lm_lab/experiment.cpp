@@ -125,6 +125,40 @@ void ExperimentParams::validate() const
     throw std::invalid_argument("a fixed world takes exactly one kind, got " + std::to_string(kinds.size()));
 }
 
+ExperimentTrial experimentTrial(const ExperimentParams& params, size_t i)
+{
+  const size_t per_kind = static_cast<size_t>(params.trials_per_kind);
+  ExperimentTrial t;
+  t.kind = params.kinds.at(i / per_kind);
+  t.seed = params.first_seed + i % per_kind;
+  if (params.fixed_world)
+  {
+    t.topology = params.fixed_world->topology();
+    t.world = params.fixed_world;
+    return t;
+  }
+  GeneratorParams gp = params.world;
+  gp.obstacles = t.kind.obstacles;
+  gp.layout = t.kind.layout;
+  if (params.topology != TopologyMix::Mixed)
+    gp.topology = params.topology == TopologyMix::Torus ? Topology::Torus : Topology::Bounded;
+  else
+    gp.topology = t.seed % 2 == 0 ? Topology::Torus : Topology::Bounded;
+  gp.view_range = params.trial.sim.sensors.view_range;
+  Rng rng(t.seed);
+  t.world = std::make_shared<const World>(generateWorld(gp, rng));
+  t.topology = gp.topology;
+  return t;
+}
+
+std::string trialsCsv(const std::vector<TrialRow>& rows)
+{
+  std::string csv = trialCsvHeader() + ",topology\n";
+  for (const auto& r : rows)
+    csv += trialCsvRows(r.result, "\"" + r.kind.name() + "\"", std::string(",") + toString(r.topology));
+  return csv;
+}
+
 std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::function<void(size_t, size_t)>& progress)
 {
   params.validate();
@@ -141,30 +175,11 @@ std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::f
     {
       try
       {
-        const WorldKind& kind = params.kinds[i / per_kind];
-        const uint64_t seed = params.first_seed + i % per_kind;
+        const ExperimentTrial t = experimentTrial(params, i);
         TrialRow row;
-        row.kind = kind;
-        if (params.fixed_world)
-        {
-          row.topology = params.fixed_world->topology();
-          row.result = runTrial(*params.fixed_world, params.trial, seed, params.followers);
-        }
-        else
-        {
-          GeneratorParams gp = params.world;
-          gp.obstacles = kind.obstacles;
-          gp.layout = kind.layout;
-          if (params.topology != TopologyMix::Mixed)
-            gp.topology = params.topology == TopologyMix::Torus ? Topology::Torus : Topology::Bounded;
-          else
-            gp.topology = seed % 2 == 0 ? Topology::Torus : Topology::Bounded;
-          gp.view_range = params.trial.sim.sensors.view_range;
-          Rng rng(seed);
-          const World world = generateWorld(gp, rng);
-          row.topology = gp.topology;
-          row.result = runTrial(world, params.trial, seed, params.followers);
-        }
+        row.kind = t.kind;
+        row.topology = t.topology;
+        row.result = runTrial(*t.world, params.trial, t.seed, params.followers);
         // Keep the figures only.
         row.result.scout = ScoutRun();
         row.result.scout_home = Episode();

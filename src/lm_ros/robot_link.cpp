@@ -21,7 +21,9 @@ void RobotLink::hello()
   c.current_point = -1;
   c.event = Command::EVENT_NONE;
   answered_ = 0;
+  answered_event_ = false;
   spawned_ = true;
+  stopped_ = false;
   command_pub_.publish(c);
 }
 

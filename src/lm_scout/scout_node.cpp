@@ -2,13 +2,14 @@
 // target is found, the route packed online and published on `route` (latched), and in the compact
 // format on `route_compact` (latched), and stored through the route store's `store_route` service,
 // retried until the store acknowledges it (~store, default on); then, with ~homing, home by the
-// reversed route.
+// reversed route. A new trial on /trial (the simulator's reset) starts a new mission with its seed.
 #include <ros/ros.h>
 
 #include <memory>
 
 #include "lm_nav/PackedRoute.h"
 #include "lm_nav/StoreRoute.h"
+#include "lm_nav/Trial.h"
 #include "lm_nav/core/mission.h"
 #include "lm_nav/ros/compact_route.h"
 #include "lm_nav/ros/conversions.h"
@@ -23,28 +24,51 @@ class ScoutNode
 public:
   ScoutNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   {
-    warnUnknownParams(pnh, {"seed", "target_colour", "nest_colour", "store"});
-    const core::TrialParams params = readTrialParams(pnh);
+    warnUnknownParams(pnh, {"seed", "target_colour", "nest_colour", "store", "wait_for_trial"});
+    params_ = readTrialParams(pnh);
+    goals_ = readGoals(pnh);
     const uint64_t seed = readSeed(pnh);
-    const core::MissionGoals goals = readGoals(pnh);
+    bool wait_for_trial = false;
     pnh.param("store", store_, true);
-    // One id per route this process finds: the store keeps a relatched or retried route once.
-    source_prefix_ = ros::this_node::getName() + "/seed_" + std::to_string(seed) + "/" +
-                     std::to_string(ros::WallTime::now().toNSec() / 1000);
-    mission_ = core::scoutMission(params, goals, seed, &scout_);
+    pnh.param("wait_for_trial", wait_for_trial, false);
     route_pub_ = nh.advertise<PackedRoute>(names::kRoute, 1, true);
     compact_pub_ = nh.advertise<CompactRoute>(names::kRouteCompact, 1, true);
+    unfinished_pub_ = nh.advertise<PackedRoute>(names::kUnfinishedRoute, 1, true);
     link_ = std::make_unique<RobotLink>(nh, "lm_scout", [this](const core::Observation& obs) { return step(obs); });
-    link_->hello();
-    ROS_INFO("lm_scout: seed %lu, looking for '%s'", static_cast<unsigned long>(seed), goals.target_colour.c_str());
+    trial_sub_ = nh.subscribe<Trial>(names::kTrial, 1,
+                                     [this](const Trial::ConstPtr& t)
+                                     {
+                                       if (t->number > trial_)
+                                       {
+                                         trial_ = t->number;
+                                         begin(t->seed);
+                                       }
+                                     });
+    // In a batch (~wait_for_trial) the first mission waits for the simulator's first reset.
+    if (!wait_for_trial)
+      begin(seed);
   }
 
 private:
+  /// A new mission with `seed`, and the hello that spawns the robot for it.
+  void begin(uint64_t seed)
+  {
+    store_timer_.stop();
+    // One id per route this process finds: the store keeps a relatched or retried route once.
+    source_prefix_ = ros::this_node::getName() + "/seed_" + std::to_string(seed) + "/" +
+                     std::to_string(ros::WallTime::now().toNSec() / 1000);
+    mission_ = core::scoutMission(params_, goals_, seed, &scout_);
+    link_->hello();
+    ROS_INFO("lm_scout: seed %lu, looking for '%s'", static_cast<unsigned long>(seed), goals_.target_colour.c_str());
+  }
+
   core::MissionStep step(const core::Observation& obs)
   {
     const core::MissionStep s = mission_->step(obs);
     if (s.event == core::MissionEvent::Found)
       publishRoute(s.leg_steps);
+    if (s.event == core::MissionEvent::GaveUp && s.leg == core::Leg::Outbound)
+      publishUnfinished(s.leg_steps);
     if (mission_->over())
       link_->stop();
     return s;
@@ -70,6 +94,15 @@ private:
       ROS_ERROR("lm_scout: no compact route: %s", e.what());
     }
     ROS_INFO("lm_scout: route of %zu records (%zu raw triples)", route.size(), scout_->rawRoute().size());
+  }
+
+  /// The simulator judges the trial with the scout's figures even when it found nothing, as the
+  /// headless trial counts them.
+  void publishUnfinished(int steps)
+  {
+    PackedRoute msg = toMsg(scout_->packedRoute(), false, scout_->rawRoute().size(), steps);
+    msg.header.stamp = link_->stamp();
+    unfinished_pub_.publish(msg);
   }
 
   /// Calls the store until it says the route is on disk; the lockstep goes on meanwhile.
@@ -100,8 +133,12 @@ private:
     ROS_WARN_THROTTLE(10, "lm_scout: route not stored yet (%s on %s); retrying", why.c_str(), service.c_str());
   }
 
+  core::TrialParams params_;
+  core::MissionGoals goals_;
   std::unique_ptr<core::Mission> mission_;
   const core::Scout* scout_ = nullptr;
+  uint32_t trial_ = 0;  ///< the simulator's last trial number seen on /trial
+  ros::Subscriber trial_sub_;
   bool store_ = true;
   std::string source_prefix_;
   int routes_found_ = 0;
@@ -110,6 +147,7 @@ private:
   std::unique_ptr<RobotLink> link_;
   ros::Publisher route_pub_;
   ros::Publisher compact_pub_;
+  ros::Publisher unfinished_pub_;
 };
 
 }  // namespace lm_nav

@@ -13,6 +13,7 @@
 
 #include "lm_nav/Observation.h"
 #include "lm_nav/RobotStatus.h"
+#include "lm_nav/Trial.h"
 #include "lm_nav/TrialResult.h"
 #include "lm_nav/core/streams.h"
 #include "lm_nav/lab/generator.h"
@@ -20,6 +21,7 @@
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/names.h"
 #include "lm_nav/ros/node_main.h"
+#include "lm_nav/ros/trial_result.h"
 
 namespace lm_nav
 {
@@ -130,10 +132,12 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
           start();
         return true;
       });
+  trial_pub_ = nh_.advertise<Trial>(names::kTrial, 1, true);
+  reset_srv_ = pnh.advertiseService("reset", &SimNode::onReset, this);
+  load_world_srv_ = pnh.advertiseService("load_world", &SimNode::onLoadWorld, this);
   for (const std::string& name : names)
     addRobot(name);
-  map_pub_.publish(mapMsg(world_, frames_));
-  markers_pub_.publish(landmarkMarkers(world_, frames_));
+  publishWorld();
   publishClock();
   // Until the first tick, /clock is repeated: nodes and recorders that wait for a valid time (rosbag
   // record does) start before the trial does.
@@ -194,7 +198,11 @@ void SimNode::addRobot(const std::string& name)
   robot.path.header.frame_id = frames_.map;
   robot.odometer = Odometer(trial_.sim.kinematics, frames_.cell_size);
   if (robot.role == core::Role::Scout && !route_sub_)
+  {
     route_sub_ = rnh.subscribe<PackedRoute>(names::kRoute, 1, [this](const PackedRoute::ConstPtr& m) { route_ = m; });
+    unfinished_sub_ =
+        rnh.subscribe<PackedRoute>(names::kUnfinishedRoute, 1, [this](const PackedRoute::ConstPtr& m) { route_ = m; });
+  }
   robots_.push_back(std::move(r));
 }
 
@@ -369,6 +377,8 @@ void SimNode::settle(Robot& robot)
     robot.leg_start = robot.steps;
     if (robot.role == core::Role::Scout && outbound && robot.event == core::MissionEvent::Found)
       found_ = true;
+    if (robot.role == core::Role::Scout && outbound && robot.event == core::MissionEvent::GaveUp)
+      gave_up_ = true;
     if (!c.over && outbound)
     {
       robot.leg = 1;
@@ -472,11 +482,12 @@ void SimNode::checkOver()
   if (!any_done)
     return;
   over_ = true;
-  // The route was published before the scout's Found answer, on its own connection: wait for it.
+  // The route (or the unfinished one) was published before the scout's Found (GaveUp) answer, on
+  // its own connection: wait for it.
   end_timer_ = nh_.createWallTimer(ros::WallDuration(0.05),
                                    [this](const ros::WallTimerEvent&)
                                    {
-                                     if (found_ && !route_)
+                                     if ((found_ || gave_up_) && !route_)
                                        return;
                                      end_timer_.stop();
                                      finish();
@@ -525,40 +536,18 @@ core::TrialResult SimNode::tally() const
 void SimNode::finish()
 {
   const core::TrialResult r = tally();
-  TrialResult msg;
-  msg.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
-  msg.seed = r.seed;
-  msg.ticks = static_cast<uint32_t>(tick_);
-  msg.scout_found = r.scout_found;
-  msg.scout_steps = static_cast<uint32_t>(r.scout_steps);
-  msg.raw_points = static_cast<uint32_t>(r.raw_points);
-  msg.packed_points = static_cast<uint32_t>(r.packed_points);
-  msg.route_class = core::toString(r.route_class);
-  msg.scout_homed = r.scout_homed;
-  msg.scout_home_steps = static_cast<uint32_t>(r.scout_home_steps);
-  size_t k = 0;
+  std::vector<std::string> followers;
+  bool has_scout = false;
   for (const auto& robot : robots_)
   {
-    if (robot->role == core::Role::Scout || robot->state == State::Waiting)
-      continue;
-    const core::FollowerOutcome& o = r.followers[k++];
-    FollowerResult f;
-    f.robot = robot->name;
-    f.steps = static_cast<uint32_t>(o.steps);
-    f.success = o.success;
-    f.success_in_remaining = o.success_in_remaining;
-    f.lost_ticks = static_cast<uint32_t>(o.lost_ticks);
-    f.homed = o.homed;
-    f.home_steps = static_cast<uint32_t>(o.home_steps);
-    msg.followers.push_back(f);
+    has_scout = has_scout || robot->role == core::Role::Scout;
+    if (robot->role != core::Role::Scout && robot->state != State::Waiting)
+      followers.push_back(robot->name);
   }
-  // As lm_trial --csv: no follower row when the trial's scout found no route.
-  core::TrialResult rows = r;
-  const bool has_scout =
-      std::any_of(robots_.begin(), robots_.end(), [](const auto& robot) { return robot->role == core::Role::Scout; });
-  if (has_scout && !rows.scout_found)
-    rows.followers.clear();
-  msg.csv = core::trialCsvHeader() + "\n" + core::trialCsvRows(rows, "trial");
+  TrialResult msg = toMsg(r, followers, has_scout);
+  msg.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
+  msg.trial = trial_number_;
+  msg.ticks = static_cast<uint32_t>(tick_ - trial_first_tick_ + 1);
   result_pub_.publish(msg);
   ROS_INFO("lm_sim: trial over at tick %lu: scout %s in %d steps, %zu follower(s)%s", static_cast<unsigned long>(tick_),
            r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.followers.size(),
@@ -570,6 +559,93 @@ void SimNode::finish()
   // Long enough for the latched result to reach the subscribers already connected.
   end_timer_ = nh_.createWallTimer(
       ros::WallDuration(std::max(linger_, 0.01)), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
+}
+
+std::string SimNode::busy() const
+{
+  const bool on = std::any_of(robots_.begin(), robots_.end(), [](const auto& r) { return r->state != State::Waiting; });
+  if (started_ && !over_ && on)
+    return "a trial is running (world tick " + std::to_string(tick_) + ")";
+  if (over_ && end_timer_.hasStarted())
+    return "the trial's figures are not out yet";
+  if (!gateOpen() || static_cast<size_t>(trial_pub_.getNumSubscribers()) < robots_.size())
+    return "waiting for every robot in ~robots to connect";
+  return "";
+}
+
+bool SimNode::onReset(Reset::Request& req, Reset::Response& res)
+{
+  res.message = busy();
+  res.success = res.message.empty();
+  if (!res.success)
+    return true;
+  seed_ = req.seed;
+  ++trial_number_;
+  for (const auto& r : robots_)
+  {
+    r->state = State::Waiting;
+    r->hello_pending = false;
+    r->answer.reset();
+  }
+  found_ = false;
+  gave_up_ = false;
+  over_ = false;
+  route_.reset();
+  // The next world tick: the clock never goes back, and no stamp of the last trial repeats.
+  ++tick_;
+  trial_first_tick_ = tick_;
+  started_ = true;
+  publishClock();
+  Trial t;
+  t.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
+  t.number = trial_number_;
+  t.seed = seed_;
+  trial_pub_.publish(t);
+  res.number = trial_number_;
+  ROS_INFO("lm_sim: trial %u, seed %lu, from world tick %lu", trial_number_, static_cast<unsigned long>(seed_),
+           static_cast<unsigned long>(tick_));
+  return true;
+}
+
+bool SimNode::onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res)
+{
+  res.message = busy();
+  if (res.message.empty())
+  {
+    try
+    {
+      if (req.world_file.empty() == req.generate.empty())
+        throw std::invalid_argument("give exactly one of 'world_file' and 'generate'");
+      core::World w =
+          req.world_file.empty() ? core::World(1, 1, core::Topology::Bounded) : core::loadWorld(req.world_file);
+      if (!req.generate.empty())
+      {
+        core::GeneratorParams gp;
+        core::applyGeneratorSpec(gp, req.generate);
+        gp.view_range = trial_.sim.sensors.view_range;
+        core::Rng rng(req.world_seed);
+        w = core::generateWorld(gp, rng);
+      }
+      if (!w.target())
+        throw std::invalid_argument("the world has no target");
+      world_ = std::move(w);
+      publishWorld();
+    }
+    catch (const std::exception& e)
+    {
+      res.message = e.what();
+    }
+  }
+  res.success = res.message.empty();
+  if (!res.success)
+    ROS_WARN("lm_sim: load_world refused: %s", res.message.c_str());
+  return true;
+}
+
+void SimNode::publishWorld()
+{
+  map_pub_.publish(mapMsg(world_, frames_));
+  markers_pub_.publish(landmarkMarkers(world_, frames_));
 }
 
 void SimNode::watchdog(const ros::WallTimerEvent&)

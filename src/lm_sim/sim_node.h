@@ -14,7 +14,9 @@
 #include <vector>
 
 #include "lm_nav/Command.h"
+#include "lm_nav/LoadWorld.h"
 #include "lm_nav/PackedRoute.h"
+#include "lm_nav/Reset.h"
 #include "lm_nav/core/mission.h"
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/core/streams.h"
@@ -37,6 +39,10 @@ namespace lm_nav
 /// it gets the route), so that it joins at the same tick in every run. When every spawned robot's
 /// mission is over, the trial's figures go out on `result` (latched) and to ~out as
 /// lm_trial --csv writes them, and, with ~exit_when_over, the node ends.
+///
+/// Batches: once a trial is over, `~load_world` replaces the world and `~reset` starts a new trial
+/// with a new seed, announced on /trial to the robot nodes, which restart their missions. The
+/// world's clock goes on: a new trial starts at the next world tick, so no stamp repeats.
 ///
 /// Frames (REP-105): map -> <robot>/odom -> <robot>/base_link, in metres and radians (a cell is
 /// ~cell_size metres). The odometry is the dead reckoning of the robot's commanded actions, so
@@ -108,6 +114,11 @@ private:
   core::TrialResult tally() const;
   void finish();
   void watchdog(const ros::WallTimerEvent&);
+  bool onReset(Reset::Request& req, Reset::Response& res);
+  bool onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res);
+  /// Why a new trial or world cannot be taken now, or "" when it can.
+  std::string busy() const;
+  void publishWorld();
 
   ros::NodeHandle nh_;
   core::World world_;
@@ -124,18 +135,25 @@ private:
   std::vector<std::string> wait_for_;
   std::set<std::string> clock_subscribers_;
 
-  uint64_t tick_ = 1;  ///< the world tick: /clock is tick_ x tick_period_
+  uint64_t tick_ = 1;              ///< the world tick: /clock is tick_ x tick_period_
+  uint64_t trial_first_tick_ = 1;  ///< the world tick the current trial started at
+  uint32_t trial_number_ = 0;      ///< 0 for the trial at start, then one more per reset
   bool started_ = false;
   bool found_ = false;  ///< a scout has found the target
   bool over_ = false;
   std::vector<std::unique_ptr<Robot>> robots_;
   PackedRoute::ConstPtr route_;  ///< the scout's, for the result's route figures
+  bool gave_up_ = false;         ///< the scout gave up: its unfinished route brings the figures
   ros::Subscriber route_sub_;
+  ros::Subscriber unfinished_sub_;
   ros::Publisher clock_pub_;
   ros::Publisher map_pub_;
   ros::Publisher markers_pub_;
   ros::Publisher result_pub_;
   ros::ServiceServer start_srv_;
+  ros::ServiceServer reset_srv_;
+  ros::ServiceServer load_world_srv_;
+  ros::Publisher trial_pub_;
   tf2_ros::TransformBroadcaster tf_;
   ros::WallTimer watchdog_timer_;
   ros::WallTimer gate_timer_;

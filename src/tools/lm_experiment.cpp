@@ -252,11 +252,7 @@ int main(int argc, char** argv)
     if (auto out = args.get("out"))
     {
       auto write = [&](const std::string& name, const std::string& text) { files.add(*out + "/" + name, text); };
-      std::string csv = lm_nav::core::trialCsvHeader() + ",topology\n";
-      for (const auto& r : rows)
-        csv += lm_nav::core::trialCsvRows(r.result, "\"" + r.kind.name() + "\"",
-                                          std::string(",") + lm_nav::core::toString(r.topology));
-      write("trials.csv", csv);
+      write("trials.csv", lm_nav::core::trialsCsv(rows));
       write("table3.csv", lm_nav::core::table3Csv(rows, paper, p.followers));
       write("report.txt", report);
       if (!sweep_csv.empty())

@@ -57,6 +57,21 @@ struct TrialRow
   TrialResult result;
 };
 
+/// Trial `i` of an experiment (0 to kinds x trials_per_kind - 1, kind by kind): its kind, seed and
+/// topology, and its world (the fixed one, or generated from the seed). runExperiment and the ROS
+/// batch driver both take their trials from here.
+struct ExperimentTrial
+{
+  WorldKind kind;
+  uint64_t seed = 0;
+  Topology topology = Topology::Bounded;
+  std::shared_ptr<const World> world;
+};
+ExperimentTrial experimentTrial(const ExperimentParams& params, size_t i);
+
+/// trials.csv: the trial CSV with a topology column, one row per trial and follower, in `rows`' order.
+std::string trialsCsv(const std::vector<TrialRow>& rows);
+
 /// Runs trials_per_kind trials on each kind. Trial i of kind k has seed first_seed + i, which seeds
 /// both its world and its robots, so any row can be rerun alone with lm_trial. `progress` (may be
 /// empty) is called after each finished trial with the count done and the total.

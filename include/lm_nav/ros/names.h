@@ -13,11 +13,14 @@ constexpr const char* kStatus = "status";
 constexpr const char* kPath = "path";
 constexpr const char* kRoute = "route";
 constexpr const char* kRouteCompact = "route_compact";  ///< the same route as CompactRoute
+/// What a scout that gave up had packed: for the trial's figures only, never a route to follow.
+constexpr const char* kUnfinishedRoute = "unfinished_route";
 // The world, from the simulator.
 constexpr const char* kClock = "/clock";
 constexpr const char* kMap = "map";
 constexpr const char* kLandmarks = "landmarks";
 constexpr const char* kResult = "result";  ///< the trial's figures when it is over (latched)
+constexpr const char* kTrial = "/trial";   ///< a new trial started by the simulator's reset (latched)
 // The route store.
 constexpr const char* kRoutes = "routes";
 constexpr const char* kGetRoute = "get_route";

@@ -23,7 +23,8 @@ public:
   /// Subscribes `observation` and advertises `command` under `nh`. `name` prefixes the log lines.
   RobotLink(ros::NodeHandle nh, std::string name, Step step);
 
-  /// Asks the simulator to (re)spawn the robot at home; the first observation follows.
+  /// Asks the simulator to (re)spawn the robot at home, for a new mission; the first observation
+  /// follows.
   void hello();
   /// Stops answering (the robot's mission is over); the answer being made tells the simulator so.
   void stop()

@@ -1,0 +1,75 @@
+#include "lm_nav/ros/trial_result.h"
+
+#include "lm_nav/ros/conversions.h"
+
+namespace lm_nav
+{
+TrialResult toMsg(const core::TrialResult& r, const std::vector<std::string>& followers, bool has_scout)
+{
+  TrialResult msg;
+  msg.seed = r.seed;
+  msg.scout_found = r.scout_found;
+  msg.scout_steps = static_cast<uint32_t>(r.scout_steps);
+  msg.raw_points = static_cast<uint32_t>(r.raw_points);
+  msg.packed_points = static_cast<uint32_t>(r.packed_points);
+  msg.route_class = core::toString(r.route_class);
+  msg.scout_home_run = r.scout_home_run;
+  msg.scout_homed = r.scout_homed;
+  msg.scout_home_steps = static_cast<uint32_t>(r.scout_home_steps);
+  for (size_t k = 0; k < r.followers.size(); ++k)
+  {
+    const core::FollowerOutcome& o = r.followers[k];
+    FollowerResult f;
+    f.robot = k < followers.size() ? followers[k] : "";
+    f.steps = static_cast<uint32_t>(o.steps);
+    f.success = o.success;
+    f.success_in_remaining = o.success_in_remaining;
+    f.lost_ticks = static_cast<uint32_t>(o.lost_ticks);
+    f.home_run = o.home_run;
+    f.homed = o.homed;
+    f.home_steps = static_cast<uint32_t>(o.home_steps);
+    msg.followers.push_back(f);
+  }
+  // As lm_trial --csv: no follower row when the trial's scout found no route.
+  core::TrialResult rows = r;
+  if (has_scout && !rows.scout_found)
+    rows.followers.clear();
+  msg.csv = core::trialCsvHeader() + "\n" + core::trialCsvRows(rows, "trial");
+  return msg;
+}
+
+core::TrialResult fromMsg(const TrialResult& msg)
+{
+  core::TrialResult r;
+  r.seed = msg.seed;
+  r.scout_found = msg.scout_found;
+  r.scout_steps = static_cast<int>(msg.scout_steps);
+  r.raw_points = msg.raw_points;
+  r.packed_points = msg.packed_points;
+  r.route_class = core::routeClassOf(r.scout_steps);
+  if (msg.route_class != core::toString(r.route_class))
+    throw MessageError("route_class = '" + msg.route_class + "': " + std::to_string(msg.scout_steps) +
+                       " scout steps make a " + core::toString(r.route_class) + " route");
+  r.scout_home_run = msg.scout_home_run;
+  r.scout_homed = msg.scout_homed;
+  r.scout_home_steps = static_cast<int>(msg.scout_home_steps);
+  // As runTrial: no follower outcome when the scout found no route.
+  if (!r.scout_found)
+    return r;
+  for (const FollowerResult& f : msg.followers)
+  {
+    core::FollowerOutcome o;
+    o.kind = core::FollowerKind::Route;
+    o.steps = static_cast<int>(f.steps);
+    o.success = f.success;
+    o.success_in_remaining = f.success_in_remaining;
+    o.lost_ticks = static_cast<int>(f.lost_ticks);
+    o.home_run = f.home_run;
+    o.homed = f.homed;
+    o.home_steps = static_cast<int>(f.home_steps);
+    r.followers.push_back(o);
+  }
+  return r;
+}
+
+}  // namespace lm_nav

@@ -1,0 +1,69 @@
+// Runs inside table3.test: table3.launch as a user would start it (against the test's master), then
+// lm_experiment on the same trials; the two folders' CSVs must be the same bytes.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace
+{
+int run(const std::string& cmd)
+{
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Table3, TheBatchThroughRosWritesLmExperimentsCsvs)
+{
+  const std::string dir = ::testing::TempDir() + "lm_nav_table3_" + std::to_string(getpid());
+  ASSERT_EQ(run("rm -rf '" + dir + "' && mkdir -p '" + dir + "'"), 0);
+  const int trials = 2;
+  const int rc = run("timeout 200 roslaunch lm_nav table3.launch trials:=" + std::to_string(trials) + " out:=" + dir +
+                     "/ros headless:=false > " + dir + "/launch.log 2>&1");
+  ASSERT_EQ(rc, 0) << "124 is the timeout\n" << slurp(dir + "/launch.log");
+  ASSERT_EQ(run("'" + std::string(LM_NAV_BIN_DIR) + "/lm_experiment' --trials " + std::to_string(trials) +
+                " --jobs 1 --quiet --out '" + dir + "/headless' > " + dir + "/headless.log 2>&1"),
+            0)
+      << slurp(dir + "/headless.log");
+  const std::string trials_csv = slurp(dir + "/ros/trials.csv");
+  // Every kind and both topologies are in it: one row per trial (the route follower only).
+  std::set<std::string> kinds, topologies;
+  std::istringstream lines(trials_csv);
+  std::string line;
+  std::getline(lines, line);
+  size_t rows = 0;
+  while (std::getline(lines, line))
+  {
+    ++rows;
+    kinds.insert(line.substr(0, line.find("\",")));
+    topologies.insert(line.substr(line.rfind(',') + 1));
+  }
+  EXPECT_EQ(rows, 4u * trials) << trials_csv;
+  EXPECT_EQ(kinds.size(), 4u) << trials_csv;
+  EXPECT_EQ(topologies, (std::set<std::string>{"bounded", "torus"})) << trials_csv;
+  EXPECT_EQ(trials_csv, slurp(dir + "/headless/trials.csv"));
+  const std::string table3 = slurp(dir + "/ros/table3.csv");
+  EXPECT_NE(table3, "");
+  EXPECT_EQ(table3, slurp(dir + "/headless/table3.csv"));
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "table3_test");
+  return RUN_ALL_TESTS();
+}
