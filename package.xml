@@ -29,6 +29,7 @@
   <depend>yaml-cpp</depend>
 
   <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rviz</exec_depend>
 
   <build_depend>libbenchmark-dev</build_depend>
   <test_depend>rostest</test_depend>

@@ -19,6 +19,7 @@ packages=(
   libyaml-cpp-dev catkin-lint clang-format ros-message-generation libstd-msgs-dev libnav-msgs-dev
   libstd-srvs-dev libgeometry-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev librostest-dev python3-roslaunch
   python3-rosmaster python3-rostopic rosbash libbenchmark-dev python3-matplotlib
+  rviz xvfb xauth imagemagick
 )
 # Only the fuzz builds (scripts/fuzz.sh: test and fuzz) need clang and its fuzzer runtime.
 fuzz_packages=(clang libclang-rt-14-dev)
@@ -171,6 +172,8 @@ run_tests() {
   lint || status=1
   # The install space on its own: no source paths in binaries, tools and a launch from elsewhere.
   bash "${repo}/scripts/install_test.sh" || status=1
+  # rviz on a virtual screen against a running experiment: the screenshot must show the world.
+  (set +u && source "${ws}/devel/setup.bash" && bash "${repo}/scripts/rviz_test.sh") || status=1
   run_sanitized_tests || status=1
   # A few seconds of fuzzing each parser on its corpus: any crash fails the suite.
   bash "${repo}/scripts/fuzz.sh" --seconds 3 || status=1

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# rviz seen working: runs experiment.launch with rviz (config/lm_nav.rviz) under a virtual X server,
+# takes a screenshot of the screen while the follower repeats the route, and checks that it shows the
+# map (its free-cell grey), the scout's path (orange) and the follower's (blue). Skips, saying so,
+# only when no display server can start.
+#   scripts/rviz_test.sh [--picture FILE]   (the workspace must be built and sourced)
+set -euo pipefail
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:${PATH}
+
+picture=""
+if [ "${1:-}" = "--picture" ]; then picture=${2:?--picture needs a file}; fi
+for tool in rviz xvfb-run import convert roslaunch; do
+  command -v "${tool}" > /dev/null || { echo "rviz test: '${tool}' is not installed (scripts/run.sh installs it)"; exit 1; }
+done
+if ! xvfb_err=$(xvfb-run -a true 2>&1); then
+  echo "rviz test: skipped: no display server could start (xvfb-run: ${xvfb_err:-no message})"
+  exit 0
+fi
+
+tmp=$(mktemp -d /tmp/lm_nav_rviz.XXXXXX)
+[ -n "${LM_NAV_KEEP_RVIZ_TMP:-}" ] || trap 'rm -rf "${tmp}"' EXIT
+shot="${tmp}/shot.png"
+# A master of its own, on a port no other run is likely to hold.
+port=$((20000 + RANDOM % 20000))
+export ROS_MASTER_URI=http://localhost:${port}
+
+cat > "${tmp}/inner.sh" <<INNER
+set -u
+roslaunch -p ${port} lm_nav experiment.launch rviz:=true exit_when_over:=false seed:=1 step_delay:=0.01 \
+  store_directory:=${tmp}/routes > ${tmp}/launch.log 2>&1 &
+pid=\$!
+# rviz is connected once the simulator starts (it waits for rviz); shoot once the follower is out.
+for _ in \$(seq 150); do rosparam get /run_id > /dev/null 2>&1 && break; sleep 0.2; done
+timeout 60 rostopic echo -n 1 /follower/status > ${tmp}/follower.txt 2>&1
+sleep 2.5
+import -window root ${shot}
+kill -INT \$pid
+wait \$pid
+INNER
+start=$(date +%s)
+timeout 120 xvfb-run -a -s "-screen 0 1280x800x24" bash "${tmp}/inner.sh" || true
+if [ ! -s "${shot}" ]; then
+  tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: no screenshot"; exit 1
+fi
+if ! grep -q "robot: \"follower\"" "${tmp}/follower.txt"; then
+  tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: the trial did not reach the follower"; exit 1
+fi
+
+# Pixels near each colour, from the screenshot's histogram.
+count() {
+  convert "${shot}" -format %c histogram:info:- | tr '(),:' '    ' |
+    awk -v r="$1" -v g="$2" -v b="$3" -v tol="$4" \
+      'function d(x, y) { return x > y ? x - y : y - x }
+       { if (d($2, r) <= tol && d($3, g) <= tol && d($4, b) <= tol) n += $1 } END { print n + 0 }'
+}
+total=$((1280 * 800))
+map=$(count 172 172 172 6)
+scout=$(count 240 140 20 40)
+follower=$(count 30 90 230 40)
+echo "rviz test: ${map} map pixels of ${total}, ${scout} scout path, ${follower} follower path ($(( $(date +%s) - start )) s)"
+status=0
+[ $((map * 10)) -ge ${total} ] || { echo "rviz test: FAILED: the map is not on the screen"; status=1; }
+[ "${scout}" -ge 50 ] || { echo "rviz test: FAILED: no scout path on the screen"; status=1; }
+[ "${follower}" -ge 20 ] || { echo "rviz test: FAILED: no follower path on the screen"; status=1; }
+if [ -n "${picture}" ]; then cp "${shot}" "${picture}"; fi
+[ ${status} -eq 0 ] && echo "rviz test: passed"
+exit ${status}
