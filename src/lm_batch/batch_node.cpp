@@ -27,6 +27,19 @@ namespace lm_nav
 {
 namespace
 {
+/// Robot ticks: every step each robot took, outbound and home (the lockstep's work per robot).
+double robotTicks(const std::vector<core::TrialRow>& rows)
+{
+  double n = 0;
+  for (const core::TrialRow& r : rows)
+  {
+    n += r.result.scout_steps + r.result.scout_home_steps;
+    for (const core::FollowerOutcome& f : r.result.followers)
+      n += f.steps + f.home_steps;
+  }
+  return n;
+}
+
 int positiveInt(const ros::NodeHandle& pnh, const std::string& key, int fallback)
 {
   XmlRpc::XmlRpcValue v;
@@ -124,19 +137,20 @@ public:
     files.add(out_ + "/trials.csv", core::trialsCsv(rows));
     files.add(out_ + "/table3.csv", core::table3Csv(rows, paper_rows_, params_.followers));
     files.commit();
+    const double robot_ticks = robotTicks(rows);
     ROS_INFO(
-        "lm_batch: %zu trials through ROS in %.2f s: %.2f trials/s, %.0f world ticks/s; written: "
-        "%s/{trials,table3}.csv",
-        rows.size(), ros_s, rows.size() / ros_s, ticks / ros_s, out_.c_str());
+        "lm_batch: %zu trials through ROS in %.2f s: %.2f trials/s, %.0f world ticks/s, %.0f robot ticks/s; "
+        "written: %s/{trials,table3}.csv",
+        rows.size(), ros_s, rows.size() / ros_s, ticks / ros_s, robot_ticks / ros_s, out_.c_str());
     if (headless_)
     {
       const auto h0 = std::chrono::steady_clock::now();
       const std::vector<core::TrialRow> headless = core::runExperiment(params_);
       const double h_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
       ROS_INFO(
-          "lm_batch: the same %zu trials headless (1 thread) in %.3f s: %.1f trials/s, %.0f world ticks/s; ROS "
-          "is %.0f x slower; CSVs %s",
-          headless.size(), h_s, headless.size() / h_s, ticks / h_s, ros_s / h_s,
+          "lm_batch: the same %zu trials headless (1 thread) in %.3f s: %.1f trials/s, %.0f world ticks/s, %.0f "
+          "robot ticks/s; ROS is %.0f x slower; CSVs %s",
+          headless.size(), h_s, headless.size() / h_s, ticks / h_s, robot_ticks / h_s, ros_s / h_s,
           core::trialsCsv(headless) == core::trialsCsv(rows) ? "identical" : "DIFFERENT");
     }
   }
