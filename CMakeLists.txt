@@ -167,9 +167,10 @@ catkin_install_python(PROGRAMS scripts/lm_launch DESTINATION ${CATKIN_PACKAGE_BI
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(DIRECTORY config launch
-  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
-)
+# In the workspace, config and launch are links to the repository's folders: "DIR/." names what
+# they lead to, or CMake would install the links themselves.
+install(DIRECTORY config/. DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config)
+install(DIRECTORY launch/. DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch)
 
 # ---------------------------------------------------------------------------
 # Tests: gtest on the core, no master needed.

@@ -41,8 +41,8 @@ install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-# The package in a workspace's source space: a directory of links to the repository's entries, not
-# one link to the repository. The workspace may sit inside the repository (.ws/), and a link to
+# The package in a workspace's source space: a directory of links to the repository's entries (its
+# folders by symbolic links, its files by hard links), not one link to the repository. The workspace may sit inside the repository (.ws/), and a link to
 # the repository would put the package inside itself: rosrun walks the package with find -L and
 # printed "File system loop detected" at every call. Entries that hold the workspace are left out.
 link_package() {
@@ -52,15 +52,24 @@ link_package() {
   mkdir -p "${pkg}"
   local real_ws entry name
   real_ws=$(realpath -m "$1")
-  for entry in "${pkg}"/* "${pkg}"/.[!.]*; do
-    [ -L "${entry}" ] && [ ! -e "${entry}" ] && rm "${entry}"   # an entry the repository no longer has
+  for entry in "${pkg}"/* "${pkg}"/.[!.]*; do   # entries the repository no longer has
+    if [ -L "${entry}" ] || [ -f "${entry}" ]; then
+      [ -e "${repo}/$(basename "${entry}")" ] || rm -f "${entry}"
+    fi
   done
   for entry in "${repo}"/* "${repo}"/.[!.]*; do
     [ -e "${entry}" ] || continue
     name=$(basename "${entry}")
     [ "${name}" = .git ] && continue
     case "${real_ws}/" in "$(realpath "${entry}")/"*) continue ;; esac
-    ln -sfn "${entry}" "${pkg}/${name}"
+    if [ -d "${entry}" ]; then
+      ln -sfn "${entry}" "${pkg}/${name}"
+    else
+      # A file by a hard link (a copy across file systems): CMake installs a symbolic link as one,
+      # and the install space would point into the source tree.
+      rm -f "${pkg}/${name}"
+      ln "${entry}" "${pkg}/${name}" 2> /dev/null || cp -p "${entry}" "${pkg}/${name}"
+    fi
   done
 }
 
