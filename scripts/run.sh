@@ -41,8 +41,8 @@ install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-# The package in a workspace's source space: a directory of links to the repository's entries (its
-# folders by symbolic links, its files by hard links), not one link to the repository. The workspace may sit inside the repository (.ws/), and a link to
+# The package in a workspace's source space: a directory of links to the repository's entries, not
+# one link to the repository. The workspace may sit inside the repository (.ws/), and a link to
 # the repository would put the package inside itself: rosrun walks the package with find -L and
 # printed "File system loop detected" at every call. Entries that hold the workspace are left out.
 link_package() {
@@ -62,13 +62,13 @@ link_package() {
     name=$(basename "${entry}")
     [ "${name}" = .git ] && continue
     case "${real_ws}/" in "$(realpath "${entry}")/"*) continue ;; esac
-    if [ -d "${entry}" ]; then
-      ln -sfn "${entry}" "${pkg}/${name}"
-    else
-      # A file by a hard link (a copy across file systems): CMake installs a symbolic link as one,
-      # and the install space would point into the source tree.
+    if [ "${name}" = package.xml ]; then
+      # Installed by catkin, which would install a symbolic link as one into the source tree: a
+      # hard link (a copy across file systems), made again at every build.
       rm -f "${pkg}/${name}"
       ln "${entry}" "${pkg}/${name}" 2> /dev/null || cp -p "${entry}" "${pkg}/${name}"
+    else
+      ln -sfn "${entry}" "${pkg}/${name}"
     fi
   done
 }
