@@ -19,6 +19,7 @@ packages=(
   libyaml-cpp-dev catkin-lint clang-format ros-message-generation libstd-msgs-dev libnav-msgs-dev
   libstd-srvs-dev libgeometry-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev librostest-dev python3-roslaunch
   python3-rosmaster python3-rostopic rosbash libbenchmark-dev python3-matplotlib libcli11-dev parallel
+  rviz xvfb xauth imagemagick
 )
 # Only the fuzz builds (scripts/fuzz.sh: test and fuzz) need clang and its fuzzer runtime.
 fuzz_packages=(clang libclang-rt-14-dev)
@@ -40,9 +41,40 @@ install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# The package in a workspace's source space: a directory of links to the repository's entries, not
+# one link to the repository. The workspace may sit inside the repository (.ws/), and a link to
+# the repository would put the package inside itself: rosrun walks the package with find -L and
+# printed "File system loop detected" at every call. Entries that hold the workspace are left out.
+link_package() {
+  local pkg="$1/src/lm_nav"
+  mkdir -p "$1/src"
+  [ -L "${pkg}" ] && rm "${pkg}"
+  mkdir -p "${pkg}"
+  local real_ws entry name
+  real_ws=$(realpath -m "$1")
+  for entry in "${pkg}"/* "${pkg}"/.[!.]*; do   # entries the repository no longer has
+    if [ -L "${entry}" ] || [ -f "${entry}" ]; then
+      [ -e "${repo}/$(basename "${entry}")" ] || rm -f "${entry}"
+    fi
+  done
+  for entry in "${repo}"/* "${repo}"/.[!.]*; do
+    [ -e "${entry}" ] || continue
+    name=$(basename "${entry}")
+    [ "${name}" = .git ] && continue
+    case "${real_ws}/" in "$(realpath "${entry}")/"*) continue ;; esac
+    if [ "${name}" = package.xml ]; then
+      # Installed by catkin, which would install a symbolic link as one into the source tree: a
+      # hard link (a copy across file systems), made again at every build.
+      rm -f "${pkg}/${name}"
+      ln "${entry}" "${pkg}/${name}" 2> /dev/null || cp -p "${entry}" "${pkg}/${name}"
+    else
+      ln -sfn "${entry}" "${pkg}/${name}"
+    fi
+  done
+}
+
 build() {
-  mkdir -p "${ws}/src"
-  ln -sfn "${repo}" "${ws}/src/lm_nav"
+  link_package "${ws}"
   (cd "${ws}" && catkin_make -j"${jobs}" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
     > "${ws}/build.log" 2>&1) || { tail -50 "${ws}/build.log"; echo "lm_nav: build failed (log: ${ws}/build.log)"; exit 1; }
   echo "lm_nav: built in ${ws}"
@@ -114,8 +146,7 @@ lint() {
 run_sanitized_tests() {
   local asan="${ws}/asan"
   local flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-  mkdir -p "${asan}/src"
-  ln -sfn "${repo}" "${asan}/src/lm_nav"
+  link_package "${asan}"
   if ! (cd "${asan}" && catkin_make -j"${jobs}" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_CXX_FLAGS="${flags}" -DCMAKE_EXE_LINKER_FLAGS="${flags}" -DCMAKE_SHARED_LINKER_FLAGS="${flags}" \
       lm_nav_core_test > "${asan}/build.log" 2>&1); then
@@ -150,6 +181,8 @@ run_tests() {
   lint || status=1
   # The install space on its own: no source paths in binaries, tools and a launch from elsewhere.
   bash "${repo}/scripts/install_test.sh" || status=1
+  # rviz on a virtual screen against a running experiment: the screenshot must show the world.
+  (set +u && source "${ws}/devel/setup.bash" && bash "${repo}/scripts/rviz_test.sh") || status=1
   run_sanitized_tests || status=1
   # A few seconds of fuzzing each parser on its corpus: any crash fails the suite.
   bash "${repo}/scripts/fuzz.sh" --seconds 3 || status=1

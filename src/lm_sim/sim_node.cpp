@@ -2,6 +2,7 @@
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -12,6 +13,7 @@
 
 #include "lm_nav/Observation.h"
 #include "lm_nav/RobotStatus.h"
+#include "lm_nav/Trial.h"
 #include "lm_nav/TrialResult.h"
 #include "lm_nav/core/streams.h"
 #include "lm_nav/lab/generator.h"
@@ -19,6 +21,7 @@
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/names.h"
 #include "lm_nav/ros/node_main.h"
+#include "lm_nav/ros/trial_result.h"
 
 namespace lm_nav
 {
@@ -129,10 +132,12 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
           start();
         return true;
       });
+  trial_pub_ = nh_.advertise<Trial>(names::kTrial, 1, true);
+  reset_srv_ = pnh.advertiseService("reset", &SimNode::onReset, this);
+  load_world_srv_ = pnh.advertiseService("load_world", &SimNode::onLoadWorld, this);
   for (const std::string& name : names)
     addRobot(name);
-  map_pub_.publish(mapMsg(world_));
-  markers_pub_.publish(landmarkMarkers(world_));
+  publishWorld();
   publishClock();
   // Until the first tick, /clock is repeated: nodes and recorders that wait for a valid time (rosbag
   // record does) start before the trial does.
@@ -153,10 +158,14 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
 
 void SimNode::readParams(ros::NodeHandle& pnh)
 {
-  warnUnknownParams(
-      pnh, {"world_file", "generate", "world_seed", "seed", "tick_period", "step_delay", "command_timeout", "linger",
-            "exit_when_over", "wait_for_start", "out", "robots", "wait_for"});
+  std::vector<std::string> own{"world_file", "generate",        "world_seed", "seed",           "tick_period",
+                               "step_delay", "command_timeout", "linger",     "exit_when_over", "wait_for_start",
+                               "out",        "robots",          "wait_for"};
+  for (const std::string& key : frameParamKeys())
+    own.push_back(key);
+  warnUnknownParams(pnh, own);
   trial_ = readTrialParams(pnh);
+  frames_ = readFrames(pnh);
   world_ = loadOrGenerate(pnh, trial_.sim.sensors.view_range);
   if (!world_.target())
     throw std::invalid_argument("the world has no target");
@@ -183,11 +192,17 @@ void SimNode::addRobot(const std::string& name)
   robot.observation_pub = rnh.advertise<Observation>(names::kObservation, names::kLockstepQueue, true);
   robot.status_pub = rnh.advertise<RobotStatus>(names::kStatus, names::kLockstepQueue, true);
   robot.path_pub = rnh.advertise<nav_msgs::Path>(names::kPath, 1, true);
+  robot.odom_pub = rnh.advertise<nav_msgs::Odometry>(names::kOdom, names::kLockstepQueue);
   robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
                                              [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
-  robot.path.header.frame_id = names::kMapFrame;
+  robot.path.header.frame_id = frames_.map;
+  robot.odometer = Odometer(trial_.sim.kinematics, frames_.cell_size);
   if (robot.role == core::Role::Scout && !route_sub_)
+  {
     route_sub_ = rnh.subscribe<PackedRoute>(names::kRoute, 1, [this](const PackedRoute::ConstPtr& m) { route_ = m; });
+    unfinished_sub_ =
+        rnh.subscribe<PackedRoute>(names::kUnfinishedRoute, 1, [this](const PackedRoute::ConstPtr& m) { route_ = m; });
+  }
   robots_.push_back(std::move(r));
 }
 
@@ -235,6 +250,8 @@ void SimNode::spawn(Robot& robot)
   robot.legs[0] = robot.legs[1] = LegTally();
   robot.event = core::MissionEvent::None;
   robot.path.poses.clear();
+  robot.odometer.reset();
+  robot.moved = false;
   ROS_INFO("lm_sim: %s spawned at home (%d, %d) at tick %lu", robot.name.c_str(), world_.home().cell.x,
            world_.home().cell.y, static_cast<unsigned long>(tick_));
 }
@@ -341,8 +358,10 @@ void SimNode::settle(Robot& robot)
   leg.search_ticks += c.searching ? 1 : 0;
   if (robot.event == core::MissionEvent::None)
   {
-    robot.sim->apply(robot.id, actionFromMsg(c.action));
+    robot.action = actionFromMsg(c.action);
+    robot.sim->apply(robot.id, robot.action);
     robot.sim->advance();
+    robot.moved = true;
     ++robot.steps;
   }
   else
@@ -358,6 +377,8 @@ void SimNode::settle(Robot& robot)
     robot.leg_start = robot.steps;
     if (robot.role == core::Role::Scout && outbound && robot.event == core::MissionEvent::Found)
       found_ = true;
+    if (robot.role == core::Role::Scout && outbound && robot.event == core::MissionEvent::GaveUp)
+      gave_up_ = true;
     if (!c.over && outbound)
     {
       robot.leg = 1;
@@ -385,30 +406,31 @@ void SimNode::publish(Robot& robot)
   robot.tick = static_cast<uint32_t>(obs.tick);
   Observation msg = toMsg(obs);
   msg.header.stamp = now;
-  msg.header.frame_id = robot.name + names::kBaseLinkSuffix;
+  msg.header.frame_id = frames_.baseOf(robot.name);
+  // The odometer counts the action just carried out as the robot's bump sensor saw it.
+  robot.odometer.count(robot.moved ? robot.action : core::Action::Stop, obs.bump);
+  robot.moved = false;
 
+  const tf2::Transform truth = frames_.toTf(pose);
   RobotStatus status;
   status.header.stamp = now;
-  status.header.frame_id = names::kMapFrame;
+  status.header.frame_id = frames_.map;
   status.robot = robot.name;
   status.tick = robot.tick;
-  status.x = pose.x;
-  status.y = pose.y;
-  status.heading = pose.heading_deg;
+  status.x = truth.getOrigin().x();
+  status.y = truth.getOrigin().y();
+  status.yaw = std::remainder(pose.heading_deg * M_PI / 180.0, 2.0 * M_PI);
   status.steps = robot.steps;
   status.event = toMsg(robot.event);
   status.at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, trial_.follower.reach);
   status.at_home = robot.sim->reached(robot.id, world_.home().cell, trial_.follower.reach);
   robot.status_pub.publish(status);
-
-  const geometry_msgs::TransformStamped tf = poseTransform(pose, robot.name, now);
-  tf_.sendTransform(tf);
+  publishFrames(robot, truth, now);
 
   geometry_msgs::PoseStamped ps;
-  ps.header = tf.header;
-  ps.pose.position.x = pose.x;
-  ps.pose.position.y = pose.y;
-  ps.pose.orientation = tf.transform.rotation;
+  ps.header.stamp = now;
+  ps.header.frame_id = frames_.map;
+  ps.pose = poseMsg(truth);
   robot.path.header.stamp = now;
   robot.path.poses.push_back(ps);
   // The whole path is a growing message: every 10 steps and at events is enough for rviz and keeps
@@ -418,6 +440,32 @@ void SimNode::publish(Robot& robot)
     robot.path_pub.publish(robot.path);
   if (robot.state == State::Active)
     robot.observation_pub.publish(msg);
+}
+
+/// map -> odom (the truth's correction of the odometry) and odom -> base_link (the odometry), one
+/// pair a tick, and the odometry as nav_msgs/Odometry.
+void SimNode::publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now)
+{
+  const tf2::Transform odom = robot.odometer.pose();
+  std::vector<geometry_msgs::TransformStamped> tfs(2);
+  tfs[0].header.stamp = now;
+  tfs[0].header.frame_id = frames_.map;
+  tfs[0].child_frame_id = frames_.odomOf(robot.name);
+  tfs[0].transform = toMsg(truth * odom.inverse());
+  tfs[1].header.stamp = now;
+  tfs[1].header.frame_id = frames_.odomOf(robot.name);
+  tfs[1].child_frame_id = frames_.baseOf(robot.name);
+  tfs[1].transform = toMsg(odom);
+  tf_.sendTransform(tfs);
+
+  nav_msgs::Odometry o;
+  o.header.stamp = now;
+  o.header.frame_id = tfs[1].header.frame_id;
+  o.child_frame_id = tfs[1].child_frame_id;
+  o.pose.pose = poseMsg(odom);
+  o.twist.twist.linear.x = robot.odometer.lastForward() / tick_period_;
+  o.twist.twist.angular.z = robot.odometer.lastTurn() / tick_period_;
+  robot.odom_pub.publish(o);
 }
 
 void SimNode::checkOver()
@@ -434,11 +482,12 @@ void SimNode::checkOver()
   if (!any_done)
     return;
   over_ = true;
-  // The route was published before the scout's Found answer, on its own connection: wait for it.
+  // The route (or the unfinished one) was published before the scout's Found (GaveUp) answer, on
+  // its own connection: wait for it.
   end_timer_ = nh_.createWallTimer(ros::WallDuration(0.05),
                                    [this](const ros::WallTimerEvent&)
                                    {
-                                     if (found_ && !route_)
+                                     if ((found_ || gave_up_) && !route_)
                                        return;
                                      end_timer_.stop();
                                      finish();
@@ -487,40 +536,18 @@ core::TrialResult SimNode::tally() const
 void SimNode::finish()
 {
   const core::TrialResult r = tally();
-  TrialResult msg;
-  msg.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
-  msg.seed = r.seed;
-  msg.ticks = static_cast<uint32_t>(tick_);
-  msg.scout_found = r.scout_found;
-  msg.scout_steps = static_cast<uint32_t>(r.scout_steps);
-  msg.raw_points = static_cast<uint32_t>(r.raw_points);
-  msg.packed_points = static_cast<uint32_t>(r.packed_points);
-  msg.route_class = core::toString(r.route_class);
-  msg.scout_homed = r.scout_homed;
-  msg.scout_home_steps = static_cast<uint32_t>(r.scout_home_steps);
-  size_t k = 0;
+  std::vector<std::string> followers;
+  bool has_scout = false;
   for (const auto& robot : robots_)
   {
-    if (robot->role == core::Role::Scout || robot->state == State::Waiting)
-      continue;
-    const core::FollowerOutcome& o = r.followers[k++];
-    FollowerResult f;
-    f.robot = robot->name;
-    f.steps = static_cast<uint32_t>(o.steps);
-    f.success = o.success;
-    f.success_in_remaining = o.success_in_remaining;
-    f.lost_ticks = static_cast<uint32_t>(o.lost_ticks);
-    f.homed = o.homed;
-    f.home_steps = static_cast<uint32_t>(o.home_steps);
-    msg.followers.push_back(f);
+    has_scout = has_scout || robot->role == core::Role::Scout;
+    if (robot->role != core::Role::Scout && robot->state != State::Waiting)
+      followers.push_back(robot->name);
   }
-  // As lm_trial --csv: no follower row when the trial's scout found no route.
-  core::TrialResult rows = r;
-  const bool has_scout =
-      std::any_of(robots_.begin(), robots_.end(), [](const auto& robot) { return robot->role == core::Role::Scout; });
-  if (has_scout && !rows.scout_found)
-    rows.followers.clear();
-  msg.csv = core::trialCsvHeader() + "\n" + core::trialCsvRows(rows, "trial");
+  TrialResult msg = toMsg(r, followers, has_scout);
+  msg.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
+  msg.trial = trial_number_;
+  msg.ticks = static_cast<uint32_t>(tick_ - trial_first_tick_ + 1);
   result_pub_.publish(msg);
   ROS_INFO("lm_sim: trial over at tick %lu: scout %s in %d steps, %zu follower(s)%s", static_cast<unsigned long>(tick_),
            r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.followers.size(),
@@ -532,6 +559,93 @@ void SimNode::finish()
   // Long enough for the latched result to reach the subscribers already connected.
   end_timer_ = nh_.createWallTimer(
       ros::WallDuration(std::max(linger_, 0.01)), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
+}
+
+std::string SimNode::busy() const
+{
+  const bool on = std::any_of(robots_.begin(), robots_.end(), [](const auto& r) { return r->state != State::Waiting; });
+  if (started_ && !over_ && on)
+    return "a trial is running (world tick " + std::to_string(tick_) + ")";
+  if (over_ && end_timer_.hasStarted())
+    return "the trial's figures are not out yet";
+  if (!gateOpen() || static_cast<size_t>(trial_pub_.getNumSubscribers()) < robots_.size())
+    return "waiting for every robot in ~robots to connect";
+  return "";
+}
+
+bool SimNode::onReset(Reset::Request& req, Reset::Response& res)
+{
+  res.message = busy();
+  res.success = res.message.empty();
+  if (!res.success)
+    return true;
+  seed_ = req.seed;
+  ++trial_number_;
+  for (const auto& r : robots_)
+  {
+    r->state = State::Waiting;
+    r->hello_pending = false;
+    r->answer.reset();
+  }
+  found_ = false;
+  gave_up_ = false;
+  over_ = false;
+  route_.reset();
+  // The next world tick: the clock never goes back, and no stamp of the last trial repeats.
+  ++tick_;
+  trial_first_tick_ = tick_;
+  started_ = true;
+  publishClock();
+  Trial t;
+  t.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
+  t.number = trial_number_;
+  t.seed = seed_;
+  trial_pub_.publish(t);
+  res.number = trial_number_;
+  ROS_INFO("lm_sim: trial %u, seed %lu, from world tick %lu", trial_number_, static_cast<unsigned long>(seed_),
+           static_cast<unsigned long>(tick_));
+  return true;
+}
+
+bool SimNode::onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res)
+{
+  res.message = busy();
+  if (res.message.empty())
+  {
+    try
+    {
+      if (req.world_file.empty() == req.generate.empty())
+        throw std::invalid_argument("give exactly one of 'world_file' and 'generate'");
+      core::World w =
+          req.world_file.empty() ? core::World(1, 1, core::Topology::Bounded) : core::loadWorld(req.world_file);
+      if (!req.generate.empty())
+      {
+        core::GeneratorParams gp;
+        core::applyGeneratorSpec(gp, req.generate);
+        gp.view_range = trial_.sim.sensors.view_range;
+        core::Rng rng(req.world_seed);
+        w = core::generateWorld(gp, rng);
+      }
+      if (!w.target())
+        throw std::invalid_argument("the world has no target");
+      world_ = std::move(w);
+      publishWorld();
+    }
+    catch (const std::exception& e)
+    {
+      res.message = e.what();
+    }
+  }
+  res.success = res.message.empty();
+  if (!res.success)
+    ROS_WARN("lm_sim: load_world refused: %s", res.message.c_str());
+  return true;
+}
+
+void SimNode::publishWorld()
+{
+  map_pub_.publish(mapMsg(world_, frames_));
+  markers_pub_.publish(landmarkMarkers(world_, frames_));
 }
 
 void SimNode::watchdog(const ros::WallTimerEvent&)

@@ -14,12 +14,15 @@
 #include <vector>
 
 #include "lm_nav/Command.h"
+#include "lm_nav/LoadWorld.h"
 #include "lm_nav/PackedRoute.h"
+#include "lm_nav/Reset.h"
 #include "lm_nav/core/mission.h"
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/core/streams.h"
 #include "lm_nav/core/world.h"
 #include "lm_nav/lab/trial.h"
+#include "lm_nav/ros/frames.h"
 
 namespace lm_nav
 {
@@ -36,6 +39,16 @@ namespace lm_nav
 /// it gets the route), so that it joins at the same tick in every run. When every spawned robot's
 /// mission is over, the trial's figures go out on `result` (latched) and to ~out as
 /// lm_trial --csv writes them, and, with ~exit_when_over, the node ends.
+///
+/// Batches: once a trial is over, `~load_world` replaces the world and `~reset` starts a new trial
+/// with a new seed, announced on /trial to the robot nodes, which restart their missions. The
+/// world's clock goes on: a new trial starts at the next world tick, so no stamp repeats.
+///
+/// Frames (REP-105): map -> <robot>/odom -> <robot>/base_link, in metres and radians (a cell is
+/// ~cell_size metres). The odometry is the dead reckoning of the robot's commanded actions, so
+/// motion noise shows as drift; map -> odom is the correction from the simulator's true pose, as a
+/// simulator publishes its ground truth. Only the simulator knows the truth: the robots see
+/// observations only.
 class SimNode
 {
 public:
@@ -76,7 +89,11 @@ private:
     ros::Publisher observation_pub;
     ros::Publisher status_pub;
     ros::Publisher path_pub;
+    ros::Publisher odom_pub;
     nav_msgs::Path path;
+    Odometer odometer;
+    bool moved = false;  ///< carried out an action this tick: the odometer counts it once observed
+    core::Action action = core::Action::Stop;
     ros::WallTime last_heard;
   };
 
@@ -91,15 +108,22 @@ private:
   void step();
   void settle(Robot& robot);
   void publish(Robot& robot);
+  void publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now);
   void publishClock();
   void checkOver();
   core::TrialResult tally() const;
   void finish();
   void watchdog(const ros::WallTimerEvent&);
+  bool onReset(Reset::Request& req, Reset::Response& res);
+  bool onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res);
+  /// Why a new trial or world cannot be taken now, or "" when it can.
+  std::string busy() const;
+  void publishWorld();
 
   ros::NodeHandle nh_;
   core::World world_;
   core::TrialParams trial_;
+  Frames frames_;
   uint64_t seed_ = 1;
   double tick_period_ = 0.1;
   double command_timeout_ = 5.0;
@@ -111,18 +135,25 @@ private:
   std::vector<std::string> wait_for_;
   std::set<std::string> clock_subscribers_;
 
-  uint64_t tick_ = 1;  ///< the world tick: /clock is tick_ x tick_period_
+  uint64_t tick_ = 1;              ///< the world tick: /clock is tick_ x tick_period_
+  uint64_t trial_first_tick_ = 1;  ///< the world tick the current trial started at
+  uint32_t trial_number_ = 0;      ///< 0 for the trial at start, then one more per reset
   bool started_ = false;
   bool found_ = false;  ///< a scout has found the target
   bool over_ = false;
   std::vector<std::unique_ptr<Robot>> robots_;
   PackedRoute::ConstPtr route_;  ///< the scout's, for the result's route figures
+  bool gave_up_ = false;         ///< the scout gave up: its unfinished route brings the figures
   ros::Subscriber route_sub_;
+  ros::Subscriber unfinished_sub_;
   ros::Publisher clock_pub_;
   ros::Publisher map_pub_;
   ros::Publisher markers_pub_;
   ros::Publisher result_pub_;
   ros::ServiceServer start_srv_;
+  ros::ServiceServer reset_srv_;
+  ros::ServiceServer load_world_srv_;
+  ros::Publisher trial_pub_;
   tf2_ros::TransformBroadcaster tf_;
   ros::WallTimer watchdog_timer_;
   ros::WallTimer gate_timer_;

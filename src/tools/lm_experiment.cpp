@@ -409,10 +409,7 @@ std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows
   if (!out)
     return printed;
   auto write = [&](const std::string& name, const std::string& content) { files.add(*out + "/" + name, content); };
-  std::string csv = core::trialCsvHeader() + ",topology\n";
-  for (const auto& r : main_rows)
-    csv += core::trialCsvRows(r.result, "\"" + r.kind.name() + "\"", std::string(",") + core::toString(r.topology));
-  write("trials.csv", csv);
+  write("trials.csv", core::trialsCsv(main_rows));
   write("table3.csv", core::table3Csv(main_rows, b.paper, p.followers));
   write("report.txt", text);
   if (!sweep_csv.empty())
