@@ -46,3 +46,6 @@ search_keeps_phase: yes  # the spiral keeps widening while the follower returns 
 search_last_side: no     # circle towards where the last landmark acted on was seen (no: a random side)
 target_lookback: 4       # ticks turning towards a target lost from view, before any search (0 = off)
 target_memory: 20        # a target seen this many ticks ago or less is looked back for
+backtrack_after: 50      # lost this many ticks since a record was acted on: an earlier record in view is acted on again (0 = off)
+wall_follow: 60          # a target seen within target_memory ticks and an obstacle met: follow the wall at most this many ticks (0 = off)
+wall_hug: 3              # the wall following turns back towards the wall after this many free ticks

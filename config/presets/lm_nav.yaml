@@ -8,3 +8,5 @@ home_walk_cap: 30
 search_last_side: no
 target_lookback: 4
 search_keeps_phase: yes
+backtrack_after: 50
+wall_follow: 60

@@ -8,3 +8,5 @@ bypass_final_arc: no    # a bypass hands over as soon as its landmark leaves the
 home_walk_cap: 0        # search at once when nothing is in view (lm_nav: go straight as the scout left home)
 search_keeps_phase: no  # every return to a record restarts the smallest circle (lm_nav: the spiral keeps widening)
 target_lookback: 0      # no look-back for a target lost from view (lm_nav: 4 ticks turning towards it)
+backtrack_after: 0      # only the current record or a later one is acted on (lm_nav: after 50 lost ticks, an earlier one in view too)
+wall_follow: 0          # Reflex bounces off a wall hiding the target (lm_nav: follows it on IsLF/IsRF, at most 60 ticks)

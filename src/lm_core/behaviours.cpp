@@ -245,6 +245,26 @@ Around::Around(bool left, const FollowParams& params) : Behaviour(left ? "Around
 }
 
 // ---------------------------------------------------------------------------------------------
+WallFollow::WallFollow(bool wall_on_right, int hug)
+  : Behaviour(wall_on_right ? "WallFollowR" : "WallFollowL"), wall_on_right_(wall_on_right), hug_(hug)
+{
+  checkRange("wall_hug", hug_, "wall_hug", hug_, 1);
+  const int follow = automaton_.addState("Follow");
+  const Action away = wall_on_right ? Action::GoLeft : Action::GoRight;
+  const Action towards = wall_on_right ? Action::GoRight : Action::GoLeft;
+  auto blocked = [](const Observation& o) { return Reflex::triggered(o); };
+  auto touch = [this](const Observation&) { free_ = 0; };
+  auto hug_now = [this](const Observation&) { return free_ + 1 >= hug_; };
+  auto count = [this](const Observation&) { ++free_; };
+  for (int s : {static_cast<int>(Automaton::kStart), follow})
+  {
+    automaton_.addArc(s, follow, blocked, away, touch, "IsLF | IsRF");
+    automaton_.addArc(s, follow, hug_now, towards, touch, "free for hug ticks");
+    automaton_.addArc(s, follow, {}, Action::GoFwd, count, "free");
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 GoalArbiter::GoalArbiter(const ReflexParams& reflex, Rng& rng, std::string goal_colour, double reach)
   : reflex_(reflex, rng),
     end_of_path_("EndOfPath", SteerTo::Kind::Object, goal_colour, reach),

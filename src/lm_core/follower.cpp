@@ -49,6 +49,12 @@ void FollowerParams::validate() const
     throw std::invalid_argument("parameter 'target_lookback' = " + std::to_string(target_lookback) + ": must be >= 0");
   if (target_memory < 1)
     throw std::invalid_argument("parameter 'target_memory' = " + std::to_string(target_memory) + ": must be >= 1");
+  if (backtrack_after < 0)
+    throw std::invalid_argument("parameter 'backtrack_after' = " + std::to_string(backtrack_after) + ": must be >= 0");
+  if (wall_follow < 0)
+    throw std::invalid_argument("parameter 'wall_follow' = " + std::to_string(wall_follow) + ": must be >= 0");
+  if (wall_hug < 1)
+    throw std::invalid_argument("parameter 'wall_hug' = " + std::to_string(wall_hug) + ": must be >= 1");
 }
 
 int turnRoundTicks(const KinematicsParams& kinematics)
@@ -151,7 +157,19 @@ bool Follower::bypassEnding() const
 
 Behaviour& Follower::routeOrSearch(const Observation& obs)
 {
-  const int index = choose(obs);
+  int index = choose(obs);
+  if (index < 0 && p_.backtrack_after > 0 && acted_ && ticks_ - acted_tick_ >= p_.backtrack_after)
+  {
+    // The latest earlier record in view: the route from it leads back to where the thread was
+    // lost, so the records from it on may be acted on again.
+    for (int j = std::min(current_, static_cast<int>(plan_.size()) - 1); j >= 0 && index < 0; --j)
+    {
+      if (visible(obs, j))
+        index = j;
+    }
+    if (index >= 0)
+      std::fill(spent_.begin() + index, spent_.end(), false);
+  }
   if (index >= 0)
   {
     // The search starts afresh once the route moves on; while the follower keeps coming back to
@@ -160,6 +178,7 @@ Behaviour& Follower::routeOrSearch(const Observation& obs)
       around_.reset();
     current_ = index;
     acted_ = true;
+    acted_tick_ = ticks_;
     home_walk_ = 0;
     walk_.reset();
     return routeBehaviour(index);
@@ -206,6 +225,37 @@ Behaviour& Follower::lost()
   return *around_;
 }
 
+Behaviour* Follower::wallFollow(const Observation& obs)
+{
+  const SeenObject* goal = obs.findObject(goal_colour_);
+  if (goal && goal->distance <= p_.reach)
+    return nullptr;
+  if (wall_ && wall_left_ > 0)
+  {
+    // Left when the target shows on the side away from the wall: steering to it leaves the wall.
+    const bool clear =
+        goal && (wall_->wallOnRight() ? goal->direction == Direction::FL || goal->direction == Direction::L
+                                      : goal->direction == Direction::FR || goal->direction == Direction::R);
+    if (!clear)
+    {
+      --wall_left_;
+      return wall_.get();
+    }
+    wall_left_ = 0;
+    return nullptr;
+  }
+  if (p_.wall_follow == 0 || arbiter_.reflexActive() || !Reflex::triggered(obs) || target_seen_tick_ < 0 ||
+      ticks_ - target_seen_tick_ > p_.target_memory)
+    return nullptr;
+  // The wall on the side that fired; both: on the side away from the target, so as to turn to it.
+  bool right = target_bearing_ > 90.0;
+  if (obs.obstacle_left != obs.obstacle_right)
+    right = obs.obstacle_right;
+  wall_ = std::make_unique<WallFollow>(right, p_.wall_hug);
+  wall_left_ = p_.wall_follow - 1;
+  return wall_.get();
+}
+
 void Follower::remember(const Observation& obs)
 {
   if (route_index_ >= 0)
@@ -232,7 +282,9 @@ Action Follower::step(const Observation& obs)
     return turn_round_->step(obs);
   }
   // Arriving, Reflex and EndOfPath come first (whatever the route says), then the route.
-  Behaviour* next = arbiter_.select(obs);
+  Behaviour* next = wallFollow(obs);
+  if (!next)
+    next = arbiter_.select(obs);
   if (!next)
     next = &routeOrSearch(obs);
   active_ = next;

@@ -178,6 +178,9 @@ Table buildTable()
   addYesNo(t, "search_keeps_phase", [](TrialParams& p) -> bool& { return p.follower.search_keeps_phase; });
   addInt(t, "target_lookback", [](TrialParams& p) -> int& { return p.follower.target_lookback; });
   addInt(t, "target_memory", [](TrialParams& p) -> int& { return p.follower.target_memory; });
+  addInt(t, "backtrack_after", [](TrialParams& p) -> int& { return p.follower.backtrack_after; });
+  addInt(t, "wall_follow", [](TrialParams& p) -> int& { return p.follower.wall_follow; });
+  addInt(t, "wall_hug", [](TrialParams& p) -> int& { return p.follower.wall_hug; });
   addDouble(t, "view_range", [](TrialParams& p) -> double& { return p.sim.sensors.view_range; });
   addYesNo(t, "occlusion", [](TrialParams& p) -> bool& { return p.sim.sensors.occlusion; });
   addDouble(t, "turn_step", [](TrialParams& p) -> double& { return p.sim.kinematics.turn_step_deg; });

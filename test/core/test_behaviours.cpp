@@ -202,6 +202,25 @@ TEST(Around, CirclesAndOptionallySpirals)
             "gofwd gofwd goleft gofwd gofwd goleft gofwd gofwd gofwd goleft ");
 }
 
+TEST(WallFollow, TurnsAwayWhenBlockedAndBackTowardsTheWallWhenFree)
+{
+  // Wall on the right: blocked turns left; free goes on, and every third free tick turns right.
+  lm_nav::core::WallFollow right(true, 3);
+  EXPECT_EQ(right.name(), "WallFollowR");
+  EXPECT_EQ(actions(right, {blocked(false, true), blocked(true, true), clear(), clear(), clear(), blocked(false, true),
+                            clear(), clear(), clear()}),
+            "goleft goleft gofwd gofwd goright goleft gofwd gofwd goright ");
+  EXPECT_FALSE(right.finished()) << "its driver ends it";
+  // Wall on the left: the mirror image; either probe counts as the wall.
+  lm_nav::core::WallFollow left(false, 3);
+  EXPECT_EQ(actions(left, {blocked(true, false), clear(), clear(), clear()}), "goright gofwd gofwd goleft ");
+  // The shortest hug turns back towards the wall on every free tick, never forward.
+  lm_nav::core::WallFollow tight(true, 1);
+  EXPECT_EQ(actions(tight, {blocked(false, true), clear(), clear()}), "goleft goright goright ");
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([] { lm_nav::core::WallFollow(true, 0); }),
+            "parameter 'wall_hug' = 0: must be >= 1");
+}
+
 TEST(BehaviourParams, BadValuesNameTheParameter)
 {
   using lm_nav::test::errorOf;

@@ -181,6 +181,24 @@ private:
   int fwd_len_ = 0;
 };
 
+/// Wall following on IsLF/IsRF alone: keeps the wall on one side. Blocked: turn away from the wall;
+/// free: forward, and every `hug` free ticks one turn back towards the wall so as not to leave it.
+/// Never reaches T: its driver decides when to stop.
+class WallFollow : public Behaviour
+{
+public:
+  WallFollow(bool wall_on_right, int hug);
+  bool wallOnRight() const
+  {
+    return wall_on_right_;
+  }
+
+private:
+  bool wall_on_right_;
+  int hug_;
+  int free_ = 0;
+};
+
 /// What both robots run above their own behaviours (method sections 2, 6): arriving at the goal
 /// ends the run whatever else is going on; then Reflex; then EndOfPath while the goal is in view.
 class GoalArbiter
@@ -192,6 +210,11 @@ public:
   Behaviour* select(const Observation& obs);
   /// After stepping `chosen` on `obs`: true when it was EndOfPath arriving at the goal.
   bool arrived(const Behaviour* chosen, const Observation& obs) const;
+  /// Reflex is under way (it keeps control until it reaches T).
+  bool reflexActive() const
+  {
+    return reflex_.automaton().state() != Automaton::kStart && !reflex_.finished();
+  }
   /// A behaviour to name before the first tick (EndOfPath in S).
   const Behaviour& idle() const
   {

@@ -50,6 +50,15 @@ struct FollowerParams
   /// many ticks of turning towards its last side before any search (0: none, the paper's reading).
   int target_lookback = 4;
   int target_memory = 20;
+  /// Backtrack: lost this many ticks since a record was last acted on, an earlier record in view
+  /// is acted on again (the route from there leads back past where it was lost; 0: never, the
+  /// paper's reading, which acts only on the current record or a later one).
+  int backtrack_after = 50;
+  /// Wall following for a target seen behind a wall: an obstacle met within `target_memory` ticks
+  /// of seeing the target is followed on IsLF/IsRF alone, for at most this many ticks, until the
+  /// target shows on the side away from the wall (0: Reflex bounces off it, the paper's reading).
+  int wall_follow = 60;
+  int wall_hug = 3;  ///< the wall following turns back towards the wall after this many free ticks
   void validate() const;
 };
 
@@ -100,6 +109,8 @@ private:
   /// What the follower does when the route has nothing to act on: the home walk, the target
   /// look-back, or the search.
   Behaviour& lost();
+  /// The wall following for a target seen behind a wall, when it takes this tick.
+  Behaviour* wallFollow(const Observation& obs);
   /// Remembers where the landmark acted on and the target were last seen.
   void remember(const Observation& obs);
 
@@ -125,6 +136,9 @@ private:
   int target_seen_tick_ = -1;        ///< when the goal object was last in view
   double target_bearing_ = 90.0;
   bool looked_back_ = false;  ///< one look-back per loss of the target
+  int acted_tick_ = 0;        ///< when a record was last acted on
+  std::unique_ptr<WallFollow> wall_;
+  int wall_left_ = 0;  ///< wall following ticks left
 };
 
 /// Ticks needed to turn round (180 degrees) with the robot's turn step.
