@@ -242,6 +242,12 @@ GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind foll
   }
   s.packed_pct = estimate(packed);
   s.step_change_pct = estimate(change);
+  if (!change.empty())
+  {
+    std::sort(change.begin(), change.end());
+    const size_t m = change.size() / 2;
+    s.step_change_median = change.size() % 2 ? change[m] : (change[m - 1] + change[m]) / 2.0;
+  }
   s.failure_pct = estimate(fail);
   s.step_total_pct = scout_total > 0 ? 100.0 * follower_total / scout_total : 0.0;
   s.lost_share_pct = all_ticks > 0 ? 100.0 * lost_ticks / all_ticks : 0.0;
@@ -509,8 +515,8 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
     os << line;
   }
   os << "\nby route class (Table 3):\n";
-  std::snprintf(line, sizeof(line), "%-34s %-7s %6s %9s %7s %9s %6s %8s %6s\n", "kind", "route", "routes", "failure %",
-                "paper", "steps %", "paper", "packed %", "paper");
+  std::snprintf(line, sizeof(line), "%-34s %-7s %6s %9s %7s %9s %6s %6s %8s %6s\n", "kind", "route", "routes",
+                "failure %", "paper", "steps %", "paper", "median", "packed %", "paper");
   os << line;
   for (const WorldKind& k : params.kinds)
   {
@@ -518,15 +524,17 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
     {
       const GroupStats s = summarise(selectRows(rows, &k, &c), method);
       const PaperRow* p = findPaper(paper, k, c);
-      std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %9.1f %7.1f %9.0f %6.0f %8.1f %6.1f\n", k.name().c_str(),
+      std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %9.1f %7.1f %9.0f %6.0f %6.0f %8.1f %6.1f\n", k.name().c_str(),
                     toString(c), s.trials, s.failure_pct.mean, p ? p->failure_pct : NAN, s.step_change_pct.mean,
-                    p ? p->step_change_pct : NAN, s.packed_pct.mean, p ? p->packed_pct : NAN);
+                    p ? p->step_change_pct : NAN, s.successes ? s.step_change_median : NAN, s.packed_pct.mean,
+                    p ? p->packed_pct : NAN);
       os << line;
     }
   }
   os << "\nroutes: trials whose scout found the target; lost: trials whose scout did not (no route, not counted).\n"
         "success/failure: the follower reached the target; steps %: mean of follower/scout steps over successful\n"
-        "trials (the paper's measure), total %: sum of follower steps / sum of scout steps; +- is a 95 % interval.\n"
+        "trials (the paper's measure), median: their median, total %: sum of follower steps / sum of scout steps;\n"
+        "+- is a 95 % interval.\n"
         "homing %: scout / follower reached home by the reversed route.\n";
   if (params.followers.size() > 1)
     os << baselinesSection(rows, params);

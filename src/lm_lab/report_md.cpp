@@ -23,8 +23,8 @@ std::string success(const GroupStats& s)
 void table3(std::ostringstream& os, const ReportInputs& in)
 {
   os << "## Table 3, per cell (follower `route`)\n\n"
-        "| obstacles | landmarks | route | routes | success % | paper | steps % (mean) | paper | packed % | paper | "
-        "lost % |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| obstacles | landmarks | route | routes | success % | paper | steps % (mean) | paper | steps % (median) | "
+        "packed % | paper | lost % |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const WorldKind& k : in.params->kinds)
   {
     for (RouteClass c : kClasses)
@@ -39,9 +39,10 @@ void table3(std::ostringstream& os, const ReportInputs& in)
       os << "| " << (k.obstacles ? "yes" : "no") << " | " << toString(k.layout) << " | " << toString(c) << " | "
          << s.trials << " | " << success(s) << " | " << (p ? formatNumber("%.1f", 100.0 - p->failure_pct) : "-")
          << " | " << (s.successes ? formatNumber("%.0f", s.step_change_pct.mean) : "-") << " | "
-         << (p ? formatNumber("%.0f", p->step_change_pct) : "-") << " | " << formatNumber("%.1f", s.packed_pct.mean)
-         << " | " << (p ? formatNumber("%.1f", p->packed_pct) : "-") << " | " << formatNumber("%.0f", s.lost_share_pct)
-         << " |\n";
+         << (p ? formatNumber("%.0f", p->step_change_pct) : "-") << " | "
+         << (s.successes ? formatNumber("%.0f", s.step_change_median) : "-") << " | "
+         << formatNumber("%.1f", s.packed_pct.mean) << " | " << (p ? formatNumber("%.1f", p->packed_pct) : "-") << " | "
+         << formatNumber("%.0f", s.lost_share_pct) << " |\n";
     }
   }
   os << "\n";
@@ -131,6 +132,13 @@ std::string reportMarkdown(const ReportInputs& in)
           "(`config/presets/paper.yaml`), all else at lm_nav's defaults, on the same seeds; the change is paired "
           "by trial.\n\n"
        << deviationsTable(*in.rows, *in.deviations, true) << "\n";
+  }
+  if (in.ablation && !in.ablation->empty())
+  {
+    os << "## Ablation: each rule removed in turn\n\nEach row removes one of the follower's rules beyond the paper "
+          "(its parameter at the value that switches it off), all else as above, on the same seeds; the change is "
+          "paired by trial.\n\n"
+       << ablationTable(*in.rows, *in.ablation, true) << "\n";
   }
   sweeps(os, in);
   if (!in.pictures.empty())

@@ -103,42 +103,48 @@ std::string sweepCsv(const std::string& key, const std::vector<SweepPoint>& poin
   return os.str();
 }
 
+namespace
+{
+std::string successText(const std::vector<TrialRow>& rows)
+{
+  const GroupStats s = summarise(selectRows(rows, nullptr, nullptr), FollowerKind::Route);
+  return formatNumber("%.1f", 100.0 - s.failure_pct.mean) + " +- " + formatNumber("%.1f", s.failure_pct.ci95);
+}
+
+/// The change in success against `base`, paired by kind and seed: the same world and scout.
+std::string pairedChange(const std::vector<TrialRow>& base_rows, const std::vector<TrialRow>& rows)
+{
+  std::map<std::pair<std::string, uint64_t>, bool> base;
+  for (const TrialRow& r : base_rows)
+  {
+    if (const FollowerOutcome* f = r.result.follower(FollowerKind::Route))
+      base[{r.kind.name(), r.result.seed}] = f->success;
+  }
+  double sum = 0, sum2 = 0;
+  size_t n = 0;
+  for (const TrialRow& r : rows)
+  {
+    const FollowerOutcome* f = r.result.follower(FollowerKind::Route);
+    const auto it = base.find({r.kind.name(), r.result.seed});
+    if (!f || it == base.end())
+      continue;
+    const double d = 100.0 * ((f->success ? 1 : 0) - (it->second ? 1 : 0));
+    sum += d, sum2 += d * d, ++n;
+  }
+  if (n < 2)
+    return std::string("-");
+  const double mean = sum / n;
+  const double var = (sum2 - n * mean * mean) / (n - 1);
+  return formatNumber("%+.1f", mean) + " +- " + formatNumber("%.1f", 1.96 * std::sqrt(std::max(0.0, var) / n));
+}
+}  // namespace
+
 std::string deviationsTable(const std::vector<TrialRow>& defaults, const std::vector<Deviation>& deviations,
                             bool markdown)
 {
   std::ostringstream os;
-  auto success = [](const std::vector<TrialRow>& rows)
-  {
-    const GroupStats s = summarise(selectRows(rows, nullptr, nullptr), FollowerKind::Route);
-    return formatNumber("%.1f", 100.0 - s.failure_pct.mean) + " +- " + formatNumber("%.1f", s.failure_pct.ci95);
-  };
-  // Paired by kind and seed: the same world and scout in both batches.
-  auto paired = [&defaults](const std::vector<TrialRow>& rows)
-  {
-    std::map<std::pair<std::string, uint64_t>, bool> base;
-    for (const TrialRow& r : defaults)
-    {
-      if (const FollowerOutcome* f = r.result.follower(FollowerKind::Route))
-        base[{r.kind.name(), r.result.seed}] = f->success;
-    }
-    std::vector<const TrialRow*> both;
-    double sum = 0, sum2 = 0;
-    size_t n = 0;
-    for (const TrialRow& r : rows)
-    {
-      const FollowerOutcome* f = r.result.follower(FollowerKind::Route);
-      const auto it = base.find({r.kind.name(), r.result.seed});
-      if (!f || it == base.end())
-        continue;
-      const double d = 100.0 * ((f->success ? 1 : 0) - (it->second ? 1 : 0));
-      sum += d, sum2 += d * d, ++n;
-    }
-    if (n < 2)
-      return std::string("-");
-    const double mean = sum / n;
-    const double var = (sum2 - n * mean * mean) / (n - 1);
-    return formatNumber("%+.1f", mean) + " +- " + formatNumber("%.1f", 1.96 * std::sqrt(std::max(0.0, var) / n));
-  };
+  auto success = [](const std::vector<TrialRow>& rows) { return successText(rows); };
+  auto paired = [&defaults](const std::vector<TrialRow>& rows) { return pairedChange(defaults, rows); };
   char line[256];
   if (markdown)
     os << "| parameter | lm_nav | paper | success % with the paper's value | change (points) |\n"
@@ -162,6 +168,81 @@ std::string deviationsTable(const std::vector<TrialRow>& defaults, const std::ve
     {
       std::snprintf(line, sizeof(line), "%-18s %-8s %-8s %16s %16s\n", d.key.c_str(), d.ours.c_str(), d.paper.c_str(),
                     success(d.rows).c_str(), paired(d.rows).c_str());
+      os << line;
+    }
+  }
+  return os.str();
+}
+
+const std::vector<FollowerRule>& followerRules()
+{
+  static const std::vector<FollowerRule> rules{
+      {"home walk", "home_walk_cap", "0"},
+      {"search towards the last side", "search_last_side", "no"},
+      {"target look-back", "target_lookback", "0"},
+      {"search keeps its phase", "search_keeps_phase", "no"},
+      {"wall following to a seen target", "wall_follow", "0"},
+      {"backtrack to an earlier record", "backtrack_after", "0"},
+  };
+  return rules;
+}
+
+std::vector<Deviation> runAblation(
+    const ExperimentParams& params,
+    const std::function<std::function<void(size_t, size_t)>(const std::string&)>& progress)
+{
+  std::vector<Deviation> out;
+  for (const FollowerRule& rule : followerRules())
+  {
+    Deviation d;
+    d.key = rule.key;
+    d.paper = rule.off;
+    for (const auto& kv : trialParamValues(params.trial))
+      d.ours = kv.first == rule.key ? kv.second : d.ours;
+    if (d.ours == rule.off)
+      continue;  // not in use: nothing to remove
+    ExperimentParams p = params;
+    p.followers = {FollowerKind::Route};
+    setTrialParam(p.trial, rule.key, rule.off);
+    d.rows = runExperiment(p, progress ? progress("without " + rule.key) : nullptr);
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::string ablationTable(const std::vector<TrialRow>& all_rules, const std::vector<Deviation>& ablation, bool markdown)
+{
+  std::ostringstream os;
+  auto name = [](const std::string& key)
+  {
+    for (const FollowerRule& r : followerRules())
+    {
+      if (r.key == key)
+        return r.name;
+    }
+    return key;
+  };
+  char line[256];
+  if (markdown)
+    os << "| rule | removed | success % | change vs all rules (points) |\n|---|---|---:|---:|\n| (all rules) | | "
+       << successText(all_rules) << " | |\n";
+  else
+  {
+    std::snprintf(line, sizeof(line), "%-32s %-22s %16s %16s\n", "rule", "removed", "success %", "change");
+    os << line;
+    std::snprintf(line, sizeof(line), "%-32s %-22s %16s %16s\n", "(all rules)", "", successText(all_rules).c_str(), "");
+    os << line;
+  }
+  for (const Deviation& d : ablation)
+  {
+    const std::string removed = d.key + "=" + d.paper;
+    if (markdown)
+      os << "| " << name(d.key) << " | `" << removed << "` | " << successText(d.rows) << " | "
+         << pairedChange(all_rules, d.rows) << " |\n";
+    else
+    {
+      std::snprintf(line, sizeof(line), "%-32s %-22s %16s %16s\n", name(d.key).c_str(), removed.c_str(),
+                    successText(d.rows).c_str(), pairedChange(all_rules, d.rows).c_str());
       os << line;
     }
   }

@@ -26,7 +26,7 @@ namespace
 {
 const char* kUsage = R"(usage: lm_experiment [--trials N] [--seed S] [--jobs J] [--topology mixed|bounded|torus]
                      [--kinds all|KIND;KIND...] [--followers LIST] [--params SPEC] [--world-params SPEC]
-                     [--preset NAME|FILE] [--deviations] [--sweep KEY=V1,V2,...[;KEY=...]]
+                     [--preset NAME|FILE] [--deviations] [--ablation] [--sweep KEY=V1,V2,...[;KEY=...]]
                      [--sweep-trials N] [--world FILE] [--paper FILE] [--out DIR] [--quiet]
 
 Runs N seeded trials (default 50) on each kind of generated world (obstacles yes/no x
@@ -50,6 +50,8 @@ landmarks regular/irregular) and prints Table 3 beside the paper's figures.
   --deviations        also runs the batch (follower route) once per deviation from the paper, that
                       parameter at the paper's value (config/presets/paper.yaml), and reports each
                       one's effect on the same seeds
+  --ablation          also runs the batch (follower route) once per follower rule beyond the paper
+                      in use, that rule removed, and reports each one's effect on the same seeds
   --sweep S           repeats the batch per value of a parameter (trial or generator parameter, or
                       target_distance=LO-HI): success and step change per value and follower;
                       several sweeps separated by ';'
@@ -79,7 +81,7 @@ int main(int argc, char** argv)
     const lm_nav::cli::Args args(argc, argv, 1,
                                  {"trials", "seed", "jobs", "topology", "kinds", "followers", "preset", "params",
                                   "world-params", "sweep", "sweep-trials", "paper", "out", "world"},
-                                 {"help", "quiet", "deviations"});
+                                 {"help", "quiet", "deviations", "ablation"});
     if (args.flag("help"))
     {
       std::cout << kUsage;
@@ -219,12 +221,15 @@ int main(int argc, char** argv)
       dev.rows = lm_nav::core::runExperiment(d, progress("deviation " + key));
       deviations.push_back(std::move(dev));
     }
+    const auto ablation =
+        args.flag("ablation") ? lm_nav::core::runAblation(p, progress) : std::vector<lm_nav::core::Deviation>();
     lm_nav::core::ReportInputs report_in;
     report_in.params = &p;
     report_in.rows = &rows;
     report_in.paper = &paper;
     report_in.preset = preset;
     report_in.deviations = &deviations;
+    report_in.ablation = &ablation;
     std::string sweep_csv;
     for (const auto& [key, values] : sweeps)
     {
@@ -248,6 +253,9 @@ int main(int argc, char** argv)
           "\ndeviations from the paper (follower route, all kinds; each parameter at the paper's value, all "
           "else default; change paired by trial):\n" +
           lm_nav::core::deviationsTable(rows, deviations, false);
+    if (!ablation.empty())
+      report += "\nablation (follower route, all kinds; each rule removed alone; change paired by trial):\n" +
+                lm_nav::core::ablationTable(rows, ablation, false);
     std::string printed = report;
     if (auto out = args.get("out"))
     {

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include "../error_of.h"
@@ -247,6 +249,48 @@ TEST(Sweeps, ValuesGoToTheirParameters)
             "sweep 'slip': expected KEY=V1,V2,...");
   EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([] { lm_nav::core::parseSweep("slip=0,,1"); }),
             "sweep 'slip=0,,1': an empty value");
+}
+TEST(Ablation, EachRuleInUseIsRemovedAloneOnTheSameSeeds)
+{
+  lm_nav::core::ExperimentParams p;
+  p.kinds.resize(1);
+  p.trials_per_kind = 3;
+  p.first_seed = 7;
+  p.followers = {FollowerKind::Route, FollowerKind::None};
+  p.trial.follower.target_lookback = 0;  // this rule is not in use: nothing to remove
+  std::vector<std::string> named;
+  const auto ablation = lm_nav::core::runAblation(p,
+                                                  [&named](const std::string& what)
+                                                  {
+                                                    named.push_back(what);
+                                                    return std::function<void(size_t, size_t)>();
+                                                  });
+  std::vector<std::string> keys;
+  for (const auto& d : ablation)
+  {
+    keys.push_back(d.key);
+    ASSERT_EQ(d.rows.size(), 3u) << d.key;
+    EXPECT_EQ(d.rows[0].result.seed, 7u) << "the same seeds";
+    EXPECT_EQ(d.rows[0].result.followers.size(), 1u) << "the route follower only";
+    for (const auto& rule : lm_nav::core::followerRules())
+    {
+      if (rule.key == d.key)
+      {
+        EXPECT_EQ(d.paper, rule.off);
+      }
+    }
+    EXPECT_NE(d.ours, d.paper) << d.key << " was in use";
+  }
+  EXPECT_EQ(ablation.back().ours, "50") << "backtrack_after as the batch had it";
+  // search_last_side is off by default, target_lookback switched off above.
+  EXPECT_EQ(keys, (std::vector<std::string>{"home_walk_cap", "search_keeps_phase", "wall_follow", "backtrack_after"}));
+  EXPECT_EQ(named.size(), keys.size());
+  const auto rows = lm_nav::core::runExperiment(p);
+  const std::string table = lm_nav::core::ablationTable(rows, ablation, true);
+  EXPECT_NE(table.find("| (all rules) |"), std::string::npos);
+  EXPECT_NE(table.find("| backtrack to an earlier record | `backtrack_after=0` |"), std::string::npos) << table;
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3 + 4);
+  EXPECT_TRUE(lm_nav::core::runAblation(p, {}).size() == 4u) << "no progress callback is fine";
 }
 }  // namespace
 

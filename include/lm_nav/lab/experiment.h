@@ -77,11 +77,12 @@ struct GroupStats
   size_t trials = 0;          ///< trials with a route
   size_t scout_failures = 0;  ///< trials whose scout never found the target (not counted above)
   size_t successes = 0;
-  Estimate packed_pct;          ///< |P'| / |P| in %, per trial
-  Estimate step_change_pct;     ///< follower / scout steps in %, mean over successful trials
-  double step_total_pct = 0.0;  ///< sum of follower steps / sum of scout steps, successful trials
-  Estimate failure_pct;         ///< share of trials in which the follower missed the target
-  size_t homing_trials = 0;     ///< scout homing attempts
+  Estimate packed_pct;              ///< |P'| / |P| in %, per trial
+  Estimate step_change_pct;         ///< follower / scout steps in %, mean over successful trials
+  double step_change_median = 0.0;  ///< its median (a few long searches lift the mean on short routes)
+  double step_total_pct = 0.0;      ///< sum of follower steps / sum of scout steps, successful trials
+  Estimate failure_pct;             ///< share of trials in which the follower missed the target
+  size_t homing_trials = 0;         ///< scout homing attempts
   size_t scout_homed = 0;
   size_t follower_homing_trials = 0;
   size_t follower_homed = 0;

@@ -19,6 +19,7 @@ struct ReportInputs
   const std::vector<PaperRow>* paper = nullptr;
   std::string preset;                                  ///< the preset's name, empty for none
   const std::vector<Deviation>* deviations = nullptr;  ///< may be null
+  const std::vector<Deviation>* ablation = nullptr;    ///< may be null (runAblation)
   /// Per sweep: its key, its points, and the picture's file name.
   struct Sweep
   {

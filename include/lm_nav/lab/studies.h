@@ -3,6 +3,7 @@
 #ifndef LM_NAV_LAB_STUDIES_H
 #define LM_NAV_LAB_STUDIES_H
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,6 +47,29 @@ struct Deviation
 /// deviation set back to the paper's value, with 95 % intervals and the paired difference.
 std::string deviationsTable(const std::vector<TrialRow>& defaults, const std::vector<Deviation>& deviations,
                             bool markdown);
+
+/// One of the follower's rules beyond the paper: its name, its parameter and the value that
+/// removes it.
+struct FollowerRule
+{
+  std::string name;
+  std::string key;
+  std::string off;
+};
+/// The rules the ablation removes in turn.
+const std::vector<FollowerRule>& followerRules();
+
+/// The ablation: per rule in use (its parameter not already at its off value), the batch
+/// (follower route) with that rule alone removed, on the same seeds. `progress` gives each
+/// batch's progress callback from its name. In the Deviation, `paper` holds the off value.
+std::vector<Deviation> runAblation(
+    const ExperimentParams& params,
+    const std::function<std::function<void(size_t, size_t)>(const std::string&)>& progress);
+
+/// The ablation table: success with all rules and with each removed, 95 % intervals, the paired
+/// change.
+std::string ablationTable(const std::vector<TrialRow>& all_rules, const std::vector<Deviation>& ablation,
+                          bool markdown);
 
 }  // namespace core
 }  // namespace lm_nav
