@@ -4,10 +4,11 @@
   scripts/check_goals.py --seed 100001 [--trials 500] [--sweep-trials 100] [--out DIR]
 
 Runs lm_experiment (preset lm_nav, followers route,none,walk,replay) once on bounded and once on
-toroidal worlds, with the far-target (target_distance=80-95) and slip=0.1 sweeps, then reads the
-trials.csv and sweep.csv files and prints, per Table 3 cell and topology, each goal with pass or
-fail. --reuse DIR reads an earlier run's files instead of running. Exit status: 0 every goal met,
-1 some goal missed, 2 bad arguments or a failed run.
+toroidal worlds, with the far-target (target_distance=80-95) and slip=0.1 sweeps and the ablation
+(--ablation), then reads the trials.csv, sweep.csv and report.txt files and prints, per Table 3
+cell and topology, each goal with pass or fail, and the ablation tables. --reuse reads an earlier
+run's files in --out instead of running. Exit status: 0 every goal met, 1 some goal missed, 2 bad
+arguments or a failed run.
 
 The goals (follower `route`, every cell of obstacles x landmarks x route class):
   success >= 99 %; lost share <= 10 % of the follower's ticks; step change (follower/scout steps)
@@ -28,6 +29,11 @@ FAR_GAP = 20.0  # "far below": at least this many points under route
 SLIP_DROP = 5.0  # "falls": at least this many points under its own slip=0 figure
 
 
+def die(message):
+    print("check_goals: " + message, file=sys.stderr)
+    sys.exit(2)
+
+
 def run_batches(args, out):
     binary = os.path.join(args.bin, "lm_experiment")
     os.makedirs(out, exist_ok=True)
@@ -35,13 +41,13 @@ def run_batches(args, out):
         sweeps = "target_distance=80-95;slip=0.1" if topo == "bounded" else "slip=0.1"
         cmd = [binary, "--topology", topo, "--trials", str(args.trials), "--seed", str(args.seed),
                "--followers", ",".join(FOLLOWERS), "--preset", args.preset, "--sweep", sweeps,
-               "--sweep-trials", str(args.sweep_trials), "--jobs", str(args.jobs), "--quiet",
+               "--sweep-trials", str(args.sweep_trials), "--jobs", str(args.jobs), "--quiet", "--ablation",
                "--out", os.path.join(out, topo)]
         if args.params:
             cmd += ["--params", args.params]
         print("$ " + " ".join(cmd), flush=True)
         if subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode != 0:
-            sys.exit("check_goals: lm_experiment failed on " + topo)
+            die("lm_experiment failed on " + topo)
 
 
 def read_csv(path):
@@ -49,7 +55,7 @@ def read_csv(path):
         with open(path, newline="") as f:
             return list(csv.DictReader(f))
     except OSError as e:
-        sys.exit("check_goals: cannot read %s: %s" % (path, e))
+        die("cannot read %s: %s" % (path, e))
 
 
 def cell_stats(rows):
@@ -144,6 +150,20 @@ def check_sweeps(out, main_rows, misses):
             misses.append("slip=0.1 " + topo)
 
 
+def print_ablation(out):
+    for topo in ("bounded", "torus"):
+        path = os.path.join(out, topo, "report.txt")
+        try:
+            with open(path) as f:
+                text = f.read()
+        except OSError as e:
+            die("cannot read %s: %s" % (path, e))
+        at = text.find("\nablation")
+        if at >= 0:
+            table = text[at + 1:].split("\n\n")[0]
+            print("\n== %s: %s" % (topo, table))
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -167,6 +187,7 @@ def main():
         main_rows[topo] = read_csv(os.path.join(args.out, topo, "trials.csv"))
         check_topology(topo, main_rows[topo], misses)
     check_sweeps(args.out, main_rows, misses)
+    print_ablation(args.out)
     print("\n%d goal(s) missed%s" % (len(misses), ": " + "; ".join(misses) if misses else ""))
     return 1 if misses else 0
 
