@@ -58,6 +58,7 @@ struct BatchOptions
   uint64_t seed = 1;
   std::optional<std::string> topology, kinds, followers, preset, params, world_params, world, paper, sweep;
   bool deviations = false;
+  bool ablation = false;
 };
 
 lm_nav::tools::Fields fields(const BatchOptions& o)
@@ -65,7 +66,8 @@ lm_nav::tools::Fields fields(const BatchOptions& o)
   lm_nav::tools::Fields f = {{"trials", std::to_string(o.trials)},
                              {"sweep-trials", std::to_string(o.sweep_trials)},
                              {"seed", std::to_string(o.seed)},
-                             {"deviations", o.deviations ? "yes" : "no"}};
+                             {"deviations", o.deviations ? "yes" : "no"},
+                             {"ablation", o.ablation ? "yes" : "no"}};
   const std::vector<std::pair<std::string, const std::optional<std::string>*>> texts = {
       {"topology", &o.topology}, {"kinds", &o.kinds},   {"followers", &o.followers},
       {"preset", &o.preset},     {"params", &o.params}, {"world-params", &o.world_params},
@@ -135,6 +137,8 @@ BatchOptions fromFields(const lm_nav::tools::ShardManifest& m)
         o.seed = lm_nav::cli::parseSeed("field 'seed'", value);
       else if (key == "deviations" && (value == "yes" || value == "no"))
         o.deviations = value == "yes";
+      else if (key == "ablation" && (value == "yes" || value == "no"))
+        o.ablation = value == "yes";
       else
         throw std::runtime_error("field '" + key + "' = '" + value + "' is not one lm_experiment writes");
     }
@@ -161,6 +165,7 @@ struct Batch
   std::string preset;
   std::vector<std::pair<std::string, std::vector<std::string>>> sweeps;
   std::vector<std::pair<std::string, std::string>> paper_values;  ///< with --deviations
+  std::vector<core::Deviation> ablation;                          ///< with --ablation: the rules, no rows yet
   int sweep_trials = 0;
 };
 
@@ -271,6 +276,8 @@ Batch configure(const BatchOptions& o)
   b.sweep_trials = o.sweep_trials > 0 ? static_cast<int>(o.sweep_trials) : p.trials_per_kind;
   if (o.deviations)
     b.paper_values = core::loadParamFile(core::presetPath("paper", config_dir));
+  if (o.ablation)
+    b.ablation = core::ablationRules(p.trial);
   return b;
 }
 
@@ -291,6 +298,13 @@ std::vector<Planned> plan(const Batch& b)
     d.followers = {core::FollowerKind::Route};
     core::setTrialParam(d.trial, key, value);
     out.push_back({{"deviation " + key, static_cast<size_t>(d.trials_per_kind)}, "deviation " + key, d});
+  }
+  for (const core::Deviation& rule : b.ablation)
+  {
+    core::ExperimentParams a = b.p;
+    a.followers = {core::FollowerKind::Route};
+    core::setTrialParam(a.trial, rule.key, rule.paper);
+    out.push_back({{"ablation " + rule.key, static_cast<size_t>(a.trials_per_kind)}, "without " + rule.key, a});
   }
   for (const auto& [key, values] : b.sweeps)
   {
@@ -380,12 +394,16 @@ std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows
     dev.rows = std::move(rows[next++]);
     deviations.push_back(std::move(dev));
   }
+  std::vector<core::Deviation> ablation = b.ablation;
+  for (core::Deviation& rule : ablation)
+    rule.rows = std::move(rows[next++]);
   core::ReportInputs report_in;
   report_in.params = &p;
   report_in.rows = &main_rows;
   report_in.paper = &b.paper;
   report_in.preset = b.preset;
   report_in.deviations = &deviations;
+  report_in.ablation = &ablation;
   std::string sweep_csv;
   for (const auto& [key, values] : b.sweeps)
   {
@@ -405,6 +423,9 @@ std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows
         "\ndeviations from the paper (follower route, all kinds; each parameter at the paper's value, all "
         "else default; change paired by trial):\n" +
         core::deviationsTable(main_rows, deviations, false);
+  if (!ablation.empty())
+    text += "\nablation (follower route, all kinds; each rule removed alone; change paired by trial):\n" +
+            core::ablationTable(main_rows, ablation, false);
   std::string printed = text;
   if (!out)
     return printed;
@@ -458,6 +479,9 @@ void addBatchOptions(lm_nav::cli::Command& c, BatchOptions& o)
             "also runs the batch (follower route) once per deviation from the paper, that\n"
             "parameter at the paper's value (config/presets/paper.yaml), and reports each\n"
             "one's effect on the same seeds")
+      .flag("ablation", o.ablation,
+            "also runs the batch (follower route) once per follower rule beyond the paper\n"
+            "in use, that rule removed, and reports each one's effect on the same seeds")
       .text("sweep", "KEY=V1,V2,...[;KEY=...]", o.sweep,
             "repeats the batch per value of a parameter (trial or generator parameter, or\n"
             "target_distance=LO-HI): success and step change per value and follower;\n"
