@@ -94,12 +94,12 @@ MissionStep Mission::step(const Observation& obs)
 }
 
 std::unique_ptr<Mission> scoutMission(const TrialParams& params, const MissionGoals& goals, uint64_t seed,
-                                      const Scout** scout_out)
+                                      const Scout** scout_out, uint32_t index)
 {
   params.validate();
   ScoutParams sp = params.scout;
   sp.target_colour = goals.target_colour;
-  RobotStreams streams = robotStreams(seed, Role::Scout);
+  RobotStreams streams = robotStreams(seed, Role::Scout, index);
   auto scout = std::make_unique<Scout>(sp, streams.control);
   const Scout* scout_ptr = scout.get();
   if (scout_out)
@@ -118,10 +118,10 @@ std::unique_ptr<Mission> scoutMission(const TrialParams& params, const MissionGo
 
 std::unique_ptr<Mission> followerMission(const TrialParams& params, const MissionGoals& goals,
                                          std::vector<PlanStep> plan, std::vector<PlanStep> homing_plan, int scout_steps,
-                                         uint64_t seed)
+                                         uint64_t seed, uint32_t index)
 {
   params.validate();
-  RobotStreams streams = robotStreams(seed, Role::Follower);
+  RobotStreams streams = robotStreams(seed, Role::Follower, index);
   auto follower = std::make_unique<Follower>(std::move(plan), goals.target_colour, params.follower, streams.control);
   Mission::HomingFactory homing;
   if (params.homing)

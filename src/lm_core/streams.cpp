@@ -17,10 +17,23 @@ constexpr uint64_t kWalkerControlStream = 8;
 // The follower's homing forks its stream from a scrambled seed, so that it is independent of the
 // scout's homing although both use kHomingControlStream.
 constexpr uint64_t kFollowerHomingSeedMask = 0x5bd1e995ULL;
+// Robots after the first of a role take the same stream numbers from a seed of their own, forked
+// from this stream with their index: index 0 keeps the trial seed, so a lone robot's streams are
+// those it always had.
+constexpr uint64_t kRobotIndexStream = 9;
+
+uint64_t robotSeed(uint64_t seed, Role role, uint32_t index)
+{
+  if (index == 0)
+    return seed;
+  const uint64_t role_number = static_cast<uint64_t>(role);
+  return Rng(seed).fork(kRobotIndexStream).fork((role_number << 32) | index).next();
+}
 }  // namespace
 
-RobotStreams robotStreams(uint64_t seed, Role role)
+RobotStreams robotStreams(uint64_t trial_seed, Role role, uint32_t index)
 {
+  const uint64_t seed = robotSeed(trial_seed, role, index);
   const Rng base(seed);
   if (role == Role::Scout)
     return {base.fork(kScoutSensorStream), base.fork(kScoutControlStream), base.fork(kHomingControlStream)};

@@ -21,9 +21,10 @@ class FollowerNode
 {
 public:
   FollowerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), params_(readTrialParams(pnh)), seed_(readSeed(pnh)), goals_(readGoals(pnh))
+    : nh_(nh), params_(readTrialParams(pnh)), seed_(readSeed(pnh)), index_(readRobotIndex(pnh)), goals_(readGoals(pnh))
   {
-    warnUnknownParams(pnh, {"seed", "target_colour", "nest_colour", "route_source", "route_id", "route_timeout"});
+    warnUnknownParams(
+        pnh, {"seed", "robot_index", "target_colour", "nest_colour", "route_source", "route_id", "route_timeout"});
     // A new trial (the simulator's reset): the next route starts a new mission with its seed.
     trial_sub_ = nh.subscribe<Trial>(names::kTrial, 1,
                                      [this](const Trial::ConstPtr& t)
@@ -123,7 +124,7 @@ private:
     core::MissionGoals goals = goals_;
     goals.target_colour = route.targetColour();
     const int scout_steps = static_cast<int>(msg.scout_steps);
-    mission_ = core::followerMission(params_, goals, std::move(plan), std::move(homing), scout_steps, seed_);
+    mission_ = core::followerMission(params_, goals, std::move(plan), std::move(homing), scout_steps, seed_, index_);
     wait_timer_.stop();
     ROS_INFO("lm_follower: following a route of %zu records to '%s' (budget %d steps)", route.size(),
              goals.target_colour.c_str(), params_.followerBudget(scout_steps));
@@ -143,6 +144,7 @@ private:
   ros::NodeHandle nh_;
   core::TrialParams params_;
   uint64_t seed_;
+  uint32_t index_;
   core::MissionGoals goals_;
   ros::Subscriber route_sub_;
   ros::Subscriber compact_sub_;

@@ -24,10 +24,11 @@ class ScoutNode
 public:
   ScoutNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   {
-    warnUnknownParams(pnh, {"seed", "target_colour", "nest_colour", "store", "wait_for_trial"});
+    warnUnknownParams(pnh, {"seed", "robot_index", "target_colour", "nest_colour", "store", "wait_for_trial"});
     params_ = readTrialParams(pnh);
     goals_ = readGoals(pnh);
     const uint64_t seed = readSeed(pnh);
+    index_ = readRobotIndex(pnh);
     bool wait_for_trial = false;
     pnh.param("store", store_, true);
     pnh.param("wait_for_trial", wait_for_trial, false);
@@ -57,7 +58,7 @@ private:
     // One id per route this process finds: the store keeps a relatched or retried route once.
     source_prefix_ = ros::this_node::getName() + "/seed_" + std::to_string(seed) + "/" +
                      std::to_string(ros::WallTime::now().toNSec() / 1000);
-    mission_ = core::scoutMission(params_, goals_, seed, &scout_);
+    mission_ = core::scoutMission(params_, goals_, seed, &scout_, index_);
     link_->hello();
     ROS_INFO("lm_scout: seed %lu, looking for '%s'", static_cast<unsigned long>(seed), goals_.target_colour.c_str());
   }
@@ -135,6 +136,7 @@ private:
 
   core::TrialParams params_;
   core::MissionGoals goals_;
+  uint32_t index_ = 0;
   std::unique_ptr<core::Mission> mission_;
   const core::Scout* scout_ = nullptr;
   uint32_t trial_ = 0;  ///< the simulator's last trial number seen on /trial

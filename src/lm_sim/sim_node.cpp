@@ -47,13 +47,6 @@ core::World loadOrGenerate(const ros::NodeHandle& pnh, double view_range)
   return core::generateWorld(gp, rng);
 }
 
-/// A robot named "scout" is the trial's scout; any other is a follower. Its noise stream is the one
-/// the headless runs give that role, so that both agree for the same seed.
-core::Role roleOf(const std::string& robot)
-{
-  return robot == "scout" ? core::Role::Scout : core::Role::Follower;
-}
-
 double nonNegative(const ros::NodeHandle& pnh, const std::string& key, double fallback, bool zero_ok)
 {
   double v = fallback;
@@ -106,13 +99,76 @@ void writeAtomically(const std::string& path, const std::string& text)
     throw std::runtime_error(path + ": cannot write the file");
   }
 }
+
+std::string itemOf(const std::vector<std::string>& items, size_t i)
+{
+  return "parameter '~robots' item " + std::to_string(i) + " = '" + items[i] + "'";
+}
+
+/// One entry's name, role and scout, as written: "name", "name:role" or "name:follower:scout".
+RobotEntry parseEntry(const std::string& item, const std::string& where)
+{
+  std::vector<std::string> parts;
+  size_t from = 0;
+  for (size_t colon; (colon = item.find(':', from)) != std::string::npos; from = colon + 1)
+    parts.push_back(item.substr(from, colon - from));
+  parts.push_back(item.substr(from));
+  if (parts.size() > 3 || parts[0].empty())
+    throw std::invalid_argument(where + ": expected name, name:role or name:follower:scout");
+  RobotEntry e;
+  e.name = parts[0];
+  const std::string role = parts.size() > 1 ? parts[1] : (e.name == "scout" ? "scout" : "follower");
+  if (role != "scout" && role != "follower")
+    throw std::invalid_argument(where + ": role '" + role + "' is neither 'scout' nor 'follower'");
+  e.role = role == "scout" ? core::Role::Scout : core::Role::Follower;
+  if (parts.size() == 3 && e.role == core::Role::Scout)
+    throw std::invalid_argument(where + ": a scout follows no scout");
+  if (parts.size() == 3 && parts[2].empty())
+    throw std::invalid_argument(where + ": the scout's name is empty");
+  e.scout = parts.size() == 3 ? parts[2] : "";
+  return e;
+}
 }  // namespace
+
+std::vector<RobotEntry> parseRobotEntries(const std::vector<std::string>& items)
+{
+  std::vector<RobotEntry> entries;
+  std::vector<std::string> scouts;
+  uint32_t counts[3] = {0, 0, 0};
+  for (size_t i = 0; i < items.size(); ++i)
+  {
+    RobotEntry e = parseEntry(items[i], itemOf(items, i));
+    for (const RobotEntry& other : entries)
+    {
+      if (other.name == e.name)
+        throw std::invalid_argument(itemOf(items, i) + ": robot '" + e.name + "' is listed twice");
+    }
+    e.index = counts[static_cast<int>(e.role)]++;
+    if (e.role == core::Role::Scout)
+      scouts.push_back(e.name);
+    entries.push_back(e);
+  }
+  for (size_t i = 0; i < entries.size(); ++i)
+  {
+    RobotEntry& e = entries[i];
+    if (e.role == core::Role::Scout)
+      continue;
+    if (!e.scout.empty() && std::find(scouts.begin(), scouts.end(), e.scout) == scouts.end())
+      throw std::invalid_argument(itemOf(items, i) + ": '" + e.scout + "' is not a scout in the list");
+    if (e.scout.empty() && scouts.size() > 1)
+      throw std::invalid_argument(itemOf(items, i) + ": there are " + std::to_string(scouts.size()) +
+                                  " scouts: name the one it follows (name:follower:scout)");
+    if (e.scout.empty() && scouts.size() == 1)
+      e.scout = scouts[0];
+  }
+  return entries;
+}
 
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1, core::Topology::Bounded)
 {
   readParams(pnh);
-  const std::vector<std::string> names = readNames(pnh, "robots", {"scout", "follower"});
-  if (names.empty())
+  const std::vector<RobotEntry> entries = parseRobotEntries(readNames(pnh, "robots", {"scout", "follower"}));
+  if (entries.empty())
     throw std::invalid_argument("parameter '~robots' is empty");
 
   // Who subscribes to /clock: ~wait_for names nodes (a recorder, a viewer) the first tick waits for.
@@ -135,8 +191,8 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
   trial_pub_ = nh_.advertise<Trial>(names::kTrial, 1, true);
   reset_srv_ = pnh.advertiseService("reset", &SimNode::onReset, this);
   load_world_srv_ = pnh.advertiseService("load_world", &SimNode::onLoadWorld, this);
-  for (const std::string& name : names)
-    addRobot(name);
+  for (const RobotEntry& entry : entries)
+    addRobot(entry);
   publishWorld();
   publishClock();
   // Until the first tick, /clock is repeated: nodes and recorders that wait for a valid time (rosbag
@@ -180,11 +236,14 @@ void SimNode::readParams(ros::NodeHandle& pnh)
   wait_for_ = readNames(pnh, "wait_for", {});
 }
 
-void SimNode::addRobot(const std::string& name)
+void SimNode::addRobot(const RobotEntry& entry)
 {
   auto r = std::make_unique<Robot>();
+  const std::string& name = entry.name;
   r->name = name;
-  r->role = roleOf(name);
+  r->role = entry.role;
+  r->index = entry.index;
+  r->scout = entry.scout;
   Robot& robot = *r;
   ros::NodeHandle rnh(nh_, name);
   // Latched both ways: whichever node starts first, the other gets the last message.
@@ -197,13 +256,23 @@ void SimNode::addRobot(const std::string& name)
                                              [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
   robot.path.header.frame_id = frames_.map;
   robot.odometer = Odometer(trial_.sim.kinematics, frames_.cell_size);
-  if (robot.role == core::Role::Scout && !route_sub_)
+  if (robot.role == core::Role::Scout)
   {
-    route_sub_ = rnh.subscribe<PackedRoute>(names::kRoute, 1, [this](const PackedRoute::ConstPtr& m) { route_ = m; });
-    unfinished_sub_ =
-        rnh.subscribe<PackedRoute>(names::kUnfinishedRoute, 1, [this](const PackedRoute::ConstPtr& m) { route_ = m; });
+    auto keep = [&robot](const PackedRoute::ConstPtr& m) { robot.route = m; };
+    robot.route_sub = rnh.subscribe<PackedRoute>(names::kRoute, 1, keep);
+    robot.unfinished_sub = rnh.subscribe<PackedRoute>(names::kUnfinishedRoute, 1, keep);
   }
   robots_.push_back(std::move(r));
+}
+
+const SimNode::Robot* SimNode::robotNamed(const std::string& name) const
+{
+  for (const auto& r : robots_)
+  {
+    if (r->name == name)
+      return r.get();
+  }
+  return nullptr;
 }
 
 bool SimNode::gateOpen() const
@@ -239,7 +308,8 @@ void SimNode::start()
 
 void SimNode::spawn(Robot& robot)
 {
-  robot.sim = std::make_unique<core::Simulator>(world_, trial_.sim, core::robotStreams(seed_, robot.role).sensor);
+  robot.sim =
+      std::make_unique<core::Simulator>(world_, trial_.sim, core::robotStreams(seed_, robot.role, robot.index).sensor);
   robot.id = robot.sim->addRobot(core::poseAt(world_.home().cell, world_.home().heading_deg));
   robot.state = State::Active;
   robot.answer.reset();
@@ -297,13 +367,16 @@ void SimNode::onCommand(const Command::ConstPtr& msg, Robot& robot)
   tryStep();
 }
 
+/// A follower not yet spawned whose scout has found the target holds the world: it joins once it
+/// has the route, at the same tick in every run.
 bool SimNode::holding() const
 {
-  if (!found_)
-    return false;
   for (const auto& r : robots_)
   {
-    if (r->state == State::Waiting)
+    if (r->state != State::Waiting || r->scout.empty())
+      continue;
+    const Robot* scout = robotNamed(r->scout);
+    if (scout && scout->found)
       return true;
   }
   return false;
@@ -376,9 +449,9 @@ void SimNode::settle(Robot& robot)
              leg.done ? "yes" : "no");
     robot.leg_start = robot.steps;
     if (robot.role == core::Role::Scout && outbound && robot.event == core::MissionEvent::Found)
-      found_ = true;
+      robot.found = true;
     if (robot.role == core::Role::Scout && outbound && robot.event == core::MissionEvent::GaveUp)
-      gave_up_ = true;
+      robot.gave_up = true;
     if (!c.over && outbound)
     {
       robot.leg = 1;
@@ -482,13 +555,16 @@ void SimNode::checkOver()
   if (!any_done)
     return;
   over_ = true;
-  // The route (or the unfinished one) was published before the scout's Found (GaveUp) answer, on
-  // its own connection: wait for it.
+  // A route (or an unfinished one) was published before its scout's Found (GaveUp) answer, on its
+  // own connection: wait for every one.
   end_timer_ = nh_.createWallTimer(ros::WallDuration(0.05),
                                    [this](const ros::WallTimerEvent&)
                                    {
-                                     if ((found_ || gave_up_) && !route_)
-                                       return;
+                                     for (const auto& r : robots_)
+                                     {
+                                       if ((r->found || r->gave_up) && !r->route)
+                                         return;
+                                     }
                                      end_timer_.stop();
                                      finish();
                                    });
@@ -508,10 +584,10 @@ core::TrialResult SimNode::tally() const
     r.scout_home_run = robot->homing_run;
     r.scout_homed = robot->legs[1].done;
     r.scout_home_steps = robot->legs[1].steps;
-    if (route_)
+    if (robot->route)
     {
-      r.raw_points = route_->raw_points;
-      r.packed_points = route_->entries.size();
+      r.raw_points = robot->route->raw_points;
+      r.packed_points = robot->route->entries.size();
     }
     break;
   }
@@ -586,11 +662,11 @@ bool SimNode::onReset(Reset::Request& req, Reset::Response& res)
     r->state = State::Waiting;
     r->hello_pending = false;
     r->answer.reset();
+    r->found = false;
+    r->gave_up = false;
+    r->route.reset();
   }
-  found_ = false;
-  gave_up_ = false;
   over_ = false;
-  route_.reset();
   // The next world tick: the clock never goes back, and no stamp of the last trial repeats.
   ++tick_;
   trial_first_tick_ = tick_;

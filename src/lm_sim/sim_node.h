@@ -26,6 +26,19 @@
 
 namespace lm_nav
 {
+/// One entry of ~robots: "name", "name:role" or "name:follower:scout". A bare "scout" is a scout and
+/// any other bare name a follower; a follower follows the scout it names, by default the only one.
+struct RobotEntry
+{
+  std::string name;
+  core::Role role = core::Role::Follower;
+  uint32_t index = 0;  ///< its number among the entries of its role, in list order
+  std::string scout;   ///< a follower's scout ("" when the list has no scout)
+};
+
+/// The entries of ~robots, each checked: a bad one is refused naming its item and what is wrong.
+std::vector<RobotEntry> parseRobotEntries(const std::vector<std::string>& items);
+
 /// One tick counter for the whole world: at world tick W every active robot gets its observation
 /// stamped W x ~tick_period and the world moves on to W + 1 only when all of them have answered,
 /// so stamps and /clock are the same in every run of a seed. Each robot keeps its own simulator
@@ -73,6 +86,13 @@ private:
   {
     std::string name;
     core::Role role = core::Role::Follower;
+    uint32_t index = 0;  ///< its number among the robots of its role: picks its random streams
+    std::string scout;   ///< a follower's scout, whose finding it waits for ("" when there is none)
+    bool found = false;  ///< a scout has found the target in this trial
+    bool gave_up = false;
+    PackedRoute::ConstPtr route;  ///< a scout's route (or unfinished route) of this trial
+    ros::Subscriber route_sub;
+    ros::Subscriber unfinished_sub;
     std::unique_ptr<core::Simulator> sim;
     int id = 0;
     State state = State::Waiting;
@@ -98,7 +118,8 @@ private:
   };
 
   void readParams(ros::NodeHandle& pnh);
-  void addRobot(const std::string& name);
+  void addRobot(const RobotEntry& entry);
+  const Robot* robotNamed(const std::string& name) const;
   void onCommand(const Command::ConstPtr& msg, Robot& robot);
   void spawn(Robot& robot);
   void start();
@@ -139,13 +160,8 @@ private:
   uint64_t trial_first_tick_ = 1;  ///< the world tick the current trial started at
   uint32_t trial_number_ = 0;      ///< 0 for the trial at start, then one more per reset
   bool started_ = false;
-  bool found_ = false;  ///< a scout has found the target
   bool over_ = false;
   std::vector<std::unique_ptr<Robot>> robots_;
-  PackedRoute::ConstPtr route_;  ///< the scout's, for the result's route figures
-  bool gave_up_ = false;         ///< the scout gave up: its unfinished route brings the figures
-  ros::Subscriber route_sub_;
-  ros::Subscriber unfinished_sub_;
   ros::Publisher clock_pub_;
   ros::Publisher map_pub_;
   ros::Publisher markers_pub_;

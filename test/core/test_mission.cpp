@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "lm_nav/core/mission.h"
 #include "lm_nav/core/mission_run.h"
 #include "lm_nav/core/streams.h"
@@ -162,6 +164,50 @@ TEST(Streams, EachRoleHasItsOwnReproducibleStreams)
       EXPECT_NE(all[i], all[j]) << i << " and " << j;
   }
   EXPECT_NE(first(lm_nav::core::robotStreams(8, lm_nav::core::Role::Scout).sensor), first(s1.sensor));
+}
+
+TEST(Streams, IndexZeroIsTheLoneRobotsStreams)
+{
+  // Index 0 must be the very streams a headless trial has always used: the pinned runs rest on it.
+  auto first = [](lm_nav::core::Rng r) { return r.next(); };
+  const lm_nav::core::Rng base(7);
+  const auto s = lm_nav::core::robotStreams(7, lm_nav::core::Role::Scout, 0);
+  EXPECT_EQ(first(s.sensor), first(base.fork(1)));
+  EXPECT_EQ(first(s.control), first(base.fork(2)));
+  EXPECT_EQ(first(s.homing), first(base.fork(6)));
+  for (const auto role : {lm_nav::core::Role::Scout, lm_nav::core::Role::Follower, lm_nav::core::Role::Walker})
+  {
+    const auto lone = lm_nav::core::robotStreams(7, role);
+    const auto zero = lm_nav::core::robotStreams(7, role, 0);
+    EXPECT_EQ(first(lone.sensor), first(zero.sensor));
+    EXPECT_EQ(first(lone.control), first(zero.control));
+    EXPECT_EQ(first(lone.homing), first(zero.homing));
+  }
+}
+
+TEST(Streams, EveryRobotOfARoleHasStreamsOfItsOwn)
+{
+  auto first = [](lm_nav::core::Rng r) { return r.next(); };
+  using lm_nav::core::Role;
+  std::vector<uint64_t> all;
+  for (const auto role : {Role::Scout, Role::Follower})
+  {
+    for (const uint32_t index : {0u, 1u, 2u, 0xffffffffu})
+    {
+      const auto s = lm_nav::core::robotStreams(7, role, index);
+      all.insert(all.end(), {first(s.sensor), first(s.control), first(s.homing)});
+      // Reproducible: the same robot gets the same numbers again.
+      EXPECT_EQ(first(lm_nav::core::robotStreams(7, role, index).sensor), first(s.sensor));
+    }
+  }
+  for (size_t i = 0; i < all.size(); ++i)
+  {
+    for (size_t j = i + 1; j < all.size(); ++j)
+      EXPECT_NE(all[i], all[j]) << i << " and " << j;
+  }
+  // Another trial seed moves the later robots too.
+  EXPECT_NE(first(lm_nav::core::robotStreams(8, Role::Scout, 1).sensor),
+            first(lm_nav::core::robotStreams(7, Role::Scout, 1).sensor));
 }
 
 TEST(Mission, TrialHomingContinuesTheRobotsOwnSensorStream)

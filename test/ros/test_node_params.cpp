@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -134,6 +136,48 @@ TEST(NodeParams, SimRefusesRobotsGivenAsAString)
   const NodeRun r = startNode("lm_sim", "string_robots");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("parameter '~robots': expected a list of names"), std::string::npos) << r.err;
+}
+
+/// Starts lm_sim with ~robots = `robots` and expects it to stop naming item `message`.
+void expectRobotsRefused(const std::string& node, const std::vector<std::string>& robots, const std::string& message)
+{
+  ros::param::set("/" + node + "/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  ros::param::set("/" + node + "/robots", robots);
+  const NodeRun r = startNode("lm_sim", node);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+}
+
+TEST(NodeParams, SimRefusesAnUnknownRole)
+{
+  expectRobotsRefused("bad_role", {"scout", "pilot:captain"},
+                      "parameter '~robots' item 1 = 'pilot:captain': role 'captain' is neither 'scout' nor 'follower'");
+}
+
+TEST(NodeParams, SimRefusesAFollowerOfNoListedScout)
+{
+  expectRobotsRefused("unlisted_scout", {"scout", "f:follower:scout9"},
+                      "parameter '~robots' item 1 = 'f:follower:scout9': 'scout9' is not a scout in the list");
+}
+
+TEST(NodeParams, SimRefusesAFollowerThatDoesNotNameOneOfTwoScouts)
+{
+  expectRobotsRefused("two_scouts", {"scout", "scout2:scout", "follower"},
+                      "parameter '~robots' item 2 = 'follower': there are 2 scouts: name the one it follows "
+                      "(name:follower:scout)");
+}
+
+TEST(NodeParams, SimRefusesARobotListedTwice)
+{
+  expectRobotsRefused("twice", {"scout", "scout:follower"},
+                      "parameter '~robots' item 1 = 'scout:follower': robot 'scout' is listed twice");
+}
+
+TEST(NodeParams, SimRefusesAnEntryOfFourParts)
+{
+  expectRobotsRefused("four_parts", {"a:follower:scout:x", "scout"},
+                      "parameter '~robots' item 0 = 'a:follower:scout:x': expected name, name:role or "
+                      "name:follower:scout");
 }
 }  // namespace
 

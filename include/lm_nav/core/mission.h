@@ -101,15 +101,16 @@ private:
 
 /// The scout's mission for the trial with `seed`: Reflex over Walk until the target is found,
 /// then (params.homing) home by its own reversed route. `scout` (optional) receives the scout, for
-/// its route.
+/// its route. `index` numbers the scouts of one world (robotStreams); 0 is the headless one.
 std::unique_ptr<Mission> scoutMission(const TrialParams& params, const MissionGoals& goals, uint64_t seed,
-                                      const Scout** scout = nullptr);
+                                      const Scout** scout = nullptr, uint32_t index = 0);
 
 /// The follower's mission for the trial with `seed`: `plan` to the target within the budget left
-/// after a scout of `scout_steps`, then (params.homing) home by `homing_plan`.
+/// after a scout of `scout_steps`, then (params.homing) home by `homing_plan`. `index` numbers the
+/// followers of one world (robotStreams); 0 is the headless one.
 std::unique_ptr<Mission> followerMission(const TrialParams& params, const MissionGoals& goals,
                                          std::vector<PlanStep> plan, std::vector<PlanStep> homing_plan, int scout_steps,
-                                         uint64_t seed);
+                                         uint64_t seed, uint32_t index = 0);
 
 }  // namespace core
 }  // namespace lm_nav

@@ -28,9 +28,11 @@ struct RobotStreams
   Rng homing;
 };
 
-/// The streams of robot `role` in the trial with seed `seed`. Fixed numbers: runs stay
+/// The streams of the robot number `index` (counted from 0) among the robots of `role` in the
+/// trial with seed `seed`, so that several scouts or followers in one world each have their own.
+/// Index 0 is the single robot of that role the headless trial runs. Fixed numbers: runs stay
 /// reproducible across versions.
-RobotStreams robotStreams(uint64_t seed, Role role);
+RobotStreams robotStreams(uint64_t seed, Role role, uint32_t index = 0);
 
 }  // namespace core
 }  // namespace lm_nav

@@ -28,6 +28,21 @@ inline uint64_t readSeed(const ros::NodeHandle& pnh)
   return static_cast<uint64_t>(seed);
 }
 
+/// ~robot_index: the robot's number among the robots of its role in one world (the order of that
+/// role in lm_sim's ~robots), default 0; it picks the robot's random streams.
+inline uint32_t readRobotIndex(const ros::NodeHandle& pnh)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam("robot_index", v))
+    return 0;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt)
+    throw std::invalid_argument("parameter '~robot_index': expected an integer");
+  const int index = static_cast<int>(v);
+  if (index < 0)
+    throw std::invalid_argument("parameter '~robot_index' = " + std::to_string(index) + ": must be >= 0");
+  return static_cast<uint32_t>(index);
+}
+
 /// ~target_colour (default "food") and ~nest_colour (default "nest"), neither empty.
 inline core::MissionGoals readGoals(const ros::NodeHandle& pnh)
 {
