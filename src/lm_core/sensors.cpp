@@ -263,9 +263,7 @@ std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const
   directions.aim(pose.heading_deg, params);
   auto blocked = [&](int k)
   {
-    const Cell c = World::cellOf(pose.x + params.probe_distance * directions.cos_[k],
-                                 pose.y + params.probe_distance * directions.sin_[k]);
-    auto w = world.wrap(c);
+    auto w = world.wrap(directions.probeCell(pose, params.probe_distance, k));
     return !w || world.blocksMovement(*w);
   };
   const bool left = blocked(0) || blocked(1);

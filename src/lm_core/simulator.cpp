@@ -1,5 +1,6 @@
 #include "lm_nav/core/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lm_nav
@@ -43,8 +44,20 @@ Observation Simulator::observe(int id)
   if (!world_.inside(c))  // a pose rounded onto the far edge: every landmark is looked at
     return core::observe(world_, r.pose, r.bump, tick_, params_.sensors, rng_);
   const std::pair<uint32_t, uint32_t> near = landmarksNearSquare(c);
-  return observeAmong(world_, r.pose, r.bump, tick_, params_.sensors, rng_, r.probes, near_pool_.data() + near.first,
-                      near.second);
+  Observation obs = observeAmong(world_, r.pose, r.bump, tick_, params_.sensors, rng_, r.probes,
+                                 near_pool_.data() + near.first, near.second);
+  for (int k = 0; k < 4 && !occupied_.empty(); ++k)
+  {
+    if (occupied(r.probes.probeCell(r.pose, params_.sensors.probe_distance, k)))
+      (k < 2 ? obs.obstacle_left : obs.obstacle_right) = true;
+  }
+  return obs;
+}
+
+bool Simulator::occupied(Cell c) const
+{
+  const auto w = world_.wrap(c);
+  return w && std::find(occupied_.begin(), occupied_.end(), *w) != occupied_.end();
 }
 
 void Simulator::apply(int id, Action action)
@@ -65,7 +78,15 @@ void Simulator::apply(int id, Action action)
     }
     applyAction(world_, r.pose, action, params_.kinematics);  // a turn of 2 steps
   }
+  const Pose before = r.pose;
   r.bump = applyAction(world_, r.pose, action, params_.kinematics);
+  const Cell from = World::cellOf(before.x, before.y);
+  const Cell to = World::cellOf(r.pose.x, r.pose.y);
+  if (!r.bump && !(to == from) && occupied(to))
+  {
+    r.pose = before;  // another robot is there: the move is blocked as by a wall
+    r.bump = true;
+  }
 }
 
 bool Simulator::reached(int id, Cell object, double reach) const

@@ -214,9 +214,9 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
 
 void SimNode::readParams(ros::NodeHandle& pnh)
 {
-  std::vector<std::string> own{"world_file", "generate",        "world_seed", "seed",           "tick_period",
-                               "step_delay", "command_timeout", "linger",     "exit_when_over", "wait_for_start",
-                               "out",        "robots",          "wait_for"};
+  std::vector<std::string> own{
+      "world_file", "generate",       "world_seed",     "seed", "tick_period", "step_delay", "command_timeout",
+      "linger",     "exit_when_over", "wait_for_start", "out",  "robots",      "wait_for",   "robots_are_obstacles"};
   for (const std::string& key : frameParamKeys())
     own.push_back(key);
   warnUnknownParams(pnh, own);
@@ -232,6 +232,7 @@ void SimNode::readParams(ros::NodeHandle& pnh)
   linger_ = nonNegative(pnh, "linger", 1.0, true);
   pnh.param("exit_when_over", exit_when_over_, true);
   pnh.param("wait_for_start", wait_for_start_, false);
+  pnh.param("robots_are_obstacles", robots_are_obstacles_, false);
   pnh.param<std::string>("out", out_, "");
   wait_for_ = readNames(pnh, "wait_for", {});
 }
@@ -397,8 +398,32 @@ void SimNode::tryStep()
     step();
 }
 
+/// With ~robots_are_obstacles, each spawned robot's simulator learns the cells the others hold, as
+/// they stand at this point of the tick, so that every robot sees the same world in every run.
+void SimNode::shareCells()
+{
+  if (!robots_are_obstacles_)
+    return;
+  std::vector<core::Cell> cells;
+  for (const auto& r : robots_)
+  {
+    if (r->sim)
+      cells.push_back(core::World::cellOf(r->sim->pose(r->id).x, r->sim->pose(r->id).y));
+  }
+  size_t k = 0;
+  for (const auto& r : robots_)
+  {
+    if (!r->sim)
+      continue;
+    std::vector<core::Cell> others = cells;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(k++));
+    r->sim->setOccupied(std::move(others));
+  }
+}
+
 void SimNode::step()
 {
+  shareCells();
   for (const auto& r : robots_)
   {
     if (r->state == State::Active)
@@ -415,6 +440,9 @@ void SimNode::step()
       r->hello_pending = false;
       spawn(*r);
     }
+  }
+  for (const auto& r : robots_)
+  {
     if (r->state != State::Waiting)
       publish(*r);
   }
@@ -471,6 +499,7 @@ void SimNode::publishClock()
 
 void SimNode::publish(Robot& robot)
 {
+  shareCells();  // robots spawned or moved since the last observation
   const core::Pose& pose = robot.sim->pose(robot.id);
   ros::Time now;
   now.fromSec(static_cast<double>(tick_) * tick_period_);

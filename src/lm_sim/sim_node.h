@@ -127,6 +127,7 @@ private:
   bool holding() const;
   void tryStep();
   void step();
+  void shareCells();
   void settle(Robot& robot);
   void publish(Robot& robot);
   void publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now);
@@ -152,6 +153,7 @@ private:
   double linger_ = 1.0;      ///< wall seconds between the result and the node's end
   bool exit_when_over_ = true;
   bool wait_for_start_ = false;
+  bool robots_are_obstacles_ = false;  ///< robots block each other's moves and probes
   std::string out_;
   std::vector<std::string> wait_for_;
   std::set<std::string> clock_subscribers_;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lm_nav/core/sensors.h"
+#include "lm_nav/core/simulator.h"
 
 using lm_nav::core::Action;
 using lm_nav::core::Cell;
@@ -198,6 +199,72 @@ TEST(Kinematics, TorusWrapsAtAllFourEdges)
     EXPECT_TRUE(lm_nav::core::applyAction(bounded, q, Action::GoFwd, kp));
     EXPECT_DOUBLE_EQ(q.x, c.start.x + 0.5);
     EXPECT_DOUBLE_EQ(q.y, c.start.y + 0.5);
+  }
+}
+
+TEST(SharedWorld, OccupiedCellsAreObstaclesToTheProbes)
+{
+  // The cells of ObstacleSensors.LeftRightAndEdges, held by another robot instead of a block.
+  const World w = emptyWorld(Topology::Bounded);
+  lm_nav::core::Simulator sim(w, lm_nav::core::SimParams(), lm_nav::core::Rng(1));
+  const int id = sim.addRobot(lm_nav::core::poseAt(Cell{50, 50}, 90.0));
+  auto obs = sim.observe(id);
+  EXPECT_FALSE(obs.obstacle_left || obs.obstacle_right);
+  sim.setOccupied({Cell{49, 51}});
+  obs = sim.observe(id);
+  EXPECT_TRUE(obs.obstacle_left);
+  EXPECT_FALSE(obs.obstacle_right);
+  sim.setOccupied({Cell{51, 51}});
+  obs = sim.observe(id);
+  EXPECT_FALSE(obs.obstacle_left);
+  EXPECT_TRUE(obs.obstacle_right);
+  EXPECT_FALSE(obs.bump);
+  sim.setOccupied({});
+  obs = sim.observe(id);
+  EXPECT_FALSE(obs.obstacle_left || obs.obstacle_right);
+}
+
+TEST(SharedWorld, AnOccupiedCellBlocksTheMoveIntoIt)
+{
+  const World w = emptyWorld(Topology::Bounded);
+  lm_nav::core::Simulator sim(w, lm_nav::core::SimParams(), lm_nav::core::Rng(1));
+  const int id = sim.addRobot(lm_nav::core::poseAt(Cell{50, 50}, 90.0));
+  sim.setOccupied({Cell{50, 51}, Cell{10, 10}});
+  sim.apply(id, Action::GoFwd);
+  EXPECT_NEAR(sim.pose(id).y, 50.5, 1e-9) << "blocked as by a wall";
+  const auto obs = sim.observe(id);
+  EXPECT_TRUE(obs.bump && obs.obstacle_left && obs.obstacle_right);
+  // A turn is never blocked, and a move away is free.
+  sim.apply(id, Action::GoBack);
+  EXPECT_NEAR(sim.pose(id).y, 49.5, 1e-9);
+  EXPECT_FALSE(sim.observe(id).bump);
+  // Once the cell is free again the move happens.
+  sim.setOccupied({});
+  sim.apply(id, Action::GoFwd);
+  sim.apply(id, Action::GoFwd);
+  EXPECT_NEAR(sim.pose(id).y, 51.5, 1e-9);
+}
+
+TEST(SharedWorld, NoOccupiedCellsChangesNothing)
+{
+  // With sensor noise on, the same stream gives the same observations with the hook left empty.
+  const World w = emptyWorld(Topology::Bounded);
+  lm_nav::core::SimParams p;
+  p.sensors.bearing_noise_deg = 4;
+  p.slip = 0.2;
+  lm_nav::core::Simulator plain(w, p, lm_nav::core::Rng(5));
+  lm_nav::core::Simulator hooked(w, p, lm_nav::core::Rng(5));
+  const int a = plain.addRobot(lm_nav::core::poseAt(Cell{50, 50}, 90.0));
+  const int b = hooked.addRobot(lm_nav::core::poseAt(Cell{50, 50}, 90.0));
+  const Action actions[] = {Action::GoFwd, Action::GoLeft, Action::GoFwd, Action::GoRight, Action::GoBack};
+  for (int i = 0; i < 50; ++i)
+  {
+    hooked.setOccupied({});
+    plain.apply(a, actions[i % 5]);
+    hooked.apply(b, actions[i % 5]);
+    ASSERT_EQ(plain.pose(a).x, hooked.pose(b).x) << i;
+    ASSERT_EQ(plain.pose(a).y, hooked.pose(b).y) << i;
+    ASSERT_EQ(plain.observe(a).obstacle_left, hooked.observe(b).obstacle_left) << i;
   }
 }
 

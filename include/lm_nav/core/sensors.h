@@ -85,6 +85,12 @@ class ProbeDirections
 {
 public:
   void aim(double heading_deg, const SensorParams& params);
+  /// The cell that probe `k` (0 +near, 1 +far, 2 -near, 3 -far) of a robot at `pose` looks at, once
+  /// aimed at its heading.
+  Cell probeCell(const Pose& pose, double distance, int k) const
+  {
+    return World::cellOf(pose.x + distance * cos_[k], pose.y + distance * sin_[k]);
+  }
 
 private:
   friend std::pair<bool, bool> obstacleProbes(const World&, const Pose&, const SensorParams&, ProbeDirections&);

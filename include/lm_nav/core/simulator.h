@@ -42,6 +42,12 @@ public:
   int addRobot(const Pose& pose);
   /// What robot `id` senses now (tick, locator, obstacle sensors, last bump).
   Observation observe(int id);
+  /// Cells the other robots of a shared world hold this tick: they block moves and the IsLF/IsRF
+  /// probes as obstacles do. Empty by default, and then nothing changes.
+  void setOccupied(std::vector<Cell> cells)
+  {
+    occupied_ = std::move(cells);
+  }
   /// Applies robot `id`'s action for this tick.
   void apply(int id, Action action);
   /// Ends the tick.
@@ -86,6 +92,8 @@ private:
   SimParams params_;
   Rng rng_;
   std::vector<Robot> robots_;
+  std::vector<Cell> occupied_;
+  bool occupied(Cell c) const;
   /// Squares of kNearSide x kNearSide cells, row by row: each one's first entry in near_pool_ and
   /// its count, or kUnknown before its first observation. Robots visit a small part of the grid.
   static constexpr uint32_t kUnknown = UINT32_MAX;
