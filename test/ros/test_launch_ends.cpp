@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <dirent.h>
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -75,6 +76,51 @@ TEST(LaunchEnds, ExperimentEndsAndWritesTheHeadlessTrialsCsv)
   EXPECT_EQ(silent, 124) << "the follower must keep waiting\n" << silent_log;
   EXPECT_NE(silent_log.find("no route on /replayed_route or /follower/route_compact after 1 s"), std::string::npos)
       << silent_log;
+}
+
+/// The number after `before` in `text` (the first occurrence), or -1.
+long numberAfter(const std::string& text, const std::string& before)
+{
+  const size_t at = text.find(before);
+  return at == std::string::npos ? -1 : std::atol(text.c_str() + at + before.size());
+}
+
+TEST(LaunchEnds, TwoScoutsAndTwoFollowersShareOneWorld)
+{
+  const std::string dir = tempDir("robots");
+  const int rc = run("timeout 120 roslaunch lm_nav robots.launch seed:=9 out:=" + dir +
+                     "/ros.csv store_directory:=" + dir + "/routes > " + dir + "/launch.log 2>&1");
+  const std::string log = slurp(dir + "/launch.log");
+  ASSERT_EQ(rc, 0) << "124 is the timeout: the launch did not end\n" << log;
+  // Both scouts' routes acknowledged by the store, under ids of their own, in two files.
+  EXPECT_NE(log.find("lm_scout: route '/scout/scout_controller/seed_9/"), std::string::npos) << log;
+  EXPECT_NE(log.find("lm_scout: route '/scout2/scout_controller/seed_9/"), std::string::npos) << log;
+  EXPECT_EQ(slurp(dir + "/routes/route_0001.bag").empty(), false);
+  EXPECT_EQ(slurp(dir + "/routes/route_0002.bag").empty(), false);
+  // One tick counter: both scouts start at tick 1, and each follower joins the tick after its own
+  // scout's find (a scout's find at step N is world tick N + 1).
+  EXPECT_EQ(numberAfter(log, "lm_sim: scout spawned at home (8, 10) at tick "), 1) << log;
+  EXPECT_EQ(numberAfter(log, "lm_sim: scout2 spawned at home (8, 10) at tick "), 1) << log;
+  const long found1 = numberAfter(log, "lm_sim: scout: event 'found' after ");
+  const long found2 = numberAfter(log, "lm_sim: scout2: event 'found' after ");
+  ASSERT_GT(found1, 0) << log;
+  ASSERT_GT(found2, 0) << log;
+  ASSERT_NE(found1, found2) << "the scouts walked alike: their streams are not their own";
+  EXPECT_EQ(numberAfter(log, "lm_sim: follower spawned at home (8, 10) at tick "), found1 + 2) << log;
+  EXPECT_EQ(numberAfter(log, "lm_sim: follower2 spawned at home (8, 10) at tick "), found2 + 2) << log;
+  // Each stored route's length in records is what one follower followed.
+  size_t at = 0;
+  for (int k = 0; k < 2; ++k)
+  {
+    at = log.find("lm_route_store: stored '", at + 1);
+    ASSERT_NE(at, std::string::npos) << k << "\n" << log;
+    const long records = numberAfter(log.substr(at), "' (");
+    ASSERT_GT(records, 0) << log;
+    EXPECT_NE(log.find("following a route of " + std::to_string(records) + " records"), std::string::npos) << log;
+  }
+  const std::string ros_csv = slurp(dir + "/ros.csv");
+  EXPECT_NE(ros_csv.find("\ntrial,9,route,1,"), std::string::npos) << ros_csv;
+  EXPECT_EQ(std::count(ros_csv.begin(), ros_csv.end(), '\n'), 3) << "a header and one row per follower\n" << ros_csv;
 }
 
 TEST(LaunchEnds, RosrunFindsTheToolsWithoutAFileSystemLoop)
