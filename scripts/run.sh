@@ -152,9 +152,16 @@ run_sanitized_tests() {
       lm_nav_core_test > "${asan}/build.log" 2>&1); then
     tail -30 "${asan}/build.log"; echo "lm_nav: the sanitizer build failed (log: ${asan}/build.log)"; return 1
   fi
-  local rc=0
-  (cd "${asan}" && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    "${asan}/devel/lib/lm_nav/lm_nav_core_test" > "${asan}/test.log" 2>&1) || rc=$?
+  # Two shards at once: many of the tests wait on the tools they run, one at a time.
+  local rc=0 pids=() i
+  for i in 0 1; do
+    (cd "${asan}" && GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=${i} ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 \
+      UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+      "${asan}/devel/lib/lm_nav/lm_nav_core_test" > "${asan}/test.${i}.log" 2>&1) &
+    pids+=($!)
+  done
+  for i in "${pids[@]}"; do wait "${i}" || rc=$?; done
+  cat "${asan}/test.0.log" "${asan}/test.1.log" > "${asan}/test.log"
   grep -E '^\[==========\] [0-9]+ tests? from .* ran|^\[  FAILED  \]' "${asan}/test.log" | sed 's/^/sanitized: /' || true
   if [ ${rc} -ne 0 ] || grep -qE 'runtime error:|ERROR: (Address|Leak)Sanitizer' "${asan}/test.log"; then
     grep -E -A8 'runtime error:|ERROR: (Address|Leak)Sanitizer' "${asan}/test.log" | head -40
@@ -166,6 +173,14 @@ run_sanitized_tests() {
 run_tests() {
   local results="${ws}/build/test_results"
   rm -rf "${results}"
+  # The sanitized build and tests, then the fuzz runs, go on meanwhile in the background: the
+  # rostests below spend most of their time waiting on ROS, not on the cores.
+  local background_log="${ws}/background.log"
+  ( status=0; run_sanitized_tests || status=1
+    # A few seconds of fuzzing each parser on its corpus: any crash fails the suite.
+    bash "${repo}/scripts/fuzz.sh" --seconds 3 || status=1
+    exit ${status} ) > "${background_log}" 2>&1 &
+  local background_pid=$!
   local build_ok=0
   (cd "${ws}" && catkin_make -j"${jobs}" run_tests > "${ws}/test.log" 2>&1) || build_ok=$?
   # Failing test cases, then each executable's totals.
@@ -183,9 +198,10 @@ run_tests() {
   bash "${repo}/scripts/install_test.sh" || status=1
   # rviz on a virtual screen against a running experiment: the screenshot must show the world.
   (set +u && source "${ws}/devel/setup.bash" && bash "${repo}/scripts/rviz_test.sh") || status=1
-  run_sanitized_tests || status=1
-  # A few seconds of fuzzing each parser on its corpus: any crash fails the suite.
-  bash "${repo}/scripts/fuzz.sh" --seconds 3 || status=1
+  local background_ok=0
+  wait ${background_pid} || background_ok=$?
+  cat "${background_log}"
+  [ ${background_ok} -eq 0 ] || status=1
   # The tools on the list of hostile inputs: any crash, hang or wrong status fails the suite.
   bash "${repo}/scripts/hostile_inputs.sh" "${ws}/devel/lib/lm_nav" || status=1
   # One plain closing line, counted from the JUnit files.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "../tools/run_tool.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/world_io.h"
 
@@ -117,7 +118,7 @@ TEST(WorldFile, SaveAndLoad)
   lm_nav::core::GeneratorParams p;
   lm_nav::core::Rng rng(2);
   const lm_nav::core::World w = lm_nav::core::generateWorld(p, rng);
-  const std::string path = ::testing::TempDir() + "lm_nav_world_io_test.yaml";
+  const std::string path = lm_nav::test::processTempDir() + "lm_nav_world_io_test.yaml";
   lm_nav::core::saveWorld(w, path);
   EXPECT_EQ(lm_nav::core::worldToYaml(lm_nav::core::loadWorld(path)), lm_nav::core::worldToYaml(w));
   EXPECT_THROW(lm_nav::core::saveWorld(w, "/nonexistent/dir/w.yaml"), std::runtime_error);

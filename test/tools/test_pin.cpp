@@ -38,7 +38,7 @@ void expectPinned(const std::string& fixture, const std::string& actual)
   const std::string stored = lm_nav::test::slurp(kPin + "/" + fixture);
   if (stored == actual)
     return;
-  const std::string out = ::testing::TempDir() + "actual_" + fixture;
+  const std::string out = lm_nav::test::processTempDir() + "actual_" + fixture;
   std::ofstream(out) << actual;
   ADD_FAILURE() << "output differs from test/fixtures/pin/" << fixture << " (" << stored.size() << " vs "
                 << actual.size() << " bytes); actual output written to " << out;
@@ -47,7 +47,7 @@ void expectPinned(const std::string& fixture, const std::string& actual)
 TEST(Pin, ExperimentTrialsCsvIsUnchanged)
 {
   // 12 trials of each of the four kinds, both topologies (mixed), homing on (the default).
-  const std::string dir = ::testing::TempDir() + "lm_pin_experiment";
+  const std::string dir = lm_nav::test::processTempDir() + "lm_pin_experiment";
   const auto r =
       lm_nav::test::runTool(kBin + "/lm_experiment", "--trials 12 --seed 1 --jobs 2 --quiet --out '" + dir + "'");
   ASSERT_EQ(r.status, 0) << r.err;
