@@ -30,7 +30,7 @@ TEST(Table3, TheBatchThroughRosWritesLmExperimentsCsvs)
 {
   const std::string dir = ::testing::TempDir() + "lm_nav_table3_" + std::to_string(getpid());
   ASSERT_EQ(run("rm -rf '" + dir + "' && mkdir -p '" + dir + "'"), 0);
-  const int trials = 2;
+  const int trials = 10;
   const int rc = run("timeout 200 roslaunch lm_nav table3.launch trials:=" + std::to_string(trials) + " out:=" + dir +
                      "/ros headless:=false > " + dir + "/launch.log 2>&1");
   ASSERT_EQ(rc, 0) << "124 is the timeout\n" << slurp(dir + "/launch.log");
