@@ -11,8 +11,8 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  geometry_msgs message_generation nav_msgs rosbag roscpp rosgraph_msgs std_msgs std_srvs tf2 tf2_ros
-  visualization_msgs)
+  geometry_msgs message_generation nav_msgs nodelet pluginlib rosbag roscpp rosgraph_msgs std_msgs std_srvs tf2
+  tf2_ros visualization_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
@@ -26,8 +26,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES lm_nav_core lm_nav_lab lm_nav_ros
   CATKIN_DEPENDS
-    geometry_msgs message_runtime nav_msgs rosbag roscpp rosgraph_msgs std_msgs std_srvs tf2 tf2_ros
-    visualization_msgs
+    geometry_msgs message_runtime nav_msgs nodelet pluginlib rosbag roscpp rosgraph_msgs std_msgs std_srvs tf2
+    tf2_ros visualization_msgs
   DEPENDS OpenCV
 )
 
@@ -125,19 +125,26 @@ add_library(lm_nav_ros_lab src/lm_ros/trial_result.cpp)
 lm_nav_ros_target(lm_nav_ros_lab)
 target_link_libraries(lm_nav_ros_lab lm_nav_ros lm_nav_lab)
 
-add_executable(lm_sim src/lm_sim/main.cpp src/lm_sim/sim_node.cpp)
+# The simulator, scout, follower and store as nodelets (nodelet_plugins.xml); each node's executable
+# is the same class run alone.
+add_library(lm_nav_nodelets src/lm_nodelets/nodelets.cpp src/lm_sim/sim_node.cpp)
+lm_nav_ros_target(lm_nav_nodelets)
+target_include_directories(lm_nav_nodelets PRIVATE src)
+target_link_libraries(lm_nav_nodelets lm_nav_ros_lab lm_nav_route_archive)
+
+add_executable(lm_sim src/lm_sim/main.cpp)
 lm_nav_ros_target(lm_sim)
-target_link_libraries(lm_sim lm_nav_ros_lab)
+target_link_libraries(lm_sim lm_nav_nodelets)
 add_executable(lm_batch src/lm_batch/batch_node.cpp)
 lm_nav_ros_target(lm_batch)
 target_link_libraries(lm_batch lm_nav_ros_lab)
-add_executable(lm_scout src/lm_scout/scout_node.cpp)
+add_executable(lm_scout src/lm_scout/main.cpp)
 lm_nav_ros_target(lm_scout)
 target_link_libraries(lm_scout lm_nav_ros)
-add_executable(lm_follower src/lm_follower/follower_node.cpp)
+add_executable(lm_follower src/lm_follower/main.cpp)
 lm_nav_ros_target(lm_follower)
 target_link_libraries(lm_follower lm_nav_ros)
-add_executable(lm_route_store src/lm_route_store/route_store_node.cpp)
+add_executable(lm_route_store src/lm_route_store/main.cpp)
 lm_nav_ros_target(lm_route_store)
 target_link_libraries(lm_route_store lm_nav_route_archive)
 
@@ -146,7 +153,7 @@ install(TARGETS lm_nav_core lm_nav_lab lm_nav_cli
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_nav_ros lm_nav_route_archive lm_nav_ros_lab
+install(TARGETS lm_nav_ros lm_nav_route_archive lm_nav_ros_lab lm_nav_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -162,6 +169,7 @@ install(DIRECTORY include/${PROJECT_NAME}/
 )
 # In the workspace, config and launch are links to the repository's folders: "DIR/." names what
 # they lead to, or CMake would install the links themselves.
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config/. DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config)
 install(DIRECTORY launch/. DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch)
 
@@ -236,7 +244,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(lm_nav_table3_test PRIVATE LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>")
   target_include_directories(lm_nav_table3_test PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(lm_nav_table3_test ${catkin_LIBRARIES})
-  add_dependencies(lm_nav_table3_test lm_sim lm_scout lm_follower lm_batch lm_experiment)
+  add_dependencies(lm_nav_table3_test lm_sim lm_scout lm_follower lm_batch lm_experiment lm_nav_nodelets)
 
   # Whole launches end by themselves with the headless trial's figures; a failed node fails lm_launch.
   add_rostest_gtest(lm_nav_launch_ends_test test/ros/launch_ends.test test/ros/test_launch_ends.cpp)
@@ -261,5 +269,5 @@ if(CATKIN_ENABLE_TESTING)
   lm_nav_ros_target(lm_nav_node_params_test)
   target_compile_definitions(lm_nav_node_params_test PRIVATE
     LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>" LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  add_dependencies(lm_nav_node_params_test lm_sim lm_scout lm_follower)
+  add_dependencies(lm_nav_node_params_test lm_sim lm_scout lm_follower lm_nav_nodelets)
 endif()

@@ -18,6 +18,8 @@
   <depend>geometry_msgs</depend>
   <depend>libopencv-dev</depend>
   <depend>nav_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <depend>rosbag</depend>
   <depend>roscpp</depend>
   <depend>rosgraph_msgs</depend>
@@ -35,4 +37,8 @@
   <build_depend>libcli11-dev</build_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -2,17 +2,27 @@
      simulator, starts it with the trial's seed, collects the figures from /result and writes
      trials.csv and table3.csv as lm_experiment writes them (then the same trials headless, with
      trials/s and world ticks/s of both). The launch ends when the batch is written.
-     roslaunch lm_nav table3.launch trials:=10 out:=/tmp/table3 -->
+     With nodelets:=true the simulator, scout and follower are nodelets of one manager: their
+     messages pass as pointers within one process, with the same results. The loaders keep no bond:
+     a nodelet lives as long as the manager, and the launch ends with any of them.
+     roslaunch lm_nav table3.launch trials:=10 out:=/tmp/table3 [nodelets:=true] -->
 <launch>
   <arg name="trials" default="10" doc="trials per kind of world (lm_experiment --trials)"/>
   <arg name="seed" default="1" doc="the first trial seed (lm_experiment --seed)"/>
   <arg name="out" doc="folder for trials.csv and table3.csv"/>
   <arg name="params" default="$(find lm_nav)/config/params.yaml" doc="trial parameters"/>
   <arg name="headless" default="true" doc="also run the same trials headless and print both speeds"/>
+  <arg name="nodelets" default="false" doc="run lm_sim, lm_scout and lm_follower as nodelets of one manager"/>
+  <!-- A node is its executable, or with nodelets:=true a loader of its nodelet into the manager. -->
+  <arg name="pkg" value="$(eval 'nodelet' if arg('nodelets') else 'lm_nav')"/>
+
+  <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="lm_manager" args="manager" required="true"
+        output="screen"/>
 
   <param name="use_sim_time" value="true"/>
 
-  <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
+  <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_sim')" name="lm_sim" required="true"
+        output="screen" args="$(eval 'load lm_nav/Sim /lm_manager --no-bond' if arg('nodelets') else '')">
     <rosparam command="load" file="$(arg params)"/>
     <param name="world_file" value="$(find lm_nav)/config/worlds/default.yaml"/>
     <param name="exit_when_over" value="false"/>
@@ -21,13 +31,17 @@
     <rosparam param="robots">[scout, follower]</rosparam>
   </node>
 
-  <node pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" required="true" output="screen">
+  <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_scout')" name="scout_controller"
+        ns="scout" required="true" output="screen"
+        args="$(eval 'load lm_nav/Scout /lm_manager --no-bond' if arg('nodelets') else '')">
     <rosparam command="load" file="$(arg params)"/>
     <param name="wait_for_trial" value="true"/>
     <param name="store" value="false"/>
   </node>
 
-  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
+  <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_follower')" name="follower_controller"
+        ns="follower" required="true" output="screen"
+        args="$(eval 'load lm_nav/Follower /lm_manager --no-bond' if arg('nodelets') else '')">
     <rosparam command="load" file="$(arg params)"/>
     <param name="route_timeout" value="60"/>
     <remap from="route" to="/scout/route"/>

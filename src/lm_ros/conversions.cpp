@@ -1,7 +1,6 @@
 #include "lm_nav/ros/conversions.h"
 
 #include <ros/param.h>
-#include <ros/this_node.h>
 
 #include <algorithm>
 #include <cmath>
@@ -344,7 +343,7 @@ std::vector<std::string> unknownParams(const ros::NodeHandle& pnh, const std::ve
 void warnUnknownParams(const ros::NodeHandle& pnh, const std::vector<std::string>& own)
 {
   for (const std::string& key : unknownParams(pnh, own))
-    ROS_WARN("%s: unknown parameter '~%s' ignored", ros::this_node::getName().c_str(), key.c_str());
+    ROS_WARN("%s: unknown parameter '~%s' ignored", pnh.getNamespace().c_str(), key.c_str());
 }
 
 }  // namespace lm_nav

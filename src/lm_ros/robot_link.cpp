@@ -1,5 +1,7 @@
 #include "lm_nav/ros/robot_link.h"
 
+#include <boost/make_shared.hpp>
+
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/names.h"
 
@@ -14,12 +16,13 @@ RobotLink::RobotLink(ros::NodeHandle nh, std::string name, Step step) : name_(st
 
 void RobotLink::hello()
 {
-  Command c;
-  c.header.stamp = stamp_;
-  c.tick = 0;
-  c.action = Command::STOP;
-  c.current_point = -1;
-  c.event = Command::EVENT_NONE;
+  // Published as a shared pointer: a simulator in the same process gets it without a copy.
+  const auto c = boost::make_shared<Command>();
+  c->header.stamp = stamp_;
+  c->tick = 0;
+  c->action = Command::STOP;
+  c->current_point = -1;
+  c->event = Command::EVENT_NONE;
   answered_ = 0;
   answered_event_ = false;
   spawned_ = true;
@@ -68,10 +71,10 @@ void RobotLink::onObservation(const Observation::ConstPtr& msg)
   stamp_ = msg->header.stamp;
   const core::MissionStep s = step_(obs);
   logEvent(s);
-  Command c = commandMsg(s, msg->tick);
+  const auto c = boost::make_shared<Command>(commandMsg(s, msg->tick));
   // The answer belongs to the observation's tick: the simulator's clock, not this node's.
-  c.header.stamp = stamp_;
-  c.over = stopped_;
+  c->header.stamp = stamp_;
+  c->over = stopped_;
   answered_ = msg->tick;
   answered_event_ = s.event != core::MissionEvent::None;
   command_pub_.publish(c);

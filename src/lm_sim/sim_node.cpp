@@ -6,6 +6,8 @@
 #include <rosgraph_msgs/Clock.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <boost/make_shared.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -506,9 +508,10 @@ void SimNode::publish(Robot& robot)
 
   core::Observation obs = robot.sim->observe(robot.id);
   robot.tick = static_cast<uint32_t>(obs.tick);
-  Observation msg = toMsg(obs);
-  msg.header.stamp = now;
-  msg.header.frame_id = frames_.baseOf(robot.name);
+  // A shared pointer: a robot in the same process (a nodelet) gets it without a copy.
+  const auto msg = boost::make_shared<Observation>(toMsg(obs));
+  msg->header.stamp = now;
+  msg->header.frame_id = frames_.baseOf(robot.name);
   // The odometer counts the action just carried out as the robot's bump sensor saw it.
   robot.odometer.count(robot.moved ? robot.action : core::Action::Stop, obs.bump);
   robot.moved = false;
@@ -673,7 +676,10 @@ std::string SimNode::busy() const
     return "a trial is running (world tick " + std::to_string(tick_) + ")";
   if (over_ && end_timer_.hasStarted())
     return "the trial's figures are not out yet";
-  if (!gateOpen() || static_cast<size_t>(trial_pub_.getNumSubscribers()) < robots_.size())
+  // Each robot node hears /trial (latched) before it subscribes to its observation, so a robot
+  // connected is one that will hear the trial. /trial's own count would not do: the nodelets of one
+  // manager share one subscription.
+  if (!gateOpen() || trial_pub_.getNumSubscribers() == 0)
     return "waiting for every robot in ~robots to connect";
   return "";
 }

@@ -179,6 +179,27 @@ TEST(NodeParams, SimRefusesAnEntryOfFourParts)
                       "parameter '~robots' item 0 = 'a:follower:scout:x': expected name, name:role or "
                       "name:follower:scout");
 }
+// A nodelet with a bad parameter is not loaded: its loader ends with an error (so a required loader
+// ends the launch) and the manager, which keeps running, logs why.
+TEST(NodeParams, ANodeletWithABadParameterIsRefusedByItsManager)
+{
+  const std::string log = ::testing::TempDir() + "lm_nav_manager_" + std::to_string(getpid()) + ".err";
+  ASSERT_EQ(
+      std::system(("(timeout 30 rosrun nodelet nodelet manager __name:=params_manager > /dev/null 2> '" + log + "' &)")
+                      .c_str()),
+      0);
+  ros::param::set("/bad_nodelet/seed", -3);
+  // The loader waits for the manager's load service by itself.
+  const int rc = std::system(
+      "timeout 20 rosrun nodelet nodelet load lm_nav/Scout /params_manager __name:=bad_nodelet "
+      "> /dev/null 2>&1");
+  std::system("rosnode kill /params_manager > /dev/null 2>&1");
+  EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) != 0 && WEXITSTATUS(rc) != 124) << rc;
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_NE(ss.str().find("/bad_nodelet: parameter '~seed' = -3: must be >= 0"), std::string::npos) << ss.str();
+}
 }  // namespace
 
 int main(int argc, char** argv)

@@ -26,13 +26,13 @@ std::string slurp(const std::string& path)
   return ss.str();
 }
 
-TEST(Table3, TheBatchThroughRosWritesLmExperimentsCsvs)
+/// table3.launch with `args` and lm_experiment on the same `trials` write the same CSVs.
+void expectTheBatchOfLmExperiment(const std::string& name, int trials, const std::string& args)
 {
-  const std::string dir = ::testing::TempDir() + "lm_nav_table3_" + std::to_string(getpid());
+  const std::string dir = ::testing::TempDir() + "lm_nav_table3_" + name + "_" + std::to_string(getpid());
   ASSERT_EQ(run("rm -rf '" + dir + "' && mkdir -p '" + dir + "'"), 0);
-  const int trials = 10;
   const int rc = run("timeout 200 roslaunch lm_nav table3.launch trials:=" + std::to_string(trials) + " out:=" + dir +
-                     "/ros headless:=false > " + dir + "/launch.log 2>&1");
+                     "/ros headless:=false " + args + " > " + dir + "/launch.log 2>&1");
   ASSERT_EQ(rc, 0) << "124 is the timeout\n" << slurp(dir + "/launch.log");
   ASSERT_EQ(run("'" + std::string(LM_NAV_BIN_DIR) + "/lm_experiment' --trials " + std::to_string(trials) +
                 " --jobs 1 --quiet --out '" + dir + "/headless' > " + dir + "/headless.log 2>&1"),
@@ -58,6 +58,18 @@ TEST(Table3, TheBatchThroughRosWritesLmExperimentsCsvs)
   const std::string table3 = slurp(dir + "/ros/table3.csv");
   EXPECT_NE(table3, "");
   EXPECT_EQ(table3, slurp(dir + "/headless/table3.csv"));
+}
+
+TEST(Table3, TheBatchThroughRosWritesLmExperimentsCsvs)
+{
+  expectTheBatchOfLmExperiment("nodes", 10, "");
+}
+
+// The simulator, scout and follower as nodelets of one manager: pointers instead of sockets, the
+// same trials.
+TEST(Table3, TheBatchThroughNodeletsWritesLmExperimentsCsvs)
+{
+  expectTheBatchOfLmExperiment("nodelets", 10, "nodelets:=true");
 }
 }  // namespace
 

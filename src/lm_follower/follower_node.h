@@ -1,6 +1,9 @@
 // lm_follower: the follower as a ROS node. It takes a packed route from the `route` topic (or
 // `route_compact`, whichever comes first) or from the route store and drives the core's follower mission: the route to
 // the target, then, with ~homing, home by the reversed route.
+#ifndef LM_NAV_FOLLOWER_FOLLOWER_NODE_H
+#define LM_NAV_FOLLOWER_FOLLOWER_NODE_H
+
 #include <ros/ros.h>
 
 #include <memory>
@@ -157,7 +160,4 @@ private:
 
 }  // namespace lm_nav
 
-int main(int argc, char** argv)
-{
-  return lm_nav::runNode<lm_nav::FollowerNode>(argc, argv, "lm_follower");
-}
+#endif  // LM_NAV_FOLLOWER_FOLLOWER_NODE_H

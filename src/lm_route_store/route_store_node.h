@@ -3,6 +3,9 @@
 // and answers `get_route` by id or latest, optionally marked reversed for homing. Routes survive a
 // restart or a crash; one id is stored once; a malformed route is refused and logged, and the
 // node keeps running.
+#ifndef LM_NAV_ROUTE_STORE_ROUTE_STORE_NODE_H
+#define LM_NAV_ROUTE_STORE_ROUTE_STORE_NODE_H
+
 #include <ros/ros.h>
 
 #include <boost/make_shared.hpp>
@@ -125,7 +128,4 @@ private:
 
 }  // namespace lm_nav
 
-int main(int argc, char** argv)
-{
-  return lm_nav::runNode<lm_nav::RouteStoreNode>(argc, argv, "lm_route_store");
-}
+#endif  // LM_NAV_ROUTE_STORE_ROUTE_STORE_NODE_H

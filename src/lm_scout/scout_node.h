@@ -3,6 +3,9 @@
 // format on `route_compact` (latched), and stored through the route store's `store_route` service,
 // retried until the store acknowledges it (~store, default on); then, with ~homing, home by the
 // reversed route. A new trial on /trial (the simulator's reset) starts a new mission with its seed.
+#ifndef LM_NAV_SCOUT_SCOUT_NODE_H
+#define LM_NAV_SCOUT_SCOUT_NODE_H
+
 #include <ros/ros.h>
 
 #include <memory>
@@ -22,7 +25,7 @@ namespace lm_nav
 class ScoutNode
 {
 public:
-  ScoutNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  ScoutNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), name_(pnh.getNamespace())
   {
     warnUnknownParams(pnh, {"seed", "robot_index", "target_colour", "nest_colour", "store", "wait_for_trial"});
     params_ = readTrialParams(pnh);
@@ -35,7 +38,6 @@ public:
     route_pub_ = nh.advertise<PackedRoute>(names::kRoute, 1, true);
     compact_pub_ = nh.advertise<CompactRoute>(names::kRouteCompact, 1, true);
     unfinished_pub_ = nh.advertise<PackedRoute>(names::kUnfinishedRoute, 1, true);
-    link_ = std::make_unique<RobotLink>(nh, "lm_scout", [this](const core::Observation& obs) { return step(obs); });
     trial_sub_ = nh.subscribe<Trial>(names::kTrial, 1,
                                      [this](const Trial::ConstPtr& t)
                                      {
@@ -45,6 +47,8 @@ public:
                                          begin(t->seed);
                                        }
                                      });
+    // After /trial: the simulator takes a robot that hears its observations for one that hears trials.
+    link_ = std::make_unique<RobotLink>(nh, "lm_scout", [this](const core::Observation& obs) { return step(obs); });
     // In a batch (~wait_for_trial) the first mission waits for the simulator's first reset.
     if (!wait_for_trial)
       begin(seed);
@@ -56,8 +60,8 @@ private:
   {
     store_timer_.stop();
     // One id per route this process finds: the store keeps a relatched or retried route once.
-    source_prefix_ = ros::this_node::getName() + "/seed_" + std::to_string(seed) + "/" +
-                     std::to_string(ros::WallTime::now().toNSec() / 1000);
+    source_prefix_ =
+        name_ + "/seed_" + std::to_string(seed) + "/" + std::to_string(ros::WallTime::now().toNSec() / 1000);
     mission_ = core::scoutMission(params_, goals_, seed, &scout_, index_);
     link_->hello();
     ROS_INFO("lm_scout: seed %lu, looking for '%s'", static_cast<unsigned long>(seed), goals_.target_colour.c_str());
@@ -110,14 +114,14 @@ private:
   void storeUntilAcknowledged(const PackedRoute& msg)
   {
     store_srv_.request.route = msg;
-    store_timer_ =
-        ros::NodeHandle().createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { tryStore(); });
+    // The node's own handles only: in a nodelet manager the global queue is another thread's.
+    store_timer_ = nh_.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { tryStore(); });
     tryStore();
   }
 
   void tryStore()
   {
-    const std::string service = ros::names::resolve(names::kStoreRoute);
+    const std::string service = nh_.resolveName(names::kStoreRoute);
     std::string why = "the store is not running";
     if (ros::service::exists(service, false))
     {
@@ -134,6 +138,8 @@ private:
     ROS_WARN_THROTTLE(10, "lm_scout: route not stored yet (%s on %s); retrying", why.c_str(), service.c_str());
   }
 
+  ros::NodeHandle nh_;
+  std::string name_;  ///< the node's name (a nodelet's own, not its manager's)
   core::TrialParams params_;
   core::MissionGoals goals_;
   uint32_t index_ = 0;
@@ -154,7 +160,4 @@ private:
 
 }  // namespace lm_nav
 
-int main(int argc, char** argv)
-{
-  return lm_nav::runNode<lm_nav::ScoutNode>(argc, argv, "lm_scout");
-}
+#endif  // LM_NAV_SCOUT_SCOUT_NODE_H

@@ -1,0 +1,22 @@
+// The nodes as nodelets (nodelet_plugins.xml names them lm_nav/Sim, lm_nav/Scout, lm_nav/Follower
+// and lm_nav/RouteStore).
+#include <pluginlib/class_list_macros.hpp>
+
+#include "lm_follower/follower_node.h"
+#include "lm_nav/ros/nodelet_of.h"
+#include "lm_route_store/route_store_node.h"
+#include "lm_scout/scout_node.h"
+#include "lm_sim/sim_node.h"
+
+namespace lm_nav
+{
+using SimNodelet = NodeletOf<SimNode>;
+using ScoutNodelet = NodeletOf<ScoutNode>;
+using FollowerNodelet = NodeletOf<FollowerNode>;
+using RouteStoreNodelet = NodeletOf<RouteStoreNode>;
+}  // namespace lm_nav
+
+PLUGINLIB_EXPORT_CLASS(lm_nav::SimNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(lm_nav::ScoutNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(lm_nav::FollowerNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(lm_nav::RouteStoreNodelet, nodelet::Nodelet)
