@@ -1,5 +1,7 @@
 #include "lm_nav/lab/trial_render.h"
 
+#include <opencv2/core.hpp>
+
 #include "lm_nav/lab/render.h"
 
 namespace lm_nav
@@ -18,9 +20,12 @@ cv::Mat renderTrial(const World& world, const TrialResult& r, const std::string&
     caption += ", follower (" + std::string(toString(f.kind)) + ") " + std::to_string(f.steps) + " steps (blue)";
   }
   drawMarkers(img, world);
-  drawCaption(img, title);
-  drawCaption(img, caption, 1);
-  return img;
+  // The captions get a band of their own above the world, so that they hide no path.
+  cv::Mat framed;
+  cv::copyMakeBorder(img, framed, 44, 0, 0, 0, cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+  drawCaption(framed, title);
+  drawCaption(framed, caption, 1);
+  return framed;
 }
 
 }  // namespace core

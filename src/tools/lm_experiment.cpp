@@ -10,6 +10,7 @@
 #include <functional>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 #include <tuple>
 
@@ -319,19 +320,24 @@ std::vector<Planned> plan(const Batch& b)
   return out;
 }
 
-/// A trial rerun in full for its picture (the batch keeps figures only).
+/// The index core::experimentTrial takes for row `r` of the batch `p`.
+size_t trialIndexOf(const core::ExperimentParams& p, const core::TrialRow& r)
+{
+  for (size_t k = 0; k < p.kinds.size(); ++k)
+  {
+    if (p.kinds[k].name() == r.kind.name())
+      return k * static_cast<size_t>(p.trials_per_kind) + static_cast<size_t>(r.result.seed - p.first_seed);
+  }
+  throw std::logic_error("a row of kind '" + r.kind.name() + "', which the batch does not have");
+}
+
+/// A trial rerun in full for its picture (the batch keeps figures only), on the trial's own world.
 std::string picture(const core::ExperimentParams& p, const core::TrialRow& r)
 {
-  core::GeneratorParams gp = p.world;
-  gp.obstacles = r.kind.obstacles;
-  gp.layout = r.kind.layout;
-  gp.topology = r.topology;
-  gp.view_range = p.trial.sim.sensors.view_range;
-  core::Rng rng(r.result.seed);
-  const core::World world = p.fixed_world ? *p.fixed_world : core::generateWorld(gp, rng);
-  const core::TrialResult full = core::runTrial(world, p.trial, r.result.seed, {p.followers.front()});
+  const core::ExperimentTrial t = core::experimentTrial(p, trialIndexOf(p, r));
+  const core::TrialResult full = core::runTrial(*t.world, p.trial, t.seed, {p.followers.front()});
   return core::encodePng(core::renderTrial(
-      world, full, r.kind.name() + ", " + core::toString(r.topology) + ", seed " + std::to_string(r.result.seed)));
+      *t.world, full, t.kind.name() + ", " + core::toString(t.topology) + ", seed " + std::to_string(t.seed)));
 }
 
 /// The main picture and one example of each outcome, in the style of the paper's figure 5.

@@ -17,6 +17,7 @@
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/lab/world_io.h"
 #include "lm_nav/ros/conversions.h"
+#include "ros_test_util.h"
 
 namespace
 {
@@ -28,17 +29,7 @@ struct Robot
   bool over = false;
 };
 
-template <typename Pred>
-bool waitFor(Pred done, double seconds)
-{
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::ok() && !done() && ros::WallTime::now() < end)
-  {
-    ros::spinOnce();
-    ros::WallDuration(0.005).sleep();
-  }
-  return done();
-}
+using lm_nav::test::waitFor;
 
 std::vector<ros::Subscriber> watch(ros::NodeHandle& nh, const std::string& name, Robot& r)
 {

@@ -14,20 +14,11 @@
 
 #include "lm_nav/Command.h"
 #include "lm_nav/RobotStatus.h"
+#include "ros_test_util.h"
 
 namespace
 {
-template <typename Pred>
-bool waitFor(Pred done, double seconds)
-{
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::ok() && !done() && ros::WallTime::now() < end)
-  {
-    ros::spinOnce();
-    ros::WallDuration(0.005).sleep();
-  }
-  return done();
-}
+using lm_nav::test::waitFor;
 
 struct Watched
 {

@@ -12,21 +12,12 @@
 #include <sstream>
 #include <string>
 
+#include "ros_test_util.h"
+
 namespace
 {
-int run(const std::string& cmd)
-{
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lm_nav::test::run;
+using lm_nav::test::slurp;
 
 std::string tempDir(const std::string& name)
 {

@@ -10,21 +10,12 @@
 #include <sstream>
 #include <string>
 
+#include "ros_test_util.h"
+
 namespace
 {
-int run(const std::string& cmd)
-{
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using lm_nav::test::run;
+using lm_nav::test::slurp;
 
 /// table3.launch with `args` and lm_experiment on the same `trials` write the same CSVs.
 void expectTheBatchOfLmExperiment(const std::string& name, int trials, const std::string& args)

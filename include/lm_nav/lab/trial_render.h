@@ -12,8 +12,8 @@ namespace lm_nav
 {
 namespace core
 {
-/// The world, the scout's trajectory in orange, the first follower's in blue, the step counts in a
-/// caption under `title`.
+/// The world, the scout's trajectory in orange, the first follower's in blue, and above the world a
+/// band of 44 pixels with `title` and the step counts.
 cv::Mat renderTrial(const World& world, const TrialResult& result, const std::string& title);
 
 }  // namespace core
