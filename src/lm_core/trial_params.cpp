@@ -19,6 +19,10 @@ void TrialParams::validate() const
   follower.validate();
   if (max_ticks < 1)
     throw std::invalid_argument("parameter 'max_ticks' = " + std::to_string(max_ticks) + ": must be >= 1");
+  // A trial keeps every pose of both robots (pictures, traces): bounded before a run allocates them.
+  if (max_ticks > kMaxTicksLimit)
+    throw std::invalid_argument("parameter 'max_ticks' = " + std::to_string(max_ticks) +
+                                ": must be <= " + std::to_string(kMaxTicksLimit));
 }
 
 int TrialParams::followerBudget(int scout_steps) const

@@ -339,6 +339,8 @@ TEST(Trial, RouteClassesAndBudget)
     return lm_nav::test::errorOf<std::invalid_argument>([&] { lm_nav::core::applyTrialSpec(fresh, spec); });
   };
   EXPECT_EQ(error("max_ticks=0"), "parameter 'max_ticks' = 0: must be >= 1");
+  EXPECT_EQ(error("max_ticks=1000001"), "parameter 'max_ticks' = 1000001: must be <= 1000000");
+  EXPECT_EQ(error("max_ticks=1000000"), "") << "the limit itself is allowed";
   EXPECT_EQ(error("cut=sideways"), "parameter 'cut' = 'sideways': expected furthest or nearest");
   EXPECT_EQ(error("speed=3"), "unknown trial parameter 'speed'");
   EXPECT_EQ(error("homing=maybe"), "parameter 'homing' = 'maybe': expected yes or no");

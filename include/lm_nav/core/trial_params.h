@@ -17,6 +17,10 @@ namespace lm_nav
 {
 namespace core
 {
+/// The largest max_ticks: a trial keeps every pose of both robots, so the budget bounds its memory
+/// (about 50 MB at this limit).
+constexpr int kMaxTicksLimit = 1000000;
+
 struct TrialParams
 {
   SimParams sim;
