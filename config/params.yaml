@@ -49,3 +49,4 @@ target_memory: 20        # a target seen this many ticks ago or less is looked b
 backtrack_after: 50      # lost this many ticks since a record was acted on: an earlier record in view is acted on again (0 = off)
 wall_follow: 60          # a target seen within target_memory ticks and an obstacle met: follow the wall at most this many ticks (0 = off)
 wall_hug: 3              # the wall following turns back towards the wall after this many free ticks
+retry_other_side: yes    # lost again at a record an earlier search started from: circle the other way (no: a random side)

@@ -10,3 +10,4 @@ target_lookback: 4
 search_keeps_phase: yes
 backtrack_after: 50
 wall_follow: 60
+retry_other_side: yes

@@ -69,7 +69,8 @@ Follower::Follower(std::vector<PlanStep> plan, std::string goal_colour, const Fo
     p_(params),
     rng_(rng),
     arbiter_(params.reflex, rng_, goal_colour_, params.reach),
-    spent_(plan_.size(), false)
+    spent_(plan_.size(), false),
+    searched_side_(plan_.size(), 0)
 {
   p_.validate();
   if (turn_round_ticks > 0)
@@ -209,7 +210,6 @@ Behaviour& Follower::lost()
     walk_ = std::make_unique<Repeat>("LookBack", "Turn", towards, p_.target_lookback);
     return *walk_;
   }
-  searching_ = true;
   if (!around_)
   {
     // AroundL or AroundR: towards where a MoveTo's landmark was last seen, away from the side of
@@ -220,8 +220,18 @@ Behaviour& Follower::lost()
       const bool bypassed = plan_[static_cast<size_t>(route_index_)].behaviour != RouteBehaviour::MoveTo;
       left = (last_side_bearing_ > 90.0) != bypassed;
     }
+    if (acted_)
+    {
+      // Lost again where an earlier search from this record failed (the follower came back to it
+      // by backtracking): that search's side led away, so this one circles the other way.
+      int& side = searched_side_[static_cast<size_t>(current_)];
+      if (side != 0 && p_.retry_other_side)
+        left = side < 0;
+      side = left ? 1 : -1;
+    }
     around_ = std::make_unique<Around>(left, p_.behaviours);
   }
+  searching_ = true;
   return *around_;
 }
 

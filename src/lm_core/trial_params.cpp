@@ -185,6 +185,7 @@ Table buildTable()
   addInt(t, "backtrack_after", [](TrialParams& p) -> int& { return p.follower.backtrack_after; });
   addInt(t, "wall_follow", [](TrialParams& p) -> int& { return p.follower.wall_follow; });
   addInt(t, "wall_hug", [](TrialParams& p) -> int& { return p.follower.wall_hug; });
+  addYesNo(t, "retry_other_side", [](TrialParams& p) -> bool& { return p.follower.retry_other_side; });
   addDouble(t, "view_range", [](TrialParams& p) -> double& { return p.sim.sensors.view_range; });
   addYesNo(t, "occlusion", [](TrialParams& p) -> bool& { return p.sim.sensors.occlusion; });
   addDouble(t, "turn_step", [](TrialParams& p) -> double& { return p.sim.kinematics.turn_step_deg; });

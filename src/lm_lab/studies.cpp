@@ -183,6 +183,7 @@ const std::vector<FollowerRule>& followerRules()
       {"search keeps its phase", "search_keeps_phase", "no"},
       {"wall following to a seen target", "wall_follow", "0"},
       {"backtrack to an earlier record", "backtrack_after", "0"},
+      {"retry search on the other side", "retry_other_side", "no"},
   };
   return rules;
 }

@@ -201,6 +201,7 @@ TEST(Presets, ThePapersPresetSetsEachDeviationToThePapersValue)
   EXPECT_FALSE(p.full_budget);
   EXPECT_FALSE(p.follower.spent);
   EXPECT_FALSE(p.follower.bypass_final_arc);
+  EXPECT_FALSE(p.follower.retry_other_side);
   lm_nav::core::TrialParams q;
   lm_nav::core::applyParamFile(q, lm_nav::core::presetPath("lm_nav", kConfig));
   EXPECT_EQ(lm_nav::core::trialParamSpec(q), lm_nav::core::trialParamSpec(lm_nav::core::TrialParams()))
@@ -281,16 +282,19 @@ TEST(Ablation, EachRuleInUseIsRemovedAloneOnTheSameSeeds)
     }
     EXPECT_NE(d.ours, d.paper) << d.key << " was in use";
   }
-  EXPECT_EQ(ablation.back().ours, "50") << "backtrack_after as the batch had it";
+  EXPECT_EQ(ablation.front().ours, "30") << "home_walk_cap as the batch had it";
+  EXPECT_EQ(ablation.back().ours, "yes") << "retry_other_side as the batch had it";
   // search_last_side is off by default, target_lookback switched off above.
-  EXPECT_EQ(keys, (std::vector<std::string>{"home_walk_cap", "search_keeps_phase", "wall_follow", "backtrack_after"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"home_walk_cap", "search_keeps_phase", "wall_follow", "backtrack_after",
+                                            "retry_other_side"}));
   EXPECT_EQ(named.size(), keys.size());
   const auto rows = lm_nav::core::runExperiment(p);
   const std::string table = lm_nav::core::ablationTable(rows, ablation, true);
   EXPECT_NE(table.find("| (all rules) |"), std::string::npos);
   EXPECT_NE(table.find("| backtrack to an earlier record | `backtrack_after=0` |"), std::string::npos) << table;
-  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3 + 4);
-  EXPECT_TRUE(lm_nav::core::runAblation(p, {}).size() == 4u) << "no progress callback is fine";
+  EXPECT_NE(table.find("| retry search on the other side | `retry_other_side=no` |"), std::string::npos) << table;
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3 + 5);
+  EXPECT_TRUE(lm_nav::core::runAblation(p, {}).size() == 5u) << "no progress callback is fine";
 }
 }  // namespace
 

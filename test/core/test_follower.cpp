@@ -259,6 +259,84 @@ TEST(Follower, HugeRouteIsFollowedWithoutTrouble)
   EXPECT_EQ(e.trace.back().current_point, 0);
 }
 
+/// The side of each new search (a first Around tick since a route behaviour acted): 'L' or 'R'.
+std::string searchSides(const lm_nav::core::Episode& e)
+{
+  std::string sides;
+  bool route_acted = true;
+  for (const auto& t : e.trace)
+  {
+    const bool around = t.automaton == "AroundL" || t.automaton == "AroundR";
+    if (around && route_acted)
+      sides += t.automaton.back();
+    if (around)
+      route_acted = false;
+    else if (t.automaton == "MoveTo" || t.automaton.rfind("Bypass", 0) == 0)
+      route_acted = true;
+  }
+  return sides;
+}
+
+TEST(Follower, ASearchStartingAgainAtARecordCirclesTheOtherWay)
+{
+  // One bypassed landmark the follower keeps coming back to, the spiral restarted on every return
+  // (search_keeps_phase off): each search from that record is a new one. With the retry rule the
+  // sides alternate; without it each is drawn at random and repeats a failed one now and then.
+  lm_nav::core::World w(80, 80, lm_nav::core::Topology::Bounded);
+  w.setHome(lm_nav::core::Home{{40, 30}, 90.0, "nest"});
+  w.addLandmark({{40, 40}, "X", {}});
+  w.setTarget({"food", {75, 75}});
+  const lm_nav::core::PackedRoute route({{1, Direction::F, 20, Direction::R, "X"}}, "food");
+  lm_nav::core::SimParams sim;
+  sim.sensors.view_range = 12;
+  std::string firsts;
+  int repeats_off = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed)
+  {
+    lm_nav::core::FollowerParams fp;
+    fp.search_keeps_phase = false;
+    fp.retry_other_side = true;
+    const std::string on = searchSides(follow(w, route.plan(), 400, seed, sim, fp));
+    ASSERT_GE(on.size(), 3u) << "seed " << seed << ": the follower came back to X";
+    for (size_t i = 1; i < on.size(); ++i)
+      EXPECT_NE(on[i], on[i - 1]) << "seed " << seed << " sides " << on;
+    firsts += on[0];
+    fp.retry_other_side = false;
+    const std::string off = searchSides(follow(w, route.plan(), 400, seed, sim, fp));
+    for (size_t i = 1; i < off.size(); ++i)
+      repeats_off += off[i] == off[i - 1];
+  }
+  EXPECT_NE(firsts.find('L'), std::string::npos) << "the first search is still random: " << firsts;
+  EXPECT_NE(firsts.find('R'), std::string::npos) << "the first search is still random: " << firsts;
+  EXPECT_GT(repeats_off, 0) << "without the rule a side repeats";
+}
+
+TEST(Follower, NothingActedOnLeavesTheSearchOnItsFirstSide)
+{
+  // The edges: an empty route and a route whose landmark is never seen. Nothing was acted on, so
+  // no search is a retry: one spiral, on one side, for the whole budget.
+  lm_nav::core::World w(60, 60, lm_nav::core::Topology::Bounded);
+  w.setHome(lm_nav::core::Home{{30, 30}, 90.0, "nest"});
+  w.setTarget({"food", {55, 55}});
+  const lm_nav::core::PackedRoute ghost({{1, Direction::F, 2, Direction::R, "ghost"}}, "food");
+  for (const auto& plan : {std::vector<lm_nav::core::PlanStep>{}, ghost.plan()})
+  {
+    lm_nav::core::FollowerParams fp;
+    fp.home_walk_cap = 0;
+    const lm_nav::core::Episode e = follow(w, plan, 300, 3, lm_nav::core::SimParams(), fp);
+    ASSERT_FALSE(e.done);
+    EXPECT_EQ(searchSides(e).size(), 1u) << plan.size() << " records";
+    // Reflex may break in at the walls; every search tick circles the first one's way.
+    for (const auto& t : e.trace)
+    {
+      if (t.automaton != "Reflex")
+      {
+        EXPECT_EQ(t.automaton, e.trace.front().automaton) << plan.size() << " records";
+      }
+    }
+  }
+}
+
 TEST(Homing, TurnsRoundFirst)
 {
   lm_nav::core::Follower f({}, "nest", lm_nav::core::FollowerParams(), lm_nav::core::Rng(1), 4);

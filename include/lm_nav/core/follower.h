@@ -59,6 +59,11 @@ struct FollowerParams
   /// target shows on the side away from the wall (0: Reflex bounces off it, the paper's reading).
   int wall_follow = 60;
   int wall_hug = 3;  ///< the wall following turns back towards the wall after this many free ticks
+  /// Retry on the other side: a search that starts at a record where an earlier search had started
+  /// (the follower came back to it, by backtracking, and lost the thread there again) circles the
+  /// other way from the last time (no: a random side again, which repeats the failed search half
+  /// of the time).
+  bool retry_other_side = true;
   void validate() const;
 };
 
@@ -139,6 +144,8 @@ private:
   int acted_tick_ = 0;        ///< when a record was last acted on
   std::unique_ptr<WallFollow> wall_;
   int wall_left_ = 0;  ///< wall following ticks left
+  /// Per record, the side the last search started from it circled: 0 none yet, 1 left, -1 right.
+  std::vector<int> searched_side_;
 };
 
 /// Ticks needed to turn round (180 degrees) with the robot's turn step.
