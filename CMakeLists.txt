@@ -63,6 +63,7 @@ target_include_directories(lm_nav_core PUBLIC include)
 # and route files, trials, batch experiments and reports, pictures.
 # ---------------------------------------------------------------------------
 add_library(lm_nav_lab
+  src/lm_lab/coverage.cpp
   src/lm_lab/generator.cpp
   src/lm_lab/world_io.cpp
   src/lm_lab/render.cpp

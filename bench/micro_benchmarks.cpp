@@ -113,11 +113,13 @@ void BM_Generate(benchmark::State& state, const char* spec)
 {
   GeneratorParams p;
   applyGeneratorSpec(p, spec);
+  // One generator for every world, as the batch keeps one per thread.
+  WorldGenerator generator;
   uint64_t seed = 1000;
   for (auto _ : state)
   {
     Rng rng(seed++);
-    benchmark::DoNotOptimize(generateWorld(p, rng));
+    benchmark::DoNotOptimize(generator.generate(p, rng));
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }

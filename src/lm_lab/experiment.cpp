@@ -135,7 +135,7 @@ std::pair<size_t, size_t> shardTrials(size_t trials, int index, int count)
   return {static_cast<size_t>(index - 1) * trials / n, static_cast<size_t>(index) * trials / n};
 }
 
-ExperimentTrial experimentTrial(const ExperimentParams& params, size_t i)
+ExperimentTrial experimentTrial(const ExperimentParams& params, size_t i, WorldGenerator* generator)
 {
   const size_t per_kind = static_cast<size_t>(params.trials_per_kind);
   ExperimentTrial t;
@@ -156,7 +156,7 @@ ExperimentTrial experimentTrial(const ExperimentParams& params, size_t i)
     gp.topology = t.seed % 2 == 0 ? Topology::Torus : Topology::Bounded;
   gp.view_range = params.trial.sim.sensors.view_range;
   Rng rng(t.seed);
-  t.world = std::make_shared<const World>(generateWorld(gp, rng));
+  t.world = std::make_shared<const World>(generator ? generator->generate(gp, rng) : generateWorld(gp, rng));
   t.topology = gp.topology;
   return t;
 }
@@ -184,14 +184,15 @@ std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::f
   std::exception_ptr failure;
   auto worker = [&]
   {
+    WorldGenerator generator;  // one per thread
     for (size_t i = next++; i < total; i = next++)
     {
       try
       {
         // The shard's i-th trial is trial first + i % per_kind of its kind in the whole batch.
         const size_t kind_index = i / per_kind;
-        const ExperimentTrial t =
-            experimentTrial(params, kind_index * static_cast<size_t>(params.trials_per_kind) + first + i % per_kind);
+        const ExperimentTrial t = experimentTrial(
+            params, kind_index * static_cast<size_t>(params.trials_per_kind) + first + i % per_kind, &generator);
         TrialRow row;
         row.kind = t.kind;
         row.topology = t.topology;

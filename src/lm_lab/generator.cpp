@@ -4,12 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <set>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "lm_nav/core/param_text.h"
 #include "lm_nav/core/sensors.h"
+#include "lm_nav/lab/coverage.h"
 #include "lm_nav/lab/limits.h"
 
 namespace lm_nav
@@ -52,11 +53,16 @@ int seamOffset(int d, int n, bool torus)
   return d;
 }
 
+/// The squared distance between the centres of two cells inside the grid, in whole cells.
+int64_t squaredCells(const World& w, Cell a, Cell b, bool torus)
+{
+  const int64_t dx = seamOffset(b.x - a.x, w.width(), torus), dy = seamOffset(b.y - a.y, w.height(), torus);
+  return dx * dx + dy * dy;
+}
+
 Band bandOf(const World& w, Cell a, Cell b, double lo, double hi)
 {
-  const bool torus = w.topology() == Topology::Torus;
-  const int dx = seamOffset(b.x - a.x, w.width(), torus), dy = seamOffset(b.y - a.y, w.height(), torus);
-  const double d2 = static_cast<double>(static_cast<int64_t>(dx) * dx + static_cast<int64_t>(dy) * dy);
+  const double d2 = static_cast<double>(squaredCells(w, a, b, w.topology() == Topology::Torus));
   constexpr double kMargin = 1e-9;
   if (d2 > hi * hi * (1.0 + kMargin) + kMargin || d2 < lo * lo * (1.0 - kMargin) - kMargin)
     return Band::Outside;
@@ -80,391 +86,6 @@ bool liesBetween(const World& w, Cell a, Cell b, double lo, double hi)
   const double d = distanceBetween(w, a, b);
   return d >= lo && d <= hi;
 }
-
-/// Coverage by cell-centre lines of sight, as lineOfSight() decides them, without walking: between
-/// two cell centres the crossed cells depend only on the offset, so they are tabulated once per
-/// range (as small offsets read in a copy of the sight mask padded by the range: no wrapping or
-/// clipping on the way). A landmark's coverage is its disk minus the shadow of every blocking cell
-/// in it, each shadow tabulated too. Ranges too large for a table fall back to lineOfSight().
-class CoverageGrid
-{
-public:
-  CoverageGrid(const World& w, double range, bool occlusion)
-    : range_(range), occlusion_(occlusion), reach_(static_cast<int>(std::ceil(range)))
-  {
-    if (!occlusion_ || reach_ > kMaxTabulatedReach)
-      return;
-    pad_ = reach_ + 1;
-    stride_ = w.width() + 2 * pad_;
-    const int side = 2 * reach_ + 1;
-    tabulateLines(range, side);
-    tabulateDisk(range, side);
-    // Within half a lap on a torus (always on a bounded grid) the line from a disk cell to the
-    // landmark is the plain offset back.
-    inner_ = 2 * reach_ < w.width() && 2 * reach_ < w.height();
-    refresh(w);
-  }
-
-  /// Takes in the world's obstacles and landmarks after they changed.
-  void refresh(const World& w)
-  {
-    if (span_.empty())
-      return;
-    const int padded_height = w.height() + 2 * pad_;
-    padded_.assign(static_cast<size_t>(stride_) * padded_height, 0);
-    const std::vector<uint8_t>& sight = w.sightMask();
-    const bool torus = w.topology() == Topology::Torus;
-    for (int py = 0; py < padded_height; ++py)
-    {
-      const int y = py - pad_;
-      if (!torus && (y < 0 || y >= w.height()))
-        continue;
-      const uint8_t* row = &sight[w.cellIndex(Cell{0, torus ? wrapIndex(y, w.height()) : y})];
-      uint8_t* out = &padded_[static_cast<size_t>(py) * stride_];
-      std::copy(row, row + w.width(), out + pad_);
-      if (!torus)
-        continue;
-      for (int px = 0; px < pad_; ++px)
-      {
-        out[px] = row[wrapIndex(px - pad_, w.width())];
-        out[pad_ + w.width() + px] = row[wrapIndex(w.width() + px, w.width())];
-      }
-    }
-  }
-
-  /// Marks a landmark added since the last refresh().
-  void addBlocker(const World& w, Cell c)
-  {
-    if (span_.empty())
-      return;
-    if (w.topology() == Topology::Bounded)
-    {
-      padded_[static_cast<size_t>(c.y + pad_) * stride_ + (c.x + pad_)] = 1;
-      return;
-    }
-    // On a torus the cell has copies in the padding: every padded position that wraps to it.
-    for (int py = 0; py < w.height() + 2 * pad_; ++py)
-    {
-      if (wrapIndex(py - pad_, w.height()) != c.y)
-        continue;
-      for (int px = 0; px < stride_; ++px)
-      {
-        if (wrapIndex(px - pad_, w.width()) == c.x)
-          padded_[static_cast<size_t>(py) * stride_ + px] = 1;
-      }
-    }
-  }
-
-  /// lineOfSight() between the centres of two cells inside the grid.
-  bool visible(const World& w, Cell from, Cell to) const
-  {
-    if (!occlusion_)
-      return true;
-    double ddx, ddy;
-    w.displacement(from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5, ddx, ddy);
-    const int dx = static_cast<int>(ddx), dy = static_cast<int>(ddy);
-    if (span_.empty() || std::abs(dx) > reach_ || std::abs(dy) > reach_)
-      return lineOfSight(w, from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5);
-    const Span& sp = span_[static_cast<size_t>(dy + reach_) * (2 * reach_ + 1) + (dx + reach_)];
-    if (!sp.tabulated)
-      return lineOfSight(w, from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5);
-    const uint8_t* start = &padded_[static_cast<size_t>(from.y + pad_) * stride_ + (from.x + pad_)];
-    for (uint32_t k = sp.begin; k < sp.end; ++k)
-    {
-      if (start[offsets_[k].y * stride_ + offsets_[k].x])
-        return false;
-    }
-    return true;
-  }
-
-  /// Calls fn(cell) for each of cellsBetween() the centres of two cells inside the grid.
-  template <typename Fn>
-  void forEachCellBetween(const World& w, Cell from, Cell to, Fn fn) const
-  {
-    double ddx, ddy;
-    w.displacement(from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5, ddx, ddy);
-    const int dx = static_cast<int>(ddx), dy = static_cast<int>(ddy);
-    const Span* sp = nullptr;
-    if (!span_.empty() && std::abs(dx) <= reach_ && std::abs(dy) <= reach_)
-      sp = &span_[static_cast<size_t>(dy + reach_) * (2 * reach_ + 1) + (dx + reach_)];
-    if (!sp || !sp->tabulated)
-    {
-      for (Cell c : cellsBetween(w, from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5))
-        fn(c);
-      return;
-    }
-    for (uint32_t k = sp->begin; k < sp->end; ++k)
-    {
-      if (auto c = w.wrap(Cell{from.x + offsets_[k].x, from.y + offsets_[k].y}))
-        fn(*c);
-    }
-  }
-
-  /// Marks every cell that sees landmark `lm` into `covered` (cells already marked are skipped).
-  void mark(const World& w, const Landmark& lm, std::vector<uint8_t>& covered)
-  {
-    if (inner_)
-    {
-      markTabulated(w, lm.cell, covered);
-      return;
-    }
-    for (int dy = -reach_; dy <= reach_; ++dy)
-    {
-      for (int dx = -reach_; dx <= reach_; ++dx)
-      {
-        if (dx * dx + dy * dy > range_ * range_)
-          continue;
-        auto c = w.wrap(Cell{lm.cell.x + dx, lm.cell.y + dy});
-        if (!c)
-          continue;
-        uint8_t& m = covered[w.cellIndex(*c)];
-        if (!m && visible(w, *c, lm.cell))
-          m = 1;
-      }
-    }
-  }
-
-  /// Free cells that see no landmark, row by row.
-  std::vector<Cell> uncovered(const World& w)
-  {
-    std::vector<uint8_t>& covered = covered_;
-    covered.assign(w.cellCount(), 0);
-    for (const Landmark& lm : w.landmarks())
-      mark(w, lm, covered);
-    std::vector<Cell> out;
-    for (int y = 0; y < w.height(); ++y)
-    {
-      for (int x = 0; x < w.width(); ++x)
-      {
-        const Cell c{x, y};
-        if (!covered[w.cellIndex(c)] && w.isFree(c))
-          out.push_back(c);
-      }
-    }
-    return out;
-  }
-
-private:
-  static constexpr int kMaxTabulatedReach = 64;  ///< about 2 MB of tables at most
-  struct Span
-  {
-    uint32_t begin = 0;
-    uint32_t end = 0;
-    bool tabulated = false;
-  };
-  struct DiskCell
-  {
-    int dx;  ///< offset from the landmark
-    int dy;
-  };
-  /// The disk row by row: cells dx = -half..half, one after the other in disk_.
-  struct DiskRow
-  {
-    int dy;
-    int half;
-    uint32_t first;
-  };
-
-  /// The cells between the centre of a cell and the centre of each cell in range of it.
-  void tabulateLines(double range, int side)
-  {
-    span_.assign(static_cast<size_t>(side) * side, Span{});
-    // A line from a cell centre and its mirror images in x and y cross mirrored cells (the walk
-    // compares the same distances), so only one quadrant is walked.
-    std::vector<Cell> quadrant_cells;
-    std::vector<uint32_t> quadrant_first(static_cast<size_t>(reach_ + 1) * (reach_ + 1) + 1, 0);
-    for (int dy = 0; dy <= reach_; ++dy)
-    {
-      for (int dx = 0; dx <= reach_; ++dx)
-      {
-        if (dx * dx + dy * dy <= range * range)
-          appendSegmentCells(0.5, 0.5, 0.5 + dx, 0.5 + dy, quadrant_cells);
-        quadrant_first[static_cast<size_t>(dy) * (reach_ + 1) + dx + 1] = static_cast<uint32_t>(quadrant_cells.size());
-      }
-    }
-    offsets_.reserve(4 * quadrant_cells.size());
-    for (int dy = -reach_; dy <= reach_; ++dy)
-    {
-      for (int dx = -reach_; dx <= reach_; ++dx)
-      {
-        if (dx * dx + dy * dy > range * range)
-          continue;
-        const size_t q = static_cast<size_t>(std::abs(dy)) * (reach_ + 1) + std::abs(dx);
-        const int sx = dx < 0 ? -1 : 1, sy = dy < 0 ? -1 : 1;
-        Span& sp = span_[static_cast<size_t>(dy + reach_) * side + (dx + reach_)];
-        sp.begin = static_cast<uint32_t>(offsets_.size());
-        for (uint32_t k = quadrant_first[q]; k < quadrant_first[q + 1]; ++k)
-        {
-          const Cell c{sx * quadrant_cells[k].x, sy * quadrant_cells[k].y};
-          offsets_.push_back(Offset{static_cast<int8_t>(c.x), static_cast<int8_t>(c.y)});
-        }
-        sp.end = static_cast<uint32_t>(offsets_.size());
-        sp.tabulated = true;
-      }
-    }
-  }
-
-  /// The disk around a landmark and, for each of its cells, the disk cells whose line towards the
-  /// landmark crosses it (its shadow). Every cell of such a line is at most as far off in x and in
-  /// y as the line's start, so shadows stay inside the disk.
-  void tabulateDisk(double range, int side)
-  {
-    std::vector<int> disk_index(static_cast<size_t>(side) * side, -1);
-    for (int dy = -reach_; dy <= reach_; ++dy)
-    {
-      for (int dx = -reach_; dx <= reach_; ++dx)
-      {
-        if (dx * dx + dy * dy > range * range)
-          continue;
-        if (rows_.empty() || rows_.back().dy != dy)
-          rows_.push_back(DiskRow{dy, -dx, static_cast<uint32_t>(disk_.size())});
-        disk_index[static_cast<size_t>(dy + reach_) * side + (dx + reach_)] = static_cast<int>(disk_.size());
-        disk_.push_back(DiskCell{dx, dy});
-      }
-    }
-    // Shadows as one array, cell by cell (counted, then filled).
-    shadow_first_.assign(disk_.size() + 1, 0);
-    auto forEachBlocker = [&](auto fn)
-    {
-      for (size_t j = 0; j < disk_.size(); ++j)
-      {
-        const DiskCell& d = disk_[j];
-        const Span& sp = span_[static_cast<size_t>(reach_ - d.dy) * side + (reach_ - d.dx)];
-        for (uint32_t k = sp.begin; k < sp.end; ++k)
-        {
-          const Cell o{d.dx + offsets_[k].x, d.dy + offsets_[k].y};
-          fn(static_cast<size_t>(disk_index[static_cast<size_t>(o.y + reach_) * side + (o.x + reach_)]), j);
-        }
-      }
-    };
-    forEachBlocker([&](size_t blocker, size_t) { ++shadow_first_[blocker + 1]; });
-    for (size_t k = 1; k < shadow_first_.size(); ++k)
-      shadow_first_[k] += shadow_first_[k - 1];
-    shadow_.resize(shadow_first_.back());
-    std::vector<uint32_t> next(shadow_first_.begin(), shadow_first_.end() - 1);
-    forEachBlocker([&](size_t blocker, size_t j) { shadow_[next[blocker]++] = static_cast<uint16_t>(j); });
-    in_sight_.resize(disk_.size());
-  }
-
-  /// What landmark cell `l` sees of its tabulated disk, into in_sight (by disk cell): every
-  /// blocking cell in the disk hides its shadow.
-  void inSight(Cell l, uint8_t* in_sight) const
-  {
-    const uint8_t* centre = &padded_[static_cast<size_t>(l.y + pad_) * stride_ + (l.x + pad_)];
-    std::fill(in_sight, in_sight + disk_.size(), 1);
-    // Plain pointers: byte stores may alias anything, so vector members would be reloaded.
-    const uint32_t* first = shadow_first_.data();
-    const uint16_t* shadow = shadow_.data();
-    auto hide = [&](uint32_t a)
-    {
-      for (const uint16_t *k = shadow + first[a], *end = shadow + first[a + 1]; k != end; ++k)
-        in_sight[*k] = 0;
-    };
-    for (const DiskRow& r : rows_)
-    {
-      const uint8_t* row = centre + static_cast<ptrdiff_t>(r.dy) * stride_ - r.half;
-      const int len = 2 * r.half + 1;
-      int i = 0;
-      // Most cells block nothing: eight at a time are skipped while they are all clear.
-      for (; i + 8 <= len; i += 8)
-      {
-        uint64_t eight;
-        std::memcpy(&eight, row + i, sizeof(eight));
-        if (!eight)
-          continue;
-        for (int b = i; b < i + 8; ++b)
-        {
-          if (row[b])
-            hide(r.first + static_cast<uint32_t>(b));
-        }
-      }
-      for (; i < len; ++i)
-      {
-        if (row[i])
-          hide(r.first + static_cast<uint32_t>(i));
-      }
-    }
-  }
-
-  /// Calls fn(out, seen, n) for each run of the disk around `l` that lies in one grid row: n cells
-  /// from cell index `out` on, disk cells from `seen` on; wrapped (torus) or clipped (bounded).
-  template <typename Fn>
-  void forEachDiskRun(const World& w, Cell l, Fn fn) const
-  {
-    const bool torus = w.topology() == Topology::Torus;
-    const int width = w.width(), height = w.height();
-    for (const DiskRow& r : rows_)
-    {
-      int y = l.y + r.dy;
-      if (torus)
-        y += y < 0 ? height : (y >= height ? -height : 0);
-      else if (y < 0 || y >= height)
-        continue;
-      const size_t row = w.cellIndex(Cell{0, y});
-      const int len = 2 * r.half + 1;
-      int x = l.x - r.half;
-      int i = 0;
-      if (!torus && x < 0)
-      {
-        i = -x;
-        x = 0;
-      }
-      while (i < len)
-      {
-        if (torus)
-          x += x < 0 ? width : (x >= width ? -width : 0);
-        else if (x >= width)
-          break;
-        const int n = std::min(len - i, width - x);
-        fn(row + x, r.first + i, n);
-        i += n;
-        x += n;
-      }
-    }
-  }
-
-  /// mark() over the tabulated disk.
-  void markTabulated(const World& w, Cell l, std::vector<uint8_t>& covered)
-  {
-    inSight(l, in_sight_.data());
-    uint8_t* out = covered.data();
-    const uint8_t* seen = in_sight_.data();
-    forEachDiskRun(w, l,
-                   [&](size_t o, size_t d, int n)
-                   {
-                     for (int k = 0; k < n; ++k)
-                       out[o + k] |= seen[d + k];
-                   });
-  }
-
-  static int wrapIndex(int v, int n)
-  {
-    const int r = v % n;
-    return r < 0 ? r + n : r;
-  }
-
-  double range_;
-  bool occlusion_;
-  int reach_;
-  int pad_ = 0;
-  int stride_ = 0;
-  std::vector<Span> span_;  ///< by offset (dy, dx) from the start cell to the end cell
-  /// An offset of at most kMaxTabulatedReach cells: small entries keep the tables small.
-  struct Offset
-  {
-    int8_t x;
-    int8_t y;
-  };
-  std::vector<Offset> offsets_;  ///< from the start cell, span by span
-  std::vector<uint8_t> padded_;
-  std::vector<DiskCell> disk_;
-  std::vector<DiskRow> rows_;
-  std::vector<uint32_t> shadow_first_;  ///< by disk cell: where its shadow starts in shadow_
-  std::vector<uint16_t> shadow_;        ///< disk cells, shadow by shadow (fewer than 2^16)
-  std::vector<uint8_t> in_sight_;       ///< markTabulated()'s scratch, by disk cell
-  std::vector<uint8_t> covered_;        ///< uncovered()'s scratch, by cell index
-  bool inner_ = false;
-};
 
 std::vector<Cell> latticeCells(const GeneratorParams& p)
 {
@@ -491,72 +112,148 @@ bool blockContains(const World& w, const ObstacleBlock& b, Cell c)
   return dx >= 0 && dy >= 0 && dx < b.w && dy < b.h;
 }
 
-/// Which blocks cover each cell, for the many lookups of one repair round.
-class BlockOwners
+/// The blocks one repair round moves (or drops), a flag by block index. Cells whose owners are
+/// chosen already are stamped with the round: the many shadowing lines of a round that cross one
+/// block look its owners up once, among the blocks over that cell's row.
+class BlockChoice
 {
 public:
-  /// Takes in the world's blocks; the tables keep their memory from one round to the next.
-  void rebuild(const World& w)
+  /// Starts a round over the world's blocks; the buffers keep their memory from round to round.
+  void start(const World& w)
   {
-    first_.assign(w.cellCount() + 1, 0);
-    const std::vector<ObstacleBlock>& blocks = w.obstacleBlocks();
-    for (const ObstacleBlock& b : blocks)
-      w.forEachBlockCell(b, [&](Cell c) { ++first_[w.cellIndex(c) + 1]; });
-    for (size_t k = 1; k < first_.size(); ++k)
-      first_[k] += first_[k - 1];
-    owners_.resize(first_.back());
-    next_.assign(first_.begin(), first_.end() - 1);
-    for (size_t i = 0; i < blocks.size(); ++i)
-      w.forEachBlockCell(blocks[i], [&](Cell c) { owners_[next_[w.cellIndex(c)]++] = static_cast<uint32_t>(i); });
+    chosen_.assign(w.obstacleBlocks().size(), 0);
+    any_ = false;
+    rows_built_ = false;
+    if (stamp_.size() != w.cellCount())
+      stamp_.assign(w.cellCount(), 0);
+    if (++round_ == 0)
+    {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      round_ = 1;
+    }
   }
-  void addOwners(const World& w, Cell c, std::set<size_t>& out) const
+  /// Chooses every block that holds cell `c`.
+  void chooseOwners(const World& w, Cell c)
   {
-    const size_t k = w.cellIndex(c);
-    out.insert(owners_.begin() + first_[k], owners_.begin() + first_[k + 1]);
+    uint32_t& stamp = stamp_[w.cellIndex(c)];
+    if (stamp == round_)
+      return;
+    stamp = round_;
+    if (!rows_built_)
+      buildRows(w);
+    const std::vector<ObstacleBlock>& blocks = w.obstacleBlocks();
+    auto consider = [&](size_t i)
+    {
+      if (blockContains(w, blocks[i], c))
+      {
+        chosen_[i] = 1;
+        any_ = true;
+      }
+    };
+    if (row_first_.empty())
+    {
+      for (size_t i = 0; i < blocks.size(); ++i)
+        consider(i);
+      return;
+    }
+    for (size_t k = row_first_[static_cast<size_t>(c.y)]; k < row_first_[static_cast<size_t>(c.y) + 1]; ++k)
+      consider(row_blocks_[k]);
+  }
+  bool any() const
+  {
+    return any_;
+  }
+  const std::vector<uint8_t>& chosen() const
+  {
+    return chosen_;
   }
 
 private:
-  std::vector<uint32_t> first_;  ///< by cell index: where its owners start in owners_
-  std::vector<uint32_t> owners_;
-  std::vector<uint32_t> next_;  ///< rebuild()'s fill position, by cell index
+  /// Calls fn(row) for each grid row block `b` covers, once each.
+  template <typename Fn>
+  static void forEachBlockRow(const World& w, const ObstacleBlock& b, Fn fn)
+  {
+    for (int j = 0; j < std::min(b.h, w.height()); ++j)
+    {
+      if (auto c = w.wrap(Cell{0, b.y + j}))
+        fn(static_cast<size_t>(c->y));
+    }
+  }
+  /// The blocks over each row (counted, then filled); none when that is more than a few entries
+  /// a cell (tall blocks), then every block is looked at.
+  void buildRows(const World& w)
+  {
+    rows_built_ = true;
+    const std::vector<ObstacleBlock>& blocks = w.obstacleBlocks();
+    size_t entries = 0;
+    for (const ObstacleBlock& b : blocks)
+      entries += static_cast<size_t>(std::max(0, std::min(b.h, w.height())));
+    row_first_.clear();
+    if (entries > 4 * w.cellCount())
+      return;
+    row_first_.assign(static_cast<size_t>(w.height()) + 1, 0);
+    for (const ObstacleBlock& b : blocks)
+      forEachBlockRow(w, b, [&](size_t y) { ++row_first_[y + 1]; });
+    for (size_t y = 1; y < row_first_.size(); ++y)
+      row_first_[y] += row_first_[y - 1];
+    row_blocks_.resize(row_first_.back());
+    next_.assign(row_first_.begin(), row_first_.end() - 1);
+    for (size_t i = 0; i < blocks.size(); ++i)
+      forEachBlockRow(w, blocks[i], [&](size_t y) { row_blocks_[next_[y]++] = static_cast<uint32_t>(i); });
+  }
+
+  std::vector<uint8_t> chosen_;  ///< by block index
+  bool any_ = false;
+  std::vector<uint32_t> stamp_;  ///< by cell index: the round its owners were chosen in
+  uint32_t round_ = 0;
+  bool rows_built_ = false;
+  std::vector<size_t> row_first_;     ///< by row: where its blocks start in row_blocks_
+  std::vector<uint32_t> row_blocks_;  ///< block indices, row by row
+  std::vector<size_t> next_;          ///< buildRows()' fill position, by row
 };
 
-/// Indices of the blocks crossed by the line of sight between two cell centres.
-std::set<size_t> blocksOnSegment(const World& w, const CoverageGrid& grid, const BlockOwners& owners, Cell a, Cell b)
+/// Chooses the blocks crossed by the line of sight between two cell centres; false when none is.
+bool chooseBlocksOnSegment(const World& w, const CoverageGrid& grid, BlockChoice& choice, Cell a, Cell b)
 {
-  std::set<size_t> hit;
+  bool hit = false;
   grid.forEachCellBetween(w, a, b,
                           [&](Cell c)
                           {
-                            if (w.isObstacle(c))
-                              owners.addOwners(w, c, hit);
+                            if (!w.isObstacle(c))
+                              return;
+                            hit = true;
+                            choice.chooseOwners(w, c);
                           });
   return hit;
 }
 
-/// Indices of the blocks that hold one of the 8 neighbours of `c`.
-std::set<size_t> blocksNear(const World& w, const BlockOwners& owners, Cell c)
+/// Chooses the blocks that hold one of the 8 neighbours of `c`; false when none does.
+bool chooseBlocksNear(const World& w, BlockChoice& choice, Cell c)
 {
-  std::set<size_t> hit;
+  bool hit = false;
   for (int dy = -1; dy <= 1; ++dy)
   {
     for (int dx = -1; dx <= 1; ++dx)
     {
       auto n = w.wrap(Cell{c.x + dx, c.y + dy});
       if (n && w.isObstacle(*n))
-        owners.addOwners(w, *n, hit);
+      {
+        hit = true;
+        choice.chooseOwners(w, *n);
+      }
     }
   }
   return hit;
 }
 
-void dropBlocks(World& w, const std::set<size_t>& drop)
+/// Drops the blocks flagged in `drop` (by block index).
+void dropBlocks(World& w, const std::vector<uint8_t>& drop)
 {
   std::vector<ObstacleBlock> kept;
   const std::vector<ObstacleBlock>& blocks = w.obstacleBlocks();
   for (size_t i = 0; i < blocks.size(); ++i)
   {
-    if (!drop.count(i))
+    if (!drop[i])
       kept.push_back(blocks[i]);
   }
   w.setObstacleBlocks(kept);
@@ -578,13 +275,13 @@ bool nearHome(const World& w, const ObstacleBlock& b, int clearance)
 
 /// Moves the given blocks to random places clear of landmarks, the target and home; a block that
 /// finds no place is dropped.
-void relocateBlocks(World& w, const std::set<size_t>& which, const GeneratorParams& p, Rng& rng)
+void relocateBlocks(World& w, const std::vector<uint8_t>& which, const GeneratorParams& p, Rng& rng)
 {
   std::vector<ObstacleBlock> blocks = w.obstacleBlocks();
   std::vector<ObstacleBlock> kept;
   for (size_t i = 0; i < blocks.size(); ++i)
   {
-    if (!which.count(i))
+    if (!which[i])
     {
       kept.push_back(blocks[i]);
       continue;
@@ -670,13 +367,13 @@ void placeHome(World& w, const GeneratorParams& p, const std::vector<Cell>& latt
 /// a landmark.
 void placeLattice(World& w, const std::vector<Cell>& lattice)
 {
-  std::set<size_t> drop;
+  std::vector<uint8_t> drop(w.obstacleBlocks().size(), 0);
   for (Cell c : lattice)
   {
     for (size_t i = 0; i < w.obstacleBlocks().size(); ++i)
     {
       if (blockContains(w, w.obstacleBlocks()[i], c))
-        drop.insert(i);
+        drop[i] = 1;
     }
   }
   dropBlocks(w, drop);
@@ -719,17 +416,8 @@ struct Repair
   CoverageGrid& grid;
   int& extra;                     ///< landmarks added for coverage so far
   std::vector<uint8_t>& handled;  ///< cells already seen by a landmark added this round
-  BlockOwners& owners_;           ///< of the blocks as the round started, when first needed
-  std::set<size_t> drop;          ///< blocks in the way
-  bool owners_built = false;
-
-  const BlockOwners& owners()
-  {
-    if (!owners_built)
-      owners_.rebuild(w);
-    owners_built = true;
-    return owners_;
-  }
+  BlockChoice& drop;              ///< blocks in the way
+  std::vector<size_t>& nearest_;  ///< nearestLandmark()'s scratch
 
   /// Irregular: a new landmark in sight of `u`, if one fits nearby.
   bool addLandmarkNear(Cell u)
@@ -778,18 +466,37 @@ struct Repair
   void add(Cell c)
   {
     addLandmarkAt(w, c);
-    grid.addBlocker(w, c);
+    grid.landmarkAdded(w);
     ++extra;
-    grid.mark(w, w.landmarks().back(), handled);
+    grid.markSeenBy(w, w.landmarks().size() - 1, handled);
   }
 
-  /// Finds the blocks to move so that `u` sees its nearest landmark in range.
-  void blocksInTheWay(Cell u)
+  /// The landmark nearest to `u` within view_range (the last of equals), or null. Squared
+  /// distances in whole cells come first: a landmark farther off in them than the nearest is
+  /// farther off by far more than rounding, so only the nearest ones are measured exactly.
+  const Landmark* nearestLandmark(Cell u)
   {
+    const bool torus = w.topology() == Topology::Torus;
+    const std::vector<Landmark>& landmarks = w.landmarks();
+    int64_t nearest = std::numeric_limits<int64_t>::max();
+    for (size_t i = 0; i < landmarks.size(); ++i)
+    {
+      const Cell c = landmarks[i].cell;
+      const int64_t dx = torus ? seamOffset(c.x - u.x, w.width(), true) : c.x - u.x;
+      const int64_t dy = torus ? seamOffset(c.y - u.y, w.height(), true) : c.y - u.y;
+      const int64_t d2 = dx * dx + dy * dy;
+      if (d2 > nearest)
+        continue;
+      if (d2 < nearest)
+        nearest_.clear();
+      nearest = d2;
+      nearest_.push_back(i);
+    }
     const Landmark* best = nullptr;
     double best_d = p.view_range;
-    for (const Landmark& lm : w.landmarks())
+    for (size_t i : nearest_)
     {
+      const Landmark& lm = landmarks[i];
       if (bandOf(w, u, lm.cell, 0.0, best_d) == Band::Outside)
         continue;
       const double d = distanceBetween(w, u, lm.cell);
@@ -799,33 +506,34 @@ struct Repair
         best = &lm;
       }
     }
+    nearest_.clear();
+    return best;
+  }
+
+  /// Finds the blocks to move so that `u` sees its nearest landmark in range.
+  void blocksInTheWay(Cell u)
+  {
+    const Landmark* best = nearestLandmark(u);
     if (!best && p.layout == LandmarkLayout::Irregular && extra < p.max_extra_landmarks)
     {
       // A pocket walled in by obstacles: no landmark can be placed in sight of it, so the blocks
       // around it give way.
-      const std::set<size_t> around = blocksNear(w, owners(), u);
-      if (!around.empty())
-      {
-        drop.insert(around.begin(), around.end());
+      if (chooseBlocksNear(w, drop, u))
         return;
-      }
       if (addLandmarkInSight(u))
         return;
     }
     if (!best)
       throw noLandmarkInRange(p, u);
-    const std::set<size_t> hit = blocksOnSegment(w, grid, owners(), u, best->cell);
-    if (hit.empty())
-    {
-      // Shadowed by another landmark only: nothing to drop; an irregular world adds one (above,
-      // or here when every random try missed), a lattice cannot change.
-      if (p.layout == LandmarkLayout::Irregular && extra < p.max_extra_landmarks && addLandmarkInSight(u))
-        return;
-      throw std::invalid_argument(paramError("spacing", p.spacing,
-                                             "impossible coverage: cell (" + std::to_string(u.x) + ", " +
-                                                 std::to_string(u.y) + ") is shadowed by landmarks"));
-    }
-    drop.insert(hit.begin(), hit.end());
+    if (chooseBlocksOnSegment(w, grid, drop, u, best->cell))
+      return;
+    // Shadowed by another landmark only: nothing to drop; an irregular world adds one (above, or
+    // here when every random try missed), a lattice cannot change.
+    if (p.layout == LandmarkLayout::Irregular && extra < p.max_extra_landmarks && addLandmarkInSight(u))
+      return;
+    throw std::invalid_argument(paramError("spacing", p.spacing,
+                                           "impossible coverage: cell (" + std::to_string(u.x) + ", " +
+                                               std::to_string(u.y) + ") is shadowed by landmarks"));
   }
 
   void fix(Cell u)
@@ -838,51 +546,38 @@ struct Repair
   }
 };
 
-/// Repairs until every free cell sees a landmark. Adding a landmark can shadow cells that were
-/// covered, so coverage is recomputed after every round.
-void repairCoverage(World& w, const GeneratorParams& p, Rng& rng)
-{
-  CoverageGrid grid(w, p.view_range, p.occlusion);
-  int extra = 0;
-  // Kept for every round: freeing and taking back this much memory each round costs more than
-  // the round's work.
-  std::vector<uint8_t> handled;
-  BlockOwners owners;
-  for (int round = 0;; ++round)
-  {
-    const std::vector<Cell> uncovered = grid.uncovered(w);
-    if (uncovered.empty())
-      break;
-    if (round > 200)
-      throw std::invalid_argument(
-          paramError("view_range", p.view_range,
-                     "impossible coverage: " + std::to_string(uncovered.size()) + " cells still see no landmark"));
-    handled.assign(w.cellCount(), 0);
-    Repair repair{w, p, rng, grid, extra, handled, owners, {}};
-    for (Cell u : uncovered)
-      repair.fix(u);
-    // Moving the shadowing blocks keeps the obstacle density; after a few rounds that did not
-    // settle, dropping them guarantees an end.
-    if (!repair.drop.empty() && round < kMoveRounds)
-      relocateBlocks(w, repair.drop, p, rng);
-    else if (!repair.drop.empty())
-      dropBlocks(w, repair.drop);
-    grid.refresh(w);
-  }
-}
-
 /// The target goes last, on a free cell reachable from home, so home and target stay connected.
 void placeTarget(World& w, const GeneratorParams& p, Rng& rng)
 {
   const std::vector<uint8_t> reach = w.reachableFrom(w.home().cell);
+  const Cell home = w.home().cell;
+  const bool torus = w.topology() == Topology::Torus;
   std::vector<Cell> candidates;
   for (int y = 0; y < p.height; ++y)
   {
-    for (int x = 0; x < p.width; ++x)
+    // A row farther off than the largest distance holds no candidate (bandOf()'s margin kept).
+    const int64_t dy = seamOffset(y - home.y, p.height, torus);
+    const double hi = p.target_max_distance;
+    if (static_cast<double>(dy * dy) > hi * hi * (1.0 + 1e-9) + 1e-9)
+      continue;
+    int x_begin = 0, x_end = p.width;
+    if (!torus)
+    {
+      // Nor does a cell farther off in its row (the same test solved for x, with half a cell
+      // squared to spare against rounding: the cells kept are still tested one by one).
+      const double room = hi * hi * (1.0 + 1e-9) + 1e-9 - static_cast<double>(dy * dy) + 0.5;
+      int64_t dx = static_cast<int64_t>(std::sqrt(room));
+      while (static_cast<double>((dx + 1) * (dx + 1)) <= room)
+        ++dx;
+      while (dx > 0 && static_cast<double>(dx * dx) > room)
+        --dx;
+      x_begin = static_cast<int>(std::max<int64_t>(0, home.x - dx));
+      x_end = static_cast<int>(std::min<int64_t>(p.width, home.x + dx + 1));
+    }
+    for (int x = x_begin; x < x_end; ++x)
     {
       const Cell c{x, y};
-      if (reach[w.cellIndex(c)] && c != w.home().cell &&
-          liesBetween(w, w.home().cell, c, p.target_min_distance, p.target_max_distance))
+      if (reach[w.cellIndex(c)] && c != home && liesBetween(w, home, c, p.target_min_distance, hi))
         candidates.push_back(c);
     }
   }
@@ -893,6 +588,74 @@ void placeTarget(World& w, const GeneratorParams& p, Rng& rng)
   w.setTarget(Target{p.target_colour, candidates[static_cast<size_t>(rng.uniformInt(0, candidates.size() - 1))]});
 }
 }  // namespace
+
+/// What generateWorld() keeps from one world to the next.
+struct WorldGenerator::Scratch
+{
+  CoverageGrid grid;
+  BlockChoice drop;
+  std::vector<size_t> nearest;
+  std::vector<uint8_t> handled;  ///< kept for every round: freeing and taking back this much memory each round costs
+                                 ///< more than the round's work
+};
+
+WorldGenerator::WorldGenerator() : scratch_(std::make_unique<Scratch>())
+{
+}
+
+WorldGenerator::~WorldGenerator() = default;
+WorldGenerator::WorldGenerator(WorldGenerator&&) noexcept = default;
+WorldGenerator& WorldGenerator::operator=(WorldGenerator&&) noexcept = default;
+
+/// Repairs until every free cell sees a landmark. Adding a landmark can shadow cells that were
+/// covered, so coverage is taken in again after every round.
+void WorldGenerator::repairCoverage(World& w, const GeneratorParams& p, Rng& rng)
+{
+  Scratch& s = *scratch_;
+  s.grid.reset(w, p.view_range, p.occlusion);
+  int extra = 0;
+  for (int round = 0;; ++round)
+  {
+    const std::vector<Cell> uncovered = s.grid.uncovered(w);
+    if (uncovered.empty())
+      break;
+    if (round > 200)
+      throw std::invalid_argument(
+          paramError("view_range", p.view_range,
+                     "impossible coverage: " + std::to_string(uncovered.size()) + " cells still see no landmark"));
+    // Only irregular worlds add landmarks, and mark what they see.
+    if (round == 0 || p.layout == LandmarkLayout::Irregular)
+      s.handled.assign(w.cellCount(), 0);
+    s.drop.start(w);
+    Repair repair{w, p, rng, s.grid, extra, s.handled, s.drop, s.nearest};
+    for (Cell u : uncovered)
+      repair.fix(u);
+    // Moving the shadowing blocks keeps the obstacle density; after a few rounds that did not
+    // settle, dropping them guarantees an end.
+    if (s.drop.any() && round < kMoveRounds)
+      relocateBlocks(w, s.drop.chosen(), p, rng);
+    else if (s.drop.any())
+      dropBlocks(w, s.drop.chosen());
+    s.grid.refresh(w);
+  }
+}
+
+World WorldGenerator::generate(const GeneratorParams& p, Rng& rng)
+{
+  p.validate();
+  World w(p.width, p.height, p.topology);
+  const std::vector<Cell> lattice = latticeCells(p);
+  placeHome(w, p, lattice, rng);
+  if (p.obstacles && p.obstacle_density > 0.0)
+    placeObstacles(w, p, rng);
+  if (p.layout == LandmarkLayout::Regular)
+    placeLattice(w, lattice);
+  else
+    placeIrregular(w, p, lattice.size(), rng);
+  repairCoverage(w, p, rng);
+  placeTarget(w, p, rng);
+  return w;
+}
 
 const char* toString(LandmarkLayout l)
 {
@@ -1072,24 +835,14 @@ void GeneratorParams::validate() const
 
 std::vector<Cell> uncoveredCells(const World& w, double view_range, bool occlusion)
 {
-  return CoverageGrid(w, view_range, occlusion).uncovered(w);
+  CoverageGrid grid;
+  grid.reset(w, view_range, occlusion);
+  return grid.uncovered(w);
 }
 
 World generateWorld(const GeneratorParams& p, Rng& rng)
 {
-  p.validate();
-  World w(p.width, p.height, p.topology);
-  const std::vector<Cell> lattice = latticeCells(p);
-  placeHome(w, p, lattice, rng);
-  if (p.obstacles && p.obstacle_density > 0.0)
-    placeObstacles(w, p, rng);
-  if (p.layout == LandmarkLayout::Regular)
-    placeLattice(w, lattice);
-  else
-    placeIrregular(w, p, lattice.size(), rng);
-  repairCoverage(w, p, rng);
-  placeTarget(w, p, rng);
-  return w;
+  return WorldGenerator().generate(p, rng);
 }
 
 }  // namespace core

@@ -57,10 +57,11 @@ void benchGenerator(const std::string& spec, int n)
   lm_nav::core::applyGeneratorSpec(p, spec);
   const auto t0 = Clock::now();
   size_t landmarks = 0;
+  lm_nav::core::WorldGenerator generator;  // one for every world, as the batch keeps one per thread
   for (int i = 0; i < n; ++i)
   {
     lm_nav::core::Rng rng(1000 + i);
-    landmarks += lm_nav::core::generateWorld(p, rng).landmarks().size();
+    landmarks += generator.generate(p, rng).landmarks().size();
   }
   const double s = secondsSince(t0);
   std::printf("generator (%s): %d worlds in %.3f s = %.1f worlds/s (%.1f landmarks each)\n", spec.c_str(), n, s, n / s,

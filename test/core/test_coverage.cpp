@@ -10,6 +10,7 @@
 #include "coverage_oracle.h"
 #include "lm_nav/core/rng.h"
 #include "lm_nav/core/sensors.h"
+#include "lm_nav/lab/coverage.h"
 #include "lm_nav/lab/generator.h"
 
 using lm_nav::core::Cell;
@@ -83,4 +84,102 @@ TEST(Coverage, TabulatedLinesAgreeWithWalkingEveryLine)
   EXPECT_GT(shadowed, 100u);  // the cases do exercise uncovered cells
 }
 
+/// Cells that see landmark `lm` (by cell index), walking every line.
+std::vector<uint8_t> bruteForceSeenBy(const World& w, const lm_nav::core::Landmark& lm, double range, bool occlusion)
+{
+  std::vector<uint8_t> seen(w.cellCount(), 0);
+  for (int y = 0; y < w.height(); ++y)
+  {
+    for (int x = 0; x < w.width(); ++x)
+    {
+      double dx, dy;
+      w.displacement(x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5, dx, dy);
+      if (std::hypot(dx, dy) <= range &&
+          (!occlusion || lm_nav::core::lineOfSight(w, x + 0.5, y + 0.5, lm.cell.x + 0.5, lm.cell.y + 0.5)))
+        seen[w.cellIndex(Cell{x, y})] = 1;
+    }
+  }
+  return seen;
+}
+
+TEST(Coverage, KeptUpToDateAsBlocksMoveAndLandmarksComeAgreesWithWalkingEveryLine)
+{
+  // The grid follows the world through many changes (blocks moved, dropped and added, landmarks
+  // added one by one or several at once) and after each one agrees with the brute force: the
+  // counted coverage (torus and bounded), and the recounted one (a torus the range wraps onto, no
+  // occlusion, a range beyond the tables).
+  const Case cases[] = {
+      {100, 100, Topology::Bounded, 60, 25, 20.0, true}, {100, 100, Topology::Torus, 60, 25, 20.0, true},
+      {60, 40, Topology::Bounded, 80, 12, 7.5, true},    {45, 33, Topology::Torus, 50, 9, 10.0, true},
+      {15, 9, Topology::Torus, 6, 3, 20.0, true},        {50, 50, Topology::Bounded, 40, 6, 10.0, false},
+      {200, 3, Topology::Torus, 10, 5, 70.0, true},
+  };
+  size_t shadowed = 0, checks = 0;
+  for (const Case& k : cases)
+  {
+    World w = randomWorld(k.width, k.height, k.topology, k.blocks, k.landmarks, 7);
+    lm_nav::core::Rng rng(99);
+    lm_nav::core::CoverageGrid grid;
+    grid.reset(w, k.range, k.occlusion);
+    for (int step = 0; step < 12; ++step)
+    {
+      const std::vector<Cell> expected = lm_nav::test::bruteForceUncovered(w, k.range, k.occlusion);
+      const std::vector<Cell> got = grid.uncovered(w);
+      ASSERT_EQ(got.size(), expected.size()) << k.width << "x" << k.height << " step " << step;
+      for (size_t i = 0; i < got.size(); ++i)
+        ASSERT_TRUE(got[i] == expected[i]) << k.width << "x" << k.height << " step " << step << " cell " << i;
+      shadowed += got.size();
+      ++checks;
+      // Some blocks move, one goes, one comes; then landmarks on free cells.
+      std::vector<lm_nav::core::ObstacleBlock> blocks = w.obstacleBlocks();
+      if (!blocks.empty())
+        blocks.erase(blocks.begin() + rng.uniformInt(0, static_cast<int>(blocks.size()) - 1));
+      for (auto& b : blocks)
+      {
+        if (rng.uniformInt(0, 3) == 0)
+        {
+          b.x = rng.uniformInt(0, k.width - 1);
+          b.y = rng.uniformInt(0, k.height - 1);
+        }
+      }
+      blocks.push_back(lm_nav::core::ObstacleBlock{rng.uniformInt(0, k.width - 1), rng.uniformInt(0, k.height - 1),
+                                                   rng.uniformInt(1, 6), rng.uniformInt(1, 6)});
+      std::vector<lm_nav::core::ObstacleBlock> clear;
+      for (const auto& b : blocks)
+      {
+        bool ok = true;
+        w.forEachBlockCell(b, [&](Cell c) { ok = ok && w.landmarkAt(c) < 0 && c != w.home().cell; });
+        if (ok)
+          clear.push_back(b);
+      }
+      w.setObstacleBlocks(clear);
+      const int added = step % 3;  // 0, 1 or 2 landmarks, taken in by refresh()
+      for (int i = 0, tries = 0; i < added && tries < 1000; ++tries)
+      {
+        const Cell c{rng.uniformInt(0, k.width - 1), rng.uniformInt(0, k.height - 1)};
+        if (!w.isFree(c) || c == w.home().cell)
+          continue;
+        w.addLandmark(lm_nav::core::Landmark{c, "extra_" + std::to_string(step) + "_" + std::to_string(i), {}});
+        ++i;
+      }
+      grid.refresh(w);
+      // One more landmark taken in alone, and what it sees.
+      for (int tries = 0; tries < 1000; ++tries)
+      {
+        const Cell c{rng.uniformInt(0, k.width - 1), rng.uniformInt(0, k.height - 1)};
+        if (!w.isFree(c) || c == w.home().cell)
+          continue;
+        w.addLandmark(lm_nav::core::Landmark{c, "alone_" + std::to_string(step), {}});
+        grid.landmarkAdded(w);
+        std::vector<uint8_t> mask(w.cellCount(), 0);
+        grid.markSeenBy(w, w.landmarks().size() - 1, mask);
+        ASSERT_EQ(mask, bruteForceSeenBy(w, w.landmarks().back(), k.range, k.occlusion))
+            << k.width << "x" << k.height << " step " << step;
+        break;
+      }
+    }
+  }
+  EXPECT_EQ(checks, 7u * 12u);
+  EXPECT_GT(shadowed, 100u);  // the cases do exercise uncovered cells
+}
 }  // namespace

@@ -189,4 +189,56 @@ TEST(Generator, SmallAndNonSquareWorlds)
     EXPECT_EQ(w.landmarks().size(), 3u);
   }
 }
+
+TEST(Generator, OneGeneratorForManyWorldsGivesTheWorldsOfFreshOnes)
+{
+  // Kinds, topologies, sizes and ranges one after the other (the tables change with the range, the
+  // buffers with the grid), a refused parameter set in between: each world as generateWorld()
+  // gives it.
+  const char* specs[] = {
+      "obstacles=yes,landmarks=regular",
+      "obstacles=yes,landmarks=irregular,topology=torus",
+      "obstacles=yes,landmarks=regular,width=40,height=30,spacing=8,view_range=7.5,target_max_distance=30",
+      "landmarks=irregular,irregular_count=1,max_extra_landmarks=0,view_range=3",
+      "obstacles=yes,landmarks=irregular,width=16,height=14,spacing=8,view_range=9,topology=torus,"
+      "target_min_distance=2,target_max_distance=12",
+      "obstacles=no,landmarks=regular,occlusion=no",
+      "obstacles=yes,landmarks=regular,obstacle_density=0.3",
+  };
+  lm_nav::core::WorldGenerator generator;
+  size_t refused = 0;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (const char* spec : specs)
+    {
+      GeneratorParams p;
+      lm_nav::core::applyGeneratorSpec(p, spec);
+      for (uint64_t seed = 1; seed <= 3; ++seed)
+      {
+        lm_nav::core::Rng fresh_rng(seed), kept_rng(seed);
+        std::string fresh, kept;
+        try
+        {
+          fresh = lm_nav::core::worldToYaml(lm_nav::core::generateWorld(p, fresh_rng));
+        }
+        catch (const std::exception& e)
+        {
+          fresh = e.what();
+          ++refused;
+        }
+        try
+        {
+          kept = lm_nav::core::worldToYaml(generator.generate(p, kept_rng));
+        }
+        catch (const std::exception& e)
+        {
+          kept = e.what();
+        }
+        EXPECT_EQ(kept, fresh) << spec << " seed " << seed << " pass " << pass;
+        EXPECT_EQ(kept_rng.uniformInt(0, 1 << 30), fresh_rng.uniformInt(0, 1 << 30)) << spec << " seed " << seed;
+      }
+    }
+  }
+  EXPECT_GT(refused, 0u);  // a refusal does not leave the generator astray
+}
 }  // namespace

@@ -76,7 +76,8 @@ struct ExperimentTrial
   Topology topology = Topology::Bounded;
   std::shared_ptr<const World> world;
 };
-ExperimentTrial experimentTrial(const ExperimentParams& params, size_t i);
+/// A `generator` given keeps its tables from one call to the next (the same worlds).
+ExperimentTrial experimentTrial(const ExperimentParams& params, size_t i, WorldGenerator* generator = nullptr);
 
 /// trials.csv: the trial CSV with a topology column, one row per trial and follower, in `rows`' order.
 std::string trialsCsv(const std::vector<TrialRow>& rows);

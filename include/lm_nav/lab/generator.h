@@ -2,6 +2,7 @@
 #ifndef LM_NAV_LAB_GENERATOR_H
 #define LM_NAV_LAB_GENERATOR_H
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,26 @@ struct GeneratorParams
 /// home. Throws std::invalid_argument for bad parameters (including a coverage that cannot be met)
 /// and std::runtime_error when no target cell fits.
 World generateWorld(const GeneratorParams& params, Rng& rng);
+
+/// generateWorld() keeping its tables and buffers from one world to the next (the tables of lines
+/// of sight depend only on view_range): for batches. The same world as generateWorld() for the
+/// same parameters and random state. One per thread.
+class WorldGenerator
+{
+public:
+  WorldGenerator();
+  ~WorldGenerator();
+  WorldGenerator(WorldGenerator&&) noexcept;
+  WorldGenerator& operator=(WorldGenerator&&) noexcept;
+
+  /// As generateWorld().
+  World generate(const GeneratorParams& params, Rng& rng);
+
+private:
+  struct Scratch;
+  void repairCoverage(World& w, const GeneratorParams& p, Rng& rng);
+  std::unique_ptr<Scratch> scratch_;
+};
 
 /// Free cells from which no landmark lies within `view_range` (and, with occlusion, in line of
 /// sight), looking in any direction.

@@ -1,0 +1,144 @@
+// Which free cells see a landmark (the generator's coverage guarantee), kept up to date while the
+// generator moves obstacle blocks and adds landmarks.
+#ifndef LM_NAV_LAB_COVERAGE_H
+#define LM_NAV_LAB_COVERAGE_H
+
+#include <cstdint>
+#include <vector>
+
+#include "lm_nav/core/sensors.h"
+#include "lm_nav/core/world.h"
+
+namespace lm_nav
+{
+namespace core
+{
+/// Coverage by cell-centre lines of sight, as lineOfSight() decides them, without walking: between
+/// two cell centres the crossed cells depend only on the offset, so they are tabulated once per
+/// range (as small offsets read in a copy of the sight mask padded by the range: no wrapping or
+/// clipping on the way). A landmark's coverage is its disk minus the shadow of every blocking cell
+/// in it, each shadow tabulated too. Each landmark counts, for every cell of its disk, the blocking
+/// cells whose shadow holds it, and each cell counts the landmarks it sees: a changed cell only
+/// updates the counts in its shadows. Ranges too large for a table fall back to lineOfSight(), grids
+/// a disk wraps onto (a small torus) to recounting everything.
+class CoverageGrid
+{
+public:
+  /// Starts over on `w`; the tables are kept when the range is that of the last reset.
+  void reset(const World& w, double range, bool occlusion);
+  /// Takes in the world's obstacles and landmarks after they changed (landmarks are only added).
+  void refresh(const World& w);
+  /// Takes in the world's last landmark, added since the last refresh (nothing else changed).
+  void landmarkAdded(const World& w);
+  /// Free cells that see no landmark, row by row.
+  std::vector<Cell> uncovered(const World& w);
+  /// Sets mask[cellIndex(c)] = 1 for every cell c that sees landmark `index` (taken in already).
+  void markSeenBy(const World& w, size_t index, std::vector<uint8_t>& mask);
+
+  /// lineOfSight() between the centres of two cells inside the grid.
+  bool visible(const World& w, Cell from, Cell to) const;
+
+  /// Calls fn(cell) for each of cellsBetween() the centres of two cells inside the grid.
+  template <typename Fn>
+  void forEachCellBetween(const World& w, Cell from, Cell to, Fn fn) const
+  {
+    const Span* sp = spanBetween(w, from, to);
+    if (!sp)
+    {
+      for (Cell c : cellsBetween(w, from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5))
+        fn(c);
+      return;
+    }
+    for (uint32_t k = sp->begin; k < sp->end; ++k)
+    {
+      if (auto c = w.wrap(Cell{from.x + offsets_[k].x, from.y + offsets_[k].y}))
+        fn(*c);
+    }
+  }
+
+private:
+  struct Span
+  {
+    uint32_t begin = 0;
+    uint32_t end = 0;
+    bool tabulated = false;
+  };
+  /// An offset of at most kMaxTabulatedReach cells: small entries keep the tables small.
+  struct Offset
+  {
+    int8_t x;
+    int8_t y;
+  };
+  struct DiskCell
+  {
+    int dx;  ///< offset from the landmark
+    int dy;
+  };
+  /// The disk row by row: cells dx = -half..half, one after the other in disk_.
+  struct DiskRow
+  {
+    int dy;
+    int half;
+    uint32_t first;
+  };
+
+  const Span* spanBetween(const World& w, Cell from, Cell to) const;
+  void buildTables(double range);
+  void tabulateLines(double range, int side);
+  void tabulateDisk(double range, int side);
+  void copyPadded(const World& w);
+  void setPadded(const World& w, Cell c, uint8_t v);
+  void inSight(Cell l, uint8_t* in_sight) const;
+  template <typename Fn>
+  void forEachBlocker(Cell l, Fn fn) const;
+  template <typename Fn>
+  void forEachDiskRun(const World& w, Cell l, Fn fn) const;
+  void markAll(const World& w, const Landmark& lm, std::vector<uint8_t>& covered);
+  // Counting (incremental) mode.
+  void countLandmark(const World& w, size_t index);
+  void uncountLandmark(const World& w, size_t index);
+  void shadowChanged(const World& w, size_t index, int disk_cell, bool now_blocking);
+  void seenChanged(const World& w, Cell l, int disk_cell, int by);
+  int diskCellOf(const World& w, Cell l, Cell c) const;
+  void findChanges(const World& w);
+  void diskChanges(const World& w, Cell l);
+  void countNewLandmarks(const World& w);
+  void stopCounting();
+
+  static constexpr int kMaxTabulatedReach = 64;  ///< about 2 MB of tables at most
+  // Tables: they depend only on the range.
+  double tables_range_ = -1.0;
+  int reach_ = 0;
+  std::vector<Span> span_;       ///< by offset (dy, dx) from the start cell to the end cell
+  std::vector<Offset> offsets_;  ///< from the start cell, span by span
+  std::vector<DiskCell> disk_;
+  std::vector<DiskRow> rows_;
+  std::vector<int> disk_index_;         ///< by offset (dy, dx) from the landmark: its disk cell, or -1
+  std::vector<uint32_t> shadow_first_;  ///< by disk cell: where its shadow starts in shadow_
+  std::vector<uint16_t> shadow_;        ///< disk cells, shadow by shadow (fewer than 2^16)
+  // The world as last taken in.
+  double range_ = 0.0;
+  bool occlusion_ = true;
+  bool tabulated_ = false;  ///< lines of sight read from the tables
+  bool inner_ = false;      ///< a disk never wraps onto itself: the line to the landmark is the plain offset
+  bool counting_ = false;   ///< counts kept (tabulated, inner, memory within bounds)
+  int pad_ = 0;
+  int stride_ = 0;
+  std::vector<uint8_t> padded_;
+  std::vector<uint8_t> sight_;    ///< the sight mask last taken in, by cell index (counting)
+  size_t counted_ = 0;            ///< landmarks taken in (counting)
+  std::vector<uint16_t> hidden_;  ///< by landmark, then disk cell: blocking cells whose shadow holds it
+  /// By cell index: the landmarks that cell sees, plus 1 where it blocks sight (counting): a free
+  /// uncovered cell is a 0.
+  std::vector<uint16_t> seen_;
+  std::vector<Cell> changed_;      ///< refresh()'s scratch: cells whose sight changed, row by row
+  std::vector<size_t> row_first_;  ///< refresh()'s scratch: by row, where its cells start in changed_
+  std::vector<int> disk_changes_;  ///< refresh()'s scratch: one landmark's changed disk cells (+1 blocking, -1 clear)
+  std::vector<uint8_t> in_sight_;  ///< scratch, by disk cell
+  std::vector<uint8_t> covered_;   ///< uncovered()'s scratch, by cell index (not counting)
+};
+
+}  // namespace core
+}  // namespace lm_nav
+
+#endif  // LM_NAV_LAB_COVERAGE_H

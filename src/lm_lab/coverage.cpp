@@ -1,0 +1,681 @@
+#include "lm_nav/lab/coverage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+namespace lm_nav
+{
+namespace core
+{
+namespace
+{
+/// Counts kept for at most this many (landmark, disk cell) pairs (2 bytes each); beyond, every
+/// query recounts from scratch.
+constexpr size_t kMaxCounts = size_t{16} << 20;
+/// A landmark with more changed cells in its disk than this is recounted whole: cheaper than
+/// walking that many shadows.
+constexpr size_t kRecountAbove = 96;
+
+int wrapIndex(int v, int n)
+{
+  const int r = v % n;
+  return r < 0 ? r + n : r;
+}
+
+/// The offset from `a` to `b` (inside the grid) as displacement() gives it: across the seam of a
+/// torus once it is half a lap or more.
+int seamOffset(int d, int n, bool torus)
+{
+  if (torus && !(2 * std::abs(d) < n))
+    d -= d > 0 ? n : -n;
+  return d;
+}
+}  // namespace
+
+void CoverageGrid::reset(const World& w, double range, bool occlusion)
+{
+  range_ = range;
+  occlusion_ = occlusion;
+  const int reach = static_cast<int>(std::ceil(range));
+  tabulated_ = occlusion && reach <= kMaxTabulatedReach;
+  if (tabulated_ && range != tables_range_)
+    buildTables(range);
+  if (!tabulated_)
+    reach_ = reach;
+  // Within half a lap on a torus (always on a bounded grid) the line from a disk cell to the
+  // landmark is the plain offset back.
+  inner_ = tabulated_ && 2 * reach_ < w.width() && 2 * reach_ < w.height();
+  counted_ = 0;
+  counting_ = inner_;
+  if (tabulated_)
+  {
+    pad_ = reach_ + 1;
+    stride_ = w.width() + 2 * pad_;
+    copyPadded(w);
+  }
+  if (!counting_)
+    return;
+  sight_ = w.sightMask();
+  seen_.assign(sight_.begin(), sight_.end());
+  countNewLandmarks(w);
+}
+
+void CoverageGrid::buildTables(double range)
+{
+  reach_ = static_cast<int>(std::ceil(range));
+  span_.clear();
+  offsets_.clear();
+  disk_.clear();
+  rows_.clear();
+  const int side = 2 * reach_ + 1;
+  tabulateLines(range, side);
+  tabulateDisk(range, side);
+  tables_range_ = range;
+}
+
+void CoverageGrid::refresh(const World& w)
+{
+  if (!tabulated_)
+    return;
+  if (!counting_)
+  {
+    copyPadded(w);
+    return;
+  }
+  findChanges(w);
+  for (size_t i = 0; i < counted_ && !changed_.empty(); ++i)
+  {
+    diskChanges(w, w.landmarks()[i].cell);
+    if (disk_changes_.size() > kRecountAbove)
+    {
+      uncountLandmark(w, i);
+      countLandmark(w, i);
+      continue;
+    }
+    for (int d : disk_changes_)
+      shadowChanged(w, i, std::abs(d) - 1, d > 0);
+  }
+  countNewLandmarks(w);
+}
+
+/// The cells whose sight changed since last taken in, row by row, taken into sight_, seen_ and
+/// the padded mask.
+void CoverageGrid::findChanges(const World& w)
+{
+  const std::vector<uint8_t>& now = w.sightMask();
+  const size_t n = now.size();
+  changed_.clear();
+  size_t k = 0;
+  // Eight at a time while they are all the same.
+  for (; k + 8 <= n; k += 8)
+  {
+    if (std::memcmp(&now[k], &sight_[k], 8) == 0)
+      continue;
+    for (size_t i = k; i < k + 8; ++i)
+    {
+      if (now[i] != sight_[i])
+        changed_.push_back(Cell{static_cast<int>(i % w.width()), static_cast<int>(i / w.width())});
+    }
+  }
+  for (; k < n; ++k)
+  {
+    if (now[k] != sight_[k])
+      changed_.push_back(Cell{static_cast<int>(k % w.width()), static_cast<int>(k / w.width())});
+  }
+  row_first_.assign(static_cast<size_t>(w.height()) + 1, 0);
+  for (Cell c : changed_)
+  {
+    const size_t i = w.cellIndex(c);
+    sight_[i] = now[i];
+    seen_[i] += now[i] ? 1 : -1;
+    setPadded(w, c, now[i]);
+    ++row_first_[static_cast<size_t>(c.y) + 1];
+  }
+  for (size_t y = 1; y < row_first_.size(); ++y)
+    row_first_[y] += row_first_[y - 1];
+}
+
+/// The changed cells in the disk of landmark cell `l`, into disk_changes_: disk cell + 1, negated
+/// when the cell stopped blocking. Each disk row is one run of x in a grid row (two across the
+/// seam of a torus), whose changed cells are in x order.
+void CoverageGrid::diskChanges(const World& w, Cell l)
+{
+  disk_changes_.clear();
+  const bool torus = w.topology() == Topology::Torus;
+  const int width = w.width(), height = w.height();
+  for (const DiskRow& r : rows_)
+  {
+    int y = l.y + r.dy;
+    if (torus)
+      y += y < 0 ? height : (y >= height ? -height : 0);
+    else if (y < 0 || y >= height)
+      continue;
+    const size_t begin = row_first_[static_cast<size_t>(y)], end = row_first_[static_cast<size_t>(y) + 1];
+    if (begin == end)
+      continue;
+    // Changed cells with x in [lo, hi] are disk cells r.first + (x - first_x).
+    auto scan = [&](int lo, int hi, int first_x)
+    {
+      for (size_t k = begin; k < end && changed_[k].x <= hi; ++k)
+      {
+        const Cell c = changed_[k];
+        if (c.x < lo)
+          continue;
+        const int j = static_cast<int>(r.first) + (c.x - first_x);
+        disk_changes_.push_back(sight_[w.cellIndex(c)] ? j + 1 : -(j + 1));
+      }
+    };
+    const int lo = l.x - r.half, hi = l.x + r.half;
+    if (!torus)
+    {
+      scan(std::max(lo, 0), std::min(hi, width - 1), lo);
+    }
+    else if (lo < 0)
+    {
+      scan(0, hi, lo);
+      scan(lo + width, width - 1, lo + width);
+    }
+    else if (hi >= width)
+    {
+      scan(0, hi - width, lo - width);
+      scan(lo, width - 1, lo);
+    }
+    else
+    {
+      scan(lo, hi, lo);
+    }
+  }
+}
+
+void CoverageGrid::landmarkAdded(const World& w)
+{
+  if (!tabulated_)
+    return;
+  const Cell c = w.landmarks().back().cell;
+  if (!counting_)
+  {
+    setPadded(w, c, 1);
+    return;
+  }
+  const size_t k = w.cellIndex(c);
+  sight_[k] = 1;
+  ++seen_[k];
+  setPadded(w, c, 1);
+  for (size_t i = 0; i < counted_; ++i)
+  {
+    const int j = diskCellOf(w, w.landmarks()[i].cell, c);
+    if (j >= 0)
+      shadowChanged(w, i, j, true);
+  }
+  countNewLandmarks(w);
+}
+
+std::vector<Cell> CoverageGrid::uncovered(const World& w)
+{
+  std::vector<Cell> out;
+  const size_t width = static_cast<size_t>(w.width());
+  auto consider = [&](size_t k)
+  {
+    const Cell c{static_cast<int>(k % width), static_cast<int>(k / width)};
+    if (w.isFree(c))
+      out.push_back(c);
+  };
+  if (counting_)
+  {
+    // Most cells are seen or block sight (which counts as seen): four counts at a time are
+    // skipped while none of them is zero.
+    const size_t n = seen_.size();
+    size_t k = 0;
+    for (; k + 4 <= n; k += 4)
+    {
+      uint64_t four;
+      std::memcpy(&four, &seen_[k], sizeof(four));
+      if (!((four - 0x0001000100010001ULL) & ~four & 0x8000800080008000ULL))
+        continue;
+      for (size_t i = k; i < k + 4; ++i)
+      {
+        if (!seen_[i])
+          consider(i);
+      }
+    }
+    for (; k < n; ++k)
+    {
+      if (!seen_[k])
+        consider(k);
+    }
+    return out;
+  }
+  covered_.assign(w.cellCount(), 0);
+  for (const Landmark& lm : w.landmarks())
+    markAll(w, lm, covered_);
+  for (size_t k = 0; k < covered_.size(); ++k)
+  {
+    if (!covered_[k])
+      consider(k);
+  }
+  return out;
+}
+
+void CoverageGrid::markSeenBy(const World& w, size_t index, std::vector<uint8_t>& mask)
+{
+  const Cell l = w.landmarks()[index].cell;
+  if (!counting_)
+  {
+    markAll(w, w.landmarks()[index], mask);
+    return;
+  }
+  const uint16_t* hidden = &hidden_[index * disk_.size()];
+  uint8_t* out = mask.data();
+  forEachDiskRun(w, l,
+                 [&](size_t o, size_t d, int n)
+                 {
+                   for (int k = 0; k < n; ++k)
+                     out[o + k] |= hidden[d + k] == 0;
+                 });
+}
+
+const CoverageGrid::Span* CoverageGrid::spanBetween(const World& w, Cell from, Cell to) const
+{
+  if (!tabulated_)
+    return nullptr;
+  double ddx, ddy;
+  w.displacement(from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5, ddx, ddy);
+  const int dx = static_cast<int>(ddx), dy = static_cast<int>(ddy);
+  if (std::abs(dx) > reach_ || std::abs(dy) > reach_)
+    return nullptr;
+  const Span& sp = span_[static_cast<size_t>(dy + reach_) * (2 * reach_ + 1) + (dx + reach_)];
+  return sp.tabulated ? &sp : nullptr;
+}
+
+bool CoverageGrid::visible(const World& w, Cell from, Cell to) const
+{
+  if (!occlusion_)
+    return true;
+  const Span* sp = spanBetween(w, from, to);
+  if (!sp)
+    return lineOfSight(w, from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5);
+  const uint8_t* start = &padded_[static_cast<size_t>(from.y + pad_) * stride_ + (from.x + pad_)];
+  for (uint32_t k = sp->begin; k < sp->end; ++k)
+  {
+    if (start[offsets_[k].y * stride_ + offsets_[k].x])
+      return false;
+  }
+  return true;
+}
+
+/// The cells between the centre of a cell and the centre of each cell in range of it.
+void CoverageGrid::tabulateLines(double range, int side)
+{
+  span_.assign(static_cast<size_t>(side) * side, Span{});
+  // A line from a cell centre and its mirror images in x and y cross mirrored cells (the walk
+  // compares the same distances), so only one quadrant is walked.
+  std::vector<Cell> quadrant_cells;
+  std::vector<uint32_t> quadrant_first(static_cast<size_t>(reach_ + 1) * (reach_ + 1) + 1, 0);
+  for (int dy = 0; dy <= reach_; ++dy)
+  {
+    for (int dx = 0; dx <= reach_; ++dx)
+    {
+      if (dx * dx + dy * dy <= range * range)
+        appendSegmentCells(0.5, 0.5, 0.5 + dx, 0.5 + dy, quadrant_cells);
+      quadrant_first[static_cast<size_t>(dy) * (reach_ + 1) + dx + 1] = static_cast<uint32_t>(quadrant_cells.size());
+    }
+  }
+  offsets_.reserve(4 * quadrant_cells.size());
+  for (int dy = -reach_; dy <= reach_; ++dy)
+  {
+    for (int dx = -reach_; dx <= reach_; ++dx)
+    {
+      if (dx * dx + dy * dy > range * range)
+        continue;
+      const size_t q = static_cast<size_t>(std::abs(dy)) * (reach_ + 1) + std::abs(dx);
+      const int sx = dx < 0 ? -1 : 1, sy = dy < 0 ? -1 : 1;
+      Span& sp = span_[static_cast<size_t>(dy + reach_) * side + (dx + reach_)];
+      sp.begin = static_cast<uint32_t>(offsets_.size());
+      for (uint32_t k = quadrant_first[q]; k < quadrant_first[q + 1]; ++k)
+      {
+        const Cell c{sx * quadrant_cells[k].x, sy * quadrant_cells[k].y};
+        offsets_.push_back(Offset{static_cast<int8_t>(c.x), static_cast<int8_t>(c.y)});
+      }
+      sp.end = static_cast<uint32_t>(offsets_.size());
+      sp.tabulated = true;
+    }
+  }
+}
+
+/// The disk around a landmark and, for each of its cells, the disk cells whose line towards the
+/// landmark crosses it (its shadow). Every cell of such a line is at most as far off in x and in
+/// y as the line's start, so shadows stay inside the disk.
+void CoverageGrid::tabulateDisk(double range, int side)
+{
+  disk_index_.assign(static_cast<size_t>(side) * side, -1);
+  for (int dy = -reach_; dy <= reach_; ++dy)
+  {
+    for (int dx = -reach_; dx <= reach_; ++dx)
+    {
+      if (dx * dx + dy * dy > range * range)
+        continue;
+      if (rows_.empty() || rows_.back().dy != dy)
+        rows_.push_back(DiskRow{dy, -dx, static_cast<uint32_t>(disk_.size())});
+      disk_index_[static_cast<size_t>(dy + reach_) * side + (dx + reach_)] = static_cast<int>(disk_.size());
+      disk_.push_back(DiskCell{dx, dy});
+    }
+  }
+  // Shadows as one array, cell by cell (counted, then filled).
+  shadow_first_.assign(disk_.size() + 1, 0);
+  auto forEachBlocker = [&](auto fn)
+  {
+    for (size_t j = 0; j < disk_.size(); ++j)
+    {
+      const DiskCell& d = disk_[j];
+      const Span& sp = span_[static_cast<size_t>(reach_ - d.dy) * side + (reach_ - d.dx)];
+      for (uint32_t k = sp.begin; k < sp.end; ++k)
+      {
+        const Cell o{d.dx + offsets_[k].x, d.dy + offsets_[k].y};
+        fn(static_cast<size_t>(disk_index_[static_cast<size_t>(o.y + reach_) * side + (o.x + reach_)]), j);
+      }
+    }
+  };
+  forEachBlocker([&](size_t blocker, size_t) { ++shadow_first_[blocker + 1]; });
+  for (size_t k = 1; k < shadow_first_.size(); ++k)
+    shadow_first_[k] += shadow_first_[k - 1];
+  shadow_.resize(shadow_first_.back());
+  std::vector<uint32_t> next(shadow_first_.begin(), shadow_first_.end() - 1);
+  forEachBlocker([&](size_t blocker, size_t j) { shadow_[next[blocker]++] = static_cast<uint16_t>(j); });
+  in_sight_.resize(disk_.size());
+}
+
+void CoverageGrid::copyPadded(const World& w)
+{
+  const int padded_height = w.height() + 2 * pad_;
+  padded_.assign(static_cast<size_t>(stride_) * padded_height, 0);
+  const std::vector<uint8_t>& sight = w.sightMask();
+  const bool torus = w.topology() == Topology::Torus;
+  for (int py = 0; py < padded_height; ++py)
+  {
+    const int y = py - pad_;
+    if (!torus && (y < 0 || y >= w.height()))
+      continue;
+    const uint8_t* row = &sight[w.cellIndex(Cell{0, torus ? wrapIndex(y, w.height()) : y})];
+    uint8_t* out = &padded_[static_cast<size_t>(py) * stride_];
+    std::copy(row, row + w.width(), out + pad_);
+    if (!torus)
+      continue;
+    for (int px = 0; px < pad_; ++px)
+    {
+      out[px] = row[wrapIndex(px - pad_, w.width())];
+      out[pad_ + w.width() + px] = row[wrapIndex(w.width() + px, w.width())];
+    }
+  }
+}
+
+void CoverageGrid::setPadded(const World& w, Cell c, uint8_t v)
+{
+  if (w.topology() == Topology::Bounded)
+  {
+    padded_[static_cast<size_t>(c.y + pad_) * stride_ + (c.x + pad_)] = v;
+    return;
+  }
+  const int padded_height = w.height() + 2 * pad_;
+  if (inner_)
+  {
+    // The padding is less than a lap: a cell's copies are one lap off at most.
+    for (int py = c.y + pad_ - w.height(); py < padded_height; py += w.height())
+    {
+      if (py < 0)
+        continue;
+      for (int px = c.x + pad_ - w.width(); px < stride_; px += w.width())
+      {
+        if (px >= 0)
+          padded_[static_cast<size_t>(py) * stride_ + px] = v;
+      }
+    }
+    return;
+  }
+  // A small torus: every padded position that wraps to the cell.
+  for (int py = 0; py < padded_height; ++py)
+  {
+    if (wrapIndex(py - pad_, w.height()) != c.y)
+      continue;
+    for (int px = 0; px < stride_; ++px)
+    {
+      if (wrapIndex(px - pad_, w.width()) == c.x)
+        padded_[static_cast<size_t>(py) * stride_ + px] = v;
+    }
+  }
+}
+
+/// What landmark cell `l` sees of its tabulated disk, into in_sight (by disk cell): every
+/// blocking cell in the disk hides its shadow.
+void CoverageGrid::inSight(Cell l, uint8_t* in_sight) const
+{
+  std::fill(in_sight, in_sight + disk_.size(), 1);
+  // Plain pointers: byte stores may alias anything, so vector members would be reloaded.
+  const uint32_t* first = shadow_first_.data();
+  const uint16_t* shadow = shadow_.data();
+  forEachBlocker(l,
+                 [&](uint32_t a)
+                 {
+                   for (const uint16_t *k = shadow + first[a], *end = shadow + first[a + 1]; k != end; ++k)
+                     in_sight[*k] = 0;
+                 });
+}
+
+/// Calls fn(disk cell) for each cell of the tabulated disk around landmark cell `l` that blocks
+/// sight.
+template <typename Fn>
+void CoverageGrid::forEachBlocker(Cell l, Fn fn) const
+{
+  const uint8_t* centre = &padded_[static_cast<size_t>(l.y + pad_) * stride_ + (l.x + pad_)];
+  for (const DiskRow& r : rows_)
+  {
+    const uint8_t* row = centre + static_cast<ptrdiff_t>(r.dy) * stride_ - r.half;
+    const int len = 2 * r.half + 1;
+    int i = 0;
+    // Most cells block nothing: eight at a time are skipped while they are all clear.
+    for (; i + 8 <= len; i += 8)
+    {
+      uint64_t eight;
+      std::memcpy(&eight, row + i, sizeof(eight));
+      if (!eight)
+        continue;
+      for (int b = i; b < i + 8; ++b)
+      {
+        if (row[b])
+          fn(r.first + static_cast<uint32_t>(b));
+      }
+    }
+    for (; i < len; ++i)
+    {
+      if (row[i])
+        fn(r.first + static_cast<uint32_t>(i));
+    }
+  }
+}
+
+/// Calls fn(out, seen, n) for each run of the disk around `l` that lies in one grid row: n cells
+/// from cell index `out` on, disk cells from `seen` on; wrapped (torus) or clipped (bounded).
+template <typename Fn>
+void CoverageGrid::forEachDiskRun(const World& w, Cell l, Fn fn) const
+{
+  const bool torus = w.topology() == Topology::Torus;
+  const int width = w.width(), height = w.height();
+  for (const DiskRow& r : rows_)
+  {
+    int y = l.y + r.dy;
+    if (torus)
+      y += y < 0 ? height : (y >= height ? -height : 0);
+    else if (y < 0 || y >= height)
+      continue;
+    const size_t row = w.cellIndex(Cell{0, y});
+    const int len = 2 * r.half + 1;
+    int x = l.x - r.half;
+    int i = 0;
+    if (!torus && x < 0)
+    {
+      i = -x;
+      x = 0;
+    }
+    while (i < len)
+    {
+      if (torus)
+        x += x < 0 ? width : (x >= width ? -width : 0);
+      else if (x >= width)
+        break;
+      const int n = std::min(len - i, width - x);
+      fn(row + x, r.first + i, n);
+      i += n;
+      x += n;
+    }
+  }
+}
+
+/// Marks every cell that sees landmark `lm` into `covered`, from scratch.
+void CoverageGrid::markAll(const World& w, const Landmark& lm, std::vector<uint8_t>& covered)
+{
+  if (inner_)
+  {
+    inSight(lm.cell, in_sight_.data());
+    uint8_t* out = covered.data();
+    const uint8_t* seen = in_sight_.data();
+    forEachDiskRun(w, lm.cell,
+                   [&](size_t o, size_t d, int n)
+                   {
+                     for (int k = 0; k < n; ++k)
+                       out[o + k] |= seen[d + k];
+                   });
+    return;
+  }
+  for (int dy = -reach_; dy <= reach_; ++dy)
+  {
+    for (int dx = -reach_; dx <= reach_; ++dx)
+    {
+      if (dx * dx + dy * dy > range_ * range_)
+        continue;
+      auto c = w.wrap(Cell{lm.cell.x + dx, lm.cell.y + dy});
+      if (!c)
+        continue;
+      uint8_t& m = covered[w.cellIndex(*c)];
+      if (!m && visible(w, *c, lm.cell))
+        m = 1;
+    }
+  }
+}
+
+/// Counts landmark `index`'s hidden cells from the padded mask and adds what it sees to seen_.
+void CoverageGrid::countLandmark(const World& w, size_t index)
+{
+  const Cell l = w.landmarks()[index].cell;
+  uint16_t* hidden = &hidden_[index * disk_.size()];
+  std::fill(hidden, hidden + disk_.size(), 0);
+  const uint32_t* first = shadow_first_.data();
+  const uint16_t* shadow = shadow_.data();
+  forEachBlocker(l,
+                 [&](uint32_t a)
+                 {
+                   for (const uint16_t *k = shadow + first[a], *end = shadow + first[a + 1]; k != end; ++k)
+                     ++hidden[*k];
+                 });
+  uint16_t* seen = seen_.data();
+  forEachDiskRun(w, l,
+                 [&](size_t o, size_t d, int n)
+                 {
+                   for (int k = 0; k < n; ++k)
+                     seen[o + k] += hidden[d + k] == 0;
+                 });
+}
+
+/// Takes landmark `index`'s sight out of seen_.
+void CoverageGrid::uncountLandmark(const World& w, size_t index)
+{
+  const uint16_t* hidden = &hidden_[index * disk_.size()];
+  uint16_t* seen = seen_.data();
+  forEachDiskRun(w, w.landmarks()[index].cell,
+                 [&](size_t o, size_t d, int n)
+                 {
+                   for (int k = 0; k < n; ++k)
+                     seen[o + k] -= hidden[d + k] == 0;
+                 });
+}
+
+/// Disk cell `disk_cell` of landmark `index` started or stopped blocking: its shadow's counts, and
+/// the cells that come into or go out of the landmark's sight.
+void CoverageGrid::shadowChanged(const World& w, size_t index, int disk_cell, bool now_blocking)
+{
+  const Cell l = w.landmarks()[index].cell;
+  uint16_t* hidden = &hidden_[index * disk_.size()];
+  const uint16_t* k = shadow_.data() + shadow_first_[static_cast<size_t>(disk_cell)];
+  const uint16_t* const end = shadow_.data() + shadow_first_[static_cast<size_t>(disk_cell) + 1];
+  if (now_blocking)
+  {
+    for (; k != end; ++k)
+    {
+      if (hidden[*k]++ == 0)
+        seenChanged(w, l, *k, -1);
+    }
+    return;
+  }
+  for (; k != end; ++k)
+  {
+    if (--hidden[*k] == 0)
+      seenChanged(w, l, *k, 1);
+  }
+}
+
+/// Landmark cell `l` started (+1) or stopped (-1) seeing its disk cell `disk_cell`.
+void CoverageGrid::seenChanged(const World& w, Cell l, int disk_cell, int by)
+{
+  int x = l.x + disk_[static_cast<size_t>(disk_cell)].dx, y = l.y + disk_[static_cast<size_t>(disk_cell)].dy;
+  if (w.topology() == Topology::Torus)
+  {
+    x += x < 0 ? w.width() : (x >= w.width() ? -w.width() : 0);
+    y += y < 0 ? w.height() : (y >= w.height() ? -w.height() : 0);
+  }
+  else if (x < 0 || y < 0 || x >= w.width() || y >= w.height())
+  {
+    return;
+  }
+  seen_[w.cellIndex(Cell{x, y})] += by;
+}
+
+/// The disk cell of landmark cell `l` that cell `c` is, or -1 outside the disk.
+int CoverageGrid::diskCellOf(const World& w, Cell l, Cell c) const
+{
+  const bool torus = w.topology() == Topology::Torus;
+  const int dx = seamOffset(c.x - l.x, w.width(), torus);
+  if (dx < -reach_ || dx > reach_)
+    return -1;
+  const int dy = seamOffset(c.y - l.y, w.height(), torus);
+  if (dy < -reach_ || dy > reach_)
+    return -1;
+  return disk_index_[static_cast<size_t>(dy + reach_) * (2 * reach_ + 1) + (dx + reach_)];
+}
+
+void CoverageGrid::countNewLandmarks(const World& w)
+{
+  const size_t n = w.landmarks().size();
+  if (n * disk_.size() > kMaxCounts)
+  {
+    stopCounting();
+    return;
+  }
+  if (hidden_.size() < n * disk_.size())
+    hidden_.resize(n * disk_.size());
+  for (; counted_ < n; ++counted_)
+    countLandmark(w, counted_);
+}
+
+/// Too many landmarks to keep counts for: every query recounts from the padded mask.
+void CoverageGrid::stopCounting()
+{
+  counting_ = false;
+  counted_ = 0;
+  hidden_.clear();
+  hidden_.shrink_to_fit();
+  seen_.clear();
+  seen_.shrink_to_fit();
+}
+
+}  // namespace core
+}  // namespace lm_nav
