@@ -139,16 +139,71 @@ void StreamingRoutePacker::emit(std::vector<size_t>& bucket, int step)
 
 void StreamingRoutePacker::forgetClosedColours()
 {
-  for (auto it = by_colour_.begin(); it != by_colour_.end();)
+  kept_.clear();
+  for (uint32_t entry : table_)
   {
-    if (slots_[it->second].open)
-    {
-      ++it;
+    if (!entry)
       continue;
-    }
-    free_.push_back(it->second);
-    it = by_colour_.erase(it);
+    const size_t slot = entry - 1;
+    if (slots_[slot].open)
+      kept_.push_back(slot);
+    else
+      free_.push_back(slot);
   }
+  std::fill(table_.begin(), table_.end(), 0);
+  known_ = 0;
+  for (size_t slot : kept_)
+    remember(slot);
+}
+
+namespace
+{
+/// FNV-1a: colours are short, and this is computed for every raw triple.
+size_t colourHash(const std::string& colour)
+{
+  uint64_t h = 14695981039346656037ull;
+  for (char c : colour)
+    h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  return static_cast<size_t>(h ^ (h >> 29));
+}
+}  // namespace
+
+size_t StreamingRoutePacker::find(const std::string& colour) const
+{
+  if (table_.empty())
+    return kNone;
+  const size_t mask = table_.size() - 1;
+  for (size_t k = colourHash(colour) & mask;; k = (k + 1) & mask)
+  {
+    const uint32_t entry = table_[k];
+    if (!entry)
+      return kNone;
+    if (slots_[entry - 1].record.colour == colour)
+      return entry - 1;
+  }
+}
+
+void StreamingRoutePacker::remember(size_t slot)
+{
+  // At most half full, so that probes stay short and always end.
+  if (2 * (known_ + 1) > table_.size())
+  {
+    std::vector<uint32_t> old;
+    old.swap(table_);
+    table_.assign(std::max<size_t>(64, 2 * old.size()), 0);
+    known_ = 0;
+    for (uint32_t entry : old)
+    {
+      if (entry)
+        remember(entry - 1);
+    }
+  }
+  const size_t mask = table_.size() - 1;
+  size_t k = colourHash(slots_[slot].record.colour) & mask;
+  while (table_[k])
+    k = (k + 1) & mask;
+  table_[k] = static_cast<uint32_t>(slot + 1);
+  ++known_;
 }
 
 void StreamingRoutePacker::add(int step, Direction dir, const std::string& colour)
@@ -164,16 +219,16 @@ void StreamingRoutePacker::add(int step, Direction dir, const std::string& colou
       previous_.swap(current_);
     // Colours stay known after their sighting ends (the next one reuses the slot), but only a
     // bounded number of them, whatever the route's length.
-    if (by_colour_.size() > 2 * open_count_ + kKeptClosed)
+    if (known_ > 2 * open_count_ + kKeptClosed)
       forgetClosedColours();
   }
   any_ = true;
   last_step_ = step;
   ++raw_count_;
-  auto it = by_colour_.find(colour);
-  if (it == by_colour_.end())
+  size_t slot = find(colour);
+  if (slot == kNone)
   {
-    size_t slot = slots_.size();
+    slot = slots_.size();
     if (free_.empty())
     {
       slots_.emplace_back();
@@ -183,14 +238,17 @@ void StreamingRoutePacker::add(int step, Direction dir, const std::string& colou
       slot = free_.back();
       free_.pop_back();
     }
-    it = by_colour_.emplace(colour, slot).first;
+    // A slot is known by its record's colour, which stays its colour while it is known.
+    slots_[slot].record.colour = colour;
+    remember(slot);
   }
-  Open& o = slots_[it->second];
-  current_.push_back(it->second);
+  Open& o = slots_[slot];
+  current_.push_back(slot);
   // An open sighting ended at step - 1 or later, so it always continues.
   if (o.open && continueSighting(o.record, step, dir))
     return;
-  o.record = RouteRecord{step, dir, step, dir, colour};
+  o.record.first_step = o.record.last_step = step;
+  o.record.first_dir = o.record.last_dir = dir;
   o.seq = record_count_++;
   o.open = true;
   ++open_count_;

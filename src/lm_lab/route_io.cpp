@@ -52,15 +52,17 @@ int parseStep(std::string_view view, const char* name, int line)
   // Up to 9 plain digits cannot overflow: the common case, without strtol.
   if (!view.empty() && view.size() <= 9)
   {
-    long v = 0;  // wide enough for 9 characters of any kind
-    bool digits = true;
-    for (char c : view)
+    int v = 0;
+    size_t i = 0;
+    for (; i < view.size(); ++i)
     {
-      digits = digits && c >= '0' && c <= '9';
-      v = v * 10 + (c - '0');
+      const unsigned digit = static_cast<unsigned char>(view[i]) - unsigned{'0'};
+      if (digit > 9)
+        break;
+      v = v * 10 + static_cast<int>(digit);
     }
-    if (digits)
-      return static_cast<int>(v);
+    if (i == view.size())
+      return v;
   }
   const std::string field(view);
   if (field.empty())
@@ -95,6 +97,18 @@ const std::string_view* directionNames()
 Direction parseDir(std::string_view field, int line)
 {
   const std::string_view* names = directionNames();
+  // The likely direction from the field's shape, confirmed against its name.
+  if (!field.empty() && field.size() <= 2)
+  {
+    Direction d = Direction::F;
+    const char last = field.back();
+    if (field.size() == 2)
+      d = last == 'R' ? Direction::FR : Direction::FL;
+    else if (last != 'F')
+      d = last == 'R' ? Direction::R : Direction::L;
+    if (field == names[static_cast<size_t>(d)])
+      return d;
+  }
   for (Direction d : kDirections)
   {
     if (field == names[static_cast<size_t>(d)])
@@ -139,9 +153,48 @@ void forEachRawLine(std::istream& in, Fn fn)
     fn(std::string_view(carry));
 }
 
+/// Reads a raw triple line that needs no trimming and no checks beyond these: a step of at most 9
+/// digits first, a direction's name, a colour with no comma, nothing with white space at either
+/// end. Most lines are such lines, read here without splitting them; forEachLine() reads them into
+/// the same values. False for any other line, left to forEachLine() (which names what is wrong).
+bool plainTriple(std::string_view line, int& step, Direction& dir, std::string_view& colour)
+{
+  size_t k = 0;
+  int v = 0;
+  for (; k < line.size() && k < 10; ++k)
+  {
+    const unsigned digit = static_cast<unsigned char>(line[k]) - unsigned{'0'};
+    if (digit > 9)
+      break;
+    v = v * 10 + static_cast<int>(digit);
+  }
+  if (k == 0 || k > 9 || k == line.size() || line[k] != ',')
+    return false;
+  const size_t dir_begin = k + 1;
+  const size_t dir_end = line.find(',', dir_begin);
+  if (dir_end == std::string_view::npos || dir_end - dir_begin > 2 || dir_end == dir_begin)
+    return false;
+  const std::string_view d = line.substr(dir_begin, dir_end - dir_begin);
+  // The likely direction from the name's shape, confirmed against the name.
+  Direction guess = Direction::F;
+  if (d.size() == 2)
+    guess = d.back() == 'R' ? Direction::FR : Direction::FL;
+  else if (d.back() != 'F')
+    guess = d.back() == 'R' ? Direction::R : Direction::L;
+  if (d != directionNames()[static_cast<size_t>(guess)])
+    return false;
+  colour = line.substr(dir_end + 1);
+  if (colour.empty() || isSpace(colour.front()) || isSpace(colour.back()) ||
+      std::memchr(colour.data(), ',', colour.size()))
+    return false;
+  step = v;
+  dir = guess;
+  return true;
+}
+
 /// Calls fn(fields, line_number) for every content line, skipping the optional header.
-template <typename Fn>
-void forEachLine(std::istream& in, const char* header, size_t field_count, Fn fn)
+template <typename Fn, typename Plain>
+void forEachLine(std::istream& in, const char* header, size_t field_count, Fn fn, Plain plain)
 {
   std::vector<std::string_view> fields;
   int n = 0;
@@ -150,6 +203,8 @@ void forEachLine(std::istream& in, const char* header, size_t field_count, Fn fn
                  [&](std::string_view line)
                  {
                    ++n;
+                   if (!first_content && plain(line, n))
+                     return;
                    if (!line.empty() && line.back() == '\r')
                      line.remove_suffix(1);
                    const std::string_view t = trim(line);
@@ -186,21 +241,42 @@ void readRawTriples(std::istream& in, const std::function<void(const RawTriple&)
   bool any = false;
   int last = 0;
   RawTriple t;
-  forEachLine(in, kRawHeader, 3,
-              [&](const std::vector<std::string_view>& f, int n)
-              {
-                t.step = parseStep(f[0], "step", n);
-                t.dir = parseDir(f[1], n);
-                if (f[2].empty())
-                  throw RouteFormatError(n, "empty colour");
-                if (any && t.step < last)
-                  throw RouteFormatError(n, "step " + std::to_string(t.step) + " comes after step " +
-                                                std::to_string(last) + " (steps must not go backwards)");
-                any = true;
-                last = t.step;
-                t.colour.assign(f[2].data(), f[2].size());
-                sink(t);
-              });
+  auto accept = [&](int step, Direction dir, std::string_view colour, int n)
+  {
+    if (any && step < last)
+      throw RouteFormatError(n, "step " + std::to_string(step) + " comes after step " + std::to_string(last) +
+                                    " (steps must not go backwards)");
+    any = true;
+    last = step;
+    t.step = step;
+    t.dir = dir;
+    // Colours are mostly of one length: copied in place then.
+    if (t.colour.size() == colour.size())
+      std::memcpy(&t.colour[0], colour.data(), colour.size());
+    else
+      t.colour.assign(colour.data(), colour.size());
+    sink(t);
+  };
+  forEachLine(
+      in, kRawHeader, 3,
+      [&](const std::vector<std::string_view>& f, int n)
+      {
+        const int step = parseStep(f[0], "step", n);
+        const Direction dir = parseDir(f[1], n);
+        if (f[2].empty())
+          throw RouteFormatError(n, "empty colour");
+        accept(step, dir, f[2], n);
+      },
+      [&](std::string_view line, int n)
+      {
+        int step;
+        Direction dir;
+        std::string_view colour;
+        if (!plainTriple(line, step, dir, colour))
+          return false;
+        accept(step, dir, colour, n);
+        return true;
+      });
 }
 
 std::vector<RawTriple> readRawTriples(std::istream& in)
@@ -213,49 +289,58 @@ std::vector<RawTriple> readRawTriples(std::istream& in)
 std::vector<RouteRecord> readRecords(std::istream& in)
 {
   std::vector<RouteRecord> out;
-  forEachLine(in, kRecordHeader, 5,
-              [&](const std::vector<std::string_view>& f, int n)
-              {
-                RouteRecord r;
-                r.first_step = parseStep(f[0], "first_step", n);
-                r.first_dir = parseDir(f[1], n);
-                r.last_step = parseStep(f[2], "last_step", n);
-                r.last_dir = parseDir(f[3], n);
-                if (f[4].empty())
-                  throw RouteFormatError(n, "empty colour");
-                r.colour.assign(f[4].data(), f[4].size());
-                if (r.last_step < r.first_step)
-                  throw RouteFormatError(n, "last_step " + std::to_string(r.last_step) + " is before first_step " +
-                                                std::to_string(r.first_step));
-                if (!out.empty() && r.last_step < out.back().last_step)
-                  throw RouteFormatError(n, "records must be sorted by last_step (" + std::to_string(r.last_step) +
-                                                " after " + std::to_string(out.back().last_step) + ")");
-                out.push_back(r);
-              });
+  forEachLine(
+      in, kRecordHeader, 5,
+      [&](const std::vector<std::string_view>& f, int n)
+      {
+        RouteRecord r;
+        r.first_step = parseStep(f[0], "first_step", n);
+        r.first_dir = parseDir(f[1], n);
+        r.last_step = parseStep(f[2], "last_step", n);
+        r.last_dir = parseDir(f[3], n);
+        if (f[4].empty())
+          throw RouteFormatError(n, "empty colour");
+        r.colour.assign(f[4].data(), f[4].size());
+        if (r.last_step < r.first_step)
+          throw RouteFormatError(
+              n, "last_step " + std::to_string(r.last_step) + " is before first_step " + std::to_string(r.first_step));
+        if (!out.empty() && r.last_step < out.back().last_step)
+          throw RouteFormatError(n, "records must be sorted by last_step (" + std::to_string(r.last_step) + " after " +
+                                        std::to_string(out.back().last_step) + ")");
+        out.push_back(r);
+      },
+      [](std::string_view, int) { return false; });
   return out;
 }
 
 void appendRecord(std::string& out, const RouteRecord& r)
 {
-  // Built in place, then appended at once: this runs for every record of a long route.
+  // Built in place, then appended at once: this runs for every record of a long route. The short
+  // pieces are copied a character at a time, cheaper than calls for so few.
   const std::string_view* names = directionNames();
   char buf[96];
-  char* p = std::to_chars(buf, buf + 12, r.first_step).ptr;
+  char* p = buf;
+  auto put = [&p](std::string_view text)
+  {
+    for (char c : text)
+      *p++ = c;
+  };
+  p = std::to_chars(p, p + 12, r.first_step).ptr;
   *p++ = ',';
-  p = std::copy(names[static_cast<size_t>(r.first_dir)].begin(), names[static_cast<size_t>(r.first_dir)].end(), p);
+  put(names[static_cast<size_t>(r.first_dir)]);
   *p++ = ',';
   p = std::to_chars(p, p + 12, r.last_step).ptr;
   *p++ = ',';
-  p = std::copy(names[static_cast<size_t>(r.last_dir)].begin(), names[static_cast<size_t>(r.last_dir)].end(), p);
+  put(names[static_cast<size_t>(r.last_dir)]);
   *p++ = ',';
   if (r.colour.size() < static_cast<size_t>(buf + sizeof(buf) - p))
   {
-    p = std::copy(r.colour.begin(), r.colour.end(), p);
+    put(r.colour);
     *p++ = '\n';
-    out.append(buf, p);
+    out.append(buf, static_cast<size_t>(p - buf));
     return;
   }
-  out.append(buf, p);
+  out.append(buf, static_cast<size_t>(p - buf));
   out += r.colour;
   out += '\n';
 }

@@ -170,4 +170,95 @@ TEST(LmRoutePack, StreamsTheSameOutputAsTheWholeRoutePacked)
                          " (steps must not go backwards)\n");
 }
 
+TEST(StreamingPacker, ThousandsOfColoursGrowAndForgetTheirTable)
+{
+  // Far more colours than the packer keeps once their sightings end: the colour table grows,
+  // forgets closed colours and reuses their slots, and the records stay PackedRoute's.
+  for (int colours : {1500, 6000})
+  {
+    const std::vector<RawTriple> raw = randomRoute(5, 60000, colours, 2);
+    ASSERT_EQ(streamed(raw), lm_nav::core::pack(raw).records()) << colours << " colours";
+  }
+}
+
+/// The triples read from `text`, or its error.
+std::string readOutcome(const std::string& text)
+{
+  std::istringstream in(text);
+  std::string out;
+  try
+  {
+    for (const RawTriple& t : lm_nav::core::readRawTriples(in))
+      out += std::to_string(t.step) + "|" + lm_nav::core::toString(t.dir) + "|" + t.colour + "\n";
+  }
+  catch (const std::exception& e)
+  {
+    out = std::string("error: ") + e.what();
+  }
+  return out;
+}
+
+TEST(RouteText, EveryLineReadsAfterAPlainLineAsItReadsFirst)
+{
+  // Lines after the first content line take a quicker way when they are plain: each of these,
+  // good or bad, reads (or is refused) after a plain line exactly as on its own.
+  const char* lines[] = {
+      "1,R,lm_07",
+      " 1 , FR , a ",
+      "1,F,a\r",
+      "1\t,L,a",
+      "1,F,a b",
+      "1,F, a",
+      "9,F ,a",
+      "9, F,a",
+      "9,F,a ",
+      "1,F,a,",
+      "1,,a",
+      "1,F,",
+      "1,FX,a",
+      "1,X,a",
+      "1,RR,a",
+      "1,LF,a",
+      "1,fr,a",
+      "1,F,a,b",
+      "1,F",
+      "1",
+      "0001,L,lm",
+      "123456789,R,x",
+      "1234567890,R,x",
+      "99999999999,F,a",
+      "+5,F,a",
+      "5x,F,a",
+      "-3,F,a",
+      "# c",
+      "",
+      "   ",
+      "1,F,a#b",
+      ",F,a",
+      "2,FL,c,",
+      "7,L,\xc3\xa9t\xc3\xa9",
+      "3,FR,x\ty",
+      "4,F,,",
+      "5,,",
+      ",,",
+      "6,F,a,,",
+  };
+  size_t refused = 0;
+  for (const char* line : lines)
+  {
+    const std::string alone = readOutcome(std::string(line) + "\n");
+    const std::string after = readOutcome("0,F,first\n" + std::string(line) + "\n");
+    if (alone.rfind("error: line 1: ", 0) == 0)
+    {
+      EXPECT_EQ(after, "error: line 2: " + alone.substr(15)) << "'" << line << "'";
+      ++refused;
+    }
+    else
+    {
+      EXPECT_EQ(after, "0|F|first\n" + alone) << "'" << line << "'";
+    }
+  }
+  EXPECT_GT(refused, 15u);
+}
+
 }  // namespace

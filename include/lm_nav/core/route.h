@@ -3,6 +3,7 @@
 #ifndef LM_NAV_CORE_ROUTE_H
 #define LM_NAV_CORE_ROUTE_H
 
+#include <cstdint>
 #include <functional>
 #include <ostream>
 #include <string>
@@ -176,14 +177,22 @@ private:
   /// Emits the records of `bucket` that still end at `step`, in creation order.
   void emit(std::vector<size_t>& bucket, int step);
   void forgetClosedColours();
+  static constexpr size_t kNone = static_cast<size_t>(-1);
+  /// The slot known by `colour`, or kNone.
+  size_t find(const std::string& colour) const;
+  /// Makes `slot` known by its record's colour.
+  void remember(size_t slot);
 
   Sink sink_;
   std::vector<Open> slots_;
   std::vector<size_t> free_;
-  std::unordered_map<std::string, size_t> by_colour_;  ///< colour -> its slot
-  std::vector<size_t> previous_;                       ///< slots last touched at last_step_ - 1 (stale entries skipped)
-  std::vector<size_t> current_;                        ///< slots last touched at last_step_
-  std::vector<size_t> done_;                           ///< scratch for emit()
+  /// Known colours, open addressing: slot + 1 (0 = empty) at the colour's hash, probing on.
+  std::vector<uint32_t> table_;
+  size_t known_ = 0;
+  std::vector<size_t> kept_;      ///< forgetClosedColours()'s scratch
+  std::vector<size_t> previous_;  ///< slots last touched at last_step_ - 1 (stale entries skipped)
+  std::vector<size_t> current_;   ///< slots last touched at last_step_
+  std::vector<size_t> done_;      ///< scratch for emit()
   size_t raw_count_ = 0;
   size_t record_count_ = 0;
   size_t open_count_ = 0;
