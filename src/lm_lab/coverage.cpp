@@ -105,24 +105,29 @@ void CoverageGrid::refresh(const World& w)
 void CoverageGrid::findChanges(const World& w)
 {
   const std::vector<uint8_t>& now = w.sightMask();
-  const size_t n = now.size();
   changed_.clear();
-  size_t k = 0;
-  // Eight at a time while they are all the same.
-  for (; k + 8 <= n; k += 8)
+  const size_t width = static_cast<size_t>(w.width());
+  for (int y = 0; y < w.height(); ++y)
   {
-    if (std::memcmp(&now[k], &sight_[k], 8) == 0)
-      continue;
-    for (size_t i = k; i < k + 8; ++i)
+    const uint8_t* a = &now[w.cellIndex(Cell{0, y})];
+    const uint8_t* b = &sight_[w.cellIndex(Cell{0, y})];
+    size_t x = 0;
+    // Eight at a time while they are all the same.
+    for (; x + 8 <= width; x += 8)
     {
-      if (now[i] != sight_[i])
-        changed_.push_back(Cell{static_cast<int>(i % w.width()), static_cast<int>(i / w.width())});
+      if (std::memcmp(a + x, b + x, 8) == 0)
+        continue;
+      for (size_t i = x; i < x + 8; ++i)
+      {
+        if (a[i] != b[i])
+          changed_.push_back(Cell{static_cast<int>(i), y});
+      }
     }
-  }
-  for (; k < n; ++k)
-  {
-    if (now[k] != sight_[k])
-      changed_.push_back(Cell{static_cast<int>(k % w.width()), static_cast<int>(k / w.width())});
+    for (; x < width; ++x)
+    {
+      if (a[x] != b[x])
+        changed_.push_back(Cell{static_cast<int>(x), y});
+    }
   }
   row_first_.assign(static_cast<size_t>(w.height()) + 1, 0);
   for (Cell c : changed_)
@@ -224,25 +229,28 @@ std::vector<Cell> CoverageGrid::uncovered(const World& w)
   };
   if (counting_)
   {
-    // Most cells are seen or block sight (which counts as seen): four counts at a time are
-    // skipped while none of them is zero.
+    // Most cells are seen or block sight (which counts as seen): runs of counts without a zero
+    // are skipped, each found in one pass the compiler does several counts at a time.
+    constexpr size_t kRun = 32;
+    const uint16_t* seen = seen_.data();
     const size_t n = seen_.size();
     size_t k = 0;
-    for (; k + 4 <= n; k += 4)
+    for (; k + kRun <= n; k += kRun)
     {
-      uint64_t four;
-      std::memcpy(&four, &seen_[k], sizeof(four));
-      if (!((four - 0x0001000100010001ULL) & ~four & 0x8000800080008000ULL))
+      unsigned zero = 0;
+      for (size_t i = 0; i < kRun; ++i)
+        zero |= seen[k + i] == 0;
+      if (!zero)
         continue;
-      for (size_t i = k; i < k + 4; ++i)
+      for (size_t i = k; i < k + kRun; ++i)
       {
-        if (!seen_[i])
+        if (!seen[i])
           consider(i);
       }
     }
     for (; k < n; ++k)
     {
-      if (!seen_[k])
+      if (!seen[k])
         consider(k);
     }
     return out;

@@ -407,6 +407,86 @@ std::invalid_argument noLandmarkInRange(const GeneratorParams& p, Cell u)
   return std::invalid_argument(paramError("spacing", p.spacing, what));
 }
 
+/// The landmarks by square buckets as wide as the view range: a landmark within view_range of a
+/// cell lies in the cell's bucket or one of its 8 neighbours. Every landmark is a candidate when
+/// buckets would not tile the grid so (fewer than 3 a side, or a torus not a whole number of them).
+class LandmarkBuckets
+{
+public:
+  void reset(const World& w, double range)
+  {
+    side_ = std::max(1, static_cast<int>(std::ceil(range)));
+    across_ = (w.width() + side_ - 1) / side_;
+    down_ = (w.height() + side_ - 1) / side_;
+    torus_ = w.topology() == Topology::Torus;
+    on_ = across_ >= 3 && down_ >= 3 && (!torus_ || (w.width() % side_ == 0 && w.height() % side_ == 0));
+    counted_ = std::numeric_limits<size_t>::max();
+  }
+  /// Calls fn(index) for every landmark that may lie within range of `u`, each once.
+  template <typename Fn>
+  void forEachCandidate(const World& w, Cell u, Fn fn)
+  {
+    if (!on_)
+    {
+      for (size_t i = 0; i < w.landmarks().size(); ++i)
+        fn(i);
+      return;
+    }
+    if (counted_ != w.landmarks().size())
+      build(w);
+    const int bx = u.x / side_, by = u.y / side_;
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      int y = by + dy;
+      if (torus_)
+        y = (y + down_) % down_;
+      else if (y < 0 || y >= down_)
+        continue;
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        int x = bx + dx;
+        if (torus_)
+          x = (x + across_) % across_;
+        else if (x < 0 || x >= across_)
+          continue;
+        const size_t b = static_cast<size_t>(y) * across_ + x;
+        for (size_t k = first_[b]; k < first_[b + 1]; ++k)
+          fn(items_[k]);
+      }
+    }
+  }
+
+private:
+  size_t bucketOf(Cell c) const
+  {
+    return static_cast<size_t>(c.y / side_) * across_ + static_cast<size_t>(c.x / side_);
+  }
+  void build(const World& w)
+  {
+    const std::vector<Landmark>& landmarks = w.landmarks();
+    first_.assign(static_cast<size_t>(across_) * down_ + 1, 0);
+    for (const Landmark& lm : landmarks)
+      ++first_[bucketOf(lm.cell) + 1];
+    for (size_t b = 1; b < first_.size(); ++b)
+      first_[b] += first_[b - 1];
+    items_.resize(landmarks.size());
+    next_.assign(first_.begin(), first_.end() - 1);
+    for (size_t i = 0; i < landmarks.size(); ++i)
+      items_[next_[bucketOf(landmarks[i].cell)]++] = i;
+    counted_ = landmarks.size();
+  }
+
+  int side_ = 1;
+  int across_ = 0;
+  int down_ = 0;
+  bool torus_ = false;
+  bool on_ = false;
+  size_t counted_ = 0;         ///< landmarks in the buckets
+  std::vector<size_t> first_;  ///< by bucket: where its landmarks start in items_
+  std::vector<size_t> items_;  ///< landmark indices, bucket by bucket
+  std::vector<size_t> next_;   ///< build()'s fill position, by bucket
+};
+
 /// One round of coverage repair, shared by its steps.
 struct Repair
 {
@@ -418,6 +498,7 @@ struct Repair
   std::vector<uint8_t>& handled;  ///< cells already seen by a landmark added this round
   BlockChoice& drop;              ///< blocks in the way
   std::vector<size_t>& nearest_;  ///< nearestLandmark()'s scratch
+  LandmarkBuckets& buckets;
 
   /// Irregular: a new landmark in sight of `u`, if one fits nearby.
   bool addLandmarkNear(Cell u)
@@ -479,19 +560,22 @@ struct Repair
     const bool torus = w.topology() == Topology::Torus;
     const std::vector<Landmark>& landmarks = w.landmarks();
     int64_t nearest = std::numeric_limits<int64_t>::max();
-    for (size_t i = 0; i < landmarks.size(); ++i)
-    {
-      const Cell c = landmarks[i].cell;
-      const int64_t dx = torus ? seamOffset(c.x - u.x, w.width(), true) : c.x - u.x;
-      const int64_t dy = torus ? seamOffset(c.y - u.y, w.height(), true) : c.y - u.y;
-      const int64_t d2 = dx * dx + dy * dy;
-      if (d2 > nearest)
-        continue;
-      if (d2 < nearest)
-        nearest_.clear();
-      nearest = d2;
-      nearest_.push_back(i);
-    }
+    buckets.forEachCandidate(w, u,
+                             [&](size_t i)
+                             {
+                               const Cell c = landmarks[i].cell;
+                               const int64_t dx = torus ? seamOffset(c.x - u.x, w.width(), true) : c.x - u.x;
+                               const int64_t dy = torus ? seamOffset(c.y - u.y, w.height(), true) : c.y - u.y;
+                               const int64_t d2 = dx * dx + dy * dy;
+                               if (d2 > nearest)
+                                 return;
+                               if (d2 < nearest)
+                                 nearest_.clear();
+                               nearest = d2;
+                               nearest_.push_back(i);
+                             });
+    // The last of equals, as walking the landmarks in order finds it.
+    std::sort(nearest_.begin(), nearest_.end());
     const Landmark* best = nullptr;
     double best_d = p.view_range;
     for (size_t i : nearest_)
@@ -595,6 +679,7 @@ struct WorldGenerator::Scratch
   CoverageGrid grid;
   BlockChoice drop;
   std::vector<size_t> nearest;
+  LandmarkBuckets buckets;
   std::vector<uint8_t> handled;  ///< kept for every round: freeing and taking back this much memory each round costs
                                  ///< more than the round's work
 };
@@ -613,6 +698,7 @@ void WorldGenerator::repairCoverage(World& w, const GeneratorParams& p, Rng& rng
 {
   Scratch& s = *scratch_;
   s.grid.reset(w, p.view_range, p.occlusion);
+  s.buckets.reset(w, p.view_range);
   int extra = 0;
   for (int round = 0;; ++round)
   {
@@ -627,7 +713,7 @@ void WorldGenerator::repairCoverage(World& w, const GeneratorParams& p, Rng& rng
     if (round == 0 || p.layout == LandmarkLayout::Irregular)
       s.handled.assign(w.cellCount(), 0);
     s.drop.start(w);
-    Repair repair{w, p, rng, s.grid, extra, s.handled, s.drop, s.nearest};
+    Repair repair{w, p, rng, s.grid, extra, s.handled, s.drop, s.nearest, s.buckets};
     for (Cell u : uncovered)
       repair.fix(u);
     // Moving the shadowing blocks keeps the obstacle density; after a few rounds that did not
