@@ -21,14 +21,6 @@ bool clearlyOutOfRange(double d2, double range)
   return d2 > range * range * (1.0 + 1e-9) + 1e-9;
 }
 
-/// clearlyOutOfRange() for the centre of `object` seen from `pose`.
-bool clearlyOutOfRange(const World& world, const Pose& pose, Cell object, double range)
-{
-  double dx, dy;
-  world.displacement(pose.x, pose.y, object.x + 0.5, object.y + 0.5, dx, dy);
-  return clearlyOutOfRange(dx * dx + dy * dy, range);
-}
-
 std::string paramError(const std::string& name, double value, const std::string& rule)
 {
   std::ostringstream os;
@@ -36,39 +28,77 @@ std::string paramError(const std::string& name, double value, const std::string&
   return os.str();
 }
 
+/// The cells a segment crosses, one step at a time (cells unwrapped): the one walk that moves,
+/// lines of sight and segment cell lists share.
+class SegmentWalk
+{
+public:
+  SegmentWalk(double ax, double ay, double bx, double by)
+    : cx(static_cast<int>(std::floor(ax))),
+      cy(static_cast<int>(std::floor(ay))),
+      ex(static_cast<int>(std::floor(bx))),
+      ey(static_cast<int>(std::floor(by)))
+  {
+    const double dx = bx - ax;
+    const double dy = by - ay;
+    step_x = dx > 0 ? 1 : -1;
+    step_y = dy > 0 ? 1 : -1;
+    const double inf = std::numeric_limits<double>::infinity();
+    delta_x_ = dx != 0.0 ? 1.0 / std::fabs(dx) : inf;
+    delta_y_ = dy != 0.0 ? 1.0 / std::fabs(dy) : inf;
+    t_x_ = dx != 0.0 ? (step_x > 0 ? (cx + 1 - ax) : (ax - cx)) * delta_x_ : inf;
+    t_y_ = dy != 0.0 ? (step_y > 0 ? (cy + 1 - ay) : (ay - cy)) * delta_y_ : inf;
+    // Bounded by the Manhattan distance in cells: guards against rounding at the far end.
+    remaining_ = std::abs(ex - cx) + std::abs(ey - cy);
+  }
+  /// Enters the next cell (cx, cy); true when it stepped along x. Only while more().
+  bool step()
+  {
+    --remaining_;
+    if (t_x_ < t_y_)
+    {
+      cx += step_x;
+      t_x_ += delta_x_;
+      return true;
+    }
+    cy += step_y;
+    t_y_ += delta_y_;
+    return false;
+  }
+  /// False once the end cell is reached, or out of steps.
+  bool more() const
+  {
+    return remaining_ > 0 && !atEnd();
+  }
+  bool atEnd() const
+  {
+    return cx == ex && cy == ey;
+  }
+  /// Steps left.
+  int remaining() const
+  {
+    return remaining_;
+  }
+
+  int cx, cy;  ///< the cell it is in
+  const int ex, ey;
+  int step_x, step_y;
+
+private:
+  double delta_x_, delta_y_, t_x_, t_y_;
+  int remaining_;
+};
+
 /// Calls fn(cell) for every cell the segment enters after its start cell, up to and including the
 /// end cell (cells unwrapped); stops early when fn returns false. Returns false if stopped.
 template <typename Fn>
 bool walkSegment(double ax, double ay, double bx, double by, Fn fn)
 {
-  int cx = static_cast<int>(std::floor(ax));
-  int cy = static_cast<int>(std::floor(ay));
-  const int ex = static_cast<int>(std::floor(bx));
-  const int ey = static_cast<int>(std::floor(by));
-  const double dx = bx - ax;
-  const double dy = by - ay;
-  const int step_x = dx > 0 ? 1 : -1;
-  const int step_y = dy > 0 ? 1 : -1;
-  const double inf = std::numeric_limits<double>::infinity();
-  const double delta_x = dx != 0.0 ? 1.0 / std::fabs(dx) : inf;
-  const double delta_y = dy != 0.0 ? 1.0 / std::fabs(dy) : inf;
-  double t_x = dx != 0.0 ? (step_x > 0 ? (cx + 1 - ax) : (ax - cx)) * delta_x : inf;
-  double t_y = dy != 0.0 ? (step_y > 0 ? (cy + 1 - ay) : (ay - cy)) * delta_y : inf;
-  // Bounded by the Manhattan distance in cells: guards against rounding at the far end.
-  int remaining = std::abs(ex - cx) + std::abs(ey - cy);
-  while (remaining-- > 0 && (cx != ex || cy != ey))
+  SegmentWalk walk(ax, ay, bx, by);
+  while (walk.more())
   {
-    if (t_x < t_y)
-    {
-      cx += step_x;
-      t_x += delta_x;
-    }
-    else
-    {
-      cy += step_y;
-      t_y += delta_y;
-    }
-    if (!fn(Cell{cx, cy}))
+    walk.step();
+    if (!fn(Cell{walk.cx, walk.cy}))
       return false;
   }
   return true;
@@ -90,6 +120,13 @@ void KinematicsParams::validate() const
 
 bool applyAction(const World& world, Pose& pose, Action action, const KinematicsParams& params)
 {
+  ProbeDirections directions;
+  return applyAction(world, pose, action, params, directions);
+}
+
+bool applyAction(const World& world, Pose& pose, Action action, const KinematicsParams& params,
+                 ProbeDirections& directions)
+{
   switch (action)
   {
     case Action::Stop:
@@ -105,9 +142,10 @@ bool applyAction(const World& world, Pose& pose, Action action, const Kinematics
       break;
   }
   const double sign = action == Action::GoFwd ? 1.0 : -1.0;
-  const double h = pose.heading_deg * kDegToRad;
-  const double nx = pose.x + sign * params.step_length * std::cos(h);
-  const double ny = pose.y + sign * params.step_length * std::sin(h);
+  double cos_h, sin_h;
+  directions.ahead(pose.heading_deg, cos_h, sin_h);
+  const double nx = pose.x + sign * params.step_length * cos_h;
+  const double ny = pose.y + sign * params.step_length * sin_h;
   const bool clear = walkSegment(pose.x, pose.y, nx, ny,
                                  [&](Cell c)
                                  {
@@ -148,33 +186,54 @@ bool lineOfSight(const World& world, double ax, double ay, double bx, double by)
 {
   double dx, dy;
   world.displacement(ax, ay, bx, by, dx, dy);
-  const double ex = ax + dx;
-  const double ey = ay + dy;
-  const Cell end = World::cellOf(ex, ey);
-  const std::vector<uint8_t>& sight = world.sightMask();
+  SegmentWalk walk(ax, ay, ax + dx, ay + dy);
+  if (!walk.more())
+    return true;
+  // The walk can only reach the end cell in its last step (it takes at most as many steps as the
+  // cells are apart): the cells before it are all looked at, the last one only if it is not the end.
+  const int before_last = walk.remaining() - 1;
+  const uint8_t* sight = world.sightMask().data();
   const int width = world.width(), height = world.height();
-  const bool torus = world.topology() == Topology::Torus;
-  // The walk's cells are unwrapped; they stay within a lap of the grid, so one add or subtract
-  // wraps them (wrap() does the rare rest).
-  return walkSegment(ax, ay, ex, ey,
-                     [&](Cell c)
-                     {
-                       if (c == end)
-                         return true;
-                       int x = c.x, y = c.y;
-                       if (torus)
-                       {
-                         x += x < 0 ? width : (x >= width ? -width : 0);
-                         y += y < 0 ? height : (y >= height ? -height : 0);
-                         if (x < 0 || y < 0 || x >= width || y >= height)
-                           return !world.blocksSight(*world.wrap(c));
-                       }
-                       else if (x < 0 || y < 0 || x >= width || y >= height)
-                       {
-                         return true;
-                       }
-                       return sight[world.cellIndex(Cell{x, y})] == 0;
-                     });
+  // The walk's cells are unwrapped; the grid cell follows them step by step, wrapped as it goes on
+  // a torus, looked up only inside the grid on a bounded one.
+  if (world.topology() == Topology::Torus)
+  {
+    const std::optional<Cell> start = world.wrap(Cell{walk.cx, walk.cy});
+    int x = start->x, y = start->y;
+    auto next = [&]
+    {
+      if (walk.step())
+      {
+        x += walk.step_x;
+        x = x == width ? 0 : (x < 0 ? width - 1 : x);
+      }
+      else
+      {
+        y += walk.step_y;
+        y = y == height ? 0 : (y < 0 ? height - 1 : y);
+      }
+      return sight[static_cast<size_t>(y) * width + x] != 0;
+    };
+    for (int k = 0; k < before_last; ++k)
+    {
+      if (next())
+        return false;
+    }
+    return !next() || walk.atEnd();
+  }
+  auto next = [&]
+  {
+    walk.step();
+    return static_cast<unsigned>(walk.cx) < static_cast<unsigned>(width) &&
+           static_cast<unsigned>(walk.cy) < static_cast<unsigned>(height) &&
+           sight[static_cast<size_t>(walk.cy) * width + walk.cx] != 0;
+  };
+  for (int k = 0; k < before_last; ++k)
+  {
+    if (next())
+      return false;
+  }
+  return !next() || walk.atEnd();
 }
 
 void appendSegmentCells(double ax, double ay, double bx, double by, std::vector<Cell>& out)
@@ -277,23 +336,173 @@ std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const
   return obstacleProbes(world, pose, params, directions);
 }
 
-std::vector<uint32_t> landmarksNear(const World& world, double x, double y, double radius, double range)
+void appendLandmarksNear(const World& world, double x, double y, double radius, double range,
+                         std::vector<uint32_t>& out)
 {
   const double reach = range + radius + 0.05;  // the rest is a margin for rounding
-  std::vector<uint32_t> near;
   const std::vector<Landmark>& lms = world.landmarks();
   for (size_t i = 0; i < lms.size(); ++i)
   {
     double dx, dy;
     world.displacement(x, y, lms[i].cell.x + 0.5, lms[i].cell.y + 0.5, dx, dy);
     if (dx * dx + dy * dy <= reach * reach)
-      near.push_back(static_cast<uint32_t>(i));
+      out.push_back(static_cast<uint32_t>(i));
   }
+}
+
+std::vector<uint32_t> landmarksNear(const World& world, double x, double y, double radius, double range)
+{
+  std::vector<uint32_t> near;
+  appendLandmarksNear(world, x, y, radius, range, near);
   return near;
 }
 
 namespace
 {
+/// The tests sight() makes, in its order, with its answers; what needs no exact test is decided
+/// first without hypot or atan2. Made once per observation.
+class Looker
+{
+public:
+  Looker(const World& world, const Pose& pose, const SensorParams& params, ProbeDirections& directions)
+    : world_(world), pose_(pose), params_(params)
+  {
+    directions.ahead(pose.heading_deg, ahead_x_, ahead_y_);
+    const double r = params.view_range;
+    // Ranges so small that their square loses precision always get the exact test.
+    clearly_in_ = r > 1e-100 ? r * r * (1.0 - 1e-9) : 0.0;
+    // Headings far beyond a lap round bearingTo() too coarsely for the test of what lies behind.
+    behind_test_ = std::fabs(pose.heading_deg) <= 1e6;
+  }
+
+  /// sight() of the object centred at (ox, oy); `distance` is set only when it is visible.
+  Sighting look(double ox, double oy) const
+  {
+    Sighting s;
+    double dx, dy;
+    world_.displacement(pose_.x, pose_.y, ox, oy, dx, dy);
+    const double d2 = dx * dx + dy * dy;
+    if (clearlyOutOfRange(d2, params_.view_range))
+      return s;
+    double distance = std::numeric_limits<double>::quiet_NaN();
+    // Within (1 - 1e-9) of the range squared, hypot is within the range however it rounds.
+    if (!(d2 < clearly_in_))
+    {
+      distance = std::hypot(dx, dy);
+      if (distance > params_.view_range)
+        return s;
+    }
+    if (d2 < 1e-16)  // hypot of anything further off is well above 1e-9
+    {
+      distance = std::hypot(dx, dy);
+      if (distance < 1e-9)
+      {
+        s.bearing_deg = 90.0;
+        s.distance = distance;
+        s.visible = true;
+        return s;
+      }
+    }
+    // Clearly behind the robot (more than about 1e-5 degrees beyond the field of view's edges):
+    // bearingTo() is outside 0..180 by far more than it can round.
+    if (behind_test_ && dx * ahead_x_ + dy * ahead_y_ < -1e-7 * (std::fabs(dx) + std::fabs(dy)))
+      return s;
+    s.bearing_deg = bearingTo(dx, dy, pose_.heading_deg);
+    if (!inFieldOfView(s.bearing_deg))
+      return s;
+    if (params_.occlusion && !lineOfSight(world_, pose_.x, pose_.y, ox, oy))
+      return s;
+    s.distance = std::isnan(distance) ? std::hypot(dx, dy) : distance;
+    s.visible = true;
+    return s;
+  }
+
+private:
+  const World& world_;
+  const Pose& pose_;
+  const SensorParams& params_;
+  double ahead_x_, ahead_y_;
+  double clearly_in_;
+  bool behind_test_;
+};
+
+/// What the locator reports of a visible object: the noisy bearing and distance, the band.
+class Reporter
+{
+public:
+  Reporter(const SensorParams& params, Rng& rng) : params_(params), rng_(rng)
+  {
+  }
+  void report(const std::string& colour, const Sighting& s, std::vector<SeenObject>& out) const
+  {
+    out.emplace_back();
+    SeenObject& o = out.back();
+    o.colour = colour;
+    o.bearing_deg = s.bearing_deg;
+    double dist = s.distance;
+    if (params_.bearing_noise_deg > 0.0)
+      o.bearing_deg = std::clamp(s.bearing_deg + rng_.normal(0.0, params_.bearing_noise_deg), 0.0, kFieldOfViewDeg);
+    if (params_.distance_noise_pct > 0.0)
+      dist = std::max(0.0, dist * (1.0 + rng_.normal(0.0, params_.distance_noise_pct / 100.0)));
+    o.direction = directionFromBearing(o.bearing_deg);
+    o.distance = std::round(dist);  // the locator only gives a rough distance
+  }
+
+private:
+  const SensorParams& params_;
+  Rng& rng_;
+};
+
+/// The landmarks in view, gathered before they are reported: the observation's list is then
+/// allocated once, at its size. Sighting draws nothing from the stream, so the reports draw in
+/// the order they always did.
+class SeenLandmarks
+{
+public:
+  SeenLandmarks(const World& world, const SensorParams& params, Rng& rng, std::vector<SeenObject>& out)
+    : lms_(world.landmarks()), params_(params), rng_(rng), reporter_(params, rng), out_(out)
+  {
+  }
+  void add(size_t index, const Sighting& s)
+  {
+    if (count_ == kBuffer)
+      flush();
+    buffer_[count_++] = Entry{index, s};
+  }
+  /// Reports what was gathered, in order.
+  void flush()
+  {
+    out_.reserve(out_.size() + count_);
+    for (size_t n = 0; n < count_; ++n)
+    {
+      const size_t i = buffer_[n].index;
+      reporter_.report(lms_[i].colour, buffer_[n].sighting, out_);
+      if (params_.colour_confusion_prob > 0.0 && lms_.size() > 1 && rng_.bernoulli(params_.colour_confusion_prob))
+      {
+        // Mistaken for another landmark, never for itself.
+        const int k = rng_.uniformInt(0, static_cast<int>(lms_.size()) - 2);
+        out_.back().colour = lms_[static_cast<size_t>(k) >= i ? k + 1 : k].colour;
+      }
+    }
+    count_ = 0;
+  }
+
+private:
+  static constexpr size_t kBuffer = 16;
+  const std::vector<Landmark>& lms_;
+  const SensorParams& params_;
+  Rng& rng_;
+  Reporter reporter_;
+  std::vector<SeenObject>& out_;
+  struct Entry
+  {
+    size_t index;
+    Sighting sighting;
+  };
+  Entry buffer_[kBuffer];
+  size_t count_ = 0;
+};
+
 /// observe() over `count` landmarks, the n-th being landmark index_of(n).
 template <typename IndexOf>
 Observation observeWith(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params, Rng& rng,
@@ -301,53 +510,29 @@ Observation observeWith(const World& world, const Pose& pose, bool bump, int tic
 {
   Observation obs;
   obs.tick = tick;
-  const bool noisy = params.bearing_noise_deg > 0.0 || params.distance_noise_pct > 0.0;
-  auto report = [&](const std::string& colour, const Sighting& s)
-  {
-    SeenObject o;
-    o.colour = colour;
-    o.bearing_deg = s.bearing_deg;
-    double dist = s.distance;
-    if (noisy)
-    {
-      if (params.bearing_noise_deg > 0.0)
-        o.bearing_deg = std::clamp(s.bearing_deg + rng.normal(0.0, params.bearing_noise_deg), 0.0, kFieldOfViewDeg);
-      if (params.distance_noise_pct > 0.0)
-        dist = std::max(0.0, dist * (1.0 + rng.normal(0.0, params.distance_noise_pct / 100.0)));
-    }
-    o.direction = directionFromBearing(o.bearing_deg);
-    o.distance = std::round(dist);  // the locator only gives a rough distance
-    return o;
-  };
-
+  const Looker looker(world, pose, params, directions);
   const std::vector<Landmark>& lms = world.landmarks();
-  obs.landmarks.reserve(8);
+  SeenLandmarks seen(world, params, rng, obs.landmarks);
   for (size_t n = 0; n < count; ++n)
   {
     const size_t i = index_of(n);
-    if (clearlyOutOfRange(world, pose, lms[i].cell, params.view_range))
-      continue;
-    const Sighting s = sight(world, pose, lms[i].cell, params);
-    if (!s.visible)
-      continue;
-    SeenObject o = report(lms[i].colour, s);
-    if (params.colour_confusion_prob > 0.0 && lms.size() > 1 && rng.bernoulli(params.colour_confusion_prob))
-    {
-      // Mistaken for another landmark, never for itself.
-      const int k = rng.uniformInt(0, static_cast<int>(lms.size()) - 2);
-      o.colour = lms[static_cast<size_t>(k) >= i ? k + 1 : k].colour;
-    }
-    obs.landmarks.push_back(o);
+    const Sighting s = looker.look(lms[i].cell.x + 0.5, lms[i].cell.y + 0.5);
+    if (s.visible)
+      seen.add(i, s);
   }
+  seen.flush();
+  const Reporter reporter(params, rng);
   if (world.target())
   {
-    const Sighting s = sight(world, pose, world.target()->cell, params);
+    const Cell c = world.target()->cell;
+    const Sighting s = looker.look(c.x + 0.5, c.y + 0.5);
     if (s.visible)
-      obs.objects.push_back(report(world.target()->colour, s));
+      reporter.report(world.target()->colour, s, obs.objects);
   }
-  const Sighting nest = sight(world, pose, world.home().cell, params);
+  const Cell home = world.home().cell;
+  const Sighting nest = looker.look(home.x + 0.5, home.y + 0.5);
   if (nest.visible)
-    obs.objects.push_back(report(world.home().nest_colour, nest));
+    reporter.report(world.home().nest_colour, nest, obs.objects);
 
   const auto probes = obstacleProbes(world, pose, params, directions);
   obs.obstacle_left = probes.first || bump;

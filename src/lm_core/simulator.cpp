@@ -29,10 +29,10 @@ std::pair<uint32_t, uint32_t> Simulator::landmarksNearSquare(Cell c)
   {
     // Every point of the square is within half its diagonal of its centre.
     const double half = 0.5 * kNearSide;
-    const std::vector<uint32_t> near = landmarksNear(world_, sx * kNearSide + half, sy * kNearSide + half,
-                                                     half * std::sqrt(2.0), params_.sensors.view_range);
-    n = {static_cast<uint32_t>(near_pool_.size()), static_cast<uint32_t>(near.size())};
-    near_pool_.insert(near_pool_.end(), near.begin(), near.end());
+    const size_t first = near_pool_.size();
+    appendLandmarksNear(world_, sx * kNearSide + half, sy * kNearSide + half, half * std::sqrt(2.0),
+                        params_.sensors.view_range, near_pool_);
+    n = {static_cast<uint32_t>(first), static_cast<uint32_t>(near_pool_.size() - first)};
   }
   return n;
 }
@@ -76,13 +76,13 @@ void Simulator::apply(int id, Action action)
       r.bump = false;  // a turn of 0 steps
       return;
     }
-    applyAction(world_, r.pose, action, params_.kinematics);  // a turn of 2 steps
+    applyAction(world_, r.pose, action, params_.kinematics, r.probes);  // a turn of 2 steps
   }
   const Pose before = r.pose;
-  r.bump = applyAction(world_, r.pose, action, params_.kinematics);
+  r.bump = applyAction(world_, r.pose, action, params_.kinematics, r.probes);
   const Cell from = World::cellOf(before.x, before.y);
   const Cell to = World::cellOf(r.pose.x, r.pose.y);
-  if (!r.bump && !(to == from) && occupied(to))
+  if (!r.bump && !occupied_.empty() && !(to == from) && occupied(to))
   {
     r.pose = before;  // another robot is there: the move is blocked as by a wall
     r.bump = true;

@@ -2,6 +2,7 @@
 #ifndef LM_NAV_CORE_SENSORS_H
 #define LM_NAV_CORE_SENSORS_H
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -34,9 +35,14 @@ struct KinematicsParams
   void validate() const;
 };
 
+class ProbeDirections;
+
 /// Applies one action. A move whose path enters a blocked cell (or leaves a bounded grid) leaves
 /// the pose unchanged and returns true (bump). On a torus the pose is wrapped into the grid.
 bool applyAction(const World& world, Pose& pose, Action action, const KinematicsParams& params);
+/// The same with the heading's direction kept by the caller in `directions`.
+bool applyAction(const World& world, Pose& pose, Action action, const KinematicsParams& params,
+                 ProbeDirections& directions);
 
 struct SensorParams
 {
@@ -79,8 +85,8 @@ Sighting sight(const World& world, const Pose& pose, Cell object, const SensorPa
 /// `rng` is used only when noise is switched on.
 Observation observe(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params, Rng& rng);
 
-/// The directions of the obstacle probes for one heading, computed again only when the heading
-/// changes (a robot turns on a few ticks in ten).
+/// The directions of the obstacle probes and of the heading itself, computed again only when the
+/// heading changes (a robot turns on a few ticks in ten).
 class ProbeDirections
 {
 public:
@@ -91,12 +97,28 @@ public:
   {
     return World::cellOf(pose.x + distance * cos_[k], pose.y + distance * sin_[k]);
   }
+  /// cos and sin of `heading_deg` (in degrees), as std::cos and std::sin give them.
+  void ahead(double heading_deg, double& c, double& s)
+  {
+    if (heading_deg != ahead_deg_)
+    {
+      ahead_deg_ = heading_deg;
+      const double a = heading_deg * (M_PI / 180.0);
+      ahead_cos_ = std::cos(a);
+      ahead_sin_ = std::sin(a);
+    }
+    c = ahead_cos_;
+    s = ahead_sin_;
+  }
 
 private:
   friend std::pair<bool, bool> obstacleProbes(const World&, const Pose&, const SensorParams&, ProbeDirections&);
   double heading_deg = std::numeric_limits<double>::quiet_NaN();  ///< NaN: none yet
   double cos_[4] = {};                                            ///< +near, +far, -near, -far
   double sin_[4] = {};
+  double ahead_deg_ = std::numeric_limits<double>::quiet_NaN();
+  double ahead_cos_ = 0.0;
+  double ahead_sin_ = 0.0;
 };
 
 /// observe() looking only at the `count` landmarks with the indices at `near` (increasing), the
@@ -109,6 +131,9 @@ Observation observeAmong(const World& world, const Pose& pose, bool bump, int ti
 /// Indices (increasing) of the landmarks whose centres can be within `range` of some point within
 /// `radius` of (x, y).
 std::vector<uint32_t> landmarksNear(const World& world, double x, double y, double radius, double range);
+/// As landmarksNear(), appending to `out`.
+void appendLandmarksNear(const World& world, double x, double y, double radius, double range,
+                         std::vector<uint32_t>& out);
 
 /// The obstacle probes alone: {IsLF, IsRF}.
 std::pair<bool, bool> obstacleProbes(const World& world, const Pose& pose, const SensorParams& params);
