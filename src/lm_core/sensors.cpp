@@ -34,10 +34,7 @@ class SegmentWalk
 {
 public:
   SegmentWalk(double ax, double ay, double bx, double by)
-    : cx(static_cast<int>(std::floor(ax))),
-      cy(static_cast<int>(std::floor(ay))),
-      ex(static_cast<int>(std::floor(bx))),
-      ey(static_cast<int>(std::floor(by)))
+    : cx(World::floorToInt(ax)), cy(World::floorToInt(ay)), ex(World::floorToInt(bx)), ey(World::floorToInt(by))
   {
     const double dx = bx - ax;
     const double dy = by - ay;
@@ -301,18 +298,39 @@ Sighting sight(const World& world, const Pose& pose, Cell object, const SensorPa
   return s;
 }
 
+int ProbeDirections::find(double heading)
+{
+  if (entries_[current_].heading_deg == heading)
+    return current_;
+  for (int i = 0; i < kEntries; ++i)
+  {
+    if (entries_[i].heading_deg == heading)
+      return current_ = i;
+  }
+  current_ = next_;
+  next_ = (next_ + 1) % kEntries;
+  Entry& e = entries_[current_];
+  e.heading_deg = heading;
+  e.probes = false;
+  const double a = heading * kDegToRad;
+  e.cos[kAhead] = std::cos(a);
+  e.sin[kAhead] = std::sin(a);
+  return current_;
+}
+
 void ProbeDirections::aim(double heading, const SensorParams& params)
 {
-  if (heading == heading_deg)
+  Entry& e = entries_[find(heading)];
+  if (e.probes)
     return;
-  heading_deg = heading;
+  e.probes = true;
   const double offsets[4] = {params.probe_near_deg, params.probe_far_deg, -params.probe_near_deg,
                              -params.probe_far_deg};
   for (int k = 0; k < 4; ++k)
   {
     const double a = (heading + offsets[k]) * kDegToRad;
-    cos_[k] = std::cos(a);
-    sin_[k] = std::sin(a);
+    e.cos[k] = std::cos(a);
+    e.sin[k] = std::sin(a);
   }
 }
 

@@ -85,8 +85,8 @@ Sighting sight(const World& world, const Pose& pose, Cell object, const SensorPa
 /// `rng` is used only when noise is switched on.
 Observation observe(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params, Rng& rng);
 
-/// The directions of the obstacle probes and of the heading itself, computed again only when the
-/// heading changes (a robot turns on a few ticks in ten).
+/// The directions of the obstacle probes and of the heading itself for the last few headings (a
+/// robot turning by 45 degrees has eight), each computed once.
 class ProbeDirections
 {
 public:
@@ -95,30 +95,32 @@ public:
   /// aimed at its heading.
   Cell probeCell(const Pose& pose, double distance, int k) const
   {
-    return World::cellOf(pose.x + distance * cos_[k], pose.y + distance * sin_[k]);
+    const Entry& e = entries_[current_];
+    return World::cellOf(pose.x + distance * e.cos[k], pose.y + distance * e.sin[k]);
   }
   /// cos and sin of `heading_deg` (in degrees), as std::cos and std::sin give them.
   void ahead(double heading_deg, double& c, double& s)
   {
-    if (heading_deg != ahead_deg_)
-    {
-      ahead_deg_ = heading_deg;
-      const double a = heading_deg * (M_PI / 180.0);
-      ahead_cos_ = std::cos(a);
-      ahead_sin_ = std::sin(a);
-    }
-    c = ahead_cos_;
-    s = ahead_sin_;
+    const Entry& e = entries_[find(heading_deg)];
+    c = e.cos[kAhead];
+    s = e.sin[kAhead];
   }
 
 private:
-  friend std::pair<bool, bool> obstacleProbes(const World&, const Pose&, const SensorParams&, ProbeDirections&);
-  double heading_deg = std::numeric_limits<double>::quiet_NaN();  ///< NaN: none yet
-  double cos_[4] = {};                                            ///< +near, +far, -near, -far
-  double sin_[4] = {};
-  double ahead_deg_ = std::numeric_limits<double>::quiet_NaN();
-  double ahead_cos_ = 0.0;
-  double ahead_sin_ = 0.0;
+  static constexpr int kEntries = 8;
+  static constexpr int kAhead = 4;
+  struct Entry
+  {
+    double heading_deg = std::numeric_limits<double>::quiet_NaN();  ///< NaN: none yet
+    bool probes = false;                                            ///< cos and sin 0..3 are set
+    double cos[5] = {};                                             ///< +near, +far, -near, -far, ahead
+    double sin[5] = {};
+  };
+  /// The entry for a heading, made (with the direction ahead only) when there is none.
+  int find(double heading_deg);
+  Entry entries_[kEntries];
+  int current_ = 0;  ///< the entry last aimed at or found
+  int next_ = 0;     ///< the entry a new heading replaces
 };
 
 /// observe() looking only at the `count` landmarks with the indices at `near` (increasing), the

@@ -110,10 +110,17 @@ public:
       return std::nullopt;
     return c;
   }
+  /// static_cast<int>(std::floor(v)) wherever that is defined, in a few instructions (a truncation
+  /// and a correction below zero) where std::floor is a longer sequence.
+  static int floorToInt(double v)
+  {
+    const int i = static_cast<int>(v);
+    return i - (v < i ? 1 : 0);
+  }
   /// Cell containing a continuous point (not wrapped).
   static Cell cellOf(double x, double y)
   {
-    return Cell{static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y))};
+    return Cell{floorToInt(x), floorToInt(y)};
   }
   /// Shortest displacement from (ax, ay) to (bx, by): straight on a bounded grid, across the seam
   /// when shorter on a torus.
