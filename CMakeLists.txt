@@ -182,6 +182,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_direction.cpp
     test/core/test_world.cpp
     test/core/test_sensors.cpp
+    test/core/test_sensor_shortcuts.cpp
     test/core/test_generator.cpp
     test/core/test_world_io.cpp
     test/core/test_rng.cpp
