@@ -16,9 +16,13 @@ constexpr double kDegToRad = M_PI / 180.0;
 
 /// A squared distance clearly beyond the range, with a margin for rounding: such objects are out
 /// of range whatever hypot says, so they need no further test.
+double clearlyOutOfRangeSquared(double range)
+{
+  return range * range * (1.0 + 1e-9) + 1e-9;
+}
 bool clearlyOutOfRange(double d2, double range)
 {
-  return d2 > range * range * (1.0 + 1e-9) + 1e-9;
+  return d2 > clearlyOutOfRangeSquared(range);
 }
 
 std::string paramError(const std::string& name, double value, const std::string& rule)
@@ -387,6 +391,7 @@ public:
   {
     directions.ahead(pose.heading_deg, ahead_x_, ahead_y_);
     const double r = params.view_range;
+    clearly_out_ = clearlyOutOfRangeSquared(r);
     // Ranges so small that their square loses precision always get the exact test.
     clearly_in_ = r > 1e-100 ? r * r * (1.0 - 1e-9) : 0.0;
     // Headings far beyond a lap round bearingTo() too coarsely for the test of what lies behind.
@@ -400,7 +405,7 @@ public:
     double dx, dy;
     world_.displacement(pose_.x, pose_.y, ox, oy, dx, dy);
     const double d2 = dx * dx + dy * dy;
-    if (clearlyOutOfRange(d2, params_.view_range))
+    if (d2 > clearly_out_)  // clearlyOutOfRange()
       return s;
     double distance = std::numeric_limits<double>::quiet_NaN();
     // Within (1 - 1e-9) of the range squared, hypot is within the range however it rounds.
@@ -440,6 +445,7 @@ private:
   const Pose& pose_;
   const SensorParams& params_;
   double ahead_x_, ahead_y_;
+  double clearly_out_;
   double clearly_in_;
   bool behind_test_;
 };
@@ -485,7 +491,7 @@ public:
   {
     if (count_ == kBuffer)
       flush();
-    buffer_[count_++] = Entry{index, s};
+    buffer_[count_++] = Entry{index, s.bearing_deg, s.distance};
   }
   /// Reports what was gathered, in order.
   void flush()
@@ -494,7 +500,11 @@ public:
     for (size_t n = 0; n < count_; ++n)
     {
       const size_t i = buffer_[n].index;
-      reporter_.report(lms_[i].colour, buffer_[n].sighting, out_);
+      Sighting s;
+      s.visible = true;
+      s.bearing_deg = buffer_[n].bearing_deg;
+      s.distance = buffer_[n].distance;
+      reporter_.report(lms_[i].colour, s, out_);
       if (params_.colour_confusion_prob > 0.0 && lms_.size() > 1 && rng_.bernoulli(params_.colour_confusion_prob))
       {
         // Mistaken for another landmark, never for itself.
@@ -512,10 +522,11 @@ private:
   Rng& rng_;
   Reporter reporter_;
   std::vector<SeenObject>& out_;
-  struct Entry
+  struct Entry  // no initialisers: the buffer is filled as it is used
   {
     size_t index;
-    Sighting sighting;
+    double bearing_deg;
+    double distance;
   };
   Entry buffer_[kBuffer];
   size_t count_ = 0;
