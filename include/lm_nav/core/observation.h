@@ -29,8 +29,46 @@ struct Observation
   bool obstacle_right = false;        ///< IsRF
   bool bump = false;                  ///< the last move was blocked
 
-  const SeenObject* findLandmark(const std::string& colour) const;
-  const SeenObject* findObject(const std::string& colour) const;
+  /// Inline: the controllers look colours up many times a tick.
+  const SeenObject* findLandmark(const std::string& colour) const
+  {
+    return findIn(landmarks, colour);
+  }
+  const SeenObject* findObject(const std::string& colour) const
+  {
+    return findIn(objects, colour);
+  }
+
+private:
+  /// a == b. Colours of one world mostly share a length and differ in their last characters
+  /// ("lm_07", "lm_12"): those are compared first, then the rest byte by byte (colours are short).
+  static bool sameColour(const std::string& a, const std::string& b)
+  {
+    const size_t n = a.size();
+    if (n != b.size())
+      return false;
+    if (n == 0)
+      return true;
+    const char* p = a.data();
+    const char* q = b.data();
+    if (p[n - 1] != q[n - 1])
+      return false;
+    for (size_t k = 0; k + 1 < n; ++k)
+    {
+      if (p[k] != q[k])
+        return false;
+    }
+    return true;
+  }
+  static const SeenObject* findIn(const std::vector<SeenObject>& list, const std::string& colour)
+  {
+    for (const SeenObject& o : list)
+    {
+      if (sameColour(o.colour, colour))
+        return &o;
+    }
+    return nullptr;
+  }
 };
 
 /// The robots' actions.
