@@ -473,3 +473,40 @@ TEST(SensorShortcuts, SimulatorRunsAsThePlainCode)
     EXPECT_GT(seen, 500u) << toString(t);
   }
 }
+
+TEST(SensorShortcuts, ColourLookUpsAreStringEquality)
+{
+  // Colours that share a length and a last character, a prefix, differ only in the first or a
+  // middle character, the empty colour, and a colour seen twice (the first one is found).
+  Observation obs;
+  const std::vector<std::string> seen = {"lm_07", "lm_17", "", "x", "lm_0", "Lm_07", "lm_07", "lm_007", "nest"};
+  for (const std::string& c : seen)
+  {
+    obs.landmarks.emplace_back();
+    obs.landmarks.back().colour = c;
+    obs.objects.push_back(obs.landmarks.back());
+  }
+  const std::vector<std::string> asked = {"lm_07", "lm_17", "lm_27",  "",        "x",    "y",    "lm_0", "lm_",
+                                          "Lm_07", "lM_07", "lm_007", "lm_0007", "nest", "nesT", "food"};
+  for (const std::string& c : asked)
+  {
+    const lm_nav::core::SeenObject* want = nullptr;
+    for (const lm_nav::core::SeenObject& o : obs.landmarks)
+    {
+      if (o.colour == c)
+      {
+        want = &o;
+        break;
+      }
+    }
+    EXPECT_EQ(want, obs.findLandmark(c)) << "'" << c << "'";
+    const lm_nav::core::SeenObject* got = obs.findObject(c);
+    EXPECT_EQ(want == nullptr, got == nullptr) << "'" << c << "'";
+    if (got && want)
+    {
+      EXPECT_EQ(got, &obs.objects[static_cast<size_t>(want - obs.landmarks.data())]) << "'" << c << "'";
+    }
+  }
+  EXPECT_EQ(obs.findLandmark("lm_07"), &obs.landmarks[0]) << "the first of two";
+  EXPECT_EQ(Observation().findLandmark("lm_07"), nullptr);
+}
