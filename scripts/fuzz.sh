@@ -44,7 +44,7 @@ mkdir -p "${out}/obj"
 # The library sources once, as objects instrumented for the fuzzer; each rebuilt only when it or a
 # header changed.
 lib_srcs=("${repo}"/src/lm_core/*.cpp "${repo}"/src/lm_lab/route_io.cpp "${repo}"/src/lm_lab/world_io.cpp
-  "${repo}"/src/lm_lab/generator.cpp "${repo}"/src/lm_lab/output_files.cpp)
+  "${repo}"/src/lm_lab/generator.cpp "${repo}"/src/lm_lab/coverage.cpp "${repo}"/src/lm_lab/output_files.cpp)
 newest_header=$(find "${repo}/include" -name '*.h' -printf '%T@\n' | sort -n | tail -1)
 objs=()
 for src in "${lib_srcs[@]}"; do

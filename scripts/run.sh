@@ -145,9 +145,11 @@ lint() {
 # workspace of their own (${ws}/asan); any report fails the suite.
 run_sanitized_tests() {
   local asan="${ws}/asan"
-  local flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  # -O1, the sanitizers' usual level: it compiles in far less time than -O3 and still finds what
+  # they find (the build is most of this step). A build type of its own adds no other flags.
+  local flags="-O1 -DNDEBUG -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
   link_package "${asan}"
-  if ! (cd "${asan}" && catkin_make -j"${jobs}" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+  if ! (cd "${asan}" && catkin_make -j"${jobs}" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Sanitize \
       -DCMAKE_CXX_FLAGS="${flags}" -DCMAKE_EXE_LINKER_FLAGS="${flags}" -DCMAKE_SHARED_LINKER_FLAGS="${flags}" \
       lm_nav_core_test > "${asan}/build.log" 2>&1); then
     tail -30 "${asan}/build.log"; echo "lm_nav: the sanitizer build failed (log: ${asan}/build.log)"; return 1
