@@ -166,7 +166,9 @@ bool plainTriple(std::string_view line, int& step, Direction& dir, std::string_v
     const unsigned digit = static_cast<unsigned char>(line[k]) - unsigned{'0'};
     if (digit > 9)
       break;
-    v = v * 10 + static_cast<int>(digit);
+    // Nine digits always fit an int; a tenth only says the line is not plain.
+    if (k < 9)
+      v = v * 10 + static_cast<int>(digit);
   }
   if (k == 0 || k > 9 || k == line.size() || line[k] != ',')
     return false;
