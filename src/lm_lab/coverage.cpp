@@ -18,6 +18,16 @@ constexpr size_t kMaxCounts = size_t{16} << 20;
 /// walking that many shadows.
 constexpr size_t kRecountAbove = 96;
 
+/// The grid row of disk row `dy` around landmark row `ly`: wrapped on a torus (a disk row is
+/// less than a lap away), -1 when it falls off a bounded grid.
+int diskRowY(int ly, int dy, int height, bool torus)
+{
+  const int y = ly + dy;
+  if (torus)
+    return y + (y < 0 ? height : (y >= height ? -height : 0));
+  return y < 0 || y >= height ? -1 : y;
+}
+
 int wrapIndex(int v, int n)
 {
   const int r = v % n;
@@ -152,10 +162,8 @@ void CoverageGrid::diskChanges(const World& w, Cell l)
   const int width = w.width(), height = w.height();
   for (const DiskRow& r : rows_)
   {
-    int y = l.y + r.dy;
-    if (torus)
-      y += y < 0 ? height : (y >= height ? -height : 0);
-    else if (y < 0 || y >= height)
+    const int y = diskRowY(l.y, r.dy, height, torus);
+    if (y < 0)
       continue;
     const size_t begin = row_first_[static_cast<size_t>(y)], end = row_first_[static_cast<size_t>(y) + 1];
     if (begin == end)
@@ -511,10 +519,8 @@ void CoverageGrid::forEachDiskRun(const World& w, Cell l, Fn fn) const
   const int width = w.width(), height = w.height();
   for (const DiskRow& r : rows_)
   {
-    int y = l.y + r.dy;
-    if (torus)
-      y += y < 0 ? height : (y >= height ? -height : 0);
-    else if (y < 0 || y >= height)
+    const int y = diskRowY(l.y, r.dy, height, torus);
+    if (y < 0)
       continue;
     const size_t row = w.cellIndex(Cell{0, y});
     const int len = 2 * r.half + 1;
