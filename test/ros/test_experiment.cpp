@@ -3,7 +3,6 @@
 // the headless trial of the same world, parameters and seed; every stamp is its world tick's time.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
-#include <std_srvs/Trigger.h>
 #include <tf2_msgs/TFMessage.h>
 
 #include <map>
@@ -131,20 +130,7 @@ TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
   for (const auto& v : {&scout_subs, &follower_subs})
     for (const auto& sub : *v)
       subs.push_back(&sub);
-  ASSERT_TRUE(waitFor(
-      [&]
-      {
-        for (const ros::Subscriber* sub : subs)
-          if (sub->getNumPublishers() == 0)
-            return false;
-        return true;
-      },
-      60))
-      << "the graph never connected";
-  ASSERT_TRUE(ros::service::waitForService("/lm_sim/start", 10000));
-  std_srvs::Trigger start;
-  ASSERT_TRUE(ros::service::call("/lm_sim/start", start));
-  ASSERT_TRUE(start.response.success) << start.response.message;
+  ASSERT_EQ(lm_nav::test::startWhenConnected(subs), "");
 
   const lm_nav::core::World world = lm_nav::core::loadWorld(world_file);
   const lm_nav::core::TrialResult headless = lm_nav::core::runTrial(world, params, static_cast<uint64_t>(seed));

@@ -5,12 +5,12 @@
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
-#include <std_srvs/Trigger.h>
 #include <tf2/utils.h>
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 
 #include <map>
+#include <vector>
 
 #include "lm_nav/Command.h"
 #include "lm_nav/RobotStatus.h"
@@ -102,22 +102,11 @@ TEST(Frames, TfGivesTheTruePoseAndTheOdometryDriftsUnderSlip)
   Watched scout, follower;
   watch(nh, "scout", scout);
   watch(nh, "follower", follower);
-  ASSERT_TRUE(waitFor(
-      [&]
-      {
-        if (tf_sub.getNumPublishers() == 0)
-          return false;
-        for (const auto* w : {&scout, &follower})
-          for (const auto& sub : w->subs)
-            if (sub.getNumPublishers() == 0)
-              return false;
-        return true;
-      },
-      60))
-      << "the graph never connected";
-  ASSERT_TRUE(ros::service::waitForService("/lm_sim/start", 10000));
-  std_srvs::Trigger start;
-  ASSERT_TRUE(ros::service::call("/lm_sim/start", start));
+  std::vector<const ros::Subscriber*> subs{&tf_sub};
+  for (const auto* w : {&scout, &follower})
+    for (const auto& sub : w->subs)
+      subs.push_back(&sub);
+  ASSERT_EQ(lm_nav::test::startWhenConnected(subs), "");
   ASSERT_TRUE(waitFor([&] { return scout.over && follower.over; }, 60)) << "a mission never ended";
   // The odometry and the transforms of the last tick come on their own connections.
   waitFor(
