@@ -110,21 +110,9 @@ public:
     const auto t0 = std::chrono::steady_clock::now();
     for (size_t i = 0; i < total && ros::ok(); ++i)
     {
-      const core::ExperimentTrial t = core::experimentTrial(params_, i);
-      core::saveWorld(*t.world, world_file);
-      LoadWorld load;
-      load.request.world_file = world_file;
-      callUntilTaken("/lm_sim/load_world", load, trial_timeout_);
-      Reset reset;
-      reset.request.seed = t.seed;
-      callUntilTaken("/lm_sim/reset", reset, trial_timeout_);
-      const TrialResult::ConstPtr result = waitForResult(reset.response.number);
-      core::TrialRow row;
-      row.kind = t.kind;
-      row.topology = t.topology;
-      row.result = fromMsg(*result);
-      rows.push_back(row);
-      ticks += result->ticks;
+      const RosTrial t = rosTrial(i, world_file);
+      rows.push_back(t.row);
+      ticks += t.world_ticks;
     }
     std::remove(world_file.c_str());
     rmdir(tmpl);
@@ -143,19 +131,50 @@ public:
         "written: %s/{trials,table3}.csv",
         rows.size(), ros_s, rows.size() / ros_s, ticks / ros_s, robot_ticks / ros_s, out_.c_str());
     if (headless_)
-    {
-      const auto h0 = std::chrono::steady_clock::now();
-      const std::vector<core::TrialRow> headless = core::runExperiment(params_);
-      const double h_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
-      ROS_INFO(
-          "lm_batch: the same %zu trials headless (1 thread) in %.3f s: %.1f trials/s, %.0f world ticks/s, %.0f "
-          "robot ticks/s; ROS is %.0f x slower; CSVs %s",
-          headless.size(), h_s, headless.size() / h_s, ticks / h_s, robot_ticks / h_s, ros_s / h_s,
-          core::trialsCsv(headless) == core::trialsCsv(rows) ? "identical" : "DIFFERENT");
-    }
+      compareHeadless(rows, ros_s, ticks);
   }
 
 private:
+  /// Trial i of the batch through the graph: its world loaded into lm_sim, a reset with its seed,
+  /// and the result that trial's number brings.
+  struct RosTrial
+  {
+    core::TrialRow row;
+    uint64_t world_ticks;
+  };
+
+  RosTrial rosTrial(size_t i, const std::string& world_file)
+  {
+    const core::ExperimentTrial t = core::experimentTrial(params_, i);
+    core::saveWorld(*t.world, world_file);
+    LoadWorld load;
+    load.request.world_file = world_file;
+    callUntilTaken("/lm_sim/load_world", load, trial_timeout_);
+    Reset reset;
+    reset.request.seed = t.seed;
+    callUntilTaken("/lm_sim/reset", reset, trial_timeout_);
+    const TrialResult::ConstPtr result = waitForResult(reset.response.number);
+    core::TrialRow row;
+    row.kind = t.kind;
+    row.topology = t.topology;
+    row.result = fromMsg(*result);
+    return RosTrial{row, result->ticks};
+  }
+
+  /// The same trials headless on one thread: its speed beside the graph's, and whether they agree.
+  void compareHeadless(const std::vector<core::TrialRow>& rows, double ros_s, uint64_t ticks) const
+  {
+    const double robot_ticks = robotTicks(rows);
+    const auto h0 = std::chrono::steady_clock::now();
+    const std::vector<core::TrialRow> headless = core::runExperiment(params_);
+    const double h_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
+    ROS_INFO(
+        "lm_batch: the same %zu trials headless (1 thread) in %.3f s: %.1f trials/s, %.0f world ticks/s, %.0f "
+        "robot ticks/s; ROS is %.0f x slower; CSVs %s",
+        headless.size(), h_s, headless.size() / h_s, ticks / h_s, robot_ticks / h_s, ros_s / h_s,
+        core::trialsCsv(headless) == core::trialsCsv(rows) ? "identical" : "DIFFERENT");
+  }
+
   TrialResult::ConstPtr waitForResult(uint32_t trial)
   {
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(trial_timeout_);

@@ -465,87 +465,103 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
         "lost %: follower ticks spent searching (AroundL/AroundR); walk and replay have no search state.\n";
   return os.str();
 }
-}  // namespace
-
-std::string experimentReport(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
-                             const ExperimentParams& params)
+std::string reportHeader(const ExperimentParams& params, FollowerKind method)
 {
-  std::ostringstream os;
   const char* topo = params.fixed_world                      ? "one fixed world"
                      : params.topology == TopologyMix::Mixed ? "bounded and torus alternating"
                      : params.topology == TopologyMix::Torus ? "torus"
                                                              : "bounded";
-  const FollowerKind method = has(params.followers, FollowerKind::Route) ? FollowerKind::Route : params.followers[0];
+  std::ostringstream os;
   os << "lm_nav experiment: " << params.kinds.size() << " kinds x " << params.trials_per_kind << " trials (seeds "
      << params.first_seed << ".." << params.first_seed + params.trials_per_kind - 1 << "), " << topo << ", max_ticks "
      << params.trial.max_ticks << ", follower budget " << (params.trial.full_budget ? "full" : "remainder") << ", cut "
      << toString(params.trial.follower.cut) << "\nthe method's table: follower '" << toString(method) << "'"
      << "\nparameters (for --params): " << trialParamSpec(params.trial) << "\n\n";
+  return os.str();
+}
+
+/// The paper's figure for a kind: the mean over its route classes that the table gives.
+double paperMean(const std::vector<PaperRow>& paper, const WorldKind& k, double PaperRow::*field)
+{
+  double sum = 0;
+  int n = 0;
+  for (RouteClass c : kClasses)
+  {
+    if (const PaperRow* p = findPaper(paper, k, c))
+      sum += p->*field, ++n;
+  }
+  return n ? sum / n : NAN;
+}
+
+std::string homingText(const GroupStats& s)
+{
+  if (s.homing_trials == 0)
+    return "-";
+  return formatNumber("%.0f", 100.0 * s.scout_homed / s.homing_trials) + "/" +
+         (s.follower_homing_trials ? formatNumber("%.0f", 100.0 * s.follower_homed / s.follower_homing_trials) : "-");
+}
+
+std::string stepsText(const GroupStats& s)
+{
+  return formatNumber("%.0f", s.step_change_pct.mean) + " +- " + formatNumber("%.0f", s.step_change_pct.ci95);
+}
+
+/// One line a kind, then all trials, beside the paper's figures.
+std::string kindTable(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
+                      const ExperimentParams& params, FollowerKind method)
+{
+  std::ostringstream os;
   char line[512];
   std::snprintf(line, sizeof(line), "%-34s %6s %5s %15s %7s %14s %6s %7s %7s %6s %9s\n", "kind", "routes", "lost",
                 "success %", "paper", "steps %", "paper", "total %", "packed", "paper", "homing %");
   os << line;
-  auto paperMean = [&](const WorldKind& k, double PaperRow::*field)
-  {
-    double sum = 0;
-    int n = 0;
-    for (RouteClass c : kClasses)
-    {
-      if (const PaperRow* p = findPaper(paper, k, c))
-        sum += p->*field, ++n;
-    }
-    return n ? sum / n : NAN;
-  };
-  auto homing = [](const GroupStats& s)
-  {
-    if (s.homing_trials == 0)
-      return std::string("-");
-    std::string h = formatNumber("%.0f", 100.0 * s.scout_homed / s.homing_trials);
-    h += "/" +
-         (s.follower_homing_trials ? formatNumber("%.0f", 100.0 * s.follower_homed / s.follower_homing_trials) : "-");
-    return h;
-  };
   for (const WorldKind& k : params.kinds)
   {
     const GroupStats s = summarise(selectRows(rows, &k, nullptr), method);
-    const std::string success = successText(s);
-    const std::string steps =
-        formatNumber("%.0f", s.step_change_pct.mean) + " +- " + formatNumber("%.0f", s.step_change_pct.ci95);
     std::snprintf(line, sizeof(line), "%-34s %6zu %5zu %15s %7.1f %14s %6.0f %7.0f %7.1f %6.1f %9s\n", k.name().c_str(),
-                  s.trials, s.scout_failures, success.c_str(), 100.0 - paperMean(k, &PaperRow::failure_pct),
-                  steps.c_str(), paperMean(k, &PaperRow::step_change_pct), s.step_total_pct, s.packed_pct.mean,
-                  paperMean(k, &PaperRow::packed_pct), homing(s).c_str());
+                  s.trials, s.scout_failures, successText(s).c_str(),
+                  100.0 - paperMean(paper, k, &PaperRow::failure_pct), stepsText(s).c_str(),
+                  paperMean(paper, k, &PaperRow::step_change_pct), s.step_total_pct, s.packed_pct.mean,
+                  paperMean(paper, k, &PaperRow::packed_pct), homingText(s).c_str());
     os << line;
   }
   const GroupStats all = summarise(selectRows(rows, nullptr, nullptr), method);
   const PaperSpread spread = paperSpread(paper);
-  std::snprintf(
-      line, sizeof(line), "%-34s %6zu %5zu %15s %7s %14s %6s %7.0f %7.1f %6s %9s\n", "all", all.trials,
-      all.scout_failures, successText(all).c_str(), spread.success.c_str(),
-      (formatNumber("%.0f", all.step_change_pct.mean) + " +- " + formatNumber("%.0f", all.step_change_pct.ci95))
-          .c_str(),
-      "", all.step_total_pct, all.packed_pct.mean, spread.packed.c_str(), homing(all).c_str());
+  std::snprintf(line, sizeof(line), "%-34s %6zu %5zu %15s %7s %14s %6s %7.0f %7.1f %6s %9s\n", "all", all.trials,
+                all.scout_failures, successText(all).c_str(), spread.success.c_str(), stepsText(all).c_str(), "",
+                all.step_total_pct, all.packed_pct.mean, spread.packed.c_str(), homingText(all).c_str());
   os << line;
+  return os.str();
+}
 
+std::string scoutsLine(const std::vector<TrialRow>& rows, const ExperimentParams& params)
+{
+  size_t found = 0, by_class[3] = {0, 0, 0};
+  std::vector<int> steps;
+  for (const TrialRow& r : rows)
   {
-    size_t found = 0, by_class[3] = {0, 0, 0};
-    std::vector<int> steps;
-    for (const TrialRow& r : rows)
-    {
-      if (!r.result.scout_found)
-        continue;
-      ++found;
-      ++by_class[static_cast<int>(r.result.route_class)];
-      steps.push_back(r.result.scout_steps);
-    }
-    std::sort(steps.begin(), steps.end());
-    std::snprintf(line, sizeof(line),
-                  "\nscouts: %zu of %zu found the target within %d ticks (%.1f %%); routes short %zu, medium %zu, "
-                  "long %zu; median %d steps\n",
-                  found, rows.size(), params.trial.max_ticks, rows.empty() ? 0.0 : 100.0 * found / rows.size(),
-                  by_class[0], by_class[1], by_class[2], steps.empty() ? 0 : steps[steps.size() / 2]);
-    os << line;
+    if (!r.result.scout_found)
+      continue;
+    ++found;
+    ++by_class[static_cast<int>(r.result.route_class)];
+    steps.push_back(r.result.scout_steps);
   }
+  std::sort(steps.begin(), steps.end());
+  char line[512];
+  std::snprintf(line, sizeof(line),
+                "\nscouts: %zu of %zu found the target within %d ticks (%.1f %%); routes short %zu, medium %zu, "
+                "long %zu; median %d steps\n",
+                found, rows.size(), params.trial.max_ticks, rows.empty() ? 0.0 : 100.0 * found / rows.size(),
+                by_class[0], by_class[1], by_class[2], steps.empty() ? 0 : steps[steps.size() / 2]);
+  return line;
+}
+
+/// Table 3's own layout: a line a kind and route class.
+std::string classTable(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
+                       const ExperimentParams& params, FollowerKind method)
+{
+  std::ostringstream os;
+  char line[512];
   os << "\nby route class (Table 3):\n";
   std::snprintf(line, sizeof(line), "%-34s %-7s %6s %9s %7s %9s %6s %6s %8s %6s\n", "kind", "route", "routes",
                 "failure %", "paper", "steps %", "paper", "median", "packed %", "paper");
@@ -563,15 +579,25 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
       os << line;
     }
   }
-  os << "\nroutes: trials whose scout found the target; lost: trials whose scout did not (no route, not counted).\n"
-        "success/failure: the follower reached the target; steps %: mean of follower/scout steps over successful\n"
-        "trials (the paper's measure), median: their median, total %: sum of follower steps / sum of scout steps;\n"
-        "+- is a 95 % interval.\n"
-        "homing %: scout / follower reached home by the reversed route.\n";
-  if (params.followers.size() > 1)
-    os << baselinesSection(rows, params);
-  os << wireSection(rows);
   return os.str();
+}
+}  // namespace
+
+std::string experimentReport(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
+                             const ExperimentParams& params)
+{
+  const FollowerKind method = has(params.followers, FollowerKind::Route) ? FollowerKind::Route : params.followers[0];
+  std::string out = reportHeader(params, method) + kindTable(rows, paper, params, method) + scoutsLine(rows, params) +
+                    classTable(rows, paper, params, method);
+  out +=
+      "\nroutes: trials whose scout found the target; lost: trials whose scout did not (no route, not counted).\n"
+      "success/failure: the follower reached the target; steps %: mean of follower/scout steps over successful\n"
+      "trials (the paper's measure), median: their median, total %: sum of follower steps / sum of scout steps;\n"
+      "+- is a 95 % interval.\n"
+      "homing %: scout / follower reached home by the reversed route.\n";
+  if (params.followers.size() > 1)
+    out += baselinesSection(rows, params);
+  return out + wireSection(rows);
 }
 
 }  // namespace core

@@ -168,144 +168,200 @@ private:
   const World& w_;
 };
 
-World build(const YAML::Node& root, const std::string& file)
+/// A world file's sections, read in the order their checks depend on: the grid, home (no block may
+/// cover it), the obstacle blocks, the landmarks (not on a block or home), the target (on none).
+class WorldReader
 {
-  const Reader r(file);
-  if (!root.IsMap())
-    r.fail("", "expected a mapping at the top level");
-  r.onlyKeys(root, {"width", "height", "topology", "home", "target", "landmarks", "obstacles"}, "");
+public:
+  WorldReader(const YAML::Node& root, const std::string& file) : root_(root), r_(file)
+  {
+  }
 
-  const int64_t width = r.asInt(r.require(root, "width", "width"), "width");
-  if (width < 1 || width > kMaxWorldSide)
-    r.fail("width", "must be in 1.." + std::to_string(kMaxWorldSide) + ", got " + std::to_string(width));
-  const int64_t height = r.asInt(r.require(root, "height", "height"), "height");
-  if (height < 1 || height > kMaxWorldSide)
-    r.fail("height", "must be in 1.." + std::to_string(kMaxWorldSide) + ", got " + std::to_string(height));
-  if (width * height > kMaxWorldCells)
-    r.fail("", std::to_string(width) + " x " + std::to_string(height) + " = " + std::to_string(width * height) +
-                   " cells is more than the limit of " + std::to_string(kMaxWorldCells));
-  const std::string topo_text = r.asString(r.require(root, "topology", "topology"), "topology");
-  const auto topology = parseTopology(topo_text);
-  if (!topology)
-    r.fail("topology", "unknown value '" + topo_text + "' (expected bounded or torus)");
+  World read()
+  {
+    if (!root_.IsMap())
+      r_.fail("", "expected a mapping at the top level");
+    r_.onlyKeys(root_, {"width", "height", "topology", "home", "target", "landmarks", "obstacles"}, "");
+    World w = grid();
+    const Home home = readHome(w);
+    const std::vector<ObstacleBlock> blocks = obstacles(w, home.cell);
+    // The real home before the blocks: the world's default home is not the file's.
+    w.setHome(home);
+    w.setObstacleBlocks(blocks);
+    landmarks(w);
+    w.setTarget(target(w));
+    return w;
+  }
 
-  World w(static_cast<int>(width), static_cast<int>(height), *topology);
-  const std::string grid = std::to_string(width) + " x " + std::to_string(height) + " grid";
-  auto on_grid = [&](Cell c, const std::string& path)
+private:
+  World grid()
+  {
+    width_ = r_.asInt(r_.require(root_, "width", "width"), "width");
+    if (width_ < 1 || width_ > kMaxWorldSide)
+      r_.fail("width", "must be in 1.." + std::to_string(kMaxWorldSide) + ", got " + std::to_string(width_));
+    height_ = r_.asInt(r_.require(root_, "height", "height"), "height");
+    if (height_ < 1 || height_ > kMaxWorldSide)
+      r_.fail("height", "must be in 1.." + std::to_string(kMaxWorldSide) + ", got " + std::to_string(height_));
+    if (width_ * height_ > kMaxWorldCells)
+      r_.fail("", std::to_string(width_) + " x " + std::to_string(height_) + " = " + std::to_string(width_ * height_) +
+                      " cells is more than the limit of " + std::to_string(kMaxWorldCells));
+    const std::string topo_text = r_.asString(r_.require(root_, "topology", "topology"), "topology");
+    const auto topology = parseTopology(topo_text);
+    if (!topology)
+      r_.fail("topology", "unknown value '" + topo_text + "' (expected bounded or torus)");
+    grid_ = std::to_string(width_) + " x " + std::to_string(height_) + " grid";
+    return World(static_cast<int>(width_), static_cast<int>(height_), *topology);
+  }
+
+  void onGrid(const World& w, Cell c, const std::string& path) const
   {
     if (!w.inside(c))
-      r.fail(path, cellText(c) + " is off the " + grid);
-  };
+      r_.fail(path, cellText(c) + " is off the " + grid_);
+  }
 
-  // Home first (obstacle blocks may not cover it), parsed but placed after the obstacles are known.
-  const YAML::Node home_node = r.require(root, "home", "home");
-  r.requireMap(home_node, "home");
-  r.onlyKeys(home_node, {"cell", "heading", "nest_colour"}, "home.");
-  Home home;
-  home.cell = r.asCell(r.require(home_node, "cell", "home.cell"), "home.cell");
-  on_grid(home.cell, "home.cell");
-  if (home_node["heading"])
-    home.heading_deg = r.asDouble(home_node["heading"], "home.heading");
-  if (home_node["nest_colour"])
-    home.nest_colour = r.asString(home_node["nest_colour"], "home.nest_colour");
-
-  std::vector<ObstacleBlock> blocks;
-  if (const YAML::Node obs = root["obstacles"])
+  Home readHome(const World& w)
   {
+    const YAML::Node node = r_.require(root_, "home", "home");
+    r_.requireMap(node, "home");
+    r_.onlyKeys(node, {"cell", "heading", "nest_colour"}, "home.");
+    Home home;
+    home.cell = r_.asCell(r_.require(node, "cell", "home.cell"), "home.cell");
+    onGrid(w, home.cell, "home.cell");
+    if (node["heading"])
+      home.heading_deg = r_.asDouble(node["heading"], "home.heading");
+    if (node["nest_colour"])
+      home.nest_colour = r_.asString(node["nest_colour"], "home.nest_colour");
+    home_ = home;
+    return home;
+  }
+
+  std::vector<ObstacleBlock> obstacles(const World& w, Cell home) const
+  {
+    std::vector<ObstacleBlock> blocks;
+    const YAML::Node obs = root_["obstacles"];
+    if (!obs)
+      return blocks;
     if (!obs.IsSequence())
-      r.fail("obstacles", "expected a list of [x, y, w, h]");
+      r_.fail("obstacles", "expected a list of [x, y, w, h]");
     if (static_cast<int64_t>(obs.size()) > kMaxObstacleBlocks)
-      r.fail("obstacles",
-             std::to_string(obs.size()) + " blocks is more than the limit of " + std::to_string(kMaxObstacleBlocks));
+      r_.fail("obstacles",
+              std::to_string(obs.size()) + " blocks is more than the limit of " + std::to_string(kMaxObstacleBlocks));
     int64_t block_cells = 0;
     for (size_t i = 0; i < obs.size(); ++i)
     {
       const std::string path = "obstacles[" + std::to_string(i) + "]";
-      const std::vector<int> v = r.asInts(obs[i], 4, path, "[x, y, w, h]", INT32_MIN, INT32_MAX);
-      ObstacleBlock b{v[0], v[1], v[2], v[3]};
-      if (b.w < 1 || b.h < 1)
-        r.fail(path, "size must be at least 1 x 1, got " + std::to_string(b.w) + " x " + std::to_string(b.h));
-      // A block wraps on a torus and is clipped when bounded: no side longer than the grid's.
-      if (b.w > width || b.h > height)
-        r.fail(path, "size " + std::to_string(b.w) + " x " + std::to_string(b.h) + " is larger than the " + grid);
+      const ObstacleBlock b = blockSize(obs[i], path);
+      // The limit is on what the blocks would cover, checked before any block is placed.
       block_cells += static_cast<int64_t>(b.w) * b.h;
       if (block_cells > kMaxBlockCells)
-        r.fail(path, "the blocks up to this one cover " + std::to_string(block_cells) +
-                         " cells, more than the limit of " + std::to_string(kMaxBlockCells));
+        r_.fail(path, "the blocks up to this one cover " + std::to_string(block_cells) +
+                          " cells, more than the limit of " + std::to_string(kMaxBlockCells));
       if (!w.inside(Cell{b.x, b.y}))
-        r.fail(path, "corner " + cellText(Cell{b.x, b.y}) + " is off the " + grid);
+        r_.fail(path, "corner " + cellText(Cell{b.x, b.y}) + " is off the " + grid_);
       for (Cell c : w.blockCells(b))
       {
-        if (c == home.cell)
-          r.fail("home.cell", cellText(c) + " is inside obstacle block " + path);
+        if (c == home)
+          r_.fail("home.cell", cellText(c) + " is inside obstacle block " + path);
       }
       blocks.push_back(b);
     }
+    return blocks;
   }
-  // The real home before the blocks: the world's default home is not the file's.
-  w.setHome(home);
-  w.setObstacleBlocks(blocks);
-  const Occupancy occupied(w);
 
-  const YAML::Node lms = r.require(root, "landmarks", "landmarks");
-  if (!lms.IsSequence())
-    r.fail("landmarks", "expected a list");
-  if (static_cast<int64_t>(lms.size()) > kMaxLandmarks)
-    r.fail("landmarks",
-           std::to_string(lms.size()) + " landmarks is more than the limit of " + std::to_string(kMaxLandmarks));
-  std::map<std::string, size_t> colours;
-  for (size_t i = 0; i < lms.size(); ++i)
+  ObstacleBlock blockSize(const YAML::Node& n, const std::string& path) const
   {
-    const std::string path = "landmarks[" + std::to_string(i) + "]";
-    r.requireMap(lms[i], path);
-    r.onlyKeys(lms[i], {"colour", "cell", "display"}, path + ".");
-    Landmark lm;
-    lm.colour = r.asString(r.require(lms[i], "colour", path + ".colour"), path + ".colour");
-    lm.cell = r.asCell(r.require(lms[i], "cell", path + ".cell"), path + ".cell");
-    on_grid(lm.cell, path + ".cell");
-    const auto dup = colours.find(lm.colour);
-    if (dup != colours.end())
-      r.fail(path + ".colour",
-             "duplicate colour '" + lm.colour + "' (also landmarks[" + std::to_string(dup->second) + "])");
-    if (lm.colour == home.nest_colour)
-      r.fail(path + ".colour", "colour '" + lm.colour + "' is the nest's colour (home.nest_colour)");
-    const std::string there = occupied.what(lm.cell);
-    if (!there.empty())
-      r.fail(path + ".cell", cellText(lm.cell) + " " + there);
-    if (lm.cell == home.cell)
-      r.fail(path + ".cell", cellText(lm.cell) + " is home");
-    if (const YAML::Node d = lms[i]["display"])
+    const std::vector<int> v = r_.asInts(n, 4, path, "[x, y, w, h]", INT32_MIN, INT32_MAX);
+    const ObstacleBlock b{v[0], v[1], v[2], v[3]};
+    if (b.w < 1 || b.h < 1)
+      r_.fail(path, "size must be at least 1 x 1, got " + std::to_string(b.w) + " x " + std::to_string(b.h));
+    // A block wraps on a torus and is clipped when bounded: no side longer than the grid's.
+    if (b.w > width_ || b.h > height_)
+      r_.fail(path, "size " + std::to_string(b.w) + " x " + std::to_string(b.h) + " is larger than the " + grid_);
+    return b;
+  }
+
+  void landmarks(World& w)
+  {
+    const YAML::Node lms = r_.require(root_, "landmarks", "landmarks");
+    if (!lms.IsSequence())
+      r_.fail("landmarks", "expected a list");
+    if (static_cast<int64_t>(lms.size()) > kMaxLandmarks)
+      r_.fail("landmarks",
+              std::to_string(lms.size()) + " landmarks is more than the limit of " + std::to_string(kMaxLandmarks));
+    const Occupancy occupied(w);
+    for (size_t i = 0; i < lms.size(); ++i)
     {
-      const std::vector<int> rgb = r.asInts(d, 3, path + ".display", "[r, g, b]", 0, 255);
+      const std::string path = "landmarks[" + std::to_string(i) + "]";
+      const Landmark lm = landmark(w, lms[i], path);
+      const std::string there = occupied.what(lm.cell);
+      if (!there.empty())
+        r_.fail(path + ".cell", cellText(lm.cell) + " " + there);
+      if (lm.cell == home_.cell)
+        r_.fail(path + ".cell", cellText(lm.cell) + " is home");
+      colours_[lm.colour] = i;
+      w.addLandmark(lm);
+    }
+  }
+
+  /// One landmark's own fields, its colour unique; where it stands is checked by the caller.
+  Landmark landmark(const World& w, const YAML::Node& n, const std::string& path) const
+  {
+    r_.requireMap(n, path);
+    r_.onlyKeys(n, {"colour", "cell", "display"}, path + ".");
+    Landmark lm;
+    lm.colour = r_.asString(r_.require(n, "colour", path + ".colour"), path + ".colour");
+    lm.cell = r_.asCell(r_.require(n, "cell", path + ".cell"), path + ".cell");
+    onGrid(w, lm.cell, path + ".cell");
+    const auto dup = colours_.find(lm.colour);
+    if (dup != colours_.end())
+      r_.fail(path + ".colour",
+              "duplicate colour '" + lm.colour + "' (also landmarks[" + std::to_string(dup->second) + "])");
+    if (lm.colour == home_.nest_colour)
+      r_.fail(path + ".colour", "colour '" + lm.colour + "' is the nest's colour (home.nest_colour)");
+    lm.display = Rgb{128, 128, 128};
+    if (const YAML::Node d = n["display"])
+    {
+      const std::vector<int> rgb = r_.asInts(d, 3, path + ".display", "[r, g, b]", 0, 255);
       lm.display = Rgb{static_cast<uint8_t>(rgb[0]), static_cast<uint8_t>(rgb[1]), static_cast<uint8_t>(rgb[2])};
     }
-    else
-    {
-      lm.display = Rgb{128, 128, 128};
-    }
-    colours[lm.colour] = i;
-    w.addLandmark(lm);
+    return lm;
   }
 
-  const YAML::Node t = r.require(root, "target", "target");
-  r.requireMap(t, "target");
-  r.onlyKeys(t, {"colour", "cell"}, "target.");
-  Target target;
-  target.colour = r.asString(r.require(t, "colour", "target.colour"), "target.colour");
-  target.cell = r.asCell(r.require(t, "cell", "target.cell"), "target.cell");
-  on_grid(target.cell, "target.cell");
-  if (colours.count(target.colour))
-    r.fail("target.colour", "colour '" + target.colour + "' is also the colour of landmarks[" +
-                                std::to_string(colours[target.colour]) + "]");
-  if (target.colour == home.nest_colour)
-    r.fail("target.colour", "colour '" + target.colour + "' is the nest's colour (home.nest_colour)");
-  const std::string there = occupied.what(target.cell);
-  if (!there.empty())
-    r.fail("target.cell", cellText(target.cell) + " " + there);
-  if (target.cell == home.cell)
-    r.fail("target.cell", cellText(target.cell) + " is home");
-  w.setTarget(target);
-  return w;
+  Target target(const World& w) const
+  {
+    const YAML::Node t = r_.require(root_, "target", "target");
+    r_.requireMap(t, "target");
+    r_.onlyKeys(t, {"colour", "cell"}, "target.");
+    Target target;
+    target.colour = r_.asString(r_.require(t, "colour", "target.colour"), "target.colour");
+    target.cell = r_.asCell(r_.require(t, "cell", "target.cell"), "target.cell");
+    onGrid(w, target.cell, "target.cell");
+    const auto same = colours_.find(target.colour);
+    if (same != colours_.end())
+      r_.fail("target.colour",
+              "colour '" + target.colour + "' is also the colour of landmarks[" + std::to_string(same->second) + "]");
+    if (target.colour == home_.nest_colour)
+      r_.fail("target.colour", "colour '" + target.colour + "' is the nest's colour (home.nest_colour)");
+    const std::string there = Occupancy(w).what(target.cell);
+    if (!there.empty())
+      r_.fail("target.cell", cellText(target.cell) + " " + there);
+    if (target.cell == home_.cell)
+      r_.fail("target.cell", cellText(target.cell) + " is home");
+    return target;
+  }
+
+  const YAML::Node root_;
+  const Reader r_;
+  int64_t width_ = 0;
+  int64_t height_ = 0;
+  std::string grid_;
+  Home home_;
+  std::map<std::string, size_t> colours_;
+};
+
+World build(const YAML::Node& root, const std::string& file)
+{
+  return WorldReader(root, file).read();
 }
 
 std::string fmtNumber(double v)

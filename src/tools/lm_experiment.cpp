@@ -539,6 +539,29 @@ std::string shardOutput(const Batch& b, const std::vector<Planned>& planned,
   return lm_nav::cli::format("shard %d/%d: %zu trials; written: %s/{shard.txt,rows.csv}\n", b.p.shard_index,
                              b.p.shard_count, trials, out.c_str());
 }
+
+/// Every planned batch in turn, on the run's jobs and shard.
+std::vector<std::vector<core::TrialRow>> runPlanned(const Batch& b, std::vector<Planned>& planned, bool quiet)
+{
+  std::vector<std::vector<core::TrialRow>> rows;
+  for (Planned& pl : planned)
+  {
+    pl.params.jobs = b.p.jobs;
+    pl.params.shard_index = b.p.shard_index;
+    pl.params.shard_count = b.p.shard_count;
+    rows.push_back(core::runExperiment(pl.params, progress(quiet, pl.progress)));
+  }
+  return rows;
+}
+
+/// A shard's shard.txt: its place and the batch's options, with the digests merge checks.
+std::string shardManifest(const Batch& b, const BatchOptions& o)
+{
+  lm_nav::tools::ShardManifest manifest{"", b.p.shard_index, b.p.shard_count, fields(o)};
+  for (auto& kv : digests(o))
+    manifest.fields.push_back(std::move(kv));
+  return lm_nav::tools::manifestText(manifest);
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -586,26 +609,13 @@ int main(int argc, char** argv)
         throw UsageError("--shard needs --out DIR (the shard's part goes there)");
     }
     std::vector<Planned> planned = plan(b);
-    lm_nav::tools::ShardManifest manifest{"", b.p.shard_index, b.p.shard_count, fields(o)};
-    if (shard_text)
-    {
-      for (auto& kv : digests(o))
-        manifest.fields.push_back(std::move(kv));
-    }
-    const std::string manifest_text = shard_text ? lm_nav::tools::manifestText(manifest) : "";
+    const std::string manifest_text = shard_text ? shardManifest(b, o) : "";
     // Every output is prepared first and committed together once every check has passed; the
     // folder is made (and checked) before the batch, and removed again if nothing goes in it.
     if (out)
       files.makeFolder(*out);
     const bool quiet = quiet_flag || !isatty(fileno(stderr));
-    std::vector<std::vector<core::TrialRow>> rows;
-    for (Planned& pl : planned)
-    {
-      pl.params.jobs = b.p.jobs;
-      pl.params.shard_index = b.p.shard_index;
-      pl.params.shard_count = b.p.shard_count;
-      rows.push_back(core::runExperiment(pl.params, progress(quiet, pl.progress)));
-    }
+    std::vector<std::vector<core::TrialRow>> rows = runPlanned(b, planned, quiet);
     if (!shard_text)
     {
       files.commit(report(b, std::move(rows), out, files));

@@ -249,6 +249,55 @@ int packStreaming(std::istream& in, const std::string& file)
   }
   return 0;
 }
+
+/// Only the counts are needed: nothing is kept of the records.
+void countStats(std::istream& in, std::ostream& out)
+{
+  lm_nav::core::StreamingRoutePacker packer([](const lm_nav::core::RouteRecord&) {});
+  lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
+  const size_t raw = packer.rawCount();
+  const size_t packed = packer.recordCount();
+  char ratio[64];
+  std::snprintf(ratio, sizeof(ratio), "%.2f", raw ? 100.0 * packed / raw : 0.0);
+  out << "raw: " << raw << "\npacked: " << packed << "\nratio: " << ratio << " %\n";
+}
+
+/// stats (with --wire or not) and plan: the output is built in memory and written only once the
+/// whole input has been read, so bad input prints nothing on stdout.
+int statsOrPlan(std::istream& in, const std::string& file, bool stats, bool wire, bool reverse)
+{
+  std::ostringstream out;
+  try
+  {
+    if (wire)
+    {
+      if (wireStats(in, out) != 0)
+        return 2;
+    }
+    else if (stats)
+    {
+      countStats(in, out);
+    }
+    else
+    {
+      const lm_nav::core::PackedRoute route(lm_nav::core::readRecords(in));
+      lm_nav::core::writePlan(out, reverse ? route.reversedPlan() : route.plan());
+    }
+  }
+  catch (const lm_nav::core::RouteFormatError& e)
+  {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  if (in.bad())
+  {
+    std::cerr << "lm_route: read error on " << (file == "-" ? "standard input" : file) << "\n";
+    return 2;
+  }
+  const std::string text = out.str();
+  return writeOut(text.data(), text.size()) ? 0 : 2;
+}
+
 }  // namespace
 
 int run(int argc, char** argv)
@@ -305,45 +354,7 @@ int run(int argc, char** argv)
   if (cmd == "pack")
     return packStreaming(in, file);
 
-  // Output is built in memory and written only once the whole input has been read, so bad input
-  // prints nothing on stdout.
-  std::ostringstream out;
-  try
-  {
-    if (wire)
-    {
-      if (wireStats(in, out) != 0)
-        return 2;
-    }
-    else if (cmd == "stats")
-    {
-      // Only the counts are needed: nothing is kept of the records.
-      lm_nav::core::StreamingRoutePacker packer([](const lm_nav::core::RouteRecord&) {});
-      lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
-      const size_t raw = packer.rawCount();
-      const size_t packed = packer.recordCount();
-      char ratio[64];
-      std::snprintf(ratio, sizeof(ratio), "%.2f", raw ? 100.0 * packed / raw : 0.0);
-      out << "raw: " << raw << "\npacked: " << packed << "\nratio: " << ratio << " %\n";
-    }
-    else
-    {
-      const lm_nav::core::PackedRoute route(lm_nav::core::readRecords(in));
-      lm_nav::core::writePlan(out, reverse ? route.reversedPlan() : route.plan());
-    }
-  }
-  catch (const lm_nav::core::RouteFormatError& e)
-  {
-    std::cerr << e.what() << "\n";
-    return 2;
-  }
-  if (in.bad())
-  {
-    std::cerr << "lm_route: read error on " << (file == "-" ? "standard input" : file) << "\n";
-    return 2;
-  }
-  const std::string text = out.str();
-  return writeOut(text.data(), text.size()) ? 0 : 2;
+  return statsOrPlan(in, file, cmd == "stats", wire, reverse);
 }
 
 int main(int argc, char** argv)

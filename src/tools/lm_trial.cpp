@@ -81,6 +81,52 @@ std::string summary(const std::string& world_name, const lm_nav::core::World& wo
   }
   return out;
 }
+
+/// The preset, then --params over it; a bad spec is a usage error that names the option.
+lm_nav::core::TrialParams trialParams(const std::optional<std::string>& preset, const std::optional<std::string>& spec)
+{
+  lm_nav::core::TrialParams params;
+  if (preset)
+    lm_nav::core::applyParamFile(params, lm_nav::core::presetPath(*preset, lm_nav::tools::configDir()));
+  try
+  {
+    lm_nav::core::applyTrialSpec(params, spec.value_or(""));
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw lm_nav::cli::UsageError(std::string("--params: ") + e.what());
+  }
+  return params;
+}
+
+std::vector<lm_nav::core::FollowerKind> followerKinds(const std::string& list)
+{
+  try
+  {
+    return lm_nav::core::parseFollowerKinds(list);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw lm_nav::cli::UsageError(std::string("--followers: ") + e.what());
+  }
+}
+
+/// The world the trial's own seed generates, its sensors' range the trial's.
+lm_nav::core::World generatedWorld(const std::string& spec, const lm_nav::core::TrialParams& params, uint64_t seed)
+{
+  lm_nav::core::GeneratorParams gp;
+  try
+  {
+    lm_nav::core::applyGeneratorSpec(gp, spec);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw lm_nav::cli::UsageError(std::string("--generate: ") + e.what());
+  }
+  gp.view_range = params.sim.sensors.view_range;
+  lm_nav::core::Rng rng(seed);
+  return lm_nav::core::generateWorld(gp, rng);
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -116,49 +162,11 @@ int main(int argc, char** argv)
       return 0;
     if (world_file.has_value() == generate.has_value())
       throw UsageError("give exactly one of --world FILE and --generate SPEC");
-    lm_nav::core::TrialParams params;
-    if (preset)
-      lm_nav::core::applyParamFile(params, lm_nav::core::presetPath(*preset, lm_nav::tools::configDir()));
-    try
-    {
-      lm_nav::core::applyTrialSpec(params, params_spec.value_or(""));
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw UsageError(std::string("--params: ") + e.what());
-    }
-    std::vector<lm_nav::core::FollowerKind> followers;
-    try
-    {
-      followers = lm_nav::core::parseFollowerKinds(followers_list.value_or("route"));
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw UsageError(std::string("--followers: ") + e.what());
-    }
-    lm_nav::core::World world(1, 1, lm_nav::core::Topology::Bounded);
-    std::string world_name;
-    if (world_file)
-    {
-      world = lm_nav::core::loadWorld(*world_file);
-      world_name = *world_file;
-    }
-    else
-    {
-      lm_nav::core::GeneratorParams gp;
-      try
-      {
-        lm_nav::core::applyGeneratorSpec(gp, *generate);
-      }
-      catch (const std::invalid_argument& e)
-      {
-        throw UsageError(std::string("--generate: ") + e.what());
-      }
-      gp.view_range = params.sim.sensors.view_range;
-      lm_nav::core::Rng rng(seed);
-      world = lm_nav::core::generateWorld(gp, rng);
-      world_name = "generated (" + *generate + ")";
-    }
+    const lm_nav::core::TrialParams params = trialParams(preset, params_spec);
+    const std::vector<lm_nav::core::FollowerKind> followers = followerKinds(followers_list.value_or("route"));
+    const std::string world_name = world_file ? *world_file : "generated (" + *generate + ")";
+    const lm_nav::core::World world =
+        world_file ? lm_nav::core::loadWorld(*world_file) : generatedWorld(*generate, params, seed);
 
     const lm_nav::core::TrialResult r = lm_nav::core::runTrial(world, params, seed, followers);
     // Every output is prepared first and committed together once every check has passed.
