@@ -20,3 +20,10 @@ int32 current_point    # the follower's CurrPoint (index into its plan); -1 for 
 uint8 event            # EVENT_*
 bool searching         # the controller was searching for a route landmark (a lost tick)
 bool over              # the robot's mission ends with this answer: it sends no more commands
+# The hello's (tick 0) only: which robot of lm_sim's ~robots the controller was set up as. The
+# simulator refuses a hello that does not match the entry it came on: that controller's random
+# streams would not be the robot's.
+uint8 ROLE_SCOUT=1
+uint8 ROLE_FOLLOWER=2
+uint8 role             # ROLE_*
+uint32 robot_index     # the controller's ~robot_index: its number among the robots of its role

@@ -40,7 +40,8 @@ public:
                                      });
     std::string source;
     pnh.param<std::string>("route_source", source, "topic");
-    link_ = std::make_unique<RobotLink>(nh, "lm_follower", [this](const core::Observation& obs) { return step(obs); });
+    link_ = std::make_unique<RobotLink>(nh, "lm_follower", core::Role::Follower, index_,
+                                        [this](const core::Observation& obs) { return step(obs); });
     if (source == "topic")
     {
       route_sub_ = nh.subscribe(names::kRoute, 1, &FollowerNode::onRoute, this);

@@ -7,7 +7,8 @@
 
 namespace lm_nav
 {
-RobotLink::RobotLink(ros::NodeHandle nh, std::string name, Step step) : name_(std::move(name)), step_(std::move(step))
+RobotLink::RobotLink(ros::NodeHandle nh, std::string name, core::Role role, uint32_t index, Step step)
+  : name_(std::move(name)), role_(role), index_(index), step_(std::move(step))
 {
   // Latched: the simulator gets the hello even when it subscribes after it was sent.
   command_pub_ = nh.advertise<Command>(names::kCommand, names::kLockstepQueue, true);
@@ -23,6 +24,8 @@ void RobotLink::hello()
   c->action = Command::STOP;
   c->current_point = -1;
   c->event = Command::EVENT_NONE;
+  c->role = role_ == core::Role::Scout ? Command::ROLE_SCOUT : Command::ROLE_FOLLOWER;
+  c->robot_index = index_;
   answered_ = 0;
   answered_event_ = false;
   spawned_ = true;

@@ -48,7 +48,8 @@ public:
                                        }
                                      });
     // After /trial: the simulator takes a robot that hears its observations for one that hears trials.
-    link_ = std::make_unique<RobotLink>(nh, "lm_scout", [this](const core::Observation& obs) { return step(obs); });
+    link_ = std::make_unique<RobotLink>(nh, "lm_scout", core::Role::Scout, index_,
+                                        [this](const core::Observation& obs) { return step(obs); });
     // In a batch (~wait_for_trial) the first mission waits for the simulator's first reset.
     if (!wait_for_trial)
       begin(seed);

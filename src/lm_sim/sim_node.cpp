@@ -329,6 +329,27 @@ void SimNode::spawn(Robot& robot)
            world_.home().cell.y, static_cast<unsigned long>(tick_));
 }
 
+/// Why a hello on `robot`'s command topic comes from a controller set up for another robot ("" when
+/// it does not): its role, or its ~robot_index, which picks its streams, is not the entry's.
+std::string SimNode::helloMismatch(const Command& hello, const Robot& robot)
+{
+  const bool scout = robot.role == core::Role::Scout;
+  const char* role = scout ? "scout" : "follower";
+  const uint8_t expected = scout ? Command::ROLE_SCOUT : Command::ROLE_FOLLOWER;
+  if (hello.role != expected)
+  {
+    const char* said = hello.role == Command::ROLE_SCOUT      ? "a scout"
+                       : hello.role == Command::ROLE_FOLLOWER ? "a follower"
+                                                              : "no role";
+    return std::string("it is a ") + role + " in ~robots, and its controller is " + said;
+  }
+  if (hello.robot_index != robot.index)
+    return "its controller's ~robot_index is " + std::to_string(hello.robot_index) + ", and it is " + role + " " +
+           std::to_string(robot.index) + " in ~robots (counted from 0 among the " + role +
+           "s, in list order): set that controller's ~robot_index to " + std::to_string(robot.index);
+  return "";
+}
+
 void SimNode::onCommand(const Command::ConstPtr& msg, Robot& robot)
 {
   robot.last_heard = ros::WallTime::now();
@@ -336,6 +357,12 @@ void SimNode::onCommand(const Command::ConstPtr& msg, Robot& robot)
     return;
   if (msg->tick == 0)
   {
+    const std::string wrong = helloMismatch(*msg, robot);
+    if (!wrong.empty())
+    {
+      ROS_ERROR("lm_sim: %s: hello refused (the robot stays unspawned): %s", robot.name.c_str(), wrong.c_str());
+      return;
+    }
     // A robot joins between ticks, never in the middle of one, so that it joins at the same tick in
     // every run: at the start, at the next tick, or at once while the world waits for it.
     const bool between_ticks = holding() || std::none_of(robots_.begin(), robots_.end(),

@@ -120,6 +120,7 @@ private:
   void readParams(ros::NodeHandle& pnh);
   void addRobot(const RobotEntry& entry);
   const Robot* robotNamed(const std::string& name) const;
+  static std::string helloMismatch(const Command& hello, const Robot& robot);
   void onCommand(const Command::ConstPtr& msg, Robot& robot);
   void spawn(Robot& robot);
   void start();

@@ -123,6 +123,26 @@ TEST(LaunchEnds, RosrunFindsTheToolsWithoutAFileSystemLoop)
   EXPECT_EQ(slurp(dir + "/err.log"), "") << "rosrun walks the package: nothing in it may lead back into itself";
 }
 
+TEST(LaunchEnds, AControllerSetUpForAnotherRobotIsRefusedByName)
+{
+  const std::string dir = tempDir("wrong_robots");
+  // The simulator keeps running (a refused message is logged, not fatal): the timeout ends it.
+  const int rc = run("timeout 15 roslaunch '" + std::string(LM_NAV_TEST_DIR) + "/config/wrong_robots.launch' > " + dir +
+                     "/launch.log 2>&1");
+  const std::string log = slurp(dir + "/launch.log");
+  EXPECT_EQ(rc, 124) << log;
+  EXPECT_NE(log.find("lm_sim: scout: hello refused (the robot stays unspawned): its controller's ~robot_index is 2, "
+                     "and it is scout 0 in ~robots (counted from 0 among the scouts, in list order): set that "
+                     "controller's ~robot_index to 0"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("lm_sim: follower: hello refused (the robot stays unspawned): it is a follower in ~robots, and "
+                     "its controller is a scout"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("spawned at home"), std::string::npos) << log;
+}
+
 TEST(LaunchEnds, AFailedNodeEndsTheLaunchAndLmLaunchSaysSo)
 {
   const std::string dir = tempDir("failed_node");

@@ -11,6 +11,7 @@
 #include "lm_nav/Observation.h"
 #include "lm_nav/core/mission.h"
 #include "lm_nav/core/observation.h"
+#include "lm_nav/core/streams.h"
 
 namespace lm_nav
 {
@@ -20,8 +21,9 @@ public:
   /// Called once per observation tick; returns the mission's step for it.
   using Step = std::function<core::MissionStep(const core::Observation&)>;
 
-  /// Subscribes `observation` and advertises `command` under `nh`. `name` prefixes the log lines.
-  RobotLink(ros::NodeHandle nh, std::string name, Step step);
+  /// Subscribes `observation` and advertises `command` under `nh`. `name` prefixes the log lines;
+  /// `role` and `index` (the controller's ~robot_index) go with each hello, for the simulator to check.
+  RobotLink(ros::NodeHandle nh, std::string name, core::Role role, uint32_t index, Step step);
 
   /// Asks the simulator to (re)spawn the robot at home, for a new mission; the first observation
   /// follows.
@@ -42,6 +44,8 @@ private:
   void logEvent(const core::MissionStep& s) const;
 
   std::string name_;
+  core::Role role_;
+  uint32_t index_;
   ros::Publisher command_pub_;
   ros::Subscriber observation_sub_;
   Step step_;
