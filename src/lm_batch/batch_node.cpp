@@ -92,6 +92,7 @@ public:
     pnh.param("headless", headless_, true);
     if (out_.empty() || paper_.empty())
       throw std::invalid_argument("parameters '~out' and '~paper' must be set");
+    checkOutputPath("out", out_, true);
     paper_rows_ = core::loadPaperTable(paper_);
     result_sub_ =
         nh.subscribe<TrialResult>("result", 10, [this](const TrialResult::ConstPtr& m) { results_[m->trial] = m; });

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "lm_nav/Observation.h"
 #include "lm_nav/RobotStatus.h"
@@ -19,6 +18,7 @@
 #include "lm_nav/TrialResult.h"
 #include "lm_nav/core/streams.h"
 #include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/world_io.h"
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/names.h"
@@ -79,27 +79,6 @@ std::vector<std::string> readNames(const ros::NodeHandle& pnh, const std::string
     names.push_back(name);
   }
   return names;
-}
-
-/// Writes `text` to `path` through a temporary file renamed over it, every step checked.
-void writeAtomically(const std::string& path, const std::string& text)
-{
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out)
-    {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": cannot write the file");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-  {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write the file");
-  }
 }
 
 std::string itemOf(const std::vector<std::string>& items, size_t i)
@@ -236,6 +215,8 @@ void SimNode::readParams(ros::NodeHandle& pnh)
   pnh.param("wait_for_start", wait_for_start_, false);
   pnh.param("robots_are_obstacles", robots_are_obstacles_, false);
   pnh.param<std::string>("out", out_, "");
+  if (!out_.empty())
+    checkOutputPath("out", out_, false);
   wait_for_ = readNames(pnh, "wait_for", {});
 }
 
@@ -688,7 +669,19 @@ void SimNode::finish()
            r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.followers.size(),
            out_.empty() ? "" : (", figures in " + out_).c_str());
   if (!out_.empty())
-    writeAtomically(out_, msg.csv);
+  {
+    // The figures are on /result already: a file that cannot be written is logged, not fatal.
+    try
+    {
+      core::OutputFiles file;
+      file.add(out_, msg.csv);
+      file.commit();
+    }
+    catch (const std::exception& e)
+    {
+      ROS_ERROR("lm_sim: the trial's figures are not written: %s", e.what());
+    }
+  }
   if (!exit_when_over_)
     return;
   // Long enough for the latched result to reach the subscribers already connected.

@@ -74,6 +74,33 @@ TEST(NodeParams, SimRefusesABadWorldFile)
   EXPECT_NE(r.err.find("no_such_world.yaml: cannot open the file"), std::string::npos) << r.err;
 }
 
+TEST(NodeParams, SimRefusesAnOutFileItCouldNotWriteAtTheEnd)
+{
+  ros::param::set("/bad_out/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  ros::param::set("/bad_out/out", std::string("/no_such_folder/trial.csv"));
+  NodeRun r = startNode("lm_sim", "bad_out");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~out' = '/no_such_folder/trial.csv': the folder '/no_such_folder' does not exist"),
+            std::string::npos)
+      << r.err;
+  ros::param::set("/bad_out/out", ::testing::TempDir());
+  r = startNode("lm_sim", "bad_out");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~out' = '" + ::testing::TempDir() + "': is a folder, not a file"), std::string::npos)
+      << r.err;
+}
+
+TEST(NodeParams, BatchRefusesAnOutFolderInAMissingFolderBeforeItsTrials)
+{
+  ros::param::set("/bad_batch/paper", std::string(LM_NAV_CONFIG_DIR) + "/../test/fixtures/no_paper.csv");
+  ros::param::set("/bad_batch/out", std::string("/no_such_folder/batch"));
+  const NodeRun r = startNode("lm_batch", "bad_batch");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~out' = '/no_such_folder/batch': the folder '/no_such_folder' does not exist"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST(NodeParams, ScoutRefusesAnUnknownCut)
 {
   ros::param::set("/bad_scout/cut", std::string("sideways"));

@@ -4,6 +4,7 @@
 #define LM_NAV_ROS_NODE_MAIN_H
 
 #include <ros/ros.h>
+#include <sys/stat.h>
 
 #include <cstdint>
 #include <exception>
@@ -14,6 +15,27 @@
 
 namespace lm_nav
 {
+/// A path parameter for an output written at the end of a run: checked at start, so that a typo
+/// stops the node before the run instead of losing its figures after it. `folder`: the output is a
+/// folder (made at the end if missing), else a file. The folder it goes in must exist.
+inline void checkOutputPath(const std::string& param, const std::string& path, bool folder)
+{
+  const std::string named = "parameter '~" + param + "' = '" + path + "': ";
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0)
+  {
+    if (folder && !S_ISDIR(st.st_mode))
+      throw std::invalid_argument(named + "exists and is not a folder");
+    if (!folder && S_ISDIR(st.st_mode))
+      throw std::invalid_argument(named + "is a folder, not a file");
+    return;
+  }
+  const size_t slash = path.find_last_of('/');
+  const std::string parent = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  if (::stat(parent.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw std::invalid_argument(named + "the folder '" + parent + "' does not exist");
+}
+
 /// ~seed: a non-negative integer, default 1; any other type is refused.
 inline uint64_t readSeed(const ros::NodeHandle& pnh)
 {
