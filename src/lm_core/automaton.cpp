@@ -7,11 +7,11 @@ namespace lm_nav
 {
 namespace core
 {
-Automaton::Automaton(std::string name) : name_(std::move(name)), states_{"S", "T"}, arcs_(2)
+AutomatonTable::AutomatonTable(std::string name) : name_(std::move(name)), states_{"S", "T"}, arcs_(2), labels_(2)
 {
 }
 
-int Automaton::addState(const std::string& name)
+int AutomatonTable::addState(const std::string& name)
 {
   for (const std::string& s : states_)
   {
@@ -20,51 +20,47 @@ int Automaton::addState(const std::string& name)
   }
   states_.push_back(name);
   arcs_.emplace_back();
+  labels_.emplace_back();
   return static_cast<int>(states_.size()) - 1;
 }
 
-void Automaton::addArc(int from, int to, Guard guard, Action action, Effect effect, std::string label)
+void AutomatonTable::addArc(int from, int to, int guard, Action action, int effect, std::string label)
 {
   const int n = static_cast<int>(states_.size());
   if (from < 0 || from >= n || to < 0 || to >= n)
     throw std::invalid_argument(name_ + ": arc between unknown states");
   if (from == kFinal)
     throw std::invalid_argument(name_ + ": no arc may leave T");
-  arcs_[static_cast<size_t>(from)].push_back(
-      Arc{from, to, std::move(guard), action, std::move(effect), std::move(label)});
+  arcs_[static_cast<size_t>(from)].push_back(Arc{to, guard, effect, action});
+  labels_[static_cast<size_t>(from)].push_back(std::move(label));
 }
 
-Action Automaton::step(const Observation& in)
-{
-  if (state_ == kFinal)
-    throw std::logic_error(name_ + ": stepped in its final state T");
-  for (const Arc& a : arcs_[static_cast<size_t>(state_)])
-  {
-    if (!a.guard || a.guard(in))
-    {
-      if (a.effect)
-        a.effect(in);
-      state_ = a.to;
-      return a.action;
-    }
-  }
-  throw std::logic_error(name_ + ": no arc fires in state " + stateName());
-}
-
-std::string Automaton::toDot() const
+std::string AutomatonTable::toDot() const
 {
   std::ostringstream os;
   os << "digraph \"" << name_ << "\" {\n  rankdir=LR;\n  T [shape=doublecircle];\n";
-  for (const auto& from : arcs_)
+  for (size_t from = 0; from < arcs_.size(); ++from)
   {
-    for (const Arc& a : from)
+    for (size_t i = 0; i < arcs_[from].size(); ++i)
     {
-      os << "  \"" << states_[static_cast<size_t>(a.from)] << "\" -> \"" << states_[static_cast<size_t>(a.to)]
-         << "\" [label=\"" << (a.label.empty() ? "true" : a.label) << " / " << toString(a.action) << "\"];\n";
+      const Arc& a = arcs_[from][i];
+      const std::string& label = labels_[from][i];
+      os << "  \"" << states_[from] << "\" -> \"" << states_[static_cast<size_t>(a.to)] << "\" [label=\""
+         << (label.empty() ? "true" : label) << " / " << toString(a.action) << "\"];\n";
     }
   }
   os << "}\n";
   return os.str();
+}
+
+void Automaton::steppedInFinal() const
+{
+  throw std::logic_error(name() + ": stepped in its final state T");
+}
+
+void Automaton::noArcFires() const
+{
+  throw std::logic_error(name() + ": no arc fires in state " + stateName());
 }
 
 }  // namespace core

@@ -69,28 +69,294 @@ void FollowParams::validate() const
   checkRange("around_lap_segments", around_lap_segments, "around_lap_segments", around_lap_segments, 1);
 }
 
+// Each behaviour's guards and effects by number: the arcs of its table name them, its step says
+// what they mean. The tables are built once (function-local statics) and never change.
+namespace
+{
+using Table = AutomatonTable;
+constexpr int kS = Table::kStart;
+constexpr int kT = Table::kFinal;
+constexpr int kAlways = Table::kAlways;
+constexpr int kNothing = Table::kNothing;
+
+namespace walk
+{
+enum Guard
+{
+  Counting,
+  DoneLeft,
+  DoneRight
+};
+enum Effect
+{
+  Dec,
+  StartRun,
+  StartTurn
+};
+
+Table table()
+{
+  Table t("Walk");
+  const int run = t.addState("Run");
+  const int turn_l = t.addState("TurnLeft");
+  const int turn_r = t.addState("TurnRight");
+  t.addArc(kS, run, kAlways, Action::GoFwd, StartRun, "start");
+  t.addArc(run, run, Counting, Action::GoFwd, Dec, "N>0");
+  t.addArc(run, turn_l, DoneLeft, Action::GoLeft, StartTurn, "N=0 & RandomTurn=L");
+  t.addArc(run, turn_r, DoneRight, Action::GoRight, StartTurn, "N=0 & RandomTurn=R");
+  t.addArc(turn_l, turn_l, Counting, Action::GoLeft, Dec, "N>0");
+  t.addArc(turn_l, run, kAlways, Action::GoFwd, StartRun, "N=0");
+  t.addArc(turn_r, turn_r, Counting, Action::GoRight, Dec, "N>0");
+  t.addArc(turn_r, run, kAlways, Action::GoFwd, StartRun, "N=0");
+  return t;
+}
+
+const Table& shared()
+{
+  static const Table t = table();
+  return t;
+}
+}  // namespace walk
+
+namespace reflex
+{
+enum Guard
+{
+  Blocked,
+  Backing,
+  ToLeft,
+  ToRight,
+  Turning,
+  LastFwd
+};
+enum Effect
+{
+  Arm,
+  DecBack,
+  DecTurn,
+  DecFwd
+};
+
+Table table()
+{
+  Table t("Reflex");
+  const int back = t.addState("Back");
+  const int turn_l = t.addState("TurnLeft");
+  const int turn_r = t.addState("TurnRight");
+  const int fwd = t.addState("Forward");
+  t.addArc(kS, back, Blocked, Action::GoBack, Arm, "IsLF | IsRF");
+  t.addArc(back, back, Backing, Action::GoBack, DecBack, "N>0");
+  t.addArc(back, turn_l, ToLeft, Action::GoLeft, DecTurn, "N=0 & away=L");
+  t.addArc(back, turn_r, ToRight, Action::GoRight, DecTurn, "N=0 & away=R");
+  for (int s : {turn_l, turn_r})
+  {
+    const Action a = s == turn_l ? Action::GoLeft : Action::GoRight;
+    t.addArc(s, s, Turning, a, DecTurn, "N>0");
+    // Still blocked after turning: back off again rather than drive into it.
+    t.addArc(s, back, Blocked, Action::GoBack, Arm, "N=0 & (IsLF | IsRF)");
+    t.addArc(s, kT, LastFwd, Action::GoFwd, kNothing, "N=0 & M=1");
+    t.addArc(s, fwd, kAlways, Action::GoFwd, DecFwd, "N=0");
+  }
+  t.addArc(fwd, back, Blocked, Action::GoBack, Arm, "IsLF | IsRF");
+  t.addArc(fwd, kT, LastFwd, Action::GoFwd, kNothing, "M=1");
+  t.addArc(fwd, fwd, kAlways, Action::GoFwd, DecFwd, "M>1");
+  return t;
+}
+
+const Table& shared()
+{
+  static const Table t = table();
+  return t;
+}
+}  // namespace reflex
+
+namespace steer
+{
+enum Guard
+{
+  Lost,
+  Reached,
+  Ahead,
+  OnLeft
+};
+
+Table table(const std::string& name)
+{
+  Table t(name);
+  const int steering = t.addState("Steer");
+  for (int s : {kS, steering})
+  {
+    t.addArc(s, kT, Lost, Action::Stop, kNothing, "X not visible");
+    t.addArc(s, kT, Reached, Action::Stop, kNothing, "D(X) <= reach");
+    t.addArc(s, steering, Ahead, Action::GoFwd, kNothing, "F(X)");
+    t.addArc(s, steering, OnLeft, Action::GoLeft, kNothing, "FL(X) | L(X)");
+    t.addArc(s, steering, kAlways, Action::GoRight, kNothing, "FR(X) | R(X)");
+  }
+  return t;
+}
+
+/// The table of the names the robots use, shared; nullptr for any other name.
+const Table* shared(const std::string& name)
+{
+  static const Table move_to = table("MoveTo");
+  static const Table end_of_path = table("EndOfPath");
+  if (name == move_to.name())
+    return &move_to;
+  if (name == end_of_path.name())
+    return &end_of_path;
+  return nullptr;
+}
+}  // namespace steer
+
+namespace bypass
+{
+enum Guard
+{
+  Gone,
+  WrongSide,
+  AheadFar,
+  Ahead,
+  TooClose
+};
+
+Table table(bool keep_on_right)
+{
+  Table t(keep_on_right ? "BypassLeft" : "BypassRight");
+  const int approach = t.addState("Approach");
+  const int swerve = t.addState("Swerve");
+  const int pass = t.addState("Pass");
+  // Turning away from X: for BypassLeft (X on the right) that is a left turn.
+  const Action away = keep_on_right ? Action::GoLeft : Action::GoRight;
+  for (int s : {kS, approach, swerve, pass})
+  {
+    t.addArc(s, kT, Gone, Action::GoFwd, kNothing, "X not visible");
+    t.addArc(s, swerve, WrongSide, away, kNothing, "X on the wrong side");
+    t.addArc(s, approach, AheadFar, Action::GoFwd, kNothing, "F(X) & D(X) > far");
+    t.addArc(s, swerve, Ahead, away, kNothing, "F(X) & D(X) <= far");
+    t.addArc(s, swerve, TooClose, away, kNothing, "D(X) < clearance");
+    t.addArc(s, pass, kAlways, Action::GoFwd, kNothing, "X on the required side");
+  }
+  return t;
+}
+
+const Table& shared(bool keep_on_right)
+{
+  static const Table left = table(true);
+  static const Table right = table(false);
+  return keep_on_right ? left : right;
+}
+}  // namespace bypass
+
+namespace around
+{
+enum Guard
+{
+  Counting
+};
+enum Effect
+{
+  Start,
+  Dec,
+  StartTurn,
+  NextSegment
+};
+
+Table table(bool left)
+{
+  Table t(left ? "AroundL" : "AroundR");
+  const int fwd = t.addState("Forward");
+  const int turn = t.addState("Turn");
+  const Action a = left ? Action::GoLeft : Action::GoRight;
+  t.addArc(kS, fwd, kAlways, Action::GoFwd, Start, "start");
+  t.addArc(fwd, fwd, Counting, Action::GoFwd, Dec, "N>0");
+  t.addArc(fwd, turn, kAlways, a, StartTurn, "N=0");
+  t.addArc(turn, turn, Counting, a, Dec, "N>0");
+  t.addArc(turn, fwd, kAlways, Action::GoFwd, NextSegment, "N=0");
+  return t;
+}
+
+const Table& shared(bool left)
+{
+  static const Table l = table(true);
+  static const Table r = table(false);
+  return left ? l : r;
+}
+}  // namespace around
+
+namespace wall
+{
+enum Guard
+{
+  Blocked,
+  HugNow
+};
+enum Effect
+{
+  Touch,
+  Count
+};
+
+Table table(bool wall_on_right)
+{
+  Table t(wall_on_right ? "WallFollowR" : "WallFollowL");
+  const int follow = t.addState("Follow");
+  const Action away = wall_on_right ? Action::GoLeft : Action::GoRight;
+  const Action towards = wall_on_right ? Action::GoRight : Action::GoLeft;
+  for (int s : {kS, follow})
+  {
+    t.addArc(s, follow, Blocked, away, Touch, "IsLF | IsRF");
+    t.addArc(s, follow, HugNow, towards, Touch, "free for hug ticks");
+    t.addArc(s, follow, kAlways, Action::GoFwd, Count, "free");
+  }
+  return t;
+}
+
+const Table& shared(bool wall_on_right)
+{
+  static const Table r = table(true);
+  static const Table l = table(false);
+  return wall_on_right ? r : l;
+}
+}  // namespace wall
+}  // namespace
+
 // ---------------------------------------------------------------------------------------------
-Walk::Walk(const WalkParams& params, Rng& rng) : Behaviour("Walk"), p_(params), rng_(rng)
+Walk::Walk(const WalkParams& params, Rng& rng) : Behaviour(walk::shared()), p_(params), rng_(rng)
 {
   p_.validate();
-  const int run = automaton_.addState("Run");
-  const int turn_l = automaton_.addState("TurnLeft");
-  const int turn_r = automaton_.addState("TurnRight");
-  auto counting = [this](const Observation&) { return count_ > 0; };
-  auto done_left = [this](const Observation&) { return count_ == 0 && left_; };
-  auto done_right = [this](const Observation&) { return count_ == 0 && !left_; };
-  auto dec = [this](const Observation&) { --count_; };
-  auto start_run = [this](const Observation&) { startRun(); };
-  auto start_turn = [this](const Observation&) { count_ = rng_.uniformInt(p_.turn_min, p_.turn_max) - 1; };
+}
 
-  automaton_.addArc(Automaton::kStart, run, {}, Action::GoFwd, start_run, "start");
-  automaton_.addArc(run, run, counting, Action::GoFwd, dec, "N>0");
-  automaton_.addArc(run, turn_l, done_left, Action::GoLeft, start_turn, "N=0 & RandomTurn=L");
-  automaton_.addArc(run, turn_r, done_right, Action::GoRight, start_turn, "N=0 & RandomTurn=R");
-  automaton_.addArc(turn_l, turn_l, counting, Action::GoLeft, dec, "N>0");
-  automaton_.addArc(turn_l, run, {}, Action::GoFwd, start_run, "N=0");
-  automaton_.addArc(turn_r, turn_r, counting, Action::GoRight, dec, "N>0");
-  automaton_.addArc(turn_r, run, {}, Action::GoFwd, start_run, "N=0");
+Action Walk::step(const Observation&)
+{
+  auto holds = [this](int guard)
+  {
+    switch (guard)
+    {
+      case walk::Counting:
+        return count_ > 0;
+      case walk::DoneLeft:
+        return count_ == 0 && left_;
+      case walk::DoneRight:
+        return count_ == 0 && !left_;
+    }
+    return false;
+  };
+  auto apply = [this](int effect)
+  {
+    switch (effect)
+    {
+      case walk::Dec:
+        --count_;
+        break;
+      case walk::StartRun:
+        startRun();
+        break;
+      case walk::StartTurn:
+        count_ = rng_.uniformInt(p_.turn_min, p_.turn_max) - 1;
+        break;
+    }
+  };
+  return automaton_.step(holds, apply);
 }
 
 void Walk::startRun()
@@ -101,40 +367,51 @@ void Walk::startRun()
 }
 
 // ---------------------------------------------------------------------------------------------
-Reflex::Reflex(const ReflexParams& params, Rng& rng) : Behaviour("Reflex"), p_(params), rng_(rng)
+Reflex::Reflex(const ReflexParams& params, Rng& rng) : Behaviour(reflex::shared()), p_(params), rng_(rng)
 {
   p_.validate();
-  const int back = automaton_.addState("Back");
-  const int turn_l = automaton_.addState("TurnLeft");
-  const int turn_r = automaton_.addState("TurnRight");
-  const int fwd = automaton_.addState("Forward");
-  auto blocked = [](const Observation& o) { return triggered(o); };
-  auto arm = [this](const Observation& o) { this->arm(o); };
-  auto backing = [this](const Observation&) { return back_ > 0; };
-  auto dec_back = [this](const Observation&) { --back_; };
-  auto to_left = [this](const Observation&) { return back_ == 0 && away_left_; };
-  auto to_right = [this](const Observation&) { return back_ == 0 && !away_left_; };
-  auto turning = [this](const Observation&) { return turn_ > 0; };
-  auto dec_turn = [this](const Observation&) { --turn_; };
-  auto last_fwd = [this](const Observation&) { return fwd_ <= 1; };
-  auto dec_fwd = [this](const Observation&) { --fwd_; };
+}
 
-  automaton_.addArc(Automaton::kStart, back, blocked, Action::GoBack, arm, "IsLF | IsRF");
-  automaton_.addArc(back, back, backing, Action::GoBack, dec_back, "N>0");
-  automaton_.addArc(back, turn_l, to_left, Action::GoLeft, dec_turn, "N=0 & away=L");
-  automaton_.addArc(back, turn_r, to_right, Action::GoRight, dec_turn, "N=0 & away=R");
-  for (int t : {turn_l, turn_r})
+Action Reflex::step(const Observation& obs)
+{
+  auto holds = [this, &obs](int guard)
   {
-    const Action a = t == turn_l ? Action::GoLeft : Action::GoRight;
-    automaton_.addArc(t, t, turning, a, dec_turn, "N>0");
-    // Still blocked after turning: back off again rather than drive into it.
-    automaton_.addArc(t, back, blocked, Action::GoBack, arm, "N=0 & (IsLF | IsRF)");
-    automaton_.addArc(t, Automaton::kFinal, last_fwd, Action::GoFwd, {}, "N=0 & M=1");
-    automaton_.addArc(t, fwd, {}, Action::GoFwd, dec_fwd, "N=0");
-  }
-  automaton_.addArc(fwd, back, blocked, Action::GoBack, arm, "IsLF | IsRF");
-  automaton_.addArc(fwd, Automaton::kFinal, last_fwd, Action::GoFwd, {}, "M=1");
-  automaton_.addArc(fwd, fwd, {}, Action::GoFwd, dec_fwd, "M>1");
+    switch (guard)
+    {
+      case reflex::Blocked:
+        return triggered(obs);
+      case reflex::Backing:
+        return back_ > 0;
+      case reflex::ToLeft:
+        return back_ == 0 && away_left_;
+      case reflex::ToRight:
+        return back_ == 0 && !away_left_;
+      case reflex::Turning:
+        return turn_ > 0;
+      case reflex::LastFwd:
+        return fwd_ <= 1;
+    }
+    return false;
+  };
+  auto apply = [this, &obs](int effect)
+  {
+    switch (effect)
+    {
+      case reflex::Arm:
+        arm(obs);
+        break;
+      case reflex::DecBack:
+        --back_;
+        break;
+      case reflex::DecTurn:
+        --turn_;
+        break;
+      case reflex::DecFwd:
+        --fwd_;
+        break;
+    }
+  };
+  return automaton_.step(holds, apply);
 }
 
 void Reflex::arm(const Observation& o)
@@ -153,115 +430,143 @@ void Reflex::arm(const Observation& o)
 
 // ---------------------------------------------------------------------------------------------
 SteerTo::SteerTo(const std::string& name, Kind kind, std::string colour, double reach)
-  : Behaviour(name), kind_(kind), colour_(std::move(colour)), reach_(reach)
+  : SteerTo(steer::shared(name), name, kind, std::move(colour), reach)
 {
-  checkPositive("reach", reach_);
-  const int steer = automaton_.addState("Steer");
-  auto lost = [this](const Observation& o) { return find(o) == nullptr; };
-  auto reached = [this](const Observation& o) { return find(o)->distance <= reach_; };
-  auto ahead = [this](const Observation& o) { return find(o)->direction == Direction::F; };
-  auto on_left = [this](const Observation& o) { return isLeftSide(find(o)->direction); };
-  for (int s : {static_cast<int>(Automaton::kStart), steer})
-  {
-    automaton_.addArc(s, Automaton::kFinal, lost, Action::Stop, {}, "X not visible");
-    automaton_.addArc(s, Automaton::kFinal, reached, Action::Stop, {}, "D(X) <= reach");
-    automaton_.addArc(s, steer, ahead, Action::GoFwd, {}, "F(X)");
-    automaton_.addArc(s, steer, on_left, Action::GoLeft, {}, "FL(X) | L(X)");
-    automaton_.addArc(s, steer, {}, Action::GoRight, {}, "FR(X) | R(X)");
-  }
 }
 
-const SeenObject* SteerTo::find(const Observation& obs) const
+SteerTo::SteerTo(const AutomatonTable* shared, const std::string& name, Kind kind, std::string colour, double reach)
+  : Behaviour(shared, shared ? nullptr : std::make_unique<const AutomatonTable>(steer::table(name))),
+    kind_(kind),
+    colour_(std::move(colour)),
+    reach_(reach)
 {
-  return kind_ == Kind::Landmark ? obs.findLandmark(colour_) : obs.findObject(colour_);
+  checkPositive("reach", reach_);
+}
+
+Action SteerTo::step(const Observation& obs)
+{
+  // X looked up once a tick: every guard after the first asks about the same X.
+  const SeenObject* x = kind_ == Kind::Landmark ? obs.findLandmark(colour_) : obs.findObject(colour_);
+  auto holds = [this, x](int guard)
+  {
+    switch (guard)
+    {
+      case steer::Lost:
+        return x == nullptr;
+      case steer::Reached:
+        return x->distance <= reach_;
+      case steer::Ahead:
+        return x->direction == Direction::F;
+      case steer::OnLeft:
+        return isLeftSide(x->direction);
+    }
+    return false;
+  };
+  return automaton_.step(holds, [](int) {});
 }
 
 // ---------------------------------------------------------------------------------------------
 Bypass::Bypass(bool keep_on_right, std::string colour, const FollowParams& params)
-  : Behaviour(keep_on_right ? "BypassLeft" : "BypassRight"), keep_on_right_(keep_on_right), colour_(std::move(colour))
+  : Behaviour(bypass::shared(keep_on_right)),
+    keep_on_right_(keep_on_right),
+    colour_(std::move(colour)),
+    far_(params.bypass_far),
+    clearance_(params.bypass_clearance)
 {
   params.validate();
-  const int approach = automaton_.addState("Approach");
-  const int swerve = automaton_.addState("Swerve");
-  const int pass = automaton_.addState("Pass");
-  // Turning away from X: for BypassLeft (X on the right) that is a left turn.
-  const Action away = keep_on_right ? Action::GoLeft : Action::GoRight;
-  const double far = params.bypass_far;
-  const double clearance = params.bypass_clearance;
-  auto x = [this](const Observation& o) { return o.findLandmark(colour_); };
-  auto gone = [x](const Observation& o) { return x(o) == nullptr; };
-  auto wrong_side = [this, x](const Observation& o)
+}
+
+Action Bypass::step(const Observation& obs)
+{
+  const SeenObject* x = obs.findLandmark(colour_);
+  auto holds = [this, x](int guard)
   {
-    const Direction d = x(o)->direction;
-    return keep_on_right_ ? isLeftSide(d) : isRightSide(d);
+    switch (guard)
+    {
+      case bypass::Gone:
+        return x == nullptr;
+      case bypass::WrongSide:
+        return keep_on_right_ ? isLeftSide(x->direction) : isRightSide(x->direction);
+      case bypass::AheadFar:
+        return x->direction == Direction::F && x->distance > far_;
+      case bypass::Ahead:
+        return x->direction == Direction::F;
+      case bypass::TooClose:
+        return x->direction == (keep_on_right_ ? Direction::FR : Direction::FL) && x->distance < clearance_;
+    }
+    return false;
   };
-  auto ahead_far = [x, far](const Observation& o) { return x(o)->direction == Direction::F && x(o)->distance > far; };
-  auto ahead = [x](const Observation& o) { return x(o)->direction == Direction::F; };
-  auto too_close = [this, x, clearance](const Observation& o)
-  {
-    const Direction d = x(o)->direction;
-    const Direction front_side = keep_on_right_ ? Direction::FR : Direction::FL;
-    return d == front_side && x(o)->distance < clearance;
-  };
-  for (int s : {static_cast<int>(Automaton::kStart), approach, swerve, pass})
-  {
-    automaton_.addArc(s, Automaton::kFinal, gone, Action::GoFwd, {}, "X not visible");
-    automaton_.addArc(s, swerve, wrong_side, away, {}, "X on the wrong side");
-    automaton_.addArc(s, approach, ahead_far, Action::GoFwd, {}, "F(X) & D(X) > far");
-    automaton_.addArc(s, swerve, ahead, away, {}, "F(X) & D(X) <= far");
-    automaton_.addArc(s, swerve, too_close, away, {}, "D(X) < clearance");
-    automaton_.addArc(s, pass, {}, Action::GoFwd, {}, "X on the required side");
-  }
+  return automaton_.step(holds, [](int) {});
 }
 
 // ---------------------------------------------------------------------------------------------
-Around::Around(bool left, const FollowParams& params) : Behaviour(left ? "AroundL" : "AroundR"), p_(params)
+Around::Around(bool left, const FollowParams& params) : Behaviour(around::shared(left)), p_(params)
 {
   p_.validate();
-  const int fwd = automaton_.addState("Forward");
-  const int turn = automaton_.addState("Turn");
-  const Action t = left ? Action::GoLeft : Action::GoRight;
-  auto start = [this](const Observation&)
+}
+
+Action Around::step(const Observation&)
+{
+  auto holds = [this](int guard) { return guard == around::Counting && count_ > 0; };
+  auto apply = [this](int effect)
   {
-    fwd_len_ = p_.around_fwd;
-    segment_ = 0;
-    count_ = fwd_len_ - 1;
+    switch (effect)
+    {
+      case around::Start:
+        fwd_len_ = p_.around_fwd;
+        segment_ = 0;
+        count_ = fwd_len_ - 1;
+        break;
+      case around::Dec:
+        --count_;
+        break;
+      case around::StartTurn:
+        count_ = p_.around_turn - 1;
+        break;
+      case around::NextSegment:
+        // A widening spiral searches new ground when a circle showed nothing.
+        if (++segment_ % p_.around_lap_segments == 0)
+          fwd_len_ += p_.around_growth;
+        count_ = fwd_len_ - 1;
+        break;
+    }
   };
-  auto counting = [this](const Observation&) { return count_ > 0; };
-  auto dec = [this](const Observation&) { --count_; };
-  auto start_turn = [this](const Observation&) { count_ = p_.around_turn - 1; };
-  auto next_segment = [this](const Observation&)
-  {
-    // A widening spiral searches new ground when a circle showed nothing.
-    if (++segment_ % p_.around_lap_segments == 0)
-      fwd_len_ += p_.around_growth;
-    count_ = fwd_len_ - 1;
-  };
-  automaton_.addArc(Automaton::kStart, fwd, {}, Action::GoFwd, start, "start");
-  automaton_.addArc(fwd, fwd, counting, Action::GoFwd, dec, "N>0");
-  automaton_.addArc(fwd, turn, {}, t, start_turn, "N=0");
-  automaton_.addArc(turn, turn, counting, t, dec, "N>0");
-  automaton_.addArc(turn, fwd, {}, Action::GoFwd, next_segment, "N=0");
+  return automaton_.step(holds, apply);
 }
 
 // ---------------------------------------------------------------------------------------------
 WallFollow::WallFollow(bool wall_on_right, int hug)
-  : Behaviour(wall_on_right ? "WallFollowR" : "WallFollowL"), wall_on_right_(wall_on_right), hug_(hug)
+  : Behaviour(wall::shared(wall_on_right)), wall_on_right_(wall_on_right), hug_(hug)
 {
   checkRange("wall_hug", hug_, "wall_hug", hug_, 1);
-  const int follow = automaton_.addState("Follow");
-  const Action away = wall_on_right ? Action::GoLeft : Action::GoRight;
-  const Action towards = wall_on_right ? Action::GoRight : Action::GoLeft;
-  auto blocked = [](const Observation& o) { return Reflex::triggered(o); };
-  auto touch = [this](const Observation&) { free_ = 0; };
-  auto hug_now = [this](const Observation&) { return free_ + 1 >= hug_; };
-  auto count = [this](const Observation&) { ++free_; };
-  for (int s : {static_cast<int>(Automaton::kStart), follow})
+}
+
+Action WallFollow::step(const Observation& obs)
+{
+  auto holds = [this, &obs](int guard)
   {
-    automaton_.addArc(s, follow, blocked, away, touch, "IsLF | IsRF");
-    automaton_.addArc(s, follow, hug_now, towards, touch, "free for hug ticks");
-    automaton_.addArc(s, follow, {}, Action::GoFwd, count, "free");
-  }
+    switch (guard)
+    {
+      case wall::Blocked:
+        return Reflex::triggered(obs);
+      case wall::HugNow:
+        return free_ + 1 >= hug_;
+    }
+    return false;
+  };
+  auto apply = [this](int effect)
+  {
+    switch (effect)
+    {
+      case wall::Touch:
+        free_ = 0;
+        break;
+      case wall::Count:
+        ++free_;
+        break;
+    }
+  };
+  return automaton_.step(holds, apply);
 }
 
 // ---------------------------------------------------------------------------------------------

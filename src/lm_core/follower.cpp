@@ -11,23 +11,34 @@ namespace core
 namespace
 {
 /// One action a fixed number of ticks, then T: turning round for homing (GoLeft), the home walk
-/// (GoFwd), the target look-back (towards its side).
+/// (GoFwd), the target look-back (towards its side). Built a few times a run: its table is its own.
 class Repeat : public Behaviour
 {
 public:
-  Repeat(const std::string& name, const std::string& state, Action action, int ticks) : Behaviour(name), left_(ticks)
+  Repeat(const std::string& name, const std::string& state, Action action, int ticks)
+    : Behaviour(nullptr, std::make_unique<const AutomatonTable>(table(name, state, action))), left_(ticks)
   {
-    const int s1 = automaton_.addState(state);
-    auto last = [this](const Observation&) { return left_ <= 1; };
-    auto dec = [this](const Observation&) { --left_; };
-    for (int s : {static_cast<int>(Automaton::kStart), s1})
-    {
-      automaton_.addArc(s, Automaton::kFinal, last, action, {}, "N=1");
-      automaton_.addArc(s, s1, {}, action, dec, "N>1");
-    }
+  }
+  Action step(const Observation&) override
+  {
+    return automaton_.step([this](int) { return left_ <= 1; }, [this](int) { --left_; });
   }
 
 private:
+  static AutomatonTable table(const std::string& name, const std::string& state, Action action)
+  {
+    constexpr int kLast = 0;  // the only guard: N=1
+    constexpr int kDec = 0;   // the only effect
+    AutomatonTable t(name);
+    const int s1 = t.addState(state);
+    for (int s : {AutomatonTable::kStart, s1})
+    {
+      t.addArc(s, AutomatonTable::kFinal, kLast, action, AutomatonTable::kNothing, "N=1");
+      t.addArc(s, s1, AutomatonTable::kAlways, action, kDec, "N>1");
+    }
+    return t;
+  }
+
   int left_;
 };
 }  // namespace

@@ -1,9 +1,13 @@
 // A small explicit Mealy automaton: named states, arcs with a condition on the input and the action
 // they emit, start state S and final state T (method section 6).
+//
+// An automaton is a table (AutomatonTable: its states and arcs, conditions and effects named by
+// number) and a current state (Automaton). A behaviour's table is built once and shared by all its
+// instances: the follower starts a behaviour for every record it acts on, and starting one is then
+// setting a state, with nothing built or allocated.
 #ifndef LM_NAV_CORE_AUTOMATON_H
 #define LM_NAV_CORE_AUTOMATON_H
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,28 +17,88 @@ namespace lm_nav
 {
 namespace core
 {
-class Automaton
+class AutomatonTable
 {
 public:
-  using Guard = std::function<bool(const Observation&)>;
-  using Effect = std::function<void(const Observation&)>;
+  static constexpr int kStart = 0;     ///< S
+  static constexpr int kFinal = 1;     ///< T
+  static constexpr int kAlways = -1;   ///< the guard of an arc that always fires
+  static constexpr int kNothing = -1;  ///< the effect of an arc that does nothing but emit
 
-  static constexpr int kStart = 0;  ///< S
-  static constexpr int kFinal = 1;  ///< T
+  /// An arc leaving a state: when its guard holds it runs its effect, emits `action` and moves to
+  /// `to`. Guards and effects are the owning behaviour's numbers (kAlways, kNothing: none).
+  struct Arc
+  {
+    int to;
+    int guard;
+    int effect;
+    Action action;
+  };
 
-  /// Creates the automaton with its states S and T.
-  explicit Automaton(std::string name);
+  /// Creates the table with its states S and T.
+  explicit AutomatonTable(std::string name);
 
   /// Adds a state; names are unique (std::invalid_argument otherwise). Returns its id.
   int addState(const std::string& name);
   /// Adds an arc. Arcs leaving a state are tried in the order they were added; the first whose
-  /// guard holds fires: it emits `action`, runs `effect` (counters, latched random choices) and
-  /// moves to `to`. An empty guard always holds.
-  void addArc(int from, int to, Guard guard, Action action, Effect effect = Effect(), std::string label = "");
+  /// guard holds fires. `label` names the condition in toDot.
+  void addArc(int from, int to, int guard, Action action, int effect = kNothing, std::string label = "");
 
-  /// One tick. Throws std::logic_error when the automaton is in T or no arc fires: both are
-  /// modelling bugs, never a run-time condition.
-  Action step(const Observation& in);
+  const std::string& name() const
+  {
+    return name_;
+  }
+  const std::vector<std::string>& states() const
+  {
+    return states_;
+  }
+  /// The arcs leaving `state`, in the order they are tried.
+  const std::vector<Arc>& arcs(int state) const
+  {
+    return arcs_[static_cast<size_t>(state)];
+  }
+  /// Graphviz text of the automaton, arcs labelled "condition / action".
+  std::string toDot() const;
+
+private:
+  std::string name_;
+  std::vector<std::string> states_;
+  std::vector<std::vector<Arc>> arcs_;            ///< by source state
+  std::vector<std::vector<std::string>> labels_;  ///< beside arcs_
+};
+
+/// A table and the state it is in. The table outlives it (behaviours' tables are static).
+class Automaton
+{
+public:
+  static constexpr int kStart = AutomatonTable::kStart;
+  static constexpr int kFinal = AutomatonTable::kFinal;
+
+  explicit Automaton(const AutomatonTable& table) : table_(&table)
+  {
+  }
+
+  /// One tick: the first arc leaving the current state whose guard holds (`holds(guard)`) fires:
+  /// `apply(effect)` runs its effect (counters, latched random choices), the automaton moves to
+  /// the arc's target and the arc's action is returned. Throws std::logic_error when the automaton
+  /// is in T or no arc fires: both are modelling bugs, never a run-time condition.
+  template <typename Holds, typename Apply>
+  Action step(Holds&& holds, Apply&& apply)
+  {
+    if (state_ == kFinal)
+      steppedInFinal();
+    for (const AutomatonTable::Arc& a : table_->arcs(state_))
+    {
+      if (a.guard == AutomatonTable::kAlways || holds(a.guard))
+      {
+        if (a.effect != AutomatonTable::kNothing)
+          apply(a.effect);
+        state_ = a.to;
+        return a.action;
+      }
+    }
+    noArcFires();
+  }
   void reset()
   {
     state_ = kStart;
@@ -50,33 +114,31 @@ public:
   }
   const std::string& stateName() const
   {
-    return states_[static_cast<size_t>(state_)];
+    return table_->states()[static_cast<size_t>(state_)];
   }
   const std::string& name() const
   {
-    return name_;
+    return table_->name();
   }
   const std::vector<std::string>& states() const
   {
-    return states_;
+    return table_->states();
   }
-  /// Graphviz text of the automaton, arcs labelled "condition / action".
-  std::string toDot() const;
+  const AutomatonTable& table() const
+  {
+    return *table_;
+  }
+  std::string toDot() const
+  {
+    return table_->toDot();
+  }
 
 private:
-  struct Arc
-  {
-    int from;
-    int to;
-    Guard guard;
-    Action action;
-    Effect effect;
-    std::string label;
-  };
+  // Out of line: the throws stay off the path of every tick.
+  [[noreturn]] void steppedInFinal() const;
+  [[noreturn]] void noArcFires() const;
 
-  std::string name_;
-  std::vector<std::string> states_;
-  std::vector<std::vector<Arc>> arcs_;  ///< by source state
+  const AutomatonTable* table_;
   int state_ = kStart;
 };
 

@@ -3,6 +3,7 @@
 #ifndef LM_NAV_CORE_BEHAVIOURS_H
 #define LM_NAV_CORE_BEHAVIOURS_H
 
+#include <memory>
 #include <string>
 
 #include "lm_nav/core/automaton.h"
@@ -46,21 +47,16 @@ struct FollowParams
   void validate() const;
 };
 
-/// Base of all behaviours: owns the automaton, is neither copied nor moved (its arcs refer to it).
+/// Base of all behaviours: an automaton (a table shared by the instances of a behaviour, and a
+/// state) and, in each behaviour's step, what the table's guards and effects mean.
 class Behaviour
 {
 public:
-  explicit Behaviour(const std::string& name) : automaton_(name)
-  {
-  }
   virtual ~Behaviour() = default;
   Behaviour(const Behaviour&) = delete;
   Behaviour& operator=(const Behaviour&) = delete;
 
-  Action step(const Observation& obs)
-  {
-    return automaton_.step(obs);
-  }
+  virtual Action step(const Observation& obs) = 0;
   bool finished() const
   {
     return automaton_.finished();
@@ -83,6 +79,16 @@ public:
   }
 
 protected:
+  explicit Behaviour(const AutomatonTable& shared) : automaton_(shared)
+  {
+  }
+  /// `own` when set (a table built for this instance's name or action), else `shared`.
+  Behaviour(const AutomatonTable* shared, std::unique_ptr<const AutomatonTable> own)
+    : own_table_(std::move(own)), automaton_(own_table_ ? *own_table_ : *shared)
+  {
+  }
+
+  std::unique_ptr<const AutomatonTable> own_table_;  // before automaton_, which refers to it
   Automaton automaton_;
 };
 
@@ -92,6 +98,7 @@ class Walk : public Behaviour
 {
 public:
   Walk(const WalkParams& params, Rng& rng);
+  Action step(const Observation& obs) override;
 
 private:
   void startRun();
@@ -107,6 +114,7 @@ class Reflex : public Behaviour
 {
 public:
   Reflex(const ReflexParams& params, Rng& rng);
+  Action step(const Observation& obs) override;
   /// True when an obstacle sensor fires: Reflex should take control (it is in S).
   static bool triggered(const Observation& obs)
   {
@@ -135,13 +143,14 @@ public:
     Object
   };
   SteerTo(const std::string& name, Kind kind, std::string colour, double reach);
+  Action step(const Observation& obs) override;
   const std::string& colour() const
   {
     return colour_;
   }
 
 private:
-  const SeenObject* find(const Observation& obs) const;
+  SteerTo(const AutomatonTable* shared, const std::string& name, Kind kind, std::string colour, double reach);
   Kind kind_;
   std::string colour_;
   double reach_;
@@ -154,6 +163,7 @@ class Bypass : public Behaviour
 {
 public:
   Bypass(bool keep_on_right, std::string colour, const FollowParams& params);
+  Action step(const Observation& obs) override;
   const std::string& colour() const
   {
     return colour_;
@@ -166,6 +176,8 @@ public:
 private:
   bool keep_on_right_;
   std::string colour_;
+  double far_;
+  double clearance_;
 };
 
 /// AroundL / AroundR: a circle (or, with around_growth, a widening spiral) turning left / right.
@@ -173,6 +185,7 @@ class Around : public Behaviour
 {
 public:
   Around(bool left, const FollowParams& params);
+  Action step(const Observation& obs) override;
 
 private:
   FollowParams p_;
@@ -188,6 +201,7 @@ class WallFollow : public Behaviour
 {
 public:
   WallFollow(bool wall_on_right, int hug);
+  Action step(const Observation& obs) override;
   bool wallOnRight() const
   {
     return wall_on_right_;
