@@ -110,7 +110,8 @@ const std::string& Follower::activeState() const
   return active_->stateName();
 }
 
-bool Follower::visible(const Observation& obs, int index) const
+// Inline: choose() asks it of every later record on each tick the thread is lost.
+inline bool Follower::visible(const Observation& obs, int index) const
 {
   return obs.findLandmark(plan_[static_cast<size_t>(index)].colour) != nullptr;
 }
