@@ -3,8 +3,8 @@
 //
 // An automaton is a table (AutomatonTable: its states and arcs, conditions and effects named by
 // number) and a current state (Automaton). A behaviour's table is built once and shared by all its
-// instances: the follower starts a behaviour for every record it acts on, and starting one is then
-// setting a state, with nothing built or allocated.
+// instances: the follower starts a behaviour for every record it acts on, and its automaton is then
+// a pointer to the table and a state, with no arc, condition or name built for it.
 #ifndef LM_NAV_CORE_AUTOMATON_H
 #define LM_NAV_CORE_AUTOMATON_H
 
