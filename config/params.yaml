@@ -8,6 +8,7 @@ full_budget: yes         # the follower gets max_ticks (no: only what the scout 
 homing: yes              # after success, both robots go home by the reversed route
 reach: 2                 # the target (or nest) is reached when visible and this close, cells
 cut: furthest            # look-ahead cut to the furthest visible record (or nearest)
+max_skip: -1             # a cut skips at most this many records after the next one (-1 = no limit, the paper's reading)
 spent: yes               # a MoveTo record that reached its landmark is not acted on again (no: the paper's reading)
 bypass_final_arc: yes    # a bypass takes one more tick when its landmark leaves the view (no: the paper's reading)
 

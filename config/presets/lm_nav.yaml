@@ -3,6 +3,7 @@
 around_growth: 3
 full_budget: yes
 spent: yes
+max_skip: -1
 bypass_final_arc: yes
 home_walk_cap: 30
 search_last_side: no

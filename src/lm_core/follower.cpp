@@ -64,6 +64,8 @@ void FollowerParams::validate() const
     throw std::invalid_argument("parameter 'backtrack_after' = " + std::to_string(backtrack_after) + ": must be >= 0");
   if (wall_follow < 0)
     throw std::invalid_argument("parameter 'wall_follow' = " + std::to_string(wall_follow) + ": must be >= 0");
+  if (max_skip < -1)
+    throw std::invalid_argument("parameter 'max_skip' = " + std::to_string(max_skip) + ": must be >= -1");
   if (wall_hug < 1)
     throw std::invalid_argument("parameter 'wall_hug' = " + std::to_string(wall_hug) + ": must be >= 1");
 }
@@ -126,9 +128,11 @@ int Follower::choose(const Observation& obs) const
     return y;
   if (x < n && !spent_[static_cast<size_t>(x)] && visible(obs, x))
     return x;
-  // Lost the thread: any later record in view cuts the path to it.
+  // Lost the thread: a later record in view cuts the path to it, skipping at most max_skip records
+  // after the next one (a landmark seen again far ahead leads off along a later stretch).
+  const int end = p_.max_skip >= 0 && p_.max_skip < n - y ? y + p_.max_skip + 1 : n;
   int match = -1;
-  for (int j = x; j < n; ++j)
+  for (int j = x; j < end; ++j)
   {
     if (spent_[static_cast<size_t>(j)] || !visible(obs, j))
       continue;

@@ -174,6 +174,7 @@ Table buildTable()
               [cuts](TrialParams& p, const ParamValue& v)
               { p.follower.cut = choiceOf("cut", v, cuts) == cuts[0] ? CutChoice::Furthest : CutChoice::Nearest; },
               [](const TrialParams& p) { return std::string(toString(p.follower.cut)); }};
+  addInt(t, "max_skip", [](TrialParams& p) -> int& { return p.follower.max_skip; });
   addYesNo(t, "spent", [](TrialParams& p) -> bool& { return p.follower.spent; });
   addYesNo(t, "bypass_final_arc", [](TrialParams& p) -> bool& { return p.follower.bypass_final_arc; });
   addDouble(t, "slip", [](TrialParams& p) -> double& { return p.sim.slip; });

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "../error_of.h"
 #include "lm_nav/core/follower.h"
@@ -214,6 +215,66 @@ TEST(Follower, TheNextRecordComesFirst)
   EXPECT_NE(f.activeState(), "T");
 }
 
+/// A route of `n` records of distinct landmarks r0, r1, ..., each passed on the right.
+lm_nav::core::PackedRoute distinctRoute(int n)
+{
+  std::vector<lm_nav::core::RouteRecord> recs;
+  for (int i = 0; i < n; ++i)
+    recs.push_back({i + 1, Direction::F, i + 2, Direction::R, "r" + std::to_string(i)});
+  return lm_nav::core::PackedRoute(recs, "food");
+}
+
+/// CurrPoint after a fresh follower's first tick, seeing the landmarks of the given records.
+int pointAfterSeeing(const lm_nav::core::PackedRoute& route, const std::vector<int>& seen, int max_skip)
+{
+  lm_nav::core::FollowerParams fp;
+  fp.max_skip = max_skip;
+  lm_nav::core::Follower f(route.plan(), "food", fp, lm_nav::core::Rng(1));
+  lm_nav::core::Observation obs;
+  for (int i : seen)
+    obs.landmarks.push_back({"r" + std::to_string(i), 90, Direction::F, 10});
+  f.step(obs);
+  return f.activeAutomaton() == "BypassLeft" ? f.currentPoint() : -1;
+}
+
+TEST(Follower, ACutSkipsAtMostMaxSkipRecords)
+{
+  const lm_nav::core::PackedRoute route = distinctRoute(8);
+  for (int k = 0; k <= 3; ++k)
+  {
+    // From CurrPoint 0 the next record is 1; record 1 + k skips exactly k records, 2 + k one more.
+    EXPECT_EQ(pointAfterSeeing(route, {1 + k}, k), 1 + k) << "k = " << k;
+    EXPECT_EQ(pointAfterSeeing(route, {2 + k}, k), -1) << "k = " << k << ": the cut is refused, the follower is lost";
+    // Furthest within the bound, not beyond it.
+    EXPECT_EQ(pointAfterSeeing(route, {1 + k, 2 + k, 7}, k), 1 + k) << "k = " << k;
+  }
+  // k = 0: the current and the next record only, as without any look-ahead.
+  EXPECT_EQ(pointAfterSeeing(route, {0}, 0), 0);
+  EXPECT_EQ(pointAfterSeeing(route, {1}, 0), 1);
+  // The last record: reached by a bound that ends exactly there or beyond, or by no bound (-1).
+  EXPECT_EQ(pointAfterSeeing(route, {7}, 6), 7);
+  EXPECT_EQ(pointAfterSeeing(route, {7}, 5), -1);
+  EXPECT_EQ(pointAfterSeeing(route, {7}, -1), 7);
+  EXPECT_EQ(pointAfterSeeing(route, {7}, std::numeric_limits<int>::max()), 7) << "no overflow at the largest bound";
+  // A one-record route has no next record; its only record is still acted on.
+  EXPECT_EQ(pointAfterSeeing(distinctRoute(1), {0}, 0), 0);
+}
+
+TEST(Follower, ABoundedCutOnAnEmptyRouteSearches)
+{
+  for (const int k : {-1, 0, 5})
+  {
+    lm_nav::core::FollowerParams fp;
+    fp.max_skip = k;
+    lm_nav::core::Follower f({}, "food", fp, lm_nav::core::Rng(1));
+    lm_nav::core::Observation obs;
+    obs.landmarks = {{"r0", 90, Direction::F, 10}};
+    f.step(obs);
+    EXPECT_EQ(f.currentPoint(), 0);
+    EXPECT_TRUE(f.searching()) << "k = " << k;
+  }
+}
+
 TEST(Follower, ReflexGetsRoundAnObstacleBetweenItAndTheNextLandmark)
 {
   lm_nav::core::World w = corridorWorld();
@@ -419,6 +480,9 @@ TEST(Trial, RouteClassesAndBudget)
   EXPECT_EQ(error("max_ticks=0"), "parameter 'max_ticks' = 0: must be >= 1");
   EXPECT_EQ(error("max_ticks=1000001"), "parameter 'max_ticks' = 1000001: must be <= 1000000");
   EXPECT_EQ(error("max_ticks=1000000"), "") << "the limit itself is allowed";
+  EXPECT_EQ(error("max_skip=-2"), "parameter 'max_skip' = -2: must be >= -1");
+  EXPECT_EQ(error("max_skip=-1"), "") << "-1 is no limit";
+  EXPECT_EQ(error("max_skip=0"), "");
   EXPECT_EQ(error("cut=sideways"), "parameter 'cut' = 'sideways': expected furthest or nearest");
   EXPECT_EQ(error("speed=3"), "unknown trial parameter 'speed'");
   EXPECT_EQ(error("homing=maybe"), "parameter 'homing' = 'maybe': expected yes or no");

@@ -30,6 +30,10 @@ struct FollowerParams
   ReflexParams reflex;
   double reach = 2.0;  ///< the goal object is reached when visible and this close
   CutChoice cut = CutChoice::Furthest;
+  /// Bounded cut: the look-ahead acts on a later record in view only if it skips at most this many
+  /// records after CurrPoint's next one (0: only the current and the next record; -1: no limit, the
+  /// paper's look-ahead to the end of the route).
+  int max_skip = -1;
   /// A MoveTo record whose automaton reached T is never acted on again (method section 7). The
   /// paper has no such rule (no: the record stays current, and MoveTo starts again on it).
   bool spent = true;
