@@ -295,6 +295,13 @@ TEST(Ablation, EachRuleInUseIsRemovedAloneOnTheSameSeeds)
   EXPECT_NE(table.find("| retry search on the other side | `retry_other_side=no` |"), std::string::npos) << table;
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3 + 5);
   EXPECT_TRUE(lm_nav::core::runAblation(p, {}).size() == 5u) << "no progress callback is fine";
+  // The bounded cut is off by default (no limit): set, it is removed in turn like any other rule.
+  p.trial.follower.max_skip = 5;
+  const auto bounded = lm_nav::core::ablationRules(p.trial);
+  ASSERT_EQ(bounded.size(), 6u);
+  EXPECT_EQ(bounded.back().key, "max_skip");
+  EXPECT_EQ(bounded.back().ours, "5");
+  EXPECT_EQ(bounded.back().paper, "-1");
 }
 }  // namespace
 

@@ -487,7 +487,8 @@ TEST(Trial, RouteClassesAndBudget)
   EXPECT_EQ(error("speed=3"), "unknown trial parameter 'speed'");
   EXPECT_EQ(error("homing=maybe"), "parameter 'homing' = 'maybe': expected yes or no");
   EXPECT_EQ(error("view_range=0"), "parameter 'view_range' = 0: must be > 0");
-  lm_nav::core::applyTrialSpec(p, "full_budget=no,cut=nearest,reflex_fwd_max=5");
+  lm_nav::core::applyTrialSpec(p, "full_budget=no,cut=nearest,reflex_fwd_max=5,max_skip=3");
+  EXPECT_EQ(p.follower.max_skip, 3);
   EXPECT_FALSE(p.full_budget);
   EXPECT_EQ(p.follower.cut, lm_nav::core::CutChoice::Nearest);
   EXPECT_EQ(p.scout.reflex.fwd_max, 5);
