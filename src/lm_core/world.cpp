@@ -62,6 +62,59 @@ std::vector<Cell> World::blockCells(const ObstacleBlock& b) const
 void World::setObstacleBlocks(const std::vector<ObstacleBlock>& blocks)
 {
   std::vector<uint8_t> grid(obstacle_.size(), 0);
+  if (!rasterBlocks(blocks, grid))
+  {
+    // Something is refused: the cell-by-cell walk names the first block and cell at fault.
+    std::fill(grid.begin(), grid.end(), 0);
+    checkedRasterBlocks(blocks, grid);
+  }
+  // Obstacles never cover a landmark (refused above), so sight is obstacle | landmark.
+  sight_ = grid;
+  for (const Landmark& lm : landmarks_)
+    sight_[cellIndex(lm.cell)] = 1;
+  obstacle_.swap(grid);
+  blocks_ = blocks;
+}
+
+bool World::rasterBlocks(const std::vector<ObstacleBlock>& blocks, std::vector<uint8_t>& grid) const
+{
+  // Row runs set at once; whether a landmark, the target or home is covered is asked once each
+  // afterwards, not at every cell.
+  const bool torus = topology_ == Topology::Torus;
+  for (const ObstacleBlock& b : blocks)
+  {
+    if (b.w < 1 || b.h < 1)
+      return false;
+    if (!torus)
+    {
+      const int64_t x0 = std::max<int64_t>(b.x, 0), x1 = std::min<int64_t>(static_cast<int64_t>(b.x) + b.w, width_);
+      const int64_t y0 = std::max<int64_t>(b.y, 0), y1 = std::min<int64_t>(static_cast<int64_t>(b.y) + b.h, height_);
+      for (int64_t y = y0; x0 < x1 && y < y1; ++y)
+        std::fill(&grid[static_cast<size_t>(y * width_ + x0)], &grid[static_cast<size_t>(y * width_ + x1 - 1)] + 1,
+                  uint8_t{1});
+      continue;
+    }
+    // Rows and columns past a whole lap repeat ones already set.
+    const int x0 = wrapCoordinate(b.x, width_);
+    const int first = std::min(b.w, width_ - x0), rest = std::min(b.w, width_) - first;
+    for (int j = 0; j < std::min(b.h, height_); ++j)
+    {
+      uint8_t* row =
+          &grid[static_cast<size_t>(wrapCoordinate(b.y % height_ + j, height_)) * static_cast<size_t>(width_)];
+      std::fill(row + x0, row + x0 + first, uint8_t{1});
+      std::fill(row, row + rest, uint8_t{1});
+    }
+  }
+  for (const Landmark& lm : landmarks_)
+  {
+    if (grid[cellIndex(lm.cell)])
+      return false;
+  }
+  return !(target_ && grid[cellIndex(target_->cell)]) && !grid[cellIndex(home_.cell)];
+}
+
+void World::checkedRasterBlocks(const std::vector<ObstacleBlock>& blocks, std::vector<uint8_t>& grid) const
+{
   for (size_t k = 0; k < blocks.size(); ++k)
   {
     const ObstacleBlock& b = blocks[k];
@@ -83,12 +136,6 @@ void World::setObstacleBlocks(const std::vector<ObstacleBlock>& blocks)
           grid[cellIndex(c)] = 1;
         });
   }
-  // Obstacles never cover a landmark (refused above), so sight is obstacle | landmark.
-  sight_ = grid;
-  for (const Landmark& lm : landmarks_)
-    sight_[cellIndex(lm.cell)] = 1;
-  obstacle_.swap(grid);
-  blocks_ = blocks;
 }
 
 int World::obstacleCellCount() const
@@ -154,47 +201,71 @@ std::vector<uint8_t> World::reachableFrom(Cell from) const
   std::vector<uint8_t> seen(obstacle_.size(), 0);
   if (!inside(from) || blocksMovement(from))
     return seen;
-  // Breadth first over cell indices; the queue is the visit order itself. The target is the one
-  // cell that blocks movement without blocking sight: it is marked seen up front so that it is
-  // never entered.
-  std::vector<uint32_t> queue;
-  queue.reserve(obstacle_.size());
-  const size_t start = cellIndex(from);
+  // A scanline fill: each seed's run of open cells in its row is filled at once, and the open
+  // runs next to it in the rows above and below become seeds. The target is the one cell that
+  // blocks movement without blocking sight: it is closed up front so that it is never entered.
   std::vector<uint8_t> closed(sight_);
   if (target_)
     closed[cellIndex(target_->cell)] = 1;
   const bool torus = topology_ == Topology::Torus;
-  const uint32_t w = static_cast<uint32_t>(width_), h = static_cast<uint32_t>(height_);
-  auto visit = [&](uint32_t k)
+  const int w = width_;
+  std::vector<uint32_t> seeds{static_cast<uint32_t>(cellIndex(from))};
+  // Fills cells [a, b) of row y and seeds each open run next to them.
+  auto fill = [&](int y, int a, int b)
   {
-    if (!closed[k])
+    if (a >= b)
+      return;
+    const size_t first = static_cast<size_t>(y) * w;
+    std::fill(&closed[first + a], &closed[first + b - 1] + 1, uint8_t{1});
+    std::fill(&seen[first + a], &seen[first + b - 1] + 1, uint8_t{1});
+    for (int ny : {y - 1, y + 1})
     {
-      closed[k] = 1;
-      seen[k] = 1;
-      queue.push_back(k);
+      if (torus)
+        ny = wrapCoordinate(ny, height_);
+      else if (ny < 0 || ny >= height_)
+        continue;
+      const uint8_t* next = &closed[static_cast<size_t>(ny) * w];
+      bool open_before = false;
+      for (int x = a; x < b; ++x)
+      {
+        const bool open = !next[x];
+        if (open && !open_before)
+          seeds.push_back(static_cast<uint32_t>(static_cast<size_t>(ny) * w + x));
+        open_before = open;
+      }
     }
   };
-  visit(static_cast<uint32_t>(start));
-  for (size_t head = 0; head < queue.size(); ++head)
+  while (!seeds.empty())
   {
-    const uint32_t k = queue[head];
-    const uint32_t x = k % w, row = k - x;
-    if (x + 1 < w)
-      visit(k + 1);
-    else if (torus)
-      visit(row);
-    if (x > 0)
-      visit(k - 1);
-    else if (torus)
-      visit(row + w - 1);
-    if (k + w < w * h)
-      visit(k + w);
-    else if (torus)
-      visit(x);
-    if (k >= w)
-      visit(k - w);
-    else if (torus)
-      visit((h - 1) * w + x);
+    const uint32_t k = seeds.back();
+    seeds.pop_back();
+    if (closed[k])
+      continue;
+    const int y = static_cast<int>(k / static_cast<uint32_t>(w)), x = static_cast<int>(k) - y * w;
+    uint8_t* row = &closed[static_cast<size_t>(y) * w];
+    // The run [x0, x0 + len), wrapping on a torus (a lap at most).
+    int x0 = x, len = 1;
+    if (!torus)
+    {
+      while (x0 > 0 && !row[x0 - 1])
+        --x0;
+      while (x0 + len < w && !row[x0 + len])
+        ++len;
+    }
+    else
+    {
+      while (len < w && !row[wrapCoordinate(x0 - 1, w)])
+      {
+        x0 = wrapCoordinate(x0 - 1, w);
+        ++len;
+      }
+      while (len < w && !row[wrapCoordinate(x0 + len, w)])
+        ++len;
+    }
+    // As one or two plain runs of the row: [x0, end) and, across the seam, [0, rest).
+    const int end = std::min(x0 + len, w), rest = x0 + len - end;
+    fill(y, x0, end);
+    fill(y, 0, rest);
   }
   return seen;
 }

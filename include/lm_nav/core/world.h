@@ -236,6 +236,12 @@ private:
     return r < 0 ? r + n : r;
   }
   void checkInside(Cell c, const std::string& what) const;
+  /// Sets the cells of `blocks` in `grid` (zeroed, cellCount() entries); false when a block has a
+  /// non-positive size or covers a landmark, the target or home (grid then partly set).
+  bool rasterBlocks(const std::vector<ObstacleBlock>& blocks, std::vector<uint8_t>& grid) const;
+  /// As rasterBlocks(), cell by cell, throwing std::invalid_argument at the first block and cell
+  /// refused.
+  void checkedRasterBlocks(const std::vector<ObstacleBlock>& blocks, std::vector<uint8_t>& grid) const;
 
   int width_;
   int height_;
