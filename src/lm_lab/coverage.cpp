@@ -67,6 +67,13 @@ void CoverageGrid::reset(const World& w, double range, bool occlusion)
   }
   if (!counting_)
     return;
+  if (disk_offset_width_ != w.width())
+  {
+    disk_offset_.resize(disk_.size());
+    for (size_t j = 0; j < disk_.size(); ++j)
+      disk_offset_[j] = disk_[j].dy * w.width() + disk_[j].dx;
+    disk_offset_width_ = w.width();
+  }
   sight_ = w.sightMask();
   seen_.assign(sight_.begin(), sight_.end());
   countNewLandmarks(w);
@@ -83,6 +90,7 @@ void CoverageGrid::buildTables(double range)
   tabulateLines(range, side);
   tabulateDisk(range, side);
   tables_range_ = range;
+  disk_offset_width_ = -1;
 }
 
 void CoverageGrid::refresh(const World& w)
@@ -116,29 +124,29 @@ void CoverageGrid::findChanges(const World& w)
 {
   const std::vector<uint8_t>& now = w.sightMask();
   changed_.clear();
-  const size_t width = static_cast<size_t>(w.width());
-  for (int y = 0; y < w.height(); ++y)
+  const uint8_t* a = now.data();
+  const uint8_t* b = sight_.data();
+  const size_t n = now.size(), width = static_cast<size_t>(w.width());
+  auto compare = [&](size_t from, size_t to)
   {
-    const uint8_t* a = &now[w.cellIndex(Cell{0, y})];
-    const uint8_t* b = &sight_[w.cellIndex(Cell{0, y})];
-    size_t x = 0;
-    // Eight at a time while they are all the same.
-    for (; x + 8 <= width; x += 8)
+    for (size_t i = from; i < to; ++i)
     {
-      if (std::memcmp(a + x, b + x, 8) == 0)
-        continue;
-      for (size_t i = x; i < x + 8; ++i)
-      {
-        if (a[i] != b[i])
-          changed_.push_back(Cell{static_cast<int>(i), y});
-      }
+      if (a[i] != b[i])
+        changed_.push_back(Cell{static_cast<int>(i % width), static_cast<int>(i / width)});
     }
-    for (; x < width; ++x)
-    {
-      if (a[x] != b[x])
-        changed_.push_back(Cell{static_cast<int>(x), y});
-    }
+  };
+  // The rows lie one after the other: eight cells at a time over the whole grid while they are
+  // all the same, in cell index order (row by row).
+  size_t at = 0;
+  for (; at + sizeof(uint64_t) <= n; at += sizeof(uint64_t))
+  {
+    uint64_t ea, eb;
+    std::memcpy(&ea, a + at, sizeof(ea));
+    std::memcpy(&eb, b + at, sizeof(eb));
+    if (ea != eb)
+      compare(at, at + sizeof(uint64_t));
   }
+  compare(at, n);
   row_first_.assign(static_cast<size_t>(w.height()) + 1, 0);
   for (Cell c : changed_)
   {
@@ -153,52 +161,51 @@ void CoverageGrid::findChanges(const World& w)
 }
 
 /// The changed cells in the disk of landmark cell `l`, into disk_changes_: disk cell + 1, negated
-/// when the cell stopped blocking. Each disk row is one run of x in a grid row (two across the
-/// seam of a torus), whose changed cells are in x order.
+/// when the cell stopped blocking. Only the changed cells of the grid rows the disk spans are
+/// looked at (one run of changed_, two across the seam of a torus): a round changes a few cells.
 void CoverageGrid::diskChanges(const World& w, Cell l)
 {
   disk_changes_.clear();
   const bool torus = w.topology() == Topology::Torus;
-  const int width = w.width(), height = w.height();
-  for (const DiskRow& r : rows_)
+  const int width = w.width(), height = w.height(), side = 2 * reach_ + 1;
+  const int* disk_index = disk_index_.data();
+  // The disk cell of each changed cell in rows [y_lo, y_hi], as diskCellOf() finds it, inline: this
+  // runs for every changed cell near every landmark.
+  auto scan = [&](int y_lo, int y_hi)
   {
-    const int y = diskRowY(l.y, r.dy, height, torus);
-    if (y < 0)
-      continue;
-    const size_t begin = row_first_[static_cast<size_t>(y)], end = row_first_[static_cast<size_t>(y) + 1];
-    if (begin == end)
-      continue;
-    // Changed cells with x in [lo, hi] are disk cells r.first + (x - first_x).
-    auto scan = [&](int lo, int hi, int first_x)
+    const size_t end = row_first_[static_cast<size_t>(y_hi) + 1];
+    for (size_t k = row_first_[static_cast<size_t>(y_lo)]; k < end; ++k)
     {
-      for (size_t k = begin; k < end && changed_[k].x <= hi; ++k)
-      {
-        const Cell c = changed_[k];
-        if (c.x < lo)
-          continue;
-        const int j = static_cast<int>(r.first) + (c.x - first_x);
+      const Cell c = changed_[k];
+      const int dx = seamOffset(c.x - l.x, width, torus);
+      if (dx < -reach_ || dx > reach_)
+        continue;
+      const int dy = seamOffset(c.y - l.y, height, torus);
+      const int j = disk_index[(dy + reach_) * side + (dx + reach_)];
+      if (j >= 0)
         disk_changes_.push_back(sight_[w.cellIndex(c)] ? j + 1 : -(j + 1));
-      }
-    };
-    const int lo = l.x - r.half, hi = l.x + r.half;
-    if (!torus)
-    {
-      scan(std::max(lo, 0), std::min(hi, width - 1), lo);
     }
-    else if (lo < 0)
-    {
-      scan(0, hi, lo);
-      scan(lo + width, width - 1, lo + width);
-    }
-    else if (hi >= width)
-    {
-      scan(0, hi - width, lo - width);
-      scan(lo, width - 1, lo);
-    }
-    else
-    {
-      scan(lo, hi, lo);
-    }
+  };
+  const int lo = l.y - reach_, hi = l.y + reach_;
+  if (!torus)
+  {
+    scan(std::max(lo, 0), std::min(hi, height - 1));
+    return;
+  }
+  // A disk spans less than a lap (counting needs it): at most one seam in the rows.
+  if (lo < 0)
+  {
+    scan(0, hi);
+    scan(lo + height, height - 1);
+  }
+  else if (hi >= height)
+  {
+    scan(0, hi - height);
+    scan(lo, height - 1);
+  }
+  else
+  {
+    scan(lo, hi);
   }
 }
 
@@ -613,6 +620,27 @@ void CoverageGrid::uncountLandmark(const World& w, size_t index)
                  });
 }
 
+/// Counts the shadow [k, end) of a cell that started (now_blocking) or stopped blocking into
+/// `hidden`, calling seen_by(disk cell, +1 or -1) where a disk cell comes into or goes out of sight.
+template <typename Fn>
+void CoverageGrid::walkShadow(uint16_t* hidden, const uint16_t* k, const uint16_t* end, bool now_blocking, Fn seen_by)
+{
+  if (now_blocking)
+  {
+    for (; k != end; ++k)
+    {
+      if (hidden[*k]++ == 0)
+        seen_by(*k, -1);
+    }
+    return;
+  }
+  for (; k != end; ++k)
+  {
+    if (--hidden[*k] == 0)
+      seen_by(*k, 1);
+  }
+}
+
 /// Disk cell `disk_cell` of landmark `index` started or stopped blocking: its shadow's counts, and
 /// the cells that come into or go out of the landmark's sight.
 void CoverageGrid::shadowChanged(const World& w, size_t index, int disk_cell, bool now_blocking)
@@ -621,20 +649,15 @@ void CoverageGrid::shadowChanged(const World& w, size_t index, int disk_cell, bo
   uint16_t* hidden = &hidden_[index * disk_.size()];
   const uint16_t* k = shadow_.data() + shadow_first_[static_cast<size_t>(disk_cell)];
   const uint16_t* const end = shadow_.data() + shadow_first_[static_cast<size_t>(disk_cell) + 1];
-  if (now_blocking)
+  // A disk inside the grid reaches its cells by fixed index offsets; others wrap or clip each one.
+  if (l.x >= reach_ && l.y >= reach_ && l.x + reach_ < w.width() && l.y + reach_ < w.height())
   {
-    for (; k != end; ++k)
-    {
-      if (hidden[*k]++ == 0)
-        seenChanged(w, l, *k, -1);
-    }
+    uint16_t* centre = seen_.data() + w.cellIndex(l);
+    const int* offset = disk_offset_.data();
+    walkShadow(hidden, k, end, now_blocking, [&](uint16_t j, int by) { centre[offset[j]] += by; });
     return;
   }
-  for (; k != end; ++k)
-  {
-    if (--hidden[*k] == 0)
-      seenChanged(w, l, *k, 1);
-  }
+  walkShadow(hidden, k, end, now_blocking, [&](uint16_t j, int by) { seenChanged(w, l, j, by); });
 }
 
 /// Landmark cell `l` started (+1) or stopped (-1) seeing its disk cell `disk_cell`.

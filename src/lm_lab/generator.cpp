@@ -60,29 +60,39 @@ int64_t squaredCells(const World& w, Cell a, Cell b, bool torus)
   return dx * dx + dy * dy;
 }
 
+/// bandOf()'s bounds on the squared distance for [lo, hi], computed once for many cells.
+struct BandLimits
+{
+  static constexpr double kMargin = 1e-9;
+  BandLimits(double lo, double hi)
+    : outside_above(hi * hi * (1.0 + kMargin) + kMargin),
+      outside_below(lo * lo * (1.0 - kMargin) - kMargin),
+      inside_below(hi * hi * (1.0 - kMargin) - kMargin),
+      inside_above(lo * lo * (1.0 + kMargin) + kMargin)
+  {
+  }
+  Band of(int64_t squared) const
+  {
+    const double d2 = static_cast<double>(squared);
+    if (d2 > outside_above || d2 < outside_below)
+      return Band::Outside;
+    if (d2 < inside_below && d2 > inside_above)
+      return Band::Inside;
+    return Band::Near;
+  }
+  double outside_above, outside_below, inside_below, inside_above;
+};
+
 Band bandOf(const World& w, Cell a, Cell b, double lo, double hi)
 {
-  const double d2 = static_cast<double>(squaredCells(w, a, b, w.topology() == Topology::Torus));
-  constexpr double kMargin = 1e-9;
-  if (d2 > hi * hi * (1.0 + kMargin) + kMargin || d2 < lo * lo * (1.0 - kMargin) - kMargin)
-    return Band::Outside;
-  if (d2 < hi * hi * (1.0 - kMargin) - kMargin && d2 > lo * lo * (1.0 + kMargin) + kMargin)
-    return Band::Inside;
-  return Band::Near;
+  return BandLimits(lo, hi).of(squaredCells(w, a, b, w.topology() == Topology::Torus));
 }
 
-/// distanceBetween(a, b) in [lo, hi], exactly as hypot decides it.
-bool liesBetween(const World& w, Cell a, Cell b, double lo, double hi)
+/// Whether a cell whose distance lies in `band` lies in [lo, hi], exactly as hypot decides it.
+bool inBand(Band band, const World& w, Cell a, Cell b, double lo, double hi)
 {
-  switch (bandOf(w, a, b, lo, hi))
-  {
-    case Band::Outside:
-      return false;
-    case Band::Inside:
-      return true;
-    case Band::Near:
-      break;
-  }
+  if (band != Band::Near)
+    return band == Band::Inside;
   const double d = distanceBetween(w, a, b);
   return d >= lo && d <= hi;
 }
@@ -636,20 +646,21 @@ void placeTarget(World& w, const GeneratorParams& p, Rng& rng)
   const std::vector<uint8_t> reach = w.reachableFrom(w.home().cell);
   const Cell home = w.home().cell;
   const bool torus = w.topology() == Topology::Torus;
+  const double lo = p.target_min_distance, hi = p.target_max_distance;
+  const BandLimits band(lo, hi);
   std::vector<Cell> candidates;
   for (int y = 0; y < p.height; ++y)
   {
     // A row farther off than the largest distance holds no candidate (bandOf()'s margin kept).
     const int64_t dy = seamOffset(y - home.y, p.height, torus);
-    const double hi = p.target_max_distance;
-    if (static_cast<double>(dy * dy) > hi * hi * (1.0 + 1e-9) + 1e-9)
+    if (static_cast<double>(dy * dy) > band.outside_above)
       continue;
     int x_begin = 0, x_end = p.width;
     if (!torus)
     {
       // Nor does a cell farther off in its row (the same test solved for x, with half a cell
       // squared to spare against rounding: the cells kept are still tested one by one).
-      const double room = hi * hi * (1.0 + 1e-9) + 1e-9 - static_cast<double>(dy * dy) + 0.5;
+      const double room = band.outside_above - static_cast<double>(dy * dy) + 0.5;
       int64_t dx = static_cast<int64_t>(std::sqrt(room));
       while (static_cast<double>((dx + 1) * (dx + 1)) <= room)
         ++dx;
@@ -661,7 +672,10 @@ void placeTarget(World& w, const GeneratorParams& p, Rng& rng)
     for (int x = x_begin; x < x_end; ++x)
     {
       const Cell c{x, y};
-      if (reach[w.cellIndex(c)] && c != home && liesBetween(w, home, c, p.target_min_distance, hi))
+      if (!reach[w.cellIndex(c)] || c == home)
+        continue;
+      const int64_t dx = seamOffset(x - home.x, p.width, torus);
+      if (inBand(band.of(dx * dx + dy * dy), w, home, c, lo, hi))
         candidates.push_back(c);
     }
   }

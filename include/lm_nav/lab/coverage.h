@@ -98,6 +98,8 @@ private:
   void countLandmark(const World& w, size_t index);
   void uncountLandmark(const World& w, size_t index);
   void shadowChanged(const World& w, size_t index, int disk_cell, bool now_blocking);
+  template <typename Fn>
+  static void walkShadow(uint16_t* hidden, const uint16_t* k, const uint16_t* end, bool now_blocking, Fn seen_by);
   void seenChanged(const World& w, Cell l, int disk_cell, int by);
   int diskCellOf(const World& w, Cell l, Cell c) const;
   void findChanges(const World& w);
@@ -116,6 +118,8 @@ private:
   std::vector<int> disk_index_;         ///< by offset (dy, dx) from the landmark: its disk cell, or -1
   std::vector<uint32_t> shadow_first_;  ///< by disk cell: where its shadow starts in shadow_
   std::vector<uint16_t> shadow_;        ///< disk cells, shadow by shadow (fewer than 2^16)
+  std::vector<int> disk_offset_;        ///< by disk cell: its cell index less the landmark's, for disk_offset_width_
+  int disk_offset_width_ = -1;          ///< the grid width disk_offset_ is for (-1: none yet)
   // The world as last taken in.
   double range_ = 0.0;
   bool occlusion_ = true;
