@@ -657,6 +657,22 @@ void CoverageGrid::shadowChanged(const World& w, size_t index, int disk_cell, bo
     walkShadow(hidden, k, end, now_blocking, [&](uint16_t j, int by) { centre[offset[j]] += by; });
     return;
   }
+  if (w.topology() == Topology::Bounded)
+  {
+    // Clipped: a cell off the grid wraps to a large unsigned coordinate.
+    const unsigned width = static_cast<unsigned>(w.width()), height = static_cast<unsigned>(w.height());
+    uint16_t* seen = seen_.data();
+    const DiskCell* disk = disk_.data();
+    walkShadow(hidden, k, end, now_blocking,
+               [&](uint16_t j, int by)
+               {
+                 const unsigned x = static_cast<unsigned>(l.x + disk[j].dx),
+                                y = static_cast<unsigned>(l.y + disk[j].dy);
+                 if (x < width && y < height)
+                   seen[y * width + x] += by;
+               });
+    return;
+  }
   walkShadow(hidden, k, end, now_blocking, [&](uint16_t j, int by) { seenChanged(w, l, j, by); });
 }
 

@@ -226,14 +226,14 @@ private:
 bool chooseBlocksOnSegment(const World& w, const CoverageGrid& grid, BlockChoice& choice, Cell a, Cell b)
 {
   bool hit = false;
-  grid.forEachCellBetween(w, a, b,
-                          [&](Cell c)
-                          {
-                            if (!w.isObstacle(c))
-                              return;
-                            hit = true;
-                            choice.chooseOwners(w, c);
-                          });
+  grid.forEachBlockingCellBetween(w, a, b,
+                                  [&](Cell c)
+                                  {
+                                    if (!w.isObstacle(c))
+                                      return;
+                                    hit = true;
+                                    choice.chooseOwners(w, c);
+                                  });
   return hit;
 }
 

@@ -182,4 +182,53 @@ TEST(Coverage, KeptUpToDateAsBlocksMoveAndLandmarksComeAgreesWithWalkingEveryLin
   EXPECT_EQ(checks, 7u * 12u);
   EXPECT_GT(shadowed, 100u);  // the cases do exercise uncovered cells
 }
+/// One cell of obstacle walked over a 26 x 22 grid, taken in after each step, checked against the
+/// brute force each time.
+void walkOneCellBlock(Topology t, double range)
+{
+  World w(26, 22, t);
+  w.setHome(lm_nav::core::Home{Cell{8, 8}, 90.0, "nest"});
+  const std::vector<lm_nav::core::ObstacleBlock> fixed = {{5, 2, 2, 1}, {16, 9, 1, 3}, {22, 17, 2, 2}, {1, 14, 1, 2}};
+  w.setObstacleBlocks(fixed);
+  const Cell landmarks[] = {{3, 3}, {13, 11}, {24, 20}, {0, 12}, {20, 1}, {20, 9}};
+  for (const Cell c : landmarks)
+    w.addLandmark(
+        lm_nav::core::Landmark{c, lm_nav::core::landmarkColourName(static_cast<int>(w.landmarks().size())), {}});
+  lm_nav::core::CoverageGrid grid;
+  grid.reset(w, range, true);
+  size_t steps = 0, shadowed = 0;
+  for (int y = 0; y < w.height(); ++y)
+  {
+    for (int x = 0; x < w.width(); ++x)
+    {
+      if (!w.isFree(Cell{x, y}) || Cell{x, y} == w.home().cell)
+        continue;
+      std::vector<lm_nav::core::ObstacleBlock> blocks = fixed;
+      blocks.push_back(lm_nav::core::ObstacleBlock{x, y, 1, 1});
+      w.setObstacleBlocks(blocks);
+      grid.refresh(w);
+      const std::vector<Cell> expected = lm_nav::test::bruteForceUncovered(w, range);
+      const std::vector<Cell> got = grid.uncovered(w);
+      ASSERT_EQ(got.size(), expected.size()) << lm_nav::core::toString(t) << " block at " << x << ", " << y;
+      for (size_t i = 0; i < got.size(); ++i)
+        ASSERT_TRUE(got[i] == expected[i]) << lm_nav::core::toString(t) << " block at " << x << ", " << y;
+      shadowed += got.size();
+      ++steps;
+    }
+  }
+  EXPECT_GT(steps, 500u);
+  EXPECT_GT(shadowed, steps);  // shadowed cells at every step, on average
+}
+
+TEST(Coverage, KeptUpToDateAsOneCellBlockWalksOverEveryCell)
+{
+  // Every cell of every disk changes in turn (the first and last rows, across the seam of the
+  // torus, off the edge of the bounded grid, a disk that just fits), among fixed blocks that
+  // shadow cells.
+  for (const double range : {6.0, 6.5})
+  {
+    for (Topology t : {Topology::Bounded, Topology::Torus})
+      walkOneCellBlock(t, range);
+  }
+}
 }  // namespace

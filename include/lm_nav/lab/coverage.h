@@ -56,6 +56,32 @@ public:
     }
   }
 
+  /// As forEachCellBetween(), only for the cells that block sight as the world was last taken in
+  /// (reset, refresh, landmarkAdded): the clear cells are skipped in the padded mask.
+  template <typename Fn>
+  void forEachBlockingCellBetween(const World& w, Cell from, Cell to, Fn fn) const
+  {
+    const Span* sp = spanBetween(w, from, to);
+    if (!sp)
+    {
+      forEachCellBetween(w, from, to,
+                         [&](Cell c)
+                         {
+                           if (w.blocksSight(c))
+                             fn(c);
+                         });
+      return;
+    }
+    const uint8_t* start = &padded_[static_cast<size_t>(from.y + pad_) * stride_ + (from.x + pad_)];
+    for (uint32_t k = sp->begin; k < sp->end; ++k)
+    {
+      if (!start[offsets_[k].y * stride_ + offsets_[k].x])
+        continue;
+      if (auto c = w.wrap(Cell{from.x + offsets_[k].x, from.y + offsets_[k].y}))
+        fn(*c);
+    }
+  }
+
 private:
   struct Span
   {
