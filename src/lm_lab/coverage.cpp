@@ -105,15 +105,15 @@ void CoverageGrid::refresh(const World& w)
   findChanges(w);
   for (size_t i = 0; i < counted_ && !changed_.empty(); ++i)
   {
-    diskChanges(w, w.landmarks()[i].cell);
-    if (disk_changes_.size() > kRecountAbove)
+    const size_t n = diskChanges(w, w.landmarks()[i].cell);
+    if (n > kRecountAbove)
     {
       uncountLandmark(w, i);
       countLandmark(w, i);
       continue;
     }
-    for (int d : disk_changes_)
-      shadowChanged(w, i, std::abs(d) - 1, d > 0);
+    for (size_t k = 0; k < n; ++k)
+      shadowChanged(w, i, std::abs(disk_changes_[k]) - 1, disk_changes_[k] > 0);
   }
   countNewLandmarks(w);
 }
@@ -160,17 +160,22 @@ void CoverageGrid::findChanges(const World& w)
     row_first_[y] += row_first_[y - 1];
 }
 
-/// The changed cells in the disk of landmark cell `l`, into disk_changes_: disk cell + 1, negated
-/// when the cell stopped blocking. Only the changed cells of the grid rows the disk spans are
-/// looked at (one run of changed_, two across the seam of a torus): a round changes a few cells.
-void CoverageGrid::diskChanges(const World& w, Cell l)
+/// The changed cells in the disk of landmark cell `l`, into the first disk_changes_ entries (how
+/// many is returned): disk cell + 1, negated when the cell stopped blocking. Only the changed cells
+/// of the grid rows the disk spans are looked at (one run of changed_, two across the seam of a
+/// torus): a round changes a few cells.
+size_t CoverageGrid::diskChanges(const World& w, Cell l)
 {
-  disk_changes_.clear();
+  if (disk_changes_.size() < changed_.size())
+    disk_changes_.resize(changed_.size());
+  int* out = disk_changes_.data();
+  size_t n = 0;
   const bool torus = w.topology() == Topology::Torus;
   const int width = w.width(), height = w.height(), side = 2 * reach_ + 1;
   const int* disk_index = disk_index_.data();
-  // The disk cell of each changed cell in rows [y_lo, y_hi], as diskCellOf() finds it, inline: this
-  // runs for every changed cell near every landmark.
+  // The disk cell of each changed cell in rows [y_lo, y_hi], as diskCellOf() finds it, without a
+  // branch on whether it is one: a cell out of reach reads the corner of the square around the
+  // disk (offset -reach, -reach), which is never in it, and every entry is written, kept or not.
   auto scan = [&](int y_lo, int y_hi)
   {
     const size_t end = row_first_[static_cast<size_t>(y_hi) + 1];
@@ -178,19 +183,18 @@ void CoverageGrid::diskChanges(const World& w, Cell l)
     {
       const Cell c = changed_[k];
       const int dx = seamOffset(c.x - l.x, width, torus);
-      if (dx < -reach_ || dx > reach_)
-        continue;
       const int dy = seamOffset(c.y - l.y, height, torus);
-      const int j = disk_index[(dy + reach_) * side + (dx + reach_)];
-      if (j >= 0)
-        disk_changes_.push_back(sight_[w.cellIndex(c)] ? j + 1 : -(j + 1));
+      const bool near = static_cast<unsigned>(dx + reach_) <= static_cast<unsigned>(2 * reach_);
+      const int j = disk_index[near ? (dy + reach_) * side + (dx + reach_) : 0];
+      out[n] = sight_[w.cellIndex(c)] ? j + 1 : -(j + 1);
+      n += j >= 0 ? 1 : 0;
     }
   };
   const int lo = l.y - reach_, hi = l.y + reach_;
   if (!torus)
   {
     scan(std::max(lo, 0), std::min(hi, height - 1));
-    return;
+    return n;
   }
   // A disk spans less than a lap (counting needs it): at most one seam in the rows.
   if (lo < 0)
@@ -207,6 +211,7 @@ void CoverageGrid::diskChanges(const World& w, Cell l)
   {
     scan(lo, hi);
   }
+  return n;
 }
 
 void CoverageGrid::landmarkAdded(const World& w)
@@ -503,11 +508,18 @@ void CoverageGrid::forEachBlocker(Cell l, Fn fn) const
       std::memcpy(&eight, row + i, sizeof(eight));
       if (!eight)
         continue;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+      // Each byte is 0 or 1: the lowest set bit is the next blocking cell's byte (fewer branches
+      // than testing each byte, which follow no pattern).
+      for (; eight; eight &= eight - 1)
+        fn(r.first + static_cast<uint32_t>(i + __builtin_ctzll(eight) / 8));
+#else
       for (int b = i; b < i + 8; ++b)
       {
         if (row[b])
           fn(r.first + static_cast<uint32_t>(b));
       }
+#endif
     }
     for (; i < len; ++i)
     {
@@ -621,7 +633,8 @@ void CoverageGrid::uncountLandmark(const World& w, size_t index)
 }
 
 /// Counts the shadow [k, end) of a cell that started (now_blocking) or stopped blocking into
-/// `hidden`, calling seen_by(disk cell, +1 or -1) where a disk cell comes into or goes out of sight.
+/// `hidden`, calling seen_by(disk cell, by) for every cell of it: by is -1 or +1 where a disk cell
+/// goes out of or comes into sight, else 0 (no branch on it: which it is follows no pattern).
 template <typename Fn>
 void CoverageGrid::walkShadow(uint16_t* hidden, const uint16_t* k, const uint16_t* end, bool now_blocking, Fn seen_by)
 {
@@ -629,15 +642,17 @@ void CoverageGrid::walkShadow(uint16_t* hidden, const uint16_t* k, const uint16_
   {
     for (; k != end; ++k)
     {
-      if (hidden[*k]++ == 0)
-        seen_by(*k, -1);
+      const uint16_t h = hidden[*k];
+      hidden[*k] = static_cast<uint16_t>(h + 1);
+      seen_by(*k, -static_cast<int>(h == 0));
     }
     return;
   }
   for (; k != end; ++k)
   {
-    if (--hidden[*k] == 0)
-      seen_by(*k, 1);
+    const uint16_t h = static_cast<uint16_t>(hidden[*k] - 1);
+    hidden[*k] = h;
+    seen_by(*k, static_cast<int>(h == 0));
   }
 }
 
@@ -654,7 +669,8 @@ void CoverageGrid::shadowChanged(const World& w, size_t index, int disk_cell, bo
   {
     uint16_t* centre = seen_.data() + w.cellIndex(l);
     const int* offset = disk_offset_.data();
-    walkShadow(hidden, k, end, now_blocking, [&](uint16_t j, int by) { centre[offset[j]] += by; });
+    walkShadow(hidden, k, end, now_blocking,
+               [&](uint16_t j, int by) { centre[offset[j]] = static_cast<uint16_t>(centre[offset[j]] + by); });
     return;
   }
   if (w.topology() == Topology::Bounded)
@@ -669,11 +685,16 @@ void CoverageGrid::shadowChanged(const World& w, size_t index, int disk_cell, bo
                  const unsigned x = static_cast<unsigned>(l.x + disk[j].dx),
                                 y = static_cast<unsigned>(l.y + disk[j].dy);
                  if (x < width && y < height)
-                   seen[y * width + x] += by;
+                   seen[y * width + x] = static_cast<uint16_t>(seen[y * width + x] + by);
                });
     return;
   }
-  walkShadow(hidden, k, end, now_blocking, [&](uint16_t j, int by) { seenChanged(w, l, j, by); });
+  walkShadow(hidden, k, end, now_blocking,
+             [&](uint16_t j, int by)
+             {
+               if (by)
+                 seenChanged(w, l, j, by);
+             });
 }
 
 /// Landmark cell `l` started (+1) or stopped (-1) seeing its disk cell `disk_cell`.

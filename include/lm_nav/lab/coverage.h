@@ -129,7 +129,7 @@ private:
   void seenChanged(const World& w, Cell l, int disk_cell, int by);
   int diskCellOf(const World& w, Cell l, Cell c) const;
   void findChanges(const World& w);
-  void diskChanges(const World& w, Cell l);
+  size_t diskChanges(const World& w, Cell l);
   void countNewLandmarks(const World& w);
   void stopCounting();
 
@@ -163,7 +163,8 @@ private:
   std::vector<uint16_t> seen_;
   std::vector<Cell> changed_;      ///< refresh()'s scratch: cells whose sight changed, row by row
   std::vector<size_t> row_first_;  ///< refresh()'s scratch: by row, where its cells start in changed_
-  std::vector<int> disk_changes_;  ///< refresh()'s scratch: one landmark's changed disk cells (+1 blocking, -1 clear)
+  std::vector<int>
+      disk_changes_;  ///< refresh()'s scratch: one landmark's changed disk cells (+1 blocking, -1 clear), first ones
   std::vector<uint8_t> in_sight_;  ///< scratch, by disk cell
   std::vector<uint8_t> covered_;   ///< uncovered()'s scratch, by cell index (not counting)
 };
