@@ -501,6 +501,26 @@ void CoverageGrid::forEachBlocker(Cell l, Fn fn) const
     const uint8_t* row = centre + static_cast<ptrdiff_t>(r.dy) * stride_ - r.half;
     const int len = 2 * r.half + 1;
     int i = 0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    if (len <= 64)
+    {
+      // The row as one word of bits (each byte is 0 or 1: a multiplication gathers eight of them),
+      // whose set bits are then visited: one unpredictable branch a row, not one a cell.
+      constexpr uint64_t kGather = 0x0102040810204080ULL;
+      uint64_t bits = 0;
+      for (; i + 8 <= len; i += 8)
+      {
+        uint64_t eight;
+        std::memcpy(&eight, row + i, sizeof(eight));
+        bits |= ((eight * kGather) >> 56) << i;
+      }
+      for (; i < len; ++i)
+        bits |= static_cast<uint64_t>(row[i]) << i;
+      for (; bits; bits &= bits - 1)
+        fn(r.first + static_cast<uint32_t>(__builtin_ctzll(bits)));
+      continue;
+    }
+#endif
     // Most cells block nothing: eight at a time are skipped while they are all clear.
     for (; i + 8 <= len; i += 8)
     {
@@ -508,18 +528,11 @@ void CoverageGrid::forEachBlocker(Cell l, Fn fn) const
       std::memcpy(&eight, row + i, sizeof(eight));
       if (!eight)
         continue;
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-      // Each byte is 0 or 1: the lowest set bit is the next blocking cell's byte (fewer branches
-      // than testing each byte, which follow no pattern).
-      for (; eight; eight &= eight - 1)
-        fn(r.first + static_cast<uint32_t>(i + __builtin_ctzll(eight) / 8));
-#else
       for (int b = i; b < i + 8; ++b)
       {
         if (row[b])
           fn(r.first + static_cast<uint32_t>(b));
       }
-#endif
     }
     for (; i < len; ++i)
     {
