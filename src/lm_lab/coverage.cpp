@@ -184,10 +184,10 @@ size_t CoverageGrid::diskChanges(const World& w, Cell l)
       const Cell c = changed_[k];
       const int dx = seamOffset(c.x - l.x, width, torus);
       const int dy = seamOffset(c.y - l.y, height, torus);
-      const bool near = static_cast<unsigned>(dx + reach_) <= static_cast<unsigned>(2 * reach_);
-      const int j = disk_index[near ? (dy + reach_) * side + (dx + reach_) : 0];
-      out[n] = sight_[w.cellIndex(c)] ? j + 1 : -(j + 1);
-      n += j >= 0 ? 1 : 0;
+      const int near = static_cast<unsigned>(dx + reach_) <= static_cast<unsigned>(2 * reach_);
+      const int j = disk_index[near * ((dy + reach_) * side + (dx + reach_))];
+      out[n] = (2 * sight_[w.cellIndex(c)] - 1) * (j + 1);  // sight is 0 or 1
+      n += static_cast<size_t>(j >= 0);
     }
   };
   const int lo = l.y - reach_, hi = l.y + reach_;
