@@ -4,6 +4,7 @@
 #define LM_NAV_TEST_ROS_ROS_TEST_UTIL_H
 
 #include <ros/ros.h>
+#include <signal.h>
 #include <std_srvs/Trigger.h>
 #include <sys/wait.h>
 
@@ -69,6 +70,60 @@ inline std::string slurp(const std::string& path)
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// What a launch that should keep running logged, for runUntilLogged.
+struct KeptRunning
+{
+  std::string log;             ///< its output, stdout and stderr
+  bool all_logged = false;     ///< every expected text appeared in it
+  bool still_running = false;  ///< it had not ended by itself when they had (or when time was up)
+};
+
+/// Starts `cmd`, one simple command (e.g. a roslaunch expected not to end by itself), in the background with its output
+/// in `log_file`, and waits until every one of `texts` is in that output or `seconds` have passed, however long the
+/// machine takes to start it; then interrupts it (SIGINT, as Ctrl-C) and waits for it to end.
+inline KeptRunning runUntilLogged(const std::string& cmd, const std::string& log_file,
+                                  const std::vector<std::string>& texts, double seconds)
+{
+  const std::string pid_file = log_file + ".pid";
+  KeptRunning r;
+  if (run(cmd + " > '" + log_file + "' 2>&1 & echo $! > '" + pid_file + "'") != 0)
+    return r;
+  const pid_t pid = static_cast<pid_t>(std::atol(slurp(pid_file).c_str()));
+  // Its parent, the shell, is gone: it ends as a zombie of an init that may never reap it.
+  auto alive = [pid]
+  {
+    if (pid <= 0 || ::kill(pid, 0) != 0)
+      return false;
+    const std::string stat = slurp("/proc/" + std::to_string(pid) + "/stat");
+    const size_t paren = stat.rfind(')');
+    return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
+  };
+  auto logged = [&]
+  {
+    const std::string text = slurp(log_file);
+    for (const std::string& t : texts)
+    {
+      if (text.find(t) == std::string::npos)
+        return false;
+    }
+    return true;
+  };
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (alive() && !logged() && ros::WallTime::now() < end)
+    ros::WallDuration(0.1).sleep();
+  r.still_running = alive();
+  r.all_logged = logged();
+  if (pid > 0)
+    ::kill(pid, SIGINT);
+  const ros::WallTime stop = ros::WallTime::now() + ros::WallDuration(20.0);
+  while (alive() && ros::WallTime::now() < stop)
+    ros::WallDuration(0.1).sleep();
+  if (alive())
+    ::kill(pid, SIGKILL);
+  r.log = slurp(log_file);
+  return r;
 }
 
 }  // namespace test

@@ -16,7 +16,9 @@
 
 namespace
 {
+using lm_nav::test::KeptRunning;
 using lm_nav::test::run;
+using lm_nav::test::runUntilLogged;
 using lm_nav::test::slurp;
 
 std::string tempDir(const std::string& name)
@@ -61,12 +63,11 @@ TEST(LaunchEnds, ExperimentEndsAndWritesTheHeadlessTrialsCsv)
   EXPECT_NE(replay_csv.find("\ntrial,1,route,0,0,0,0,"), std::string::npos) << replay_csv;
 
   // A bag without the route's topic: the follower says within seconds which topics it waits on.
-  const int silent = run("timeout 6 roslaunch lm_nav replay.launch bag:=" + bag +
-                         " topic:=no_such_topic route_timeout:=1 > " + dir + "/silent.log 2>&1");
-  const std::string silent_log = slurp(dir + "/silent.log");
-  EXPECT_EQ(silent, 124) << "the follower must keep waiting\n" << silent_log;
-  EXPECT_NE(silent_log.find("no route on /replayed_route or /follower/route_compact after 1 s"), std::string::npos)
-      << silent_log;
+  const KeptRunning silent =
+      runUntilLogged("roslaunch lm_nav replay.launch bag:=" + bag + " topic:=no_such_topic route_timeout:=1",
+                     dir + "/silent.log", {"no route on /replayed_route or /follower/route_compact after 1 s"}, 60);
+  EXPECT_TRUE(silent.all_logged) << silent.log;
+  EXPECT_TRUE(silent.still_running) << "the follower must keep waiting\n" << silent.log;
 }
 
 /// The number after `before` in `text` (the first occurrence), or -1.
@@ -126,20 +127,17 @@ TEST(LaunchEnds, RosrunFindsTheToolsWithoutAFileSystemLoop)
 TEST(LaunchEnds, AControllerSetUpForAnotherRobotIsRefusedByName)
 {
   const std::string dir = tempDir("wrong_robots");
-  // The simulator keeps running (a refused message is logged, not fatal): the timeout ends it.
-  const int rc = run("timeout 15 roslaunch '" + std::string(LM_NAV_TEST_DIR) + "/config/wrong_robots.launch' > " + dir +
-                     "/launch.log 2>&1");
-  const std::string log = slurp(dir + "/launch.log");
-  EXPECT_EQ(rc, 124) << log;
-  EXPECT_NE(log.find("lm_sim: scout: hello refused (the robot stays unspawned): its controller's ~robot_index is 2, "
-                     "and it is scout 0 in ~robots (counted from 0 among the scouts, in list order): set that "
-                     "controller's ~robot_index to 0"),
-            std::string::npos)
-      << log;
-  EXPECT_NE(log.find("lm_sim: follower: hello refused (the robot stays unspawned): it is a follower in ~robots, and "
-                     "its controller is a scout"),
-            std::string::npos)
-      << log;
+  // The simulator keeps running: a refused message is logged, not fatal.
+  const KeptRunning r = runUntilLogged(
+      "roslaunch '" + std::string(LM_NAV_TEST_DIR) + "/config/wrong_robots.launch'", dir + "/launch.log",
+      {"lm_sim: scout: hello refused (the robot stays unspawned): its controller's ~robot_index is 2, and it is "
+       "scout 0 in ~robots (counted from 0 among the scouts, in list order): set that controller's ~robot_index to 0",
+       "lm_sim: follower: hello refused (the robot stays unspawned): it is a follower in ~robots, and its controller "
+       "is a scout"},
+      60);
+  const std::string& log = r.log;
+  EXPECT_TRUE(r.all_logged) << log;
+  EXPECT_TRUE(r.still_running) << log;
   EXPECT_EQ(log.find("spawned at home"), std::string::npos) << log;
 }
 
