@@ -17,6 +17,7 @@ constexpr size_t kMaxCounts = size_t{16} << 20;
 /// A landmark with more changed cells in its disk than this is recounted whole: cheaper than
 /// walking that many shadows.
 constexpr size_t kRecountAbove = 96;
+constexpr uint32_t kNoEdgeIndex = ~uint32_t{0};
 
 /// The grid row of disk row `dy` around landmark row `ly`: wrapped on a torus (a disk row is
 /// less than a lap away), -1 when it falls off a bounded grid.
@@ -76,6 +77,9 @@ void CoverageGrid::reset(const World& w, double range, bool occlusion)
   }
   sight_ = w.sightMask();
   seen_.assign(sight_.begin(), sight_.end());
+  seen_.push_back(1);  // the spare count clipped disk cells reach: never uncovered
+  edge_first_.clear();
+  edge_index_.clear();
   countNewLandmarks(w);
 }
 
@@ -253,7 +257,7 @@ std::vector<Cell> CoverageGrid::uncovered(const World& w)
     // are skipped, each found in one pass the compiler does several counts at a time.
     constexpr size_t kRun = 32;
     const uint16_t* seen = seen_.data();
-    const size_t n = seen_.size();
+    const size_t n = w.cellCount();
     size_t k = 0;
     for (; k + kRun <= n; k += kRun)
     {
@@ -686,6 +690,14 @@ void CoverageGrid::shadowChanged(const World& w, size_t index, int disk_cell, bo
                [&](uint16_t j, int by) { centre[offset[j]] = static_cast<uint16_t>(centre[offset[j]] + by); });
     return;
   }
+  if (edge_first_[index] != kNoEdgeIndex)
+  {
+    uint16_t* seen = seen_.data();
+    const uint32_t* at = edge_index_.data() + edge_first_[index];
+    walkShadow(hidden, k, end, now_blocking,
+               [&](uint16_t j, int by) { seen[at[j]] = static_cast<uint16_t>(seen[at[j]] + by); });
+    return;
+  }
   if (w.topology() == Topology::Bounded)
   {
     // Clipped: a cell off the grid wraps to a large unsigned coordinate.
@@ -750,7 +762,34 @@ void CoverageGrid::countNewLandmarks(const World& w)
   if (hidden_.size() < n * disk_.size())
     hidden_.resize(n * disk_.size());
   for (; counted_ < n; ++counted_)
+  {
+    tabulateEdgeDisk(w, w.landmarks()[counted_].cell);
     countLandmark(w, counted_);
+  }
+}
+
+/// The next landmark's entry in edge_first_ (cell `l`): the cell index of each of its disk cells
+/// when the disk crosses the edge of the grid and the budget allows.
+void CoverageGrid::tabulateEdgeDisk(const World& w, Cell l)
+{
+  const int width = w.width(), height = w.height();
+  const bool inside = l.x >= reach_ && l.y >= reach_ && l.x + reach_ < width && l.y + reach_ < height;
+  if (inside || edge_index_.size() + disk_.size() > max_edge_indices_)
+  {
+    edge_first_.push_back(kNoEdgeIndex);
+    return;
+  }
+  const size_t first = edge_index_.size();
+  edge_first_.push_back(static_cast<uint32_t>(first));
+  // Clipped disk cells keep the index of the spare count.
+  edge_index_.resize(first + disk_.size(), static_cast<uint32_t>(w.cellCount()));
+  uint32_t* out = edge_index_.data() + first;
+  forEachDiskRun(w, l,
+                 [&](size_t o, size_t d, int n)
+                 {
+                   for (int k = 0; k < n; ++k)
+                     out[d + k] = static_cast<uint32_t>(o + k);
+                 });
 }
 
 /// Too many landmarks to keep counts for: every query recounts from the padded mask.
@@ -762,6 +801,9 @@ void CoverageGrid::stopCounting()
   hidden_.shrink_to_fit();
   seen_.clear();
   seen_.shrink_to_fit();
+  edge_first_.clear();
+  edge_index_.clear();
+  edge_index_.shrink_to_fit();
 }
 
 }  // namespace core

@@ -183,8 +183,8 @@ TEST(Coverage, KeptUpToDateAsBlocksMoveAndLandmarksComeAgreesWithWalkingEveryLin
   EXPECT_GT(shadowed, 100u);  // the cases do exercise uncovered cells
 }
 /// One cell of obstacle walked over a 26 x 22 grid, taken in after each step, checked against the
-/// brute force each time.
-void walkOneCellBlock(Topology t, double range)
+/// brute force each time; at most `edge_indices` tabulated for the disks past the edge.
+void walkOneCellBlock(Topology t, double range, size_t edge_indices)
 {
   World w(26, 22, t);
   w.setHome(lm_nav::core::Home{Cell{8, 8}, 90.0, "nest"});
@@ -195,6 +195,7 @@ void walkOneCellBlock(Topology t, double range)
     w.addLandmark(
         lm_nav::core::Landmark{c, lm_nav::core::landmarkColourName(static_cast<int>(w.landmarks().size())), {}});
   lm_nav::core::CoverageGrid grid;
+  grid.limitEdgeIndices(edge_indices);
   grid.reset(w, range, true);
   size_t steps = 0, shadowed = 0;
   for (int y = 0; y < w.height(); ++y)
@@ -224,11 +225,15 @@ TEST(Coverage, KeptUpToDateAsOneCellBlockWalksOverEveryCell)
 {
   // Every cell of every disk changes in turn (the first and last rows, across the seam of the
   // torus, off the edge of the bounded grid, a disk that just fits), among fixed blocks that
-  // shadow cells.
+  // shadow cells. The disks past the edge are reached through tabulated cell indices, all of them,
+  // one (a budget of 200 holds one disk), or none.
   for (const double range : {6.0, 6.5})
   {
     for (Topology t : {Topology::Bounded, Topology::Torus})
-      walkOneCellBlock(t, range);
+    {
+      for (const size_t edge_indices : {size_t{1} << 20, size_t{200}, size_t{0}})
+        walkOneCellBlock(t, range, edge_indices);
+    }
   }
 }
 }  // namespace

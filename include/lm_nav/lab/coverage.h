@@ -35,6 +35,14 @@ public:
   /// Sets mask[cellIndex(c)] = 1 for every cell c that sees landmark `index` (taken in already).
   void markSeenBy(const World& w, size_t index, std::vector<uint8_t>& mask);
 
+  /// Tabulates at most `n` cell indices (4 bytes each) for the disks that reach past the edge of
+  /// the grid (kept from the next reset on; 2^20 unless set): beyond, their shadows wrap or clip
+  /// cell by cell, which is slower.
+  void limitEdgeIndices(size_t n)
+  {
+    max_edge_indices_ = n;
+  }
+
   /// lineOfSight() between the centres of two cells inside the grid.
   bool visible(const World& w, Cell from, Cell to) const;
 
@@ -131,6 +139,7 @@ private:
   void findChanges(const World& w);
   size_t diskChanges(const World& w, Cell l);
   void countNewLandmarks(const World& w);
+  void tabulateEdgeDisk(const World& w, Cell l);
   void stopCounting();
 
   static constexpr int kMaxTabulatedReach = 64;  ///< about 2 MB of tables at most
@@ -161,6 +170,12 @@ private:
   /// By cell index: the landmarks that cell sees, plus 1 where it blocks sight (counting): a free
   /// uncovered cell is a 0.
   std::vector<uint16_t> seen_;
+  /// By landmark: where its disk's cell indices start in edge_index_, or kNoEdgeIndex (a disk inside
+  /// the grid, or over the budget). A disk that a bounded grid clips or a torus wraps reaches its
+  /// cells through them: an index per disk cell, a clipped one that of a spare count after the grid.
+  std::vector<uint32_t> edge_first_;
+  size_t max_edge_indices_ = size_t{1} << 20;
+  std::vector<uint32_t> edge_index_;
   std::vector<Cell> changed_;      ///< refresh()'s scratch: cells whose sight changed, row by row
   std::vector<size_t> row_first_;  ///< refresh()'s scratch: by row, where its cells start in changed_
   std::vector<int>
