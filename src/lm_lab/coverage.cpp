@@ -152,13 +152,19 @@ void CoverageGrid::findChanges(const World& w)
   }
   compare(at, n);
   row_first_.assign(static_cast<size_t>(w.height()) + 1, 0);
-  for (Cell c : changed_)
+  changed_sign_.resize(changed_.size());
+  changed_key_.resize(changed_.size());
+  const int side = 2 * reach_ + 1;
+  for (size_t k = 0; k < changed_.size(); ++k)
   {
+    const Cell c = changed_[k];
     const size_t i = w.cellIndex(c);
     sight_[i] = now[i];
     seen_[i] += now[i] ? 1 : -1;
     setPadded(w, c, now[i]);
     ++row_first_[static_cast<size_t>(c.y) + 1];
+    changed_sign_[k] = 2 * now[i] - 1;  // sight is 0 or 1
+    changed_key_[k] = c.y * side + c.x;
   }
   for (size_t y = 1; y < row_first_.size(); ++y)
     row_first_[y] += row_first_[y - 1];
@@ -180,6 +186,7 @@ size_t CoverageGrid::diskChanges(const World& w, Cell l)
   // The disk cell of each changed cell in rows [y_lo, y_hi], as diskCellOf() finds it, without a
   // branch on whether it is one: a cell out of reach reads the corner of the square around the
   // disk (offset -reach, -reach), which is never in it, and every entry is written, kept or not.
+  const int* sign = changed_sign_.data();
   auto scan = [&](int y_lo, int y_hi)
   {
     const size_t end = row_first_[static_cast<size_t>(y_hi) + 1];
@@ -190,14 +197,25 @@ size_t CoverageGrid::diskChanges(const World& w, Cell l)
       const int dy = seamOffset(c.y - l.y, height, torus);
       const int near = static_cast<unsigned>(dx + reach_) <= static_cast<unsigned>(2 * reach_);
       const int j = disk_index[near * ((dy + reach_) * side + (dx + reach_))];
-      out[n] = (2 * sight_[w.cellIndex(c)] - 1) * (j + 1);  // sight is 0 or 1
+      out[n] = sign[k] * (j + 1);
       n += static_cast<size_t>(j >= 0);
     }
   };
   const int lo = l.y - reach_, hi = l.y + reach_;
   if (!torus)
   {
-    scan(std::max(lo, 0), std::min(hi, height - 1));
+    // No seam: the offset into disk_index_ is the changed cell's key less the landmark's.
+    const size_t end = row_first_[static_cast<size_t>(std::min(hi, height - 1)) + 1];
+    const int base = reach_ * (side + 1) - (l.y * side + l.x);
+    const int* key = changed_key_.data();
+    for (size_t k = row_first_[static_cast<size_t>(std::max(lo, 0))]; k < end; ++k)
+    {
+      const int near =
+          -static_cast<int>(static_cast<unsigned>(changed_[k].x - l.x + reach_) <= static_cast<unsigned>(2 * reach_));
+      const int j = disk_index[(key[k] + base) & near];
+      out[n] = sign[k] * (j + 1);
+      n += static_cast<size_t>(j >= 0);
+    }
     return n;
   }
   // A disk spans less than a lap (counting needs it): at most one seam in the rows.

@@ -178,6 +178,10 @@ private:
   std::vector<uint32_t> edge_index_;
   std::vector<Cell> changed_;      ///< refresh()'s scratch: cells whose sight changed, row by row
   std::vector<size_t> row_first_;  ///< refresh()'s scratch: by row, where its cells start in changed_
+  /// refresh()'s scratch, by changed cell: +1 blocking or -1 clear, and y * (2 * reach + 1) + x
+  /// (the offset from a landmark into disk_index_ is then one subtraction).
+  std::vector<int> changed_sign_;
+  std::vector<int> changed_key_;
   std::vector<int>
       disk_changes_;  ///< refresh()'s scratch: one landmark's changed disk cells (+1 blocking, -1 clear), first ones
   std::vector<uint8_t> in_sight_;  ///< scratch, by disk cell
