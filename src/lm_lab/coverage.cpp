@@ -18,6 +18,10 @@ constexpr size_t kMaxCounts = size_t{16} << 20;
 /// walking that many shadows.
 constexpr size_t kRecountAbove = 96;
 constexpr uint32_t kNoEdgeIndex = ~uint32_t{0};
+/// edge_first_ of a landmark whose table is not built yet: it is once its shadows walked cell by
+/// cell reached a quarter of the disk's cells (measured: the table costs about that much), so
+/// worlds whose shadows hardly change build none.
+constexpr uint32_t kEdgeIndexLater = kNoEdgeIndex - 1;
 
 /// The grid row of disk row `dy` around landmark row `ly`: wrapped on a torus (a disk row is
 /// less than a lap away), -1 when it falls off a bounded grid.
@@ -79,6 +83,7 @@ void CoverageGrid::reset(const World& w, double range, bool occlusion)
   seen_.assign(sight_.begin(), sight_.end());
   seen_.push_back(1);  // the spare count clipped disk cells reach: never uncovered
   edge_first_.clear();
+  edge_walked_.clear();
   edge_index_.clear();
   countNewLandmarks(w);
 }
@@ -708,7 +713,13 @@ void CoverageGrid::shadowChanged(const World& w, size_t index, int disk_cell, bo
                [&](uint16_t j, int by) { centre[offset[j]] = static_cast<uint16_t>(centre[offset[j]] + by); });
     return;
   }
-  if (edge_first_[index] != kNoEdgeIndex)
+  if (edge_first_[index] == kEdgeIndexLater)
+  {
+    edge_walked_[index] += static_cast<size_t>(end - k);
+    if (edge_walked_[index] > disk_.size() / 4)
+      edge_first_[index] = tabulateEdgeDisk(w, l);
+  }
+  if (edge_first_[index] < kEdgeIndexLater)
   {
     uint16_t* seen = seen_.data();
     const uint32_t* at = edge_index_.data() + edge_first_[index];
@@ -781,24 +792,21 @@ void CoverageGrid::countNewLandmarks(const World& w)
     hidden_.resize(n * disk_.size());
   for (; counted_ < n; ++counted_)
   {
-    tabulateEdgeDisk(w, w.landmarks()[counted_].cell);
+    edge_first_.push_back(kEdgeIndexLater);
+    edge_walked_.push_back(0);
     countLandmark(w, counted_);
   }
 }
 
-/// The next landmark's entry in edge_first_ (cell `l`): the cell index of each of its disk cells
-/// when the disk crosses the edge of the grid and the budget allows.
-void CoverageGrid::tabulateEdgeDisk(const World& w, Cell l)
+/// The entry in edge_first_ of a landmark at cell `l`: its table of cell indices, built when its
+/// disk crosses the edge of the grid and the budget allows.
+uint32_t CoverageGrid::tabulateEdgeDisk(const World& w, Cell l)
 {
   const int width = w.width(), height = w.height();
   const bool inside = l.x >= reach_ && l.y >= reach_ && l.x + reach_ < width && l.y + reach_ < height;
   if (inside || edge_index_.size() + disk_.size() > max_edge_indices_)
-  {
-    edge_first_.push_back(kNoEdgeIndex);
-    return;
-  }
+    return kNoEdgeIndex;
   const size_t first = edge_index_.size();
-  edge_first_.push_back(static_cast<uint32_t>(first));
   // Clipped disk cells keep the index of the spare count.
   edge_index_.resize(first + disk_.size(), static_cast<uint32_t>(w.cellCount()));
   uint32_t* out = edge_index_.data() + first;
@@ -808,6 +816,7 @@ void CoverageGrid::tabulateEdgeDisk(const World& w, Cell l)
                    for (int k = 0; k < n; ++k)
                      out[d + k] = static_cast<uint32_t>(o + k);
                  });
+  return static_cast<uint32_t>(first);
 }
 
 /// Too many landmarks to keep counts for: every query recounts from the padded mask.
@@ -820,6 +829,7 @@ void CoverageGrid::stopCounting()
   seen_.clear();
   seen_.shrink_to_fit();
   edge_first_.clear();
+  edge_walked_.clear();
   edge_index_.clear();
   edge_index_.shrink_to_fit();
 }

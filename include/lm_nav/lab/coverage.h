@@ -139,7 +139,7 @@ private:
   void findChanges(const World& w);
   size_t diskChanges(const World& w, Cell l);
   void countNewLandmarks(const World& w);
-  void tabulateEdgeDisk(const World& w, Cell l);
+  uint32_t tabulateEdgeDisk(const World& w, Cell l);
   void stopCounting();
 
   static constexpr int kMaxTabulatedReach = 64;  ///< about 2 MB of tables at most
@@ -170,11 +170,12 @@ private:
   /// By cell index: the landmarks that cell sees, plus 1 where it blocks sight (counting): a free
   /// uncovered cell is a 0.
   std::vector<uint16_t> seen_;
-  /// By landmark: where its disk's cell indices start in edge_index_, or kNoEdgeIndex (a disk inside
-  /// the grid, or over the budget). A disk that a bounded grid clips or a torus wraps reaches its
-  /// cells through them: an index per disk cell, a clipped one that of a spare count after the grid.
+  /// By landmark: where its disk's cell indices start in edge_index_, kNoEdgeIndex (a disk inside
+  /// the grid, or over the budget) or kEdgeIndexLater (not built yet). A disk that a bounded grid clips or a torus
+  /// wraps reaches its cells through them: an index per disk cell, a clipped one that of a spare count after the grid.
   std::vector<uint32_t> edge_first_;
   size_t max_edge_indices_ = size_t{1} << 20;
+  std::vector<size_t> edge_walked_;  ///< by landmark: its shadow cells walked before its table
   std::vector<uint32_t> edge_index_;
   std::vector<Cell> changed_;      ///< refresh()'s scratch: cells whose sight changed, row by row
   std::vector<size_t> row_first_;  ///< refresh()'s scratch: by row, where its cells start in changed_
