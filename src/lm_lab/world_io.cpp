@@ -183,10 +183,10 @@ public:
       r_.fail("", "expected a mapping at the top level");
     r_.onlyKeys(root_, {"width", "height", "topology", "home", "target", "landmarks", "obstacles"}, "");
     World w = grid();
-    const Home home = readHome(w);
-    const std::vector<ObstacleBlock> blocks = obstacles(w, home.cell);
+    readHome(w);
+    const std::vector<ObstacleBlock> blocks = obstacles(w);
     // The real home before the blocks: the world's default home is not the file's.
-    w.setHome(home);
+    w.setHome(home_);
     w.setObstacleBlocks(blocks);
     landmarks(w);
     w.setTarget(target(w));
@@ -219,23 +219,20 @@ private:
       r_.fail(path, cellText(c) + " is off the " + grid_);
   }
 
-  Home readHome(const World& w)
+  void readHome(const World& w)
   {
     const YAML::Node node = r_.require(root_, "home", "home");
     r_.requireMap(node, "home");
     r_.onlyKeys(node, {"cell", "heading", "nest_colour"}, "home.");
-    Home home;
-    home.cell = r_.asCell(r_.require(node, "cell", "home.cell"), "home.cell");
-    onGrid(w, home.cell, "home.cell");
+    home_.cell = r_.asCell(r_.require(node, "cell", "home.cell"), "home.cell");
+    onGrid(w, home_.cell, "home.cell");
     if (node["heading"])
-      home.heading_deg = r_.asDouble(node["heading"], "home.heading");
+      home_.heading_deg = r_.asDouble(node["heading"], "home.heading");
     if (node["nest_colour"])
-      home.nest_colour = r_.asString(node["nest_colour"], "home.nest_colour");
-    home_ = home;
-    return home;
+      home_.nest_colour = r_.asString(node["nest_colour"], "home.nest_colour");
   }
 
-  std::vector<ObstacleBlock> obstacles(const World& w, Cell home) const
+  std::vector<ObstacleBlock> obstacles(const World& w) const
   {
     std::vector<ObstacleBlock> blocks;
     const YAML::Node obs = root_["obstacles"];
@@ -260,7 +257,7 @@ private:
         r_.fail(path, "corner " + cellText(Cell{b.x, b.y}) + " is off the " + grid_);
       for (Cell c : w.blockCells(b))
       {
-        if (c == home)
+        if (c == home_.cell)
           r_.fail("home.cell", cellText(c) + " is inside obstacle block " + path);
       }
       blocks.push_back(b);
