@@ -72,6 +72,7 @@ add_library(lm_nav_lab
   src/lm_lab/presets.cpp
   src/lm_lab/studies.cpp
   src/lm_lab/report_md.cpp
+  src/lm_lab/search_split.cpp
   src/lm_lab/trial.cpp
   src/lm_lab/trial_csv.cpp
   src/lm_lab/trial_render.cpp
@@ -196,6 +197,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_follower.cpp
     test/core/test_mission.cpp
     test/core/test_baselines.cpp
+    test/core/test_search_split.cpp
     test/core/test_params.cpp
     test/tools/test_lm_route.cpp
     test/tools/test_lm_route_codec.cpp

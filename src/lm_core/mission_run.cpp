@@ -18,7 +18,7 @@ MissionRun runMission(Simulator& sim, int id, Mission& mission, const Judge& jud
   {
     const Observation obs = sim.observe(id);
     const MissionStep s = mission.step(obs);
-    leg->trace.push_back(TraceEntry{obs.tick, s.automaton, s.state, s.action, s.current_point});
+    leg->trace.push_back(TraceEntry{obs.tick, s.automaton, s.state, s.action, s.current_point, s.searching});
     leg->search_ticks += s.searching ? 1 : 0;
     if (s.event == MissionEvent::None)
     {

@@ -253,6 +253,7 @@ GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind foll
     fail.push_back(f->success ? 0.0 : 100.0);
     all_ticks += f->steps;
     lost_ticks += f->lost_ticks;
+    s.search += f->search;
     if (f->success)
     {
       ++s.successes;
@@ -465,6 +466,40 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
         "lost %: follower ticks spent searching (AroundL/AroundR); walk and replay have no search state.\n";
   return os.str();
 }
+
+/// Why the route follower searched: per kind, its search ticks by what ground truth says lay ahead
+/// on its route. A search that only turns or looks harder can at best win the ticks of the first
+/// three columns; the last needs the follower to move towards landmarks it cannot see.
+std::string searchSection(const std::vector<TrialRow>& rows, const ExperimentParams& params)
+{
+  std::ostringstream os;
+  char line[512];
+  os << "\nwhere the route follower searched (its search ticks by what lay ahead on its route, judged from "
+        "ground truth):\n";
+  std::snprintf(line, sizeof(line), "%-34s %6s %7s %10s %9s %9s %9s %14s\n", "kind", "routes", "lost %", "search",
+                "in view %", "behind %", "hidden %", "out of range %");
+  os << line;
+  std::vector<const WorldKind*> kinds;
+  for (const WorldKind& k : params.kinds)
+    kinds.push_back(&k);
+  kinds.push_back(nullptr);  // all
+  for (const WorldKind* k : kinds)
+  {
+    const GroupStats s = summarise(selectRows(rows, k, nullptr), FollowerKind::Route);
+    const double n = s.search.total();
+    const auto pct = [n](int v) { return n > 0 ? 100.0 * v / n : 0.0; };
+    std::snprintf(line, sizeof(line), "%-34s %6zu %7.1f %10d %9.1f %9.1f %9.1f %14.1f\n", k ? k->name().c_str() : "all",
+                  s.trials, s.lost_share_pct, s.search.total(), pct(s.search.in_view), pct(s.search.behind),
+                  pct(s.search.hidden), pct(s.search.out_of_range));
+    os << line;
+  }
+  os << "search: search ticks; each counts in the first of these that held for a landmark of a record after "
+        "CurrPoint:\nin view (the rules passed it by: spent, or beyond max_skip), behind (within view range, "
+        "outside the field\nof view), hidden (in the field of view, line of sight blocked), out of range (none "
+        "within view range).\n";
+  return os.str();
+}
+
 std::string reportHeader(const ExperimentParams& params, FollowerKind method)
 {
   const char* topo = params.fixed_world                      ? "one fixed world"
@@ -597,6 +632,8 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
       "homing %: scout / follower reached home by the reversed route.\n";
   if (params.followers.size() > 1)
     out += baselinesSection(rows, params);
+  if (method == FollowerKind::Route)
+    out += searchSection(rows, params);
   return out + wireSection(rows);
 }
 

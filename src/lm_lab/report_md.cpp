@@ -107,6 +107,31 @@ void sweeps(std::ostringstream& os, const ReportInputs& in)
     os << "\n";
   }
 }
+/// The route follower's search ticks by what lay ahead on its route (ground truth).
+void searchSplit(std::ostringstream& os, const ReportInputs& in)
+{
+  os << "## Where the route follower searched\n\n"
+        "Its search ticks by what ground truth says of the landmarks of the records after CurrPoint then, each "
+        "tick in the first class that held for one of them: in view (passed by: spent, or beyond `max_skip`), "
+        "behind (within view range, outside the field of view: a turn would show it), hidden (in the field of "
+        "view, line of sight blocked), out of range (none within view range: only moving brings one into "
+        "view).\n\n| kind | routes | lost % | search ticks | in view % | behind % | hidden % | out of range % |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::vector<const WorldKind*> kinds;
+  for (const WorldKind& k : in.params->kinds)
+    kinds.push_back(&k);
+  kinds.push_back(nullptr);  // all
+  for (const WorldKind* k : kinds)
+  {
+    const GroupStats s = summarise(selectRows(*in.rows, k, nullptr), FollowerKind::Route);
+    const int n = s.search.total();
+    const auto pct = [n](int v) { return formatNumber("%.1f", n > 0 ? 100.0 * v / n : 0.0); };
+    os << "| " << (k ? k->name() : std::string("all")) << " | " << s.trials << " | "
+       << formatNumber("%.1f", s.lost_share_pct) << " | " << n << " | " << pct(s.search.in_view) << " | "
+       << pct(s.search.behind) << " | " << pct(s.search.hidden) << " | " << pct(s.search.out_of_range) << " |\n";
+  }
+  os << "\n";
+}
 }  // namespace
 
 std::string reportMarkdown(const ReportInputs& in)
@@ -126,6 +151,8 @@ std::string reportMarkdown(const ReportInputs& in)
   table3(os, in);
   if (p.followers.size() > 1)
     baselines(os, in);
+  if (std::find(p.followers.begin(), p.followers.end(), FollowerKind::Route) != p.followers.end())
+    searchSplit(os, in);
   if (in.deviations && !in.deviations->empty())
   {
     os << "## Deviations from the paper\n\nEach row sets one parameter back to the paper's value "

@@ -16,7 +16,7 @@ namespace tools
 {
 namespace
 {
-const char* kManifestTitle = "# lm_experiment shard, version 1";
+const char* kManifestTitle = "# lm_experiment shard, version 2";
 
 std::string shardText(int index, int count)
 {
@@ -118,7 +118,8 @@ std::string rowLine(const std::string& batch, size_t kind, const core::TrialRow&
      << ',' << r.followers.size();
   for (const core::FollowerOutcome& f : r.followers)
     os << ',' << core::toString(f.kind) << ',' << f.success << ',' << f.steps << ',' << f.lost_ticks << ','
-       << f.success_in_remaining << ',' << f.home_run << ',' << f.homed << ',' << f.home_steps;
+       << f.success_in_remaining << ',' << f.home_run << ',' << f.homed << ',' << f.home_steps << ','
+       << f.search.in_view << ',' << f.search.behind << ',' << f.search.hidden << ',' << f.search.out_of_range;
   os << '\n';
   return os.str();
 }
@@ -164,6 +165,10 @@ core::TrialRow readRow(RowReader& in)
     f.home_run = in.flag("home_run");
     f.homed = in.flag("homed");
     f.home_steps = in.count("home_steps");
+    f.search.in_view = in.count("search_in_view");
+    f.search.behind = in.count("search_behind");
+    f.search.hidden = in.count("search_hidden");
+    f.search.out_of_range = in.count("search_out_of_range");
     r.followers.push_back(f);
   }
   in.end();
@@ -283,7 +288,8 @@ std::string rowsHeader()
   return "batch,kind,seed,topology,scout_found,scout_steps,raw_points,packed_points,route_class,scout_home_run,"
          "scout_homed,scout_home_steps,wire_records,wire_raw_points,wire_scout_steps,wire_raw_csv,wire_packed_message,"
          "wire_compact,wire_trajectory,followers,then per follower: "
-         "follower;success;steps;lost_ticks;success_in_remaining;home_run;homed;home_steps\n";
+         "follower;success;steps;lost_ticks;success_in_remaining;home_run;homed;home_steps;search_in_view;"
+         "search_behind;search_hidden;search_out_of_range\n";
 }
 
 std::string rowsText(const std::string& batch, const std::vector<core::TrialRow>& rows,

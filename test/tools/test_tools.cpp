@@ -114,6 +114,13 @@ TEST(LmExperiment, SmallBatchWritesTheTable)
   EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 1 + 4 * 3);
   EXPECT_EQ(slurp(dir + "/table3.csv").rfind("obstacles,landmarks,route_class,follower,trials,", 0), 0u);
   EXPECT_NE(slurp(dir + "/report.md").find("## Table 3, per cell"), std::string::npos);
+  EXPECT_NE(r.out.find("where the route follower searched"), std::string::npos);
+  EXPECT_NE(slurp(dir + "/report.md").find("## Where the route follower searched"), std::string::npos);
+  // Without the route follower there is no search of a route to split.
+  const Result none =
+      run("lm_experiment", "--trials 1 --quiet --followers none --kinds 'obstacles=no,landmarks=regular'");
+  ASSERT_EQ(none.status, 0) << none.err;
+  EXPECT_EQ(none.out.find("where the route follower searched"), std::string::npos) << none.out;
   // The number of worker threads does not change a figure.
   const Result one = run("lm_experiment", "--trials 3 --jobs 1 --quiet");
   EXPECT_EQ(one.out.substr(0, one.out.find("\nwritten")), r.out.substr(0, r.out.find("\nwritten")));

@@ -44,6 +44,7 @@ struct TraceEntry
   std::string state;
   Action action = Action::Stop;
   int current_point = -1;
+  bool searching = false;  ///< the controller had nothing to act on (Controller::searching)
 };
 
 }  // namespace core

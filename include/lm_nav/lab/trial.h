@@ -11,6 +11,7 @@
 #include "lm_nav/core/trial_params.h"
 #include "lm_nav/core/world.h"
 #include "lm_nav/lab/baselines.h"
+#include "lm_nav/lab/search_split.h"
 
 namespace lm_nav
 {
@@ -32,7 +33,10 @@ struct FollowerOutcome
   FollowerKind kind = FollowerKind::Route;
   bool success = false;  ///< it reached the target within its budget
   int steps = 0;
-  int lost_ticks = 0;                 ///< ticks spent searching (AroundL/AroundR)
+  int lost_ticks = 0;  ///< ticks spent searching (AroundL/AroundR)
+  /// The route follower's search ticks by what lay ahead on its route (ground truth, for the
+  /// report only; zero for the other followers).
+  SearchSplit search;
   bool success_in_remaining = false;  ///< reached within max_ticks - scout_steps, the paper's accounting
   bool home_run = false;              ///< homing was attempted
   bool homed = false;
