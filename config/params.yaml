@@ -37,7 +37,7 @@ reflex_fwd_max: 4
 
 # The follower's behaviours
 moveto_reach: 2          # MoveTo ends this close to its landmark, cells
-bypass_far: 8            # Bypass goes straight on while its landmark is ahead and farther than this
+bypass_far: 4            # Bypass goes straight on while its landmark is ahead and farther than this
 bypass_clearance: 3      # Bypass swerves again when its landmark is this close on its side
 around_fwd: 2            # AroundL/R: ticks forward per segment
 around_turn: 1           # AroundL/R: ticks turning per segment

@@ -167,12 +167,12 @@ TEST(Bypass, LeftKeepsTheLandmarkOnTheRight)
   lm_nav::core::Bypass b(true, "x", p);
   EXPECT_EQ(b.name(), "BypassLeft");
   std::string states;
-  EXPECT_EQ(
-      actions(b,
-              {seeing("x", Direction::F, 12), seeing("x", Direction::F, 8), seeing("x", Direction::FR, 6),
-               seeing("x", Direction::FR, 2), seeing("x", Direction::R, 2), seeing("x", Direction::FL, 9), clear()},
-              &states),
-      "gofwd goleft gofwd goleft gofwd goleft gofwd ");
+  EXPECT_EQ(actions(b,
+                    {seeing("x", Direction::F, p.bypass_far + 4), seeing("x", Direction::F, p.bypass_far),
+                     seeing("x", Direction::FR, 6), seeing("x", Direction::FR, 2), seeing("x", Direction::R, 2),
+                     seeing("x", Direction::FL, 9), clear()},
+                    &states),
+            "gofwd goleft gofwd goleft gofwd goleft gofwd ");
   EXPECT_EQ(states, "Approach Swerve Pass Swerve Pass Swerve T ");
 }
 
@@ -181,10 +181,10 @@ TEST(Bypass, RightMirrors)
   lm_nav::core::FollowParams p;
   lm_nav::core::Bypass b(false, "x", p);
   EXPECT_EQ(b.name(), "BypassRight");
-  EXPECT_EQ(
-      actions(b, {seeing("x", Direction::F, 12), seeing("x", Direction::F, 8), seeing("x", Direction::FL, 6),
-                  seeing("x", Direction::FL, 2), seeing("x", Direction::L, 2), seeing("x", Direction::FR, 9), clear()}),
-      "gofwd goright gofwd goright gofwd goright gofwd ");
+  EXPECT_EQ(actions(b, {seeing("x", Direction::F, p.bypass_far + 4), seeing("x", Direction::F, p.bypass_far),
+                        seeing("x", Direction::FL, 6), seeing("x", Direction::FL, 2), seeing("x", Direction::L, 2),
+                        seeing("x", Direction::FR, 9), clear()}),
+            "gofwd goright gofwd goright gofwd goright gofwd ");
   EXPECT_TRUE(b.finished());
 }
 

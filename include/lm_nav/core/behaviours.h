@@ -36,7 +36,9 @@ struct ReflexParams
 struct FollowParams
 {
   double moveto_reach = 2.0;      ///< MoveTo ends when D(X) <= this
-  double bypass_far = 8.0;        ///< Bypass goes straight at X while it is farther than this
+  /// Bypass goes straight at X while it is farther than this (4: a quarter fewer failures than 8,
+  /// measured on seeds 300001-600500 and checked on 1700001-1700500).
+  double bypass_far = 4.0;
   double bypass_clearance = 3.0;  ///< Bypass swerves again when X is this close on its side
   int around_fwd = 2;             ///< AroundL/R: ticks forward per segment
   int around_turn = 1;            ///< AroundL/R: ticks turning per segment
