@@ -6,7 +6,8 @@
 Runs lm_experiment (preset lm_nav, followers route,none,walk,replay) once on bounded and once on
 toroidal worlds, with the far-target (target_distance=80-95) and slip=0.1 sweeps and the ablation
 (--ablation), then reads the trials.csv, sweep.csv and report.txt files and prints, per Table 3
-cell and topology, each goal with pass or fail, and the ablation tables. --reuse reads an earlier
+cell and topology, each goal with pass or fail, the ablation tables and where the route follower
+searched (its search ticks by what lay ahead on its route). --reuse reads an earlier
 run's files in --out instead of running. Exit status: 0 every goal met, 1 some goal missed, 2 bad
 arguments or a failed run.
 
@@ -150,18 +151,20 @@ def check_sweeps(out, main_rows, misses):
             misses.append("slip=0.1 " + topo)
 
 
-def print_ablation(out):
-    for topo in ("bounded", "torus"):
-        path = os.path.join(out, topo, "report.txt")
-        try:
-            with open(path) as f:
-                text = f.read()
-        except OSError as e:
-            die("cannot read %s: %s" % (path, e))
-        at = text.find("\nablation")
-        if at >= 0:
-            table = text[at + 1:].split("\n\n")[0]
-            print("\n== %s: %s" % (topo, table))
+def print_report_tables(out):
+    """The ablation and where the route follower searched, as each topology's report has them."""
+    for heading in ("\nablation", "\nwhere the route follower searched"):
+        for topo in ("bounded", "torus"):
+            path = os.path.join(out, topo, "report.txt")
+            try:
+                with open(path) as f:
+                    text = f.read()
+            except OSError as e:
+                die("cannot read %s: %s" % (path, e))
+            at = text.find(heading)
+            if at >= 0:
+                table = text[at + 1:].split("\n\n")[0]
+                print("\n== %s: %s" % (topo, table))
 
 
 def main():
@@ -187,7 +190,7 @@ def main():
         main_rows[topo] = read_csv(os.path.join(args.out, topo, "trials.csv"))
         check_topology(topo, main_rows[topo], misses)
     check_sweeps(args.out, main_rows, misses)
-    print_ablation(args.out)
+    print_report_tables(args.out)
     print("\n%d goal(s) missed%s" % (len(misses), ": " + "; ".join(misses) if misses else ""))
     return 1 if misses else 0
 
