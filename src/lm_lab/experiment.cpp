@@ -80,6 +80,23 @@ std::string formatNumber(const char* format, double v)
   return buf;
 }
 
+std::vector<const WorldKind*> kindsThenAll(const std::vector<WorldKind>& kinds)
+{
+  std::vector<const WorldKind*> out;
+  for (const WorldKind& k : kinds)
+    out.push_back(&k);
+  out.push_back(nullptr);
+  return out;
+}
+
+std::string successText(const GroupStats& s, const char* plus_minus)
+{
+  if (s.trials == 0)
+    return "-";
+  return formatNumber("%.1f", 100.0 - s.failure_pct.mean) + " " + plus_minus + " " +
+         formatNumber("%.1f", s.failure_pct.ci95);
+}
+
 std::vector<const TrialRow*> selectRows(const std::vector<TrialRow>& rows, const WorldKind* kind, const RouteClass* cls)
 {
   std::vector<const TrialRow*> out;
@@ -383,12 +400,6 @@ std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<Paper
 namespace
 {
 /// "99.4 +- 0.7", or "-" for no trials.
-std::string successText(const GroupStats& s)
-{
-  if (s.trials == 0)
-    return "-";
-  return formatNumber("%.1f", 100.0 - s.failure_pct.mean) + " +- " + formatNumber("%.1f", s.failure_pct.ci95);
-}
 
 bool has(const std::vector<FollowerKind>& list, FollowerKind k)
 {
@@ -437,11 +448,7 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
   std::snprintf(line, sizeof(line), "%-34s %-7s %6s %15s %14s %7s\n", "kind", "follower", "routes", "success %",
                 "steps %", "lost %");
   os << line;
-  std::vector<const WorldKind*> kinds;
-  for (const WorldKind& k : params.kinds)
-    kinds.push_back(&k);
-  kinds.push_back(nullptr);  // all
-  for (const WorldKind* k : kinds)
+  for (const WorldKind* k : kindsThenAll(params.kinds))
   {
     const auto group = selectRows(rows, k, nullptr);
     for (FollowerKind f : params.followers)
@@ -479,11 +486,7 @@ std::string searchSection(const std::vector<TrialRow>& rows, const ExperimentPar
   std::snprintf(line, sizeof(line), "%-34s %6s %7s %10s %9s %9s %9s %14s\n", "kind", "routes", "lost %", "search",
                 "in view %", "behind %", "hidden %", "out of range %");
   os << line;
-  std::vector<const WorldKind*> kinds;
-  for (const WorldKind& k : params.kinds)
-    kinds.push_back(&k);
-  kinds.push_back(nullptr);  // all
-  for (const WorldKind* k : kinds)
+  for (const WorldKind* k : kindsThenAll(params.kinds))
   {
     const GroupStats s = summarise(selectRows(rows, k, nullptr), FollowerKind::Route);
     const double n = s.search.total();

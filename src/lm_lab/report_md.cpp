@@ -15,9 +15,7 @@ const RouteClass kClasses[] = {RouteClass::Short, RouteClass::Medium, RouteClass
 
 std::string success(const GroupStats& s)
 {
-  if (s.trials == 0)
-    return "-";
-  return formatNumber("%.1f", 100.0 - s.failure_pct.mean) + " ± " + formatNumber("%.1f", s.failure_pct.ci95);
+  return successText(s, "±");
 }
 
 void table3(std::ostringstream& os, const ReportInputs& in)
@@ -65,11 +63,7 @@ void baselines(std::ostringstream& os, const ReportInputs& in)
   for (size_t i = 0; i < f.size() + (gain ? 1 : 0) + 1; ++i)
     os << "---:|";
   os << "\n";
-  std::vector<const WorldKind*> kinds;
-  for (const WorldKind& k : in.params->kinds)
-    kinds.push_back(&k);
-  kinds.push_back(nullptr);
-  for (const WorldKind* k : kinds)
+  for (const WorldKind* k : kindsThenAll(in.params->kinds))
   {
     const auto group = selectRows(*in.rows, k, nullptr);
     os << "| " << (k ? k->name() : "all") << " |";
@@ -117,11 +111,7 @@ void searchSplit(std::ostringstream& os, const ReportInputs& in)
         "view, line of sight blocked), out of range (none within view range: only moving brings one into "
         "view).\n\n| kind | routes | lost % | search ticks | in view % | behind % | hidden % | out of range % |\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  std::vector<const WorldKind*> kinds;
-  for (const WorldKind& k : in.params->kinds)
-    kinds.push_back(&k);
-  kinds.push_back(nullptr);  // all
-  for (const WorldKind* k : kinds)
+  for (const WorldKind* k : kindsThenAll(in.params->kinds))
   {
     const GroupStats s = summarise(selectRows(*in.rows, k, nullptr), FollowerKind::Route);
     const int n = s.search.total();

@@ -83,13 +83,9 @@ std::string sweepCsv(const std::string& key, const std::vector<SweepPoint>& poin
   os << "key,value,follower,kind,trials,success_pct,success_ci95,step_change_pct,lost_share_pct\n";
   for (const SweepPoint& pt : points)
   {
-    std::vector<const WorldKind*> kinds;
-    for (const WorldKind& k : params.kinds)
-      kinds.push_back(&k);
-    kinds.push_back(nullptr);
     for (FollowerKind f : params.followers)
     {
-      for (const WorldKind* k : kinds)
+      for (const WorldKind* k : kindsThenAll(params.kinds))
       {
         const GroupStats s = summarise(selectRows(pt.rows, k, nullptr), f);
         os << key << ',' << pt.value << ',' << toString(f) << ",\"" << (k ? k->name() : "all") << "\"," << s.trials
@@ -105,10 +101,9 @@ std::string sweepCsv(const std::string& key, const std::vector<SweepPoint>& poin
 
 namespace
 {
-std::string successText(const std::vector<TrialRow>& rows)
+std::string routeSuccess(const std::vector<TrialRow>& rows)
 {
-  const GroupStats s = summarise(selectRows(rows, nullptr, nullptr), FollowerKind::Route);
-  return formatNumber("%.1f", 100.0 - s.failure_pct.mean) + " +- " + formatNumber("%.1f", s.failure_pct.ci95);
+  return successText(summarise(selectRows(rows, nullptr, nullptr), FollowerKind::Route));
 }
 
 /// The change in success against `base`, paired by kind and seed: the same world and scout.
@@ -143,7 +138,7 @@ std::string deviationsTable(const std::vector<TrialRow>& defaults, const std::ve
                             bool markdown)
 {
   std::ostringstream os;
-  auto success = [](const std::vector<TrialRow>& rows) { return successText(rows); };
+  auto success = [](const std::vector<TrialRow>& rows) { return routeSuccess(rows); };
   auto paired = [&defaults](const std::vector<TrialRow>& rows) { return pairedChange(defaults, rows); };
   char line[256];
   if (markdown)
@@ -236,24 +231,25 @@ std::string ablationTable(const std::vector<TrialRow>& all_rules, const std::vec
   char line[256];
   if (markdown)
     os << "| rule | removed | success % | change vs all rules (points) |\n|---|---|---:|---:|\n| (all rules) | | "
-       << successText(all_rules) << " | |\n";
+       << routeSuccess(all_rules) << " | |\n";
   else
   {
     std::snprintf(line, sizeof(line), "%-32s %-22s %16s %16s\n", "rule", "removed", "success %", "change");
     os << line;
-    std::snprintf(line, sizeof(line), "%-32s %-22s %16s %16s\n", "(all rules)", "", successText(all_rules).c_str(), "");
+    std::snprintf(line, sizeof(line), "%-32s %-22s %16s %16s\n", "(all rules)", "", routeSuccess(all_rules).c_str(),
+                  "");
     os << line;
   }
   for (const Deviation& d : ablation)
   {
     const std::string removed = d.key + "=" + d.paper;
     if (markdown)
-      os << "| " << name(d.key) << " | `" << removed << "` | " << successText(d.rows) << " | "
+      os << "| " << name(d.key) << " | `" << removed << "` | " << routeSuccess(d.rows) << " | "
          << pairedChange(all_rules, d.rows) << " |\n";
     else
     {
       std::snprintf(line, sizeof(line), "%-32s %-22s %16s %16s\n", name(d.key).c_str(), removed.c_str(),
-                    successText(d.rows).c_str(), pairedChange(all_rules, d.rows).c_str());
+                    routeSuccess(d.rows).c_str(), pairedChange(all_rules, d.rows).c_str());
       os << line;
     }
   }

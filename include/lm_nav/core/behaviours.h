@@ -35,7 +35,7 @@ struct ReflexParams
 
 struct FollowParams
 {
-  double moveto_reach = 2.0;      ///< MoveTo ends when D(X) <= this
+  double moveto_reach = 2.0;  ///< MoveTo ends when D(X) <= this
   /// Bypass goes straight at X while it is farther than this (4: a quarter fewer failures than 8,
   /// measured on seeds 300001-600500 and checked on 1700001-1700500).
   double bypass_far = 4.0;
