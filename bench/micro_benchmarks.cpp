@@ -103,7 +103,7 @@ void BM_FollowerTick(benchmark::State& state)
     state.SkipWithError("no scout found the target");
     return;
   }
-  const std::vector<PlanStep> plan = scout.packed.plan();
+  const std::vector<PlanStep> plan = scout.packed.plan(tp.follower.frontSides());
   uint64_t seed = 1;
   runTicks(state, w, [&] { return std::make_unique<Follower>(plan, w.target()->colour, tp.follower, Rng(seed++)); });
 }

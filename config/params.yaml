@@ -51,3 +51,4 @@ backtrack_after: 50      # lost this many ticks since a record was acted on: an 
 wall_follow: 60          # a target seen within target_memory ticks and an obstacle met: follow the wall at most this many ticks (0 = off)
 wall_hug: 3              # the wall following turns back towards the wall after this many free ticks
 retry_other_side: yes    # lost again at a record an earlier search started from: circle the other way (no: a random side)
+side_bypass: yes         # a landmark last seen FL or FR is bypassed keeping it on that side, as R and L are (no: MoveTo, the paper's Table 2)

@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     std::istringstream in(text);
     lm_nav::core::RoutePacker packer;
     lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
-    (void)packer.packed().plan();
+    (void)packer.packed().plan(lm_nav::core::FrontSides::Bypass);
   }
   catch (const lm_nav::core::RouteFormatError&)
   {
@@ -38,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   if (!(lm_nav::core::readRecords(again) == records))
     std::abort();
   const lm_nav::core::PackedRoute route(records);
-  (void)route.plan();
-  (void)route.reversedPlan();
+  (void)route.plan(lm_nav::core::FrontSides::MoveTo);
+  (void)route.reversedPlan(lm_nav::core::FrontSides::Bypass);
   return 0;
 }

@@ -12,3 +12,4 @@ search_keeps_phase: yes
 backtrack_after: 50
 wall_follow: 60
 retry_other_side: yes
+side_bypass: yes

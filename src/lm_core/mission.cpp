@@ -109,8 +109,8 @@ std::unique_ptr<Mission> scoutMission(const TrialParams& params, const MissionGo
   {
     homing = [scout_ptr, params, goals, rng = streams.homing]
     {
-      return std::make_unique<Follower>(scout_ptr->packedRoute().reversedPlan(), goals.nest_colour, params.follower,
-                                        rng, turnRoundTicks(params.sim.kinematics));
+      return std::make_unique<Follower>(scout_ptr->packedRoute().reversedPlan(params.follower.frontSides()),
+                                        goals.nest_colour, params.follower, rng, turnRoundTicks(params.sim.kinematics));
     };
   }
   return std::make_unique<Mission>(std::move(scout), params.max_ticks, std::move(homing), params.max_ticks);

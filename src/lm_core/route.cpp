@@ -27,17 +27,23 @@ const char* toString(RouteBehaviour b)
   return "?";
 }
 
-RouteBehaviour behaviourFor(Direction last_dir)
+RouteBehaviour behaviourFor(Direction last_dir, FrontSides sides)
 {
+  const bool fronts = sides == FrontSides::Bypass;
   switch (last_dir)
   {
     case Direction::R:
       return RouteBehaviour::BypassLeft;
     case Direction::L:
       return RouteBehaviour::BypassRight;
-    default:
+    case Direction::FR:
+      return fronts ? RouteBehaviour::BypassLeft : RouteBehaviour::MoveTo;
+    case Direction::FL:
+      return fronts ? RouteBehaviour::BypassRight : RouteBehaviour::MoveTo;
+    case Direction::F:
       return RouteBehaviour::MoveTo;
   }
+  return RouteBehaviour::MoveTo;
 }
 
 RouteBehaviour mirrored(RouteBehaviour b)
@@ -56,18 +62,18 @@ PackedRoute::PackedRoute(std::vector<RouteRecord> records, std::string target_co
                    [](const RouteRecord& a, const RouteRecord& b) { return a.last_step < b.last_step; });
 }
 
-std::vector<PlanStep> PackedRoute::plan() const
+std::vector<PlanStep> PackedRoute::plan(FrontSides sides) const
 {
   std::vector<PlanStep> out;
   out.reserve(records_.size());
   for (size_t i = 0; i < records_.size(); ++i)
-    out.push_back(PlanStep{i, records_[i].colour, behaviourFor(records_[i].last_dir), records_[i].first_step});
+    out.push_back(PlanStep{i, records_[i].colour, behaviourFor(records_[i].last_dir, sides), records_[i].first_step});
   return out;
 }
 
-std::vector<PlanStep> PackedRoute::reversedPlan() const
+std::vector<PlanStep> PackedRoute::reversedPlan(FrontSides sides) const
 {
-  std::vector<PlanStep> out = plan();
+  std::vector<PlanStep> out = plan(sides);
   std::reverse(out.begin(), out.end());
   for (PlanStep& s : out)
     s.behaviour = mirrored(s.behaviour);

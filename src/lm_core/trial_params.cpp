@@ -187,6 +187,7 @@ Table buildTable()
   addInt(t, "wall_follow", [](TrialParams& p) -> int& { return p.follower.wall_follow; });
   addInt(t, "wall_hug", [](TrialParams& p) -> int& { return p.follower.wall_hug; });
   addYesNo(t, "retry_other_side", [](TrialParams& p) -> bool& { return p.follower.retry_other_side; });
+  addYesNo(t, "side_bypass", [](TrialParams& p) -> bool& { return p.follower.side_bypass; });
   addDouble(t, "view_range", [](TrialParams& p) -> double& { return p.sim.sensors.view_range; });
   addYesNo(t, "occlusion", [](TrialParams& p) -> bool& { return p.sim.sensors.occlusion; });
   addDouble(t, "turn_step", [](TrialParams& p) -> double& { return p.sim.kinematics.turn_step_deg; });

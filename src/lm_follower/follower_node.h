@@ -123,8 +123,9 @@ private:
       return;
     }
     // Home is the other way along whatever was followed.
-    std::vector<core::PlanStep> plan = msg.reversed ? route.reversedPlan() : route.plan();
-    std::vector<core::PlanStep> homing = msg.reversed ? route.plan() : route.reversedPlan();
+    const core::FrontSides sides = params_.follower.frontSides();
+    std::vector<core::PlanStep> plan = msg.reversed ? route.reversedPlan(sides) : route.plan(sides);
+    std::vector<core::PlanStep> homing = msg.reversed ? route.plan(sides) : route.reversedPlan(sides);
     core::MissionGoals goals = goals_;
     goals.target_colour = route.targetColour();
     const int scout_steps = static_cast<int>(msg.scout_steps);

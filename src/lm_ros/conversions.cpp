@@ -230,10 +230,10 @@ core::PackedRoute fromMsg(const PackedRoute& m)
   return core::PackedRoute(records, m.target_colour);
 }
 
-std::vector<core::PlanStep> planOf(const PackedRoute& msg)
+std::vector<core::PlanStep> planOf(const PackedRoute& msg, core::FrontSides sides)
 {
   const core::PackedRoute route = fromMsg(msg);
-  return msg.reversed ? route.reversedPlan() : route.plan();
+  return msg.reversed ? route.reversedPlan(sides) : route.plan(sides);
 }
 
 nav_msgs::OccupancyGrid mapMsg(const core::World& world, const Frames& frames)

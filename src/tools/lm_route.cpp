@@ -41,7 +41,8 @@ Packed records (pack writes them, plan reads them), sorted by last_step:
 Plans (plan writes them):
   index,colour,behaviour
   index      the position in the plan, from 0
-  behaviour  BypassLeft (last seen R), BypassRight (last seen L), MoveTo (F, FR, FL)
+  behaviour  BypassLeft (last seen R or FR), BypassRight (L or FL), MoveTo (F); with
+             --paper-sides the paper's Table 2: BypassLeft (R), BypassRight (L), MoveTo (F, FR, FL)
   With --reverse: the homing plan, records in reverse order with the bypass sides swapped.
 
 stats prints 'raw: N', 'packed: M' and 'ratio: X.XX %' (M / N).
@@ -264,7 +265,7 @@ void countStats(std::istream& in, std::ostream& out)
 
 /// stats (with --wire or not) and plan: the output is built in memory and written only once the
 /// whole input has been read, so bad input prints nothing on stdout.
-int statsOrPlan(std::istream& in, const std::string& file, bool stats, bool wire, bool reverse)
+int statsOrPlan(std::istream& in, const std::string& file, bool stats, bool wire, bool reverse, bool paper_sides)
 {
   std::ostringstream out;
   try
@@ -281,7 +282,8 @@ int statsOrPlan(std::istream& in, const std::string& file, bool stats, bool wire
     else
     {
       const lm_nav::core::PackedRoute route(lm_nav::core::readRecords(in));
-      lm_nav::core::writePlan(out, reverse ? route.reversedPlan() : route.plan());
+      const auto sides = paper_sides ? lm_nav::core::FrontSides::MoveTo : lm_nav::core::FrontSides::Bypass;
+      lm_nav::core::writePlan(out, reverse ? route.reversedPlan(sides) : route.plan(sides));
     }
   }
   catch (const lm_nav::core::RouteFormatError& e)
@@ -304,6 +306,7 @@ int run(int argc, char** argv)
 {
   lm_nav::cli::CommandLine cl("lm_route", kDescription, kHelp);
   bool reverse = false;
+  bool paper_sides = false;
   bool wire = false;
   std::optional<std::string> target_opt;
   std::vector<std::string> inputs;
@@ -314,7 +317,9 @@ int run(int argc, char** argv)
   lm_nav::cli::Command encode_cmd = cl.root().subcommand("encode", "packed records to the compact binary format");
   lm_nav::cli::Command decode_cmd = cl.root().subcommand("decode", "the compact binary format back to packed records");
   pack.positional("FILE", inputs, input_help);
-  plan.flag("reverse", reverse, "the homing plan").positional("FILE", inputs, input_help);
+  plan.flag("reverse", reverse, "the homing plan")
+      .flag("paper-sides", paper_sides, "FL and FR are MoveTo, as the paper's Table 2 (side_bypass=no)")
+      .positional("FILE", inputs, input_help);
   stats.flag("wire", wire, "what the route packed from raw triples costs on the wire")
       .positional("FILE", inputs, input_help);
   encode_cmd.text("target", "COLOUR", target_opt, "the route's target colour").positional("FILE", inputs, input_help);
@@ -354,7 +359,7 @@ int run(int argc, char** argv)
   if (cmd == "pack")
     return packStreaming(in, file);
 
-  return statsOrPlan(in, file, cmd == "stats", wire, reverse);
+  return statsOrPlan(in, file, cmd == "stats", wire, reverse, paper_sides);
 }
 
 int main(int argc, char** argv)

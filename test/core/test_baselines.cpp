@@ -150,8 +150,9 @@ TEST(Follower, SpentMarkingDecidesWhetherAReachedMoveToStartsAgain)
     lm_nav::core::TrialParams p;
     p.follower.spent = spent;
     p.follower.backtrack_after = 0;  // backtracking acts on a spent record again, by design
-    const auto e = lm_nav::core::runFollower(
-        w, p, {route.plan(), "food", w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 300, 2});
+    const auto e = lm_nav::core::runFollower(w, p,
+                                             {route.plan(lm_nav::core::FrontSides::Bypass), "food", w.target()->cell,
+                                              lm_nav::core::poseAt(w.home().cell, 90.0), 300, 2});
     size_t t = 0;
     while (t < e.trace.size() && !(e.trace[t].automaton == "MoveTo" && e.trace[t].state == "T"))
       ++t;
@@ -202,6 +203,7 @@ TEST(Presets, ThePapersPresetSetsEachDeviationToThePapersValue)
   EXPECT_FALSE(p.follower.spent);
   EXPECT_FALSE(p.follower.bypass_final_arc);
   EXPECT_FALSE(p.follower.retry_other_side);
+  EXPECT_FALSE(p.follower.side_bypass);
   lm_nav::core::TrialParams q;
   lm_nav::core::applyParamFile(q, lm_nav::core::presetPath("lm_nav", kConfig));
   EXPECT_EQ(lm_nav::core::trialParamSpec(q), lm_nav::core::trialParamSpec(lm_nav::core::TrialParams()))
@@ -283,22 +285,23 @@ TEST(Ablation, EachRuleInUseIsRemovedAloneOnTheSameSeeds)
     EXPECT_NE(d.ours, d.paper) << d.key << " was in use";
   }
   EXPECT_EQ(ablation.front().ours, "30") << "home_walk_cap as the batch had it";
-  EXPECT_EQ(ablation.back().ours, "yes") << "retry_other_side as the batch had it";
+  EXPECT_EQ(ablation.back().ours, "yes") << "side_bypass as the batch had it";
   // search_last_side is off by default, target_lookback switched off above.
   EXPECT_EQ(keys, (std::vector<std::string>{"home_walk_cap", "search_keeps_phase", "wall_follow", "backtrack_after",
-                                            "retry_other_side"}));
+                                            "retry_other_side", "side_bypass"}));
   EXPECT_EQ(named.size(), keys.size());
   const auto rows = lm_nav::core::runExperiment(p);
   const std::string table = lm_nav::core::ablationTable(rows, ablation, true);
   EXPECT_NE(table.find("| (all rules) |"), std::string::npos);
   EXPECT_NE(table.find("| backtrack to an earlier record | `backtrack_after=0` |"), std::string::npos) << table;
   EXPECT_NE(table.find("| retry search on the other side | `retry_other_side=no` |"), std::string::npos) << table;
-  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3 + 5);
-  EXPECT_TRUE(lm_nav::core::runAblation(p, {}).size() == 5u) << "no progress callback is fine";
+  EXPECT_NE(table.find("| bypass a landmark lost front-left/right | `side_bypass=no` |"), std::string::npos) << table;
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3 + 6);
+  EXPECT_TRUE(lm_nav::core::runAblation(p, {}).size() == 6u) << "no progress callback is fine";
   // The bounded cut is off by default (no limit): set, it is removed in turn like any other rule.
   p.trial.follower.max_skip = 5;
   const auto bounded = lm_nav::core::ablationRules(p.trial);
-  ASSERT_EQ(bounded.size(), 6u);
+  ASSERT_EQ(bounded.size(), 7u);
   EXPECT_EQ(bounded.back().key, "max_skip");
   EXPECT_EQ(bounded.back().ours, "5");
   EXPECT_EQ(bounded.back().paper, "-1");
@@ -322,8 +325,9 @@ TEST(Follower, HomeWalkGoesStraightUntilTheScoutsFirstSighting)
     lm_nav::core::TrialParams p;
     p.follower.home_walk_cap = cap;
     p.sim.sensors.view_range = 10;  // "far" is out of view from home
-    const auto e = lm_nav::core::runFollower(
-        w, p, {route.plan(), "food", w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 10, 1});
+    const auto e = lm_nav::core::runFollower(w, p,
+                                             {route.plan(lm_nav::core::FrontSides::Bypass), "food", w.target()->cell,
+                                              lm_nav::core::poseAt(w.home().cell, 90.0), 10, 1});
     const size_t walked = static_cast<size_t>(std::min(cap, 5));
     for (size_t i = 0; i < walked; ++i)
     {
@@ -350,8 +354,9 @@ TEST(Follower, TheSpiralKeepsWideningWhileTheFollowerReturnsToTheSameRecord)
     lm_nav::core::TrialParams p;
     p.follower.search_keeps_phase = keep;
     p.sim.sensors.view_range = 12;
-    const auto e = lm_nav::core::runFollower(
-        w, p, {route.plan(), "food", w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 600, 2});
+    const auto e = lm_nav::core::runFollower(w, p,
+                                             {route.plan(lm_nav::core::FrontSides::Bypass), "food", w.target()->cell,
+                                              lm_nav::core::poseAt(w.home().cell, 90.0), 600, 2});
     for (const auto& pose : e.trajectory)
       reach[keep] = std::max(reach[keep], std::hypot(pose.x - 40.5, pose.y - 40.5));
   }
@@ -374,8 +379,9 @@ TEST(Follower, BacktrackActsOnASpentRecordAgainOnlyAfterTheLostTicks)
   {
     lm_nav::core::TrialParams p;
     p.follower.backtrack_after = after;
-    const auto e = lm_nav::core::runFollower(
-        w, p, {route.plan(), "food", w.target()->cell, lm_nav::core::poseAt(w.home().cell, 90.0), 300, 3});
+    const auto e = lm_nav::core::runFollower(w, p,
+                                             {route.plan(lm_nav::core::FrontSides::Bypass), "food", w.target()->cell,
+                                              lm_nav::core::poseAt(w.home().cell, 90.0), 300, 3});
     size_t reached = 0;
     while (reached < e.trace.size() && !(e.trace[reached].automaton == "MoveTo" && e.trace[reached].state == "T"))
       ++reached;
@@ -437,5 +443,52 @@ TEST(Follower, NewRuleParametersAreChecked)
   p = lm_nav::core::FollowerParams();
   p.wall_hug = 0;
   EXPECT_EQ(errorOf<std::invalid_argument>([&] { p.validate(); }), "parameter 'wall_hug' = 0: must be >= 1");
+}
+}  // namespace
+
+namespace
+{
+/// Every tick a route behaviour drove, what the record it acted on ends with, as "automaton:dir".
+std::set<std::string> actedOn(const lm_nav::core::TrialResult& r, lm_nav::core::FrontSides sides)
+{
+  std::set<std::string> seen;
+  const auto plan = r.scout.packed.plan(sides);
+  for (const auto& t : r.follower(FollowerKind::Route)->run.trace)
+  {
+    if (t.automaton != "MoveTo" && t.automaton != "BypassLeft" && t.automaton != "BypassRight")
+      continue;
+    const auto& record = r.scout.packed.records().at(plan.at(static_cast<size_t>(t.current_point)).record);
+    seen.insert(t.automaton + ":" + lm_nav::core::toString(record.last_dir));
+  }
+  return seen;
+}
+
+TEST(SideBypass, ARecordLastSeenFrontLeftOrRightIsBypassedOnThatSide)
+{
+  const lm_nav::core::World w = defaultWorld();
+  std::set<std::string> on, off;
+  for (uint64_t seed = 1; seed <= 12; ++seed)
+  {
+    lm_nav::core::TrialParams p;
+    p.homing = false;
+    ASSERT_TRUE(p.follower.side_bypass) << "lm_nav's default";
+    const auto with = lm_nav::core::runTrial(w, p, seed);
+    p.follower.side_bypass = false;
+    const auto without = lm_nav::core::runTrial(w, p, seed);
+    if (!with.scout_found)
+      continue;
+    for (const std::string& s : actedOn(with, lm_nav::core::FrontSides::Bypass))
+      on.insert(s);
+    for (const std::string& s : actedOn(without, lm_nav::core::FrontSides::MoveTo))
+      off.insert(s);
+  }
+  // A landmark last seen F is rare (with 45-degree turns it leaves the view ahead only when hidden
+  // or left behind by a step back): MoveTo:F may or may not show in these runs.
+  on.erase("MoveTo:F");
+  off.erase("MoveTo:F");
+  EXPECT_EQ(on, (std::set<std::string>{"BypassLeft:FR", "BypassLeft:R", "BypassRight:FL", "BypassRight:L"}))
+      << "each side rule seen, none other";
+  EXPECT_EQ(off, (std::set<std::string>{"BypassLeft:R", "BypassRight:L", "MoveTo:FL", "MoveTo:FR"}))
+      << "the paper's Table 2";
 }
 }  // namespace

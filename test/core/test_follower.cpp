@@ -90,7 +90,7 @@ TEST(Follower, PassesLandmarksOnTheSameSideAsTheScout)
   EXPECT_EQ(route.records()[0].colour, "A");
   EXPECT_EQ(route.records()[0].last_dir, Direction::R);
   EXPECT_EQ(route.records()[1].last_dir, Direction::L);
-  const auto plan = route.plan();
+  const auto plan = route.plan(lm_nav::core::FrontSides::Bypass);
   EXPECT_EQ(plan[0].behaviour, RouteBehaviour::BypassLeft);
   EXPECT_EQ(plan[1].behaviour, RouteBehaviour::BypassRight);
 
@@ -113,8 +113,8 @@ TEST(Follower, BypassOfALandmarkStraightAheadTakesTheRequiredSide)
     w.setTarget({"food", {20, 52}});
     const lm_nav::core::PackedRoute route({{1, Direction::F, 20, keep_right ? Direction::R : Direction::L, "X"}},
                                           "food");
-    const lm_nav::core::Episode e =
-        follow(w, route.plan(), 1000, 3, lm_nav::core::SimParams(), lm_nav::core::FollowerParams());
+    const lm_nav::core::Episode e = follow(w, route.plan(lm_nav::core::FrontSides::Bypass), 1000, 3,
+                                           lm_nav::core::SimParams(), lm_nav::core::FollowerParams());
     EXPECT_TRUE(e.done);
     EXPECT_EQ(sideAtClosestApproach(e.trajectory, {20, 25}), keep_right ? -1 : +1);
     // The clearance is kept: never next to X.
@@ -130,7 +130,8 @@ TEST(Follower, MoveToEndsWithinReachOfItsLandmark)
   w.setTarget({"food", {20, 55}});
   const lm_nav::core::PackedRoute route({{1, Direction::FR, 15, Direction::F, "C"}}, "food");
   lm_nav::core::FollowerParams fp;
-  const lm_nav::core::Episode e = follow(w, route.plan(), 400, 2, lm_nav::core::SimParams(), fp);
+  const lm_nav::core::Episode e =
+      follow(w, route.plan(lm_nav::core::FrontSides::Bypass), 400, 2, lm_nav::core::SimParams(), fp);
   bool ended = false;
   for (size_t i = 0; i < e.trace.size(); ++i)
   {
@@ -153,7 +154,8 @@ TEST(Follower, LostFollowerCirclesThenRecoversWhenARouteLandmarkShowsUp)
   const lm_nav::core::PackedRoute route({{10, Direction::F, 30, Direction::F, "D"}}, "food");
   lm_nav::core::FollowerParams fp;
   fp.home_walk_cap = 0;  // no home walk: lost from the first tick
-  const lm_nav::core::Episode e = follow(w, route.plan(), 1000, 4, lm_nav::core::SimParams(), fp);
+  const lm_nav::core::Episode e =
+      follow(w, route.plan(lm_nav::core::FrontSides::Bypass), 1000, 4, lm_nav::core::SimParams(), fp);
   ASSERT_FALSE(e.trace.empty());
   EXPECT_TRUE(e.trace[0].automaton == "AroundL" || e.trace[0].automaton == "AroundR") << e.trace[0].automaton;
   size_t first_move = 0;
@@ -180,7 +182,7 @@ TEST(Follower, SeeingALaterRecordCutsThePath)
   {
     lm_nav::core::FollowerParams fp;
     fp.cut = cut;
-    lm_nav::core::Follower f(route.plan(), "food", fp, lm_nav::core::Rng(1));
+    lm_nav::core::Follower f(route.plan(lm_nav::core::FrontSides::Bypass), "food", fp, lm_nav::core::Rng(1));
     lm_nav::core::Simulator sim(w, lm_nav::core::SimParams(), lm_nav::core::Rng(1));
     const int id = sim.addRobot(lm_nav::core::poseAt(w.home().cell, 90.0));
     f.step(sim.observe(id));
@@ -193,7 +195,8 @@ TEST(Follower, TheNextRecordComesFirst)
 {
   lm_nav::core::PackedRoute route({{1, Direction::F, 2, Direction::R, "a"}, {1, Direction::F, 3, Direction::L, "b"}},
                                   "food");
-  lm_nav::core::Follower f(route.plan(), "food", lm_nav::core::FollowerParams(), lm_nav::core::Rng(1));
+  lm_nav::core::Follower f(route.plan(lm_nav::core::FrontSides::Bypass), "food", lm_nav::core::FollowerParams(),
+                           lm_nav::core::Rng(1));
   lm_nav::core::Observation both;
   both.landmarks = {{"a", 40, Direction::FR, 10}, {"b", 140, Direction::FL, 10}};
   f.step(both);
@@ -229,7 +232,7 @@ int pointAfterSeeing(const lm_nav::core::PackedRoute& route, const std::vector<i
 {
   lm_nav::core::FollowerParams fp;
   fp.max_skip = max_skip;
-  lm_nav::core::Follower f(route.plan(), "food", fp, lm_nav::core::Rng(1));
+  lm_nav::core::Follower f(route.plan(lm_nav::core::FrontSides::Bypass), "food", fp, lm_nav::core::Rng(1));
   lm_nav::core::Observation obs;
   for (int i : seen)
     obs.landmarks.push_back({"r" + std::to_string(i), 90, Direction::F, 10});
@@ -284,7 +287,8 @@ TEST(Follower, ReflexGetsRoundAnObstacleBetweenItAndTheNextLandmark)
   lm_nav::core::SimParams sp;
   sp.sensors.occlusion = false;  // E stays in view behind the wall
   const lm_nav::core::PackedRoute route({{1, Direction::F, 20, Direction::F, "E"}}, "food");
-  const lm_nav::core::Episode e = follow(w, route.plan(), 400, 5, sp, lm_nav::core::FollowerParams());
+  const lm_nav::core::Episode e =
+      follow(w, route.plan(lm_nav::core::FrontSides::Bypass), 400, 5, sp, lm_nav::core::FollowerParams());
   bool reflex = false, reached = false;
   for (const auto& t : e.trace)
   {
@@ -315,8 +319,8 @@ TEST(Follower, HugeRouteIsFollowedWithoutTrouble)
   const lm_nav::core::PackedRoute route(recs, "food");
   lm_nav::core::World w = corridorWorld();
   w.setTarget({"food", {20, 55}});
-  const lm_nav::core::Episode e =
-      follow(w, route.plan(), 200, 1, lm_nav::core::SimParams(), lm_nav::core::FollowerParams());
+  const lm_nav::core::Episode e = follow(w, route.plan(lm_nav::core::FrontSides::Bypass), 200, 1,
+                                         lm_nav::core::SimParams(), lm_nav::core::FollowerParams());
   EXPECT_EQ(e.trace.back().current_point, 0);
 }
 
@@ -357,13 +361,13 @@ TEST(Follower, ASearchStartingAgainAtARecordCirclesTheOtherWay)
     lm_nav::core::FollowerParams fp;
     fp.search_keeps_phase = false;
     fp.retry_other_side = true;
-    const std::string on = searchSides(follow(w, route.plan(), 400, seed, sim, fp));
+    const std::string on = searchSides(follow(w, route.plan(lm_nav::core::FrontSides::Bypass), 400, seed, sim, fp));
     ASSERT_GE(on.size(), 3u) << "seed " << seed << ": the follower came back to X";
     for (size_t i = 1; i < on.size(); ++i)
       EXPECT_NE(on[i], on[i - 1]) << "seed " << seed << " sides " << on;
     firsts += on[0];
     fp.retry_other_side = false;
-    const std::string off = searchSides(follow(w, route.plan(), 400, seed, sim, fp));
+    const std::string off = searchSides(follow(w, route.plan(lm_nav::core::FrontSides::Bypass), 400, seed, sim, fp));
     for (size_t i = 1; i < off.size(); ++i)
       repeats_off += off[i] == off[i - 1];
   }
@@ -380,7 +384,7 @@ TEST(Follower, NothingActedOnLeavesTheSearchOnItsFirstSide)
   w.setHome(lm_nav::core::Home{{30, 30}, 90.0, "nest"});
   w.setTarget({"food", {55, 55}});
   const lm_nav::core::PackedRoute ghost({{1, Direction::F, 2, Direction::R, "ghost"}}, "food");
-  for (const auto& plan : {std::vector<lm_nav::core::PlanStep>{}, ghost.plan()})
+  for (const auto& plan : {std::vector<lm_nav::core::PlanStep>{}, ghost.plan(lm_nav::core::FrontSides::Bypass)})
   {
     lm_nav::core::FollowerParams fp;
     fp.home_walk_cap = 0;

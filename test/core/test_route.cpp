@@ -42,7 +42,7 @@ TEST(Packing, ResightingAfterAGapStartsANewRecord)
   EXPECT_EQ(r.records()[0], (RouteRecord{1, Direction::R, 2, Direction::R, "a"}));
   EXPECT_EQ(r.records()[1], (RouteRecord{4, Direction::L, 5, Direction::L, "a"}));
   // The same colour in two records gives two plan steps, told apart by index.
-  const auto plan = r.plan();
+  const auto plan = r.plan(lm_nav::core::FrontSides::MoveTo);
   ASSERT_EQ(plan.size(), 2u);
   EXPECT_EQ(plan[0].record, 0u);
   EXPECT_EQ(plan[1].record, 1u);
@@ -87,8 +87,11 @@ TEST(Packing, SingleStepEmptyAndNeverSeen)
   lm_nav::core::RoutePacker p;  // a route that never sees a landmark
   EXPECT_EQ(p.rawCount(), 0u);
   EXPECT_TRUE(p.packed().empty());
-  EXPECT_TRUE(p.packed().plan().empty());
-  EXPECT_TRUE(p.packed().reversedPlan().empty());
+  for (auto sides : {lm_nav::core::FrontSides::MoveTo, lm_nav::core::FrontSides::Bypass})
+  {
+    EXPECT_TRUE(p.packed().plan(sides).empty());
+    EXPECT_TRUE(p.packed().reversedPlan(sides).empty());
+  }
 }
 
 TEST(Packing, OnlineRefusesStepsGoingBackwards)
@@ -129,11 +132,44 @@ TEST(Packing, HugeRouteStaysLinear)
 
 TEST(Table2, BehaviourOfTheLastDirection)
 {
-  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::R), RouteBehaviour::BypassLeft);
-  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::L), RouteBehaviour::BypassRight);
-  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::F), RouteBehaviour::MoveTo);
-  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::FR), RouteBehaviour::MoveTo);
-  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::FL), RouteBehaviour::MoveTo);
+  using lm_nav::core::FrontSides;
+  for (FrontSides sides : {FrontSides::MoveTo, FrontSides::Bypass})
+  {
+    EXPECT_EQ(lm_nav::core::behaviourFor(Direction::R, sides), RouteBehaviour::BypassLeft);
+    EXPECT_EQ(lm_nav::core::behaviourFor(Direction::L, sides), RouteBehaviour::BypassRight);
+    EXPECT_EQ(lm_nav::core::behaviourFor(Direction::F, sides), RouteBehaviour::MoveTo);
+  }
+  // The paper's Table 2: FR and FL are MoveTo.
+  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::FR, FrontSides::MoveTo), RouteBehaviour::MoveTo);
+  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::FL, FrontSides::MoveTo), RouteBehaviour::MoveTo);
+  // side_bypass: bypassed on the side over which the landmark left the view.
+  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::FR, FrontSides::Bypass), RouteBehaviour::BypassLeft);
+  EXPECT_EQ(lm_nav::core::behaviourFor(Direction::FL, FrontSides::Bypass), RouteBehaviour::BypassRight);
+}
+
+TEST(Table2, TheBandEdgesOfTheLastDirectionDecideTheBehaviour)
+{
+  // A landmark last seen at 22 degrees is R, at 23 FR, at 67 FR, at 68 F (method section 3).
+  using lm_nav::core::FrontSides;
+  const struct
+  {
+    double bearing;
+    RouteBehaviour paper;
+    RouteBehaviour sides;
+  } cases[] = {{22.0, RouteBehaviour::BypassLeft, RouteBehaviour::BypassLeft},
+               {23.0, RouteBehaviour::MoveTo, RouteBehaviour::BypassLeft},
+               {67.0, RouteBehaviour::MoveTo, RouteBehaviour::BypassLeft},
+               {68.0, RouteBehaviour::MoveTo, RouteBehaviour::MoveTo},
+               {122.0, RouteBehaviour::MoveTo, RouteBehaviour::MoveTo},
+               {123.0, RouteBehaviour::MoveTo, RouteBehaviour::BypassRight},
+               {167.0, RouteBehaviour::MoveTo, RouteBehaviour::BypassRight},
+               {168.0, RouteBehaviour::BypassRight, RouteBehaviour::BypassRight}};
+  for (const auto& c : cases)
+  {
+    const Direction d = lm_nav::core::directionFromBearing(c.bearing);
+    EXPECT_EQ(lm_nav::core::behaviourFor(d, FrontSides::MoveTo), c.paper) << c.bearing;
+    EXPECT_EQ(lm_nav::core::behaviourFor(d, FrontSides::Bypass), c.sides) << c.bearing;
+  }
 }
 
 TEST(Table2, ReversedPlanReversesAndSwapsSides)
@@ -142,8 +178,8 @@ TEST(Table2, ReversedPlanReversesAndSwapsSides)
                                      {1, Direction::FL, 3, Direction::L, "b"},
                                      {2, Direction::F, 4, Direction::FR, "c"}},
                                     "food");
-  const auto fwd = r.plan();
-  const auto back = r.reversedPlan();
+  const auto fwd = r.plan(lm_nav::core::FrontSides::MoveTo);
+  const auto back = r.reversedPlan(lm_nav::core::FrontSides::MoveTo);
   ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(fwd[0].behaviour, RouteBehaviour::BypassLeft);
   EXPECT_EQ(fwd[1].behaviour, RouteBehaviour::BypassRight);
@@ -155,6 +191,14 @@ TEST(Table2, ReversedPlanReversesAndSwapsSides)
   EXPECT_EQ(back[2].behaviour, RouteBehaviour::BypassRight);
   EXPECT_EQ(back[2].record, 0u);
   EXPECT_EQ(r.targetColour(), "food");
+  // With side_bypass the FR record is a BypassLeft out, so a BypassRight home.
+  const auto sides = r.plan(lm_nav::core::FrontSides::Bypass);
+  const auto home = r.reversedPlan(lm_nav::core::FrontSides::Bypass);
+  EXPECT_EQ(sides[2].behaviour, RouteBehaviour::BypassLeft);
+  EXPECT_EQ(home[0].colour, "c");
+  EXPECT_EQ(home[0].behaviour, RouteBehaviour::BypassRight);
+  EXPECT_EQ(home[1].behaviour, RouteBehaviour::BypassLeft);
+  EXPECT_EQ(home[2].behaviour, RouteBehaviour::BypassRight);
 }
 
 TEST(RouteText, RecordsRoundTrip)

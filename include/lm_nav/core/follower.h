@@ -68,6 +68,13 @@ struct FollowerParams
   /// other way from the last time (no: a random side again, which repeats the failed search half
   /// of the time).
   bool retry_other_side = true;
+  /// A record whose landmark was last seen FL or FR is bypassed keeping it on that side (no:
+  /// MoveTo, the paper's Table 2). The plan is built with it: see frontSides().
+  bool side_bypass = true;
+  FrontSides frontSides() const
+  {
+    return side_bypass ? FrontSides::Bypass : FrontSides::MoveTo;
+  }
   void validate() const;
 };
 

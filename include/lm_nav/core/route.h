@@ -47,12 +47,20 @@ std::ostream& operator<<(std::ostream& os, const RouteRecord& r);
 /// What the follower does with a record (Table 2).
 enum class RouteBehaviour
 {
-  BypassLeft,   ///< last seen R: pass X keeping it on the right
-  BypassRight,  ///< last seen L: pass X keeping it on the left
-  MoveTo        ///< last seen F, FL or FR
+  BypassLeft,   ///< last seen R (or FR, FrontSides::Bypass): pass X keeping it on the right
+  BypassRight,  ///< last seen L (or FL, FrontSides::Bypass): pass X keeping it on the left
+  MoveTo        ///< last seen F (and FL or FR, FrontSides::MoveTo)
 };
 const char* toString(RouteBehaviour b);
-RouteBehaviour behaviourFor(Direction last_dir);
+/// What becomes of a record whose landmark was last seen front-left or front-right. With the
+/// 45-degree turn such a landmark leaves the field of view over that side, as the robot turns away
+/// from it: it was on that side when it left, as an R or L one is.
+enum class FrontSides
+{
+  MoveTo,  ///< MoveTo, as F: the paper's Table 2
+  Bypass   ///< bypassed as R and L are, keeping it on the side over which it left the view
+};
+RouteBehaviour behaviourFor(Direction last_dir, FrontSides sides);
 /// BypassLeft <-> BypassRight; MoveTo stays (homing runs the route backwards).
 RouteBehaviour mirrored(RouteBehaviour b);
 
@@ -92,9 +100,9 @@ public:
   }
 
   /// The follower's plan, in route order.
-  std::vector<PlanStep> plan() const;
+  std::vector<PlanStep> plan(FrontSides sides) const;
   /// The homing plan: reverse order, bypass sides swapped.
-  std::vector<PlanStep> reversedPlan() const;
+  std::vector<PlanStep> reversedPlan(FrontSides sides) const;
 
 private:
   std::vector<RouteRecord> records_;

@@ -53,7 +53,7 @@ PackedRoute toMsg(const core::PackedRoute& route, bool reversed, size_t raw_poin
 /// first_step, entries not sorted by last_step, or an empty target colour.
 core::PackedRoute fromMsg(const PackedRoute& msg);
 /// The plan a follower takes from a route message: forward, or the homing plan when reversed.
-std::vector<core::PlanStep> planOf(const PackedRoute& msg);
+std::vector<core::PlanStep> planOf(const PackedRoute& msg, core::FrontSides sides);
 
 /// The simulator's messages about the world (ground truth, for viewers), in `frames.map`, metres.
 nav_msgs::OccupancyGrid mapMsg(const core::World& world, const Frames& frames);
