@@ -179,7 +179,7 @@ const std::vector<FollowerRule>& followerRules()
       {"wall following to a seen target", "wall_follow", "0"},
       {"backtrack to an earlier record", "backtrack_after", "0"},
       {"retry search on the other side", "retry_other_side", "no"},
-      {"bypass a landmark lost front-left/right", "side_bypass", "no"},
+      {"bypass FL/FR on their side", "side_bypass", "no"},
       {"bounded cut", "max_skip", "-1"},
   };
   return rules;

@@ -150,7 +150,8 @@ int main(int argc, char** argv)
               "trial parameters key=value,... (max_ticks, full_budget, homing, reach, cut,\n"
               "spent, bypass_final_arc, view_range, occlusion, turn_step, bearing_noise,\n"
               "distance_noise, colour_confusion, slip, walk_*, reflex_*, moveto_reach,\n"
-              "bypass_far, bypass_clearance, around_fwd, around_turn, around_growth)")
+              "bypass_far, bypass_clearance, around_fwd, around_turn, around_growth, and the\n"
+              "follower's rules: side_bypass, backtrack_after, ...; config/params.yaml lists all)")
         .text("followers", "LIST", followers_list,
               "followers run on the scout's route, in order (default route): route (the\n"
               "method), none (the same follower, empty route), walk (a fresh random walk),\n"

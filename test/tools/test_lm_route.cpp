@@ -47,6 +47,21 @@ TEST(LmRoute, PlanAndReversedPlan)
             "index,colour,behaviour\n0,blue,MoveTo\n1,red,BypassLeft\n2,green,BypassRight\n3,yellow,BypassLeft\n");
 }
 
+TEST(LmRoute, FrontSidesAreBypassedUnlessThePapersTableIsAskedFor)
+{
+  // Last seen FR, FL, F: lm_nav bypasses the first two on their side, the paper moves to all three.
+  const std::string packed = "1,F,2,FR,a\n1,F,3,FL,b\n1,R,4,F,c\n";
+  Result r = run("plan", packed);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "index,colour,behaviour\n0,a,BypassLeft\n1,b,BypassRight\n2,c,MoveTo\n");
+  r = run("plan --paper-sides", packed);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "index,colour,behaviour\n0,a,MoveTo\n1,b,MoveTo\n2,c,MoveTo\n");
+  r = run("plan --reverse", packed);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "index,colour,behaviour\n0,c,MoveTo\n1,b,BypassLeft\n2,a,BypassRight\n");
+}
+
 TEST(LmRoute, Stats)
 {
   Result r = run("stats", slurp(kFixtures + "/routes/paper_example.csv"));
