@@ -103,7 +103,8 @@ void packedRoute(Bytes& in)
   try
   {
     route = lm_nav::fromMsg(msg);
-    (void)lm_nav::planOf(msg);
+    (void)lm_nav::planOf(msg, lm_nav::core::FrontSides::Bypass);
+    (void)lm_nav::planOf(msg, lm_nav::core::FrontSides::MoveTo);
   }
   catch (const lm_nav::MessageError&)
   {
