@@ -153,14 +153,16 @@ def check_sweeps(out, main_rows, misses):
 
 def print_report_tables(out):
     """The ablation and where the route follower searched, as each topology's report has them."""
+    texts = {}
+    for topo in ("bounded", "torus"):
+        path = os.path.join(out, topo, "report.txt")
+        try:
+            with open(path) as f:
+                texts[topo] = f.read()
+        except OSError as e:
+            die("cannot read %s: %s" % (path, e))
     for heading in ("\nablation", "\nwhere the route follower searched"):
-        for topo in ("bounded", "torus"):
-            path = os.path.join(out, topo, "report.txt")
-            try:
-                with open(path) as f:
-                    text = f.read()
-            except OSError as e:
-                die("cannot read %s: %s" % (path, e))
+        for topo, text in texts.items():
             at = text.find(heading)
             if at >= 0:
                 table = text[at + 1:].split("\n\n")[0]

@@ -397,14 +397,13 @@ std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<Paper
   return os.str();
 }
 
-namespace
-{
-/// "99.4 +- 0.7", or "-" for no trials.
-
-bool has(const std::vector<FollowerKind>& list, FollowerKind k)
+bool hasFollower(const std::vector<FollowerKind>& list, FollowerKind k)
 {
   return std::find(list.begin(), list.end(), k) != list.end();
 }
+
+namespace
+{
 
 /// What a route costs on the wire, per route class: mean bytes (and the largest compact route).
 std::string wireSection(const std::vector<TrialRow>& rows)
@@ -461,7 +460,7 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
                     s.trials, successText(s).c_str(), steps.c_str(), s.lost_share_pct);
       os << line;
     }
-    if (has(params.followers, FollowerKind::Route) && has(params.followers, FollowerKind::None))
+    if (hasFollower(params.followers, FollowerKind::Route) && hasFollower(params.followers, FollowerKind::None))
     {
       const Estimate g = successGain(group, FollowerKind::Route, FollowerKind::None);
       std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %15s\n", k ? k->name().c_str() : "all", "gain", g.n,
@@ -624,7 +623,8 @@ std::string classTable(const std::vector<TrialRow>& rows, const std::vector<Pape
 std::string experimentReport(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
                              const ExperimentParams& params)
 {
-  const FollowerKind method = has(params.followers, FollowerKind::Route) ? FollowerKind::Route : params.followers[0];
+  const FollowerKind method =
+      hasFollower(params.followers, FollowerKind::Route) ? FollowerKind::Route : params.followers[0];
   std::string out = reportHeader(params, method) + kindTable(rows, paper, params, method) + scoutsLine(rows, params) +
                     classTable(rows, paper, params, method);
   out +=

@@ -1,6 +1,5 @@
 #include "lm_nav/lab/report_md.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -55,8 +54,7 @@ void baselines(std::ostringstream& os, const ReportInputs& in)
         "trials.\n\n| kind |";
   for (FollowerKind k : f)
     os << " " << toString(k) << " % |";
-  const bool gain =
-      std::count(f.begin(), f.end(), FollowerKind::Route) && std::count(f.begin(), f.end(), FollowerKind::None);
+  const bool gain = hasFollower(f, FollowerKind::Route) && hasFollower(f, FollowerKind::None);
   if (gain)
     os << " gain (points) |";
   os << " lost % (route) |\n|---|";
@@ -141,7 +139,7 @@ std::string reportMarkdown(const ReportInputs& in)
   table3(os, in);
   if (p.followers.size() > 1)
     baselines(os, in);
-  if (std::find(p.followers.begin(), p.followers.end(), FollowerKind::Route) != p.followers.end())
+  if (hasFollower(p.followers, FollowerKind::Route))
     searchSplit(os, in);
   if (in.deviations && !in.deviations->empty())
   {

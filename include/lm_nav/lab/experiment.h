@@ -123,6 +123,8 @@ std::vector<const TrialRow*> selectRows(const std::vector<TrialRow>& rows, const
                                         const RouteClass* cls);
 /// One number with a printf format ("%.1f"), for reports.
 std::string formatNumber(const char* format, double v);
+/// Whether `list` has follower `k`.
+bool hasFollower(const std::vector<FollowerKind>& list, FollowerKind k);
 /// A report's rows: each kind of `kinds`, then nullptr for all of them together.
 std::vector<const WorldKind*> kindsThenAll(const std::vector<WorldKind>& kinds);
 /// Success % of a group and its 95 % interval ("98.3 +- 0.6", with `plus_minus` between), or "-"
