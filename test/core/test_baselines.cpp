@@ -8,6 +8,7 @@
 #include "../error_of.h"
 #include "lm_nav/core/mission_run.h"
 #include "lm_nav/lab/baselines.h"
+#include "lm_nav/lab/experiment.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/presets.h"
 #include "lm_nav/lab/studies.h"
@@ -490,5 +491,26 @@ TEST(SideBypass, ARecordLastSeenFrontLeftOrRightIsBypassedOnThatSide)
       << "each side rule seen, none other";
   EXPECT_EQ(off, (std::set<std::string>{"BypassLeft:R", "BypassRight:L", "MoveTo:FL", "MoveTo:FR"}))
       << "the paper's Table 2";
+}
+}  // namespace
+
+namespace
+{
+TEST(ReportText, SuccessOfAGroupAndTheRowsOfAReport)
+{
+  lm_nav::core::GroupStats s;
+  EXPECT_EQ(lm_nav::core::successText(s), "-") << "a group without a route has no success to print";
+  s.trials = 10;
+  s.failure_pct.mean = 10.0;
+  s.failure_pct.ci95 = 2.54;
+  EXPECT_EQ(lm_nav::core::successText(s), "90.0 +- 2.5");
+  EXPECT_EQ(lm_nav::core::successText(s, "±"), "90.0 ± 2.5");
+  const std::vector<lm_nav::core::WorldKind> kinds(2);
+  const auto rows = lm_nav::core::kindsThenAll(kinds);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0], &kinds[0]);
+  EXPECT_EQ(rows[1], &kinds[1]);
+  EXPECT_EQ(rows[2], nullptr) << "all kinds together, last";
+  EXPECT_EQ(lm_nav::core::kindsThenAll({}), std::vector<const lm_nav::core::WorldKind*>{nullptr});
 }
 }  // namespace

@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "../error_of.h"
-#include "lm_nav/lab/experiment.h"
 #include "lm_nav/lab/search_split.h"
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/lab/world_io.h"
@@ -165,25 +164,4 @@ TEST(SearchSplit, ATrialSplitsEveryTickItsRouteFollowerSearched)
   EXPECT_GE(searched, 3) << "too few trials searched to check anything";
 }
 
-}  // namespace
-
-namespace
-{
-TEST(ReportText, SuccessOfAGroupAndTheRowsOfAReport)
-{
-  lm_nav::core::GroupStats s;
-  EXPECT_EQ(lm_nav::core::successText(s), "-") << "a group without a route has no success to print";
-  s.trials = 10;
-  s.failure_pct.mean = 10.0;
-  s.failure_pct.ci95 = 2.54;
-  EXPECT_EQ(lm_nav::core::successText(s), "90.0 +- 2.5");
-  EXPECT_EQ(lm_nav::core::successText(s, "±"), "90.0 ± 2.5");
-  const std::vector<lm_nav::core::WorldKind> kinds(2);
-  const auto rows = lm_nav::core::kindsThenAll(kinds);
-  ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0], &kinds[0]);
-  EXPECT_EQ(rows[1], &kinds[1]);
-  EXPECT_EQ(rows[2], nullptr) << "all kinds together, last";
-  EXPECT_EQ(lm_nav::core::kindsThenAll({}), std::vector<const lm_nav::core::WorldKind*>{nullptr});
-}
 }  // namespace
