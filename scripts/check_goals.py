@@ -7,7 +7,9 @@ Runs lm_experiment (preset lm_nav, followers route,none,walk,replay) once on bou
 toroidal worlds, with the far-target (target_distance=80-95) and slip=0.1 sweeps and the ablation
 (--ablation), then reads the trials.csv, sweep.csv and report.txt files and prints, per Table 3
 cell and topology, each goal with pass or fail, the ablation tables and where the route follower
-searched (its search ticks by what lay ahead on its route). --reuse reads an earlier
+searched (its search ticks by what lay ahead on its route), then re-runs each failed route trial
+with lm_trial --trace and counts how it ended (lost on the way, at the route's last record without
+the target in view, the target seen but not reached; --no-why skips it). --reuse reads an earlier
 run's files in --out instead of running. Exit status: 0 every goal met, 1 some goal missed, 2 bad
 arguments or a failed run.
 
@@ -23,6 +25,7 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 
 FOLLOWERS = ["route", "none", "walk", "replay"]
 CLASSES = ["short", "medium", "long"]
@@ -169,6 +172,51 @@ def print_report_tables(out):
                 print("\n== %s: %s" % (topo, table))
 
 
+FAILURES = ["on the way", "at the last record", "target seen"]
+
+
+def failure_kind(trace_rows, records):
+    """How a failed route follower ended, from its own trace: it saw the target (EndOfPath or the wall
+    following drove a tick: both run only on a target in view or just seen), or it reached the
+    route's last record without seeing it, or it was lost before getting there."""
+    rows = [r for r in trace_rows if r["robot"] == "follower"]
+    if any(r["automaton"] in ("EndOfPath", "WallFollow") for r in rows):
+        return FAILURES[2]
+    if records > 0 and any(int(r["current_point"]) >= records - 1 for r in rows):
+        return FAILURES[1]
+    return FAILURES[0]
+
+
+def check_failures(args, main_rows, tmp):
+    """Re-runs each failed route trial with lm_trial --trace (same seed, same trial) and counts how it
+    ended, per topology and cell."""
+    binary = os.path.join(args.bin, "lm_trial")
+    print("\n== how the route follower failed (from each failed trial's trace, re-run with lm_trial)")
+    print("%-8s %-34s %-6s %6s  %s" % ("topology", "cell", "route", "fails", "  ".join("%-18s" % f for f in FAILURES)))
+    for topo in ("bounded", "torus"):
+        totals = {f: 0 for f in FAILURES}
+        failed = [r for r in main_rows[topo] if r["follower"] == "route" and r["scout_found"] == "1" and
+                  r["success"] != "1"]
+        cells = {}
+        for r in failed:
+            trace = os.path.join(tmp, "trace.csv")
+            cmd = [binary, "--generate", "%s,topology=%s" % (r["kind"], topo), "--seed", r["seed"], "--preset",
+                   args.preset, "--trace", trace]
+            if args.params:
+                cmd += ["--params", args.params]
+            if subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode != 1:
+                die("lm_trial %s does not repeat the batch's failure (seed %s, %s)" % (" ".join(cmd[1:]), r["seed"],
+                                                                                    r["kind"]))
+            kind = failure_kind(read_csv(trace), int(r["packed_points"]))
+            cells.setdefault((r["kind"], r["route_class"]), {f: 0 for f in FAILURES})[kind] += 1
+            totals[kind] += 1
+        for (kind, c), counts in sorted(cells.items(), key=lambda kv: (kv[0][0], CLASSES.index(kv[0][1]))):
+            print("%-8s %-34s %-6s %6d  %s" % (topo, kind, c, sum(counts.values()),
+                                               "  ".join("%-18d" % counts[f] for f in FAILURES)))
+        print("%-8s %-34s %-6s %6d  %s" % (topo, "all", "", len(failed),
+                                           "  ".join("%-18d" % totals[f] for f in FAILURES)))
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -181,6 +229,7 @@ def main():
     ap.add_argument("--bin", default=os.path.join(here, "..", ".ws", "devel", "lib", "lm_nav"))
     ap.add_argument("--out", default="/tmp/lm_nav_goals")
     ap.add_argument("--reuse", action="store_true", help="read the files already in --out instead of running")
+    ap.add_argument("--no-why", action="store_true", help="skip re-running the failed trials for how they failed")
     args = ap.parse_args()
     if args.trials < 1 or args.sweep_trials < 1 or args.seed < 0:
         ap.error("--trials and --sweep-trials must be >= 1, --seed >= 0")
@@ -193,6 +242,9 @@ def main():
         check_topology(topo, main_rows[topo], misses)
     check_sweeps(args.out, main_rows, misses)
     print_report_tables(args.out)
+    if not args.no_why:
+        with tempfile.TemporaryDirectory() as tmp:
+            check_failures(args, main_rows, tmp)
     print("\n%d goal(s) missed%s" % (len(misses), ": " + "; ".join(misses) if misses else ""))
     return 1 if misses else 0
 
