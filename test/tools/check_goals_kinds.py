@@ -3,6 +3,7 @@
 import sys
 import unittest
 
+sys.dont_write_bytecode = True  # the import must leave no __pycache__ in the source tree
 sys.path.insert(0, sys.argv.pop(1))
 import check_goals  # noqa: E402
 
