@@ -73,6 +73,7 @@ add_library(lm_nav_lab
   src/lm_lab/studies.cpp
   src/lm_lab/report_md.cpp
   src/lm_lab/search_split.cpp
+  src/lm_lab/off_route.cpp
   src/lm_lab/trial.cpp
   src/lm_lab/trial_csv.cpp
   src/lm_lab/trial_render.cpp
@@ -198,6 +199,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_mission.cpp
     test/core/test_baselines.cpp
     test/core/test_search_split.cpp
+    test/core/test_off_route.cpp
     test/core/test_params.cpp
     test/tools/test_lm_route.cpp
     test/tools/test_lm_route_codec.cpp

@@ -155,7 +155,8 @@ def check_sweeps(out, main_rows, misses):
 
 
 def print_report_tables(out):
-    """The ablation and where the route follower searched, as each topology's report has them."""
+    """Every follower's figures (with its share of ticks off the scout's path), the ablation and where
+    the route follower searched, as each topology's report has them."""
     texts = {}
     for topo in ("bounded", "torus"):
         path = os.path.join(out, topo, "report.txt")
@@ -164,7 +165,7 @@ def print_report_tables(out):
                 texts[topo] = f.read()
         except OSError as e:
             die("cannot read %s: %s" % (path, e))
-    for heading in ("\nablation", "\nwhere the route follower searched"):
+    for heading in ("\nfollowers on the same worlds", "\nablation", "\nwhere the route follower searched"):
         for topo, text in texts.items():
             at = text.find(heading)
             if at >= 0:

@@ -252,7 +252,7 @@ GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind foll
 {
   GroupStats s;
   std::vector<double> packed, change, fail;
-  double follower_total = 0, scout_total = 0, all_ticks = 0, lost_ticks = 0;
+  double follower_total = 0, scout_total = 0, all_ticks = 0, lost_ticks = 0, off_route_ticks = 0;
   for (const TrialRow* row : rows)
   {
     const TrialResult& r = row->result;
@@ -270,6 +270,7 @@ GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind foll
     fail.push_back(f->success ? 0.0 : 100.0);
     all_ticks += f->steps;
     lost_ticks += f->lost_ticks;
+    off_route_ticks += f->off_route_ticks;
     s.search += f->search;
     if (f->success)
     {
@@ -301,6 +302,7 @@ GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind foll
   s.failure_pct = estimate(fail);
   s.step_total_pct = scout_total > 0 ? 100.0 * follower_total / scout_total : 0.0;
   s.lost_share_pct = all_ticks > 0 ? 100.0 * lost_ticks / all_ticks : 0.0;
+  s.off_route_pct = all_ticks > 0 ? 100.0 * off_route_ticks / all_ticks : 0.0;
   return s;
 }
 
@@ -444,8 +446,8 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
   char line[512];
   os << "\nfollowers on the same worlds, seeds and routes (route: the method; none: the same follower with an "
         "empty route;\nwalk: a fresh random walk; replay: the scout's actions replayed open-loop):\n";
-  std::snprintf(line, sizeof(line), "%-34s %-7s %6s %15s %14s %7s\n", "kind", "follower", "routes", "success %",
-                "steps %", "lost %");
+  std::snprintf(line, sizeof(line), "%-34s %-7s %6s %15s %14s %7s %11s\n", "kind", "follower", "routes", "success %",
+                "steps %", "lost %", "off route %");
   os << line;
   for (const WorldKind* k : kindsThenAll(params.kinds))
   {
@@ -456,8 +458,8 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
       const std::string steps = s.successes ? formatNumber("%.0f", s.step_change_pct.mean) + " +- " +
                                                   formatNumber("%.0f", s.step_change_pct.ci95)
                                             : "-";
-      std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %15s %14s %7.1f\n", k ? k->name().c_str() : "all", toString(f),
-                    s.trials, successText(s).c_str(), steps.c_str(), s.lost_share_pct);
+      std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %15s %14s %7.1f %11.1f\n", k ? k->name().c_str() : "all",
+                    toString(f), s.trials, successText(s).c_str(), steps.c_str(), s.lost_share_pct, s.off_route_pct);
       os << line;
     }
     if (hasFollower(params.followers, FollowerKind::Route) && hasFollower(params.followers, FollowerKind::None))
@@ -469,7 +471,11 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
     }
   }
   os << "gain: success of route minus success of none on the same trials, in points (paired 95 % interval).\n"
-        "lost %: follower ticks spent searching (AroundL/AroundR); walk and replay have no search state.\n";
+        "lost %: follower ticks spent searching (AroundL/AroundR); walk and replay have no search state.\n"
+        "off route %: follower ticks more than "
+     << kOffRouteCells
+     << " cells from every cell of the scout's path (judged from ground truth, whatever\nbehaviour drove the "
+        "tick).\n";
   return os.str();
 }
 

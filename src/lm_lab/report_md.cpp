@@ -57,8 +57,11 @@ void baselines(std::ostringstream& os, const ReportInputs& in)
   const bool gain = hasFollower(f, FollowerKind::Route) && hasFollower(f, FollowerKind::None);
   if (gain)
     os << " gain (points) |";
-  os << " lost % (route) |\n|---|";
-  for (size_t i = 0; i < f.size() + (gain ? 1 : 0) + 1; ++i)
+  os << " lost % (route) |";
+  for (FollowerKind k : f)
+    os << " off route % " << toString(k) << " |";
+  os << "\n|---|";
+  for (size_t i = 0; i < 2 * f.size() + (gain ? 1 : 0) + 1; ++i)
     os << "---:|";
   os << "\n";
   for (const WorldKind* k : kindsThenAll(in.params->kinds))
@@ -72,9 +75,14 @@ void baselines(std::ostringstream& os, const ReportInputs& in)
       const Estimate g = successGain(group, FollowerKind::Route, FollowerKind::None);
       os << " " << formatNumber("%+.1f", g.mean) << " ± " << formatNumber("%.1f", g.ci95) << " |";
     }
-    os << " " << formatNumber("%.0f", summarise(group, FollowerKind::Route).lost_share_pct) << " |\n";
+    os << " " << formatNumber("%.0f", summarise(group, FollowerKind::Route).lost_share_pct) << " |";
+    for (FollowerKind x : f)
+      os << " " << formatNumber("%.0f", summarise(group, x).off_route_pct) << " |";
+    os << "\n";
   }
-  os << "\n";
+  os << "\nOff route: the share of a follower's ticks more than " << kOffRouteCells
+     << " cells from every cell of the scout's path, judged from ground truth whatever behaviour drove the tick "
+        "(the lost share counts the search state only).\n\n";
 }
 
 void sweeps(std::ostringstream& os, const ReportInputs& in)

@@ -16,7 +16,7 @@ namespace tools
 {
 namespace
 {
-const char* kManifestTitle = "# lm_experiment shard, version 2";
+const char* kManifestTitle = "# lm_experiment shard, version 3";
 
 std::string shardText(int index, int count)
 {
@@ -119,7 +119,8 @@ std::string rowLine(const std::string& batch, size_t kind, const core::TrialRow&
   for (const core::FollowerOutcome& f : r.followers)
     os << ',' << core::toString(f.kind) << ',' << f.success << ',' << f.steps << ',' << f.lost_ticks << ','
        << f.success_in_remaining << ',' << f.home_run << ',' << f.homed << ',' << f.home_steps << ','
-       << f.search.in_view << ',' << f.search.behind << ',' << f.search.hidden << ',' << f.search.out_of_range;
+       << f.search.in_view << ',' << f.search.behind << ',' << f.search.hidden << ',' << f.search.out_of_range << ','
+       << f.off_route_ticks;
   os << '\n';
   return os.str();
 }
@@ -169,6 +170,7 @@ core::TrialRow readRow(RowReader& in)
     f.search.behind = in.count("search_behind");
     f.search.hidden = in.count("search_hidden");
     f.search.out_of_range = in.count("search_out_of_range");
+    f.off_route_ticks = in.count("off_route_ticks");
     r.followers.push_back(f);
   }
   in.end();
@@ -289,7 +291,7 @@ std::string rowsHeader()
          "scout_homed,scout_home_steps,wire_records,wire_raw_points,wire_scout_steps,wire_raw_csv,wire_packed_message,"
          "wire_compact,wire_trajectory,followers,then per follower: "
          "follower;success;steps;lost_ticks;success_in_remaining;home_run;homed;home_steps;search_in_view;"
-         "search_behind;search_hidden;search_out_of_range\n";
+         "search_behind;search_hidden;search_out_of_range;off_route_ticks\n";
 }
 
 std::string rowsText(const std::string& batch, const std::vector<core::TrialRow>& rows,

@@ -114,6 +114,7 @@ struct GroupStats
   size_t follower_homed = 0;
   size_t success_in_remaining = 0;  ///< successes within max_ticks - scout_steps
   double lost_share_pct = 0.0;      ///< follower ticks spent searching / all follower ticks
+  double off_route_pct = 0.0;       ///< follower ticks off the scout's path / all follower ticks
   SearchSplit search;               ///< the search ticks by what lay ahead (route follower only)
 };
 

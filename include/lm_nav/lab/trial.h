@@ -11,6 +11,7 @@
 #include "lm_nav/core/trial_params.h"
 #include "lm_nav/core/world.h"
 #include "lm_nav/lab/baselines.h"
+#include "lm_nav/lab/off_route.h"
 #include "lm_nav/lab/search_split.h"
 
 namespace lm_nav
@@ -37,6 +38,9 @@ struct FollowerOutcome
   /// The route follower's search ticks by what lay ahead on its route (ground truth, for the
   /// report only; zero for the other followers).
   SearchSplit search;
+  /// Ticks farther than kOffRouteCells from every cell of the scout's outbound path (ground truth,
+  /// for the report only; every follower: what its search or its route did to where it went).
+  int off_route_ticks = 0;
   bool success_in_remaining = false;  ///< reached within max_ticks - scout_steps, the paper's accounting
   bool home_run = false;              ///< homing was attempted
   bool homed = false;

@@ -1,0 +1,30 @@
+// How far the followers strayed from the scout's path: a judge's measurement, like success and the
+// search split, that does not depend on which behaviour drove a tick (the follower never sees it).
+#ifndef LM_NAV_LAB_OFF_ROUTE_H
+#define LM_NAV_LAB_OFF_ROUTE_H
+
+#include <cstddef>
+#include <vector>
+
+#include "lm_nav/core/sensors.h"
+#include "lm_nav/core/world.h"
+
+namespace lm_nav
+{
+namespace core
+{
+/// A tick is off the route when the robot's cell is more than this many cells (Chebyshev, across
+/// the seam on a torus) from every cell of the scout's outbound path: a bypass passes its landmark
+/// 3 cells off, MoveTo stops 2 cells from it.
+constexpr int kOffRouteCells = 5;
+
+/// How many of the poses `poses[0 .. ticks-1]` (as runMission records them: the pose at which each
+/// tick was observed) lie more than `radius` cells from every cell of `route`. Throws
+/// std::invalid_argument when `poses` has fewer than `ticks` poses or `radius` is negative.
+int offRouteTicks(const World& world, const std::vector<Pose>& route, const std::vector<Pose>& poses, size_t ticks,
+                  int radius = kOffRouteCells);
+
+}  // namespace core
+}  // namespace lm_nav
+
+#endif  // LM_NAV_LAB_OFF_ROUTE_H

@@ -1,0 +1,49 @@
+#include "lm_nav/lab/off_route.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace lm_nav
+{
+namespace core
+{
+int offRouteTicks(const World& world, const std::vector<Pose>& route, const std::vector<Pose>& poses, size_t ticks,
+                  int radius)
+{
+  if (poses.size() < ticks)
+    throw std::invalid_argument("offRouteTicks: " + std::to_string(poses.size()) + " poses for " +
+                                std::to_string(ticks) + " ticks");
+  if (radius < 0)
+    throw std::invalid_argument("offRouteTicks: radius " + std::to_string(radius) + " is negative");
+  // The route's cells grown by `radius`: one pass over the (at most max_ticks + 1) route poses,
+  // then one lookup a tick.
+  const int w = world.width();
+  std::vector<char> near(static_cast<size_t>(w) * static_cast<size_t>(world.height()), 0);
+  Cell last{-1, -1};
+  for (const Pose& p : route)
+  {
+    const Cell c = World::cellOf(p.x, p.y);
+    if (c == last)
+      continue;  // a turn on the spot: the same square again
+    last = c;
+    for (int dy = -radius; dy <= radius; ++dy)
+    {
+      for (int dx = -radius; dx <= radius; ++dx)
+      {
+        if (const auto n = world.wrap(Cell{c.x + dx, c.y + dy}))
+          near[static_cast<size_t>(n->y) * static_cast<size_t>(w) + static_cast<size_t>(n->x)] = 1;
+      }
+    }
+  }
+  int off = 0;
+  for (size_t i = 0; i < ticks; ++i)
+  {
+    const auto c = world.wrap(World::cellOf(poses[i].x, poses[i].y));
+    if (!c || !near[static_cast<size_t>(c->y) * static_cast<size_t>(w) + static_cast<size_t>(c->x)])
+      ++off;
+  }
+  return off;
+}
+
+}  // namespace core
+}  // namespace lm_nav

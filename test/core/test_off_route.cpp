@@ -1,0 +1,123 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "../error_of.h"
+#include "lm_nav/lab/off_route.h"
+#include "lm_nav/lab/trial.h"
+#include "lm_nav/lab/world_io.h"
+
+using lm_nav::core::Cell;
+using lm_nav::core::FollowerKind;
+using lm_nav::core::kOffRouteCells;
+using lm_nav::core::offRouteTicks;
+using lm_nav::core::Pose;
+using lm_nav::core::Topology;
+using lm_nav::core::World;
+
+namespace
+{
+World empty(Topology t = Topology::Bounded)
+{
+  World w(100, 100, t);
+  w.setHome(lm_nav::core::Home{Cell{10, 10}, 90.0, "nest"});
+  return w;
+}
+
+std::vector<Pose> poses(const std::vector<Cell>& cells)
+{
+  std::vector<Pose> out;
+  for (const Cell& c : cells)
+    out.push_back(lm_nav::core::poseAt(c, 90.0));
+  return out;
+}
+
+int offOne(const World& w, const std::vector<Cell>& route, Cell at, int radius = kOffRouteCells)
+{
+  return offRouteTicks(w, poses(route), poses({at}), 1, radius);
+}
+
+TEST(OffRoute, TheRadiusIsChebyshevAndInclusive)
+{
+  const World w = empty();
+  const std::vector<Cell> route{{50, 50}, {50, 51}, {50, 52}};
+  EXPECT_EQ(offOne(w, route, {50, 51}), 0) << "on the path";
+  EXPECT_EQ(offOne(w, route, {50 + kOffRouteCells, 52 + kOffRouteCells}), 0) << "the corner of the square";
+  EXPECT_EQ(offOne(w, route, {50 + kOffRouteCells + 1, 51}), 1);
+  EXPECT_EQ(offOne(w, route, {50, 52 + kOffRouteCells + 1}), 1);
+  EXPECT_EQ(offOne(w, route, {50 - kOffRouteCells, 50 - kOffRouteCells}), 0);
+  EXPECT_EQ(offOne(w, route, {50 - kOffRouteCells - 1, 50}), 1);
+  EXPECT_EQ(offOne(w, route, {50, 51}, 0), 0) << "radius 0: the path's own cells only";
+  EXPECT_EQ(offOne(w, route, {51, 51}, 0), 1);
+}
+
+TEST(OffRoute, TheTorusSeamIsNear)
+{
+  const std::vector<Cell> route{{0, 40}, {0, 41}};
+  EXPECT_EQ(offOne(empty(Topology::Torus), route, {99, 40}), 0) << "one cell across the seam";
+  EXPECT_EQ(offOne(empty(Topology::Bounded), route, {99, 40}), 1) << "99 cells on a bounded grid";
+  // In y: from row 99 across the seam, row kOffRouteCells - 1 is kOffRouteCells rows away.
+  EXPECT_EQ(offOne(empty(Topology::Torus), {{5, 99}}, {5, kOffRouteCells - 1}), 0);
+  EXPECT_EQ(offOne(empty(Topology::Torus), {{5, 99}}, {5, kOffRouteCells}), 1);
+  EXPECT_EQ(offOne(empty(Topology::Bounded), {{5, 99}}, {5, kOffRouteCells - 1}), 1);
+  EXPECT_EQ(offOne(empty(Topology::Bounded), {{0, 0}}, {kOffRouteCells, kOffRouteCells}), 0)
+      << "a corner of the bounded grid: the square is clipped, not wrapped";
+  EXPECT_EQ(offOne(empty(Topology::Bounded), {{0, 0}}, {99, 99}), 1);
+}
+
+TEST(OffRoute, OnlyTheFirstTicksCountAndAnEmptyRouteIsOffEverywhere)
+{
+  const World w = empty();
+  const std::vector<Pose> route = poses({{20, 20}});
+  const std::vector<Pose> run = poses({{20, 20}, {80, 80}, {80, 81}, {20, 21}});
+  EXPECT_EQ(offRouteTicks(w, route, run, 4), 2);
+  EXPECT_EQ(offRouteTicks(w, route, run, 2), 1) << "the last two poses are beyond the ticks";
+  EXPECT_EQ(offRouteTicks(w, route, run, 0), 0);
+  EXPECT_EQ(offRouteTicks(w, {}, run, 4), 4);
+}
+
+TEST(OffRoute, BadInputsAreRefusedNamingThem)
+{
+  const World w = empty();
+  EXPECT_EQ(lm_nav::test::errorOf(
+                [&] {
+                  offRouteTicks(w, poses({{1, 1}}), poses({{1, 1}}), 2);
+                }),
+            "offRouteTicks: 1 poses for 2 ticks");
+  EXPECT_EQ(lm_nav::test::errorOf(
+                [&] {
+                  offRouteTicks(w, poses({{1, 1}}), poses({{1, 1}}), 1, -1);
+                }),
+            "offRouteTicks: radius -1 is negative");
+}
+
+TEST(OffRoute, OnTrialsReplayNeverLeavesThePathAndTheRouteStaysNearerThanNoRoute)
+{
+  const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  long route_off = 0, none_off = 0, route_ticks = 0, none_ticks = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed)
+  {
+    const auto r = lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), seed,
+                                          {FollowerKind::Route, FollowerKind::None, FollowerKind::Replay});
+    if (!r.scout_found)
+      continue;
+    const auto* replay = r.follower(FollowerKind::Replay);
+    ASSERT_NE(replay, nullptr);
+    EXPECT_EQ(replay->off_route_ticks, 0) << "seed " << seed << ": the scout's own actions, without slip";
+    for (const auto kind : {FollowerKind::Route, FollowerKind::None})
+    {
+      const auto* f = r.follower(kind);
+      EXPECT_GE(f->off_route_ticks, 0);
+      EXPECT_LE(f->off_route_ticks, f->steps) << "seed " << seed;
+    }
+    route_off += r.follower(FollowerKind::Route)->off_route_ticks;
+    route_ticks += r.follower(FollowerKind::Route)->steps;
+    none_off += r.follower(FollowerKind::None)->off_route_ticks;
+    none_ticks += r.follower(FollowerKind::None)->steps;
+  }
+  ASSERT_GT(none_off, 0) << "the follower without a route must stray for this test to say anything";
+  EXPECT_LT(static_cast<double>(route_off) / route_ticks, static_cast<double>(none_off) / none_ticks);
+}
+
+}  // namespace
