@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "cli.h"
 #include "config_dir.h"
@@ -32,23 +33,33 @@ an output that cannot be written (then no output is changed).
 std::string traceCsv(const lm_nav::core::TrialResult& r)
 {
   std::ostringstream out;
-  out << "robot,tick,automaton,state,action,current_point\n";
-  auto dump = [&out](const char* robot, const std::vector<lm_nav::core::TraceEntry>& trace)
+  out << "robot,tick,automaton,state,action,current_point,x,y,heading_deg\n";
+  // Each tick with the pose at which it was observed (ground truth, for the reader: the robot had
+  // only its observation).
+  auto dump = [&out](const std::string& robot, const std::vector<lm_nav::core::TraceEntry>& trace,
+                     const std::vector<lm_nav::core::Pose>& trajectory)
   {
-    for (const auto& e : trace)
+    if (trajectory.size() < trace.size())
+      throw std::logic_error(robot + ": " + std::to_string(trajectory.size()) + " poses for " +
+                             std::to_string(trace.size()) + " ticks");
+    for (size_t i = 0; i < trace.size(); ++i)
+    {
+      const auto& e = trace[i];
+      const auto& p = trajectory[i];
       out << robot << ',' << e.tick << ',' << e.automaton << ',' << e.state << ',' << lm_nav::core::toString(e.action)
-          << ',' << e.current_point << '\n';
+          << ',' << e.current_point << ',' << lm_nav::cli::format("%.3f,%.3f,%.3f", p.x, p.y, p.heading_deg) << '\n';
+    }
   };
-  dump("scout", r.scout.trace);
+  dump("scout", r.scout.trace, r.scout.trajectory);
   for (const auto& f : r.followers)
   {
     // The route follower keeps its plain name; a baseline is named by its kind.
     const std::string name = f.kind == lm_nav::core::FollowerKind::Route ? "follower" : toString(f.kind);
-    dump(name.c_str(), f.run.trace);
+    dump(name, f.run.trace, f.run.trajectory);
     if (f.home_run)
-      dump((name + "_home").c_str(), f.home.trace);
+      dump(name + "_home", f.home.trace, f.home.trajectory);
   }
-  dump("scout_home", r.scout_home.trace);
+  dump("scout_home", r.scout_home.trace, r.scout_home.trajectory);
   return out.str();
 }
 
@@ -158,7 +169,9 @@ int main(int argc, char** argv)
               "replay (the scout's actions replayed open-loop)")
         .text("png", "FILE", png, "the world with the scout's (orange) and the first follower's (blue) trajectories")
         .text("csv", "FILE", csv, "the trial's figures as CSV (header and one row per follower)")
-        .text("trace", "FILE", trace, "the automaton trace of every robot as CSV");
+        .text("trace", "FILE", trace,
+              "the automaton trace of every robot as CSV, each tick with the pose it was\n"
+              "taken at (x, y, heading_deg)");
     if (!cl.parse(argc, argv))
       return 0;
     if (world_file.has_value() == generate.has_value())

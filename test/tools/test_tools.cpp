@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "run_tool.h"
 
@@ -28,6 +30,59 @@ long fileSize(const std::string& path)
   return stat(path.c_str(), &st) == 0 ? static_cast<long>(st.st_size) : -1;
 }
 
+/// Each trace row's pose is where that tick was observed: a turn keeps the position and changes
+/// the heading by 45 degrees, a step forward or back keeps the heading and moves at most one cell
+/// each way (not at all when blocked); the scout starts at home.
+void expectPosesFollowActions(const std::string& trace)
+{
+  std::stringstream in(trace);
+  std::string line;
+  std::getline(in, line);
+  struct Row
+  {
+    std::string robot, action;
+    double x = 0, y = 0, h = 0;
+  };
+  std::vector<Row> rows;
+  while (std::getline(in, line))
+  {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string v; std::getline(fields, v, ',');)
+      f.push_back(v);
+    ASSERT_EQ(f.size(), 9u) << line;
+    rows.push_back(Row{f[0], f[4], std::stod(f[6]), std::stod(f[7]), std::stod(f[8])});
+  }
+  ASSERT_GT(rows.size(), 10u);
+  EXPECT_EQ(rows[0].x, 8.5) << "the default world's home cell (8, 10)";
+  EXPECT_EQ(rows[0].y, 10.5);
+  EXPECT_EQ(rows[0].h, 90.0);
+  int turns = 0, moves = 0;
+  for (size_t i = 1; i < rows.size(); ++i)
+  {
+    const Row& a = rows[i - 1];
+    const Row& b = rows[i];
+    if (a.robot != b.robot)
+      continue;
+    const double dh = std::fmod(b.h - a.h + 360.0, 360.0);
+    if (a.action == "goleft" || a.action == "goright")
+    {
+      EXPECT_TRUE(b.x == a.x && b.y == a.y) << a.robot << " row " << i;
+      EXPECT_EQ(dh, a.action == "goleft" ? 45.0 : 315.0) << a.robot << " row " << i;
+      ++turns;
+    }
+    else if (a.action == "gofwd" || a.action == "goback")
+    {
+      EXPECT_EQ(dh, 0.0) << a.robot << " row " << i;
+      EXPECT_LE(std::fabs(b.x - a.x), 1.001) << a.robot << " row " << i;  // printed to 3 decimals
+      EXPECT_LE(std::fabs(b.y - a.y), 1.001) << a.robot << " row " << i;
+      moves += b.x != a.x || b.y != a.y;
+    }
+  }
+  EXPECT_GT(turns, 0);
+  EXPECT_GT(moves, 0);
+}
+
 TEST(LmTrial, RunsOneTrialAndWritesCsvAndPng)
 {
   const std::string dir = lm_nav::test::processTempDir();
@@ -43,7 +98,9 @@ TEST(LmTrial, RunsOneTrialAndWritesCsvAndPng)
     EXPECT_NE(text.substr(0, text.find('\n')).find(col), std::string::npos) << col;
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
   EXPECT_GT(fileSize(png), 1000);
-  EXPECT_EQ(slurp(trace).rfind("robot,tick,automaton,state,action,current_point\nscout,1,", 0), 0u);
+  const std::string trace_text = slurp(trace);
+  EXPECT_EQ(trace_text.rfind("robot,tick,automaton,state,action,current_point,x,y,heading_deg\nscout,1,", 0), 0u);
+  expectPosesFollowActions(trace_text);
   // Same seed, same figures.
   const Result again = run("lm_trial", "--world '" + kConfig + "/worlds/default.yaml' --seed 1");
   EXPECT_EQ(again.out, r.out);
