@@ -9,7 +9,8 @@ toroidal worlds, with the far-target (target_distance=80-95) and slip=0.1 sweeps
 cell and topology, each goal with pass or fail, the ablation tables and where the route follower
 searched (its search ticks by what lay ahead on its route), then re-runs each failed route trial
 with lm_trial --trace and counts how it ended (lost on the way, at the route's last record without
-the target in view, the target seen but not reached; --no-why skips it). --reuse reads an earlier
+the target in view, the target seen but not reached; --no-why skips it, --list-failures also
+lists each failed trial with the lm_trial command that repeats it). --reuse reads an earlier
 run's files in --out instead of running. Exit status: 0 every goal met, 1 some goal missed, 2 bad
 arguments or a failed run.
 
@@ -22,6 +23,7 @@ The goals (follower `route`, every cell of obstacles x landmarks x route class):
 import argparse
 import csv
 import os
+import shlex
 import statistics
 import subprocess
 import sys
@@ -194,6 +196,7 @@ def check_failures(args, main_rows, tmp):
     binary = os.path.join(args.bin, "lm_trial")
     print("\n== how the route follower failed (from each failed trial's trace, re-run with lm_trial)")
     print("%-8s %-34s %-6s %6s  %s" % ("topology", "cell", "route", "fails", "  ".join("%-18s" % f for f in FAILURES)))
+    listed = []
     for topo in ("bounded", "torus"):
         totals = {f: 0 for f in FAILURES}
         failed = [r for r in main_rows[topo] if r["follower"] == "route" and r["scout_found"] == "1" and
@@ -202,20 +205,25 @@ def check_failures(args, main_rows, tmp):
         for r in failed:
             trace = os.path.join(tmp, "trace.csv")
             cmd = [binary, "--generate", "%s,topology=%s" % (r["kind"], topo), "--seed", r["seed"], "--preset",
-                   args.preset, "--trace", trace]
+                   args.preset]
             if args.params:
                 cmd += ["--params", args.params]
-            if subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode != 1:
+            if subprocess.run(cmd + ["--trace", trace], stdout=subprocess.DEVNULL).returncode != 1:
                 die("lm_trial %s does not repeat the batch's failure (seed %s, %s)" % (" ".join(cmd[1:]), r["seed"],
                                                                                     r["kind"]))
             kind = failure_kind(read_csv(trace), int(r["packed_points"]))
             cells.setdefault((r["kind"], r["route_class"]), {f: 0 for f in FAILURES})[kind] += 1
             totals[kind] += 1
+            listed.append("%-8s %-34s %-6s %-18s %s" % (topo, r["kind"], r["route_class"], kind,
+                                                        " ".join(shlex.quote(a) for a in cmd)))
         for (kind, c), counts in sorted(cells.items(), key=lambda kv: (kv[0][0], CLASSES.index(kv[0][1]))):
             print("%-8s %-34s %-6s %6d  %s" % (topo, kind, c, sum(counts.values()),
                                                "  ".join("%-18d" % counts[f] for f in FAILURES)))
         print("%-8s %-34s %-6s %6d  %s" % (topo, "all", "", len(failed),
                                            "  ".join("%-18d" % totals[f] for f in FAILURES)))
+    if args.list_failures and listed:
+        print("\n== each failed route trial and the command that repeats it (add --png FILE or --trace FILE)")
+        print("\n".join(listed))
 
 
 def main():
@@ -231,6 +239,8 @@ def main():
     ap.add_argument("--out", default="/tmp/lm_nav_goals")
     ap.add_argument("--reuse", action="store_true", help="read the files already in --out instead of running")
     ap.add_argument("--no-why", action="store_true", help="skip re-running the failed trials for how they failed")
+    ap.add_argument("--list-failures", action="store_true",
+                    help="also list each failed route trial with the lm_trial command that repeats it")
     args = ap.parse_args()
     if args.trials < 1 or args.sweep_trials < 1 or args.seed < 0:
         ap.error("--trials and --sweep-trials must be >= 1, --seed >= 0")

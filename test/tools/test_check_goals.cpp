@@ -92,6 +92,21 @@ TEST(CheckGoals, CountsEachFailedRouteTrialOnce)
     failed += n;
   }
   EXPECT_GT(failed, 0) << "the seed must give a failure for the table to show one";
+  // --list-failures names each failed trial with a command that repeats it.
+  const Result listed = checkGoals("--seed 300047 --trials 1 --reuse --list-failures --out '" + dir + "'");
+  const size_t at = listed.out.find("== each failed route trial");
+  ASSERT_NE(at, std::string::npos) << listed.out;
+  std::stringstream lines(listed.out.substr(listed.out.find('\n', at) + 1));
+  int commands = 0;
+  for (std::string line; std::getline(lines, line) && !line.empty();)
+  {
+    const size_t exe = line.find('/');
+    ASSERT_NE(exe, std::string::npos) << line;
+    const Result again = lm_nav::test::runTool("/bin/sh", "-c '" + line.substr(exe) + "'");
+    EXPECT_EQ(again.status, 1) << line << "\n" << again.err;  // 1: the follower missed the target
+    ++commands;
+  }
+  EXPECT_EQ(commands, failed);
   // --no-why leaves the table out; --reuse reads the same files and prints the same table.
   const Result skipped = checkGoals("--seed 300047 --trials 1 --reuse --no-why --out '" + dir + "'");
   EXPECT_EQ(skipped.out.find("== how the route follower failed"), std::string::npos);
