@@ -11,7 +11,8 @@ searched (its search ticks by what lay ahead on its route), then re-runs each fa
 with lm_trial --trace and counts how it ended (lost on the way, at the route's last record without
 the target in view, the target seen but not reached; --no-why skips it, --list-failures also
 lists each failed trial with the lm_trial command that repeats it). --reuse reads an earlier
-run's files in --out instead of running. Exit status: 0 every goal met, 1 some goal missed, 2 bad
+run's files in --out instead of running the batches (the failed trials are still re-run, with the
+tools in --bin, unless --no-why). Exit status: 0 every goal met, 1 some goal missed, 2 bad
 arguments or a failed run.
 
 The goals (follower `route`, every cell of obstacles x landmarks x route class):
@@ -178,14 +179,19 @@ def print_report_tables(out):
 FAILURES = ["on the way", "at the last record", "target seen"]
 
 
+TARGET_SEEN = ("EndOfPath", "WallFollowL", "WallFollowR", "LookBack")  # each runs only on a target seen
+ROUTE_BEHAVIOURS = ("MoveTo", "BypassLeft", "BypassRight")
+
+
 def failure_kind(trace_rows, records):
-    """How a failed route follower ended, from its own trace: it saw the target (EndOfPath or the wall
-    following drove a tick: both run only on a target in view or just seen), or it reached the
-    route's last record without seeing it, or it was lost before getting there."""
+    """How a failed route follower ended, from its own trace: it saw the target (a behaviour that runs
+    only on a target in view or just seen drove a tick), or it acted on the route's last record
+    without seeing it, or it was lost before getting there."""
     rows = [r for r in trace_rows if r["robot"] == "follower"]
-    if any(r["automaton"] in ("EndOfPath", "WallFollow") for r in rows):
+    if any(r["automaton"] in TARGET_SEEN for r in rows):
         return FAILURES[2]
-    if records > 0 and any(int(r["current_point"]) >= records - 1 for r in rows):
+    # CurrPoint starts at 0: on a one-record route it is the last record before anything is seen.
+    if any(r["automaton"] in ROUTE_BEHAVIOURS and int(r["current_point"]) >= records - 1 for r in rows):
         return FAILURES[1]
     return FAILURES[0]
 
@@ -208,9 +214,15 @@ def check_failures(args, main_rows, tmp):
                    args.preset]
             if args.params:
                 cmd += ["--params", args.params]
-            if subprocess.run(cmd + ["--trace", trace], stdout=subprocess.DEVNULL).returncode != 1:
-                die("lm_trial %s does not repeat the batch's failure (seed %s, %s)" % (" ".join(cmd[1:]), r["seed"],
-                                                                                    r["kind"]))
+            try:
+                status = subprocess.run(cmd + ["--trace", trace], stdout=subprocess.DEVNULL).returncode
+            except OSError as e:
+                die("cannot run %s: %s" % (binary, e))
+            if status != 1:
+                why = "the follower reached the target" if status == 0 else "bad arguments or input"
+                die("%s exited %d (%s): it does not repeat the batch's failure (seed %s, %s; the same --preset "
+                    "and --params as the batch?)" % (" ".join(shlex.quote(a) for a in cmd), status, why, r["seed"],
+                                                     r["kind"]))
             kind = failure_kind(read_csv(trace), int(r["packed_points"]))
             cells.setdefault((r["kind"], r["route_class"]), {f: 0 for f in FAILURES})[kind] += 1
             totals[kind] += 1
@@ -237,7 +249,9 @@ def main():
     ap.add_argument("--params", default="", help="extra trial parameters key=value,...")
     ap.add_argument("--bin", default=os.path.join(here, "..", ".ws", "devel", "lib", "lm_nav"))
     ap.add_argument("--out", default="/tmp/lm_nav_goals")
-    ap.add_argument("--reuse", action="store_true", help="read the files already in --out instead of running")
+    ap.add_argument("--reuse", action="store_true",
+                    help="read the batches' files already in --out instead of running them (the failed trials are "
+                    "still re-run unless --no-why)")
     ap.add_argument("--no-why", action="store_true", help="skip re-running the failed trials for how they failed")
     ap.add_argument("--list-failures", action="store_true",
                     help="also list each failed route trial with the lm_trial command that repeats it")

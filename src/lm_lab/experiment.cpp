@@ -472,10 +472,8 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
   }
   os << "gain: success of route minus success of none on the same trials, in points (paired 95 % interval).\n"
         "lost %: follower ticks spent searching (AroundL/AroundR); walk and replay have no search state.\n"
-        "off route %: follower ticks more than "
-     << kOffRouteCells
-     << " cells from every cell of the scout's path (judged from ground truth, whatever\nbehaviour drove the "
-        "tick).\n";
+        "off route %: ticks more than "
+     << kOffRouteCells << " cells from every cell of the scout's path (ground truth, whatever behaviour drove them).\n";
   return os.str();
 }
 

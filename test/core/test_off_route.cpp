@@ -108,7 +108,6 @@ TEST(OffRoute, OnTrialsReplayNeverLeavesThePathAndTheRouteStaysNearerThanNoRoute
     for (const auto kind : {FollowerKind::Route, FollowerKind::None})
     {
       const auto* f = r.follower(kind);
-      EXPECT_GE(f->off_route_ticks, 0);
       EXPECT_LE(f->off_route_ticks, f->steps) << "seed " << seed;
     }
     route_off += r.follower(FollowerKind::Route)->off_route_ticks;

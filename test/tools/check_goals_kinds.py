@@ -26,13 +26,21 @@ class FailureKind(unittest.TestCase):
         self.assertEqual(check_goals.failure_kind(rows, 5), "at the last record")
 
     def test_the_target_seen_wins_wherever_it_was(self):
-        for automaton in ("EndOfPath", "WallFollow"):
+        for automaton in ("EndOfPath", "WallFollowL", "WallFollowR", "LookBack"):
             rows = [tick("BypassLeft", 0), tick(automaton, 1), tick("AroundL", 4)]
             self.assertEqual(check_goals.failure_kind(rows, 5), "target seen", automaton)
 
     def test_only_the_followers_rows_count(self):
         rows = [tick("EndOfPath", 9, "scout"), tick("EndOfPath", 9, "scout_home"), tick("AroundL", 0)]
         self.assertEqual(check_goals.failure_kind(rows, 5), "on the way")
+
+    def test_the_last_record_counts_only_once_acted_on(self):
+        # A one-record route: CurrPoint is 0, the last record, from the first tick.
+        self.assertEqual(check_goals.failure_kind([tick("AroundL", 0), tick("Reflex", 0)], 1), "on the way")
+        self.assertEqual(check_goals.failure_kind([tick("AroundL", 0), tick("BypassLeft", 0)], 1),
+                         "at the last record")
+        # CurrPoint at the last record while searching is not acting on it.
+        self.assertEqual(check_goals.failure_kind([tick("AroundR", 4), tick("MoveTo", 3)], 5), "on the way")
 
     def test_an_empty_route(self):
         # No record: the follower searched from the start; CurrPoint 0 is not a last record.

@@ -74,7 +74,7 @@ TEST(CheckGoals, FailureKindsAtTheirEdges)
   const Result r = lm_nav::test::runTool("/usr/bin/python3",
                                          "'" + kScripts + "/../test/tools/check_goals_kinds.py' '" + kScripts + "'");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("Ran 5 tests"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Ran 6 tests"), std::string::npos) << r.err;  // none skipped or lost
 }
 
 TEST(CheckGoals, CountsEachFailedRouteTrialOnce)
@@ -94,6 +94,7 @@ TEST(CheckGoals, CountsEachFailedRouteTrialOnce)
   EXPECT_GT(failed, 0) << "the seed must give a failure for the table to show one";
   // --list-failures names each failed trial with a command that repeats it.
   const Result listed = checkGoals("--seed 300047 --trials 1 --reuse --list-failures --out '" + dir + "'");
+  EXPECT_EQ(listed.status, 1);
   const size_t at = listed.out.find("== each failed route trial");
   ASSERT_NE(at, std::string::npos) << listed.out;
   std::stringstream lines(listed.out.substr(listed.out.find('\n', at) + 1));
@@ -102,7 +103,10 @@ TEST(CheckGoals, CountsEachFailedRouteTrialOnce)
   {
     const size_t exe = line.find('/');
     ASSERT_NE(exe, std::string::npos) << line;
-    const Result again = lm_nav::test::runTool("/bin/sh", "-c '" + line.substr(exe) + "'");
+    // As a user pastes it into a shell: the listing quotes what needs quoting.
+    const std::string script = dir + "again.sh";
+    std::ofstream(script) << line.substr(exe) << "\n";
+    const Result again = lm_nav::test::runTool("/bin/sh", "'" + script + "'");
     EXPECT_EQ(again.status, 1) << line << "\n" << again.err;  // 1: the follower missed the target
     ++commands;
   }
@@ -141,7 +145,10 @@ TEST(CheckGoals, RefusesAFailureTheTrialDoesNotRepeat)
   std::ofstream(path) << edited;
   const Result r = checkGoals("--seed 300047 --trials 1 --reuse --out '" + dir + "'");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("does not repeat the batch's failure (seed " + seed), std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find(" exited 0 (the follower reached the target): it does not repeat the batch's failure (seed " + seed),
+      std::string::npos)
+      << r.err;
 }
 
 }  // namespace

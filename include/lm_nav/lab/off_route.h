@@ -19,7 +19,8 @@ namespace core
 constexpr int kOffRouteCells = 5;
 
 /// How many of the poses `poses[0 .. ticks-1]` (as runMission records them: the pose at which each
-/// tick was observed) lie more than `radius` cells from every cell of `route`. Throws
+/// tick was observed, so the pose after the last action is not counted, as `ticks` counts
+/// actions) lie more than `radius` cells from every cell of `route`. Throws
 /// std::invalid_argument when `poses` has fewer than `ticks` poses or `radius` is negative.
 int offRouteTicks(const World& world, const std::vector<Pose>& route, const std::vector<Pose>& poses, size_t ticks,
                   int radius = kOffRouteCells);
