@@ -406,7 +406,6 @@ bool hasFollower(const std::vector<FollowerKind>& list, FollowerKind k)
 
 namespace
 {
-
 /// What a route costs on the wire, per route class: mean bytes (and the largest compact route).
 std::string wireSection(const std::vector<TrialRow>& rows)
 {

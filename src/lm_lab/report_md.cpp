@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 namespace lm_nav
 {
@@ -68,16 +69,19 @@ void baselines(std::ostringstream& os, const ReportInputs& in)
   {
     const auto group = selectRows(*in.rows, k, nullptr);
     os << "| " << (k ? k->name() : "all") << " |";
+    std::vector<GroupStats> stats;  // one summary per follower, for its success and off-route columns
     for (FollowerKind x : f)
-      os << " " << success(summarise(group, x)) << " |";
+      stats.push_back(summarise(group, x));
+    for (const GroupStats& s : stats)
+      os << " " << success(s) << " |";
     if (gain)
     {
       const Estimate g = successGain(group, FollowerKind::Route, FollowerKind::None);
       os << " " << formatNumber("%+.1f", g.mean) << " ± " << formatNumber("%.1f", g.ci95) << " |";
     }
     os << " " << formatNumber("%.0f", summarise(group, FollowerKind::Route).lost_share_pct) << " |";
-    for (FollowerKind x : f)
-      os << " " << formatNumber("%.0f", summarise(group, x).off_route_pct) << " |";
+    for (const GroupStats& s : stats)
+      os << " " << formatNumber("%.0f", s.off_route_pct) << " |";
     os << "\n";
   }
   os << "\nOff route: the share of a follower's ticks more than " << kOffRouteCells

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -41,6 +42,15 @@ inline std::string processTempDir()
       throw std::runtime_error("cannot make a temporary folder under " + ::testing::TempDir());
     return templ + "/";
   }();
+  return dir;
+}
+
+/// A fresh, empty folder `name` in this process's temporary folder (emptied when it exists).
+inline std::string freshDir(const std::string& name)
+{
+  const std::string dir = processTempDir() + name + "/";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
   return dir;
 }
 

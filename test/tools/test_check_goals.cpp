@@ -2,7 +2,6 @@
 // the batch once, and a batch file that the trials do not repeat is refused.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -13,19 +12,13 @@
 namespace
 {
 using Result = lm_nav::test::ToolResult;
+using lm_nav::test::freshDir;
 const std::string kScripts = LM_NAV_SCRIPTS_DIR;
 
 Result checkGoals(const std::string& args)
 {
   return lm_nav::test::runTool("/usr/bin/python3",
                                "'" + kScripts + "/check_goals.py' --bin '" + std::string(LM_NAV_BIN_DIR) + "' " + args);
-}
-
-std::string freshDir(const std::string& name)
-{
-  const std::string dir = lm_nav::test::processTempDir() + name + "/";
-  std::filesystem::remove_all(dir);
-  return dir;
 }
 
 /// The fields of a trials.csv row after its quoted kind: seed, follower, scout_found, ...

@@ -15,6 +15,7 @@
 namespace
 {
 using Result = lm_nav::test::ToolResult;
+using lm_nav::test::freshDir;
 const std::string kShards = std::string(LM_NAV_TEST_FIXTURES) + "/shards";
 
 Result experiment(const std::string& args)
@@ -35,15 +36,6 @@ std::string replaceAll(std::string text, const std::string& from, const std::str
   for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
     text.replace(at, from.size(), to);
   return text;
-}
-
-/// A fresh folder for one test.
-std::string freshDir(const std::string& name)
-{
-  const std::string dir = lm_nav::test::processTempDir() + name + "/";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 /// The same files in dir/one and dir/merged, byte for byte, and the same report printed.
