@@ -34,6 +34,8 @@ reflex_turn_min: 1       # ticks turning away from the blocked side
 reflex_turn_max: 3
 reflex_fwd_min: 2        # ticks forward before handing control back
 reflex_fwd_max: 4
+reflex_back_cap: 1       # the follower's Reflex backs off at most this many ticks (0 = no cap, as the scout's)
+reflex_turn_cap: 2       # the follower's Reflex turns away at most this many ticks (0 = no cap, as the scout's)
 
 # The follower's behaviours
 moveto_reach: 2          # MoveTo ends this close to its landmark, cells

@@ -13,3 +13,5 @@ backtrack_after: 50
 wall_follow: 60
 retry_other_side: yes
 side_bypass: yes
+reflex_back_cap: 1
+reflex_turn_cap: 2

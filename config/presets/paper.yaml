@@ -12,3 +12,5 @@ backtrack_after: 0      # only the current record or a later one is acted on (lm
 wall_follow: 0          # Reflex bounces off a wall hiding the target (lm_nav: follows it on IsLF/IsRF, at most 60 ticks)
 retry_other_side: no    # a search from a record searched from before circles a random side (lm_nav: the other side)
 side_bypass: no         # a landmark last seen FL or FR is moved to, as F (lm_nav: bypassed keeping it on that side)
+reflex_back_cap: 0      # the follower's Reflex backs off as the scout's, 1-2 ticks (lm_nav: 1 tick)
+reflex_turn_cap: 0      # the follower's Reflex turns away as the scout's, 1-3 ticks (lm_nav: at most 2)

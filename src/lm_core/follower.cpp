@@ -68,6 +68,26 @@ void FollowerParams::validate() const
     throw std::invalid_argument("parameter 'max_skip' = " + std::to_string(max_skip) + ": must be >= -1");
   if (wall_hug < 1)
     throw std::invalid_argument("parameter 'wall_hug' = " + std::to_string(wall_hug) + ": must be >= 1");
+  if (reflex_back_cap < 0)
+    throw std::invalid_argument("parameter 'reflex_back_cap' = " + std::to_string(reflex_back_cap) + ": must be >= 0");
+  if (reflex_turn_cap < 0)
+    throw std::invalid_argument("parameter 'reflex_turn_cap' = " + std::to_string(reflex_turn_cap) + ": must be >= 0");
+}
+
+ReflexParams FollowerParams::cappedReflex() const
+{
+  ReflexParams r = reflex;
+  auto cap = [](int& lo, int& hi, int c)
+  {
+    if (c > 0)
+    {
+      hi = std::min(hi, c);
+      lo = std::min(lo, hi);
+    }
+  };
+  cap(r.back_min, r.back_max, reflex_back_cap);
+  cap(r.turn_min, r.turn_max, reflex_turn_cap);
+  return r;
 }
 
 int turnRoundTicks(const KinematicsParams& kinematics)
@@ -81,7 +101,7 @@ Follower::Follower(std::vector<PlanStep> plan, std::string goal_colour, const Fo
     goal_colour_(std::move(goal_colour)),
     p_(params),
     rng_(rng),
-    arbiter_(params.reflex, rng_, goal_colour_, params.reach),
+    arbiter_(params.cappedReflex(), rng_, goal_colour_, params.reach),
     spent_(plan_.size(), false),
     searched_side_(plan_.size(), 0)
 {

@@ -213,6 +213,8 @@ Table buildTable()
   reflex("reflex_turn_max", &ReflexParams::turn_max);
   reflex("reflex_fwd_min", &ReflexParams::fwd_min);
   reflex("reflex_fwd_max", &ReflexParams::fwd_max);
+  addInt(t, "reflex_back_cap", [](TrialParams& p) -> int& { return p.follower.reflex_back_cap; });
+  addInt(t, "reflex_turn_cap", [](TrialParams& p) -> int& { return p.follower.reflex_turn_cap; });
   addDouble(t, "moveto_reach", [](TrialParams& p) -> double& { return p.follower.behaviours.moveto_reach; });
   addDouble(t, "bypass_far", [](TrialParams& p) -> double& { return p.follower.behaviours.bypass_far; });
   addDouble(t, "bypass_clearance", [](TrialParams& p) -> double& { return p.follower.behaviours.bypass_clearance; });

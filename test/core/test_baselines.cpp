@@ -205,6 +205,9 @@ TEST(Presets, ThePapersPresetSetsEachDeviationToThePapersValue)
   EXPECT_FALSE(p.follower.bypass_final_arc);
   EXPECT_FALSE(p.follower.retry_other_side);
   EXPECT_FALSE(p.follower.side_bypass);
+  EXPECT_EQ(p.follower.reflex_back_cap, 0);
+  EXPECT_EQ(p.follower.reflex_turn_cap, 0);
+  EXPECT_EQ(p.follower.cappedReflex().turn_max, p.scout.reflex.turn_max) << "one Reflex for both robots";
   lm_nav::core::TrialParams q;
   lm_nav::core::applyParamFile(q, lm_nav::core::presetPath("lm_nav", kConfig));
   EXPECT_EQ(lm_nav::core::trialParamSpec(q), lm_nav::core::trialParamSpec(lm_nav::core::TrialParams()))
@@ -286,10 +289,10 @@ TEST(Ablation, EachRuleInUseIsRemovedAloneOnTheSameSeeds)
     EXPECT_NE(d.ours, d.paper) << d.key << " was in use";
   }
   EXPECT_EQ(ablation.front().ours, "30") << "home_walk_cap as the batch had it";
-  EXPECT_EQ(ablation.back().ours, "yes") << "side_bypass as the batch had it";
+  EXPECT_EQ(ablation.back().ours, "2") << "reflex_turn_cap as the batch had it";
   // search_last_side is off by default, target_lookback switched off above.
   EXPECT_EQ(keys, (std::vector<std::string>{"home_walk_cap", "search_keeps_phase", "wall_follow", "backtrack_after",
-                                            "retry_other_side", "side_bypass"}));
+                                            "retry_other_side", "side_bypass", "reflex_back_cap", "reflex_turn_cap"}));
   EXPECT_EQ(named.size(), keys.size());
   const auto rows = lm_nav::core::runExperiment(p);
   const std::string table = lm_nav::core::ablationTable(rows, ablation, true);
@@ -297,12 +300,13 @@ TEST(Ablation, EachRuleInUseIsRemovedAloneOnTheSameSeeds)
   EXPECT_NE(table.find("| backtrack to an earlier record | `backtrack_after=0` |"), std::string::npos) << table;
   EXPECT_NE(table.find("| retry search on the other side | `retry_other_side=no` |"), std::string::npos) << table;
   EXPECT_NE(table.find("| bypass FL/FR on their side | `side_bypass=no` |"), std::string::npos) << table;
-  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3 + 6);
-  EXPECT_TRUE(lm_nav::core::runAblation(p, {}).size() == 6u) << "no progress callback is fine";
+  EXPECT_NE(table.find("| follower Reflex: turn at most 2 | `reflex_turn_cap=0` |"), std::string::npos) << table;
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3 + 8);
+  EXPECT_TRUE(lm_nav::core::runAblation(p, {}).size() == 8u) << "no progress callback is fine";
   // The bounded cut is off by default (no limit): set, it is removed in turn like any other rule.
   p.trial.follower.max_skip = 5;
   const auto bounded = lm_nav::core::ablationRules(p.trial);
-  ASSERT_EQ(bounded.size(), 7u);
+  ASSERT_EQ(bounded.size(), 9u);
   EXPECT_EQ(bounded.back().key, "max_skip");
   EXPECT_EQ(bounded.back().ours, "5");
   EXPECT_EQ(bounded.back().paper, "-1");

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -402,6 +403,79 @@ TEST(Follower, NothingActedOnLeavesTheSearchOnItsFirstSide)
   }
 }
 
+/// A follower (empty route) blocked on both sides once, then clear: the ticks its Reflex backed off
+/// and turned.
+std::pair<int, int> reflexEpisode(const lm_nav::core::FollowerParams& fp, uint64_t seed)
+{
+  lm_nav::core::Follower f({}, "food", fp, lm_nav::core::Rng(seed));
+  lm_nav::core::Observation blocked;
+  blocked.obstacle_left = blocked.obstacle_right = true;
+  const lm_nav::core::Observation clear;
+  int back = 0, turn = 0;
+  for (int tick = 0; tick < 20; ++tick)
+  {
+    const Action a = f.step(tick == 0 ? blocked : clear);
+    if (f.activeAutomaton() != "Reflex")
+      break;
+    back += a == Action::GoBack;
+    turn += a == Action::GoLeft || a == Action::GoRight;
+  }
+  return {back, turn};
+}
+
+/// Over many seeds: the smallest and largest back-off and turn a follower's Reflex took.
+std::array<int, 4> reflexRange(const lm_nav::core::FollowerParams& fp)
+{
+  std::array<int, 4> r{99, 0, 99, 0};
+  for (uint64_t seed = 1; seed <= 200; ++seed)
+  {
+    const auto [back, turn] = reflexEpisode(fp, seed);
+    r = {std::min(r[0], back), std::max(r[1], back), std::min(r[2], turn), std::max(r[3], turn)};
+  }
+  return r;
+}
+
+TEST(Follower, ItsReflexStaysWithinTheCapsTheScoutsDoesNot)
+{
+  lm_nav::core::FollowerParams fp;  // the shared Reflex: back 1-2, turn 1-3; caps 1 and 2
+  EXPECT_EQ(reflexRange(fp), (std::array<int, 4>{1, 1, 1, 2})) << "both turn counts up to the cap occur";
+  fp.reflex_back_cap = fp.reflex_turn_cap = 0;
+  EXPECT_EQ(reflexRange(fp), (std::array<int, 4>{1, 2, 1, 3})) << "no cap: the scout's Reflex";
+  fp.reflex_back_cap = 2;
+  fp.reflex_turn_cap = 3;
+  EXPECT_EQ(reflexRange(fp), (std::array<int, 4>{1, 2, 1, 3})) << "a cap at the maximum changes nothing";
+  fp.reflex_turn_cap = 1;
+  EXPECT_EQ(reflexRange(fp), (std::array<int, 4>{1, 2, 1, 1}));
+}
+
+TEST(Follower, ACapBelowTheReflexMinimumBringsTheMinimumDown)
+{
+  lm_nav::core::FollowerParams fp;
+  fp.reflex.back_min = fp.reflex.back_max = 2;
+  fp.reflex.turn_min = 3;
+  fp.reflex.turn_max = 4;
+  fp.reflex_turn_cap = 2;
+  const lm_nav::core::ReflexParams r = fp.cappedReflex();
+  EXPECT_EQ(r.back_min, 1);
+  EXPECT_EQ(r.back_max, 1);
+  EXPECT_EQ(r.turn_min, 2);
+  EXPECT_EQ(r.turn_max, 2);
+  EXPECT_EQ(r.fwd_min, fp.reflex.fwd_min) << "the forward part is not capped";
+  EXPECT_EQ(r.fwd_max, fp.reflex.fwd_max);
+  EXPECT_EQ(reflexRange(fp), (std::array<int, 4>{1, 1, 2, 2}));
+  fp.reflex_turn_cap = -1;
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([&] { fp.validate(); }),
+            "parameter 'reflex_turn_cap' = -1: must be >= 0");
+  fp.reflex_turn_cap = 0;
+  fp.reflex_back_cap = -3;
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([&] { fp.validate(); }),
+            "parameter 'reflex_back_cap' = -3: must be >= 0");
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>(
+                [&] { lm_nav::core::Follower f({}, "food", fp, lm_nav::core::Rng(1)); }),
+            "parameter 'reflex_back_cap' = -3: must be >= 0")
+      << "the follower refuses it too";
+}
+
 TEST(Homing, TurnsRoundFirst)
 {
   lm_nav::core::Follower f({}, "nest", lm_nav::core::FollowerParams(), lm_nav::core::Rng(1), 4);
@@ -497,5 +571,13 @@ TEST(Trial, RouteClassesAndBudget)
   EXPECT_EQ(p.follower.cut, lm_nav::core::CutChoice::Nearest);
   EXPECT_EQ(p.scout.reflex.fwd_max, 5);
   EXPECT_EQ(p.follower.reflex.fwd_max, 5);
+  // The caps are the follower's alone, and do not depend on the order of the keys.
+  lm_nav::core::TrialParams a, b;
+  lm_nav::core::applyTrialSpec(a, "reflex_turn_cap=1,reflex_turn_max=4");
+  lm_nav::core::applyTrialSpec(b, "reflex_turn_max=4,reflex_turn_cap=1");
+  EXPECT_EQ(lm_nav::core::trialParamSpec(a), lm_nav::core::trialParamSpec(b));
+  EXPECT_EQ(a.scout.reflex.turn_max, 4);
+  EXPECT_EQ(a.follower.cappedReflex().turn_max, 1);
+  EXPECT_EQ(error("reflex_back_cap=-1"), "parameter 'reflex_back_cap' = -1: must be >= 0");
 }
 }  // namespace

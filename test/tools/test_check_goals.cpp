@@ -72,9 +72,9 @@ TEST(CheckGoals, FailureKindsAtTheirEdges)
 
 TEST(CheckGoals, CountsEachFailedRouteTrialOnce)
 {
-  // Seed 300047, one trial per kind: the obstacle world with irregular landmarks fails (bounded).
+  // Seed 300124, one trial per kind: the obstacle world with irregular landmarks fails (bounded).
   const std::string dir = freshDir("check_goals");
-  const Result r = checkGoals("--seed 300047 --trials 1 --sweep-trials 1 --jobs 2 --out '" + dir + "'");
+  const Result r = checkGoals("--seed 300124 --trials 1 --sweep-trials 1 --jobs 2 --out '" + dir + "'");
   ASSERT_EQ(r.status, 1) << r.err;  // goals missed on so few trials
   ASSERT_NE(r.out.find("== how the route follower failed"), std::string::npos) << r.out;
   int failed = 0;
@@ -86,7 +86,7 @@ TEST(CheckGoals, CountsEachFailedRouteTrialOnce)
   }
   EXPECT_GT(failed, 0) << "the seed must give a failure for the table to show one";
   // --list-failures names each failed trial with a command that repeats it.
-  const Result listed = checkGoals("--seed 300047 --trials 1 --reuse --list-failures --out '" + dir + "'");
+  const Result listed = checkGoals("--seed 300124 --trials 1 --reuse --list-failures --out '" + dir + "'");
   EXPECT_EQ(listed.status, 1);
   const size_t at = listed.out.find("== each failed route trial");
   ASSERT_NE(at, std::string::npos) << listed.out;
@@ -105,16 +105,16 @@ TEST(CheckGoals, CountsEachFailedRouteTrialOnce)
   }
   EXPECT_EQ(commands, failed);
   // --no-why leaves the table out; --reuse reads the same files and prints the same table.
-  const Result skipped = checkGoals("--seed 300047 --trials 1 --reuse --no-why --out '" + dir + "'");
+  const Result skipped = checkGoals("--seed 300124 --trials 1 --reuse --no-why --out '" + dir + "'");
   EXPECT_EQ(skipped.out.find("== how the route follower failed"), std::string::npos);
-  const Result reused = checkGoals("--seed 300047 --trials 1 --reuse --out '" + dir + "'");
+  const Result reused = checkGoals("--seed 300124 --trials 1 --reuse --out '" + dir + "'");
   EXPECT_EQ(reused.out, r.out.substr(r.out.find("\n=="))) << "a reuse prints no commands, the rest alike";
 }
 
 TEST(CheckGoals, RefusesAFailureTheTrialDoesNotRepeat)
 {
   const std::string dir = freshDir("check_goals_edited");
-  ASSERT_EQ(checkGoals("--seed 300047 --trials 1 --sweep-trials 1 --jobs 2 --out '" + dir + "'").status, 1);
+  ASSERT_EQ(checkGoals("--seed 300124 --trials 1 --sweep-trials 1 --jobs 2 --out '" + dir + "'").status, 1);
   // Mark the first successful route trial of the bounded batch as failed.
   const std::string path = dir + "bounded/trials.csv";
   std::string text = lm_nav::test::slurp(path);
@@ -136,7 +136,7 @@ TEST(CheckGoals, RefusesAFailureTheTrialDoesNotRepeat)
   }
   ASSERT_FALSE(seed.empty());
   std::ofstream(path) << edited;
-  const Result r = checkGoals("--seed 300047 --trials 1 --reuse --out '" + dir + "'");
+  const Result r = checkGoals("--seed 300124 --trials 1 --reuse --out '" + dir + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(
       r.err.find(" exited 0 (the follower reached the target): it does not repeat the batch's failure (seed " + seed),

@@ -27,7 +27,15 @@ const char* toString(CutChoice c);
 struct FollowerParams
 {
   FollowParams behaviours;
-  ReflexParams reflex;
+  ReflexParams reflex;  ///< the Reflex both robots share (reflex_*); the follower runs it capped
+  /// The follower's Reflex backs off at most `reflex_back_cap` ticks and turns away at most
+  /// `reflex_turn_cap` ticks, whatever `reflex` allows (0: no cap, the one Reflex of both robots).
+  /// A third turn (135 degrees) points the follower back the way it came, the landmark it was
+  /// acting on out of view; the scout, which only wanders, keeps the full Reflex.
+  int reflex_back_cap = 1;
+  int reflex_turn_cap = 2;
+  /// `reflex` within the caps (a min above its cap comes down to it).
+  ReflexParams cappedReflex() const;
   double reach = 2.0;  ///< the goal object is reached when visible and this close
   CutChoice cut = CutChoice::Furthest;
   /// Bounded cut: the look-ahead acts on a later record in view only if it skips at most this many
