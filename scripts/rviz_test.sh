@@ -24,29 +24,10 @@ shot="${tmp}/shot.png"
 port=$((20000 + RANDOM % 20000))
 export ROS_MASTER_URI=http://localhost:${port}
 
-cat > "${tmp}/inner.sh" <<INNER
-set -u
-roslaunch -p ${port} lm_nav experiment.launch rviz:=true exit_when_over:=false seed:=1 step_delay:=0.01 \
-  store_directory:=${tmp}/routes > ${tmp}/launch.log 2>&1 &
-pid=\$!
-# rviz is connected once the simulator starts (it waits for rviz); shoot once the follower is out.
-for _ in \$(seq 150); do rosparam get /run_id > /dev/null 2>&1 && break; sleep 0.2; done
-timeout 60 rostopic echo -n 1 /follower/status > ${tmp}/follower.txt 2>&1
-sleep 2.5
-import -window root ${shot}
-kill -INT \$pid
-wait \$pid
-INNER
-start=$(date +%s)
-timeout 120 xvfb-run -a -s "-screen 0 1280x800x24" bash "${tmp}/inner.sh" || true
-if [ ! -s "${shot}" ]; then
-  tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: no screenshot"; exit 1
-fi
-if ! grep -q "robot: \"follower\"" "${tmp}/follower.txt"; then
-  tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: the trial did not reach the follower"; exit 1
-fi
-
-# Pixels near each colour, from the screenshot's histogram.
+# Pixels near each colour in a screenshot, from its histogram; passes when the map (its free-cell
+# grey), the scout's path (orange) and the follower's (blue) all show.
+cat > "${tmp}/check.sh" <<'CHECK'
+shot=$1
 count() {
   convert "${shot}" -format %c histogram:info:- | tr '(),:' '    ' |
     awk -v r="$1" -v g="$2" -v b="$3" -v tol="$4" \
@@ -57,11 +38,43 @@ total=$((1280 * 800))
 map=$(count 172 172 172 6)
 scout=$(count 240 140 20 40)
 follower=$(count 30 90 230 40)
-echo "rviz test: ${map} map pixels of ${total}, ${scout} scout path, ${follower} follower path ($(( $(date +%s) - start )) s)"
+echo "rviz test: ${map} map pixels of ${total}, ${scout} scout path, ${follower} follower path"
 status=0
 [ $((map * 10)) -ge ${total} ] || { echo "rviz test: FAILED: the map is not on the screen"; status=1; }
 [ "${scout}" -ge 50 ] || { echo "rviz test: FAILED: no scout path on the screen"; status=1; }
 [ "${follower}" -ge 20 ] || { echo "rviz test: FAILED: no follower path on the screen"; status=1; }
+exit ${status}
+CHECK
+
+cat > "${tmp}/inner.sh" <<INNER
+set -u
+roslaunch -p ${port} lm_nav experiment.launch rviz:=true exit_when_over:=false seed:=1 step_delay:=0.01 \
+  store_directory:=${tmp}/routes > ${tmp}/launch.log 2>&1 &
+pid=\$!
+# rviz is connected once the simulator starts (it waits for rviz); shoot once the follower is out,
+# again every second until the screen shows everything (rviz draws late on a busy machine).
+for _ in \$(seq 150); do rosparam get /run_id > /dev/null 2>&1 && break; sleep 0.2; done
+timeout 60 rostopic echo -n 1 /follower/status > ${tmp}/follower.txt 2>&1
+sleep 2.5
+for _ in \$(seq 30); do
+  import -window root ${shot}
+  bash ${tmp}/check.sh ${shot} > ${tmp}/check.txt 2>&1 && break
+  sleep 1
+done
+kill -INT \$pid
+wait \$pid
+INNER
+start=$(date +%s)
+timeout 150 xvfb-run -a -s "-screen 0 1280x800x24" bash "${tmp}/inner.sh" || true
+if [ ! -s "${shot}" ]; then
+  tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: no screenshot"; exit 1
+fi
+if ! grep -q "robot: \"follower\"" "${tmp}/follower.txt"; then
+  tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: the trial did not reach the follower"; exit 1
+fi
+status=0
+bash "${tmp}/check.sh" "${shot}" > "${tmp}/check.txt" 2>&1 || status=1
+sed "1s/\$/ ($(( $(date +%s) - start )) s)/" "${tmp}/check.txt"
 if [ -n "${picture}" ]; then cp "${shot}" "${picture}"; fi
 [ ${status} -eq 0 ] && echo "rviz test: passed"
 exit ${status}
