@@ -90,6 +90,11 @@ ReflexParams FollowerParams::cappedReflex() const
   return r;
 }
 
+std::vector<PlanStep> followerPlan(const PackedRoute& route, const FollowerParams& params, bool home)
+{
+  return home ? route.reversedPlan(params.frontSides()) : route.plan(params.frontSides());
+}
+
 int turnRoundTicks(const KinematicsParams& kinematics)
 {
   return std::max(1, static_cast<int>(std::lround(180.0 / kinematics.turn_step_deg)));

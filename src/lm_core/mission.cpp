@@ -109,7 +109,7 @@ std::unique_ptr<Mission> scoutMission(const TrialParams& params, const MissionGo
   {
     homing = [scout_ptr, params, goals, rng = streams.homing]
     {
-      return std::make_unique<Follower>(scout_ptr->packedRoute().reversedPlan(params.follower.frontSides()),
+      return std::make_unique<Follower>(followerPlan(scout_ptr->packedRoute(), params.follower, true),
                                         goals.nest_colour, params.follower, rng, turnRoundTicks(params.sim.kinematics));
     };
   }

@@ -123,9 +123,8 @@ private:
       return;
     }
     // Home is the other way along whatever was followed.
-    const core::FrontSides sides = params_.follower.frontSides();
-    std::vector<core::PlanStep> plan = msg.reversed ? route.reversedPlan(sides) : route.plan(sides);
-    std::vector<core::PlanStep> homing = msg.reversed ? route.plan(sides) : route.reversedPlan(sides);
+    std::vector<core::PlanStep> plan = core::followerPlan(route, params_.follower, msg.reversed);
+    std::vector<core::PlanStep> homing = core::followerPlan(route, params_.follower, !msg.reversed);
     core::MissionGoals goals = goals_;
     goals.target_colour = route.targetColour();
     const int scout_steps = static_cast<int>(msg.scout_steps);

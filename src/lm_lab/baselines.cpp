@@ -90,8 +90,8 @@ std::unique_ptr<Mission> followerMissionOf(FollowerKind kind, const TrialParams&
   switch (kind)
   {
     case FollowerKind::Route:
-      return followerMission(params, goals, scout.route->plan(params.follower.frontSides()),
-                             scout.route->reversedPlan(params.follower.frontSides()), scout.scout_steps, seed);
+      return followerMission(params, goals, followerPlan(*scout.route, params.follower),
+                             followerPlan(*scout.route, params.follower, true), scout.scout_steps, seed);
     case FollowerKind::None:
       return std::make_unique<Mission>(
           std::make_unique<Follower>(std::vector<PlanStep>(), goals.target_colour, params.follower, streams.control),

@@ -104,8 +104,8 @@ TrialResult runTrial(const World& world, const TrialParams& params, uint64_t see
     o.steps = f.outbound.steps;
     o.lost_ticks = f.outbound.search_ticks;
     if (kind == FollowerKind::Route && o.lost_ticks > 0)
-      o.search = splitSearch(world, params.sim.sensors, r.scout.packed.plan(params.follower.frontSides()),
-                             f.outbound.trace, f.outbound.trajectory);
+      o.search = splitSearch(world, params.sim.sensors, followerPlan(r.scout.packed, params.follower), f.outbound.trace,
+                             f.outbound.trajectory);
     o.off_route_ticks = offRouteTicks(world, r.scout.trajectory, f.outbound.trajectory, static_cast<size_t>(o.steps));
     o.success_in_remaining = o.success && o.steps <= params.max_ticks - r.scout_steps;
     o.home_run = f.homing_run;

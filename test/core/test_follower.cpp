@@ -435,6 +435,30 @@ std::array<int, 4> reflexRange(const lm_nav::core::FollowerParams& fp)
   return r;
 }
 
+TEST(Follower, ItsPlanIsTheRouteReadWithItsFrontSides)
+{
+  using lm_nav::core::RouteRecord;
+  // An FR record (bypassed keeping it on the right, or moved to), then an L record.
+  const lm_nav::core::PackedRoute route(
+      {RouteRecord{1, Direction::FR, 4, Direction::FR, "A"}, RouteRecord{2, Direction::FL, 6, Direction::L, "B"}},
+      "food");
+  lm_nav::core::FollowerParams fp;
+  auto behaviours = [](const std::vector<lm_nav::core::PlanStep>& plan)
+  {
+    std::string s;
+    for (const auto& step : plan)
+      s += step.colour + ":" + lm_nav::core::toString(step.behaviour) + " ";
+    return s;
+  };
+  EXPECT_EQ(behaviours(lm_nav::core::followerPlan(route, fp)), "A:BypassLeft B:BypassRight ");
+  // Home: the records in reverse, the bypass sides swapped.
+  EXPECT_EQ(behaviours(lm_nav::core::followerPlan(route, fp, true)), "B:BypassLeft A:BypassRight ");
+  fp.side_bypass = false;
+  EXPECT_EQ(behaviours(lm_nav::core::followerPlan(route, fp)), "A:MoveTo B:BypassRight ");
+  EXPECT_EQ(behaviours(lm_nav::core::followerPlan(route, fp, true)), "B:BypassLeft A:MoveTo ");
+  EXPECT_TRUE(lm_nav::core::followerPlan(lm_nav::core::PackedRoute({}, "food"), fp, true).empty());
+}
+
 TEST(Follower, ItsReflexStaysWithinTheCapsTheScoutsDoesNot)
 {
   lm_nav::core::FollowerParams fp;  // the shared Reflex: back 1-2, turn 1-3; caps 1 and 2

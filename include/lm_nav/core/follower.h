@@ -167,6 +167,11 @@ private:
   std::vector<int> searched_side_;
 };
 
+/// The plan a follower with `params` acts on, the one place that says so: the route's records in
+/// disappearance order (section 7), or, `home`, reversed for the way back (section 8), each record's
+/// behaviour read with params.frontSides().
+std::vector<PlanStep> followerPlan(const PackedRoute& route, const FollowerParams& params, bool home = false);
+
 /// Ticks needed to turn round (180 degrees) with the robot's turn step.
 int turnRoundTicks(const KinematicsParams& kinematics);
 
