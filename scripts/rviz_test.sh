@@ -56,16 +56,21 @@ pid=\$!
 for _ in \$(seq 150); do rosparam get /run_id > /dev/null 2>&1 && break; sleep 0.2; done
 timeout 60 rostopic echo -n 1 /follower/status > ${tmp}/follower.txt 2>&1
 sleep 2.5
-for _ in \$(seq 30); do
-  import -window root ${shot}
-  bash ${tmp}/check.sh ${shot} > ${tmp}/check.txt 2>&1 && break
+deadline=\$((\$(date +%s) + 30))
+while :; do
+  import -window root ${tmp}/next.png && mv ${tmp}/next.png ${shot}
+  bash ${tmp}/check.sh ${shot} > ${tmp}/check.txt 2> ${tmp}/check.err && break
+  [ \$(date +%s) -lt \$deadline ] || break
   sleep 1
 done
 kill -INT \$pid
 wait \$pid
 INNER
 start=$(date +%s)
-timeout 150 xvfb-run -a -s "-screen 0 1280x800x24" bash "${tmp}/inner.sh" || true
+# Its worst case: 30 s for the master, 60 for the follower, 2.5 + 30 of shots, the shutdown.
+rc=0
+timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" bash "${tmp}/inner.sh" || rc=$?
+[ ${rc} -ne 124 ] || echo "rviz test: the run took more than 180 s and was stopped"
 if [ ! -s "${shot}" ]; then
   tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: no screenshot"; exit 1
 fi
@@ -73,7 +78,8 @@ if ! grep -q "robot: \"follower\"" "${tmp}/follower.txt"; then
   tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: the trial did not reach the follower"; exit 1
 fi
 status=0
-bash "${tmp}/check.sh" "${shot}" > "${tmp}/check.txt" 2>&1 || status=1
+bash "${tmp}/check.sh" "${shot}" > "${tmp}/check.txt" 2> "${tmp}/check.err" || status=1
+cat "${tmp}/check.err"
 sed "1s/\$/ ($(( $(date +%s) - start )) s)/" "${tmp}/check.txt"
 if [ -n "${picture}" ]; then cp "${shot}" "${picture}"; fi
 [ ${status} -eq 0 ] && echo "rviz test: passed"

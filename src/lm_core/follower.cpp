@@ -41,6 +41,13 @@ private:
 
   int left_;
 };
+
+/// `params`, checked before the follower's parts (its Reflex among them) are built from it.
+const FollowerParams& validated(const FollowerParams& params)
+{
+  params.validate();
+  return params;
+}
 }  // namespace
 
 const char* toString(CutChoice c)
@@ -104,13 +111,12 @@ Follower::Follower(std::vector<PlanStep> plan, std::string goal_colour, const Fo
                    int turn_round_ticks)
   : plan_(std::move(plan)),
     goal_colour_(std::move(goal_colour)),
-    p_(params),
+    p_(validated(params)),
     rng_(rng),
     arbiter_(params.cappedReflex(), rng_, goal_colour_, params.reach),
     spent_(plan_.size(), false),
     searched_side_(plan_.size(), 0)
 {
-  p_.validate();
   if (turn_round_ticks > 0)
     turn_round_ = std::make_unique<Repeat>("TurnRound", "Turn", Action::GoLeft, turn_round_ticks);
   else if (p_.home_walk_cap > 0 && !plan_.empty())

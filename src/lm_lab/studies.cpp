@@ -180,8 +180,8 @@ const std::vector<FollowerRule>& followerRules()
       {"backtrack to an earlier record", "backtrack_after", "0"},
       {"retry search on the other side", "retry_other_side", "no"},
       {"bypass FL/FR on their side", "side_bypass", "no"},
-      {"follower Reflex: back off once", "reflex_back_cap", "0"},
-      {"follower Reflex: turn at most 2", "reflex_turn_cap", "0"},
+      {"follower Reflex back-off cap", "reflex_back_cap", "0"},
+      {"follower Reflex turn cap", "reflex_turn_cap", "0"},
       {"bounded cut", "max_skip", "-1"},
   };
   return rules;

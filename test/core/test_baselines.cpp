@@ -300,7 +300,7 @@ TEST(Ablation, EachRuleInUseIsRemovedAloneOnTheSameSeeds)
   EXPECT_NE(table.find("| backtrack to an earlier record | `backtrack_after=0` |"), std::string::npos) << table;
   EXPECT_NE(table.find("| retry search on the other side | `retry_other_side=no` |"), std::string::npos) << table;
   EXPECT_NE(table.find("| bypass FL/FR on their side | `side_bypass=no` |"), std::string::npos) << table;
-  EXPECT_NE(table.find("| follower Reflex: turn at most 2 | `reflex_turn_cap=0` |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| follower Reflex turn cap | `reflex_turn_cap=0` |"), std::string::npos) << table;
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3 + 8);
   EXPECT_TRUE(lm_nav::core::runAblation(p, {}).size() == 8u) << "no progress callback is fine";
   // The bounded cut is off by default (no limit): set, it is removed in turn like any other rule.

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "../error_of.h"
 #include "lm_nav/core/follower.h"
@@ -423,15 +425,20 @@ std::pair<int, int> reflexEpisode(const lm_nav::core::FollowerParams& fp, uint64
   return {back, turn};
 }
 
-/// Over many seeds: the smallest and largest back-off and turn a follower's Reflex took.
-std::array<int, 4> reflexRange(const lm_nav::core::FollowerParams& fp)
+/// Over 200 seeds: the smallest and largest back-off and turn a follower's Reflex took, and how
+/// often it turned the smallest number of ticks.
+std::array<int, 4> reflexRange(const lm_nav::core::FollowerParams& fp, int* fewest_turns = nullptr)
 {
   std::array<int, 4> r{99, 0, 99, 0};
+  std::vector<int> turns;
   for (uint64_t seed = 1; seed <= 200; ++seed)
   {
     const auto [back, turn] = reflexEpisode(fp, seed);
     r = {std::min(r[0], back), std::max(r[1], back), std::min(r[2], turn), std::max(r[3], turn)};
+    turns.push_back(turn);
   }
+  if (fewest_turns)
+    *fewest_turns = static_cast<int>(std::count(turns.begin(), turns.end(), r[2]));
   return r;
 }
 
@@ -462,7 +469,11 @@ TEST(Follower, ItsPlanIsTheRouteReadWithItsFrontSides)
 TEST(Follower, ItsReflexStaysWithinTheCapsTheScoutsDoesNot)
 {
   lm_nav::core::FollowerParams fp;  // the shared Reflex: back 1-2, turn 1-3; caps 1 and 2
-  EXPECT_EQ(reflexRange(fp), (std::array<int, 4>{1, 1, 1, 2})) << "both turn counts up to the cap occur";
+  int ones = 0;
+  EXPECT_EQ(reflexRange(fp, &ones), (std::array<int, 4>{1, 1, 1, 2})) << "both turn counts up to the cap occur";
+  // Drawn within the cap (1 or 2 alike), not drawn from 1-3 and clipped (2 twice as often as 1).
+  EXPECT_GT(ones, 75);
+  EXPECT_LT(ones, 125);
   fp.reflex_back_cap = fp.reflex_turn_cap = 0;
   EXPECT_EQ(reflexRange(fp), (std::array<int, 4>{1, 2, 1, 3})) << "no cap: the scout's Reflex";
   fp.reflex_back_cap = 2;
@@ -476,7 +487,7 @@ TEST(Follower, ACapBelowTheReflexMinimumBringsTheMinimumDown)
 {
   lm_nav::core::FollowerParams fp;
   fp.reflex.back_min = fp.reflex.back_max = 2;
-  fp.reflex.turn_min = 3;
+  fp.reflex.turn_min = 3;  // above the cap: a follower built with it draws 2
   fp.reflex.turn_max = 4;
   fp.reflex_turn_cap = 2;
   const lm_nav::core::ReflexParams r = fp.cappedReflex();

@@ -28,10 +28,11 @@ struct FollowerParams
 {
   FollowParams behaviours;
   ReflexParams reflex;  ///< the Reflex both robots share (reflex_*); the follower runs it capped
-  /// The follower's Reflex backs off at most `reflex_back_cap` ticks and turns away at most
+  /// A follower's Reflex backs off at most `reflex_back_cap` ticks and turns away at most
   /// `reflex_turn_cap` ticks, whatever `reflex` allows (0: no cap, the one Reflex of both robots).
   /// A third turn (135 degrees) points the follower back the way it came, the landmark it was
-  /// acting on out of view; the scout, which only wanders, keeps the full Reflex.
+  /// acting on out of view. Every route follower runs it capped (the follower, and both robots on
+  /// the way home); the scout's walk, which only wanders, keeps the full Reflex.
   int reflex_back_cap = 1;
   int reflex_turn_cap = 2;
   /// `reflex` within the caps (a min above its cap comes down to it).
