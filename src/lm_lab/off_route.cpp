@@ -7,18 +7,14 @@ namespace lm_nav
 {
 namespace core
 {
-int offRouteTicks(const World& world, const std::vector<Pose>& route, const std::vector<Pose>& poses, size_t ticks,
-                  int radius)
+RouteCorridor::RouteCorridor(const World& world, const std::vector<Pose>& route, int radius)
+  : world_(world), near_(static_cast<size_t>(world.width()) * static_cast<size_t>(world.height()), 0)
 {
-  if (poses.size() < ticks)
-    throw std::invalid_argument("offRouteTicks: " + std::to_string(poses.size()) + " poses for " +
-                                std::to_string(ticks) + " ticks");
   if (radius < 0)
     throw std::invalid_argument("offRouteTicks: radius " + std::to_string(radius) + " is negative");
   // The route's cells grown by `radius`: one pass over the (at most max_ticks + 1) route poses,
   // then one lookup a tick.
-  const int w = world.width();
-  std::vector<char> near(static_cast<size_t>(w) * static_cast<size_t>(world.height()), 0);
+  const size_t w = static_cast<size_t>(world.width());
   Cell last{-1, -1};
   for (const Pose& p : route)
   {
@@ -31,18 +27,32 @@ int offRouteTicks(const World& world, const std::vector<Pose>& route, const std:
       for (int dx = -radius; dx <= radius; ++dx)
       {
         if (const auto n = world.wrap(Cell{c.x + dx, c.y + dy}))
-          near[static_cast<size_t>(n->y) * static_cast<size_t>(w) + static_cast<size_t>(n->x)] = 1;
+          near_[static_cast<size_t>(n->y) * w + static_cast<size_t>(n->x)] = 1;
       }
     }
   }
+}
+
+int RouteCorridor::offTicks(const std::vector<Pose>& poses, size_t ticks) const
+{
+  if (poses.size() < ticks)
+    throw std::invalid_argument("offRouteTicks: " + std::to_string(poses.size()) + " poses for " +
+                                std::to_string(ticks) + " ticks");
+  const size_t w = static_cast<size_t>(world_.width());
   int off = 0;
   for (size_t i = 0; i < ticks; ++i)
   {
-    const auto c = world.wrap(World::cellOf(poses[i].x, poses[i].y));
-    if (!c || !near[static_cast<size_t>(c->y) * static_cast<size_t>(w) + static_cast<size_t>(c->x)])
+    const auto c = world_.wrap(World::cellOf(poses[i].x, poses[i].y));
+    if (!c || !near_[static_cast<size_t>(c->y) * w + static_cast<size_t>(c->x)])
       ++off;
   }
   return off;
+}
+
+int offRouteTicks(const World& world, const std::vector<Pose>& route, const std::vector<Pose>& poses, size_t ticks,
+                  int radius)
+{
+  return RouteCorridor(world, route, radius).offTicks(poses, ticks);
 }
 
 }  // namespace core

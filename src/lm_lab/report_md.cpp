@@ -1,5 +1,6 @@
 #include "lm_nav/lab/report_md.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <vector>
@@ -65,11 +66,12 @@ void baselines(std::ostringstream& os, const ReportInputs& in)
   for (size_t i = 0; i < 2 * f.size() + (gain ? 1 : 0) + 1; ++i)
     os << "---:|";
   os << "\n";
+  const auto route_at = std::find(f.begin(), f.end(), FollowerKind::Route);
   for (const WorldKind* k : kindsThenAll(in.params->kinds))
   {
     const auto group = selectRows(*in.rows, k, nullptr);
     os << "| " << (k ? k->name() : "all") << " |";
-    std::vector<GroupStats> stats;  // one summary per follower, for its success and off-route columns
+    std::vector<GroupStats> stats;  // one summary per follower, for all its columns
     for (FollowerKind x : f)
       stats.push_back(summarise(group, x));
     for (const GroupStats& s : stats)
@@ -79,7 +81,9 @@ void baselines(std::ostringstream& os, const ReportInputs& in)
       const Estimate g = successGain(group, FollowerKind::Route, FollowerKind::None);
       os << " " << formatNumber("%+.1f", g.mean) << " ± " << formatNumber("%.1f", g.ci95) << " |";
     }
-    os << " " << formatNumber("%.0f", summarise(group, FollowerKind::Route).lost_share_pct) << " |";
+    const GroupStats route =
+        route_at != f.end() ? stats[static_cast<size_t>(route_at - f.begin())] : summarise(group, FollowerKind::Route);
+    os << " " << formatNumber("%.0f", route.lost_share_pct) << " |";
     for (const GroupStats& s : stats)
       os << " " << formatNumber("%.0f", s.off_route_pct) << " |";
     os << "\n";

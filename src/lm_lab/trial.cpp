@@ -91,6 +91,7 @@ TrialResult runTrial(const World& world, const TrialParams& params, uint64_t see
   handover.scout_steps = r.scout_steps;
   for (size_t i = 0; i < static_cast<size_t>(r.scout_steps); ++i)
     handover.actions.push_back(r.scout.trace[i].action);
+  const RouteCorridor corridor(world, r.scout.trajectory);  // every follower is judged against it
   MissionGoals follower_goals = goals;
   follower_goals.target_colour = r.scout.packed.targetColour();
   for (FollowerKind kind : followers)
@@ -106,7 +107,7 @@ TrialResult runTrial(const World& world, const TrialParams& params, uint64_t see
     if (kind == FollowerKind::Route && o.lost_ticks > 0)
       o.search = splitSearch(world, params.sim.sensors, followerPlan(r.scout.packed, params.follower), f.outbound.trace,
                              f.outbound.trajectory);
-    o.off_route_ticks = offRouteTicks(world, r.scout.trajectory, f.outbound.trajectory, static_cast<size_t>(o.steps));
+    o.off_route_ticks = corridor.offTicks(f.outbound.trajectory, static_cast<size_t>(o.steps));
     o.success_in_remaining = o.success && o.steps <= params.max_ticks - r.scout_steps;
     o.home_run = f.homing_run;
     o.homed = f.homing.done;

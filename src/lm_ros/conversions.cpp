@@ -230,10 +230,9 @@ core::PackedRoute fromMsg(const PackedRoute& m)
   return core::PackedRoute(records, m.target_colour);
 }
 
-std::vector<core::PlanStep> planOf(const PackedRoute& msg, core::FrontSides sides)
+std::vector<core::PlanStep> planOf(const PackedRoute& msg, const core::FollowerParams& params)
 {
-  const core::PackedRoute route = fromMsg(msg);
-  return msg.reversed ? route.reversedPlan(sides) : route.plan(sides);
+  return core::followerPlan(fromMsg(msg), params, msg.reversed);
 }
 
 nav_msgs::OccupancyGrid mapMsg(const core::World& world, const Frames& frames)

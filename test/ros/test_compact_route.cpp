@@ -31,7 +31,7 @@ TEST(CompactRoute, RouteRoundTripThroughTheMessage)
     EXPECT_EQ(packed.header.seq, 3u);
     EXPECT_FALSE(packed.reversed);
     EXPECT_EQ(lm_nav::fromMsg(packed).records(), route.records());
-    EXPECT_EQ(lm_nav::planOf(packed, lm_nav::core::FrontSides::Bypass).size(), route.size());
+    EXPECT_EQ(lm_nav::planOf(packed, lm_nav::core::FollowerParams()).size(), route.size());
   }
 }
 

@@ -67,11 +67,13 @@ TEST(Conversions, RouteRoundTripAndPlans)
   EXPECT_EQ(msg.raw_points, 16u);
   EXPECT_EQ(msg.scout_steps, 9u);
   EXPECT_EQ(lm_nav::fromMsg(msg).records(), route.records());
-  const auto plan = lm_nav::planOf(msg, lm_nav::core::FrontSides::MoveTo);
+  lm_nav::core::FollowerParams paper_sides;  // FL/FR records moved to, as Table 2 has it
+  paper_sides.side_bypass = false;
+  const auto plan = lm_nav::planOf(msg, paper_sides);
   EXPECT_EQ(plan[0].behaviour, lm_nav::core::RouteBehaviour::BypassRight);
   lm_nav::PackedRoute back = msg;
   back.reversed = true;
-  const auto homing = lm_nav::planOf(back, lm_nav::core::FrontSides::MoveTo);
+  const auto homing = lm_nav::planOf(back, paper_sides);
   EXPECT_EQ(homing[0].colour, "blue");
   EXPECT_EQ(homing[2].behaviour, lm_nav::core::RouteBehaviour::BypassLeft);
 }

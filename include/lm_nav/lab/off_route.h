@@ -18,10 +18,25 @@ namespace core
 /// 3 cells off, MoveTo stops 2 cells from it.
 constexpr int kOffRouteCells = 5;
 
-/// How many of the poses `poses[0 .. ticks-1]` (as runMission records them: the pose at which each
-/// tick was observed, so the pose after the last action is not counted, as `ticks` counts
-/// actions) lie more than `radius` cells from every cell of `route`. Throws
-/// std::invalid_argument when `poses` has fewer than `ticks` poses or `radius` is negative.
+/// The cells within `radius` of some cell of a route: built once for a scout's path, then asked of
+/// every follower that ran on it.
+class RouteCorridor
+{
+public:
+  /// Throws std::invalid_argument when `radius` is negative.
+  RouteCorridor(const World& world, const std::vector<Pose>& route, int radius = kOffRouteCells);
+  /// How many of the poses `poses[0 .. ticks-1]` (as runMission records them: the pose at which
+  /// each tick was observed, so the pose after the last action is not counted, as `ticks` counts
+  /// actions) lie outside the corridor. Throws std::invalid_argument when `poses` has fewer than
+  /// `ticks` poses.
+  int offTicks(const std::vector<Pose>& poses, size_t ticks) const;
+
+private:
+  const World& world_;
+  std::vector<char> near_;  ///< per cell, row by row: within the corridor
+};
+
+/// RouteCorridor(world, route, radius).offTicks(poses, ticks), for a single follower.
 int offRouteTicks(const World& world, const std::vector<Pose>& route, const std::vector<Pose>& poses, size_t ticks,
                   int radius = kOffRouteCells);
 

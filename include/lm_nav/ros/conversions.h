@@ -14,6 +14,7 @@
 #include "lm_nav/Observation.h"
 #include "lm_nav/PackedRoute.h"
 #include "lm_nav/RobotStatus.h"
+#include "lm_nav/core/follower.h"
 #include "lm_nav/core/mission.h"
 #include "lm_nav/core/observation.h"
 #include "lm_nav/core/route.h"
@@ -52,8 +53,9 @@ PackedRoute toMsg(const core::PackedRoute& route, bool reversed, size_t raw_poin
 /// Throws MessageError for an unknown direction, an empty colour, a last_step before its
 /// first_step, entries not sorted by last_step, or an empty target colour.
 core::PackedRoute fromMsg(const PackedRoute& msg);
-/// The plan a follower takes from a route message: forward, or the homing plan when reversed.
-std::vector<core::PlanStep> planOf(const PackedRoute& msg, core::FrontSides sides);
+/// The plan a follower with `params` takes from a route message (core::followerPlan): forward, or
+/// the homing plan when reversed.
+std::vector<core::PlanStep> planOf(const PackedRoute& msg, const core::FollowerParams& params);
 
 /// The simulator's messages about the world (ground truth, for viewers), in `frames.map`, metres.
 nav_msgs::OccupancyGrid mapMsg(const core::World& world, const Frames& frames);
