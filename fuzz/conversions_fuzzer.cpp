@@ -103,8 +103,10 @@ void packedRoute(Bytes& in)
   try
   {
     route = lm_nav::fromMsg(msg);
-    (void)lm_nav::planOf(msg, lm_nav::core::FrontSides::Bypass);
-    (void)lm_nav::planOf(msg, lm_nav::core::FrontSides::MoveTo);
+    lm_nav::core::FollowerParams params;  // FL/FR records bypassed, then moved to (Table 2)
+    (void)lm_nav::planOf(msg, params);
+    params.side_bypass = false;
+    (void)lm_nav::planOf(msg, params);
   }
   catch (const lm_nav::MessageError&)
   {
