@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "lm_nav/core/follower.h"
 #include "lm_nav/core/route_codec.h"
 #include "lm_nav/lab/route_io.h"
 
@@ -282,8 +283,9 @@ int statsOrPlan(std::istream& in, const std::string& file, bool stats, bool wire
     else
     {
       const lm_nav::core::PackedRoute route(lm_nav::core::readRecords(in));
-      const auto sides = paper_sides ? lm_nav::core::FrontSides::MoveTo : lm_nav::core::FrontSides::Bypass;
-      lm_nav::core::writePlan(out, reverse ? route.reversedPlan(sides) : route.plan(sides));
+      lm_nav::core::FollowerParams follower;
+      follower.side_bypass = !paper_sides;
+      lm_nav::core::writePlan(out, lm_nav::core::followerPlan(route, follower, reverse));
     }
   }
   catch (const lm_nav::core::RouteFormatError& e)
