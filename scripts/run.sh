@@ -114,7 +114,7 @@ run_main() {
   echo
   echo "== ${trials} seeded trials on the default world, every follower on the same seeds"
   "$(bin lm_experiment)" --world "${world}" --trials "${trials}" --followers "${followers}" --quiet \
-    --out "${out}/default_world_experiment" | sed -n '/^followers on the same/,/^off route %:/p'
+    --out "${out}/default_world_experiment" | sed -n '/^followers on the same/,/^as blind as a follower/p'
   echo
   echo "== the paper's experiment: ${trials} seeded trials on each kind of generated world, every follower,"
   echo "   each deviation from the paper, and sweeps (${sweep_trials} trials per kind and value)"

@@ -253,6 +253,7 @@ GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind foll
   GroupStats s;
   std::vector<double> packed, change, fail;
   double follower_total = 0, scout_total = 0, all_ticks = 0, lost_ticks = 0, off_route_ticks = 0;
+  double blind_ticks = 0, scout_ticks = 0, scout_blind_ticks = 0;
   for (const TrialRow* row : rows)
   {
     const TrialResult& r = row->result;
@@ -271,6 +272,9 @@ GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind foll
     all_ticks += f->steps;
     lost_ticks += f->lost_ticks;
     off_route_ticks += f->off_route_ticks;
+    blind_ticks += f->blind_ticks;
+    scout_ticks += r.scout_steps;
+    scout_blind_ticks += r.scout_blind_ticks;
     s.search += f->search;
     if (f->success)
     {
@@ -303,6 +307,8 @@ GroupStats summarise(const std::vector<const TrialRow*>& rows, FollowerKind foll
   s.step_total_pct = scout_total > 0 ? 100.0 * follower_total / scout_total : 0.0;
   s.lost_share_pct = all_ticks > 0 ? 100.0 * lost_ticks / all_ticks : 0.0;
   s.off_route_pct = all_ticks > 0 ? 100.0 * off_route_ticks / all_ticks : 0.0;
+  s.blind_pct = all_ticks > 0 ? 100.0 * blind_ticks / all_ticks : 0.0;
+  s.scout_blind_pct = scout_ticks > 0 ? 100.0 * scout_blind_ticks / scout_ticks : 0.0;
   return s;
 }
 
@@ -445,22 +451,30 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
   char line[512];
   os << "\nfollowers on the same worlds, seeds and routes (route: the method; none: the same follower with an "
         "empty route;\nwalk: a fresh random walk; replay: the scout's actions replayed open-loop):\n";
-  std::snprintf(line, sizeof(line), "%-34s %-7s %6s %15s %14s %7s %11s\n", "kind", "follower", "routes", "success %",
-                "steps %", "lost %", "off route %");
+  std::snprintf(line, sizeof(line), "%-34s %-7s %6s %15s %14s %7s %11s %7s\n", "kind", "follower", "routes",
+                "success %", "steps %", "lost %", "off route %", "blind %");
   os << line;
   for (const WorldKind* k : kindsThenAll(params.kinds))
   {
     const auto group = selectRows(rows, k, nullptr);
+    double scout_blind = 0.0;
+    size_t routes = 0;
     for (FollowerKind f : params.followers)
     {
       const GroupStats s = summarise(group, f);
       const std::string steps = s.successes ? formatNumber("%.0f", s.step_change_pct.mean) + " +- " +
                                                   formatNumber("%.0f", s.step_change_pct.ci95)
                                             : "-";
-      std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %15s %14s %7.1f %11.1f\n", k ? k->name().c_str() : "all",
-                    toString(f), s.trials, successText(s).c_str(), steps.c_str(), s.lost_share_pct, s.off_route_pct);
+      std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %15s %14s %7.1f %11.1f %7.1f\n", k ? k->name().c_str() : "all",
+                    toString(f), s.trials, successText(s).c_str(), steps.c_str(), s.lost_share_pct, s.off_route_pct,
+                    s.blind_pct);
       os << line;
+      scout_blind = s.scout_blind_pct;
+      routes = s.trials;
     }
+    std::snprintf(line, sizeof(line), "%-34s %-7s %6zu %15s %14s %7s %11s %7.1f\n", k ? k->name().c_str() : "all",
+                  "scout", routes, "-", "-", "-", "-", scout_blind);
+    os << line;
     if (hasFollower(params.followers, FollowerKind::Route) && hasFollower(params.followers, FollowerKind::None))
     {
       const Estimate g = successGain(group, FollowerKind::Route, FollowerKind::None);
@@ -472,7 +486,10 @@ std::string baselinesSection(const std::vector<TrialRow>& rows, const Experiment
   os << "gain: success of route minus success of none on the same trials, in points (paired 95 % interval).\n"
         "lost %: follower ticks spent searching (AroundL/AroundR); walk and replay have no search state.\n"
         "off route %: ticks more than "
-     << kOffRouteCells << " cells from every cell of the scout's path (ground truth, whatever behaviour drove them).\n";
+     << kOffRouteCells
+     << " cells from every cell of the scout's path (ground truth, whatever behaviour drove them).\n"
+        "blind %: ticks with no landmark of the route in view (ground truth); the scout's row is its own way out,\n"
+        "as blind as a follower repeating it exactly would be.\n";
   return os.str();
 }
 

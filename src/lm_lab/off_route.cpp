@@ -1,5 +1,7 @@
 #include "lm_nav/lab/off_route.h"
 
+#include <algorithm>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -47,6 +49,38 @@ int RouteCorridor::offTicks(const std::vector<Pose>& poses, size_t ticks) const
       ++off;
   }
   return off;
+}
+
+RouteLandmarks::RouteLandmarks(const World& world, const SensorParams& sensors, const PackedRoute& route)
+  : world_(world), sensors_(sensors)
+{
+  std::set<std::string> colours;
+  for (const RouteRecord& r : route.records())
+    colours.insert(r.colour);
+  for (const std::string& colour : colours)
+  {
+    const auto& all = world.landmarks();  // colours are unique in a world
+    const auto it = std::find_if(all.begin(), all.end(), [&colour](const Landmark& l) { return l.colour == colour; });
+    if (it == all.end())
+      throw std::invalid_argument("blindTicks: record colour '" + colour + "' is no landmark of the world");
+    cells_.push_back(it->cell);
+  }
+}
+
+int RouteLandmarks::blindTicks(const std::vector<Pose>& poses, size_t ticks) const
+{
+  if (poses.size() < ticks)
+    throw std::invalid_argument("blindTicks: " + std::to_string(poses.size()) + " poses for " + std::to_string(ticks) +
+                                " ticks");
+  int blind = 0;
+  for (size_t i = 0; i < ticks; ++i)
+  {
+    bool seen = false;
+    for (size_t j = 0; j < cells_.size() && !seen; ++j)
+      seen = sight(world_, poses[i], cells_[j], sensors_).visible;
+    blind += seen ? 0 : 1;
+  }
+  return blind;
 }
 
 int offRouteTicks(const World& world, const std::vector<Pose>& route, const std::vector<Pose>& poses, size_t ticks,

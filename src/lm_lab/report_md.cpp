@@ -115,6 +115,41 @@ void sweeps(std::ostringstream& os, const ReportInputs& in)
     os << "\n";
   }
 }
+/// Every robot's ticks with none of the route's landmarks in view (ground truth), the scout's beside.
+void blindShare(std::ostringstream& os, const ReportInputs& in)
+{
+  const auto& f = in.params->followers;
+  os << "## Out of sight of the route's landmarks\n\n"
+        "The share of each robot's ticks in which no landmark that the route's records name was in view, "
+        "judged from ground truth (range, field of view, line of sight) whatever behaviour drove the tick. The "
+        "scout's column is its own way out: a follower that repeated it exactly would be as blind (replay "
+        "without slip is), so the world and the scout's walk set this much of a route follower's search; "
+        "`none` and `walk` are judged against the same landmarks.\n\n| kind | routes | scout % |";
+  for (FollowerKind k : f)
+    os << " " << toString(k) << " % |";
+  os << " lost % (route) |\n|---|---:|---:|";
+  for (size_t i = 0; i < f.size() + 1; ++i)
+    os << "---:|";
+  os << "\n";
+  for (const WorldKind* k : kindsThenAll(in.params->kinds))
+  {
+    const auto group = selectRows(*in.rows, k, nullptr);
+    std::vector<GroupStats> stats;
+    for (FollowerKind x : f)
+      stats.push_back(summarise(group, x));
+    os << "| " << (k ? k->name() : std::string("all")) << " | " << stats.front().trials << " | "
+       << formatNumber("%.1f", stats.front().scout_blind_pct) << " |";
+    for (const GroupStats& s : stats)
+      os << " " << formatNumber("%.1f", s.blind_pct) << " |";
+    const auto route_at = std::find(f.begin(), f.end(), FollowerKind::Route);
+    os << " "
+       << (route_at != f.end() ? formatNumber("%.1f", stats[static_cast<size_t>(route_at - f.begin())].lost_share_pct)
+                               : std::string("-"))
+       << " |\n";
+  }
+  os << "\n";
+}
+
 /// The route follower's search ticks by what lay ahead on its route (ground truth).
 void searchSplit(std::ostringstream& os, const ReportInputs& in)
 {
@@ -155,6 +190,8 @@ std::string reportMarkdown(const ReportInputs& in)
   table3(os, in);
   if (p.followers.size() > 1)
     baselines(os, in);
+  if (!p.followers.empty())
+    blindShare(os, in);
   if (hasFollower(p.followers, FollowerKind::Route))
     searchSplit(os, in);
   if (in.deviations && !in.deviations->empty())

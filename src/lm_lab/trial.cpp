@@ -91,7 +91,10 @@ TrialResult runTrial(const World& world, const TrialParams& params, uint64_t see
   handover.scout_steps = r.scout_steps;
   for (size_t i = 0; i < static_cast<size_t>(r.scout_steps); ++i)
     handover.actions.push_back(r.scout.trace[i].action);
-  const RouteCorridor corridor(world, r.scout.trajectory);  // every follower is judged against it
+  // Every follower is judged against the scout's path and its route's landmarks.
+  const RouteCorridor corridor(world, r.scout.trajectory);
+  const RouteLandmarks landmarks(world, params.sim.sensors, r.scout.packed);
+  r.scout_blind_ticks = landmarks.blindTicks(r.scout.trajectory, static_cast<size_t>(r.scout_steps));
   MissionGoals follower_goals = goals;
   follower_goals.target_colour = r.scout.packed.targetColour();
   for (FollowerKind kind : followers)
@@ -108,6 +111,7 @@ TrialResult runTrial(const World& world, const TrialParams& params, uint64_t see
       o.search = splitSearch(world, params.sim.sensors, followerPlan(r.scout.packed, params.follower), f.outbound.trace,
                              f.outbound.trajectory);
     o.off_route_ticks = corridor.offTicks(f.outbound.trajectory, static_cast<size_t>(o.steps));
+    o.blind_ticks = landmarks.blindTicks(f.outbound.trajectory, static_cast<size_t>(o.steps));
     o.success_in_remaining = o.success && o.steps <= params.max_ticks - r.scout_steps;
     o.home_run = f.homing_run;
     o.homed = f.homing.done;

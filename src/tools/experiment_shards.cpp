@@ -16,7 +16,7 @@ namespace tools
 {
 namespace
 {
-const char* kManifestTitle = "# lm_experiment shard, version 3";
+const char* kManifestTitle = "# lm_experiment shard, version 4";
 
 std::string shardText(int index, int count)
 {
@@ -115,12 +115,12 @@ std::string rowLine(const std::string& batch, size_t kind, const core::TrialRow&
      << r.scout_steps << ',' << r.raw_points << ',' << r.packed_points << ',' << core::toString(r.route_class) << ','
      << r.scout_home_run << ',' << r.scout_homed << ',' << r.scout_home_steps << ',' << w.records << ',' << w.raw_points
      << ',' << w.scout_steps << ',' << w.raw_csv << ',' << w.packed_message << ',' << w.compact << ',' << w.trajectory
-     << ',' << r.followers.size();
+     << ',' << r.scout_blind_ticks << ',' << r.followers.size();
   for (const core::FollowerOutcome& f : r.followers)
     os << ',' << core::toString(f.kind) << ',' << f.success << ',' << f.steps << ',' << f.lost_ticks << ','
        << f.success_in_remaining << ',' << f.home_run << ',' << f.homed << ',' << f.home_steps << ','
        << f.search.in_view << ',' << f.search.behind << ',' << f.search.hidden << ',' << f.search.out_of_range << ','
-       << f.off_route_ticks;
+       << f.off_route_ticks << ',' << f.blind_ticks;
   os << '\n';
   return os.str();
 }
@@ -151,6 +151,7 @@ core::TrialRow readRow(RowReader& in)
   w.packed_message = in.size("wire_packed_message");
   w.compact = in.size("wire_compact");
   w.trajectory = in.size("wire_trajectory");
+  r.scout_blind_ticks = in.count("scout_blind_ticks");
   const int followers = static_cast<int>(in.integer("followers", 0, 4));
   for (int i = 0; i < followers; ++i)
   {
@@ -171,6 +172,7 @@ core::TrialRow readRow(RowReader& in)
     f.search.hidden = in.count("search_hidden");
     f.search.out_of_range = in.count("search_out_of_range");
     f.off_route_ticks = in.count("off_route_ticks");
+    f.blind_ticks = in.count("blind_ticks");
     r.followers.push_back(f);
   }
   in.end();
@@ -289,9 +291,9 @@ std::string rowsHeader()
 {
   return "batch,kind,seed,topology,scout_found,scout_steps,raw_points,packed_points,route_class,scout_home_run,"
          "scout_homed,scout_home_steps,wire_records,wire_raw_points,wire_scout_steps,wire_raw_csv,wire_packed_message,"
-         "wire_compact,wire_trajectory,followers,then per follower: "
+         "wire_compact,wire_trajectory,scout_blind_ticks,followers,then per follower: "
          "follower;success;steps;lost_ticks;success_in_remaining;home_run;homed;home_steps;search_in_view;"
-         "search_behind;search_hidden;search_out_of_range;off_route_ticks\n";
+         "search_behind;search_hidden;search_out_of_range;off_route_ticks;blind_ticks\n";
 }
 
 std::string rowsText(const std::string& batch, const std::vector<core::TrialRow>& rows,

@@ -12,7 +12,11 @@ using lm_nav::core::Cell;
 using lm_nav::core::FollowerKind;
 using lm_nav::core::kOffRouteCells;
 using lm_nav::core::offRouteTicks;
+using lm_nav::core::PackedRoute;
 using lm_nav::core::Pose;
+using lm_nav::core::RouteLandmarks;
+using lm_nav::core::RouteRecord;
+using lm_nav::core::SensorParams;
 using lm_nav::core::Topology;
 using lm_nav::core::World;
 
@@ -117,6 +121,102 @@ TEST(OffRoute, OnTrialsReplayNeverLeavesThePathAndTheRouteStaysNearerThanNoRoute
   }
   ASSERT_GT(none_off, 0) << "the follower without a route must stray for this test to say anything";
   EXPECT_LT(static_cast<double>(route_off) / route_ticks, static_cast<double>(none_off) / none_ticks);
+}
+
+World withLandmarks(const std::vector<std::pair<Cell, std::string>>& landmarks)
+{
+  World w = empty();
+  for (const auto& [cell, colour] : landmarks)
+    w.addLandmark(lm_nav::core::Landmark{cell, colour, {}});
+  return w;
+}
+
+PackedRoute routeOf(const std::vector<std::string>& colours)
+{
+  std::vector<RouteRecord> records;
+  for (const std::string& c : colours)
+    records.push_back(RouteRecord{1, lm_nav::core::Direction::F, 2, lm_nav::core::Direction::R, c});
+  return PackedRoute(records, "food");
+}
+
+int blindAt(const World& w, const PackedRoute& route, Cell at, double heading)
+{
+  return RouteLandmarks(w, SensorParams(), route).blindTicks({lm_nav::core::poseAt(at, heading)}, 1);
+}
+
+TEST(BlindTicks, TheFieldOfViewEndsAbeamAndTheRangeAtViewRange)
+{
+  const World w = withLandmarks({{{50, 50}, "red"}});
+  const PackedRoute route = routeOf({"red"});
+  EXPECT_EQ(blindAt(w, route, {40, 50}, 90.0), 0) << "abeam on the right: bearing 0, the edge of the view";
+  EXPECT_EQ(blindAt(w, route, {60, 50}, 90.0), 0) << "abeam on the left: bearing 180";
+  EXPECT_EQ(blindAt(w, route, {40, 51}, 90.0), 1) << "just behind abeam";
+  EXPECT_EQ(blindAt(w, route, {50, 30}, 90.0), 0) << "straight ahead at view range (20 cells)";
+  EXPECT_EQ(blindAt(w, route, {50, 29}, 90.0), 1) << "one cell beyond view range";
+  EXPECT_EQ(blindAt(w, route, {50, 45}, 270.0), 1) << "behind";
+}
+
+TEST(BlindTicks, AnObstacleHidesALandmarkAndOnlyTheRoutesLandmarksCount)
+{
+  World w = withLandmarks({{{50, 50}, "red"}, {{40, 44}, "green"}, {{60, 44}, "blue"}});
+  w.setObstacleBlocks({lm_nav::core::ObstacleBlock{50, 47, 1, 1}});
+  EXPECT_EQ(blindAt(w, routeOf({"red"}), {50, 44}, 90.0), 1)
+      << "the line of sight is blocked, green is not the route's";
+  EXPECT_EQ(blindAt(w, routeOf({"red", "green"}), {50, 44}, 90.0), 0) << "green, abeam on the left, is";
+  EXPECT_EQ(blindAt(w, routeOf({"blue"}), {50, 44}, 90.0), 0);
+  EXPECT_EQ(blindAt(w, routeOf({"blue"}), {50, 44}, 180.0), 1) << "blue behind, green ahead but not the route's";
+  w.setObstacleBlocks({});
+  EXPECT_EQ(blindAt(w, routeOf({"red"}), {50, 44}, 90.0), 0) << "the obstacle gone";
+}
+
+TEST(BlindTicks, AnEmptyRouteIsBlindEverywhereAndOnlyTheFirstTicksCount)
+{
+  const World w = withLandmarks({{{50, 50}, "red"}});
+  const std::vector<Pose> run = poses({{50, 45}, {90, 90}, {50, 46}});
+  EXPECT_EQ(RouteLandmarks(w, SensorParams(), routeOf({})).blindTicks(run, 3), 3);
+  EXPECT_EQ(RouteLandmarks(w, SensorParams(), routeOf({"red", "red"})).blindTicks(run, 3), 1);
+  EXPECT_EQ(RouteLandmarks(w, SensorParams(), routeOf({"red"})).blindTicks(run, 1), 0);
+  EXPECT_EQ(RouteLandmarks(w, SensorParams(), routeOf({"red"})).blindTicks(run, 0), 0);
+}
+
+TEST(BlindTicks, BadInputsAreRefusedNamingThem)
+{
+  const World w = withLandmarks({{{50, 50}, "red"}});
+  EXPECT_EQ(lm_nav::test::errorOf(
+                [&] {
+                  RouteLandmarks(w, SensorParams(), routeOf({"red", "green"}));
+                }),
+            "blindTicks: record colour 'green' is no landmark of the world");
+  EXPECT_EQ(lm_nav::test::errorOf(
+                [&] {
+                  RouteLandmarks(w, SensorParams(), routeOf({"red"})).blindTicks(poses({{1, 1}}), 2);
+                }),
+            "blindTicks: 1 poses for 2 ticks");
+}
+
+TEST(BlindTicks, OnTrialsReplayIsAsBlindAsTheScoutAndTheRouteSeesMoreThanNoRoute)
+{
+  const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  long route_blind = 0, none_blind = 0, route_ticks = 0, none_ticks = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed)
+  {
+    const auto r = lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), seed,
+                                          {FollowerKind::Route, FollowerKind::None, FollowerKind::Replay});
+    if (!r.scout_found)
+    {
+      EXPECT_EQ(r.scout_blind_ticks, 0) << "seed " << seed << ": no route, nothing judged";
+      continue;
+    }
+    EXPECT_LE(r.scout_blind_ticks, r.scout_steps) << "seed " << seed;
+    EXPECT_EQ(r.follower(FollowerKind::Replay)->blind_ticks, r.scout_blind_ticks)
+        << "seed " << seed << ": the scout's own actions, without slip";
+    route_blind += r.follower(FollowerKind::Route)->blind_ticks;
+    route_ticks += r.follower(FollowerKind::Route)->steps;
+    none_blind += r.follower(FollowerKind::None)->blind_ticks;
+    none_ticks += r.follower(FollowerKind::None)->steps;
+  }
+  ASSERT_GT(route_ticks, 0);
+  EXPECT_LT(static_cast<double>(route_blind) / route_ticks, static_cast<double>(none_blind) / none_ticks);
 }
 
 }  // namespace

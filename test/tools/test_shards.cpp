@@ -237,7 +237,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "@valid/part2: field 'shard' is 2/2, as in @valid/part2 (a part given twice)"},
         BadMerge{"valid/part1 three", "@three/shard.txt: cannot open the file (not a shard's folder?)"},
         BadMerge{"valid/part1 invalid/bad_title",
-                 "@invalid/bad_title/shard.txt line 1: expected '# lm_experiment shard, version 3'"},
+                 "@invalid/bad_title/shard.txt line 1: expected '# lm_experiment shard, version 4'"},
         BadMerge{"valid/part1 invalid/bad_shard",
                  "@invalid/bad_shard/shard.txt line 2: field 'shard' part 3: must be in 1..2"},
         BadMerge{"valid/part1 invalid/no_rows", "@invalid/no_rows/rows.csv: cannot open the file"},

@@ -195,14 +195,21 @@ TEST(LmExperiment, BaselinesSweepsAndDeviationsOnTheSameSeeds)
                            dir + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("followers on the same worlds"), std::string::npos);
-  EXPECT_NE(r.out.find("lost % off route %\n"), std::string::npos) << r.out;
-  // Replay without slip repeats the scout's path cell for cell: never off it.
+  EXPECT_NE(r.out.find("lost % off route % blind %\n"), std::string::npos) << r.out;
+  // Replay without slip repeats the scout's path cell for cell: never off it, and exactly as blind
+  // to the route's landmarks as the scout was.
   for (const std::string kind : {"obstacles=no,landmarks=regular", "all"})
   {
-    const size_t at = r.out.find("\n" + kind + std::string(34 - kind.size(), ' ') + " replay ");
-    ASSERT_NE(at, std::string::npos) << kind << "\n" << r.out;
-    const std::string row = r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
-    EXPECT_EQ(row.substr(row.size() - 12), "         0.0") << row;
+    const auto row = [&](const std::string& who)
+    {
+      const size_t at = r.out.find("\n" + kind + std::string(34 - kind.size(), ' ') + " " + who + " ");
+      EXPECT_NE(at, std::string::npos) << kind << " " << who << "\n" << r.out;
+      return at == std::string::npos ? std::string(20, ' ') : r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
+    };
+    const std::string replay = row("replay"), scout = row("scout");
+    EXPECT_EQ(replay.substr(replay.size() - 20, 12), "         0.0") << replay;
+    EXPECT_EQ(replay.substr(replay.size() - 8), scout.substr(scout.size() - 8)) << replay << "\n" << scout;
+    EXPECT_NE(scout.substr(scout.size() - 8), "     0.0") << "the default world's scouts walk out of sight at times";
   }
   EXPECT_NE(r.out.find("deviations from the paper"), std::string::npos);
   const std::string trials = slurp(dir + "/trials.csv");
@@ -214,8 +221,9 @@ TEST(LmExperiment, BaselinesSweepsAndDeviationsOnTheSameSeeds)
   // 2 values x 3 followers x (1 kind + all).
   EXPECT_EQ(std::count(sweep.begin(), sweep.end(), '\n'), 1 + 2 * 3 * 2);
   const std::string md = slurp(dir + "/report.md");
-  for (const char* part : {"## What the route buys", "off route % replay |", "## Deviations from the paper", "`spent`",
-                           "## Sweep: `slip`"})
+  for (const char* part : {"## What the route buys", "off route % replay |", "## Out of sight of the route's landmarks",
+                           "| kind | routes | scout % | route % | none % | replay % | lost % (route) |",
+                           "## Deviations from the paper", "`spent`", "## Sweep: `slip`"})
     EXPECT_NE(md.find(part), std::string::npos) << part;
   for (const char* bad : {"--sweep slip", "--sweep 'target_distance=80'", "--followers route,ghost", "--sweep-trials 0",
                           "--preset no_such_preset"})

@@ -115,6 +115,8 @@ struct GroupStats
   size_t success_in_remaining = 0;  ///< successes within max_ticks - scout_steps
   double lost_share_pct = 0.0;      ///< follower ticks spent searching / all follower ticks
   double off_route_pct = 0.0;       ///< follower ticks off the scout's path / all follower ticks
+  double blind_pct = 0.0;           ///< follower ticks with no route landmark in view / all follower ticks
+  double scout_blind_pct = 0.0;     ///< the same for the scouts' outbound steps on these routes
   SearchSplit search;               ///< the search ticks by what lay ahead (route follower only)
 };
 

@@ -1,11 +1,13 @@
-// How far the followers strayed from the scout's path: a judge's measurement, like success and the
-// search split, that does not depend on which behaviour drove a tick (the follower never sees it).
+// How far the followers strayed from the scout's path and how long they were out of sight of its
+// landmarks: judge's measurements, like success and the search split, that do not depend on which
+// behaviour drove a tick (the follower never sees them).
 #ifndef LM_NAV_LAB_OFF_ROUTE_H
 #define LM_NAV_LAB_OFF_ROUTE_H
 
 #include <cstddef>
 #include <vector>
 
+#include "lm_nav/core/route.h"
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/core/world.h"
 
@@ -34,6 +36,27 @@ public:
 private:
   const World& world_;
   std::vector<char> near_;  ///< per cell, row by row: within the corridor
+};
+
+/// The landmarks a route's records name, to count the ticks in which a robot had none of them in
+/// view (range, field of view and line of sight as the sensors see, without their noise). Replay
+/// without slip is as blind as the scout was: the share is a floor that the world and the scout's
+/// walk set for any follower's lost share, and a follower far below the scout's own is in sight of
+/// the route more than the scout was.
+class RouteLandmarks
+{
+public:
+  /// Throws std::invalid_argument when a record's colour is no landmark of `world`.
+  RouteLandmarks(const World& world, const SensorParams& sensors, const PackedRoute& route);
+  /// How many of the poses `poses[0 .. ticks-1]` (as RouteCorridor::offTicks counts them) had no
+  /// landmark of the route in view; every one of them for an empty route. Throws
+  /// std::invalid_argument when `poses` has fewer than `ticks` poses.
+  int blindTicks(const std::vector<Pose>& poses, size_t ticks) const;
+
+private:
+  const World& world_;
+  SensorParams sensors_;
+  std::vector<Cell> cells_;  ///< one per colour the records name
 };
 
 /// RouteCorridor(world, route, radius).offTicks(poses, ticks), for a single follower.

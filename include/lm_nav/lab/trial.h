@@ -41,6 +41,9 @@ struct FollowerOutcome
   /// Ticks farther than kOffRouteCells from every cell of the scout's outbound path (ground truth,
   /// for the report only; every follower: what its search or its route did to where it went).
   int off_route_ticks = 0;
+  /// Ticks with no landmark of the route in view (ground truth, for the report only; every
+  /// follower, so `none` and `walk` too are judged against the route's landmarks).
+  int blind_ticks = 0;
   bool success_in_remaining = false;  ///< reached within max_ticks - scout_steps, the paper's accounting
   bool home_run = false;              ///< homing was attempted
   bool homed = false;
@@ -60,6 +63,9 @@ struct TrialResult
   bool scout_home_run = false;  ///< homing was attempted
   bool scout_homed = false;
   int scout_home_steps = 0;
+  /// The scout's outbound steps with no landmark of its own route in view (ground truth): the
+  /// blind share a follower repeating its path exactly would have.
+  int scout_blind_ticks = 0;
 
   /// What the route costs on the wire (zero when there is no route or it cannot be encoded).
   WireCost wire;
