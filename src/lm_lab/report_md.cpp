@@ -115,6 +115,7 @@ void sweeps(std::ostringstream& os, const ReportInputs& in)
     os << "\n";
   }
 }
+
 /// Every robot's ticks with none of the route's landmarks in view (ground truth), the scout's beside.
 void blindShare(std::ostringstream& os, const ReportInputs& in)
 {

@@ -169,6 +169,30 @@ TEST(BlindTicks, AnObstacleHidesALandmarkAndOnlyTheRoutesLandmarksCount)
   EXPECT_EQ(blindAt(w, routeOf({"red"}), {50, 44}, 90.0), 0) << "the obstacle gone";
 }
 
+TEST(BlindTicks, TheSensorsGivenSetTheRangeAndTheOcclusion)
+{
+  World w = withLandmarks({{{50, 50}, "red"}});
+  const std::vector<Pose> at = {lm_nav::core::poseAt({50, 35}, 90.0)};  // 15 cells short of it
+  SensorParams near;
+  near.view_range = 10.0;
+  EXPECT_EQ(RouteLandmarks(w, near, routeOf({"red"})).blindTicks(at, 1), 1) << "view range 10";
+  EXPECT_EQ(RouteLandmarks(w, SensorParams(), routeOf({"red"})).blindTicks(at, 1), 0) << "view range 20";
+  w.setObstacleBlocks({lm_nav::core::ObstacleBlock{50, 40, 1, 1}});
+  SensorParams through;
+  through.occlusion = false;
+  EXPECT_EQ(RouteLandmarks(w, SensorParams(), routeOf({"red"})).blindTicks(at, 1), 1) << "hidden";
+  EXPECT_EQ(RouteLandmarks(w, through, routeOf({"red"})).blindTicks(at, 1), 0) << "occlusion off";
+}
+
+TEST(BlindTicks, ATorusSeesAcrossTheSeam)
+{
+  World torus = empty(Topology::Torus), bounded = empty(Topology::Bounded);
+  for (World* w : {&torus, &bounded})
+    w->addLandmark(lm_nav::core::Landmark{{2, 50}, "red", {}});
+  EXPECT_EQ(blindAt(torus, routeOf({"red"}), {95, 50}, 0.0), 0) << "7 cells ahead across the seam";
+  EXPECT_EQ(blindAt(bounded, routeOf({"red"}), {95, 50}, 0.0), 1) << "93 cells behind on a bounded grid";
+}
+
 TEST(BlindTicks, AnEmptyRouteIsBlindEverywhereAndOnlyTheFirstTicksCount)
 {
   const World w = withLandmarks({{{50, 50}, "red"}});
@@ -217,6 +241,46 @@ TEST(BlindTicks, OnTrialsReplayIsAsBlindAsTheScoutAndTheRouteSeesMoreThanNoRoute
   }
   ASSERT_GT(route_ticks, 0);
   EXPECT_LT(static_cast<double>(route_blind) / route_ticks, static_cast<double>(none_blind) / none_ticks);
+}
+
+TEST(BlindTicks, TrialsJudgeWithTheTrialsSensors)
+{
+  const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  lm_nav::core::TrialParams params;
+  params.sim.sensors.view_range = 10.0;
+  int differs = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed)
+  {
+    const auto r = lm_nav::core::runTrial(w, params, seed);
+    if (!r.scout_found)
+      continue;
+    const auto steps = static_cast<size_t>(r.scout_steps);
+    EXPECT_EQ(RouteLandmarks(w, params.sim.sensors, r.scout.packed).blindTicks(r.scout.trajectory, steps),
+              r.scout_blind_ticks)
+        << "seed " << seed;
+    differs +=
+        RouteLandmarks(w, SensorParams(), r.scout.packed).blindTicks(r.scout.trajectory, steps) != r.scout_blind_ticks;
+  }
+  EXPECT_GT(differs, 0) << "view range 20 would judge these scouts otherwise";
+}
+
+TEST(BlindTicks, UnderColourConfusionTheRecordsStillNameLandmarksAndReplayMatchesTheScout)
+{
+  // A confused landmark is reported with another landmark's colour: the records name only the
+  // world's landmarks, so judging them never throws, and replay still walks the scout's cells.
+  const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  lm_nav::core::TrialParams params;
+  params.sim.sensors.colour_confusion_prob = 0.5;
+  int routes = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed)
+  {
+    const auto r = lm_nav::core::runTrial(w, params, seed, {FollowerKind::Route, FollowerKind::Replay});
+    if (!r.scout_found)
+      continue;
+    ++routes;
+    EXPECT_EQ(r.follower(FollowerKind::Replay)->blind_ticks, r.scout_blind_ticks) << "seed " << seed;
+  }
+  EXPECT_GT(routes, 0);
 }
 
 }  // namespace

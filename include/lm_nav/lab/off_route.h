@@ -40,9 +40,9 @@ private:
 
 /// The landmarks a route's records name, to count the ticks in which a robot had none of them in
 /// view (range, field of view and line of sight as the sensors see, without their noise). Replay
-/// without slip is as blind as the scout was: the share is a floor that the world and the scout's
-/// walk set for any follower's lost share, and a follower far below the scout's own is in sight of
-/// the route more than the scout was.
+/// without slip and with the full budget is as blind as the scout was: what the world and the
+/// scout's walk leave for the lost share of a follower that searches whenever no record's landmark
+/// is in view, as the method's does.
 class RouteLandmarks
 {
 public:
