@@ -9,6 +9,17 @@ namespace lm_nav
 {
 namespace core
 {
+namespace
+{
+/// Both judges count ticks on the poses runMission recorded: one for each tick at least.
+void requirePoses(const char* judge, const std::vector<Pose>& poses, size_t ticks)
+{
+  if (poses.size() < ticks)
+    throw std::invalid_argument(std::string(judge) + ": " + std::to_string(poses.size()) + " poses for " +
+                                std::to_string(ticks) + " ticks");
+}
+}  // namespace
+
 RouteCorridor::RouteCorridor(const World& world, const std::vector<Pose>& route, int radius)
   : world_(world), near_(static_cast<size_t>(world.width()) * static_cast<size_t>(world.height()), 0)
 {
@@ -37,9 +48,7 @@ RouteCorridor::RouteCorridor(const World& world, const std::vector<Pose>& route,
 
 int RouteCorridor::offTicks(const std::vector<Pose>& poses, size_t ticks) const
 {
-  if (poses.size() < ticks)
-    throw std::invalid_argument("offRouteTicks: " + std::to_string(poses.size()) + " poses for " +
-                                std::to_string(ticks) + " ticks");
+  requirePoses("offRouteTicks", poses, ticks);
   const size_t w = static_cast<size_t>(world_.width());
   int off = 0;
   for (size_t i = 0; i < ticks; ++i)
@@ -69,9 +78,7 @@ RouteLandmarks::RouteLandmarks(const World& world, const SensorParams& sensors, 
 
 int RouteLandmarks::blindTicks(const std::vector<Pose>& poses, size_t ticks) const
 {
-  if (poses.size() < ticks)
-    throw std::invalid_argument("blindTicks: " + std::to_string(poses.size()) + " poses for " + std::to_string(ticks) +
-                                " ticks");
+  requirePoses("blindTicks", poses, ticks);
   int blind = 0;
   for (size_t i = 0; i < ticks; ++i)
   {

@@ -19,6 +19,24 @@ std::string success(const GroupStats& s)
   return successText(s, "±");
 }
 
+/// One summary of `group` per follower of `followers`, in that order: every column a report's row
+/// gives of a follower comes from it.
+std::vector<GroupStats> summaries(const std::vector<const TrialRow*>& group, const std::vector<FollowerKind>& followers)
+{
+  std::vector<GroupStats> stats;
+  for (FollowerKind f : followers)
+    stats.push_back(summarise(group, f));
+  return stats;
+}
+
+/// The route follower's summary among `stats` (made by summaries() from `followers`), or nullptr
+/// when it did not run.
+const GroupStats* routeStats(const std::vector<GroupStats>& stats, const std::vector<FollowerKind>& followers)
+{
+  const auto at = std::find(followers.begin(), followers.end(), FollowerKind::Route);
+  return at != followers.end() ? &stats[static_cast<size_t>(at - followers.begin())] : nullptr;
+}
+
 void table3(std::ostringstream& os, const ReportInputs& in)
 {
   os << "## Table 3, per cell (follower `route`)\n\n"
@@ -66,14 +84,11 @@ void baselines(std::ostringstream& os, const ReportInputs& in)
   for (size_t i = 0; i < 2 * f.size() + (gain ? 1 : 0) + 1; ++i)
     os << "---:|";
   os << "\n";
-  const auto route_at = std::find(f.begin(), f.end(), FollowerKind::Route);
   for (const WorldKind* k : kindsThenAll(in.params->kinds))
   {
     const auto group = selectRows(*in.rows, k, nullptr);
     os << "| " << (k ? k->name() : "all") << " |";
-    std::vector<GroupStats> stats;  // one summary per follower, for all its columns
-    for (FollowerKind x : f)
-      stats.push_back(summarise(group, x));
+    const std::vector<GroupStats> stats = summaries(group, f);
     for (const GroupStats& s : stats)
       os << " " << success(s) << " |";
     if (gain)
@@ -81,9 +96,9 @@ void baselines(std::ostringstream& os, const ReportInputs& in)
       const Estimate g = successGain(group, FollowerKind::Route, FollowerKind::None);
       os << " " << formatNumber("%+.1f", g.mean) << " ± " << formatNumber("%.1f", g.ci95) << " |";
     }
-    const GroupStats route =
-        route_at != f.end() ? stats[static_cast<size_t>(route_at - f.begin())] : summarise(group, FollowerKind::Route);
-    os << " " << formatNumber("%.0f", route.lost_share_pct) << " |";
+    const GroupStats* route = routeStats(stats, f);
+    const double lost = route ? route->lost_share_pct : summarise(group, FollowerKind::Route).lost_share_pct;
+    os << " " << formatNumber("%.0f", lost) << " |";
     for (const GroupStats& s : stats)
       os << " " << formatNumber("%.0f", s.off_route_pct) << " |";
     os << "\n";
@@ -124,7 +139,8 @@ void blindShare(std::ostringstream& os, const ReportInputs& in)
         "The share of each robot's ticks in which no landmark that the route's records name was in view, "
         "judged from ground truth (range, field of view, line of sight) whatever behaviour drove the tick. The "
         "scout's column is its own way out: a follower that repeated it exactly would be as blind (replay "
-        "without slip is), so the world and the scout's walk set this much of a route follower's search; "
+        "without slip and with the full budget is), so the world and the scout's walk leave this much for the "
+        "search of a follower that searches whenever no record's landmark is in view, as the method's does; "
         "`none` and `walk` are judged against the same landmarks.\n\n| kind | routes | scout % |";
   for (FollowerKind k : f)
     os << " " << toString(k) << " % |";
@@ -134,19 +150,13 @@ void blindShare(std::ostringstream& os, const ReportInputs& in)
   os << "\n";
   for (const WorldKind* k : kindsThenAll(in.params->kinds))
   {
-    const auto group = selectRows(*in.rows, k, nullptr);
-    std::vector<GroupStats> stats;
-    for (FollowerKind x : f)
-      stats.push_back(summarise(group, x));
+    const std::vector<GroupStats> stats = summaries(selectRows(*in.rows, k, nullptr), f);
     os << "| " << (k ? k->name() : std::string("all")) << " | " << stats.front().trials << " | "
        << formatNumber("%.1f", stats.front().scout_blind_pct) << " |";
     for (const GroupStats& s : stats)
       os << " " << formatNumber("%.1f", s.blind_pct) << " |";
-    const auto route_at = std::find(f.begin(), f.end(), FollowerKind::Route);
-    os << " "
-       << (route_at != f.end() ? formatNumber("%.1f", stats[static_cast<size_t>(route_at - f.begin())].lost_share_pct)
-                               : std::string("-"))
-       << " |\n";
+    const GroupStats* route = routeStats(stats, f);
+    os << " " << (route ? formatNumber("%.1f", route->lost_share_pct) : std::string("-")) << " |\n";
   }
   os << "\n";
 }

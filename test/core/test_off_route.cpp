@@ -96,14 +96,33 @@ TEST(OffRoute, BadInputsAreRefusedNamingThem)
             "offRouteTicks: radius -1 is negative");
 }
 
+const World& defaultWorld()
+{
+  static const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  return w;
+}
+
+/// Seeds 1-12 on the default world with the default parameters, route, none and replay on each
+/// route: run once, judged by the off-route and the blind tests alike.
+const std::vector<lm_nav::core::TrialResult>& defaultTrials()
+{
+  static const std::vector<lm_nav::core::TrialResult> trials = []
+  {
+    std::vector<lm_nav::core::TrialResult> out;
+    for (uint64_t seed = 1; seed <= 12; ++seed)
+      out.push_back(lm_nav::core::runTrial(defaultWorld(), lm_nav::core::TrialParams(), seed,
+                                           {FollowerKind::Route, FollowerKind::None, FollowerKind::Replay}));
+    return out;
+  }();
+  return trials;
+}
+
 TEST(OffRoute, OnTrialsReplayNeverLeavesThePathAndTheRouteStaysNearerThanNoRoute)
 {
-  const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
   long route_off = 0, none_off = 0, route_ticks = 0, none_ticks = 0;
-  for (uint64_t seed = 1; seed <= 12; ++seed)
+  for (const auto& r : defaultTrials())
   {
-    const auto r = lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), seed,
-                                          {FollowerKind::Route, FollowerKind::None, FollowerKind::Replay});
+    const uint64_t seed = r.seed;
     if (!r.scout_found)
       continue;
     const auto* replay = r.follower(FollowerKind::Replay);
@@ -220,12 +239,10 @@ TEST(BlindTicks, BadInputsAreRefusedNamingThem)
 
 TEST(BlindTicks, OnTrialsReplayIsAsBlindAsTheScoutAndTheRouteSeesMoreThanNoRoute)
 {
-  const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
   long route_blind = 0, none_blind = 0, route_ticks = 0, none_ticks = 0;
-  for (uint64_t seed = 1; seed <= 12; ++seed)
+  for (const auto& r : defaultTrials())
   {
-    const auto r = lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), seed,
-                                          {FollowerKind::Route, FollowerKind::None, FollowerKind::Replay});
+    const uint64_t seed = r.seed;
     if (!r.scout_found)
     {
       EXPECT_EQ(r.scout_blind_ticks, 0) << "seed " << seed << ": no route, nothing judged";
@@ -245,7 +262,7 @@ TEST(BlindTicks, OnTrialsReplayIsAsBlindAsTheScoutAndTheRouteSeesMoreThanNoRoute
 
 TEST(BlindTicks, TrialsJudgeWithTheTrialsSensors)
 {
-  const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  const World& w = defaultWorld();
   lm_nav::core::TrialParams params;
   params.sim.sensors.view_range = 10.0;
   int differs = 0;
@@ -268,7 +285,7 @@ TEST(BlindTicks, UnderColourConfusionTheRecordsStillNameLandmarksAndReplayMatche
 {
   // A confused landmark is reported with another landmark's colour: the records name only the
   // world's landmarks, so judging them never throws, and replay still walks the scout's cells.
-  const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  const World& w = defaultWorld();
   lm_nav::core::TrialParams params;
   params.sim.sensors.colour_confusion_prob = 0.5;
   int routes = 0;
