@@ -43,7 +43,8 @@ bypass_far: 4            # Bypass goes straight on while its landmark is ahead a
 bypass_clearance: 3      # Bypass swerves again when its landmark is this close on its side
 around_fwd: 2            # AroundL/R: ticks forward per segment
 around_turn: 1           # AroundL/R: ticks turning per segment
-around_growth: 3         # AroundL/R: forward ticks added each lap (0 = the paper's circle)
+around_growth: 3         # AroundL/R: forward ticks added each lap (around=spiral), cells added to the radius (around=expected)
+around: spiral           # the search circle: spiral (from where it starts), closed (one circle for ever), expected (round where the last landmark acted on was seen)
 home_walk_cap: 30        # on the way out, straight ahead until the scout's first sighting, at most this many ticks (0 = off)
 search_keeps_phase: yes  # the spiral keeps widening while the follower returns to the same record (no: restarts)
 search_last_side: no     # circle towards where the last landmark acted on was seen (no: a random side)

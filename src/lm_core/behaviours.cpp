@@ -1,5 +1,7 @@
 #include "lm_nav/core/behaviours.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -67,6 +69,21 @@ void FollowParams::validate() const
   checkRange("around_turn", around_turn, "around_turn", around_turn, 1);
   checkRange("around_growth", around_growth, "around_growth", around_growth, 0);
   checkRange("around_lap_segments", around_lap_segments, "around_lap_segments", around_lap_segments, 1);
+  checkPositive("turn_step", turn_step_deg);
+}
+
+const char* toString(AroundShape s)
+{
+  switch (s)
+  {
+    case AroundShape::Spiral:
+      return "spiral";
+    case AroundShape::Closed:
+      return "closed";
+    case AroundShape::Expected:
+      return "expected";
+  }
+  return "?";
 }
 
 // Each behaviour's guards and effects by number: the arcs of its table name them, its step says
@@ -282,6 +299,43 @@ const Table& shared(bool left)
   return left ? l : r;
 }
 }  // namespace around
+
+namespace around_place
+{
+enum Guard
+{
+  TurnIn,
+  TurnOut
+};
+enum Effect
+{
+  Track
+};
+
+Table table(bool left)
+{
+  Table t(left ? "AroundL" : "AroundR");
+  const int fwd = t.addState("Forward");
+  const int in = t.addState("In");
+  const int out = t.addState("Out");
+  const Action towards = left ? Action::GoLeft : Action::GoRight;
+  const Action away = left ? Action::GoRight : Action::GoLeft;
+  for (int s : {kS, fwd, in, out})
+  {
+    t.addArc(s, in, TurnIn, towards, Track, "tangent on the centre's side");
+    t.addArc(s, out, TurnOut, away, Track, "tangent on the other side");
+    t.addArc(s, fwd, kAlways, Action::GoFwd, Track, "on the tangent");
+  }
+  return t;
+}
+
+const Table& shared(bool left)
+{
+  static const Table l = table(true);
+  static const Table r = table(false);
+  return left ? l : r;
+}
+}  // namespace around_place
 
 namespace wall
 {
@@ -525,12 +579,113 @@ Action Around::step(const Observation&)
         break;
       case around::NextSegment:
         // A widening spiral searches new ground when a circle showed nothing.
-        if (++segment_ % p_.around_lap_segments == 0)
+        if (++segment_ % p_.around_lap_segments == 0 && p_.around != AroundShape::Closed)
           fwd_len_ += p_.around_growth;
         count_ = fwd_len_ - 1;
         break;
     }
   };
+  return automaton_.step(holds, apply);
+}
+
+// ---------------------------------------------------------------------------------------------
+namespace
+{
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+/// `deg` in (-180, 180].
+double wrapDeg(double deg)
+{
+  deg = std::fmod(deg, 360.0);
+  if (deg > 180.0)
+    deg -= 360.0;
+  else if (deg <= -180.0)
+    deg += 360.0;
+  return deg;
+}
+}  // namespace
+
+void Odometry::update(Action last, bool bumped, double turn_step_deg)
+{
+  switch (last)
+  {
+    case Action::GoFwd:
+    case Action::GoBack:
+      if (!bumped)
+      {
+        const double sign = last == Action::GoFwd ? 1.0 : -1.0;
+        x += sign * std::cos(heading_deg * kDegToRad);
+        y += sign * std::sin(heading_deg * kDegToRad);
+      }
+      break;
+    case Action::GoLeft:
+      heading_deg = std::fmod(heading_deg + turn_step_deg, 360.0);
+      break;
+    case Action::GoRight:
+      heading_deg = std::fmod(heading_deg - turn_step_deg + 360.0, 360.0);
+      break;
+    case Action::Stop:
+      break;
+  }
+}
+
+void Odometry::locate(double bearing_deg, double distance, double& ox, double& oy) const
+{
+  const double a = (heading_deg + bearing_deg - 90.0) * kDegToRad;
+  ox = x + distance * std::cos(a);
+  oy = y + distance * std::sin(a);
+}
+
+AroundPlace::AroundPlace(bool left, double cx, double cy, const Odometry& odometry, const FollowParams& params)
+  : Behaviour(around_place::shared(left)), left_(left), cx_(cx), cy_(cy), odo_(odometry), p_(params)
+{
+  p_.validate();
+}
+
+double AroundPlace::headingError() const
+{
+  const double dx = odo_.x - cx_;
+  const double dy = odo_.y - cy_;
+  const double rho = std::hypot(dx, dy);
+  if (rho < 1e-9)
+    return 0.0;  // on the centre: any way out is as good
+  // The tangent of the circle (left: anticlockwise round the centre), bent towards the circle by
+  // 15 degrees a cell off it, at most 60: the robot closes on its circle within a few ticks.
+  const double tangent = std::atan2(dy, dx) / kDegToRad + (left_ ? 90.0 : -90.0);
+  const double bend = std::clamp((rho - radius_) * 15.0, -60.0, 60.0);
+  return wrapDeg(tangent + (left_ ? bend : -bend) - odo_.heading_deg);
+}
+
+void AroundPlace::track()
+{
+  const double angle = std::atan2(odo_.y - cy_, odo_.x - cx_) / kDegToRad;
+  // The signed turn round the centre in the circle's direction: a lap is 360 of it.
+  const double turned = wrapDeg(angle - angle_) * (left_ ? 1.0 : -1.0);
+  angle_ = angle;
+  swept_ += turned;
+  if (swept_ >= 360.0)
+  {
+    swept_ -= 360.0;
+    ++laps_;
+    radius_ += p_.around_growth;
+  }
+}
+
+Action AroundPlace::step(const Observation&)
+{
+  if (radius_ < 0.0)
+  {
+    radius_ = std::max(kMinRadius, std::hypot(odo_.x - cx_, odo_.y - cy_));
+    angle_ = std::atan2(odo_.y - cy_, odo_.x - cx_) / kDegToRad;
+  }
+  const double half = p_.turn_step_deg / 2.0;
+  const double error = headingError();
+  auto holds = [this, error, half](int guard)
+  {
+    const double towards = left_ ? error : -error;  // > 0: the tangent lies on the centre's side
+    return guard == around_place::TurnIn ? towards > half : towards < -half;
+  };
+  auto apply = [this](int) { track(); };
   return automaton_.step(holds, apply);
 }
 

@@ -276,10 +276,21 @@ Behaviour& Follower::lost()
         left = side < 0;
       side = left ? 1 : -1;
     }
-    around_ = std::make_unique<Around>(left, p_.behaviours);
+    around_ = makeSearch(left);
   }
   searching_ = true;
   return *around_;
+}
+
+std::unique_ptr<Behaviour> Follower::makeSearch(bool left) const
+{
+  if (p_.behaviours.around != AroundShape::Expected)
+    return std::make_unique<Around>(left, p_.behaviours);
+  // Round where the landmark acted on last was seen; before any was, round where the search starts
+  // (a spiral out from there, as the smallest circle grows).
+  const double cx = place_known_ ? place_x_ : odometry_.x;
+  const double cy = place_known_ ? place_y_ : odometry_.y;
+  return std::make_unique<AroundPlace>(left, cx, cy, odometry_, p_.behaviours);
 }
 
 Behaviour* Follower::wallFollow(const Observation& obs)
@@ -318,7 +329,11 @@ void Follower::remember(const Observation& obs)
   if (route_index_ >= 0)
   {
     if (const SeenObject* lm = obs.findLandmark(plan_[static_cast<size_t>(route_index_)].colour))
+    {
       last_side_bearing_ = lm->bearing_deg;
+      odometry_.locate(lm->bearing_deg, lm->distance, place_x_, place_y_);
+      place_known_ = true;
+    }
   }
   if (const SeenObject* goal = obs.findObject(goal_colour_))
   {
@@ -332,11 +347,13 @@ Action Follower::step(const Observation& obs)
 {
   searching_ = false;
   ++ticks_;
+  odometry_.update(last_action_, obs.bump, p_.behaviours.turn_step_deg);
   remember(obs);
   if (turn_round_ && !turn_round_->finished())
   {
     active_ = turn_round_.get();
-    return turn_round_->step(obs);
+    last_action_ = turn_round_->step(obs);
+    return last_action_;
   }
   // Arriving, Reflex and EndOfPath come first (whatever the route says), then the route.
   Behaviour* next = wallFollow(obs);
@@ -355,6 +372,7 @@ Action Follower::step(const Observation& obs)
     // The finished behaviour is kept (in T, for the trace) until the next choice replaces it.
     spent_[static_cast<size_t>(route_index_)] = true;
   }
+  last_action_ = a;
   return a;
 }
 

@@ -190,7 +190,13 @@ Table buildTable()
   addYesNo(t, "side_bypass", [](TrialParams& p) -> bool& { return p.follower.side_bypass; });
   addDouble(t, "view_range", [](TrialParams& p) -> double& { return p.sim.sensors.view_range; });
   addYesNo(t, "occlusion", [](TrialParams& p) -> bool& { return p.sim.sensors.occlusion; });
-  addDouble(t, "turn_step", [](TrialParams& p) -> double& { return p.sim.kinematics.turn_step_deg; });
+  // The follower's odometry turns as the robot does.
+  t["turn_step"] = {ParamType::Double,
+                    {},
+                    [](TrialParams& p, const ParamValue& v) {
+                      p.sim.kinematics.turn_step_deg = p.follower.behaviours.turn_step_deg = doubleOf("turn_step", v);
+                    },
+                    [](const TrialParams& p) { return numberText(p.sim.kinematics.turn_step_deg); }};
   addDouble(t, "bearing_noise", [](TrialParams& p) -> double& { return p.sim.sensors.bearing_noise_deg; });
   addDouble(t, "distance_noise", [](TrialParams& p) -> double& { return p.sim.sensors.distance_noise_pct; });
   addDouble(t, "colour_confusion", [](TrialParams& p) -> double& { return p.sim.sensors.colour_confusion_prob; });
@@ -221,6 +227,17 @@ Table buildTable()
   addInt(t, "around_fwd", [](TrialParams& p) -> int& { return p.follower.behaviours.around_fwd; });
   addInt(t, "around_turn", [](TrialParams& p) -> int& { return p.follower.behaviours.around_turn; });
   addInt(t, "around_growth", [](TrialParams& p) -> int& { return p.follower.behaviours.around_growth; });
+  const std::vector<std::string> shapes{toString(AroundShape::Spiral), toString(AroundShape::Closed),
+                                        toString(AroundShape::Expected)};
+  t["around"] = {ParamType::Choice, shapes,
+                 [shapes](TrialParams& p, const ParamValue& v)
+                 {
+                   const std::string c = choiceOf("around", v, shapes);
+                   p.follower.behaviours.around = c == shapes[0]   ? AroundShape::Spiral
+                                                  : c == shapes[1] ? AroundShape::Closed
+                                                                   : AroundShape::Expected;
+                 },
+                 [](const TrialParams& p) { return std::string(toString(p.follower.behaviours.around)); }};
   return t;
 }
 

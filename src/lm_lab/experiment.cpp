@@ -171,7 +171,7 @@ ExperimentTrial experimentTrial(const ExperimentParams& params, size_t i, WorldG
     gp.topology = params.topology == TopologyMix::Torus ? Topology::Torus : Topology::Bounded;
   else
     gp.topology = t.seed % 2 == 0 ? Topology::Torus : Topology::Bounded;
-  gp.view_range = params.trial.sim.sensors.view_range;
+  useSensors(gp, params.trial.sim.sensors);
   Rng rng(t.seed);
   t.world = std::make_shared<const World>(generator ? generator->generate(gp, rng) : generateWorld(gp, rng));
   t.topology = gp.topology;

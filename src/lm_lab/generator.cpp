@@ -933,6 +933,12 @@ void GeneratorParams::validate() const
     throw std::invalid_argument("parameter 'target_colour' is empty");
 }
 
+void useSensors(GeneratorParams& params, const SensorParams& sensors)
+{
+  params.view_range = sensors.view_range;
+  params.occlusion = sensors.occlusion;
+}
+
 std::vector<Cell> uncoveredCells(const World& w, double view_range, bool occlusion)
 {
   CoverageGrid grid;

@@ -55,7 +55,7 @@ ExperimentParams withSweepValue(const ExperimentParams& params, const std::strin
   }
   // The generator's checks see the view range the batch will give it.
   ExperimentParams check = p;
-  check.world.view_range = p.trial.sim.sensors.view_range;
+  useSensors(check.world, p.trial.sim.sensors);
   check.validate();
   return p;
 }

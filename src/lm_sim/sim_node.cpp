@@ -29,7 +29,7 @@ namespace lm_nav
 {
 namespace
 {
-core::World loadOrGenerate(const ros::NodeHandle& pnh, double view_range)
+core::World loadOrGenerate(const ros::NodeHandle& pnh, const core::SensorParams& sensors)
 {
   std::string file, spec;
   pnh.param<std::string>("world_file", file, "");
@@ -40,7 +40,7 @@ core::World loadOrGenerate(const ros::NodeHandle& pnh, double view_range)
     return core::loadWorld(file);
   core::GeneratorParams gp;
   core::applyGeneratorSpec(gp, spec);
-  gp.view_range = view_range;
+  core::useSensors(gp, sensors);
   int world_seed = 1;
   pnh.param("world_seed", world_seed, 1);
   if (world_seed < 0)
@@ -203,7 +203,7 @@ void SimNode::readParams(ros::NodeHandle& pnh)
   warnUnknownParams(pnh, own);
   trial_ = readTrialParams(pnh);
   frames_ = readFrames(pnh);
-  world_ = loadOrGenerate(pnh, trial_.sim.sensors.view_range);
+  world_ = loadOrGenerate(pnh, trial_.sim.sensors);
   if (!world_.target())
     throw std::invalid_argument("the world has no target");
   seed_ = readSeed(pnh);
@@ -753,7 +753,7 @@ bool SimNode::onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res)
       {
         core::GeneratorParams gp;
         core::applyGeneratorSpec(gp, req.generate);
-        gp.view_range = trial_.sim.sensors.view_range;
+        core::useSensors(gp, trial_.sim.sensors);
         core::Rng rng(req.world_seed);
         w = core::generateWorld(gp, rng);
       }

@@ -134,7 +134,7 @@ lm_nav::core::World generatedWorld(const std::string& spec, const lm_nav::core::
   {
     throw lm_nav::cli::UsageError(std::string("--generate: ") + e.what());
   }
-  gp.view_range = params.sim.sensors.view_range;
+  lm_nav::core::useSensors(gp, params.sim.sensors);
   lm_nav::core::Rng rng(seed);
   return lm_nav::core::generateWorld(gp, rng);
 }

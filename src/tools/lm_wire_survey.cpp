@@ -146,7 +146,7 @@ int main(int argc, char** argv)
       gp.obstacles = kind.obstacles;
       gp.layout = kind.layout;
       gp.topology = seed % 2 == 0 ? lm_nav::core::Topology::Torus : lm_nav::core::Topology::Bounded;
-      gp.view_range = tp.sim.sensors.view_range;
+      lm_nav::core::useSensors(gp, tp.sim.sensors);
       lm_nav::core::Rng rng(seed);
       const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
       const lm_nav::core::ScoutRun run = lm_nav::core::runScout(world, tp, seed);

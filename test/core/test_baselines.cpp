@@ -195,24 +195,57 @@ TEST(Follower, ThePapersPlainCircleStaysInASmallBox)
   EXPECT_GT(far, 10.0) << "the spiral widens";
 }
 
-TEST(Presets, ThePapersPresetSetsEachDeviationToThePapersValue)
+TEST(Presets, ThePapersPresetIsTheReadingDocReproductionGives)
 {
   lm_nav::core::TrialParams p;
   lm_nav::core::applyParamFile(p, lm_nav::core::presetPath("paper", kConfig));
-  EXPECT_EQ(p.follower.behaviours.around_growth, 0);
-  EXPECT_FALSE(p.full_budget);
-  EXPECT_FALSE(p.follower.spent);
-  EXPECT_FALSE(p.follower.bypass_final_arc);
-  EXPECT_FALSE(p.follower.retry_other_side);
+  // Where the paper is silent, the readings Table 3 allows (doc/reproduction.md): never a robot
+  // stopped by a reached landmark or circling on the spot for ever, the full budget.
+  EXPECT_TRUE(p.full_budget);
+  EXPECT_TRUE(p.follower.spent) << "MoveTo's end releases its record";
+  EXPECT_EQ(p.follower.behaviours.around, lm_nav::core::AroundShape::Spiral);
+  EXPECT_GT(p.follower.behaviours.around_growth, 0) << "a widening circle";
+  EXPECT_FALSE(p.follower.search_last_side) << "AroundL or AroundR at random";
+  // Sight by distance alone, in the sensors (and, through useSensors, the generator).
+  EXPECT_FALSE(p.sim.sensors.occlusion);
+  lm_nav::core::GeneratorParams gp;
+  lm_nav::core::useSensors(gp, p.sim.sensors);
+  EXPECT_FALSE(gp.occlusion);
+  // Table 2 as written, the paper's look-ahead, none of lm_nav's follower rules.
   EXPECT_FALSE(p.follower.side_bypass);
-  EXPECT_EQ(p.follower.reflex_back_cap, 0);
-  EXPECT_EQ(p.follower.reflex_turn_cap, 0);
+  EXPECT_EQ(p.follower.max_skip, -1);
+  EXPECT_FALSE(p.follower.bypass_final_arc);
+  EXPECT_TRUE(lm_nav::core::ablationRules(p).empty()) << "no rule beyond the paper is in use";
   EXPECT_EQ(p.follower.cappedReflex().turn_max, p.scout.reflex.turn_max) << "one Reflex for both robots";
+  EXPECT_EQ(p.follower.cappedReflex().back_max, p.scout.reflex.back_max);
   lm_nav::core::TrialParams q;
   lm_nav::core::applyParamFile(q, lm_nav::core::presetPath("lm_nav", kConfig));
   EXPECT_EQ(lm_nav::core::trialParamSpec(q), lm_nav::core::trialParamSpec(lm_nav::core::TrialParams()))
       << "the lm_nav preset is the defaults";
+  EXPECT_TRUE(q.sim.sensors.occlusion);
   EXPECT_EQ(lm_nav::core::presetNames(kConfig), (std::vector<std::string>{"lm_nav", "paper"}));
+}
+
+TEST(Presets, AnExperimentsWorldsAreCoveredForItsSensors)
+{
+  // occlusion=no in the trial makes the generator's coverage test by distance alone too: the
+  // batch's worlds are the ones generateWorld gives with occlusion off, not on.
+  lm_nav::core::ExperimentParams ep;
+  ep.trials_per_kind = 1;
+  ep.kinds = {lm_nav::core::WorldKind{true, lm_nav::core::LandmarkLayout::Irregular, {}}};
+  ep.trial.sim.sensors.occlusion = false;
+  const auto t = lm_nav::core::experimentTrial(ep, 0, nullptr);
+  lm_nav::core::GeneratorParams gp;
+  gp.obstacles = true;
+  gp.layout = lm_nav::core::LandmarkLayout::Irregular;
+  gp.topology = t.topology;
+  gp.occlusion = false;
+  lm_nav::core::Rng rng(t.seed);
+  EXPECT_EQ(lm_nav::core::worldToYaml(*t.world), lm_nav::core::worldToYaml(lm_nav::core::generateWorld(gp, rng)));
+  gp.occlusion = true;
+  lm_nav::core::Rng rng2(t.seed);
+  EXPECT_NE(lm_nav::core::worldToYaml(*t.world), lm_nav::core::worldToYaml(lm_nav::core::generateWorld(gp, rng2)))
+      << "with line of sight the generator adds landmarks for coverage";
 }
 
 TEST(Presets, EachBadFileIsRefusedNamingTheFileAndField)

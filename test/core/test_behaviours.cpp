@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -202,6 +205,124 @@ TEST(Around, CirclesAndOptionallySpirals)
             "gofwd gofwd goleft gofwd gofwd goleft gofwd gofwd gofwd goleft ");
 }
 
+TEST(Around, ClosedNeverWidensWhateverTheGrowth)
+{
+  lm_nav::core::FollowParams p;
+  p.around = lm_nav::core::AroundShape::Closed;
+  p.around_growth = 1;
+  p.around_lap_segments = 2;
+  lm_nav::core::Around closed(true, p);
+  EXPECT_EQ(actions(closed, std::vector<Observation>(9, clear())),
+            "gofwd gofwd goleft gofwd gofwd goleft gofwd gofwd goleft ");
+}
+
+TEST(Odometry, IntegratesItsOwnActionsAndTakesBackABlockedMove)
+{
+  lm_nav::core::Odometry o;  // at the origin, heading 90 (y ahead)
+  o.update(Action::GoFwd, false, 45.0);
+  EXPECT_NEAR(o.x, 0.0, 1e-12);
+  EXPECT_NEAR(o.y, 1.0, 1e-12);
+  o.update(Action::GoFwd, true, 45.0);
+  EXPECT_NEAR(o.y, 1.0, 1e-12) << "a bumped move did not happen";
+  o.update(Action::GoLeft, false, 45.0);
+  EXPECT_DOUBLE_EQ(o.heading_deg, 135.0);
+  o.update(Action::GoBack, false, 45.0);
+  EXPECT_NEAR(o.x, std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(o.y, 1.0 - std::sqrt(0.5), 1e-12);
+  for (int k = 0; k < 4; ++k)
+    o.update(Action::GoRight, false, 45.0);
+  EXPECT_DOUBLE_EQ(o.heading_deg, 315.0) << "the heading wraps below 0";
+  o.update(Action::Stop, false, 45.0);
+  EXPECT_DOUBLE_EQ(o.heading_deg, 315.0);
+  // An object seen straight ahead, to the right and to the left, at the field of view's edges.
+  lm_nav::core::Odometry at;
+  double x = 0, y = 0;
+  at.locate(90.0, 5.0, x, y);
+  EXPECT_NEAR(x, 0.0, 1e-12);
+  EXPECT_NEAR(y, 5.0, 1e-12);
+  at.locate(0.0, 2.0, x, y);
+  EXPECT_NEAR(x, 2.0, 1e-12) << "bearing 0 is straight to the right";
+  EXPECT_NEAR(y, 0.0, 1e-12);
+  at.locate(180.0, 3.0, x, y);
+  EXPECT_NEAR(x, -3.0, 1e-12) << "bearing 180 is straight to the left";
+}
+
+/// Drives an AroundPlace with its own actions as a robot without obstacles would: `ticks` poses.
+std::vector<std::array<double, 2>> circleRound(bool left, double cx, double cy, int growth, int ticks,
+                                               lm_nav::core::Odometry start, double* laps = nullptr,
+                                               double* radius = nullptr)
+{
+  lm_nav::core::FollowParams p;
+  p.around = lm_nav::core::AroundShape::Expected;
+  p.around_growth = growth;
+  lm_nav::core::Odometry odo = start;
+  lm_nav::core::AroundPlace around(left, cx, cy, odo, p);
+  std::vector<std::array<double, 2>> poses;
+  for (int t = 0; t < ticks; ++t)
+  {
+    const Action a = around.step(clear());
+    odo.update(a, false, p.turn_step_deg);
+    poses.push_back({odo.x, odo.y});
+    EXPECT_NE(around.stateName(), "T") << "it never ends: its driver stops it";
+  }
+  if (laps)
+    *laps = around.laps();
+  if (radius)
+    *radius = around.radius();
+  return poses;
+}
+
+TEST(AroundPlace, CirclesTheExpectedPlaceAtTheDistanceItStartedFrom)
+{
+  // The landmark expected at (10, 0); the robot 6 cells from it, heading 90. Closed (growth 0): it
+  // stays on a circle of radius 6 round the place, within the discreteness of 45-degree turns.
+  double laps = 0;
+  double radius = 0;
+  const auto poses = circleRound(true, 10.0, 0.0, 0, 200, lm_nav::core::Odometry{4.0, 0.0, 90.0}, &laps, &radius);
+  EXPECT_DOUBLE_EQ(radius, 6.0);
+  EXPECT_GE(laps, 3.0) << "it goes round, not off";
+  int quadrants = 0;
+  for (const auto& q : {std::array<int, 2>{1, 1}, {-1, 1}, {-1, -1}, {1, -1}})
+  {
+    bool seen = false;
+    for (const auto& pose : poses)
+      seen = seen || ((pose[0] - 10.0) * q[0] > 1.0 && pose[1] * q[1] > 1.0);
+    quadrants += seen;
+  }
+  EXPECT_EQ(quadrants, 4) << "all round the place";
+  for (size_t i = 20; i < poses.size(); ++i)
+    EXPECT_NEAR(std::hypot(poses[i][0] - 10.0, poses[i][1]), 6.0, 1.5) << "tick " << i;
+}
+
+TEST(AroundPlace, LeftGoesAnticlockwiseRightClockwiseAndGrowthWidensEachLap)
+{
+  for (const bool left : {true, false})
+  {
+    const auto poses = circleRound(left, 0.0, 0.0, 0, 30, lm_nav::core::Odometry{5.0, 0.0, left ? 90.0 : 270.0});
+    // Anticlockwise round the centre: the angle of the robot round it increases.
+    const double turned = std::atan2(poses[5][1], poses[5][0]) - std::atan2(poses[0][1], poses[0][0]);
+    EXPECT_EQ(turned > 0, left);
+  }
+  double laps = 0;
+  double radius = 0;
+  const auto poses = circleRound(true, 0.0, 0.0, 2, 400, lm_nav::core::Odometry{3.0, 0.0, 90.0}, &laps, &radius);
+  EXPECT_DOUBLE_EQ(radius, 3.0 + 2.0 * std::floor(laps)) << laps << " laps";
+  EXPECT_GE(laps, 3.0);
+  EXPECT_NEAR(std::hypot(poses.back()[0], poses.back()[1]), radius, 2.0);
+}
+
+TEST(AroundPlace, OnTheCentreItStartsAtTheSmallestCircle)
+{
+  double radius = 0;
+  const auto poses = circleRound(false, 0.0, 0.0, 0, 100, lm_nav::core::Odometry{}, nullptr, &radius);
+  EXPECT_DOUBLE_EQ(radius, lm_nav::core::AroundPlace::kMinRadius);
+  double far = 0;
+  for (const auto& pose : poses)
+    far = std::max(far, std::hypot(pose[0], pose[1]));
+  EXPECT_LT(far, lm_nav::core::AroundPlace::kMinRadius + 2.0) << "it does not wander off";
+  EXPECT_GT(far, 1.0) << "nor turn on the spot";
+}
+
 TEST(WallFollow, TurnsAwayWhenBlockedAndBackTowardsTheWallWhenFree)
 {
   // Wall on the right: blocked turns left; free goes on, and every third free tick turns right.
@@ -234,5 +355,8 @@ TEST(BehaviourParams, BadValuesNameTheParameter)
   lm_nav::core::FollowParams f;
   f.bypass_far = -1;
   EXPECT_EQ(errorOf<std::invalid_argument>([&] { f.validate(); }), "parameter 'bypass_far' = -1: must be > 0");
+  lm_nav::core::FollowParams t;
+  t.turn_step_deg = 0;
+  EXPECT_EQ(errorOf<std::invalid_argument>([&] { t.validate(); }), "parameter 'turn_step' = 0: must be > 0");
 }
 }  // namespace

@@ -168,6 +168,40 @@ TEST(Follower, LostFollowerCirclesThenRecoversWhenARouteLandmarkShowsUp)
   EXPECT_TRUE(e.done);
 }
 
+TEST(Follower, AroundExpectedCirclesWhereItLastSawItsLandmark)
+{
+  // One MoveTo record: the follower reaches C (the record is spent), then nothing of the route is
+  // left in view. around=expected, no growth: it circles round where it saw C, not round itself.
+  lm_nav::core::World w = corridorWorld();
+  w.addLandmark({{20, 20}, "C", {}});
+  w.setTarget({"food", {20, 58}});  // out of view range all the while
+  const lm_nav::core::PackedRoute route({{1, Direction::F, 15, Direction::F, "C"}}, "food");
+  lm_nav::core::FollowerParams fp;
+  fp.behaviours.around = lm_nav::core::AroundShape::Expected;
+  fp.behaviours.around_growth = 0;
+  fp.backtrack_after = 0;
+  const lm_nav::core::Episode e =
+      follow(w, route.plan(lm_nav::core::FrontSides::MoveTo), 300, 3, lm_nav::core::SimParams(), fp);
+  size_t searching = 0;
+  double far = 0;
+  double sx = 0, sy = 0;
+  for (size_t i = 0; i < e.trace.size(); ++i)
+  {
+    if (!e.trace[i].searching)
+      continue;
+    const Pose& p = e.trajectory[i];
+    far = std::max(far, std::hypot(p.x - 20.5, p.y - 20.5));
+    sx += p.x;
+    sy += p.y;
+    ++searching;
+  }
+  ASSERT_GT(searching, 100u) << "it reached C and was lost";
+  EXPECT_LT(far, fp.behaviours.moveto_reach + 3.0) << "the circle stays round C";
+  // The search's mean pose is C's place: it goes round it, not round a point beside it.
+  EXPECT_NEAR(sx / searching, 20.5, 1.0);
+  EXPECT_NEAR(sy / searching, 20.5, 1.0);
+}
+
 TEST(Follower, SeeingALaterRecordCutsThePath)
 {
   lm_nav::core::World w = corridorWorld();

@@ -61,6 +61,22 @@ TEST(Params, SpecRoundTrip)
   EXPECT_FALSE(back.homing);
   EXPECT_EQ(lm_nav::core::trialParamValues(back).size(), lm_nav::core::trialParamKeys().size());
 }
+
+TEST(Params, TheSearchShapeIsAChoiceAndTheTurnStepIsTheFollowersOdometryToo)
+{
+  lm_nav::core::TrialParams p;
+  EXPECT_EQ(p.follower.behaviours.around, lm_nav::core::AroundShape::Spiral);
+  for (const std::string shape : {"closed", "expected", "spiral"})
+  {
+    lm_nav::core::applyTrialSpec(p, "around=" + shape);
+    EXPECT_EQ(lm_nav::core::toString(p.follower.behaviours.around), shape);
+  }
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([&] { lm_nav::core::applyTrialSpec(p, "around=square"); }),
+            "parameter 'around' = 'square': expected spiral, closed or expected");
+  lm_nav::core::applyTrialSpec(p, "turn_step=30");
+  EXPECT_DOUBLE_EQ(p.sim.kinematics.turn_step_deg, 30.0);
+  EXPECT_DOUBLE_EQ(p.follower.behaviours.turn_step_deg, 30.0) << "the follower turns as the robot does";
+}
 TEST(Params, TypedValuesAreCheckedAgainstEachParametersType)
 {
   using lm_nav::core::ParamValue;

@@ -223,7 +223,7 @@ TEST(LmExperiment, BaselinesSweepsAndDeviationsOnTheSameSeeds)
   const std::string md = slurp(dir + "/report.md");
   for (const char* part : {"## What the route buys", "off route % replay |", "## Out of sight of the route's landmarks",
                            "| kind | routes | scout % | route % | none % | replay % | lost % (route) |",
-                           "## Deviations from the paper", "`spent`", "## Sweep: `slip`"})
+                           "## Deviations from the paper", "`occlusion`", "## Sweep: `slip`"})
     EXPECT_NE(md.find(part), std::string::npos) << part;
   for (const char* bad : {"--sweep slip", "--sweep 'target_distance=80'", "--followers route,ghost", "--sweep-trials 0",
                           "--preset no_such_preset"})

@@ -33,6 +33,16 @@ struct ReflexParams
   void validate() const;
 };
 
+/// How AroundL / AroundR circle (method section 5): the paper gives neither the circles' size nor
+/// their centre, only "circles around the place where, by its expectation, the landmark should be".
+enum class AroundShape
+{
+  Spiral,   ///< from where the search starts, each lap `around_growth` ticks longer a segment
+  Closed,   ///< the same circle on the spot for ever (around_growth is not used)
+  Expected  ///< around where the landmark last acted on was seen, the radius `around_growth` larger a lap
+};
+const char* toString(AroundShape s);
+
 struct FollowParams
 {
   double moveto_reach = 2.0;  ///< MoveTo ends when D(X) <= this
@@ -46,6 +56,9 @@ struct FollowParams
   /// it into a spiral, which finds a lost route far more often (see README, "Beyond the paper").
   int around_growth = 3;
   int around_lap_segments = 8;  ///< segments in a lap (360 / turn_step with the default turn)
+  AroundShape around = AroundShape::Spiral;
+  /// The robot's own turn per goleft/goright, for its odometry (the trial's turn_step sets both).
+  double turn_step_deg = 45.0;
   void validate() const;
 };
 
@@ -180,6 +193,55 @@ private:
   std::string colour_;
   double far_;
   double clearance_;
+};
+
+/// Where a robot believes it is from its own actions alone: dead reckoning in its own frame, from
+/// the origin heading 90 degrees (y to the left of x). A move that the bump flag says was blocked
+/// is taken back. Without slip it is exact; with slip it drifts, as wheel odometry does.
+struct Odometry
+{
+  double x = 0.0;
+  double y = 0.0;
+  double heading_deg = 90.0;
+  /// `last` was the action of the previous tick; `bumped` is this tick's bump flag (it was blocked).
+  void update(Action last, bool bumped, double turn_step_deg);
+  /// Where an object seen at `bearing_deg` (0 right .. 180 left) and `distance` lies.
+  void locate(double bearing_deg, double distance, double& ox, double& oy) const;
+};
+
+/// AroundL / AroundR around an expected place (around=expected): a circle turning left / right
+/// whose centre is (cx, cy) in the robot's odometry frame. It starts on the circle through the
+/// robot (at least kMinRadius), steers along its tangent, and after each full turn round the
+/// centre widens it by around_growth cells. States: Forward (on the circle), In (turning towards
+/// the centre's side), Out (turning away).
+class AroundPlace : public Behaviour
+{
+public:
+  static constexpr double kMinRadius = 2.0;  ///< a smaller circle is turning on the spot
+  AroundPlace(bool left, double cx, double cy, const Odometry& odometry, const FollowParams& params);
+  Action step(const Observation& obs) override;
+  double radius() const
+  {
+    return radius_;
+  }
+  double laps() const
+  {
+    return laps_ + swept_ / 360.0;
+  }
+
+private:
+  /// The heading change that would put the robot on its circle's tangent, in (-180, 180].
+  double headingError() const;
+  void track();
+  bool left_;
+  double cx_;
+  double cy_;
+  const Odometry& odo_;
+  FollowParams p_;
+  double radius_ = -1.0;  ///< set on the first tick
+  double angle_ = 0.0;    ///< the robot's angle round the centre, degrees, last tick
+  double swept_ = 0.0;    ///< degrees turned round the centre in this lap
+  int laps_ = 0;
 };
 
 /// AroundL / AroundR: a circle (or, with around_growth, a widening spiral) turning left / right.

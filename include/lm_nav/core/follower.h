@@ -136,6 +136,8 @@ private:
   Behaviour& lost();
   /// The wall following for a target seen behind a wall, when it takes this tick.
   Behaviour* wallFollow(const Observation& obs);
+  /// The search's circle: AroundL or AroundR as params.behaviours.around says.
+  std::unique_ptr<Behaviour> makeSearch(bool left) const;
   /// Remembers where the landmark acted on and the target were last seen.
   void remember(const Observation& obs);
 
@@ -147,8 +149,8 @@ private:
   std::unique_ptr<Behaviour> turn_round_;
   std::unique_ptr<Behaviour> route_behaviour_;  ///< acting on plan_[route_index_]
   int route_index_ = -1;
-  std::unique_ptr<Around> around_;
-  std::vector<bool> spent_;  ///< records whose behaviour reached T: not acted on again
+  std::unique_ptr<Behaviour> around_;  ///< AroundL/AroundR: Around, or AroundPlace (around=expected)
+  std::vector<bool> spent_;            ///< records whose behaviour reached T: not acted on again
   const Behaviour* active_ = nullptr;
   int current_ = 0;
   bool done_ = false;
@@ -166,6 +168,11 @@ private:
   int wall_left_ = 0;  ///< wall following ticks left
   /// Per record, the side the last search started from it circled: 0 none yet, 1 left, -1 right.
   std::vector<int> searched_side_;
+  Odometry odometry_;  ///< the follower's own dead reckoning (around=expected)
+  Action last_action_ = Action::Stop;
+  bool place_known_ = false;  ///< where the landmark last acted on was seen, in the odometry frame
+  double place_x_ = 0.0;
+  double place_y_ = 0.0;
 };
 
 /// The plan a follower with `params` acts on, the one place that says so: the route's records in

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lm_nav/core/rng.h"
+#include "lm_nav/core/sensors.h"
 #include "lm_nav/core/world.h"
 
 namespace lm_nav
@@ -72,6 +73,11 @@ private:
   void repairCoverage(World& w, const GeneratorParams& p, Rng& rng);
   std::unique_ptr<Scratch> scratch_;
 };
+
+/// Coverage judged with the robots' own sensors: their view range, and whether obstacles and
+/// landmarks block sight (occlusion=no, the paper's reading, makes the generator's test by distance
+/// alone too). Every caller that generates a world for a trial goes through it.
+void useSensors(GeneratorParams& params, const SensorParams& sensors);
 
 /// Free cells from which no landmark lies within `view_range` (and, with occlusion, in line of
 /// sight), looking in any direction.
