@@ -209,6 +209,7 @@ if(CATKIN_ENABLE_TESTING)
     test/tools/test_cli.cpp
     test/tools/test_shards.cpp
     test/tools/test_check_goals.cpp
+    test/tools/test_reproduction.cpp
     test/core/test_output_files.cpp
     test/test_main.cpp
   )

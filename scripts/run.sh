@@ -5,6 +5,7 @@
 #   scripts/run.sh test    the whole test suite (gtest + rostest), with a summary
 #   scripts/run.sh build   install and build only
 #   scripts/run.sh fuzz    every parser's fuzz run, 10^6 executions each (scripts/fuzz.sh)
+#   scripts/run.sh reproduction   doc/reproduction.md from its runs (scripts/reproduction.py doc)
 set -euo pipefail
 
 # ROS on Debian needs the system Python, not a pyenv one earlier on PATH.
@@ -122,6 +123,20 @@ run_main() {
     --sweep-trials "${sweep_trials}" --quiet --out "${out}/experiment"
   /usr/bin/python3 "${repo}/scripts/plot_sweep.py" "${out}/experiment/sweep.csv" "${out}/experiment"
   echo "report: ${out}/experiment/report.md"
+  echo
+  echo "== the paper's method read faithfully (--preset paper, its worlds): ${trials} trials per kind, the same seeds"
+  "$(bin lm_experiment)" --trials "${trials}" --followers "${followers}" --preset paper --quiet \
+    --out "${out}/paper_experiment" | awk '!done && /^kind .* routes +lost +success/ {on = 1} on {print} on && /^all / {on = 0; done = 1}'
+  echo
+  echo "== how close each preset comes to the paper's Table 3"
+  /usr/bin/python3 "${repo}/scripts/reproduction.py" compare "${out}/paper_experiment" "${out}/experiment" \
+    --out "${out}"
+  echo "report: ${out}/reproduction.md, ${out}/reproduction.png"
+}
+
+# doc/reproduction.md from its runs: every reading of the paper with its measured effect.
+run_reproduction() {
+  /usr/bin/python3 "${repo}/scripts/reproduction.py" doc "${ws}/devel/lib/lm_nav" --out "${repo}/doc/reproduction.md"
 }
 
 # Style gates: catkin_lint (warnings are errors) and clang-format against the root .clang-format.
@@ -218,6 +233,7 @@ case "${cmd}" in
     install_deps "${packages[@]}" "${fuzz_packages[@]}"; build; status=0
     run_tests || status=1; check_warnings || status=1; exit ${status} ;;
   build) install_deps "${packages[@]}"; build ;;
+  reproduction) install_deps "${packages[@]}"; build; run_reproduction ;;
   fuzz) install_deps "${fuzz_packages[@]}"; bash "${repo}/scripts/fuzz.sh" "${@:2}" ;;
-  *) echo "usage: $0 main|test|build|fuzz" >&2; exit 2 ;;
+  *) echo "usage: $0 main|test|build|fuzz|reproduction" >&2; exit 2 ;;
 esac
