@@ -259,6 +259,11 @@ ROWS = [
                "the robot is", "key": ["around", "search_keeps_phase"],
      "alternatives": ["around=closed", "around=expected", "around=expected,around_growth=0", "around_growth=1",
                       "search_keeps_phase=yes"]},
+    {"topic": "Bypass: when to swerve",
+     "ru": "обойти объект X справа / слева (BypassRigh / BypassLeft)",
+     "en": "'go round object X on the right / left'",
+     "status": "silent on distances", "key": "bypass_far", "alternatives": [],
+     "note": "calibrated below."},
     {"topic": "MoveTo's end (figure 3, lost)",
      "ru": "Схемы основных автоматов приведены на рис. 3-4",
      "en": "The diagrams of the main automata are in figures 3-4 (not in the text)",
@@ -308,6 +313,7 @@ ROWS = [
                       "retry_other_side=yes", "bypass_final_arc=yes"]},
 ]
 
+BYPASS_FAR_GRID = [2, 4, 6, 8, 10, 12, 16]
 WALK_GRID = [(2, 10, 1, 2), (5, 15, 1, 2), (5, 30, 1, 1), (5, 30, 1, 3), (10, 40, 1, 2), (10, 40, 1, 3),
              (20, 60, 1, 2), (1, 5, 1, 3)]
 
@@ -395,9 +401,18 @@ def doc(argv):
             walk.append((spec, distances(load_table(os.path.join(folder, "table3.csv")))))
         best = min(walk, key=lambda w: w[1]["packed %"][0])
         best_dir, _ = run_experiment(binary, work, "walk held", trials, HELD_OUT_SEED, "paper", best[0])
+        far = []
+        for value in BYPASS_FAR_GRID:
+            spec = f"bypass_far={value}"
+            folder, _ = run_experiment(binary, work, "far " + spec, trials, DEVELOP_SEED, "paper", spec)
+            far.append((spec, distances(load_table(os.path.join(folder, "table3.csv")))))
+        far_held = []
+        for spec in ("bypass_far=4", min(far, key=lambda f: f[1]["failure %"][0])[0]):
+            folder, _ = run_experiment(binary, work, "far held " + spec, trials, HELD_OUT_SEED, "paper", spec)
+            far_held.append((spec, distances(load_table(os.path.join(folder, "table3.csv")))))
         text = render(trials, keys, resolved, paper_cells, lm_cells, paper_dir, lm_dir,
                       load_table(os.path.join(held_dir, "table3.csv")), load_table(os.path.join(held_lm, "table3.csv")),
-                      alt_rows, walk, best, load_table(os.path.join(best_dir, "table3.csv")))
+                      alt_rows, walk, best, load_table(os.path.join(best_dir, "table3.csv")), far, far_held)
     write_atomically(out_path, text)
     print(f"reproduction: {out_path} written ({trials} trials per kind)")
 
@@ -411,6 +426,27 @@ def baselines(folder):
                 wins[r["follower"]] = wins.get(r["follower"], 0) + int(r["success"])
                 n[r["follower"]] = n.get(r["follower"], 0) + 1
     return {k: 100.0 * wins[k] / n[k] for k in n}
+
+
+def mechanisms(folder):
+    """From the paper preset's trials: the route follower's failure % by the route's record count,
+    and the spread of follower / scout steps on long routes it succeeded on."""
+    bins = [(1, 9), (10, 19), (20, 39), (40, 79), (80, 10 ** 9)]
+    fails, counts, ratios = [0] * len(bins), [0] * len(bins), []
+    with open(os.path.join(folder, "trials.csv"), newline="") as f:
+        for r in csv.DictReader(f):
+            if r["follower"] != "route" or r["scout_found"] != "1":
+                continue
+            records = int(r["packed_points"])
+            for k, (lo, hi) in enumerate(bins):
+                if lo <= records <= hi:
+                    counts[k] += 1
+                    fails[k] += r["success"] != "1"
+            if r["route_class"] == "long" and r["success"] == "1":
+                ratios.append(int(r["follower_steps"]) / int(r["scout_steps"]))
+    ratios.sort()
+    quantile = (lambda q: 100 * ratios[min(len(ratios) - 1, int(q * len(ratios)))]) if ratios else (lambda q: 0.0)
+    return bins, fails, counts, [quantile(q) for q in (0.1, 0.25, 0.5, 0.75, 0.9)]
 
 
 def dist_cells(d):
@@ -430,7 +466,7 @@ def reading_of(key, keys, resolved):
 
 
 def render(trials, keys, resolved, paper_cells, lm_cells, paper_dir, lm_dir, held, held_lm, alt_rows, walk, best,
-           best_held):
+           best_held, far, far_held):
     d_paper, d_held = distances(paper_cells), distances(held)
     long_steps = [c["step_change_pct"] for k, c in paper_cells.items() if k[2] == "long"]
     long_lo, long_hi = min(long_steps), max(long_steps)
@@ -529,7 +565,52 @@ def render(trials, keys, resolved, paper_cells, lm_cells, paper_dir, lm_dir, hel
            if db["packed %"][0] >= d_held["packed %"][0] - 0.05 else
            "It holds on the held-out seeds; it is a candidate for the preset."),
         "",
+        "## Calibrating what the paper does not state: when a bypass swerves",
+        "",
+        "Table 2 says to go round a landmark on one side; how close the follower comes before it swerves "
+        f"(`bypass_far`) it does not say. The preset takes `bypass_far: {keys.get('bypass_far', ('?',))[0]}`. Each "
+        "value on the develop seeds, fitted to the failure pattern (the failure MAE):",
+        "",
+        "| bypass_far | success % | packed MAE | steps MAE | failure MAE | inside |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    for spec, d in far:
+        lines.append(f"| {spec} | {dist_cells(d)} |")
+    lines += [
+        "",
+        "The best fit and lm_nav's value (4) on the held-out seeds:",
+        "",
+        "| bypass_far | success % | packed MAE | steps MAE | failure MAE | inside |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    for spec, d in far_held:
+        lines.append(f"| {spec} | {dist_cells(d)} |")
+    taken = f"bypass_far={keys.get('bypass_far', ('?',))[0]}"
+    fitted = far_held[-1][0]
+    lines += [
+        "",
+        (f"The preset takes the develop seeds' best fit, `{fitted}`." if taken == fitted else
+         f"The develop seeds' best fit is now `{fitted}`, and the preset takes `{taken}`: the preset is out of date."),
+        "",
         "## The step change: what the paper's figures imply",
+        "",
+        "Where the paper preset's failures and cuts come from (develop seeds, all kinds):",
+        "",
+        "| records in the route | routes | failure % |",
+        "|---|---:|---:|",
+    ]
+    bins, fails, counts, spread = mechanisms(paper_dir)
+    for (lo, hi), k, n in zip(bins, fails, counts):
+        label = f"{lo}-{hi}" if hi < 10 ** 9 else f"{lo} or more"
+        lines.append(f"| {label} | {n} | {100.0 * k / n if n else 0.0:.1f} |")
+    lines += [
+        "",
+        "Failures grow with the number of records a follower must pass, and short routes have few: the "
+        "paper's short routes failing most (7.9 and 8.0 % with regular landmarks) is a failure that does not "
+        "scale with the records, which no reading above produces. On long routes the follower's steps are "
+        f"{spread[0]:.0f} / {spread[1]:.0f} / {spread[2]:.0f} / {spread[3]:.0f} / {spread[4]:.0f} % of the "
+        "scout's at the 10th / 25th / 50th / 75th / 90th percentile: the scout's random walk passes the same "
+        "landmarks again, and the look-ahead jumps over its loops.",
         "",
         f"Step change within 15 points of the paper: {d_paper['steps within 15']}/12 cells (develop), "
         f"{d_held['steps within 15']}/12 (held-out); the most any reading or walk above reaches is {best_steps}/12. "

@@ -17,3 +17,4 @@ target_lookback: 0      # no look-back for a target lost from view (lm_nav: 4 ti
 backtrack_after: 0      # only the current record or a later one is acted on (lm_nav: after 50 lost ticks, an earlier one in view too)
 wall_follow: 0          # Reflex bounces off a wall hiding the target (lm_nav: follows it on IsLF/IsRF, at most 60 ticks)
 retry_other_side: no    # a search from a record searched from before circles a random side (lm_nav: the other side)
+bypass_far: 10          # unstated: calibrated on the develop seeds to the paper's failures and checked on held-out ones (doc/reproduction.md; lm_nav: 4)
