@@ -24,7 +24,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES lm_nav_core lm_nav_lab lm_nav_ros
+  LIBRARIES lm_nav_core lm_nav_vision lm_nav_lab lm_nav_ros
   CATKIN_DEPENDS
     geometry_msgs message_runtime nav_msgs nodelet pluginlib rosbag roscpp rosgraph_msgs std_msgs std_srvs tf2
     tf2_ros visualization_msgs
@@ -59,6 +59,19 @@ add_library(lm_nav_core
 target_include_directories(lm_nav_core PUBLIC include)
 
 # ---------------------------------------------------------------------------
+# lm_nav_vision: the simulated camera (renderer) and the landmark detector that reads its images,
+# ROS-free, over OpenCV; a camera locator plugs them into a simulator (sensing=camera).
+# ---------------------------------------------------------------------------
+add_library(lm_nav_vision
+  src/lm_vision/palette.cpp
+  src/lm_vision/renderer.cpp
+  src/lm_vision/detector.cpp
+  src/lm_vision/camera_locator.cpp
+)
+target_include_directories(lm_nav_vision PUBLIC include)
+target_link_libraries(lm_nav_vision PUBLIC lm_nav_core ${OpenCV_LIBS})
+
+# ---------------------------------------------------------------------------
 # lm_nav_lab: what experiments need around the method: world generation, world
 # and route files, trials, batch experiments and reports, pictures.
 # ---------------------------------------------------------------------------
@@ -81,7 +94,7 @@ add_library(lm_nav_lab
   src/lm_lab/output_files.cpp
 )
 target_include_directories(lm_nav_lab PUBLIC include)
-target_link_libraries(lm_nav_lab PUBLIC lm_nav_core ${OpenCV_LIBS} Threads::Threads PRIVATE yaml-cpp)
+target_link_libraries(lm_nav_lab PUBLIC lm_nav_core lm_nav_vision ${OpenCV_LIBS} Threads::Threads PRIVATE yaml-cpp)
 
 # ---------------------------------------------------------------------------
 # Command-line tools (no ROS): they land in devel/lib/lm_nav like any node.
@@ -151,7 +164,7 @@ add_executable(lm_route_store src/lm_route_store/main.cpp)
 lm_nav_ros_target(lm_route_store)
 target_link_libraries(lm_route_store lm_nav_route_archive)
 
-install(TARGETS lm_nav_core lm_nav_lab lm_nav_cli
+install(TARGETS lm_nav_core lm_nav_vision lm_nav_lab lm_nav_cli
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -201,6 +214,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_search_split.cpp
     test/core/test_off_route.cpp
     test/core/test_params.cpp
+    test/core/test_vision.cpp
     test/tools/test_lm_route.cpp
     test/tools/test_lm_route_codec.cpp
     test/tools/test_tools.cpp

@@ -16,6 +16,7 @@
 #include "lm_nav/core/trial_params.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/route_io.h"
+#include "lm_nav/vision/camera.h"
 
 namespace
 {
@@ -52,6 +53,46 @@ void BM_Observe(benchmark::State& state)
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }
 BENCHMARK(BM_Observe);
+
+/// Poses on free cells of `w`, drawn before timing.
+std::vector<Pose> freePoses(const World& w, Rng& rng)
+{
+  std::vector<Pose> poses;
+  while (poses.size() < 4096)
+  {
+    const Cell c{rng.uniformInt(0, w.width() - 1), rng.uniformInt(0, w.height() - 1)};
+    if (w.isFree(c))
+      poses.push_back(poseAt(c, rng.uniformInt(0, 7) * 45.0));
+  }
+  return poses;
+}
+
+/// The camera at its default size: one frame rendered (state.range(0) = 1) or rendered and read
+/// by the detector (2), frames per second.
+void BM_Camera(benchmark::State& state)
+{
+  const World w = benchWorld();
+  const CameraParams camera;
+  const SensorParams sensors;
+  Rng rng(7);
+  const std::vector<Pose> poses = freePoses(w, rng);
+  const lm_nav::vision::Palette palette = lm_nav::vision::Palette::forWorld(w);
+  lm_nav::vision::Renderer renderer(camera, sensors);
+  lm_nav::vision::Detector detector(camera);
+  cv::Mat frame;
+  std::vector<lm_nav::vision::Detection> found;
+  size_t i = 0;
+  for (auto _ : state)
+  {
+    renderer.render(w, palette, poses[i % poses.size()], frame, rng);
+    if (state.range(0) == 2)
+      detector.detect(frame, palette, found);
+    benchmark::DoNotOptimize(frame.data);
+    ++i;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_Camera)->Arg(1)->Arg(2);
 
 /// One tick of a robot: observe, the controller's step, the action. A fresh robot and controller
 /// start from home every `kLeg` ticks or when the controller is done.

@@ -21,6 +21,15 @@ distance_noise: 0        # standard deviation, % of the distance
 colour_confusion: 0      # chance that a landmark is reported with another landmark's colour
 slip: 0                  # chance that an action comes out wrong (no move; a turn of 0 or 2 steps)
 
+# The camera (sensing: camera): a panoramic image of the 180-degree field, landmarks detected in it
+sensing: truth           # truth (the simulator's geometry) or camera (render an image, detect landmarks in it)
+image_width: 360         # columns over 180 degrees (half a degree each)
+image_height: 64         # rows over a 30-degree vertical field
+image_noise: 0           # per-pixel noise, standard deviation in grey levels
+image_blur: 0            # Gaussian blur sigma, pixels (0 = none)
+image_gain: 1            # lighting: every channel times this
+image_hue_shift: 0       # degrees added to every pixel's hue
+
 # Walk (the scout's random wander)
 walk_run_min: 5          # ticks forward, drawn in [min, max]
 walk_run_max: 30

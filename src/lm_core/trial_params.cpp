@@ -197,6 +197,18 @@ Table buildTable()
                       p.sim.kinematics.turn_step_deg = p.follower.behaviours.turn_step_deg = doubleOf("turn_step", v);
                     },
                     [](const TrialParams& p) { return numberText(p.sim.kinematics.turn_step_deg); }};
+  const std::vector<std::string> sensings{toString(Sensing::Truth), toString(Sensing::Camera)};
+  t["sensing"] = {ParamType::Choice, sensings,
+                  [sensings](TrialParams& p, const ParamValue& v) {
+                    p.sim.sensing = choiceOf("sensing", v, sensings) == sensings[0] ? Sensing::Truth : Sensing::Camera;
+                  },
+                  [](const TrialParams& p) { return std::string(toString(p.sim.sensing)); }};
+  addInt(t, "image_width", [](TrialParams& p) -> int& { return p.sim.camera.width; });
+  addInt(t, "image_height", [](TrialParams& p) -> int& { return p.sim.camera.height; });
+  addDouble(t, "image_noise", [](TrialParams& p) -> double& { return p.sim.camera.pixel_noise; });
+  addDouble(t, "image_blur", [](TrialParams& p) -> double& { return p.sim.camera.blur; });
+  addDouble(t, "image_gain", [](TrialParams& p) -> double& { return p.sim.camera.gain; });
+  addDouble(t, "image_hue_shift", [](TrialParams& p) -> double& { return p.sim.camera.hue_shift_deg; });
   addDouble(t, "bearing_noise", [](TrialParams& p) -> double& { return p.sim.sensors.bearing_noise_deg; });
   addDouble(t, "distance_noise", [](TrialParams& p) -> double& { return p.sim.sensors.distance_noise_pct; });
   addDouble(t, "colour_confusion", [](TrialParams& p) -> double& { return p.sim.sensors.colour_confusion_prob; });

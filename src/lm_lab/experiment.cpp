@@ -186,8 +186,10 @@ std::string trialsCsv(const std::vector<TrialRow>& rows)
   return csv;
 }
 
-std::vector<TrialRow> runExperiment(const ExperimentParams& params, const std::function<void(size_t, size_t)>& progress)
+std::vector<TrialRow> runExperiment(const ExperimentParams& given, const std::function<void(size_t, size_t)>& progress)
 {
+  ExperimentParams params = given;
+  params.trial = withSensing(given.trial, given.perception);
   params.validate();
   const std::pair<size_t, size_t> range =
       shardTrials(static_cast<size_t>(params.trials_per_kind), params.shard_index, params.shard_count);

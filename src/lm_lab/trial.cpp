@@ -49,9 +49,18 @@ MissionRun runFromHome(const World& world, const TrialParams& params, uint64_t s
 }
 }  // namespace
 
-TrialResult runTrial(const World& world, const TrialParams& params, uint64_t seed,
+TrialParams withSensing(const TrialParams& params, std::shared_ptr<vision::PerceptionStats> perception)
+{
+  TrialParams p = params;
+  if (p.sim.sensing == Sensing::Camera && !p.sim.locator)
+    p.sim.locator = vision::cameraLocator(p.sim.camera, p.sim.sensors, std::move(perception));
+  return p;
+}
+
+TrialResult runTrial(const World& world, const TrialParams& given, uint64_t seed,
                      const std::vector<FollowerKind>& followers)
 {
+  const TrialParams params = withSensing(given);
   params.validate();
   if (!world.target())
     throw std::invalid_argument("runTrial: the world has no target");

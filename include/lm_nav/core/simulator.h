@@ -4,11 +4,13 @@
 #define LM_NAV_CORE_SIMULATOR_H
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "lm_nav/core/locator.h"
 #include "lm_nav/core/sensors.h"
 
 namespace lm_nav
@@ -23,13 +25,12 @@ struct SimParams
   /// turn of 0 or 2 steps instead of 1), drawn from the simulator's stream; the robot is not told.
   /// 0 is the paper's world.
   double slip = 0.0;
-  void validate() const
-  {
-    sensors.validate();
-    kinematics.validate();
-    if (!(slip >= 0.0 && slip <= 1.0))
-      throw std::invalid_argument("parameter 'slip' = " + std::to_string(slip) + ": must be in [0, 1]");
-  }
+  Sensing sensing = Sensing::Truth;
+  CameraParams camera;  ///< with sensing=camera
+  /// With sensing=camera, what makes each simulator's camera: set by the tool that runs the trial
+  /// (the core has no camera of its own).
+  std::shared_ptr<const LocatorFactory> locator;
+  void validate() const;
 };
 
 class Simulator
@@ -93,6 +94,7 @@ private:
   Rng rng_;
   std::vector<Robot> robots_;
   std::vector<Cell> occupied_;
+  std::unique_ptr<Locator> locator_;  ///< with sensing=camera
   bool occupied(Cell c) const;
   /// Squares of kNearSide x kNearSide cells, row by row: each one's first entry in near_pool_ and
   /// its count, or kUnknown before its first observation. Robots visit a small part of the grid.

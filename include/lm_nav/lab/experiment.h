@@ -50,6 +50,8 @@ struct ExperimentParams
   /// Only part shard_index (1-based) of shard_count runs: see shardTrials.
   int shard_index = 1;
   int shard_count = 1;
+  /// With sensing=camera: when set, how the camera's detections matched the truth, over the batch.
+  std::shared_ptr<vision::PerceptionStats> perception;
   void validate() const;
 };
 

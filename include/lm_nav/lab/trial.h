@@ -3,6 +3,7 @@
 #ifndef LM_NAV_LAB_TRIAL_H
 #define LM_NAV_LAB_TRIAL_H
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "lm_nav/lab/baselines.h"
 #include "lm_nav/lab/off_route.h"
 #include "lm_nav/lab/search_split.h"
+#include "lm_nav/vision/camera.h"
 
 namespace lm_nav
 {
@@ -82,6 +84,11 @@ struct TrialResult
 /// Runs one trial on `world` (which must have a target): the scout, then each of `followers` on
 /// its route from home. Deterministic in (world, params, seed); each follower's result does not
 /// depend on which others run.
+/// `params` with a camera for its simulators when sensing=camera and it has none (the core has no
+/// camera of its own); `perception`, when given, collects how the camera's detections matched the
+/// truth. Otherwise `params` as they are.
+TrialParams withSensing(const TrialParams& params, std::shared_ptr<vision::PerceptionStats> perception = nullptr);
+
 TrialResult runTrial(const World& world, const TrialParams& params, uint64_t seed,
                      const std::vector<FollowerKind>& followers = {FollowerKind::Route});
 
