@@ -92,6 +92,7 @@ add_library(lm_nav_lab
   src/lm_lab/trial_render.cpp
   src/lm_lab/experiment.cpp
   src/lm_lab/output_files.cpp
+  src/lm_lab/perception.cpp
 )
 target_include_directories(lm_nav_lab PUBLIC include)
 target_link_libraries(lm_nav_lab PUBLIC lm_nav_core lm_nav_vision ${OpenCV_LIBS} Threads::Threads PRIVATE yaml-cpp)
@@ -108,7 +109,7 @@ target_link_libraries(lm_nav_cli PUBLIC lm_nav_lab PRIVATE CLI11::CLI11)
 # link to the source tree's, the install space a copy. No source path is compiled in.
 file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION})
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/config ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/config SYMBOLIC)
-foreach(tool lm_world lm_route lm_wire_survey lm_trial lm_experiment lm_benchmark)
+foreach(tool lm_world lm_route lm_wire_survey lm_trial lm_experiment lm_benchmark lm_camera_survey)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} lm_nav_cli)
 endforeach()
@@ -174,7 +175,8 @@ install(TARGETS lm_nav_ros lm_nav_route_archive lm_nav_ros_lab lm_nav_nodelets
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_batch lm_benchmark lm_micro_benchmarks lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim lm_trial lm_wire_survey
+install(TARGETS lm_batch lm_benchmark lm_camera_survey lm_micro_benchmarks lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim
+  lm_trial lm_wire_survey
   lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
@@ -236,7 +238,7 @@ if(CATKIN_ENABLE_TESTING)
       LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
       LM_ROUTE_EXE="$<TARGET_FILE:lm_route>"
       LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")
-    add_dependencies(lm_nav_core_test lm_route lm_trial lm_world lm_experiment lm_benchmark lm_wire_survey)
+    add_dependencies(lm_nav_core_test lm_route lm_trial lm_world lm_experiment lm_benchmark lm_wire_survey lm_camera_survey)
   endif()
 
   # Message conversion and the route archive: no master needed.

@@ -201,7 +201,8 @@ void SimNode::readParams(ros::NodeHandle& pnh)
   for (const std::string& key : frameParamKeys())
     own.push_back(key);
   warnUnknownParams(pnh, own);
-  trial_ = readTrialParams(pnh);
+  // With sensing=camera each robot's observations come from its rendered view, as headless.
+  trial_ = core::withSensing(readTrialParams(pnh));
   frames_ = readFrames(pnh);
   world_ = loadOrGenerate(pnh, trial_.sim.sensors);
   if (!world_.target())

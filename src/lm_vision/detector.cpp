@@ -18,11 +18,14 @@ Detector::Detector(const core::CameraParams& camera)
   p_.validate();
 }
 
-void Detector::runs(const cv::Mat& image, int column)
+void Detector::runs(int column)
 {
   const int h = p_.height;
   const uint8_t* cls = classes_.data() + static_cast<size_t>(column) * static_cast<size_t>(h);
-  (void)image;
+  // The column's runs of one object colour. A run of up to kMaxGap pixels of any class is noise:
+  // it is skipped, and the runs of one colour on either side of it are one (a noisy pixel does not
+  // cut an object in two).
+  column_runs_.clear();
   int r = 0;
   while (r < h)
   {
@@ -30,46 +33,58 @@ void Detector::runs(const cv::Mat& image, int column)
     int end = r + 1;
     while (end < h && cls[end] == c)
       ++end;
-    if (c != kUnknown && c < kSky)
+    const bool noise = end - r <= kMaxGap && !(r == 0 || end == h);
+    if (!noise && c != kUnknown && c < kSky)
     {
-      const int top = r, bottom = end - 1, rows = end - r;
-      // What lies just below: anything but the floor hides the bottom of the object.
-      const bool hidden = end < h && cls[end] != kFloor;
-      Blob* joined = nullptr;
-      for (const int k : open_)
-      {
-        Blob& b = blobs_[static_cast<size_t>(k)];
-        if (b.entry != c || b.col1 != column - 1)
-          continue;
-        const int last_rows = b.last_bottom - b.last_top + 1;
-        const bool overlap = top <= b.last_bottom && bottom >= b.last_top;
-        // A jump in height is another object of the same colour at another distance.
-        const bool same = std::abs(rows - last_rows) <= std::max(2, last_rows / 4);
-        if (overlap && same)
-        {
-          joined = &b;
-          break;
-        }
-      }
-      if (joined)
-      {
-        joined->col1 = column;
-        joined->top = std::min(joined->top, top);
-        joined->bottom = std::max(joined->bottom, bottom);
-        joined->last_top = top;
-        joined->last_bottom = bottom;
-        joined->area += rows;
-        joined->bottom_hidden = joined->bottom_hidden || hidden;
-      }
+      Run* last = column_runs_.empty() ? nullptr : &column_runs_.back();
+      if (last && last->entry == c && r - last->bottom - 1 <= kMaxGap)
+        last->bottom = end - 1;
       else
-      {
-        next_open_.push_back(static_cast<int>(blobs_.size()));
-        blobs_.push_back(Blob{c, column, column, top, bottom, top, bottom, rows, hidden});
-      }
-      if (joined)
-        next_open_.push_back(static_cast<int>(joined - blobs_.data()));
+        column_runs_.push_back(Run{c, r, end - 1});
     }
     r = end;
+  }
+  for (const Run& run : column_runs_)
+  {
+    const int top = run.top, bottom = run.bottom, rows = bottom - top + 1;
+    if (rows < kMinRows)
+      continue;
+    // What lies just below: anything but the floor hides the bottom of the object (two pixels of it,
+    // so that one noisy pixel does not).
+    const bool hidden = bottom + 1 < h && cls[bottom + 1] != kFloor && (bottom + 2 >= h || cls[bottom + 2] != kFloor);
+    const int c = run.entry;
+    Blob* joined = nullptr;
+    for (const int k : open_)
+    {
+      Blob& b = blobs_[static_cast<size_t>(k)];
+      if (b.entry != c || b.col1 != column - 1)
+        continue;
+      const int last_rows = b.last_bottom - b.last_top + 1;
+      const bool overlap = top <= b.last_bottom && bottom >= b.last_top;
+      // A jump in height is another object of the same colour at another distance.
+      const bool same = std::abs(rows - last_rows) <= std::max(2, last_rows / 4);
+      if (overlap && same)
+      {
+        joined = &b;
+        break;
+      }
+    }
+    if (joined)
+    {
+      joined->col1 = column;
+      joined->top = std::min(joined->top, top);
+      joined->bottom = std::max(joined->bottom, bottom);
+      joined->last_top = top;
+      joined->last_bottom = bottom;
+      joined->area += rows;
+      joined->bottom_hidden = joined->bottom_hidden || hidden;
+      next_open_.push_back(static_cast<int>(joined - blobs_.data()));
+    }
+    else
+    {
+      next_open_.push_back(static_cast<int>(blobs_.size()));
+      blobs_.push_back(Blob{c, column, column, top, bottom, top, bottom, rows, hidden});
+    }
   }
 }
 
@@ -147,7 +162,7 @@ void Detector::detect(const cv::Mat& image, const Palette& palette, std::vector<
   {
     // Only the blobs that reached the column before can grow into this one.
     next_open_.clear();
-    runs(image, c);
+    runs(c);
     open_.swap(next_open_);
   }
   for (const Blob& b : blobs_)

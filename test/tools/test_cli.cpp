@@ -96,7 +96,11 @@ TEST(CommandLine, HelpIsStatus0OnStandardOutputWithEveryOptionAndLimit)
          "--trials and --sweep-trials 1..100000, --jobs 1..256"}}},
       {"lm_benchmark", {"--help", {"--world", "Exit status"}}},
       {"lm_wire_survey",
-       {"--help", {"--trials", "--first-seed", "--max-ticks", "--trials 1..100000, --max-ticks 1..1000000"}}}};
+       {"--help", {"--trials", "--first-seed", "--max-ticks", "--trials 1..100000, --max-ticks 1..1000000"}}},
+      {"lm_camera_survey",
+       {"--help",
+        {"--trials", "--seed", "--preset", "--params", "--sweep", "--jobs", "--out", "--quiet",
+         "--trials 1..100000, --jobs 1..256"}}}};
   for (const auto& [tool, c] : tools)
   {
     const Result r = run(tool, c.args);

@@ -217,7 +217,8 @@ TEST(AtomicOutput, ASymlinkIsWrittenThroughAndAFolderRefused)
 
 TEST(Help, EveryToolDocumentsItselfWithStatus0)
 {
-  for (const std::string tool : {"lm_world", "lm_route", "lm_trial", "lm_experiment", "lm_benchmark", "lm_wire_survey"})
+  for (const std::string tool :
+       {"lm_world", "lm_route", "lm_trial", "lm_experiment", "lm_benchmark", "lm_wire_survey", "lm_camera_survey"})
   {
     const Result r = run(tool, "--help");
     EXPECT_EQ(r.status, 0) << tool << ": " << r.err;

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -233,4 +235,29 @@ TEST(LmExperiment, BaselinesSweepsAndDeviationsOnTheSameSeeds)
     EXPECT_EQ(b.out, "") << bad;
   }
 }
+TEST(LmCameraSurvey, TheCameraBesideTheTruthPerSettingAndBadSweepsRefused)
+{
+  const std::string dir = lm_nav::test::freshDir("camera_survey");
+  const Result r = run("lm_camera_survey", "--trials 2 --sweep image_width=180 --quiet --out '" + dir + "out'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("the camera beside the truth (route follower, 2 trials per kind, seeds 1..2):"),
+            std::string::npos)
+      << r.out;
+  for (const char* row : {"recall_clear_0-5", "precision", "band_differs", "distance_error_median", "success_camera"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << row;
+  const std::string csv = lm_nav::test::slurp(dir + "out/perception.csv");
+  EXPECT_EQ(csv.rfind("setting,frames,recall_clear_0-5,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << "a header, the default and image_width=180";
+  EXPECT_NE(csv.find("\n\"image_width=180\","), std::string::npos) << csv;
+  EXPECT_NE(lm_nav::test::slurp(dir + "out/perception.md").find("| figure | default | image_width=180 |"),
+            std::string::npos);
+  for (const char* bad : {"--sweep image_width", "--sweep image_width=4", "--params sensing=radar", "--trials 0"})
+  {
+    const Result b = run("lm_camera_survey", std::string("--quiet --out '") + dir + "bad' " + bad);
+    EXPECT_EQ(b.status, 2) << bad;
+    EXPECT_FALSE(b.err.empty()) << bad;
+    EXPECT_FALSE(std::filesystem::exists(dir + "bad")) << bad;
+  }
+}
+
 }  // namespace

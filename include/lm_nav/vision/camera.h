@@ -171,6 +171,8 @@ public:
   /// Blobs smaller than this many pixels, or fewer rows than kMinRows, are noise.
   static constexpr int kMinArea = 4;
   static constexpr int kMinRows = 2;
+  /// Pixels of another class within a column run that do not end it (image noise).
+  static constexpr int kMaxGap = 2;
 
 private:
   struct Blob
@@ -181,7 +183,11 @@ private:
     int area;
     bool bottom_hidden;
   };
-  void runs(const cv::Mat& image, int column);
+  struct Run
+  {
+    int entry, top, bottom;
+  };
+  void runs(int column);
   Detection measure(const Blob& b, const Palette& palette) const;
 
   core::CameraParams p_;
@@ -190,6 +196,7 @@ private:
   std::vector<Blob> blobs_;
   std::vector<int> open_;       ///< blobs that reached the last column
   std::vector<int> next_open_;  ///< blobs that reach this one
+  std::vector<Run> column_runs_;
 };
 
 /// How well a camera's detections matched the truth, summed over frames.
