@@ -7,6 +7,7 @@ max_ticks: 1000          # actions each robot may take (the scout's search, the 
 full_budget: yes         # the follower gets max_ticks (no: only what the scout left)
 homing: yes              # after success, both robots go home by the reversed route
 reach: 2                 # the target (or nest) is reached when visible and this close, cells
+arrive_after: 1          # ... on this many consecutive ticks before the robot decides it has arrived (1 = the first reading)
 cut: furthest            # look-ahead cut to the furthest visible record (or nearest)
 max_skip: -1             # a cut skips at most this many records after the next one (-1 = no limit, the paper's reading)
 spent: yes               # a MoveTo record that reached its landmark is not acted on again (no: the paper's reading)

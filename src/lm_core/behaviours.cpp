@@ -725,14 +725,16 @@ Action WallFollow::step(const Observation& obs)
 }
 
 // ---------------------------------------------------------------------------------------------
-GoalArbiter::GoalArbiter(const ReflexParams& reflex, Rng& rng, std::string goal_colour, double reach)
+GoalArbiter::GoalArbiter(const ReflexParams& reflex, Rng& rng, std::string goal_colour, double reach, int arrive_after)
   : reflex_(reflex, rng),
     end_of_path_("EndOfPath", SteerTo::Kind::Object, goal_colour, reach),
     goal_colour_(std::move(goal_colour)),
-    reach_(reach)
+    reach_(reach),
+    arrive_after_(arrive_after)
 {
   if (goal_colour_.empty())
     throw std::invalid_argument("parameter 'goal_colour' is empty");
+  checkRange("arrive_after", arrive_after_, "arrive_after", arrive_after_, 1);
 }
 
 Behaviour* GoalArbiter::select(const Observation& obs)
@@ -743,6 +745,7 @@ Behaviour* GoalArbiter::select(const Observation& obs)
   if (end_of_path_.finished())
     end_of_path_.reset();
   const SeenObject* goal = obs.findObject(goal_colour_);
+  in_reach_ = goal && goal->distance <= reach_ ? in_reach_ + 1 : 0;
   Behaviour* next = nullptr;
   if (goal && goal->distance <= reach_)
     next = &end_of_path_;
@@ -758,7 +761,8 @@ Behaviour* GoalArbiter::select(const Observation& obs)
 bool GoalArbiter::arrived(const Behaviour* chosen, const Observation& obs) const
 {
   const SeenObject* goal = obs.findObject(goal_colour_);
-  return chosen == &end_of_path_ && end_of_path_.finished() && goal && goal->distance <= reach_;
+  return chosen == &end_of_path_ && end_of_path_.finished() && goal && goal->distance <= reach_ &&
+         in_reach_ >= arrive_after_;
 }
 
 }  // namespace core

@@ -61,6 +61,8 @@ void FollowerParams::validate() const
   reflex.validate();
   if (!(reach > 0.0))
     throw std::invalid_argument("parameter 'reach' = " + std::to_string(reach) + ": must be > 0");
+  if (arrive_after < 1)
+    throw std::invalid_argument("parameter 'arrive_after' = " + std::to_string(arrive_after) + ": must be >= 1");
   if (home_walk_cap < 0)
     throw std::invalid_argument("parameter 'home_walk_cap' = " + std::to_string(home_walk_cap) + ": must be >= 0");
   if (target_lookback < 0)
@@ -113,7 +115,7 @@ Follower::Follower(std::vector<PlanStep> plan, std::string goal_colour, const Fo
     goal_colour_(std::move(goal_colour)),
     p_(validated(params)),
     rng_(rng),
-    arbiter_(params.cappedReflex(), rng_, goal_colour_, params.reach),
+    arbiter_(params.cappedReflex(), rng_, goal_colour_, params.reach, params.arrive_after),
     spent_(plan_.size(), false),
     searched_side_(plan_.size(), 0)
 {

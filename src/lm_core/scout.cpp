@@ -12,6 +12,8 @@ void ScoutParams::validate() const
   reflex.validate();
   if (!(reach > 0.0))
     throw std::invalid_argument("parameter 'reach' = " + std::to_string(reach) + ": must be > 0");
+  if (arrive_after < 1)
+    throw std::invalid_argument("parameter 'arrive_after' = " + std::to_string(arrive_after) + ": must be >= 1");
   if (target_colour.empty())
     throw std::invalid_argument("parameter 'target_colour' is empty");
 }
@@ -20,7 +22,7 @@ Scout::Scout(const ScoutParams& params, Rng rng)
   : p_(params),
     rng_(rng),
     walk_(params.walk, rng_),
-    arbiter_(params.reflex, rng_, params.target_colour, params.reach),
+    arbiter_(params.reflex, rng_, params.target_colour, params.reach, params.arrive_after),
     active_(&walk_)
 {
   p_.validate();

@@ -169,6 +169,12 @@ Table buildTable()
                 {},
                 [](TrialParams& p, const ParamValue& v) { p.scout.reach = p.follower.reach = doubleOf("reach", v); },
                 [](const TrialParams& p) { return numberText(p.scout.reach); }};
+  // Both robots decide they have arrived by the same rule.
+  t["arrive_after"] = {ParamType::Int,
+                       {},
+                       [](TrialParams& p, const ParamValue& v)
+                       { p.scout.arrive_after = p.follower.arrive_after = intOf("arrive_after", v); },
+                       [](const TrialParams& p) { return std::to_string(p.scout.arrive_after); }};
   const std::vector<std::string> cuts{toString(CutChoice::Furthest), toString(CutChoice::Nearest)};
   t["cut"] = {ParamType::Choice, cuts,
               [cuts](TrialParams& p, const ParamValue& v)

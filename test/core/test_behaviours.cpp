@@ -323,6 +323,36 @@ TEST(AroundPlace, OnTheCentreItStartsAtTheSmallestCircle)
   EXPECT_GT(far, 1.0) << "nor turn on the spot";
 }
 
+/// Ticks of a GoalArbiter on `distances` of the goal (negative: out of view): whether it decided it
+/// had arrived on each.
+std::string arrivals(int arrive_after, const std::vector<double>& distances)
+{
+  lm_nav::core::Rng rng(1);
+  lm_nav::core::GoalArbiter arbiter(lm_nav::core::ReflexParams(), rng, "food", 2.0, arrive_after);
+  std::string out;
+  for (const double d : distances)
+  {
+    const Observation o = d < 0 ? clear() : seeing("food", Direction::F, d, true);
+    lm_nav::core::Behaviour* b = arbiter.select(o);
+    if (b)
+      b->step(o);
+    out += arbiter.arrived(b, o) ? "A" : ".";
+  }
+  return out;
+}
+
+TEST(GoalArbiter, ArrivesOnTheFirstReadingWithinReachOrAfterEnoughInARow)
+{
+  EXPECT_EQ(arrivals(1, {5.0, 3.0, 1.9}), "..A");
+  // One reading within reach among readings beyond it (a noisy distance) is not arrival.
+  EXPECT_EQ(arrivals(3, {5.0, 1.9, 2.6, 1.8, 1.9, 2.0}), ".....A");
+  EXPECT_EQ(arrivals(2, {1.5, -1.0, 1.5, 1.5}), "...A") << "out of view breaks the run";
+  lm_nav::core::Rng rng(1);
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>(
+                [&] { lm_nav::core::GoalArbiter(lm_nav::core::ReflexParams(), rng, "food", 2.0, 0); }),
+            "parameter 'arrive_after' = 0: must be >= 1");
+}
+
 TEST(WallFollow, TurnsAwayWhenBlockedAndBackTowardsTheWallWhenFree)
 {
   // Wall on the right: blocked turns left; free goes on, and every third free tick turns right.

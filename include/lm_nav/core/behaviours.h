@@ -282,11 +282,14 @@ private:
 class GoalArbiter
 {
 public:
-  GoalArbiter(const ReflexParams& reflex, Rng& rng, std::string goal_colour, double reach);
+  /// `arrive_after`: the goal must be seen within `reach` on this many consecutive ticks before the
+  /// robot decides it has arrived (1: on the first such reading).
+  GoalArbiter(const ReflexParams& reflex, Rng& rng, std::string goal_colour, double reach, int arrive_after = 1);
 
   /// The behaviour that takes this tick, or nullptr when the robot's own behaviour may act.
   Behaviour* select(const Observation& obs);
-  /// After stepping `chosen` on `obs`: true when it was EndOfPath arriving at the goal.
+  /// After stepping `chosen` on `obs`: true when it was EndOfPath arriving at the goal, and the goal
+  /// has been within reach for arrive_after ticks running.
   bool arrived(const Behaviour* chosen, const Observation& obs) const;
   /// Reflex is under way (it keeps control until it reaches T).
   bool reflexActive() const
@@ -304,6 +307,8 @@ private:
   SteerTo end_of_path_;
   std::string goal_colour_;
   double reach_;
+  int arrive_after_;
+  int in_reach_ = 0;  ///< consecutive ticks with the goal seen within reach
 };
 
 }  // namespace core

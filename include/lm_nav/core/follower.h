@@ -37,7 +37,8 @@ struct FollowerParams
   int reflex_turn_cap = 2;
   /// `reflex` within the caps (a min above its cap comes down to it).
   ReflexParams cappedReflex() const;
-  double reach = 2.0;  ///< the goal object is reached when visible and this close
+  double reach = 2.0;    ///< the goal object is reached when visible and this close
+  int arrive_after = 1;  ///< ... on this many consecutive ticks (see GoalArbiter)
   CutChoice cut = CutChoice::Furthest;
   /// Bounded cut: the look-ahead acts on a later record in view only if it skips at most this many
   /// records after CurrPoint's next one (0: only the current and the next record; -1: no limit, the

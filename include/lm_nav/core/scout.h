@@ -18,7 +18,8 @@ struct ScoutParams
 {
   WalkParams walk;
   ReflexParams reflex;
-  double reach = 2.0;  ///< the target is found when visible and this close
+  double reach = 2.0;    ///< the target is found when visible and this close
+  int arrive_after = 1;  ///< ... on this many consecutive ticks (see GoalArbiter)
   std::string target_colour = "food";
   void validate() const;
 };
