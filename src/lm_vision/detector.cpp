@@ -167,7 +167,8 @@ void Detector::detect(const cv::Mat& image, const Palette& palette, std::vector<
   }
   for (const Blob& b : blobs_)
   {
-    if (b.entry > palette.size() || b.area < kMinArea || b.bottom - b.top + 1 < kMinRows)
+    if (b.entry > palette.size() || b.area < kMinArea || b.bottom - b.top + 1 < kMinRows ||
+        b.col1 - b.col0 + 1 < kMinColumns)
       continue;  // a colour of no object of this world, or noise
     const Detection d = measure(b, palette);
     // Its centre outside the field of view, as the locator judges it: dropped. So is a sliver at

@@ -242,8 +242,13 @@ TEST(Detector, TwoBlobsOfOneColourSideBySideAtTwoDistancesStayApart)
   specks.at<cv::Vec3b>(10, 10) = cv::Vec3b(c.r, c.g, c.b);
   const lm_nav::core::Rgb stranger = Palette::rgb(50);
   cv::rectangle(specks, cv::Rect(200, 20, 10, 24), cv::Scalar(stranger.r, stranger.g, stranger.b), cv::FILLED);
+  // A strip one column wide is the blended edge of an object in a blurred image, not a landmark.
+  cv::rectangle(specks, cv::Rect(300, 10, 1, 40), cv::Scalar(c.r, c.g, c.b), cv::FILLED);
   detector.detect(specks, palette, found);
   EXPECT_TRUE(found.empty());
+  cv::rectangle(specks, cv::Rect(300, 10, 2, 40), cv::Scalar(c.r, c.g, c.b), cv::FILLED);
+  detector.detect(specks, palette, found);
+  EXPECT_EQ(found.size(), 1u) << "two columns are";
   // A frame of the wrong size gives nothing rather than reading out of bounds.
   detector.detect(cv::Mat(10, 10, CV_8UC3), palette, found);
   EXPECT_TRUE(found.empty());

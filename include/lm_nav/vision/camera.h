@@ -171,6 +171,9 @@ public:
   /// Blobs smaller than this many pixels, or fewer rows than kMinRows, are noise.
   static constexpr int kMinArea = 4;
   static constexpr int kMinRows = 2;
+  /// A blob one column wide is the blended edge of another object (a blurred image), not a
+  /// landmark: one at the view range spans 4 columns at the default width.
+  static constexpr int kMinColumns = 2;
   /// Pixels of another class within a column run that do not end it (image noise).
   static constexpr int kMaxGap = 2;
 
