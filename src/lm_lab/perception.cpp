@@ -124,54 +124,40 @@ std::string perceptionReport(const std::vector<CameraComparison>& runs, bool mar
   std::ostringstream os;
   if (runs.empty())
     return "";
-  const std::vector<std::pair<std::string, std::string>> names = figures(runs.front());
+  // One row: a markdown table's, or a text table's of fixed widths.
+  auto row = [&os, markdown](const std::string& first, const std::vector<std::string>& cells)
+  {
+    char field[64];
+    std::snprintf(field, sizeof(field), markdown ? "| %s |" : "%-24s", first.c_str());
+    os << field;
+    for (const std::string& c : cells)
+    {
+      std::snprintf(field, sizeof(field), markdown ? " %s |" : " %18s", c.c_str());
+      os << field;
+    }
+    os << "\n";
+  };
+  std::vector<std::string> labels;
+  std::vector<std::vector<std::pair<std::string, std::string>>> all_figures;
+  for (const CameraComparison& c : runs)
+  {
+    labels.push_back(c.label);
+    all_figures.push_back(figures(c));
+  }
+  row("figure", labels);
   if (markdown)
   {
-    os << "| figure |";
-    for (const CameraComparison& c : runs)
-      os << " " << c.label << " |";
-    os << "\n|---|";
+    os << "|---|";
     for (size_t k = 0; k < runs.size(); ++k)
       os << "---:|";
     os << "\n";
   }
-  else
+  for (size_t i = 0; i < all_figures.front().size(); ++i)
   {
-    char line[64];
-    std::snprintf(line, sizeof(line), "%-24s", "figure");
-    os << line;
-    for (const CameraComparison& c : runs)
-    {
-      std::snprintf(line, sizeof(line), " %18s", c.label.c_str());
-      os << line;
-    }
-    os << "\n";
-  }
-  std::vector<std::vector<std::pair<std::string, std::string>>> all_figures;
-  for (const CameraComparison& c : runs)
-    all_figures.push_back(figures(c));
-  for (size_t i = 0; i < names.size(); ++i)
-  {
-    if (markdown)
-      os << "| " << names[i].first << " |";
-    else
-    {
-      char line[64];
-      std::snprintf(line, sizeof(line), "%-24s", names[i].first.c_str());
-      os << line;
-    }
+    std::vector<std::string> cells;
     for (const auto& f : all_figures)
-    {
-      if (markdown)
-        os << " " << f[i].second << " |";
-      else
-      {
-        char line[64];
-        std::snprintf(line, sizeof(line), " %18s", f[i].second.c_str());
-        os << line;
-      }
-    }
-    os << "\n";
+      cells.push_back(f[i].second);
+    row(all_figures.front()[i].first, cells);
   }
   // The colour confusions of every setting, most frequent first.
   for (const CameraComparison& c : runs)

@@ -28,6 +28,24 @@ bool isTrialParam(const std::string& key)
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::vector<std::string>>> parseSweeps(const ExperimentParams& params,
+                                                                          const std::string& spec)
+{
+  std::vector<std::pair<std::string, std::vector<std::string>>> sweeps;
+  size_t start = 0;
+  while (!spec.empty() && start <= spec.size())
+  {
+    size_t end = spec.find(';', start);
+    if (end == std::string::npos)
+      end = spec.size();
+    sweeps.push_back(parseSweep(spec.substr(start, end - start)));
+    for (const std::string& v : sweeps.back().second)
+      withSweepValue(params, sweeps.back().first, v);
+    start = end + 1;
+  }
+  return sweeps;
+}
+
 ExperimentParams withSweepValue(const ExperimentParams& params, const std::string& key, const std::string& value)
 {
   ExperimentParams p = params;

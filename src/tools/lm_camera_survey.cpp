@@ -73,24 +73,18 @@ int main(int argc, char** argv)
       throw lm_nav::cli::UsageError(std::string("--params: ") + e.what());
     }
     settings.emplace_back("default", base);
-    const std::string spec = sweep.value_or("image_noise=4,8,16;image_width=180,720");
-    size_t start = 0;
-    while (!spec.empty() && start <= spec.size())
+    try
     {
-      size_t end = spec.find(';', start);
-      if (end == std::string::npos)
-        end = spec.size();
-      try
+      for (const auto& [key, values] :
+           lm_nav::core::parseSweeps(base, sweep.value_or("image_noise=4,8,16;image_width=180,720")))
       {
-        const auto [key, values] = lm_nav::core::parseSweep(spec.substr(start, end - start));
         for (const std::string& v : values)
           settings.emplace_back(key + "=" + v, lm_nav::core::withSweepValue(base, key, v));
       }
-      catch (const std::invalid_argument& e)
-      {
-        throw lm_nav::cli::UsageError(std::string("--sweep: ") + e.what());
-      }
-      start = end + 1;
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw lm_nav::cli::UsageError(std::string("--sweep: ") + e.what());
     }
     if (settings.size() > kMaxSettings)
       throw lm_nav::cli::UsageError("--sweep: " + std::to_string(settings.size() - 1) + " values, at most " +

@@ -211,31 +211,6 @@ void configureWorlds(core::ExperimentParams& p, const BatchOptions& o)
   }
 }
 
-std::vector<std::pair<std::string, std::vector<std::string>>> parseSweeps(const core::ExperimentParams& p,
-                                                                          const std::string& spec)
-{
-  std::vector<std::pair<std::string, std::vector<std::string>>> sweeps;
-  size_t start = 0;
-  while (!spec.empty() && start <= spec.size())
-  {
-    size_t end = spec.find(';', start);
-    if (end == std::string::npos)
-      end = spec.size();
-    try
-    {
-      sweeps.push_back(core::parseSweep(spec.substr(start, end - start)));
-      for (const std::string& v : sweeps.back().second)
-        core::withSweepValue(p, sweeps.back().first, v);
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw UsageError(std::string("--sweep: ") + e.what());
-    }
-    start = end + 1;
-  }
-  return sweeps;
-}
-
 Batch configure(const BatchOptions& o)
 {
   Batch b;
@@ -273,7 +248,14 @@ Batch configure(const BatchOptions& o)
   }
   configureWorlds(p, o);
   b.paper = core::loadPaperTable(o.paper.value_or(config_dir + "/reference/paper_table3.csv"));
-  b.sweeps = parseSweeps(p, o.sweep.value_or(""));
+  try
+  {
+    b.sweeps = core::parseSweeps(p, o.sweep.value_or(""));
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw UsageError(std::string("--sweep: ") + e.what());
+  }
   b.sweep_trials = o.sweep_trials > 0 ? static_cast<int>(o.sweep_trials) : p.trials_per_kind;
   if (o.deviations)
     b.paper_values = core::loadParamFile(core::presetPath("paper", config_dir));

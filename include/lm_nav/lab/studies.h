@@ -23,6 +23,10 @@ ExperimentParams withSweepValue(const ExperimentParams& params, const std::strin
 
 /// "KEY=V1,V2,..." to the key and its values; throws std::invalid_argument for a malformed one.
 std::pair<std::string, std::vector<std::string>> parseSweep(const std::string& spec);
+/// Several sweeps separated by ';', each value checked against `params`
+/// with withSweepValue(); throws std::invalid_argument naming the sweep or value.
+std::vector<std::pair<std::string, std::vector<std::string>>> parseSweeps(const ExperimentParams& params,
+                                                                          const std::string& spec);
 
 struct SweepPoint
 {
