@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "lm_nav/vision/camera.h"
 
@@ -44,12 +45,16 @@ void Renderer::collect(const core::World& world, const Palette& palette, const c
   items_.clear();
   coverage_.clear();
   const double range = sensors_.view_range;
-  auto consider = [&](core::Cell cell, double radius, double height, int entry, int landmark)
+  // The palette is looked up only for what is in range: a frame sees a few of a world's landmarks.
+  auto consider = [&](core::Cell cell, double radius, double height, const std::string& colour, int landmark)
   {
     double dx = 0, dy = 0;
     world.displacement(pose.x, pose.y, cell.x + 0.5, cell.y + 0.5, dx, dy);
     // As the locator: an object is in view when its centre is within the view range.
-    if (entry <= 0 || dx * dx + dy * dy > range * range)
+    if (dx * dx + dy * dy > range * range)
+      return;
+    const int entry = palette.entryOf(colour);
+    if (entry <= 0)
       return;
     int slot = -1;
     if (landmark >= 0)
@@ -61,11 +66,10 @@ void Renderer::collect(const core::World& world, const Palette& palette, const c
   };
   const auto& landmarks = world.landmarks();
   for (size_t i = 0; i < landmarks.size(); ++i)
-    consider(landmarks[i].cell, p_.landmark_radius, p_.landmark_height, palette.entryOf(landmarks[i].colour),
-             static_cast<int>(i));
+    consider(landmarks[i].cell, p_.landmark_radius, p_.landmark_height, landmarks[i].colour, static_cast<int>(i));
   if (world.target())
-    consider(world.target()->cell, p_.object_radius, p_.object_height, palette.entryOf(world.target()->colour), -1);
-  consider(world.home().cell, p_.object_radius, p_.object_height, palette.entryOf(world.home().nest_colour), -1);
+    consider(world.target()->cell, p_.object_radius, p_.object_height, world.target()->colour, -1);
+  consider(world.home().cell, p_.object_radius, p_.object_height, world.home().nest_colour, -1);
 }
 
 void Renderer::gather(const core::World& world, const core::Pose& pose)
