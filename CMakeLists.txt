@@ -93,6 +93,7 @@ add_library(lm_nav_lab
   src/lm_lab/experiment.cpp
   src/lm_lab/output_files.cpp
   src/lm_lab/perception.cpp
+  src/lm_lab/palette_io.cpp
 )
 target_include_directories(lm_nav_lab PUBLIC include)
 target_link_libraries(lm_nav_lab PUBLIC lm_nav_core lm_nav_vision ${OpenCV_LIBS} Threads::Threads PRIVATE yaml-cpp)

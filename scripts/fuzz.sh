@@ -5,6 +5,7 @@
 #   route_codec   the compact route decoder
 #   route_csv     the route CSV reader (raw triples, packed records)
 #   world_yaml    the world YAML loader
+#   palette       the camera palette file reader
 #   param_text    the parameter text parser (trial and generator specs, checked integers)
 #   conversions   the ROS message conversions (needs the catkin workspace's generated headers)
 # Each is built with clang (-fsanitize=fuzzer,address,undefined) and run on its seed corpus for N
@@ -21,7 +22,7 @@ cxx=${LM_NAV_FUZZ_CXX:-clang++}
 runs=1000000
 seconds=0
 only=""
-all_targets=(route_codec route_csv world_yaml param_text conversions)
+all_targets=(route_codec route_csv world_yaml palette param_text conversions)
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) runs=$2; shift 2 ;;
@@ -44,7 +45,8 @@ mkdir -p "${out}/obj"
 # The library sources once, as objects instrumented for the fuzzer; each rebuilt only when it or a
 # header changed.
 lib_srcs=("${repo}"/src/lm_core/*.cpp "${repo}"/src/lm_lab/route_io.cpp "${repo}"/src/lm_lab/world_io.cpp
-  "${repo}"/src/lm_lab/generator.cpp "${repo}"/src/lm_lab/coverage.cpp "${repo}"/src/lm_lab/output_files.cpp)
+  "${repo}"/src/lm_lab/generator.cpp "${repo}"/src/lm_lab/coverage.cpp "${repo}"/src/lm_lab/output_files.cpp
+  "${repo}"/src/lm_lab/palette_io.cpp "${repo}"/src/lm_vision/palette.cpp)
 newest_header=$(find "${repo}/include" -name '*.h' -printf '%T@\n' | sort -n | tail -1)
 objs=()
 for src in "${lib_srcs[@]}"; do

@@ -27,22 +27,6 @@ std::string tooMany(const std::string& what, size_t n, size_t limit)
   return "too many " + what + ": " + std::to_string(n) + " (the limit is " + std::to_string(limit) + ")";
 }
 
-/// Empty when `c` may be a colour of the format, else what is wrong with it.
-std::string colourProblem(const std::string& c, bool may_be_empty)
-{
-  if (c.empty())
-    return may_be_empty ? "" : "is empty";
-  if (c.size() > kRouteMaxColourLength)
-    return "has " + std::to_string(c.size()) + " bytes (the limit is " + std::to_string(kRouteMaxColourLength) + ")";
-  for (size_t i = 0; i < c.size(); ++i)
-  {
-    const auto b = static_cast<unsigned char>(c[i]);
-    if (b < '!' || b > '~' || b == ',')  // what a CSV field carries untrimmed
-      return "has byte " + hex(b, 2) + " at " + std::to_string(i) + " (only '!'..'~' except ',' are allowed)";
-  }
-  return "";
-}
-
 size_t varintSize(uint64_t v)
 {
   size_t n = 1;
@@ -254,6 +238,22 @@ void putCrc(std::vector<uint8_t>& out)
     out.push_back(static_cast<uint8_t>(crc >> (8 * k)));
 }
 }  // namespace
+
+/// Empty when `c` may be a colour of the format, else what is wrong with it.
+std::string colourProblem(const std::string& c, bool may_be_empty)
+{
+  if (c.empty())
+    return may_be_empty ? "" : "is empty";
+  if (c.size() > kRouteMaxColourLength)
+    return "has " + std::to_string(c.size()) + " bytes (the limit is " + std::to_string(kRouteMaxColourLength) + ")";
+  for (size_t i = 0; i < c.size(); ++i)
+  {
+    const auto b = static_cast<unsigned char>(c[i]);
+    if (b < '!' || b > '~' || b == ',')  // what a CSV field carries untrimmed
+      return "has byte " + hex(b, 2) + " at " + std::to_string(i) + " (only '!'..'~' except ',' are allowed)";
+  }
+  return "";
+}
 
 uint32_t crc32(const uint8_t* data, size_t size, uint32_t crc)
 {

@@ -25,14 +25,15 @@ class CameraLocator : public core::Locator
 public:
   CameraLocator(const core::World& world, core::Rng rng, const core::CameraParams& camera,
                 const core::SensorParams& sensors, std::shared_ptr<PerceptionStats> stats,
-                std::shared_ptr<std::mutex> lock)
+                std::shared_ptr<std::mutex> lock, FrameSink sink)
     : palette_(Palette::forWorld(world)),
       renderer_(camera, sensors),
       sensors_(sensors),
       detector_(camera),
       rng_(rng),
       shared_(std::move(stats)),
-      lock_(std::move(lock))
+      lock_(std::move(lock)),
+      sink_(std::move(sink))
   {
     local_.distance_error.assign(kErrorBins, 0);
   }
@@ -47,17 +48,11 @@ public:
   void locate(const core::World& world, const core::Pose& pose, core::Observation& obs) override
   {
     renderer_.render(world, palette_, pose, frame_, rng_);
+    if (sink_)
+      sink_(frame_);
     detector_.detect(frame_, palette_, detections_);
     std::vector<core::SeenObject> landmarks, objects;
-    for (const Detection& d : detections_)
-    {
-      const std::string& name = palette_.name(d.entry);
-      auto& list = palette_.isLandmark(d.entry) ? landmarks : objects;
-      // The nearest blob of a colour stands for it (detections come nearest first).
-      if (std::any_of(list.begin(), list.end(), [&](const core::SeenObject& o) { return o.colour == name; }))
-        continue;
-      list.push_back(core::SeenObject{name, d.bearing_deg, core::directionFromBearing(d.bearing_deg), d.distance});
-    }
+    reportDetections(detections_, palette_, landmarks, objects);
     if (shared_)
       judge(world, pose, obs, landmarks, objects);
     obs.landmarks = std::move(landmarks);
@@ -160,8 +155,24 @@ private:
   PerceptionStats local_;
   std::shared_ptr<PerceptionStats> shared_;
   std::shared_ptr<std::mutex> lock_;
+  FrameSink sink_;
 };
 }  // namespace
+
+void reportDetections(const std::vector<Detection>& detections, const Palette& palette,
+                      std::vector<core::SeenObject>& landmarks, std::vector<core::SeenObject>& objects)
+{
+  landmarks.clear();
+  objects.clear();
+  for (const Detection& d : detections)
+  {
+    const std::string& name = palette.name(d.entry);
+    auto& list = palette.isLandmark(d.entry) ? landmarks : objects;
+    if (std::any_of(list.begin(), list.end(), [&](const core::SeenObject& o) { return o.colour == name; }))
+      continue;
+    list.push_back(core::SeenObject{name, d.bearing_deg, core::directionFromBearing(d.bearing_deg), d.distance});
+  }
+}
 
 void PerceptionStats::add(const PerceptionStats& o)
 {
@@ -214,14 +225,15 @@ double PerceptionStats::distanceErrorQuantile(double q) const
 std::shared_ptr<const core::LocatorFactory> cameraLocator(const core::CameraParams& camera,
                                                           const core::SensorParams& sensors,
                                                           std::shared_ptr<PerceptionStats> stats,
-                                                          std::shared_ptr<std::mutex> stats_lock)
+                                                          std::shared_ptr<std::mutex> stats_lock, FrameSink sink)
 {
   camera.validate();
   if (stats && !stats_lock)
     stats_lock = std::make_shared<std::mutex>();
   return std::make_shared<const core::LocatorFactory>(
-      [camera, sensors, stats, stats_lock](const core::World& world, core::Rng rng) -> std::unique_ptr<core::Locator>
-      { return std::make_unique<CameraLocator>(world, rng, camera, sensors, stats, stats_lock); });
+      [camera, sensors, stats, stats_lock, sink](const core::World& world,
+                                                 core::Rng rng) -> std::unique_ptr<core::Locator>
+      { return std::make_unique<CameraLocator>(world, rng, camera, sensors, stats, stats_lock, sink); });
 }
 
 }  // namespace vision

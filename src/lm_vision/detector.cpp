@@ -137,7 +137,7 @@ void Detector::detect(const cv::Mat& image, const Palette& palette, std::vector<
     return;
   const int h = p_.height, w = p_.width;
   classes_.resize(static_cast<size_t>(h) * static_cast<size_t>(w));
-  const uint8_t* lut = Palette::lookupTable();
+  const uint8_t* lut = palette.lookupTable();
   for (int r = 0; r < h; ++r)
   {
     const uint8_t* px = image.ptr<uint8_t>(r);

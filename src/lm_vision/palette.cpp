@@ -1,7 +1,9 @@
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "lm_nav/core/route_codec.h"
 #include "lm_nav/vision/camera.h"
 
 namespace lm_nav
@@ -15,8 +17,6 @@ constexpr core::Rgb kFloorRgb{96, 84, 72};
 constexpr core::Rgb kObstacleRgb{128, 128, 128};
 /// Table colours are at least this far (Euclidean, RGB) from the sky, floor and obstacle colours.
 constexpr int kBackgroundClearance = 60;
-/// A pixel farther than this from every colour of the table and background is of no class.
-constexpr int kMaxDistance = 90;
 
 int distance2(core::Rgb a, core::Rgb b)
 {
@@ -67,10 +67,10 @@ const std::vector<core::Rgb>& table()
   return t;
 }
 
-/// Every quantised colour (5 bits a channel, the bin's centre) to its class.
-std::vector<uint8_t> buildLookup()
+/// Every quantised colour (5 bits a channel, the bin's centre) to its class: entry k + 1 of
+/// `colours`, or a background class, whichever is nearest within kMaxDistance.
+std::vector<uint8_t> buildLookup(const std::vector<core::Rgb>& colours)
 {
-  const std::vector<core::Rgb>& t = table();
   std::vector<uint8_t> lut(32 * 32 * 32, kUnknown);
   for (int r = 0; r < 32; ++r)
     for (int g = 0; g < 32; ++g)
@@ -78,11 +78,11 @@ std::vector<uint8_t> buildLookup()
       {
         const core::Rgb c{static_cast<uint8_t>(8 * r + 4), static_cast<uint8_t>(8 * g + 4),
                           static_cast<uint8_t>(8 * b + 4)};
-        int best = kMaxDistance * kMaxDistance;
+        int best = Palette::kMaxDistance * Palette::kMaxDistance;
         uint8_t cls = kUnknown;
-        for (size_t k = 0; k < t.size(); ++k)
+        for (size_t k = 0; k < colours.size(); ++k)
         {
-          const int d = distance2(c, t[k]);
+          const int d = distance2(c, colours[k]);
           if (d < best)
             best = d, cls = static_cast<uint8_t>(k + 1);
         }
@@ -98,10 +98,16 @@ std::vector<uint8_t> buildLookup()
   return lut;
 }
 
-const std::vector<uint8_t>& lookup()
+/// The whole fixed table's lookup, shared by every world's palette.
+const std::shared_ptr<const std::vector<uint8_t>>& tableLookup()
 {
-  static const std::vector<uint8_t> lut = buildLookup();
+  static const auto lut = std::make_shared<const std::vector<uint8_t>>(buildLookup(table()));
   return lut;
+}
+
+std::string rgbText(core::Rgb c)
+{
+  return "[" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + "]";
 }
 }  // namespace
 
@@ -124,7 +130,74 @@ Palette Palette::forWorld(const core::World& world)
     throw std::invalid_argument("the camera's palette holds " + std::to_string(capacity()) +
                                 " colours; the world has " + std::to_string(p.size()) +
                                 " (landmarks, the target and the nest)");
+  p.rgbs_.assign(table().begin(), table().begin() + p.size());
+  p.lut_ = tableLookup();
   return p;
+}
+
+Palette Palette::fromColours(const std::vector<PaletteColour>& landmarks, const std::vector<PaletteColour>& objects)
+{
+  const size_t total = landmarks.size() + objects.size();
+  if (total > static_cast<size_t>(capacity()))
+    throw PaletteError("landmarks", "a palette holds at most " + std::to_string(capacity()) + " colours; this has " +
+                                        std::to_string(total));
+  Palette p;
+  std::vector<std::string> fields;
+  auto add = [&](const std::vector<PaletteColour>& list, const std::string& key)
+  {
+    for (size_t i = 0; i < list.size(); ++i)
+    {
+      const std::string field = key + "[" + std::to_string(i) + "]";
+      const PaletteColour& c = list[i];
+      const std::string bad = core::colourProblem(c.name, false);
+      if (!bad.empty())
+        throw PaletteError(field + ".name", "colour '" + c.name.substr(0, 64) + "' " + bad);
+      const int same = p.entryOf(c.name);
+      if (same > 0)
+        throw PaletteError(field + ".name",
+                           "colour '" + c.name + "' is given twice (also " + fields[static_cast<size_t>(same - 1)] + ")");
+      for (const auto& [bg, what] : {std::pair<core::Rgb, const char*>{kSkyRgb, "the sky"},
+                                     {kFloorRgb, "the floor"},
+                                     {kObstacleRgb, "the obstacle"}})
+      {
+        if (distance2(c.rgb, bg) < kMinSeparation * kMinSeparation)
+          throw PaletteError(field + ".rgb", rgbText(c.rgb) + " is too near " + what + " colour " + rgbText(bg) +
+                                                 " (colours must be at least " + std::to_string(kMinSeparation) +
+                                                 " apart)");
+      }
+      for (size_t k = 0; k < p.rgbs_.size(); ++k)
+      {
+        if (distance2(c.rgb, p.rgbs_[k]) < kMinSeparation * kMinSeparation)
+          throw PaletteError(field + ".rgb", rgbText(c.rgb) + " is too near " + fields[k] + " '" + p.names_[k] +
+                                                 "' " + rgbText(p.rgbs_[k]) + " (colours must be at least " +
+                                                 std::to_string(kMinSeparation) + " apart)");
+      }
+      p.names_.push_back(c.name);
+      p.rgbs_.push_back(c.rgb);
+      fields.push_back(field);
+    }
+  };
+  add(landmarks, "landmarks");
+  p.landmarks_ = static_cast<int>(landmarks.size());
+  add(objects, "objects");
+  p.lut_ = std::make_shared<const std::vector<uint8_t>>(buildLookup(p.rgbs_));
+  return p;
+}
+
+std::string paletteToYaml(const Palette& palette)
+{
+  std::string out = "# lm_nav palette: the colours a camera tells apart, RGB 0..255\n";
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    const bool landmarks = pass == 0;
+    const int first = landmarks ? 1 : palette.landmarks() + 1;
+    const int last = landmarks ? palette.landmarks() : palette.size();
+    out += landmarks ? "landmarks:" : "objects:";
+    out += first > last ? " []\n" : "\n";
+    for (int e = first; e <= last; ++e)
+      out += "  - {name: " + palette.name(e) + ", rgb: " + rgbText(palette.rgb(e)) + "}\n";
+  }
+  return out;
 }
 
 int Palette::entryOf(const std::string& name) const
@@ -137,9 +210,9 @@ int Palette::entryOf(const std::string& name) const
   return 0;
 }
 
-core::Rgb Palette::rgb(int entry)
+core::Rgb Palette::tableColour(int k)
 {
-  return table().at(static_cast<size_t>(entry - 1));
+  return table().at(static_cast<size_t>(k - 1));
 }
 
 core::Rgb Palette::sky()
@@ -155,16 +228,6 @@ core::Rgb Palette::floor()
 core::Rgb Palette::obstacle()
 {
   return kObstacleRgb;
-}
-
-const uint8_t* Palette::lookupTable()
-{
-  return lookup().data();
-}
-
-uint8_t Palette::classify(uint8_t r, uint8_t g, uint8_t b)
-{
-  return lookup()[static_cast<size_t>((r >> 3) << 10 | (g >> 3) << 5 | (b >> 3))];
 }
 
 }  // namespace vision

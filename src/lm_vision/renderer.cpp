@@ -62,7 +62,7 @@ void Renderer::collect(const core::World& world, const Palette& palette, const c
       slot = static_cast<int>(coverage_.size());
       coverage_.push_back(LandmarkCoverage{landmark, 0, 0});
     }
-    items_.push_back(Item{dx, dy, radius, height, Palette::rgb(entry), landmark, slot});
+    items_.push_back(Item{dx, dy, radius, height, palette.rgb(entry), landmark, slot});
   };
   const auto& landmarks = world.landmarks();
   for (size_t i = 0; i < landmarks.size(); ++i)

@@ -11,6 +11,7 @@
 #include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/render.h"
 #include "lm_nav/lab/world_io.h"
+#include "lm_nav/vision/camera.h"
 
 namespace
 {
@@ -63,19 +64,22 @@ int main(int argc, char** argv)
     lm_nav::cli::CommandLine cl("lm_world", kDescription, kFooter);
     uint64_t seed = 1;
     double view_range = 20.0;
-    std::optional<std::string> spec, out, png;
+    std::optional<std::string> spec, out, png, palette;
     std::vector<std::string> files_in;
     const std::string range_help = "the range the coverage check (and generate) uses, in (0, 1000], default 20";
     const std::string png_help = "draws the world (north up) to a PNG file";
+    const std::string palette_help = "writes the world's camera palette (lm_perception's ~palette)";
     lm_nav::cli::Command generate = cl.root().subcommand("generate", "makes a seeded world and prints its summary");
     generate.seed("seed", "S", seed, "the world's seed (default 1)")
         .text("spec", "key=value,...", spec, "generator parameters (below)")
         .text("out", "FILE.yaml", out, "writes the world file")
         .text("png", "FILE.png", png, png_help)
+        .text("palette", "FILE.yaml", palette, palette_help)
         .number("view-range", "R", view_range, 0.0, lm_nav::core::kMaxViewRange, range_help);
     lm_nav::cli::Command show = cl.root().subcommand("show", "loads a world file, checks it and prints its summary");
     show.positional("FILE.yaml", files_in, "the world file")
         .text("png", "FILE.png", png, png_help)
+        .text("palette", "FILE.yaml", palette, palette_help)
         .number("view-range", "R", view_range, 0.0, lm_nav::core::kMaxViewRange, range_help);
     cl.requireSubcommand("command", "generate or show");
     if (!cl.parse(argc, argv))
@@ -106,6 +110,11 @@ int main(int argc, char** argv)
     {
       files.add(*png, lm_nav::core::encodePng(lm_nav::core::renderWorld(world)));
       summary += "picture: " + *png + "\n";
+    }
+    if (palette)
+    {
+      files.add(*palette, lm_nav::vision::paletteToYaml(lm_nav::vision::Palette::forWorld(world)));
+      summary += "palette: " + *palette + "\n";
     }
     files.commit(summary);
     return status;

@@ -4,7 +4,12 @@
 // occlusion), and the camera in a simulator against the truth it replaces.
 #include <gtest/gtest.h>
 
+#include <dirent.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +20,7 @@
 #include "lm_nav/core/mission_run.h"
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/palette_io.h"
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/vision/camera.h"
 
@@ -72,23 +78,25 @@ std::vector<Detection> ofColour(const World& w, const std::vector<Detection>& fo
 TEST(Palette, ColoursAreFarApartAndEachClassifiesAsItself)
 {
   ASSERT_GE(Palette::capacity(), 150);
+  // A world's palette classifies through the whole table: every table colour is itself.
+  const Palette palette_table = Palette::forWorld(emptyWorld());
   for (int a = 1; a <= Palette::capacity(); ++a)
   {
-    const lm_nav::core::Rgb ca = Palette::rgb(a);
-    EXPECT_EQ(Palette::classify(ca.r, ca.g, ca.b), a) << a;
+    const lm_nav::core::Rgb ca = Palette::tableColour(a);
+    EXPECT_EQ(palette_table.classify(ca.r, ca.g, ca.b), a) << a;
     for (int b = a + 1; b <= Palette::capacity(); ++b)
     {
-      const lm_nav::core::Rgb cb = Palette::rgb(b);
+      const lm_nav::core::Rgb cb = Palette::tableColour(b);
       const int d2 = (ca.r - cb.r) * (ca.r - cb.r) + (ca.g - cb.g) * (ca.g - cb.g) + (ca.b - cb.b) * (ca.b - cb.b);
       EXPECT_GE(d2, 51 * 51) << a << " " << b;
     }
   }
-  EXPECT_EQ(Palette::classify(Palette::sky().r, Palette::sky().g, Palette::sky().b), lm_nav::vision::kSky);
-  EXPECT_EQ(Palette::classify(Palette::floor().r, Palette::floor().g, Palette::floor().b), lm_nav::vision::kFloor);
-  EXPECT_EQ(Palette::classify(128, 128, 128), lm_nav::vision::kObstacle);
+  EXPECT_EQ(palette_table.classify(Palette::sky().r, Palette::sky().g, Palette::sky().b), lm_nav::vision::kSky);
+  EXPECT_EQ(palette_table.classify(Palette::floor().r, Palette::floor().g, Palette::floor().b), lm_nav::vision::kFloor);
+  EXPECT_EQ(palette_table.classify(128, 128, 128), lm_nav::vision::kObstacle);
   // The first colours, which small worlds get, are the most distinct: pure red, then far from it.
-  EXPECT_EQ(Palette::rgb(1).r, 255);
-  EXPECT_EQ(Palette::rgb(1).g, 0);
+  EXPECT_EQ(Palette::tableColour(1).r, 255);
+  EXPECT_EQ(Palette::tableColour(1).g, 0);
 }
 
 TEST(Palette, AWorldsColoursInNameOrderThenTheTargetAndTheNest)
@@ -112,6 +120,123 @@ TEST(Palette, AWorldsColoursInNameOrderThenTheTargetAndTheNest)
   EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([&] { Palette::forWorld(big); }),
             "the camera's palette holds " + std::to_string(Palette::capacity()) + " colours; the world has " +
                 std::to_string(Palette::capacity() + 1) + " (landmarks, the target and the nest)");
+}
+
+TEST(Palette, GivenColoursClassifyAsTheirEntriesAndFarPixelsAsNone)
+{
+  const Palette p = Palette::fromColours({{"red", {255, 0, 0}}, {"teal", {0, 128, 128}}}, {{"food", {0, 0, 255}}});
+  ASSERT_EQ(p.size(), 3);
+  EXPECT_EQ(p.landmarks(), 2);
+  EXPECT_TRUE(p.isLandmark(2));
+  EXPECT_FALSE(p.isLandmark(3));
+  EXPECT_EQ(p.classify(255, 0, 0), 1);
+  EXPECT_EQ(p.classify(230, 20, 25), 1) << "a darker red is still red";
+  EXPECT_EQ(p.classify(0, 128, 128), 2);
+  EXPECT_EQ(p.classify(0, 0, 255), 3);
+  EXPECT_EQ(p.classify(255, 255, 0), lm_nav::vision::kUnknown) << "yellow is far from every entry";
+  EXPECT_EQ(p.classify(Palette::sky().r, Palette::sky().g, Palette::sky().b), lm_nav::vision::kSky);
+  // Unlike a world's palette, a given one knows no table colour beyond its own.
+  const lm_nav::core::Rgb stranger = Palette::tableColour(50);
+  const int cls = p.classify(stranger.r, stranger.g, stranger.b);
+  EXPECT_TRUE(cls <= p.size() || cls >= lm_nav::vision::kSky) << "never an entry it lacks: " << cls;
+  // The limits: an empty palette is allowed; one colour more than the table holds is not.
+  EXPECT_EQ(Palette::fromColours({}, {}).size(), 0);
+  std::vector<lm_nav::vision::PaletteColour> many;
+  for (int k = 1; k <= Palette::capacity(); ++k)
+    many.push_back({"c" + std::to_string(k), Palette::tableColour(k)});
+  EXPECT_EQ(Palette::fromColours(many, {}).size(), Palette::capacity()) << "the whole table is one palette";
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>(
+                [&] { Palette::fromColours(many, {{"one_more", {1, 2, 3}}}); }),
+            "landmarks: a palette holds at most " + std::to_string(Palette::capacity()) + " colours; this has " +
+                std::to_string(Palette::capacity() + 1));
+}
+
+TEST(Palette, AWorldsPaletteFileReadsBackAndDetectsAsTheWorldsOwn)
+{
+  World w = emptyWorld();
+  w.addLandmark({{10, 20}, "lm_b", {}});
+  w.addLandmark({{14, 20}, "lm_a", {}});
+  const Palette world = Palette::forWorld(w);
+  const Palette file = lm_nav::core::parsePalette(lm_nav::vision::paletteToYaml(world), "w.yaml");
+  ASSERT_EQ(file.size(), world.size());
+  EXPECT_EQ(file.landmarks(), world.landmarks());
+  for (int e = 1; e <= world.size(); ++e)
+  {
+    EXPECT_EQ(file.name(e), world.name(e));
+    EXPECT_EQ(file.rgb(e).r, world.rgb(e).r);
+    EXPECT_EQ(file.rgb(e).g, world.rgb(e).g);
+    EXPECT_EQ(file.rgb(e).b, world.rgb(e).b);
+  }
+  EXPECT_EQ(lm_nav::vision::paletteToYaml(file), lm_nav::vision::paletteToYaml(world));
+  cv::Mat frame;
+  const auto truth = look(w, Pose{12.5, 12.5, 90.0}, CameraParams(), SensorParams(), &frame);
+  ASSERT_EQ(truth.size(), 2u);
+  lm_nav::vision::Detector detector{CameraParams()};
+  std::vector<Detection> through_file;
+  detector.detect(frame, file, through_file);
+  ASSERT_EQ(through_file.size(), truth.size());
+  for (size_t k = 0; k < truth.size(); ++k)
+  {
+    EXPECT_EQ(through_file[k].entry, truth[k].entry);
+    EXPECT_EQ(through_file[k].bearing_deg, truth[k].bearing_deg);
+    EXPECT_EQ(through_file[k].distance, truth[k].distance);
+  }
+}
+
+std::vector<std::string> paletteFixtures(const std::string& dir)
+{
+  std::vector<std::string> out;
+  if (DIR* d = opendir(dir.c_str()))
+  {
+    while (dirent* e = readdir(d))
+    {
+      const std::string n = e->d_name;
+      if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml")
+        out.push_back(dir + "/" + n);
+    }
+    closedir(d);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(PaletteFile, EveryInvalidFixtureFailsWithItsExactMessage)
+{
+  const auto files = paletteFixtures(std::string(LM_NAV_TEST_FIXTURES) + "/palettes/invalid");
+  ASSERT_GE(files.size(), 25u);
+  for (const std::string& f : files)
+  {
+    std::ifstream in(f);
+    std::string first;
+    std::getline(in, first);
+    const std::string tag = "# expect: ";
+    ASSERT_EQ(first.compare(0, tag.size(), tag), 0) << f << " has no '# expect:' first line";
+    EXPECT_EQ(lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([&] { lm_nav::core::loadPalette(f); }),
+              f + ": " + first.substr(tag.size()));
+  }
+}
+
+TEST(PaletteFile, TheShippedPalettesLoadAndAFileOverTheLimitIsRefusedUnread)
+{
+  for (const std::string& f : paletteFixtures(std::string(LM_NAV_CONFIG_DIR) + "/palettes"))
+    EXPECT_NO_THROW(lm_nav::core::loadPalette(f)) << f;
+  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([] { lm_nav::core::loadPalette("/nonexistent.yaml"); }),
+            "/nonexistent.yaml: cannot open the file");
+  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([] { lm_nav::core::loadPalette("/tmp"); }),
+            "/tmp: is not a regular file");
+  char dir[] = "/tmp/lm_nav_palette_XXXXXX";
+  ASSERT_NE(mkdtemp(dir), nullptr);
+  const std::string big = std::string(dir) + "/big.yaml";
+  {
+    std::ofstream out(big);
+    out << "landmarks: []\nobjects: []\n";
+  }
+  ASSERT_EQ(truncate(big.c_str(), lm_nav::core::kMaxPaletteFileBytes + 1), 0);  // sparse: nothing is written
+  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([&] { lm_nav::core::loadPalette(big); }),
+            big + ": has " + std::to_string(lm_nav::core::kMaxPaletteFileBytes + 1) + " bytes (the limit is " +
+                std::to_string(lm_nav::core::kMaxPaletteFileBytes) + ")");
+  unlink(big.c_str());
+  rmdir(dir);
 }
 
 TEST(Camera, ALandmarkStraightAheadIsCentredWithTheHeightItsDistanceGives)
@@ -225,7 +350,7 @@ TEST(Detector, TwoBlobsOfOneColourSideBySideAtTwoDistancesStayApart)
   const Palette palette = Palette::forWorld(w);
   cv::Mat image(camera.height, camera.width, CV_8UC3,
                 cv::Scalar(Palette::floor().r, Palette::floor().g, Palette::floor().b));
-  const lm_nav::core::Rgb c = Palette::rgb(1);
+  const lm_nav::core::Rgb c = Palette::tableColour(1);
   // Columns 100-109 rows 20-43 (near), 110-115 rows 28-35 (far), touching.
   cv::rectangle(image, cv::Rect(100, 20, 10, 24), cv::Scalar(c.r, c.g, c.b), cv::FILLED);
   cv::rectangle(image, cv::Rect(110, 28, 6, 8), cv::Scalar(c.r, c.g, c.b), cv::FILLED);
@@ -240,7 +365,7 @@ TEST(Detector, TwoBlobsOfOneColourSideBySideAtTwoDistancesStayApart)
   cv::Mat specks = image.clone();
   specks.setTo(cv::Scalar(Palette::floor().r, Palette::floor().g, Palette::floor().b));
   specks.at<cv::Vec3b>(10, 10) = cv::Vec3b(c.r, c.g, c.b);
-  const lm_nav::core::Rgb stranger = Palette::rgb(50);
+  const lm_nav::core::Rgb stranger = Palette::tableColour(50);
   cv::rectangle(specks, cv::Rect(200, 20, 10, 24), cv::Scalar(stranger.r, stranger.g, stranger.b), cv::FILLED);
   // A strip one column wide is the blended edge of an object in a blurred image, not a landmark.
   cv::rectangle(specks, cv::Rect(300, 10, 1, 40), cv::Scalar(c.r, c.g, c.b), cv::FILLED);

@@ -27,6 +27,10 @@ constexpr size_t kRouteMaxColourLength = 255;
 constexpr int64_t kRouteMaxStep = 2147483647;  ///< INT_MAX: steps are ints in the core
 constexpr size_t kRouteMaxBytes = 16 * 1024 * 1024;
 
+/// What is wrong with `c` as a colour name of the route format (empty when nothing is): the one
+/// colour grammar, '!'..'~' except ',', at most kRouteMaxColourLength bytes.
+std::string colourProblem(const std::string& c, bool may_be_empty = false);
+
 /// A route the format cannot carry, or bytes that are not a valid encoded route; what() says what
 /// is wrong ("bad CRC: ...", "truncated at byte N: ...", "unknown version N ...", "bad magic ...").
 class RouteCodecError : public std::runtime_error

@@ -8,8 +8,10 @@
 #include <opencv2/core.hpp>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,17 +32,55 @@ enum PixelClass : uint8_t
   kObstacle = 255
 };
 
-/// The colours a camera tells apart in one world: each landmark colour (in the order of their
-/// names), then the target's and the nest's, each given an RGB from one fixed table of colours
-/// chosen far apart from each other and from the sky, the floor and the obstacles. A pixel is
-/// classified once, through a 32 x 32 x 32 lookup table, as its nearest colour of the table.
+/// One named colour of a palette.
+struct PaletteColour
+{
+  std::string name;
+  core::Rgb rgb;
+};
+
+/// A palette that cannot be built: `field` names the entry (e.g. "landmarks[2].rgb").
+class PaletteError : public std::invalid_argument
+{
+public:
+  PaletteError(const std::string& field, const std::string& problem)
+    : std::invalid_argument(field + ": " + problem), field_(field), problem_(problem)
+  {
+  }
+  const std::string& field() const
+  {
+    return field_;
+  }
+  const std::string& problem() const
+  {
+    return problem_;
+  }
+
+private:
+  std::string field_;
+  std::string problem_;
+};
+
+/// The colours a camera tells apart: landmark colours (entries 1..landmarks), then objects' (the
+/// target, the nest). A simulated world's palette gives each of its colours an RGB from one fixed
+/// table of colours chosen far apart from each other and from the sky, the floor and the obstacles;
+/// a palette file (a real camera's) gives its own. A pixel is classified once, through a
+/// 32 x 32 x 32 lookup table, as its nearest colour within kMaxDistance.
 class Palette
 {
 public:
-  /// Entries the fixed table holds: a world with more colours than this is refused.
+  /// Entries the fixed table holds, and the most a palette may have.
   static int capacity();
+  /// Two colours of a palette, or one and the sky, floor or obstacle colour, at least this far
+  /// apart (Euclidean, RGB): nearer, the lookup table's 8-level bins cannot tell them apart.
+  static constexpr int kMinSeparation = 40;
+  /// A pixel farther than this from every colour of the palette and the background is of no class.
+  static constexpr int kMaxDistance = 90;
   /// Throws std::invalid_argument naming the count when the world has more colours than capacity().
   static Palette forWorld(const core::World& world);
+  /// A palette of given colours. Throws PaletteError naming the entry: a name the route format
+  /// cannot carry, a name given twice, colours nearer than kMinSeparation, more than capacity().
+  static Palette fromColours(const std::vector<PaletteColour>& landmarks, const std::vector<PaletteColour>& objects);
   /// Entries 1..size() (0 is no entry).
   int size() const
   {
@@ -54,22 +94,42 @@ public:
   {
     return entry >= 1 && entry <= landmarks_;
   }
+  int landmarks() const
+  {
+    return landmarks_;
+  }
   /// The entry of a colour name, or 0.
   int entryOf(const std::string& name) const;
-  static core::Rgb rgb(int entry);
+  core::Rgb rgb(int entry) const
+  {
+    return rgbs_.at(static_cast<size_t>(entry - 1));
+  }
+  /// Colour `k` (1..capacity()) of the fixed table.
+  static core::Rgb tableColour(int k);
   static core::Rgb sky();
   static core::Rgb floor();
   static core::Rgb obstacle();
-  /// A pixel's class: a table entry (1..capacity(), a palette entry when <= size()), kSky, kFloor,
-  /// kObstacle, or kUnknown when no colour of the table is near.
-  static uint8_t classify(uint8_t r, uint8_t g, uint8_t b);
+  /// A pixel's class: an entry (1..size(); a world's palette may also give a table colour of no
+  /// entry, > size()), kSky, kFloor, kObstacle, or kUnknown when no colour is near.
+  uint8_t classify(uint8_t r, uint8_t g, uint8_t b) const
+  {
+    return (*lut_)[static_cast<size_t>((r >> 3) << 10 | (g >> 3) << 5 | (b >> 3))];
+  }
   /// The table classify() reads: index (r >> 3) << 10 | (g >> 3) << 5 | (b >> 3).
-  static const uint8_t* lookupTable();
+  const uint8_t* lookupTable() const
+  {
+    return lut_->data();
+  }
 
 private:
   std::vector<std::string> names_;
+  std::vector<core::Rgb> rgbs_;
   int landmarks_ = 0;
+  std::shared_ptr<const std::vector<uint8_t>> lut_;
 };
+
+/// A palette file's text (YAML: `landmarks` and `objects`, each a list of {name, rgb: [r, g, b]}).
+std::string paletteToYaml(const Palette& palette);
 
 /// What the renderer drew of one landmark in a frame, for judging the detector: how many columns
 /// its disc spans and in how many of them it is in front at the horizon (not hidden).
@@ -228,13 +288,23 @@ struct PerceptionStats
   double distanceErrorQuantile(double q) const;
 };
 
+/// The detections as a locator reports them: the nearest blob of each colour stands for it
+/// (detections come nearest first), landmarks and objects apart.
+void reportDetections(const std::vector<Detection>& detections, const Palette& palette,
+                      std::vector<core::SeenObject>& landmarks, std::vector<core::SeenObject>& objects);
+
+/// Given each frame a camera locator renders, before it is detected (a simulator publishing its
+/// camera's images). The frame is the locator's buffer: copy what must outlive the call.
+using FrameSink = std::function<void(const cv::Mat& frame)>;
+
 /// The camera as a robot's locator: renders the frame, detects, replaces the truth with the
-/// detections (the best one per colour), and adds to `stats` (when given) how they matched the
-/// truth it replaced.
+/// detections (reportDetections), and adds to `stats` (when given) how they matched the truth it
+/// replaced.
 std::shared_ptr<const core::LocatorFactory> cameraLocator(const core::CameraParams& camera,
                                                           const core::SensorParams& sensors,
                                                           std::shared_ptr<PerceptionStats> stats = nullptr,
-                                                          std::shared_ptr<std::mutex> stats_lock = nullptr);
+                                                          std::shared_ptr<std::mutex> stats_lock = nullptr,
+                                                          FrameSink sink = nullptr);
 
 }  // namespace vision
 }  // namespace lm_nav
