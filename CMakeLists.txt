@@ -11,8 +11,8 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  geometry_msgs message_generation nav_msgs nodelet pluginlib rosbag roscpp rosgraph_msgs std_msgs std_srvs tf2
-  tf2_ros visualization_msgs)
+  geometry_msgs image_transport message_generation nav_msgs nodelet pluginlib rosbag roscpp rosgraph_msgs
+  sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
@@ -24,10 +24,10 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES lm_nav_core lm_nav_vision lm_nav_lab lm_nav_ros
+  LIBRARIES lm_nav_core lm_nav_vision lm_nav_lab lm_nav_ros lm_nav_ros_vision
   CATKIN_DEPENDS
-    geometry_msgs message_runtime nav_msgs nodelet pluginlib rosbag roscpp rosgraph_msgs std_msgs std_srvs tf2
-    tf2_ros visualization_msgs
+    geometry_msgs image_transport message_runtime nav_msgs nodelet pluginlib rosbag roscpp rosgraph_msgs sensor_msgs
+    std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS OpenCV
 )
 
@@ -134,6 +134,10 @@ endmacro()
 add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/robot_link.cpp src/lm_ros/compact_route.cpp
   src/lm_ros/frames.cpp)
 lm_nav_ros_target(lm_nav_ros)
+# Images in and out: the simulator's camera topic and lm_perception's reading of any camera.
+add_library(lm_nav_ros_vision src/lm_ros/perception.cpp)
+lm_nav_ros_target(lm_nav_ros_vision)
+target_link_libraries(lm_nav_ros_vision lm_nav_ros lm_nav_vision)
 add_library(lm_nav_route_archive src/lm_route_store/route_archive.cpp)
 lm_nav_ros_target(lm_nav_route_archive)
 target_link_libraries(lm_nav_route_archive lm_nav_ros)
@@ -148,7 +152,7 @@ target_link_libraries(lm_nav_ros_lab lm_nav_ros lm_nav_lab)
 add_library(lm_nav_nodelets src/lm_nodelets/nodelets.cpp src/lm_sim/sim_node.cpp)
 lm_nav_ros_target(lm_nav_nodelets)
 target_include_directories(lm_nav_nodelets PRIVATE src)
-target_link_libraries(lm_nav_nodelets lm_nav_ros_lab lm_nav_route_archive)
+target_link_libraries(lm_nav_nodelets lm_nav_ros_lab lm_nav_ros_vision lm_nav_route_archive)
 
 add_executable(lm_sim src/lm_sim/main.cpp)
 lm_nav_ros_target(lm_sim)
@@ -162,6 +166,9 @@ target_link_libraries(lm_scout lm_nav_ros)
 add_executable(lm_follower src/lm_follower/main.cpp)
 lm_nav_ros_target(lm_follower)
 target_link_libraries(lm_follower lm_nav_ros)
+add_executable(lm_perception src/lm_perception/main.cpp)
+lm_nav_ros_target(lm_perception)
+target_link_libraries(lm_perception lm_nav_ros_vision lm_nav_lab)
 add_executable(lm_route_store src/lm_route_store/main.cpp)
 lm_nav_ros_target(lm_route_store)
 target_link_libraries(lm_route_store lm_nav_route_archive)
@@ -171,12 +178,13 @@ install(TARGETS lm_nav_core lm_nav_vision lm_nav_lab lm_nav_cli
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_nav_ros lm_nav_route_archive lm_nav_ros_lab lm_nav_nodelets
+install(TARGETS lm_nav_ros lm_nav_ros_vision lm_nav_route_archive lm_nav_ros_lab lm_nav_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_batch lm_benchmark lm_camera_survey lm_micro_benchmarks lm_experiment lm_follower lm_route lm_route_store lm_scout lm_sim
+install(TARGETS lm_batch lm_benchmark lm_camera_survey lm_micro_benchmarks lm_experiment lm_follower lm_perception lm_route
+  lm_route_store lm_scout lm_sim
   lm_trial lm_wire_survey
   lm_world
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -11,4 +11,7 @@
   <class name="lm_nav/RouteStore" type="lm_nav::RouteStoreNodelet" base_class_type="nodelet::Nodelet">
     <description>The route store (lm_route_store) as a nodelet.</description>
   </class>
+  <class name="lm_nav/Perception" type="lm_nav::PerceptionNodelet" base_class_type="nodelet::Nodelet">
+    <description>The camera's landmark detector (lm_perception) as a nodelet.</description>
+  </class>
 </library>

@@ -16,6 +16,7 @@
   <exec_depend>message_runtime</exec_depend>
 
   <depend>geometry_msgs</depend>
+  <depend>image_transport</depend>
   <depend>libopencv-dev</depend>
   <depend>nav_msgs</depend>
   <depend>nodelet</depend>
@@ -23,6 +24,7 @@
   <depend>rosbag</depend>
   <depend>roscpp</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>tf2</depend>

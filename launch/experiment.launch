@@ -2,7 +2,11 @@
      by itself when both missions are over, with the trial's figures on /result (latched) and, with
      out:=FILE, in FILE as the CSV that lm_trial writes. Every node is required: one that fails ends
      the launch.
-     roslaunch lm_nav experiment.launch seed:=3 out:=/tmp/trial.csv -->
+     roslaunch lm_nav experiment.launch seed:=3 out:=/tmp/trial.csv
+     With camera:=true each robot sees through its camera: the simulator renders its frames
+     (sensing: camera) and publishes them on /<robot>/camera/image_raw, an lm_perception per robot
+     reads them into /<robot>/camera/landmarks, and the robots take their landmarks from there; the
+     trial equals lm_trial params sensing=camera with the same seed. -->
 <launch>
   <arg name="world_file" default="$(find lm_nav)/config/worlds/default.yaml" doc="world file (YAML)"/>
   <arg name="seed" default="1" doc="trial seed: the same seed gives the same run as lm_trial"/>
@@ -17,6 +21,7 @@
   <arg name="out" default="" doc="write the trial's figures to this CSV file (as lm_trial --csv)"/>
   <arg name="wait_for" default="$(eval '[' + ', '.join((['record'] if arg('record') else []) + (['rviz'] if arg('rviz') else [])) + ']')"
        doc="nodes the first tick waits for (they must subscribe to /clock), so that recorders and viewers see it all"/>
+  <arg name="camera" default="false" doc="the robots see their landmarks in camera images (lm_perception)"/>
   <arg name="cell_size" default="1.0" doc="metres per grid cell: the map, tf, odometry and paths are in metres"/>
   <arg name="wait_for_start" default="false" doc="the first tick waits for a call of /lm_sim/start"/>
   <arg name="exit_when_over" default="true" doc="the simulator (and so the launch) ends when the trial is over"/>
@@ -35,6 +40,8 @@
     <param name="out" value="$(arg out)"/>
     <param name="wait_for_start" value="$(arg wait_for_start)"/>
     <param name="exit_when_over" value="$(arg exit_when_over)"/>
+    <param if="$(arg camera)" name="sensing" value="camera"/>
+    <param if="$(arg camera)" name="publish_landmarks" value="false"/>
     <rosparam param="robots">[scout, follower]</rosparam>
     <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
   </node>
@@ -44,6 +51,7 @@
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="homing" value="$(arg homing)"/>
+    <param if="$(arg camera)" name="landmarks_from" value="camera/landmarks"/>
     <remap from="store_route" to="/store_route"/>
   </node>
 
@@ -57,9 +65,23 @@
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="homing" value="$(arg homing)"/>
+    <param if="$(arg camera)" name="landmarks_from" value="camera/landmarks"/>
     <remap from="route" to="/scout/route"/>
     <remap from="route_compact" to="/scout/route_compact"/>
   </node>
+
+  <group if="$(arg camera)">
+    <node pkg="lm_nav" type="lm_perception" name="perception" ns="scout" required="true" output="screen">
+      <rosparam command="load" file="$(arg params)"/>
+      <rosparam command="load" file="$(arg extra_params)"/>
+      <param name="world_file" value="$(arg world_file)"/>
+    </node>
+    <node pkg="lm_nav" type="lm_perception" name="perception" ns="follower" required="true" output="screen">
+      <rosparam command="load" file="$(arg params)"/>
+      <rosparam command="load" file="$(arg extra_params)"/>
+      <param name="world_file" value="$(arg world_file)"/>
+    </node>
+  </group>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find lm_nav)/config/lm_nav.rviz"/>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="--all --output-name=$(arg bag)"/>

@@ -21,6 +21,7 @@ packages=(
   libstd-srvs-dev libgeometry-msgs-dev libvisualization-msgs-dev libros-rosgraph-msgs-dev librostest-dev python3-roslaunch
   python3-rosmaster python3-rostopic rosbash libbenchmark-dev python3-matplotlib libcli11-dev parallel
   rviz xvfb xauth imagemagick libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
+  libimage-transport-dev libsensor-msgs-dev python3-sensor-msgs
 )
 # Only the fuzz builds (scripts/fuzz.sh: test and fuzz) need clang and its fuzzer runtime.
 fuzz_packages=(clang libclang-rt-14-dev)

@@ -1,6 +1,7 @@
 #include "lm_nav/lab/palette_io.h"
 
 #include <sys/stat.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -18,6 +19,52 @@ namespace
 std::string compose(const std::string& file, const std::string& field, const std::string& problem)
 {
   return field.empty() ? file + ": " + problem : file + ": field '" + field + "': " + problem;
+}
+
+/// Counts documents without building them.
+class DocumentCounter : public YAML::EventHandler
+{
+public:
+  void OnDocumentStart(const YAML::Mark&) override
+  {
+  }
+  void OnDocumentEnd() override
+  {
+  }
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override
+  {
+  }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override
+  {
+  }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override
+  {
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override
+  {
+  }
+  void OnSequenceEnd() override
+  {
+  }
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override
+  {
+  }
+  void OnMapEnd() override
+  {
+  }
+};
+
+/// How many documents the text holds, counted up to 2. Not YAML::LoadAll: yaml-cpp 0.7's never
+/// ends on some malformed text (a leading ','), whose parser yields document after document.
+size_t documents(const std::string& text)
+{
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  size_t n = 0;
+  while (n < 2 && parser.HandleNextDocument(counter))
+    ++n;
+  return n;
 }
 
 class PaletteReader
@@ -126,10 +173,12 @@ vision::Palette parsePalette(const std::string& yaml_text, const std::string& so
     throw PaletteFileError(source, "",
                            "has " + std::to_string(yaml_text.size()) + " bytes (the limit is " +
                                std::to_string(kMaxPaletteFileBytes) + ")");
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
+  size_t docs = 0;
   try
   {
-    docs = YAML::LoadAll(yaml_text);
+    docs = documents(yaml_text);
+    root = YAML::Load(yaml_text);
   }
   catch (const YAML::ParserException& e)
   {
@@ -137,13 +186,13 @@ vision::Palette parsePalette(const std::string& yaml_text, const std::string& so
                            "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
                                std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
-  if (docs.empty() || !docs[0] || docs[0].IsNull())
+  if (docs > 1)
+    throw PaletteFileError(source, "", "has more than one YAML document");
+  if (!root || root.IsNull())
     throw PaletteFileError(source, "", "the file is empty");
-  if (docs.size() > 1)
-    throw PaletteFileError(source, "", "has " + std::to_string(docs.size()) + " YAML documents (one is allowed)");
   try
   {
-    return PaletteReader(source).read(docs[0]);
+    return PaletteReader(source).read(root);
   }
   catch (const YAML::Exception& e)
   {

@@ -1,9 +1,10 @@
 // The nodes as nodelets (nodelet_plugins.xml names them lm_nav/Sim, lm_nav/Scout, lm_nav/Follower
-// and lm_nav/RouteStore).
+// lm_nav/RouteStore and lm_nav/Perception).
 #include <pluginlib/class_list_macros.hpp>
 
 #include "lm_follower/follower_node.h"
 #include "lm_nav/ros/nodelet_of.h"
+#include "lm_perception/perception_node.h"
 #include "lm_route_store/route_store_node.h"
 #include "lm_scout/scout_node.h"
 #include "lm_sim/sim_node.h"
@@ -14,9 +15,11 @@ using SimNodelet = NodeletOf<SimNode>;
 using ScoutNodelet = NodeletOf<ScoutNode>;
 using FollowerNodelet = NodeletOf<FollowerNode>;
 using RouteStoreNodelet = NodeletOf<RouteStoreNode>;
+using PerceptionNodelet = NodeletOf<PerceptionNode>;
 }  // namespace lm_nav
 
 PLUGINLIB_EXPORT_CLASS(lm_nav::SimNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(lm_nav::ScoutNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(lm_nav::FollowerNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(lm_nav::RouteStoreNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(lm_nav::PerceptionNodelet, nodelet::Nodelet)

@@ -7,12 +7,15 @@
 
 namespace lm_nav
 {
-RobotLink::RobotLink(ros::NodeHandle nh, std::string name, core::Role role, uint32_t index, Step step)
+RobotLink::RobotLink(ros::NodeHandle nh, std::string name, core::Role role, uint32_t index, Step step,
+                     const std::string& landmarks_from)
   : name_(std::move(name)), role_(role), index_(index), step_(std::move(step))
 {
   // Latched: the simulator gets the hello even when it subscribes after it was sent.
   command_pub_ = nh.advertise<Command>(names::kCommand, names::kLockstepQueue, true);
   observation_sub_ = nh.subscribe(names::kObservation, names::kObservationInQueue, &RobotLink::onObservation, this);
+  if (!landmarks_from.empty())
+    landmarks_sub_ = nh.subscribe(landmarks_from, names::kLockstepQueue, &RobotLink::onLandmarks, this);
 }
 
 void RobotLink::hello()
@@ -28,6 +31,7 @@ void RobotLink::hello()
   c->robot_index = index_;
   answered_ = 0;
   answered_event_ = false;
+  held_.reset();
   spawned_ = true;
   stopped_ = false;
   command_pub_.publish(c);
@@ -61,24 +65,74 @@ void RobotLink::onObservation(const Observation::ConstPtr& msg)
   // (it did not move the robot) for whatever the robot does next.
   if (answered_ != 0 && (msg->tick < answered_ || (msg->tick == answered_ && !answered_event_)))
     return;
+  if (!landmarks_sub_)
+  {
+    answer(*msg);
+    return;
+  }
+  held_ = msg;
+  tryMerge();
+}
+
+void RobotLink::onLandmarks(const Observation::ConstPtr& msg)
+{
+  const ros::Time& t = msg->header.stamp;
+  if (!merged_.isZero() && t <= merged_)
+  {
+    ROS_WARN("%s: landmarks stamped %.3f refused: that tick is answered already (a late frame)", name_.c_str(),
+             t.toSec());
+    return;
+  }
+  if (!landmarks_.emplace(t, msg).second)
+  {
+    ROS_WARN("%s: landmarks stamped %.3f refused: a second message for that stamp", name_.c_str(), t.toSec());
+    return;
+  }
+  if (landmarks_.size() > kMaxHeldLandmarks)
+  {
+    ROS_WARN("%s: landmarks stamped %.3f dropped: no observation of that stamp came", name_.c_str(),
+             landmarks_.begin()->first.toSec());
+    landmarks_.erase(landmarks_.begin());
+  }
+  tryMerge();
+}
+
+void RobotLink::tryMerge()
+{
+  if (!held_)
+    return;
+  const auto it = landmarks_.find(held_->header.stamp);
+  if (it == landmarks_.end())
+    return;
+  Observation merged = *held_;
+  merged.landmarks = it->second->landmarks;
+  merged.objects = it->second->objects;
+  merged_ = held_->header.stamp;
+  landmarks_.erase(landmarks_.begin(), std::next(it));
+  held_.reset();
+  answer(merged);
+}
+
+void RobotLink::answer(const Observation& msg)
+{
   core::Observation obs;
   try
   {
-    obs = fromMsg(*msg);
+    obs = fromMsg(msg);
   }
   catch (const MessageError& e)
   {
-    ROS_ERROR("%s: observation %u rejected: %s", name_.c_str(), msg->tick, e.what());
+    ROS_ERROR("%s: observation %u rejected: %s", name_.c_str(), msg.tick, e.what());
     return;
   }
-  stamp_ = msg->header.stamp;
+  stamp_ = msg.header.stamp;
   const core::MissionStep s = step_(obs);
   logEvent(s);
-  const auto c = boost::make_shared<Command>(commandMsg(s, msg->tick));
+  const auto c = boost::make_shared<Command>(commandMsg(s, msg.tick));
   // The answer belongs to the observation's tick: the simulator's clock, not this node's.
   c->header.stamp = stamp_;
   c->over = stopped_;
-  answered_ = msg->tick;
+  answered_ = msg.tick;
   answered_event_ = s.event != core::MissionEvent::None;
   command_pub_.publish(c);
 }

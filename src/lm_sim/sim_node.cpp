@@ -20,9 +20,11 @@
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/world_io.h"
+#include "lm_nav/vision/camera.h"
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/names.h"
 #include "lm_nav/ros/node_main.h"
+#include "lm_nav/ros/perception.h"
 #include "lm_nav/ros/trial_result.h"
 
 namespace lm_nav
@@ -197,7 +199,8 @@ void SimNode::readParams(ros::NodeHandle& pnh)
 {
   std::vector<std::string> own{
       "world_file", "generate",       "world_seed",     "seed", "tick_period", "step_delay", "command_timeout",
-      "linger",     "exit_when_over", "wait_for_start", "out",  "robots",      "wait_for",   "robots_are_obstacles"};
+      "linger",     "exit_when_over", "wait_for_start", "out",  "robots",      "wait_for",   "robots_are_obstacles",
+      "publish_images", "publish_landmarks"};
   for (const std::string& key : frameParamKeys())
     own.push_back(key);
   warnUnknownParams(pnh, own);
@@ -219,6 +222,14 @@ void SimNode::readParams(ros::NodeHandle& pnh)
   if (!out_.empty())
     checkOutputPath("out", out_, false);
   wait_for_ = readNames(pnh, "wait_for", {});
+  const bool camera = trial_.sim.sensing == core::Sensing::Camera;
+  pnh.param("publish_images", publish_images_, camera);
+  pnh.param("publish_landmarks", publish_landmarks_, true);
+  if (publish_images_ && !camera)
+    throw std::invalid_argument("parameter '~publish_images': needs sensing: camera (only then are frames rendered)");
+  if (!publish_landmarks_ && !publish_images_)
+    throw std::invalid_argument(
+        "parameter '~publish_landmarks' = false: needs ~publish_images (the robots would see no landmarks at all)");
 }
 
 void SimNode::addRobot(const RobotEntry& entry)
@@ -237,6 +248,8 @@ void SimNode::addRobot(const RobotEntry& entry)
   robot.status_pub = rnh.advertise<RobotStatus>(names::kStatus, names::kLockstepQueue, true);
   robot.path_pub = rnh.advertise<nav_msgs::Path>(names::kPath, 1, true);
   robot.odom_pub = rnh.advertise<nav_msgs::Odometry>(names::kOdom, names::kLockstepQueue);
+  if (publish_images_)
+    robot.camera_pub = image_transport::ImageTransport(rnh).advertiseCamera(names::kCameraImage, names::kLockstepQueue);
   robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
                                              [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
   robot.path.header.frame_id = frames_.map;
@@ -266,6 +279,9 @@ bool SimNode::gateOpen() const
   {
     if (r->command_sub.getNumPublishers() == 0 || r->observation_pub.getNumSubscribers() == 0)
       return false;
+    // Robots that see through lm_perception: it must hear the first frame.
+    if (!publish_landmarks_ && r->camera_pub.getNumSubscribers() == 0)
+      return false;
   }
   for (const std::string& name : wait_for_)
   {
@@ -293,8 +309,12 @@ void SimNode::start()
 
 void SimNode::spawn(Robot& robot)
 {
-  robot.sim =
-      std::make_unique<core::Simulator>(world_, trial_.sim, core::robotStreams(seed_, robot.role, robot.index).sensor);
+  core::SimParams sim = trial_.sim;
+  // The same camera as headless, its frames kept for the robot's camera topic.
+  if (publish_images_)
+    sim.locator = vision::cameraLocator(sim.camera, sim.sensors, nullptr, nullptr,
+                                        [&robot](const cv::Mat& frame) { frame.copyTo(robot.frame); });
+  robot.sim = std::make_unique<core::Simulator>(world_, sim, core::robotStreams(seed_, robot.role, robot.index).sensor);
   robot.id = robot.sim->addRobot(core::poseAt(world_.home().cell, world_.home().heading_deg));
   robot.state = State::Active;
   robot.answer.reset();
@@ -521,6 +541,10 @@ void SimNode::publish(Robot& robot)
   const auto msg = boost::make_shared<Observation>(toMsg(obs));
   msg->header.stamp = now;
   msg->header.frame_id = frames_.baseOf(robot.name);
+  if (publish_images_)
+    publishFrame(robot, msg->header);
+  if (!publish_landmarks_)
+    msg->landmarks.clear(), msg->objects.clear();
   // The odometer counts the action just carried out as the robot's bump sensor saw it.
   robot.odometer.count(robot.moved ? robot.action : core::Action::Stop, obs.bump);
   robot.moved = false;
@@ -554,6 +578,14 @@ void SimNode::publish(Robot& robot)
     robot.path_pub.publish(robot.path);
   if (robot.state == State::Active)
     robot.observation_pub.publish(msg);
+}
+
+/// The frame the observation was read from: the camera is at the robot's centre, in its base frame.
+void SimNode::publishFrame(Robot& robot, const std_msgs::Header& header)
+{
+  const auto image = boost::make_shared<sensor_msgs::Image>(imageMsg(robot.frame, header));
+  const auto info = boost::make_shared<sensor_msgs::CameraInfo>(cameraInfoMsg(trial_.sim.camera, header));
+  robot.camera_pub.publish(image, info);
 }
 
 /// map -> odom (the truth's correction of the odometry) and odom -> base_link (the odometry), one

@@ -3,6 +3,7 @@
 #ifndef LM_NAV_SIM_SIM_NODE_H
 #define LM_NAV_SIM_SIM_NODE_H
 
+#include <image_transport/image_transport.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
@@ -62,6 +63,13 @@ std::vector<RobotEntry> parseRobotEntries(const std::vector<std::string>& items)
 /// motion noise shows as drift; map -> odom is the correction from the simulator's true pose, as a
 /// simulator publishes its ground truth. Only the simulator knows the truth: the robots see
 /// observations only.
+///
+/// Camera (sensing: camera): each robot's observation is read from the frame its camera renders,
+/// as headless. With ~publish_images (the default then) the frame goes out on
+/// <robot>/camera/image_raw with camera_info, stamped as the observation; with
+/// ~publish_landmarks: false the observations carry no landmarks or objects, which the robots then
+/// take from lm_perception (~landmarks_from), and the first tick waits for a subscriber to every
+/// camera.
 class SimNode
 {
 public:
@@ -110,6 +118,8 @@ private:
     ros::Publisher status_pub;
     ros::Publisher path_pub;
     ros::Publisher odom_pub;
+    image_transport::CameraPublisher camera_pub;  ///< with ~publish_images
+    cv::Mat frame;                                ///< the camera's last frame (the observation's)
     nav_msgs::Path path;
     Odometer odometer;
     bool moved = false;  ///< carried out an action this tick: the odometer counts it once observed
@@ -131,6 +141,7 @@ private:
   void shareCells();
   void settle(Robot& robot);
   void publish(Robot& robot);
+  void publishFrame(Robot& robot, const std_msgs::Header& header);
   void publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now);
   void publishClock();
   void checkOver();
@@ -155,6 +166,8 @@ private:
   bool exit_when_over_ = true;
   bool wait_for_start_ = false;
   bool robots_are_obstacles_ = false;  ///< robots block each other's moves and probes
+  bool publish_images_ = false;        ///< each robot's camera frames on <robot>/camera/image_raw
+  bool publish_landmarks_ = true;      ///< observations carry landmarks (off: lm_perception's)
   std::string out_;
   std::vector<std::string> wait_for_;
   std::set<std::string> clock_subscribers_;

@@ -27,6 +27,10 @@ constexpr const char* kGetRoute = "get_route";
 constexpr const char* kStoreRoute = "store_route";  ///< answers once the route is on disk
 
 constexpr const char* kOdom = "odom";  ///< nav_msgs/Odometry of the robot's commanded motion
+/// A robot's camera (sensor_msgs/Image, rgb8, with camera_info beside it) and what lm_perception
+/// reads in it (lm_nav/Observation: landmarks and objects only, stamped as the image).
+constexpr const char* kCameraImage = "camera/image_raw";
+constexpr const char* kCameraLandmarks = "camera/landmarks";
 
 /// Deep queues on the lockstep topics: a recorder must not lose ticks when a trial runs at full
 /// speed.

@@ -76,6 +76,22 @@ inline core::MissionGoals readGoals(const ros::NodeHandle& pnh)
   return g;
 }
 
+/// ~landmarks_from: the topic a robot takes its landmarks from (lm_perception's camera/landmarks),
+/// or "" (the default) for the simulator's observation's own.
+inline std::string readLandmarksFrom(const ros::NodeHandle& pnh)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam("landmarks_from", v))
+    return "";
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeString)
+    throw std::invalid_argument("parameter '~landmarks_from': expected a topic name (a string)");
+  const std::string topic = static_cast<std::string>(v);
+  std::string why;
+  if (!topic.empty() && !ros::names::validate(topic, why))
+    throw std::invalid_argument("parameter '~landmarks_from' = '" + topic + "': " + why);
+  return topic;
+}
+
 template <typename Node>
 int runNode(int argc, char** argv, const char* name)
 {

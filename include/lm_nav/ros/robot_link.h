@@ -5,6 +5,7 @@
 #include <ros/ros.h>
 
 #include <functional>
+#include <map>
 #include <string>
 
 #include "lm_nav/Command.h"
@@ -23,7 +24,12 @@ public:
 
   /// Subscribes `observation` and advertises `command` under `nh`. `name` prefixes the log lines;
   /// `role` and `index` (the controller's ~robot_index) go with each hello, for the simulator to check.
-  RobotLink(ros::NodeHandle nh, std::string name, core::Role role, uint32_t index, Step step);
+  /// With `landmarks_from` (a topic, e.g. lm_perception's camera/landmarks), the landmarks and
+  /// objects of each observation are that topic's message of the same stamp, and an observation is
+  /// answered once both have come, in either order; a message of a stamp already answered (late)
+  /// or already held (twice) is refused with a warning.
+  RobotLink(ros::NodeHandle nh, std::string name, core::Role role, uint32_t index, Step step,
+            const std::string& landmarks_from = "");
 
   /// Asks the simulator to (re)spawn the robot at home, for a new mission; the first observation
   /// follows.
@@ -41,6 +47,12 @@ public:
 
 private:
   void onObservation(const Observation::ConstPtr& msg);
+  void onLandmarks(const Observation::ConstPtr& msg);
+  /// Answers the held observation once its landmarks have come.
+  void tryMerge();
+  void answer(const Observation& msg);
+  /// Landmark messages held at most, waiting for their observations (the oldest goes first).
+  static constexpr size_t kMaxHeldLandmarks = 64;
   void logEvent(const core::MissionStep& s) const;
 
   std::string name_;
@@ -48,6 +60,10 @@ private:
   uint32_t index_;
   ros::Publisher command_pub_;
   ros::Subscriber observation_sub_;
+  ros::Subscriber landmarks_sub_;
+  Observation::ConstPtr held_;                       ///< an observation waiting for its landmarks
+  std::map<ros::Time, Observation::ConstPtr> landmarks_;  ///< landmarks waiting for their observation
+  ros::Time merged_;                                 ///< the stamp last answered with landmarks
   Step step_;
   uint32_t answered_ = 0;  ///< the last tick answered; a repeated observation is not answered twice
   bool answered_event_ = false;
