@@ -253,10 +253,10 @@ if(CATKIN_ENABLE_TESTING)
   # Message conversion and the route archive: no master needed.
   catkin_add_gtest(lm_nav_ros_unit_test test/ros/test_conversions.cpp test/ros/test_route_archive.cpp
     test/ros/test_route_wire.cpp test/ros/test_compact_route.cpp test/ros/test_frames.cpp
-    test/ros/test_trial_result.cpp test/test_main.cpp)
+    test/ros/test_trial_result.cpp test/ros/test_perception.cpp test/test_main.cpp)
   if(TARGET lm_nav_ros_unit_test)
     lm_nav_ros_target(lm_nav_ros_unit_test)
-    target_link_libraries(lm_nav_ros_unit_test lm_nav_route_archive lm_nav_ros_lab)
+    target_link_libraries(lm_nav_ros_unit_test lm_nav_route_archive lm_nav_ros_lab lm_nav_ros_vision)
     target_compile_definitions(lm_nav_ros_unit_test PRIVATE LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   endif()
 
@@ -286,6 +286,13 @@ if(CATKIN_ENABLE_TESTING)
     LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config" LM_NAV_TEST_DIR="${PROJECT_SOURCE_DIR}/test/ros"
     LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
   add_dependencies(lm_nav_launch_ends_test lm_sim lm_scout lm_follower lm_route_store lm_trial)
+
+  # The camera path: a camera experiment equals the headless one, its bag replays bit for bit.
+  add_rostest_gtest(lm_nav_camera_test test/ros/camera.test test/ros/test_camera.cpp)
+  lm_nav_ros_target(lm_nav_camera_test)
+  target_compile_definitions(lm_nav_camera_test PRIVATE LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>"
+    LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  add_dependencies(lm_nav_camera_test lm_sim lm_scout lm_follower lm_route_store lm_perception lm_trial lm_world)
 
   # The route store under SIGKILL: a short run of scripts/store_crash_test.sh.
   add_rostest_gtest(lm_nav_store_crash_test test/ros/store_crash.test test/ros/test_store_crash.cpp)

@@ -37,7 +37,9 @@ public:
     if (queue < 1)
       throw std::invalid_argument("parameter '~queue' = " + std::to_string(queue) + ": must be >= 1");
     perception_ = std::make_unique<ImagePerception>(readPalette(pnh), trial.sim.camera);
-    pub_ = nh.advertise<Observation>(names::kCameraLandmarks, names::kLockstepQueue);
+    // Latched: a robot that connects after the first frame was read still gets it (the simulator
+    // waits for this node's subscription to the images, not for the robot's to this).
+    pub_ = nh.advertise<Observation>(names::kCameraLandmarks, names::kLockstepQueue, true);
     image_transport::ImageTransport it(nh);
     sub_ = it.subscribe(names::kCameraImage, static_cast<uint32_t>(queue), &PerceptionNode::onImage, this);
     ROS_INFO("%s: %d colours (%d landmarks), %d x %d images on %s", name_.c_str(), perception_->palette().size(),

@@ -541,8 +541,6 @@ void SimNode::publish(Robot& robot)
   const auto msg = boost::make_shared<Observation>(toMsg(obs));
   msg->header.stamp = now;
   msg->header.frame_id = frames_.baseOf(robot.name);
-  if (publish_images_)
-    publishFrame(robot, msg->header);
   if (!publish_landmarks_)
     msg->landmarks.clear(), msg->objects.clear();
   // The odometer counts the action just carried out as the robot's bump sensor saw it.
@@ -576,8 +574,12 @@ void SimNode::publish(Robot& robot)
   const bool event = robot.event != core::MissionEvent::None;
   if (robot.steps % 10 == 0 || event || robot.state == State::Done)
     robot.path_pub.publish(robot.path);
-  if (robot.state == State::Active)
-    robot.observation_pub.publish(msg);
+  if (robot.state != State::Active)
+    return;
+  // The frame first: lm_perception reads it while the observation is on its way.
+  if (publish_images_)
+    publishFrame(robot, msg->header);
+  robot.observation_pub.publish(msg);
 }
 
 /// The frame the observation was read from: the camera is at the robot's centre, in its base frame.
