@@ -309,5 +309,5 @@ if(CATKIN_ENABLE_TESTING)
   lm_nav_ros_target(lm_nav_node_params_test)
   target_compile_definitions(lm_nav_node_params_test PRIVATE
     LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>" LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  add_dependencies(lm_nav_node_params_test lm_sim lm_scout lm_follower lm_nav_nodelets)
+  add_dependencies(lm_nav_node_params_test lm_sim lm_scout lm_follower lm_perception lm_nav_nodelets)
 endif()

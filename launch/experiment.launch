@@ -83,6 +83,6 @@
     </node>
   </group>
 
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find lm_nav)/config/lm_nav.rviz"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find lm_nav)/config/lm_nav$(eval '_camera' if arg('camera') else '').rviz"/>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="--all --output-name=$(arg bag)"/>
 </launch>

@@ -26,9 +26,8 @@ public:
   FollowerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), params_(readTrialParams(pnh)), seed_(readSeed(pnh)), index_(readRobotIndex(pnh)), goals_(readGoals(pnh))
   {
-    warnUnknownParams(
-        pnh, {"seed", "robot_index", "target_colour", "nest_colour", "route_source", "route_id", "route_timeout",
-              "landmarks_from"});
+    warnUnknownParams(pnh, {"seed", "robot_index", "target_colour", "nest_colour", "route_source", "route_id",
+                            "route_timeout", "landmarks_from"});
     // A new trial (the simulator's reset): the next route starts a new mission with its seed.
     trial_sub_ = nh.subscribe<Trial>(names::kTrial, 1,
                                      [this](const Trial::ConstPtr& t)
@@ -41,9 +40,9 @@ public:
                                      });
     std::string source;
     pnh.param<std::string>("route_source", source, "topic");
-    link_ = std::make_unique<RobotLink>(nh, "lm_follower", core::Role::Follower, index_,
-                                        [this](const core::Observation& obs) { return step(obs); },
-                                        readLandmarksFrom(pnh));
+    link_ = std::make_unique<RobotLink>(
+        nh, "lm_follower", core::Role::Follower, index_, [this](const core::Observation& obs) { return step(obs); },
+        readLandmarksFrom(pnh));
     if (source == "topic")
     {
       route_sub_ = nh.subscribe(names::kRoute, 1, &FollowerNode::onRoute, this);

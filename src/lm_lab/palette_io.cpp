@@ -210,9 +210,9 @@ vision::Palette loadPalette(const std::string& path)
   if (!S_ISREG(st.st_mode))
     throw PaletteFileError(path, "", "is not a regular file");
   if (st.st_size > kMaxPaletteFileBytes)
-    throw PaletteFileError(path, "",
-                           "has " + std::to_string(st.st_size) + " bytes (the limit is " +
-                               std::to_string(kMaxPaletteFileBytes) + ")");
+    throw PaletteFileError(
+        path, "",
+        "has " + std::to_string(st.st_size) + " bytes (the limit is " + std::to_string(kMaxPaletteFileBytes) + ")");
   std::ifstream in(path);
   if (!in)
     throw PaletteFileError(path, "", "cannot open the file");

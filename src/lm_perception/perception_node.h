@@ -76,8 +76,7 @@ private:
     }
     catch (const MessageError& e)
     {
-      ROS_ERROR("%s: frame %u on %s refused: %s", name_.c_str(), image->header.seq, sub_.getTopic().c_str(),
-                e.what());
+      ROS_ERROR("%s: frame %u on %s refused: %s", name_.c_str(), image->header.seq, sub_.getTopic().c_str(), e.what());
     }
   }
 

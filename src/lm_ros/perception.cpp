@@ -1,7 +1,7 @@
 #include "lm_nav/ros/perception.h"
 
-#include <opencv2/imgproc.hpp>
 #include <sensor_msgs/image_encodings.h>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -54,8 +54,8 @@ Observation ImagePerception::perceive(const sensor_msgs::Image& image)
     throw MessageError("data has " + std::to_string(image.data.size()) + " bytes: step x height is " +
                        std::to_string(need));
   if (any_ && image.header.stamp < last_)
-    throw MessageError("stamp " + stampText(image.header.stamp) + " is before the last frame's (" +
-                       stampText(last_) + "): a late frame");
+    throw MessageError("stamp " + stampText(image.header.stamp) + " is before the last frame's (" + stampText(last_) +
+                       "): a late frame");
   if (any_ && image.header.stamp == last_)
     throw MessageError("stamp " + stampText(image.header.stamp) + " is the last frame's: a frame given twice");
   any_ = true;

@@ -27,7 +27,8 @@ class ScoutNode
 public:
   ScoutNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), name_(pnh.getNamespace())
   {
-    warnUnknownParams(pnh, {"seed", "robot_index", "target_colour", "nest_colour", "store", "wait_for_trial", "landmarks_from"});
+    warnUnknownParams(
+        pnh, {"seed", "robot_index", "target_colour", "nest_colour", "store", "wait_for_trial", "landmarks_from"});
     params_ = readTrialParams(pnh);
     goals_ = readGoals(pnh);
     const uint64_t seed = readSeed(pnh);
@@ -48,9 +49,9 @@ public:
                                        }
                                      });
     // After /trial: the simulator takes a robot that hears its observations for one that hears trials.
-    link_ = std::make_unique<RobotLink>(nh, "lm_scout", core::Role::Scout, index_,
-                                        [this](const core::Observation& obs) { return step(obs); },
-                                        readLandmarksFrom(pnh));
+    link_ = std::make_unique<RobotLink>(
+        nh, "lm_scout", core::Role::Scout, index_, [this](const core::Observation& obs) { return step(obs); },
+        readLandmarksFrom(pnh));
     // In a batch (~wait_for_trial) the first mission waits for the simulator's first reset.
     if (!wait_for_trial)
       begin(seed);

@@ -20,12 +20,12 @@
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/world_io.h"
-#include "lm_nav/vision/camera.h"
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/names.h"
 #include "lm_nav/ros/node_main.h"
 #include "lm_nav/ros/perception.h"
 #include "lm_nav/ros/trial_result.h"
+#include "lm_nav/vision/camera.h"
 
 namespace lm_nav
 {
@@ -197,10 +197,22 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
 
 void SimNode::readParams(ros::NodeHandle& pnh)
 {
-  std::vector<std::string> own{
-      "world_file", "generate",       "world_seed",     "seed", "tick_period", "step_delay", "command_timeout",
-      "linger",     "exit_when_over", "wait_for_start", "out",  "robots",      "wait_for",   "robots_are_obstacles",
-      "publish_images", "publish_landmarks"};
+  std::vector<std::string> own{"world_file",
+                               "generate",
+                               "world_seed",
+                               "seed",
+                               "tick_period",
+                               "step_delay",
+                               "command_timeout",
+                               "linger",
+                               "exit_when_over",
+                               "wait_for_start",
+                               "out",
+                               "robots",
+                               "wait_for",
+                               "robots_are_obstacles",
+                               "publish_images",
+                               "publish_landmarks"};
   for (const std::string& key : frameParamKeys())
     own.push_back(key);
   warnUnknownParams(pnh, own);

@@ -154,8 +154,8 @@ Palette Palette::fromColours(const std::vector<PaletteColour>& landmarks, const 
         throw PaletteError(field + ".name", "colour '" + c.name.substr(0, 64) + "' " + bad);
       const int same = p.entryOf(c.name);
       if (same > 0)
-        throw PaletteError(field + ".name",
-                           "colour '" + c.name + "' is given twice (also " + fields[static_cast<size_t>(same - 1)] + ")");
+        throw PaletteError(field + ".name", "colour '" + c.name + "' is given twice (also " +
+                                                fields[static_cast<size_t>(same - 1)] + ")");
       for (const auto& [bg, what] : {std::pair<core::Rgb, const char*>{kSkyRgb, "the sky"},
                                      {kFloorRgb, "the floor"},
                                      {kObstacleRgb, "the obstacle"}})
@@ -168,8 +168,8 @@ Palette Palette::fromColours(const std::vector<PaletteColour>& landmarks, const 
       for (size_t k = 0; k < p.rgbs_.size(); ++k)
       {
         if (distance2(c.rgb, p.rgbs_[k]) < kMinSeparation * kMinSeparation)
-          throw PaletteError(field + ".rgb", rgbText(c.rgb) + " is too near " + fields[k] + " '" + p.names_[k] +
-                                                 "' " + rgbText(p.rgbs_[k]) + " (colours must be at least " +
+          throw PaletteError(field + ".rgb", rgbText(c.rgb) + " is too near " + fields[k] + " '" + p.names_[k] + "' " +
+                                                 rgbText(p.rgbs_[k]) + " (colours must be at least " +
                                                  std::to_string(kMinSeparation) + " apart)");
       }
       p.names_.push_back(c.name);

@@ -146,7 +146,9 @@ TEST(Palette, GivenColoursClassifyAsTheirEntriesAndFarPixelsAsNone)
     many.push_back({"c" + std::to_string(k), Palette::tableColour(k)});
   EXPECT_EQ(Palette::fromColours(many, {}).size(), Palette::capacity()) << "the whole table is one palette";
   EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>(
-                [&] { Palette::fromColours(many, {{"one_more", {1, 2, 3}}}); }),
+                [&] {
+                  Palette::fromColours(many, {{"one_more", {1, 2, 3}}});
+                }),
             "landmarks: a palette holds at most " + std::to_string(Palette::capacity()) + " colours; this has " +
                 std::to_string(Palette::capacity() + 1));
 }
@@ -220,8 +222,9 @@ TEST(PaletteFile, TheShippedPalettesLoadAndAFileOverTheLimitIsRefusedUnread)
 {
   for (const std::string& f : paletteFixtures(std::string(LM_NAV_CONFIG_DIR) + "/palettes"))
     EXPECT_NO_THROW(lm_nav::core::loadPalette(f)) << f;
-  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([] { lm_nav::core::loadPalette("/nonexistent.yaml"); }),
-            "/nonexistent.yaml: cannot open the file");
+  EXPECT_EQ(
+      lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([] { lm_nav::core::loadPalette("/nonexistent.yaml"); }),
+      "/nonexistent.yaml: cannot open the file");
   EXPECT_EQ(lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([] { lm_nav::core::loadPalette("/tmp"); }),
             "/tmp: is not a regular file");
   char dir[] = "/tmp/lm_nav_palette_XXXXXX";

@@ -79,15 +79,17 @@ protected:
     dir_ = tempDir("camera");
     // The recorder names its topics, so it subscribes before the first tick (the simulator waits
     // for it on /clock): every frame of the run is in the bag.
-    const std::string topics = "/clock /scout/camera/image_raw /scout/camera/camera_info /scout/camera/landmarks "
-                               "/scout/observation /follower/camera/image_raw /follower/camera/landmarks "
-                               "/follower/observation";
-    const pid_t recorder = start("rosbag record -O " + dir_ + "/camera.bag " + topics + " __name:=camera_record",
-                                 dir_ + "/record.log");
+    const std::string topics =
+        "/clock /scout/camera/image_raw /scout/camera/camera_info /scout/camera/landmarks "
+        "/scout/observation /follower/camera/image_raw /follower/camera/landmarks "
+        "/follower/observation";
+    const pid_t recorder =
+        start("rosbag record -O " + dir_ + "/camera.bag " + topics + " __name:=camera_record", dir_ + "/record.log");
     // Paced (step_delay): a recorder's subscriber queue (100 messages) overflows at full speed.
-    rc_ = run("timeout 150 roslaunch lm_nav experiment.launch camera:=true seed:=2 'wait_for:=[camera_record]' "
-              "step_delay:=0.01 out:=" +
-              dir_ + "/ros.csv store_directory:=" + dir_ + "/routes > " + dir_ + "/launch.log 2>&1");
+    rc_ =
+        run("timeout 150 roslaunch lm_nav experiment.launch camera:=true seed:=2 'wait_for:=[camera_record]' "
+            "step_delay:=0.01 out:=" +
+            dir_ + "/ros.csv store_directory:=" + dir_ + "/routes > " + dir_ + "/launch.log 2>&1");
     stop(recorder);
   }
 
@@ -150,15 +152,14 @@ TEST_F(Camera, ABagOfImagesReplaysThroughCameraLaunchIntoTheSameObservations)
   ASSERT_EQ(run("'" + kBin + "/lm_world' show '" + kWorld + "' --palette " + dir_ + "/palette.yaml > /dev/null"), 0);
   ros::NodeHandle nh;
   std::vector<lm_nav::Observation::ConstPtr> replayed;
-  ros::Subscriber sub = nh.subscribe<lm_nav::Observation>("/replay/landmarks", 10000,
-                                                          [&](const lm_nav::Observation::ConstPtr& m)
-                                                          { replayed.push_back(m); });
+  ros::Subscriber sub = nh.subscribe<lm_nav::Observation>(
+      "/replay/landmarks", 10000, [&](const lm_nav::Observation::ConstPtr& m) { replayed.push_back(m); });
   const pid_t perception = start("roslaunch lm_nav camera.launch image:=/replay/image_raw palette:=" + dir_ +
                                      "/palette.yaml landmarks:=/replay/landmarks name:=replay_perception",
                                  dir_ + "/replay.log");
   ASSERT_TRUE(waitFor([&] { return sub.getNumPublishers() > 0; }, 60)) << slurp(dir_ + "/replay.log");
-  ASSERT_EQ(run("rosbag play -q " + bag + " --topics /scout/camera/image_raw /scout/camera/image_raw:=/replay/image_raw"),
-            0);
+  ASSERT_EQ(
+      run("rosbag play -q " + bag + " --topics /scout/camera/image_raw /scout/camera/image_raw:=/replay/image_raw"), 0);
   waitFor([&] { return replayed.size() >= images; }, 30);
   stop(perception);
   ASSERT_EQ(replayed.size(), images) << "every image read\n" << slurp(dir_ + "/replay.log");
@@ -174,16 +175,15 @@ TEST_F(Camera, FramesItCannotReadAreRefusedAndTheNextIsRead)
 {
   ros::NodeHandle nh;
   std::vector<lm_nav::Observation::ConstPtr> out;
-  ros::Subscriber sub = nh.subscribe<lm_nav::Observation>("/bad/landmarks", 100,
-                                                          [&](const lm_nav::Observation::ConstPtr& m)
-                                                          { out.push_back(m); });
+  ros::Subscriber sub = nh.subscribe<lm_nav::Observation>(
+      "/bad/landmarks", 100, [&](const lm_nav::Observation::ConstPtr& m) { out.push_back(m); });
   ros::Publisher pub = nh.advertise<sensor_msgs::Image>("/bad/image_raw", 100);
   const std::string log = dir_ + "/bad.log";
-  const pid_t perception = start("roslaunch lm_nav camera.launch image:=/bad/image_raw landmarks:=/bad/landmarks "
-                                 "name:=bad_perception",
-                                 log);
-  ASSERT_TRUE(waitFor([&] { return sub.getNumPublishers() > 0 && pub.getNumSubscribers() > 0; }, 60))
-      << slurp(log);
+  const pid_t perception = start(
+      "roslaunch lm_nav camera.launch image:=/bad/image_raw landmarks:=/bad/landmarks "
+      "name:=bad_perception",
+      log);
+  ASSERT_TRUE(waitFor([&] { return sub.getNumPublishers() > 0 && pub.getNumSubscribers() > 0; }, 60)) << slurp(log);
   sensor_msgs::Image good;
   good.encoding = "rgb8";
   good.width = 360, good.height = 64, good.step = 1080;
@@ -210,7 +210,7 @@ TEST_F(Camera, FramesItCannotReadAreRefusedAndTheNextIsRead)
   EXPECT_EQ(out[1]->header.stamp, ros::Time(4.0));
   const std::string text = slurp(log);
   for (const char* why : {"encoding 'mono8': expected rgb8, bgr8, rgba8 or bgra8",
-                                 "size 361 x 64: the camera's is 360 x 64", "a frame given twice", "a late frame"})
+                          "size 361 x 64: the camera's is 360 x 64", "a frame given twice", "a late frame"})
     EXPECT_NE(text.find(why), std::string::npos) << why << "\n" << text;
 }
 

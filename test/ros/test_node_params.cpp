@@ -206,6 +206,58 @@ TEST(NodeParams, SimRefusesAnEntryOfFourParts)
                       "parameter '~robots' item 0 = 'a:follower:scout:x': expected name, name:role or "
                       "name:follower:scout");
 }
+TEST(NodeParams, PerceptionNeedsExactlyOnePaletteSource)
+{
+  const NodeRun none = startNode("lm_perception", "no_palette");
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.err.find("set one of '~palette' (a palette file) and '~world_file' (a world, whose palette the "
+                          "simulator draws)"),
+            std::string::npos)
+      << none.err;
+  ros::param::set("/two_palettes/palette", std::string(LM_NAV_CONFIG_DIR) + "/palettes/example_camera.yaml");
+  ros::param::set("/two_palettes/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  const NodeRun two = startNode("lm_perception", "two_palettes");
+  EXPECT_EQ(two.status, 1);
+  EXPECT_NE(two.err.find("set one of '~palette'"), std::string::npos) << two.err;
+}
+
+TEST(NodeParams, PerceptionRefusesABadPaletteFileNamingItsField)
+{
+  const std::string file = ::testing::TempDir() + "lm_nav_bad_palette_" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(file) << "landmarks: [{name: 'lm,a', rgb: [255, 0, 0]}]\nobjects: []\n";
+  ros::param::set("/bad_palette/palette", file);
+  const NodeRun r = startNode("lm_perception", "bad_palette");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~palette': " + file +
+                       ": field 'landmarks[0].name': colour 'lm,a' has byte 0x2c at 2 (only '!'..'~' except ',' are "
+                       "allowed)"),
+            std::string::npos)
+      << r.err;
+  ros::param::set("/bad_width/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  ros::param::set("/bad_width/image_width", 0);
+  const NodeRun w = startNode("lm_perception", "bad_width");
+  EXPECT_EQ(w.status, 1);
+  EXPECT_NE(w.err.find("image_width"), std::string::npos) << w.err;
+}
+
+TEST(NodeParams, SimRefusesImagesWithoutTheCameraAndRobotsWithoutLandmarks)
+{
+  ros::param::set("/images_sim/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  ros::param::set("/images_sim/publish_images", true);
+  const NodeRun r = startNode("lm_sim", "images_sim");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~publish_images': needs sensing: camera"), std::string::npos) << r.err;
+  ros::param::set("/blind_sim/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  ros::param::set("/blind_sim/publish_landmarks", false);
+  const NodeRun b = startNode("lm_sim", "blind_sim");
+  EXPECT_EQ(b.status, 1);
+  EXPECT_NE(b.err.find("parameter '~publish_landmarks' = false: needs ~publish_images"), std::string::npos) << b.err;
+  ros::param::set("/bad_source/landmarks_from", 3);
+  const NodeRun s = startNode("lm_scout", "bad_source");
+  EXPECT_EQ(s.status, 1);
+  EXPECT_NE(s.err.find("parameter '~landmarks_from': expected a topic name (a string)"), std::string::npos) << s.err;
+}
+
 // A nodelet with a bad parameter is not loaded: its loader ends with an error (so a required loader
 // ends the launch) and the manager, which keeps running, logs why.
 TEST(NodeParams, ANodeletWithABadParameterIsRefusedByItsManager)

@@ -96,9 +96,9 @@ TEST(ImagePerception, BgrRgbaAndPaddedRowsReadAsRgb)
   const lm_nav::core::World world = lm_nav::core::loadWorld(kWorld);
   const Walk w = walk(world, 4);
   int k = 0;
-  for (const auto& [encoding, code, channels] :
-       {std::tuple<std::string, int, int>{"bgr8", cv::COLOR_RGB2BGR, 3}, {"rgba8", cv::COLOR_RGB2RGBA, 4},
-        {"bgra8", cv::COLOR_RGB2BGRA, 4}})
+  for (const auto& [encoding, code, channels] : {std::tuple<std::string, int, int>{"bgr8", cv::COLOR_RGB2BGR, 3},
+                                                 {"rgba8", cv::COLOR_RGB2RGBA, 4},
+                                                 {"bgra8", cv::COLOR_RGB2BGRA, 4}})
   {
     ImagePerception perception(lm_nav::vision::Palette::forWorld(world), lm_nav::core::CameraParams());
     for (size_t f = 0; f < w.frames.size(); ++f, ++k)
@@ -126,7 +126,8 @@ TEST(ImagePerception, EachFrameItCannotReadIsRefusedByNameAndTheNextIsRead)
   const Walk w = walk(world, 1);
   ImagePerception perception(lm_nav::vision::Palette::forWorld(world), lm_nav::core::CameraParams());
   const sensor_msgs::Image good = lm_nav::imageMsg(w.frames[0], stamped(5));
-  auto refused = [&](sensor_msgs::Image m) { return lm_nav::test::errorOf<MessageError>([&] { perception.perceive(m); }); };
+  auto refused = [&](sensor_msgs::Image m)
+  { return lm_nav::test::errorOf<MessageError>([&] { perception.perceive(m); }); };
   sensor_msgs::Image m = good;
   m.encoding = "mono8";
   EXPECT_EQ(refused(m), "encoding 'mono8': expected rgb8, bgr8, rgba8 or bgra8");

@@ -61,9 +61,9 @@ private:
   ros::Publisher command_pub_;
   ros::Subscriber observation_sub_;
   ros::Subscriber landmarks_sub_;
-  Observation::ConstPtr held_;                       ///< an observation waiting for its landmarks
+  Observation::ConstPtr held_;                            ///< an observation waiting for its landmarks
   std::map<ros::Time, Observation::ConstPtr> landmarks_;  ///< landmarks waiting for their observation
-  ros::Time merged_;                                 ///< the stamp last answered with landmarks
+  ros::Time merged_;                                      ///< the stamp last answered with landmarks
   Step step_;
   uint32_t answered_ = 0;  ///< the last tick answered; a repeated observation is not answered twice
   bool answered_event_ = false;
