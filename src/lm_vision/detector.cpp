@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "lm_nav/vision/camera.h"
 
@@ -10,6 +11,7 @@ namespace vision
 namespace
 {
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the classification reads pixels as little-endian words");
 }  // namespace
 
 Detector::Detector(const core::CameraParams& camera)
@@ -142,19 +144,28 @@ void Detector::detect(const cv::Mat& image, const Palette& palette, std::vector<
   {
     const uint8_t* px = image.ptr<uint8_t>(r);
     uint8_t* dst = classes_.data() + r;
-    // Rows of a frame are long runs of one colour: the last pixel's class is kept.
+    // Rows of a frame are long runs of one colour: the last pixel's class is kept. A pixel is read
+    // as one 4-byte word (its 3 bytes and the next pixel's first), but for a row's last pixel.
     uint32_t last = 0xffffffff;
     uint8_t cls = kUnknown;
-    for (int c = 0; c < w; ++c, px += 3, dst += h)
+    auto classify = [&](uint32_t rgb)
     {
-      const uint32_t rgb = static_cast<uint32_t>(px[0]) << 16 | static_cast<uint32_t>(px[1]) << 8 | px[2];
       if (rgb != last)
       {
         last = rgb;
-        cls = lut[static_cast<size_t>((px[0] >> 3) << 10 | (px[1] >> 3) << 5 | (px[2] >> 3))];
+        cls = lut[static_cast<size_t>((rgb & 0xf8) << 7 | (rgb & 0xf800) >> 6 | (rgb & 0xf80000) >> 19)];
       }
-      *dst = cls;
+      return cls;
+    };
+    int c = 0;
+    for (; c + 1 < w; ++c, px += 3, dst += h)
+    {
+      uint32_t word;
+      std::memcpy(&word, px, sizeof(word));
+      *dst = classify(word & 0xffffffu);  // little-endian: r in the low byte
     }
+    *dst = classify(static_cast<uint32_t>(px[0]) | static_cast<uint32_t>(px[1]) << 8 |
+                    static_cast<uint32_t>(px[2]) << 16);
   }
   blobs_.clear();
   open_.clear();

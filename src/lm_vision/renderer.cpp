@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "lm_nav/vision/camera.h"
@@ -80,12 +81,16 @@ void Renderer::gather(const core::World& world, const core::Pose& pose)
   window_y0_ = core::World::floorToInt(pose.y) - reach_;
   window_.assign(static_cast<size_t>(side) * static_cast<size_t>(side), 0);
   any_obstacle_ = false;
-  if (world.obstacleCellCount() == 0 && world.topology() == core::Topology::Torus)
+  if (world.topology() == core::Topology::Torus && world.obstacleCellCount() == 0)
     return;
+  const bool inside = world.inside(core::Cell{window_x0_, window_y0_}) &&
+                      world.inside(core::Cell{window_x0_ + side - 1, window_y0_ + side - 1});
   for (int j = 0; j < side; ++j)
     for (int i = 0; i < side; ++i)
     {
-      const auto c = world.wrap(core::Cell{window_x0_ + i, window_y0_ + j});
+      const core::Cell cell{window_x0_ + i, window_y0_ + j};
+      // Away from the edges (most frames) no cell needs wrapping.
+      const auto c = inside ? std::optional<core::Cell>(cell) : world.wrap(cell);
       const uint8_t v = !c ? 2 : world.isObstacle(*c) ? 1 : 0;
       window_[static_cast<size_t>(j) * static_cast<size_t>(side) + static_cast<size_t>(i)] = v;
       any_obstacle_ = any_obstacle_ || v != 0;
@@ -111,11 +116,10 @@ double Renderer::obstacleDepth(const core::Pose& pose, double ux, double uy) con
       t = tx, tx += dtx, cx += sx;
     else
       t = ty, ty += dty, cy += sy;
+    // Within the limit the ray is within the window (its reach is the view range and two cells).
     if (t > limit)
       return inf;
     const int i = cx - window_x0_, j = cy - window_y0_;
-    if (i < 0 || j < 0 || i >= side || j >= side)
-      return inf;
     const uint8_t v = window_[static_cast<size_t>(j) * static_cast<size_t>(side) + static_cast<size_t>(i)];
     if (v == 2)
       return inf;  // off a bounded grid: nothing more to see
