@@ -291,7 +291,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(lm_nav_camera_test test/ros/camera.test test/ros/test_camera.cpp)
   lm_nav_ros_target(lm_nav_camera_test)
   target_compile_definitions(lm_nav_camera_test PRIVATE LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>"
-    LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+    LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config" LM_NAV_TEST_DIR="${PROJECT_SOURCE_DIR}/test/ros")
   add_dependencies(lm_nav_camera_test lm_sim lm_scout lm_follower lm_route_store lm_perception lm_trial lm_world)
 
   # The route store under SIGKILL: a short run of scripts/store_crash_test.sh.

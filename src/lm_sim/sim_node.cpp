@@ -260,8 +260,11 @@ void SimNode::addRobot(const RobotEntry& entry)
   robot.status_pub = rnh.advertise<RobotStatus>(names::kStatus, names::kLockstepQueue, true);
   robot.path_pub = rnh.advertise<nav_msgs::Path>(names::kPath, 1, true);
   robot.odom_pub = rnh.advertise<nav_msgs::Odometry>(names::kOdom, names::kLockstepQueue);
+  // Latched as the observations: a perception that connects after the first frame (the gate opens
+  // on any subscriber, a recorder's too) still gets it.
   if (publish_images_)
-    robot.camera_pub = image_transport::ImageTransport(rnh).advertiseCamera(names::kCameraImage, names::kLockstepQueue);
+    robot.camera_pub =
+        image_transport::ImageTransport(rnh).advertiseCamera(names::kCameraImage, names::kLockstepQueue, true);
   robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
                                              [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
   robot.path.header.frame_id = frames_.map;

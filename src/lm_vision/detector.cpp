@@ -164,8 +164,8 @@ void Detector::detect(const cv::Mat& image, const Palette& palette, std::vector<
       std::memcpy(&word, px, sizeof(word));
       *dst = classify(word & 0xffffffu);  // little-endian: r in the low byte
     }
-    *dst = classify(static_cast<uint32_t>(px[0]) | static_cast<uint32_t>(px[1]) << 8 |
-                    static_cast<uint32_t>(px[2]) << 16);
+    *dst =
+        classify(static_cast<uint32_t>(px[0]) | static_cast<uint32_t>(px[1]) << 8 | static_cast<uint32_t>(px[2]) << 16);
   }
   blobs_.clear();
   open_.clear();

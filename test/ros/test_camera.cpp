@@ -82,7 +82,7 @@ protected:
     const std::string topics =
         "/clock /scout/camera/image_raw /scout/camera/camera_info /scout/camera/landmarks "
         "/scout/observation /follower/camera/image_raw /follower/camera/landmarks "
-        "/follower/observation";
+        "/follower/observation /follower/command /scout/route";
     const pid_t recorder =
         start("rosbag record -O " + dir_ + "/camera.bag " + topics + " __name:=camera_record", dir_ + "/record.log");
     // Paced (step_delay): a recorder's subscriber queue (100 messages) overflows at full speed.
@@ -169,6 +169,50 @@ TEST_F(Camera, ABagOfImagesReplaysThroughCameraLaunchIntoTheSameObservations)
     ASSERT_NE(live, recorded.end()) << "replayed observation " << k << " has a stamp the run never had";
     ASSERT_EQ(wire(*replayed[k]), wire(*live->second)) << "observation " << k << " differs";
   }
+}
+
+/// A command's decision: what the simulator acts on.
+std::string decision(const lm_nav::Command& c)
+{
+  return std::to_string(c.tick) + ":" + std::to_string(c.action) + ":" + std::to_string(c.event) + ":" +
+         std::to_string(c.over);
+}
+
+TEST_F(Camera, TheFollowerRunsFromTheBagAsItRanLive)
+{
+  ASSERT_EQ(rc_, 0);
+  const std::string bag = dir_ + "/camera.bag";
+  std::vector<std::string> live;
+  for (const auto& c : read<lm_nav::Command>(bag, "/follower/command"))
+  {
+    if (c->tick > 0)
+      live.push_back(decision(*c));
+  }
+  ASSERT_GT(live.size(), 20u);
+  ros::NodeHandle nh;
+  std::vector<std::string> replayed;
+  bool hello = false;
+  ros::Subscriber sub = nh.subscribe<lm_nav::Command>("/follower/command", 10000,
+                                                      [&](const lm_nav::Command::ConstPtr& c)
+                                                      {
+                                                        if (c->tick == 0)
+                                                          hello = true;
+                                                        else
+                                                          replayed.push_back(decision(*c));
+                                                      });
+  const pid_t nodes = start("roslaunch '" + std::string(LM_NAV_TEST_DIR) + "/config/follower_from_bag.launch' seed:=2",
+                            dir_ + "/follower_replay.log");
+  // The route first: the follower says hello once it has one, and then takes observations. The
+  // player waits a second after advertising, for the follower to connect.
+  ASSERT_TRUE(waitFor([&] { return sub.getNumPublishers() > 0; }, 60)) << slurp(dir_ + "/follower_replay.log");
+  ASSERT_EQ(run("rosbag play -q -d 1 " + bag + " --topics /scout/route"), 0);
+  ASSERT_TRUE(waitFor([&] { return hello; }, 60)) << slurp(dir_ + "/follower_replay.log");
+  ASSERT_EQ(run("rosbag play -q -d 1 " + bag + " --topics /follower/observation /follower/camera/image_raw"), 0);
+  waitFor([&] { return replayed.size() >= live.size(); }, 30);
+  stop(nodes);
+  ASSERT_EQ(replayed.size(), live.size()) << slurp(dir_ + "/follower_replay.log");
+  for (size_t k = 0; k < live.size(); ++k)
+    ASSERT_EQ(replayed[k], live[k]) << "command " << k;
 }
 
 TEST_F(Camera, FramesItCannotReadAreRefusedAndTheNextIsRead)
