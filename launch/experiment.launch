@@ -30,7 +30,7 @@
 
   <param name="use_sim_time" value="true"/>
 
-  <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="world_file" value="$(arg world_file)"/>
@@ -46,7 +46,7 @@
     <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
   </node>
 
-  <node pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -55,12 +55,12 @@
     <remap from="store_route" to="/store_route"/>
   </node>
 
-  <node pkg="lm_nav" type="lm_route_store" name="route_store" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_route_store" name="route_store" required="true" output="screen">
     <param name="directory" value="$(arg store_directory)"/>
     <remap from="routes" to="/scout/route"/>
   </node>
 
-  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -71,18 +71,21 @@
   </node>
 
   <group if="$(arg camera)">
-    <node pkg="lm_nav" type="lm_perception" name="perception" ns="scout" required="true" output="screen">
+    <node clear_params="true" pkg="lm_nav" type="lm_perception" name="perception" ns="scout" required="true" output="screen">
       <rosparam command="load" file="$(arg params)"/>
       <rosparam command="load" file="$(arg extra_params)"/>
       <param name="world_file" value="$(arg world_file)"/>
     </node>
-    <node pkg="lm_nav" type="lm_perception" name="perception" ns="follower" required="true" output="screen">
+    <node clear_params="true" pkg="lm_nav" type="lm_perception" name="perception" ns="follower" required="true" output="screen">
       <rosparam command="load" file="$(arg params)"/>
       <rosparam command="load" file="$(arg extra_params)"/>
       <param name="world_file" value="$(arg world_file)"/>
     </node>
   </group>
 
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find lm_nav)/config/lm_nav$(eval '_camera' if arg('camera') else '').rviz"/>
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="--all --output-name=$(arg bag)"/>
+  <!-- With the camera, the robots' images beside the map. -->
+  <arg name="rviz_config" value="$(eval 'lm_nav_camera.rviz' if arg('camera') else 'lm_nav.rviz')"/>
+  <node if="$(arg rviz)" clear_params="true" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find lm_nav)/config/$(arg rviz_config)"/>
+  <node if="$(arg record)" clear_params="true" pkg="rosbag" type="record" name="record" args="--all --output-name=$(arg bag)"/>
 </launch>

@@ -14,7 +14,7 @@
 
   <param name="use_sim_time" value="true"/>
 
-  <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -22,7 +22,7 @@
     <rosparam param="robots">[follower]</rosparam>
   </node>
 
-  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="route_timeout" value="$(arg route_timeout)"/>
@@ -31,7 +31,7 @@
   </node>
 
   <!-- Wall-clock playback: the bag's own /clock (if any) is not played, the simulator owns time. -->
-  <node pkg="rosbag" type="play" name="play" args="$(arg bag) --topics $(arg topic) --wait-for-subscribers">
+  <node clear_params="true" pkg="rosbag" type="play" name="play" args="$(arg bag) --topics $(arg topic) --wait-for-subscribers">
     <remap from="$(arg topic)" to="/replayed_route"/>
   </node>
 </launch>

@@ -16,7 +16,7 @@
 
   <param name="use_sim_time" value="true"/>
 
-  <node pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -26,12 +26,12 @@
     <rosparam param="robots">[scout, "scout2:scout", "follower:follower:scout", "follower2:follower:scout2"]</rosparam>
   </node>
 
-  <node pkg="lm_nav" type="lm_route_store" name="route_store" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_route_store" name="route_store" required="true" output="screen">
     <param name="directory" value="$(arg store_directory)"/>
     <remap from="routes" to="/scout/route"/>
   </node>
 
-  <node pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="robot_index" value="0"/>
@@ -39,7 +39,7 @@
     <remap from="store_route" to="/store_route"/>
   </node>
 
-  <node pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout2" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout2" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="robot_index" value="1"/>
@@ -47,7 +47,7 @@
     <remap from="store_route" to="/store_route"/>
   </node>
 
-  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="robot_index" value="0"/>
@@ -56,7 +56,7 @@
     <remap from="route_compact" to="/scout/route_compact"/>
   </node>
 
-  <node pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower2" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower2" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="robot_index" value="1"/>

@@ -16,12 +16,12 @@
   <!-- A node is its executable, or with nodelets:=true a loader of its nodelet into the manager. -->
   <arg name="pkg" value="$(eval 'nodelet' if arg('nodelets') else 'lm_nav')"/>
 
-  <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="lm_manager" args="manager" required="true"
+  <node if="$(arg nodelets)" clear_params="true" pkg="nodelet" type="nodelet" name="lm_manager" args="manager" required="true"
         output="screen"/>
 
   <param name="use_sim_time" value="true"/>
 
-  <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_sim')" name="lm_sim" required="true"
+  <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_sim')" name="lm_sim" required="true"
         output="screen" args="$(eval 'load lm_nav/Sim /lm_manager --no-bond' if arg('nodelets') else '')">
     <rosparam command="load" file="$(arg params)"/>
     <param name="world_file" value="$(find lm_nav)/config/worlds/default.yaml"/>
@@ -31,7 +31,7 @@
     <rosparam param="robots">[scout, follower]</rosparam>
   </node>
 
-  <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_scout')" name="scout_controller"
+  <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_scout')" name="scout_controller"
         ns="scout" required="true" output="screen"
         args="$(eval 'load lm_nav/Scout /lm_manager --no-bond' if arg('nodelets') else '')">
     <rosparam command="load" file="$(arg params)"/>
@@ -39,7 +39,7 @@
     <param name="store" value="false"/>
   </node>
 
-  <node pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_follower')" name="follower_controller"
+  <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_follower')" name="follower_controller"
         ns="follower" required="true" output="screen"
         args="$(eval 'load lm_nav/Follower /lm_manager --no-bond' if arg('nodelets') else '')">
     <rosparam command="load" file="$(arg params)"/>
@@ -48,7 +48,7 @@
     <remap from="route_compact" to="/scout/route_compact"/>
   </node>
 
-  <node pkg="lm_nav" type="lm_batch" name="lm_batch" required="true" output="screen">
+  <node clear_params="true" pkg="lm_nav" type="lm_batch" name="lm_batch" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="trials" value="$(arg trials)"/>
     <param name="seed" value="$(arg seed)"/>

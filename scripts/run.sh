@@ -22,6 +22,8 @@ packages=(
   python3-rosmaster python3-rostopic rosbash libbenchmark-dev python3-matplotlib libcli11-dev parallel
   rviz xvfb xauth imagemagick libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
   libimage-transport-dev libsensor-msgs-dev python3-sensor-msgs
+  python3-nav-msgs python3-tf2-msgs python3-geometry-msgs python3-visualization-msgs python3-tf2-ros python3-std-srvs
+  python3-rosgraph-msgs python3-rosservice python3-rosnode tf2-tools tf-tools
 )
 # Only the fuzz builds (scripts/fuzz.sh: test and fuzz) need clang and its fuzzer runtime.
 fuzz_packages=(clang libclang-rt-14-dev)

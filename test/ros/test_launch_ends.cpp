@@ -2,6 +2,7 @@
 // with a timeout that turns a launch that never ends into a failure.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -68,6 +70,121 @@ TEST(LaunchEnds, ExperimentEndsAndWritesTheHeadlessTrialsCsv)
                      dir + "/silent.log", {"no route on /replayed_route or /follower/route_compact after 1 s"}, 60);
   EXPECT_TRUE(silent.all_logged) << silent.log;
   EXPECT_TRUE(silent.still_running) << "the follower must keep waiting\n" << silent.log;
+}
+
+/// What an earlier launch leaves on the master must not change or hang a later one: every node
+/// clears its private parameters (clear_params), in any order of the package's launches.
+TEST(LaunchEnds, LaunchesOneAfterAnotherOnOneMasterLeaveNothingBehind)
+{
+  const std::string dir = tempDir("back_to_back");
+  auto launch = [&](const std::string& args, const std::string& log)
+  { return run("timeout 120 roslaunch lm_nav " + args + " > " + dir + "/" + log + " 2>&1"); };
+  // table3.launch leaves scout_controller/wait_for_trial: true, which hung experiment.launch.
+  ASSERT_EQ(launch("table3.launch trials:=1 headless:=false out:=" + dir + "/table3", "table3.log"), 0)
+      << slurp(dir + "/table3.log");
+  ASSERT_EQ(launch("experiment.launch seed:=1 out:=" + dir + "/after_table3.csv store_directory:=" + dir + "/routes",
+                   "experiment.log"),
+            0)
+      << "124 is the timeout: the launch hung\n"
+      << slurp(dir + "/experiment.log");
+  // record:=true leaves lm_sim/wait_for: [record], which hung replay.launch.
+  ASSERT_EQ(
+      launch("experiment.launch seed:=1 record:=true bag:=" + dir + "/all.bag store_directory:=" + dir + "/routes",
+             "record.log"),
+      0)
+      << slurp(dir + "/record.log");
+  ASSERT_EQ(launch("experiment.launch seed:=1 store_directory:=" + dir + "/routes", "plain.log"), 0)
+      << slurp(dir + "/plain.log");
+  // An out:= of one launch is not the next one's: table3.launch must leave it as it was.
+  const std::string written = slurp(dir + "/after_table3.csv");
+  ASSERT_FALSE(written.empty());
+  ASSERT_EQ(launch("table3.launch trials:=1 headless:=false out:=" + dir + "/table3_again", "table3_again.log"), 0)
+      << slurp(dir + "/table3_again.log");
+  EXPECT_EQ(slurp(dir + "/after_table3.csv"), written);
+  // A bad ~out stops its own launch only (lm_launch: roslaunch's own status is 0 either way).
+  EXPECT_NE(run("timeout 120 '" + std::string(LM_NAV_SCRIPTS_DIR) +
+                "/lm_launch' lm_nav experiment.launch seed:=1 out:=/no_such_folder/x.csv store_directory:=" + dir +
+                "/routes > " + dir + "/bad_out.log 2>&1"),
+            0);
+  EXPECT_NE(slurp(dir + "/bad_out.log").find("parameter '~out' = '/no_such_folder/x.csv'"), std::string::npos)
+      << slurp(dir + "/bad_out.log");
+  EXPECT_EQ(launch("experiment.launch seed:=1 store_directory:=" + dir + "/routes", "after_bad.log"), 0)
+      << slurp(dir + "/after_bad.log");
+}
+
+/// A user looks at the graph from the command line: one message of every topic type comes out of
+/// rostopic echo, and every service answers rosservice call (the set-up installs the Python
+/// message packages they need).
+TEST(LaunchEnds, EveryTopicAndServiceWorksFromTheCommandLine)
+{
+  const std::string dir = tempDir("command_line");
+  const std::string log = dir + "/launch.log";
+  run("roslaunch lm_nav experiment.launch camera:=true wait_for_start:=true exit_when_over:=false step_delay:=0.02 "
+      "store_directory:=" +
+      dir + "/routes > '" + log + "' 2>&1 & echo $! > '" + log + ".pid'");
+  const pid_t pid = static_cast<pid_t>(std::atol(slurp(log + ".pid").c_str()));
+  ASSERT_EQ(run("timeout 60 bash -c 'until rosservice list 2>/dev/null | grep -q /lm_sim/start; do sleep 0.5; done'"),
+            0)
+      << slurp(log);
+  auto call = [&](const std::string& service, const std::string& request, const std::string& expect)
+  {
+    const std::string out = dir + "/call" + std::to_string(std::hash<std::string>()(service + request)) + ".txt";
+    const int rc = run("timeout 30 rosservice call " + service + " \"" + request + "\" > '" + out + "' 2>&1");
+    EXPECT_EQ(rc, 0) << service << "\n" << slurp(out);
+    EXPECT_NE(slurp(out).find(expect), std::string::npos) << service << "\n" << slurp(out);
+  };
+  auto echo = [&](const std::string& topic, const std::string& expect, int seconds)
+  {
+    const std::string out = dir + "/echo" + std::to_string(std::hash<std::string>()(topic)) + ".txt";
+    const int rc =
+        run("timeout " + std::to_string(seconds) + " rostopic echo -n 1 --noarr " + topic + " > '" + out + "' 2>&1");
+    EXPECT_EQ(rc, 0) << topic << " (124 is the timeout)\n" << slurp(out);
+    EXPECT_NE(slurp(out).find(expect), std::string::npos) << topic << "\n" << slurp(out);
+  };
+  call("/lm_sim/start", "{}", "success: True");
+  // While the trial runs.
+  echo("/clock", "clock:", 20);
+  echo("/tf", "transforms", 20);
+  echo("/scout/odom", "pose:", 20);
+  echo("/scout/observation", "tick:", 20);
+  echo("/scout/status", "robot: \"scout\"", 20);
+  echo("/scout/command", "action:", 20);
+  echo("/scout/path", "frame_id: \"map\"", 30);
+  echo("/scout/camera/image_raw", "encoding: \"rgb8\"", 20);
+  echo("/scout/camera/camera_info", "distortion_model: \"cylindrical\"", 20);
+  echo("/scout/camera/landmarks", "tick: 0", 20);
+  echo("/map", "info:", 20);
+  echo("/landmarks", "markers", 20);
+  // Latched, once there is a route and once the trial is over.
+  echo("/scout/route", "target_colour: \"food\"", 120);
+  echo("/scout/route_compact", "data", 20);
+  echo("/result", "scout_found: True", 180);
+  call("/get_route", "{id: '', reversed: false}", "found: True");
+  call("/store_route", "{route: {id: ''}}", "stored: False");
+  call("/lm_sim/load_world", "{world_file: '" + kWorld + "'}", "success: True");
+  call("/lm_sim/reset", "{seed: 3}", "success: True");
+  echo("/trial", "seed: 3", 20);
+  ::kill(pid, SIGINT);
+  run("timeout 30 bash -c 'while kill -0 " + std::to_string(pid) + " 2>/dev/null; do sleep 0.2; done'");
+}
+
+/// Each launch resolves with each of its switches (roslaunch checks substitutions only when it
+/// reads the file: a bad one in an optional node fails only for the users who turn it on).
+TEST(LaunchEnds, EveryLaunchResolvesWithEachOfItsSwitches)
+{
+  const std::string dir = tempDir("resolve");
+  for (const std::string args :
+       {"experiment.launch", "experiment.launch rviz:=true", "experiment.launch camera:=true rviz:=true record:=true",
+        "robots.launch", "table3.launch out:=/tmp", "table3.launch out:=/tmp nodelets:=true",
+        "replay.launch bag:=/tmp/x.bag", "camera.launch image:=/camera/image"})
+  {
+    EXPECT_EQ(run("roslaunch --nodes lm_nav " + args + " > " + dir + "/nodes.txt 2>&1"), 0)
+        << args << "\n"
+        << slurp(dir + "/nodes.txt");
+  }
+  ASSERT_EQ(run("roslaunch --args /rviz lm_nav experiment.launch rviz:=true camera:=true > " + dir + "/rviz.txt 2>&1"),
+            0);
+  EXPECT_NE(slurp(dir + "/rviz.txt").find("config/lm_nav_camera.rviz"), std::string::npos) << slurp(dir + "/rviz.txt");
 }
 
 /// The number after `before` in `text` (the first occurrence), or -1.
