@@ -87,5 +87,17 @@
   <arg name="rviz_config" value="$(eval 'lm_nav_camera.rviz' if arg('camera') else 'lm_nav.rviz')"/>
   <node if="$(arg rviz)" clear_params="true" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find lm_nav)/config/$(arg rviz_config)"/>
-  <node if="$(arg record)" clear_params="true" pkg="rosbag" type="record" name="record" args="--all --output-name=$(arg bag)"/>
+  <!-- The recorder names its topics, so it subscribes to all of them at once, before the first tick
+       (the simulator waits for it on /clock); recording all topics, it would find them one poll at a
+       time and miss the start of the run. -->
+  <arg name="record_topics" doc="the topics record:=true records"
+       default="$(eval '/clock /tf /map /landmarks /result /trial '
+                + '/scout/observation /scout/command /scout/status /scout/path /scout/odom /scout/route '
+                + '/scout/route_compact /scout/unfinished_route '
+                + '/follower/observation /follower/command /follower/status /follower/path /follower/odom'
+                + (' /scout/camera/image_raw /scout/camera/camera_info /scout/camera/landmarks'
+                   + ' /follower/camera/image_raw /follower/camera/camera_info /follower/camera/landmarks'
+                   if arg('camera') else ''))"/>
+  <node if="$(arg record)" clear_params="true" pkg="rosbag" type="record" name="record"
+        args="--output-name=$(arg bag) $(arg record_topics)"/>
 </launch>

@@ -2,6 +2,9 @@
 // with a timeout that turns a launch that never ends into a failure.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <rosgraph_msgs/Clock.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -11,9 +14,13 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "lm_nav/Command.h"
+#include "lm_nav/Observation.h"
 #include "ros_test_util.h"
 
 namespace
@@ -185,6 +192,50 @@ TEST(LaunchEnds, EveryLaunchResolvesWithEachOfItsSwitches)
   ASSERT_EQ(run("roslaunch --args /rviz lm_nav experiment.launch rviz:=true camera:=true > " + dir + "/rviz.txt 2>&1"),
             0);
   EXPECT_NE(slurp(dir + "/rviz.txt").find("config/lm_nav_camera.rviz"), std::string::npos) << slurp(dir + "/rviz.txt");
+}
+
+/// record:=true holds the whole run: every robot's observations from its first tick, each one's
+/// command, and /clock at every tick an observation was stamped with.
+TEST(LaunchEnds, RecordHoldsEveryTickOfEveryRobotFromTheFirst)
+{
+  const std::string dir = tempDir("record_all");
+  ASSERT_EQ(run("timeout 120 roslaunch lm_nav experiment.launch seed:=1 record:=true bag:=" + dir +
+                "/run.bag store_directory:=" + dir + "/routes > " + dir + "/launch.log 2>&1"),
+            0)
+      << slurp(dir + "/launch.log");
+  rosbag::Bag bag(dir + "/run.bag", rosbag::bagmode::Read);
+  std::set<ros::Time> clock;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/clock")))
+    clock.insert(m.instantiate<rosgraph_msgs::Clock>()->clock);
+  for (const std::string robot : {"/scout", "/follower"})
+  {
+    std::vector<uint32_t> seen, answered;
+    std::vector<ros::Time> stamps;
+    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(robot + "/observation")))
+    {
+      const auto o = m.instantiate<lm_nav::Observation>();
+      seen.push_back(o->tick);
+      stamps.push_back(o->header.stamp);
+    }
+    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(robot + "/command")))
+    {
+      const auto c = m.instantiate<lm_nav::Command>();
+      if (c->tick > 0)
+        answered.push_back(c->tick);
+    }
+    ASSERT_GT(seen.size(), 20u) << robot;
+    EXPECT_EQ(seen.front(), 1u) << robot << ": the first tick is in the bag";
+    for (size_t k = 1; k < seen.size(); ++k)
+      ASSERT_TRUE(seen[k] == seen[k - 1] || seen[k] == seen[k - 1] + 1)
+          << robot << " misses a tick after " << seen[k - 1];
+    EXPECT_EQ(answered, seen) << robot << ": a command for every observation";
+    size_t clocked = 0;
+    for (const ros::Time& t : stamps)
+      clocked += clock.count(t);
+    EXPECT_EQ(clocked, stamps.size()) << robot << ": /clock at every observation's tick";
+  }
+  EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery("/result")).size(), 1u);
+  EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery("/map")).size(), 1u);
 }
 
 /// The number after `before` in `text` (the first occurrence), or -1.
