@@ -18,7 +18,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
 add_message_files(FILES Command.msg CompactRoute.msg FollowerResult.msg Landmark.msg Observation.msg PackedRoute.msg
-  RobotStatus.msg RouteEntry.msg Trial.msg TrialResult.msg)
+  RobotStatus.msg RouteEntry.msg ScoutResult.msg Trial.msg TrialResult.msg)
 add_service_files(FILES GetRoute.srv LoadWorld.srv Reset.srv StoreRoute.srv)
 generate_messages(DEPENDENCIES std_msgs)
 

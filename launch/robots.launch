@@ -12,7 +12,8 @@
   <arg name="store_directory" default="$(env HOME)/.ros/lm_nav_routes" doc="where the route store keeps its bags"/>
   <arg name="robots_are_obstacles" default="false" doc="robots block each other's moves and probes"/>
   <arg name="wait_for_start" default="false" doc="the first tick waits for a call of /lm_sim/start"/>
-  <arg name="out" default="" doc="write the trial's figures to this CSV file"/>
+  <arg name="out" default="" doc="write the trial's figures to this CSV file (as lm_trial --csv, a row per follower)"/>
+  <arg name="robots_out" default="" doc="write one named row per robot to this CSV file"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -21,6 +22,7 @@
     <param name="world_file" value="$(arg world_file)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="out" value="$(arg out)"/>
+    <param name="robots_out" value="$(arg robots_out)"/>
     <param name="wait_for_start" value="$(arg wait_for_start)"/>
     <param name="robots_are_obstacles" value="$(arg robots_are_obstacles)"/>
     <rosparam param="robots">[scout, "scout2:scout", "follower:follower:scout", "follower2:follower:scout2"]</rosparam>

@@ -21,6 +21,7 @@ TrialResult toMsg(const core::TrialResult& r, const std::vector<std::string>& fo
     const core::FollowerOutcome& o = r.followers[k];
     FollowerResult f;
     f.robot = k < followers.size() ? followers[k] : "";
+    f.spawned = true;
     f.steps = static_cast<uint32_t>(o.steps);
     f.success = o.success;
     f.success_in_remaining = o.success_in_remaining;
@@ -58,6 +59,8 @@ core::TrialResult fromMsg(const TrialResult& msg)
     return r;
   for (const FollowerResult& f : msg.followers)
   {
+    if (!f.spawned)
+      continue;  // a follower whose scout found no route: no outcome, as headless
     core::FollowerOutcome o;
     o.kind = core::FollowerKind::Route;
     o.steps = static_cast<int>(f.steps);
@@ -70,6 +73,23 @@ core::TrialResult fromMsg(const TrialResult& msg)
     r.followers.push_back(o);
   }
   return r;
+}
+
+std::string robotsCsv(const TrialResult& msg)
+{
+  std::string out =
+      "robot,role,scout,spawned,reached,steps,raw_points,packed_points,route_class,lost_ticks,home_run,homed,"
+      "home_steps\n";
+  auto b = [](bool v) { return v ? std::string("1") : std::string("0"); };
+  for (const ScoutResult& s : msg.scouts)
+    out += s.robot + ",scout,," + b(s.spawned) + "," + b(s.found) + "," + std::to_string(s.steps) + "," +
+           std::to_string(s.raw_points) + "," + std::to_string(s.packed_points) + "," + s.route_class + ",0," +
+           b(s.home_run) + "," + b(s.homed) + "," + std::to_string(s.home_steps) + "\n";
+  for (const FollowerResult& f : msg.followers)
+    out += f.robot + ",follower," + f.scout + "," + b(f.spawned) + "," + b(f.success) + "," + std::to_string(f.steps) +
+           ",0,0,," + std::to_string(f.lost_ticks) + "," + b(f.home_run) + "," + b(f.homed) + "," +
+           std::to_string(f.home_steps) + "\n";
+  return out;
 }
 
 }  // namespace lm_nav

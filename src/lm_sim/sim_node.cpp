@@ -208,6 +208,7 @@ void SimNode::readParams(ros::NodeHandle& pnh)
                                "exit_when_over",
                                "wait_for_start",
                                "out",
+                               "robots_out",
                                "robots",
                                "wait_for",
                                "robots_are_obstacles",
@@ -233,6 +234,9 @@ void SimNode::readParams(ros::NodeHandle& pnh)
   pnh.param<std::string>("out", out_, "");
   if (!out_.empty())
     checkOutputPath("out", out_, false);
+  pnh.param<std::string>("robots_out", robots_out_, "");
+  if (!robots_out_.empty())
+    checkOutputPath("robots_out", robots_out_, false);
   wait_for_ = readNames(pnh, "wait_for", {});
   const bool camera = trial_.sim.sensing == core::Sensing::Camera;
   pnh.param("publish_images", publish_images_, camera);
@@ -660,13 +664,14 @@ void SimNode::checkOver()
                                    });
 }
 
-core::TrialResult SimNode::tally() const
+core::TrialResult SimNode::tally(const Robot* scout, bool all_followers) const
 {
   core::TrialResult r;
   r.seed = seed_;
   for (const auto& robot : robots_)
   {
-    if (robot->role != core::Role::Scout || robot->state == State::Waiting)
+    const bool chosen = scout ? robot.get() == scout : robot->role == core::Role::Scout;
+    if (!chosen || robot->state == State::Waiting)
       continue;
     r.scout_found = robot->legs[0].done;
     r.scout_steps = robot->legs[0].steps;
@@ -685,6 +690,8 @@ core::TrialResult SimNode::tally() const
   {
     if (robot->role == core::Role::Scout || robot->state == State::Waiting)
       continue;
+    if (!all_followers && (!scout || robot->scout != scout->name))
+      continue;
     core::FollowerOutcome o;
     o.kind = core::FollowerKind::Route;
     o.success = robot->legs[0].done;
@@ -699,6 +706,59 @@ core::TrialResult SimNode::tally() const
   return r;
 }
 
+/// Every robot of ~robots by name, in list order, whatever it did; with several scouts, the CSV
+/// rows of each scout's followers carry that scout's figures.
+void SimNode::nameRobots(TrialResult& msg) const
+{
+  msg.scouts.clear();
+  msg.followers.clear();
+  std::string csv = core::trialCsvHeader() + "\n";
+  size_t scouts = 0;
+  for (const auto& robot : robots_)
+  {
+    const bool spawned = robot->state != State::Waiting;
+    if (robot->role == core::Role::Scout)
+    {
+      ++scouts;
+      ScoutResult s;
+      s.robot = robot->name;
+      s.spawned = spawned;
+      s.found = robot->legs[0].done;
+      s.gave_up = robot->gave_up;
+      s.steps = static_cast<uint32_t>(robot->legs[0].steps);
+      s.raw_points = robot->route ? robot->route->raw_points : 0;
+      s.packed_points = robot->route ? static_cast<uint32_t>(robot->route->entries.size()) : 0;
+      s.route_class = core::toString(core::routeClassOf(robot->legs[0].steps));
+      s.home_run = robot->homing_run;
+      s.homed = robot->legs[1].done;
+      s.home_steps = static_cast<uint32_t>(robot->legs[1].steps);
+      msg.scouts.push_back(s);
+      core::TrialResult mine = tally(robot.get(), false);
+      if (!mine.scout_found)
+        mine.followers.clear();  // as lm_trial --csv
+      csv += core::trialCsvRows(mine, "trial");
+      continue;
+    }
+    FollowerResult f;
+    f.robot = robot->name;
+    f.scout = robot->scout;
+    f.spawned = spawned;
+    f.success = robot->legs[0].done;
+    f.steps = static_cast<uint32_t>(robot->legs[0].steps);
+    f.lost_ticks = static_cast<uint32_t>(robot->legs[0].search_ticks);
+    const Robot* scout = robotNamed(robot->scout);
+    const int scout_steps = scout ? scout->legs[0].steps : 0;
+    f.success_in_remaining = f.success && robot->legs[0].steps <= trial_.max_ticks - scout_steps;
+    f.home_run = robot->homing_run;
+    f.homed = robot->legs[1].done;
+    f.home_steps = static_cast<uint32_t>(robot->legs[1].steps);
+    msg.followers.push_back(f);
+  }
+  if (scouts > 1)
+    msg.csv = csv;
+  msg.robots_csv = robotsCsv(msg);
+}
+
 void SimNode::finish()
 {
   const core::TrialResult r = tally();
@@ -711,6 +771,7 @@ void SimNode::finish()
       followers.push_back(robot->name);
   }
   TrialResult msg = toMsg(r, followers, has_scout);
+  nameRobots(msg);
   msg.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
   msg.trial = trial_number_;
   msg.ticks = static_cast<uint32_t>(tick_ - trial_first_tick_ + 1);
@@ -725,6 +786,19 @@ void SimNode::finish()
     {
       core::OutputFiles file;
       file.add(out_, msg.csv);
+      file.commit();
+    }
+    catch (const std::exception& e)
+    {
+      ROS_ERROR("lm_sim: the trial's figures are not written: %s", e.what());
+    }
+  }
+  if (!robots_out_.empty())
+  {
+    try
+    {
+      core::OutputFiles file;
+      file.add(robots_out_, msg.robots_csv);
       file.commit();
     }
     catch (const std::exception& e)

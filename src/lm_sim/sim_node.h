@@ -18,6 +18,7 @@
 #include "lm_nav/LoadWorld.h"
 #include "lm_nav/PackedRoute.h"
 #include "lm_nav/Reset.h"
+#include "lm_nav/TrialResult.h"
 #include "lm_nav/core/mission.h"
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/core/streams.h"
@@ -145,7 +146,10 @@ private:
   void publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now);
   void publishClock();
   void checkOver();
-  core::TrialResult tally() const;
+  /// The trial's figures as the headless trial has them: `scout`'s (default the first spawned
+  /// scout's) and the spawned followers' (all of them, or only `scout`'s).
+  core::TrialResult tally(const Robot* scout = nullptr, bool all_followers = true) const;
+  void nameRobots(TrialResult& msg) const;
   void finish();
   void watchdog(const ros::WallTimerEvent&);
   bool onReset(Reset::Request& req, Reset::Response& res);
@@ -169,6 +173,7 @@ private:
   bool publish_images_ = false;        ///< each robot's camera frames on <robot>/camera/image_raw
   bool publish_landmarks_ = true;      ///< observations carry landmarks (off: lm_perception's)
   std::string out_;
+  std::string robots_out_;  ///< one named row per robot (~robots_out)
   std::vector<std::string> wait_for_;
   std::set<std::string> clock_subscribers_;
 

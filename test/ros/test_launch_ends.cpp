@@ -281,6 +281,40 @@ TEST(LaunchEnds, TwoScoutsAndTwoFollowersShareOneWorld)
   const std::string ros_csv = slurp(dir + "/ros.csv");
   EXPECT_NE(ros_csv.find("\ntrial,9,route,1,"), std::string::npos) << ros_csv;
   EXPECT_EQ(std::count(ros_csv.begin(), ros_csv.end(), '\n'), 3) << "a header and one row per follower\n" << ros_csv;
+  // Each follower's row carries its own scout's figures (scout_steps is the fifth column).
+  EXPECT_NE(ros_csv.find("\ntrial,9,route,1," + std::to_string(found1) + ","), std::string::npos) << ros_csv;
+  EXPECT_NE(ros_csv.find("\ntrial,9,route,1," + std::to_string(found2) + ","), std::string::npos) << ros_csv;
+}
+
+TEST(LaunchEnds, EveryRobotHasItsOwnNamedRowWhateverItDid)
+{
+  const std::string dir = tempDir("robot_rows");
+  int gave_up = 0;
+  for (const int seed : {2, 3, 9})
+  {
+    const std::string csv = dir + "/robots_" + std::to_string(seed) + ".csv";
+    ASSERT_EQ(run("timeout 120 roslaunch lm_nav robots.launch seed:=" + std::to_string(seed) + " robots_out:=" + csv +
+                  " store_directory:=" + dir + "/routes > " + dir + "/launch.log 2>&1"),
+              0)
+        << slurp(dir + "/launch.log");
+    std::istringstream rows(slurp(csv));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(rows, line);)
+      lines.push_back(line);
+    ASSERT_EQ(lines.size(), 5u) << "a header and one row per robot, seed " << seed << "\n" << slurp(csv);
+    EXPECT_EQ(lines[0].rfind("robot,role,scout,spawned,reached,steps,", 0), 0u) << lines[0];
+    EXPECT_EQ(lines[1].rfind("scout,scout,,1,", 0), 0u) << lines[1];
+    EXPECT_EQ(lines[2].rfind("scout2,scout,,1,", 0), 0u) << lines[2];
+    EXPECT_EQ(lines[3].rfind("follower,follower,scout,", 0), 0u) << lines[3];
+    EXPECT_EQ(lines[4].rfind("follower2,follower,scout2,", 0), 0u) << lines[4];
+    // A scout that found nothing keeps its row, and so does its follower, which never started.
+    if (lines[2].rfind("scout2,scout,,1,0,", 0) == 0)
+    {
+      ++gave_up;
+      EXPECT_EQ(lines[4].rfind("follower2,follower,scout2,0,0,0,", 0), 0u) << lines[4];
+    }
+  }
+  RecordProperty("seeds_where_scout2_found_nothing", gave_up);
 }
 
 TEST(LaunchEnds, RosrunFindsTheToolsWithoutAFileSystemLoop)

@@ -17,6 +17,10 @@ TrialResult toMsg(const core::TrialResult& r, const std::vector<std::string>& fo
 /// Every follower is taken as the route follower (the only kind the nodes run). Throws MessageError
 /// for a route class that does not match the scout's steps.
 core::TrialResult fromMsg(const TrialResult& msg);
+/// One named row per robot of msg.scouts and msg.followers, with a header: robot, role, the scout
+/// it follows, whether it started, reached its goal, steps, its route's raw and packed points (a
+/// scout's), route class, ticks lost, and its homing.
+std::string robotsCsv(const TrialResult& msg);
 
 }  // namespace lm_nav
 
