@@ -1,6 +1,7 @@
 <!-- A fresh follower repeats a route kept in a bag (the route store's, or one recorded with
      experiment.launch record:=true); the launch ends when its mission is over (out:=FILE writes
-     its figures), and the follower warns when no route arrives within route_timeout seconds:
+     its figures); the follower warns when no route arrives within route_timeout seconds, and
+     without one for route_give_up seconds it ends, and the launch with it (lm_launch's status 1):
      roslaunch lm_nav replay.launch bag:=$HOME/.ros/lm_nav_routes/route_0001.bag topic:=route -->
 <launch>
   <arg name="bag" doc="a bag holding an lm_nav/PackedRoute message"/>
@@ -11,6 +12,7 @@
   <arg name="params" default="$(find lm_nav)/config/params.yaml"/>
   <arg name="out" default="" doc="write the follower's figures to this CSV file"/>
   <arg name="route_timeout" default="5" doc="wall seconds before the follower warns that no route came"/>
+  <arg name="route_give_up" default="30" doc="wall seconds without a route before the follower, and the launch, end with a failure"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -26,6 +28,7 @@
     <rosparam command="load" file="$(arg params)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="route_timeout" value="$(arg route_timeout)"/>
+    <param name="route_give_up" value="$(arg route_give_up)"/>
     <param name="homing" value="$(arg homing)"/>
     <remap from="route" to="/replayed_route"/>
   </node>

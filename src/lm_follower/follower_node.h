@@ -27,7 +27,7 @@ public:
     : nh_(nh), params_(readTrialParams(pnh)), seed_(readSeed(pnh)), index_(readRobotIndex(pnh)), goals_(readGoals(pnh))
   {
     warnUnknownParams(pnh, {"seed", "robot_index", "target_colour", "nest_colour", "route_source", "route_id",
-                            "route_timeout", "landmarks_from"});
+                            "route_timeout", "route_give_up", "landmarks_from"});
     // A new trial (the simulator's reset): the next route starts a new mission with its seed.
     trial_sub_ = nh.subscribe<Trial>(names::kTrial, 1,
                                      [this](const Trial::ConstPtr& t)
@@ -53,14 +53,28 @@ public:
       pnh.param("route_timeout", patience, 5.0);
       if (!(patience > 0.0))
         throw std::invalid_argument("parameter '~route_timeout' = " + std::to_string(patience) + ": must be > 0");
-      wait_timer_ =
-          nh.createWallTimer(ros::WallDuration(patience),
-                             [this, patience](const ros::WallTimerEvent&)
-                             {
-                               if (!mission_)
-                                 ROS_WARN("lm_follower: no route on %s or %s after %.0f s",
-                                          route_sub_.getTopic().c_str(), compact_sub_.getTopic().c_str(), patience);
-                             });
+      double give_up = 0.0;
+      pnh.param("route_give_up", give_up, 0.0);
+      if (!(give_up >= 0.0))
+        throw std::invalid_argument("parameter '~route_give_up' = " + std::to_string(give_up) + ": must be >= 0");
+      const ros::WallTime since = ros::WallTime::now();
+      wait_timer_ = nh.createWallTimer(
+          ros::WallDuration(patience),
+          [this, patience, give_up, since](const ros::WallTimerEvent&)
+          {
+            if (mission_)
+              return;
+            const double waited = (ros::WallTime::now() - since).toSec();
+            ROS_WARN("lm_follower: no route on %s or %s after %.0f s", route_sub_.getTopic().c_str(),
+                     compact_sub_.getTopic().c_str(), waited);
+            if (give_up > 0.0 && waited >= give_up)
+            {
+              // A launch that replays a bag without a route ends, with a failure.
+              ROS_ERROR("lm_follower: giving up after %.0f s without a route (~route_give_up)", give_up);
+              gave_up_ = true;
+              ros::requestShutdown();
+            }
+          });
     }
     else if (source == "store")
     {
@@ -72,6 +86,12 @@ public:
     {
       throw std::invalid_argument("parameter '~route_source' = '" + source + "': expected topic or store");
     }
+  }
+
+  /// 1 when it gave up waiting for a route (~route_give_up), else 0: the node's exit status.
+  int exitStatus() const
+  {
+    return gave_up_ ? 1 : 0;
   }
 
 private:
@@ -154,6 +174,7 @@ private:
   ros::Subscriber route_sub_;
   ros::Subscriber compact_sub_;
   ros::WallTimer wait_timer_;
+  bool gave_up_ = false;
   std::unique_ptr<RobotLink> link_;
   std::unique_ptr<core::Mission> mission_;
   uint32_t trial_ = 0;  ///< the simulator's last trial number seen on /trial

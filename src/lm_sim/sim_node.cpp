@@ -865,6 +865,7 @@ bool SimNode::onReset(Reset::Request& req, Reset::Response& res)
 bool SimNode::onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res)
 {
   res.message = busy();
+  const bool not_now = !res.message.empty();
   if (res.message.empty())
   {
     try
@@ -892,7 +893,11 @@ bool SimNode::onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res)
     }
   }
   res.success = res.message.empty();
-  if (!res.success)
+  // Not now (a batch driver calls until it is taken, while the robots connect) is no fault: said
+  // once in a while. A world that cannot be taken is.
+  if (!res.success && not_now)
+    ROS_INFO_THROTTLE(10, "lm_sim: load_world not taken yet: %s", res.message.c_str());
+  else if (!res.success)
     ROS_WARN("lm_sim: load_world refused: %s", res.message.c_str());
   return true;
 }

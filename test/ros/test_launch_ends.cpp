@@ -71,12 +71,18 @@ TEST(LaunchEnds, ExperimentEndsAndWritesTheHeadlessTrialsCsv)
   const std::string replay_csv = slurp(dir + "/replay.csv");
   EXPECT_NE(replay_csv.find("\ntrial,1,route,0,0,0,0,"), std::string::npos) << replay_csv;
 
-  // A bag without the route's topic: the follower says within seconds which topics it waits on.
-  const KeptRunning silent =
-      runUntilLogged("roslaunch lm_nav replay.launch bag:=" + bag + " topic:=no_such_topic route_timeout:=1",
-                     dir + "/silent.log", {"no route on /replayed_route or /follower/route_compact after 1 s"}, 60);
-  EXPECT_TRUE(silent.all_logged) << silent.log;
-  EXPECT_TRUE(silent.still_running) << "the follower must keep waiting\n" << silent.log;
+  // A bag without the route's topic: the follower says within seconds which topics it waits on,
+  // and gives up after route_give_up seconds; the launch ends, and lm_launch says it failed.
+  const int silent =
+      run("timeout 90 '" + std::string(LM_NAV_SCRIPTS_DIR) + "/lm_launch' lm_nav replay.launch bag:=" + bag +
+          " topic:=no_such_topic route_timeout:=1 route_give_up:=4 > " + dir + "/silent.log 2>&1");
+  const std::string silent_log = slurp(dir + "/silent.log");
+  EXPECT_NE(silent, 0) << silent_log;
+  EXPECT_NE(silent, 124) << "the launch did not end\n" << silent_log;
+  EXPECT_NE(silent_log.find("no route on /replayed_route or /follower/route_compact after 1 s"), std::string::npos)
+      << silent_log;
+  EXPECT_NE(silent_log.find("lm_follower: giving up after 4 s without a route (~route_give_up)"), std::string::npos)
+      << silent_log;
 }
 
 /// What an earlier launch leaves on the master must not change or hang a later one: every node

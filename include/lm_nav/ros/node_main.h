@@ -10,6 +10,8 @@
 #include <exception>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "lm_nav/core/mission.h"
 
@@ -92,6 +94,16 @@ inline std::string readLandmarksFrom(const ros::NodeHandle& pnh)
   return topic;
 }
 
+/// Whether a node class says how its process ends (`int exitStatus() const`).
+template <typename Node, typename = void>
+struct HasExitStatus : std::false_type
+{
+};
+template <typename Node>
+struct HasExitStatus<Node, std::void_t<decltype(std::declval<const Node&>().exitStatus())>> : std::true_type
+{
+};
+
 template <typename Node>
 int runNode(int argc, char** argv, const char* name)
 {
@@ -101,6 +113,8 @@ int runNode(int argc, char** argv, const char* name)
   {
     Node node(nh, pnh);
     ros::spin();
+    if constexpr (HasExitStatus<Node>::value)
+      return node.exitStatus();
   }
   catch (const std::exception& e)
   {
