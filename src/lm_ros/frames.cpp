@@ -80,10 +80,35 @@ void Odometer::count(core::Action action, bool blocked)
         dx_ = (action == core::Action::GoFwd ? 1.0 : -1.0) * kinematics_.step_length * cell_size_;
       break;
   }
-  x_ += dx_ * std::cos(yaw_);
-  y_ += dx_ * std::sin(yaw_);
+  const double c = std::cos(yaw_), sn = std::sin(yaw_);
+  x_ += dx_ * c;
+  y_ += dx_ * sn;
+  const double move_var = slip_ * (1.0 - slip_) * dx_ * dx_;
+  var_xx_ += move_var * c * c;
+  var_xy_ += move_var * c * sn;
+  var_yy_ += move_var * sn * sn;
+  var_yaw_ += slip_ * dyaw_ * dyaw_;
   // Kept in (-pi, pi]: REP-103 yaw, and no drift of the angle's magnitude over long runs.
   yaw_ = std::remainder(yaw_ + dyaw_, 2.0 * M_PI);
+}
+
+std::array<double, 36> Odometer::poseCovariance() const
+{
+  std::array<double, 36> c{};
+  c[0] = var_xx_;
+  c[1] = c[6] = var_xy_;
+  c[7] = var_yy_;
+  c[35] = var_yaw_;
+  return c;
+}
+
+std::array<double, 36> Odometer::twistCovariance(double tick_period) const
+{
+  std::array<double, 36> c{};
+  const double t2 = tick_period * tick_period;
+  c[0] = slip_ * (1.0 - slip_) * dx_ * dx_ / t2;
+  c[35] = slip_ * dyaw_ * dyaw_ / t2;
+  return c;
 }
 
 tf2::Transform Odometer::pose() const

@@ -272,7 +272,7 @@ void SimNode::addRobot(const RobotEntry& entry)
   robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
                                              [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
   robot.path.header.frame_id = frames_.map;
-  robot.odometer = Odometer(trial_.sim.kinematics, frames_.cell_size);
+  robot.odometer = Odometer(trial_.sim.kinematics, frames_.cell_size, trial_.sim.slip);
   if (robot.role == core::Role::Scout)
   {
     auto keep = [&robot](const PackedRoute::ConstPtr& m) { robot.route = m; };
@@ -632,6 +632,10 @@ void SimNode::publishFrames(Robot& robot, const tf2::Transform& truth, const ros
   o.pose.pose = poseMsg(odom);
   o.twist.twist.linear.x = robot.odometer.lastForward() / tick_period_;
   o.twist.twist.angular.z = robot.odometer.lastTurn() / tick_period_;
+  const auto pose_cov = robot.odometer.poseCovariance();
+  const auto twist_cov = robot.odometer.twistCovariance(tick_period_);
+  std::copy(pose_cov.begin(), pose_cov.end(), o.pose.covariance.begin());
+  std::copy(twist_cov.begin(), twist_cov.end(), o.twist.covariance.begin());
   robot.odom_pub.publish(o);
 }
 

@@ -88,4 +88,62 @@ TEST(Frames, TheOdometerCountsCommandedMotion)
   odometer.reset();
   EXPECT_DOUBLE_EQ(odometer.pose().getOrigin().length(), 0.0);
 }
+
+TEST(Frames, TheOdometrysCovarianceIsTheSlipModelsAndZeroWithoutSlip)
+{
+  lm_nav::core::KinematicsParams k;
+  lm_nav::Odometer exact(k, 0.5);
+  exact.count(Action::GoFwd, false);
+  exact.count(Action::GoLeft, false);
+  for (double v : exact.poseCovariance())
+    EXPECT_EQ(v, 0.0) << "without slip the odometry is exact";
+  const double p = 0.2, length = 0.5, turn = M_PI / 4;
+  lm_nav::Odometer odometer(k, length, p);
+  for (int i = 0; i < 10; ++i)
+    odometer.count(Action::GoFwd, false);  // heading 0: along x
+  EXPECT_NEAR(odometer.poseCovariance()[0], 10 * p * (1 - p) * length * length, 1e-12);
+  EXPECT_NEAR(odometer.poseCovariance()[7], 0.0, 1e-12);
+  EXPECT_NEAR(odometer.twistCovariance(0.1)[0], p * (1 - p) * length * length / 0.01, 1e-9);
+  odometer.count(Action::GoLeft, false);
+  odometer.count(Action::GoLeft, false);  // heading 90: along y
+  for (int i = 0; i < 4; ++i)
+    odometer.count(Action::GoFwd, false);
+  EXPECT_NEAR(odometer.poseCovariance()[7], 4 * p * (1 - p) * length * length, 1e-12);
+  EXPECT_NEAR(odometer.poseCovariance()[35], 2 * p * turn * turn, 1e-12);
+  EXPECT_NEAR(odometer.poseCovariance()[1], odometer.poseCovariance()[6], 1e-15) << "symmetric";
+  odometer.reset();
+  EXPECT_EQ(odometer.poseCovariance()[0], 0.0);
+}
+
+TEST(Frames, TheSlipModelsVarianceIsWhatTheSimulatorsSlipGives)
+{
+  // 3000 runs of 20 moves ahead on an open grid: the spread of the odometry's error against the
+  // truth is what poseCovariance says.
+  lm_nav::core::World world(100, 100, lm_nav::core::Topology::Torus);
+  lm_nav::core::SimParams params;
+  params.slip = 0.1;
+  lm_nav::Frames frames;
+  double sum = 0.0, sum2 = 0.0, predicted = 0.0;
+  const int runs = 3000;
+  for (int run = 0; run < runs; ++run)
+  {
+    lm_nav::core::Simulator sim(world, params, lm_nav::core::Rng(1000 + static_cast<uint64_t>(run)));
+    const int id = sim.addRobot(lm_nav::core::poseAt({10, 10}, 0.0));
+    lm_nav::Odometer odometer(params.kinematics, 1.0, params.slip);
+    const double x0 = frames.toTf(sim.pose(id)).getOrigin().x();
+    for (int i = 0; i < 20; ++i)
+    {
+      sim.apply(id, Action::GoFwd);
+      sim.advance();
+      odometer.count(Action::GoFwd, sim.observe(id).bump);
+    }
+    const double err = odometer.pose().getOrigin().x() - (frames.toTf(sim.pose(id)).getOrigin().x() - x0);
+    sum += err;
+    sum2 += err * err;
+    predicted = odometer.poseCovariance()[0];
+  }
+  const double mean = sum / runs, variance = sum2 / runs - mean * mean;
+  EXPECT_NEAR(predicted, 20 * 0.1 * 0.9, 1e-9);
+  EXPECT_NEAR(variance / predicted, 1.0, 0.1) << "measured " << variance << ", predicted " << predicted;
+}
 }  // namespace

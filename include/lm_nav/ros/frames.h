@@ -8,6 +8,7 @@
 #include <ros/node_handle.h>
 #include <tf2/LinearMath/Transform.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -47,11 +48,18 @@ std::vector<std::string> frameParamKeys();
 /// would count them. A move its bump sensor reports as blocked is not counted; a move or turn that
 /// slipped (core::SimParams::slip) is, which is the drift a map -> odom correction takes out. The
 /// odom frame starts at the robot's spawning pose: the odometer starts at the origin.
+///
+/// Its covariance is the slip model's (REP-105 asks odometry to say how far it can be trusted): a
+/// counted move of length L slips with probability p, an error of L, so it adds p(1 - p) L^2 along
+/// the heading it was made at; a turn of angle a slips to 0 or 2a, adding p a^2 to the yaw's
+/// variance. The errors of moves are summed as independent, and a yaw error's effect on later
+/// moves is left out (a first-order figure). Without slip the odometry is exact: every variance is 0.
 class Odometer
 {
 public:
   Odometer() = default;
-  Odometer(const core::KinematicsParams& kinematics, double cell_size) : kinematics_(kinematics), cell_size_(cell_size)
+  Odometer(const core::KinematicsParams& kinematics, double cell_size, double slip = 0.0)
+    : kinematics_(kinematics), cell_size_(cell_size), slip_(slip)
   {
   }
   /// Back to the origin.
@@ -59,7 +67,12 @@ public:
   {
     x_ = y_ = yaw_ = 0.0;
     dx_ = dyaw_ = 0.0;
+    var_xx_ = var_xy_ = var_yy_ = var_yaw_ = 0.0;
   }
+  /// The pose's covariance (row-major 6 x 6: x, y, z, roll, pitch, yaw), and the last motion's
+  /// per tick of `tick_period` seconds, as nav_msgs/Odometry carries them.
+  std::array<double, 36> poseCovariance() const;
+  std::array<double, 36> twistCovariance(double tick_period) const;
   /// Counts one commanded action; `blocked` is what the bump sensor then reported.
   void count(core::Action action, bool blocked);
   /// The pose in the odom frame, metres and radians.
@@ -77,8 +90,10 @@ public:
 private:
   core::KinematicsParams kinematics_;
   double cell_size_ = 1.0;
+  double slip_ = 0.0;
   double x_ = 0.0, y_ = 0.0, yaw_ = 0.0;
   double dx_ = 0.0, dyaw_ = 0.0;
+  double var_xx_ = 0.0, var_xy_ = 0.0, var_yy_ = 0.0, var_yaw_ = 0.0;
 };
 
 /// `t` as a message transform / pose.
