@@ -8,12 +8,16 @@
 
 #include <ros/ros.h>
 
+#include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "lm_nav/PackedRoute.h"
 #include "lm_nav/StoreRoute.h"
 #include "lm_nav/Trial.h"
 #include "lm_nav/core/mission.h"
+#include "lm_nav/core/route_codec.h"
 #include "lm_nav/ros/compact_route.h"
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/names.h"
@@ -62,9 +66,9 @@ private:
   void begin(uint64_t seed)
   {
     store_timer_.stop();
-    // One id per route this process finds: the store keeps a relatched or retried route once.
-    source_prefix_ =
-        name_ + "/seed_" + std::to_string(seed) + "/" + std::to_string(ros::WallTime::now().toNSec() / 1000);
+    // A route's id is its seed and its content (routeId): the same run gives the same id, so the
+    // store keeps a relatched or retried route once, and a different route never shares an id.
+    source_prefix_ = name_ + "/seed_" + std::to_string(seed);
     mission_ = core::scoutMission(params_, goals_, seed, &scout_, index_);
     link_->hello();
     ROS_INFO("lm_scout: seed %lu, looking for '%s'", static_cast<unsigned long>(seed), goals_.target_colour.c_str());
@@ -87,7 +91,7 @@ private:
     const core::PackedRoute route = scout_->packedRoute();
     PackedRoute msg = toMsg(route, false, scout_->rawRoute().size(), steps);
     msg.header.stamp = link_->stamp();
-    msg.id = source_prefix_ + "/" + std::to_string(++routes_found_);
+    msg.id = source_prefix_ + "/" + routeId(route);
     route_pub_.publish(msg);
     if (store_)
       storeUntilAcknowledged(msg);
@@ -102,6 +106,28 @@ private:
       ROS_ERROR("lm_scout: no compact route: %s", e.what());
     }
     ROS_INFO("lm_scout: route of %zu records (%zu raw triples)", route.size(), scout_->rawRoute().size());
+  }
+
+  /// The route's content as 8 hex digits: the CRC-32 of its compact encoding (records and target),
+  /// or, for a route the format cannot carry, the CRC-32 of its records' text.
+  static std::string routeId(const core::PackedRoute& route)
+  {
+    std::string text;
+    try
+    {
+      const std::vector<uint8_t> bytes = core::encodeRoute(route);
+      text.assign(bytes.begin(), bytes.end());
+    }
+    catch (const core::RouteCodecError&)
+    {
+      for (const core::RouteRecord& r : route.records())
+        text += std::to_string(r.first_step) + "," + std::to_string(static_cast<int>(r.first_dir)) + "," +
+                std::to_string(r.last_step) + "," + std::to_string(static_cast<int>(r.last_dir)) + "," + r.colour + ";";
+      text += route.targetColour();
+    }
+    char hex[16];
+    std::snprintf(hex, sizeof(hex), "%08x", core::crc32(reinterpret_cast<const uint8_t*>(text.data()), text.size(), 0));
+    return hex;
   }
 
   /// The simulator judges the trial with the scout's figures even when it found nothing, as the
@@ -152,7 +178,6 @@ private:
   ros::Subscriber trial_sub_;
   bool store_ = true;
   std::string source_prefix_;
-  int routes_found_ = 0;
   StoreRoute store_srv_;
   ros::WallTimer store_timer_;
   std::unique_ptr<RobotLink> link_;

@@ -123,6 +123,17 @@ TEST(LaunchEnds, LaunchesOneAfterAnotherOnOneMasterLeaveNothingBehind)
       << slurp(dir + "/bad_out.log");
   EXPECT_EQ(launch("experiment.launch seed:=1 store_directory:=" + dir + "/routes", "after_bad.log"), 0)
       << slurp(dir + "/after_bad.log");
+  // A route's id is its seed and its content: four runs of seed 1 stored one route, and the later
+  // runs' store calls were answered as the same route.
+  int bags = 0;
+  if (DIR* d = opendir((dir + "/routes").c_str()))
+  {
+    while (dirent* e = readdir(d))
+      bags += std::string(e->d_name).find(".bag") != std::string::npos;
+    closedir(d);
+  }
+  EXPECT_EQ(bags, 1);
+  EXPECT_NE(slurp(dir + "/plain.log").find("stored (it was already)"), std::string::npos) << slurp(dir + "/plain.log");
 }
 
 /// A user looks at the graph from the command line: one message of every topic type comes out of
