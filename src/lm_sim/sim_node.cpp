@@ -783,27 +783,18 @@ void SimNode::finish()
   ROS_INFO("lm_sim: trial over at tick %lu: scout %s in %d steps, %zu follower(s)%s", static_cast<unsigned long>(tick_),
            r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.followers.size(),
            out_.empty() ? "" : (", figures in " + out_).c_str());
-  if (!out_.empty())
+  if (!out_.empty() || !robots_out_.empty())
   {
-    // The figures are on /result already: a file that cannot be written is logged, not fatal.
+    // The figures are on /result already: files that cannot be written are logged, not fatal.
+    // Both are written together, or neither.
     try
     {
-      core::OutputFiles file;
-      file.add(out_, msg.csv);
-      file.commit();
-    }
-    catch (const std::exception& e)
-    {
-      ROS_ERROR("lm_sim: the trial's figures are not written: %s", e.what());
-    }
-  }
-  if (!robots_out_.empty())
-  {
-    try
-    {
-      core::OutputFiles file;
-      file.add(robots_out_, msg.robots_csv);
-      file.commit();
+      core::OutputFiles files;
+      if (!out_.empty())
+        files.add(out_, msg.csv);
+      if (!robots_out_.empty())
+        files.add(robots_out_, msg.robots_csv);
+      files.commit();
     }
     catch (const std::exception& e)
     {

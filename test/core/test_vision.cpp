@@ -4,7 +4,6 @@
 // occlusion), and the camera in a simulator against the truth it replaces.
 #include <gtest/gtest.h>
 
-#include <dirent.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "../error_of.h"
+#include "../fixture_files.h"
 #include "lm_nav/core/mission_run.h"
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/lab/generator.h"
@@ -185,42 +185,22 @@ TEST(Palette, AWorldsPaletteFileReadsBackAndDetectsAsTheWorldsOwn)
   }
 }
 
-std::vector<std::string> paletteFixtures(const std::string& dir)
-{
-  std::vector<std::string> out;
-  if (DIR* d = opendir(dir.c_str()))
-  {
-    while (dirent* e = readdir(d))
-    {
-      const std::string n = e->d_name;
-      if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml")
-        out.push_back(dir + "/" + n);
-    }
-    closedir(d);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 TEST(PaletteFile, EveryInvalidFixtureFailsWithItsExactMessage)
 {
-  const auto files = paletteFixtures(std::string(LM_NAV_TEST_FIXTURES) + "/palettes/invalid");
+  const auto files = lm_nav::test::listYaml(std::string(LM_NAV_TEST_FIXTURES) + "/palettes/invalid");
   ASSERT_GE(files.size(), 25u);
   for (const std::string& f : files)
   {
-    std::ifstream in(f);
-    std::string first;
-    std::getline(in, first);
-    const std::string tag = "# expect: ";
-    ASSERT_EQ(first.compare(0, tag.size(), tag), 0) << f << " has no '# expect:' first line";
+    const std::string expected = lm_nav::test::expectedMessage(f);
+    ASSERT_FALSE(expected.empty()) << f << " has no '# expect:' first line";
     EXPECT_EQ(lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([&] { lm_nav::core::loadPalette(f); }),
-              f + ": " + first.substr(tag.size()));
+              f + ": " + expected);
   }
 }
 
 TEST(PaletteFile, TheShippedPalettesLoadAndAFileOverTheLimitIsRefusedUnread)
 {
-  for (const std::string& f : paletteFixtures(std::string(LM_NAV_CONFIG_DIR) + "/palettes"))
+  for (const std::string& f : lm_nav::test::listYaml(std::string(LM_NAV_CONFIG_DIR) + "/palettes"))
     EXPECT_NO_THROW(lm_nav::core::loadPalette(f)) << f;
   EXPECT_EQ(
       lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([] { lm_nav::core::loadPalette("/nonexistent.yaml"); }),

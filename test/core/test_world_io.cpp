@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "../fixture_files.h"
 #include "../tools/run_tool.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/world_io.h"
@@ -15,31 +16,8 @@ namespace
 {
 const std::string kFixtures = LM_NAV_TEST_FIXTURES;
 
-std::vector<std::string> listYaml(const std::string& dir)
-{
-  std::vector<std::string> out;
-  if (DIR* d = opendir(dir.c_str()))
-  {
-    while (dirent* e = readdir(d))
-    {
-      const std::string n = e->d_name;
-      if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml")
-        out.push_back(dir + "/" + n);
-    }
-    closedir(d);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string expectedMessage(const std::string& path)
-{
-  std::ifstream in(path);
-  std::string first;
-  std::getline(in, first);
-  const std::string tag = "# expect: ";
-  return first.compare(0, tag.size(), tag) == 0 ? first.substr(tag.size()) : "";
-}
+using lm_nav::test::expectedMessage;
+using lm_nav::test::listYaml;
 
 TEST(WorldFile, EveryInvalidFixtureFailsWithItsExactMessage)
 {
