@@ -87,10 +87,9 @@ public:
       if (!n.IsSequence())
         fail(key, "expected a list of {name, rgb}");
     }
-    const size_t total = landmarks.size() + objects.size();
-    if (total > static_cast<size_t>(vision::Palette::capacity()))
-      fail("", "a palette holds at most " + std::to_string(vision::Palette::capacity()) + " colours; this has " +
-                   std::to_string(total));
+    const std::string too_many = vision::Palette::countProblem(landmarks.size() + objects.size());
+    if (!too_many.empty())
+      fail("", too_many);
     try
     {
       return vision::Palette::fromColours(entries(landmarks, "landmarks"), entries(objects, "objects"));

@@ -60,21 +60,13 @@ Observation ImagePerception::perceive(const sensor_msgs::Image& image)
     throw MessageError("stamp " + stampText(image.header.stamp) + " is the last frame's: a frame given twice");
   any_ = true;
   last_ = image.header.stamp;
-  // A header over the message's bytes: no copy for rgb8.
+  // A header over the message's bytes, padded rows and all (the detector reads row by row): no
+  // copy for rgb8.
   const cv::Mat view(static_cast<int>(image.height), static_cast<int>(image.width), channels == 4 ? CV_8UC4 : CV_8UC3,
                      const_cast<uint8_t*>(image.data.data()), image.step);
-  const cv::Mat* frame = &view;
   if (code >= 0)
-  {
     cv::cvtColor(view, rgb_, code);
-    frame = &rgb_;
-  }
-  else if (!view.isContinuous())
-  {
-    view.copyTo(rgb_);
-    frame = &rgb_;
-  }
-  detector_.detect(*frame, palette_, detections_);
+  detector_.detect(code >= 0 ? rgb_ : view, palette_, detections_);
   core::Observation obs;
   vision::reportDetections(detections_, palette_, obs.landmarks, obs.objects);
   Observation msg = toMsg(obs);

@@ -4,6 +4,21 @@
 
 namespace lm_nav
 {
+FollowerResult toMsg(const core::FollowerOutcome& o, const std::string& robot)
+{
+  FollowerResult f;
+  f.robot = robot;
+  f.spawned = true;
+  f.steps = static_cast<uint32_t>(o.steps);
+  f.success = o.success;
+  f.success_in_remaining = o.success_in_remaining;
+  f.lost_ticks = static_cast<uint32_t>(o.lost_ticks);
+  f.home_run = o.home_run;
+  f.homed = o.homed;
+  f.home_steps = static_cast<uint32_t>(o.home_steps);
+  return f;
+}
+
 TrialResult toMsg(const core::TrialResult& r, const std::vector<std::string>& followers, bool has_scout)
 {
   TrialResult msg;
@@ -17,20 +32,7 @@ TrialResult toMsg(const core::TrialResult& r, const std::vector<std::string>& fo
   msg.scout_homed = r.scout_homed;
   msg.scout_home_steps = static_cast<uint32_t>(r.scout_home_steps);
   for (size_t k = 0; k < r.followers.size(); ++k)
-  {
-    const core::FollowerOutcome& o = r.followers[k];
-    FollowerResult f;
-    f.robot = k < followers.size() ? followers[k] : "";
-    f.spawned = true;
-    f.steps = static_cast<uint32_t>(o.steps);
-    f.success = o.success;
-    f.success_in_remaining = o.success_in_remaining;
-    f.lost_ticks = static_cast<uint32_t>(o.lost_ticks);
-    f.home_run = o.home_run;
-    f.homed = o.homed;
-    f.home_steps = static_cast<uint32_t>(o.home_steps);
-    msg.followers.push_back(f);
-  }
+    msg.followers.push_back(toMsg(r.followers[k], k < followers.size() ? followers[k] : ""));
   // As lm_trial --csv: no follower row when the trial's scout found no route.
   core::TrialResult rows = r;
   if (has_scout && !rows.scout_found)

@@ -91,43 +91,45 @@ private:
     const core::PackedRoute route = scout_->packedRoute();
     PackedRoute msg = toMsg(route, false, scout_->rawRoute().size(), steps);
     msg.header.stamp = link_->stamp();
-    msg.id = source_prefix_ + "/" + routeId(route);
-    route_pub_.publish(msg);
-    if (store_)
-      storeUntilAcknowledged(msg);
+    // Encoded once: the compact route's bytes give both the route's id and route_compact.
+    CompactRoute compact;
+    bool encoded = false;
     try
     {
-      CompactRoute compact = toCompactMsg(route);
-      compact.header = msg.header;
-      compact_pub_.publish(compact);
+      compact = toCompactMsg(route);
+      encoded = true;
     }
     catch (const MessageError& e)
     {
       ROS_ERROR("lm_scout: no compact route: %s", e.what());
     }
+    msg.id = source_prefix_ + "/" + routeId(encoded ? compact.data : serialised(msg));
+    route_pub_.publish(msg);
+    if (store_)
+      storeUntilAcknowledged(msg);
+    if (encoded)
+    {
+      compact.header = msg.header;
+      compact_pub_.publish(compact);
+    }
     ROS_INFO("lm_scout: route of %zu records (%zu raw triples)", route.size(), scout_->rawRoute().size());
   }
 
-  /// The route's content as 8 hex digits: the CRC-32 of its compact encoding (records and target),
-  /// or, for a route the format cannot carry, the CRC-32 of its records' text.
-  static std::string routeId(const core::PackedRoute& route)
+  /// A route's id from its content, 8 hex digits: the CRC-32 of its compact encoding (records and
+  /// target), or, for a route the format cannot carry, of its message before the id is set.
+  static std::string routeId(const std::vector<uint8_t>& content)
   {
-    std::string text;
-    try
-    {
-      const std::vector<uint8_t> bytes = core::encodeRoute(route);
-      text.assign(bytes.begin(), bytes.end());
-    }
-    catch (const core::RouteCodecError&)
-    {
-      for (const core::RouteRecord& r : route.records())
-        text += std::to_string(r.first_step) + "," + std::to_string(static_cast<int>(r.first_dir)) + "," +
-                std::to_string(r.last_step) + "," + std::to_string(static_cast<int>(r.last_dir)) + "," + r.colour + ";";
-      text += route.targetColour();
-    }
     char hex[16];
-    std::snprintf(hex, sizeof(hex), "%08x", core::crc32(reinterpret_cast<const uint8_t*>(text.data()), text.size(), 0));
+    std::snprintf(hex, sizeof(hex), "%08x", core::crc32(content.data(), content.size(), 0));
     return hex;
+  }
+
+  static std::vector<uint8_t> serialised(const PackedRoute& msg)
+  {
+    std::vector<uint8_t> bytes(ros::serialization::serializationLength(msg));
+    ros::serialization::OStream out(bytes.data(), static_cast<uint32_t>(bytes.size()));
+    ros::serialization::serialize(out, msg);
+    return bytes;
   }
 
   /// The simulator judges the trial with the scout's figures even when it found nothing, as the

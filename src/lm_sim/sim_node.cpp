@@ -331,8 +331,13 @@ void SimNode::spawn(Robot& robot)
   core::SimParams sim = trial_.sim;
   // The same camera as headless, its frames kept for the robot's camera topic.
   if (publish_images_)
-    sim.locator = vision::cameraLocator(sim.camera, sim.sensors, nullptr, nullptr,
-                                        [&robot](const cv::Mat& frame) { frame.copyTo(robot.frame); });
+    sim.locator = vision::cameraLocator(
+        sim.camera, sim.sensors, nullptr, nullptr,
+        [&robot](const cv::Mat& frame)
+        {
+          // Straight into a new message: one copy of the frame.
+          robot.image = boost::make_shared<sensor_msgs::Image>(imageMsg(frame, std_msgs::Header()));
+        });
   robot.sim = std::make_unique<core::Simulator>(world_, sim, core::robotStreams(seed_, robot.role, robot.index).sensor);
   robot.id = robot.sim->addRobot(core::poseAt(world_.home().cell, world_.home().heading_deg));
   robot.state = State::Active;
@@ -604,9 +609,9 @@ void SimNode::publish(Robot& robot)
 /// The frame the observation was read from: the camera is at the robot's centre, in its base frame.
 void SimNode::publishFrame(Robot& robot, const std_msgs::Header& header)
 {
-  const auto image = boost::make_shared<sensor_msgs::Image>(imageMsg(robot.frame, header));
+  robot.image->header = header;
   const auto info = boost::make_shared<sensor_msgs::CameraInfo>(cameraInfoMsg(trial_.sim.camera, header));
-  robot.camera_pub.publish(image, info);
+  robot.camera_pub.publish(robot.image, info);
 }
 
 /// map -> odom (the truth's correction of the odometry) and odom -> base_link (the odometry), one
@@ -696,18 +701,25 @@ core::TrialResult SimNode::tally(const Robot* scout, bool all_followers) const
       continue;
     if (!all_followers && (!scout || robot->scout != scout->name))
       continue;
-    core::FollowerOutcome o;
-    o.kind = core::FollowerKind::Route;
-    o.success = robot->legs[0].done;
-    o.steps = robot->legs[0].steps;
-    o.lost_ticks = robot->legs[0].search_ticks;
-    o.success_in_remaining = o.success && o.steps <= trial_.max_ticks - r.scout_steps;
-    o.home_run = robot->homing_run;
-    o.homed = robot->legs[1].done;
-    o.home_steps = robot->legs[1].steps;
-    r.followers.push_back(o);
+    r.followers.push_back(outcomeOf(*robot, r.scout_steps));
   }
   return r;
+}
+
+/// A follower's figures as the headless trial counts them; `scout_steps` for the paper's
+/// accounting (success within what the scout left of max_ticks).
+core::FollowerOutcome SimNode::outcomeOf(const Robot& follower, int scout_steps) const
+{
+  core::FollowerOutcome o;
+  o.kind = core::FollowerKind::Route;
+  o.success = follower.legs[0].done;
+  o.steps = follower.legs[0].steps;
+  o.lost_ticks = follower.legs[0].search_ticks;
+  o.success_in_remaining = o.success && o.steps <= trial_.max_ticks - scout_steps;
+  o.home_run = follower.homing_run;
+  o.homed = follower.legs[1].done;
+  o.home_steps = follower.legs[1].steps;
+  return o;
 }
 
 /// Every robot of ~robots by name, in list order, whatever it did; with several scouts, the CSV
@@ -724,38 +736,32 @@ void SimNode::nameRobots(TrialResult& msg) const
     if (robot->role == core::Role::Scout)
     {
       ++scouts;
+      // Its figures and its own followers', as a headless trial of it alone has them.
+      core::TrialResult mine = tally(robot.get(), false);
       ScoutResult s;
       s.robot = robot->name;
       s.spawned = spawned;
-      s.found = robot->legs[0].done;
-      s.gave_up = robot->gave_up;
-      s.steps = static_cast<uint32_t>(robot->legs[0].steps);
-      s.raw_points = robot->route ? robot->route->raw_points : 0;
-      s.packed_points = robot->route ? static_cast<uint32_t>(robot->route->entries.size()) : 0;
-      s.route_class = core::toString(core::routeClassOf(robot->legs[0].steps));
-      s.home_run = robot->homing_run;
-      s.homed = robot->legs[1].done;
-      s.home_steps = static_cast<uint32_t>(robot->legs[1].steps);
+      s.found = mine.scout_found;
+      s.gave_up = spawned && robot->gave_up;
+      s.steps = static_cast<uint32_t>(mine.scout_steps);
+      s.raw_points = static_cast<uint32_t>(mine.raw_points);
+      s.packed_points = static_cast<uint32_t>(mine.packed_points);
+      s.route_class = core::toString(mine.route_class);
+      s.home_run = mine.scout_home_run;
+      s.homed = mine.scout_homed;
+      s.home_steps = static_cast<uint32_t>(mine.scout_home_steps);
       msg.scouts.push_back(s);
-      core::TrialResult mine = tally(robot.get(), false);
       if (!mine.scout_found)
         mine.followers.clear();  // as lm_trial --csv
       csv += core::trialCsvRows(mine, "trial");
       continue;
     }
-    FollowerResult f;
+    const Robot* scout = robotNamed(robot->scout);
+    FollowerResult f = spawned ? toMsg(outcomeOf(*robot, scout ? scout->legs[0].steps : 0), robot->name)
+                               : FollowerResult();  // never started: every figure 0
     f.robot = robot->name;
     f.scout = robot->scout;
     f.spawned = spawned;
-    f.success = robot->legs[0].done;
-    f.steps = static_cast<uint32_t>(robot->legs[0].steps);
-    f.lost_ticks = static_cast<uint32_t>(robot->legs[0].search_ticks);
-    const Robot* scout = robotNamed(robot->scout);
-    const int scout_steps = scout ? scout->legs[0].steps : 0;
-    f.success_in_remaining = f.success && robot->legs[0].steps <= trial_.max_ticks - scout_steps;
-    f.home_run = robot->homing_run;
-    f.homed = robot->legs[1].done;
-    f.home_steps = static_cast<uint32_t>(robot->legs[1].steps);
     msg.followers.push_back(f);
   }
   if (scouts > 1)
@@ -766,15 +772,10 @@ void SimNode::nameRobots(TrialResult& msg) const
 void SimNode::finish()
 {
   const core::TrialResult r = tally();
-  std::vector<std::string> followers;
-  bool has_scout = false;
-  for (const auto& robot : robots_)
-  {
-    has_scout = has_scout || robot->role == core::Role::Scout;
-    if (robot->role != core::Role::Scout && robot->state != State::Waiting)
-      followers.push_back(robot->name);
-  }
-  TrialResult msg = toMsg(r, followers, has_scout);
+  const bool has_scout =
+      std::any_of(robots_.begin(), robots_.end(), [](const auto& robot) { return robot->role == core::Role::Scout; });
+  // The first scout's figures and lm_trial's CSV; every robot's own entry, named, comes next.
+  TrialResult msg = toMsg(r, {}, has_scout);
   nameRobots(msg);
   msg.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
   msg.trial = trial_number_;

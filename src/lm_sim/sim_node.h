@@ -6,6 +6,7 @@
 #include <image_transport/image_transport.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <sensor_msgs/Image.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -120,7 +121,8 @@ private:
     ros::Publisher path_pub;
     ros::Publisher odom_pub;
     image_transport::CameraPublisher camera_pub;  ///< with ~publish_images
-    cv::Mat frame;                                ///< the camera's last frame (the observation's)
+    /// The camera's last frame, the observation's: a new message each tick (published by pointer).
+    sensor_msgs::ImagePtr image;
     nav_msgs::Path path;
     Odometer odometer;
     bool moved = false;  ///< carried out an action this tick: the odometer counts it once observed
@@ -149,6 +151,7 @@ private:
   /// The trial's figures as the headless trial has them: `scout`'s (default the first spawned
   /// scout's) and the spawned followers' (all of them, or only `scout`'s).
   core::TrialResult tally(const Robot* scout = nullptr, bool all_followers = true) const;
+  core::FollowerOutcome outcomeOf(const Robot& follower, int scout_steps) const;
   void nameRobots(TrialResult& msg) const;
   void finish();
   void watchdog(const ros::WallTimerEvent&);

@@ -116,6 +116,13 @@ int Palette::capacity()
   return static_cast<int>(table().size());
 }
 
+std::string Palette::countProblem(size_t colours)
+{
+  if (colours <= static_cast<size_t>(capacity()))
+    return "";
+  return "a palette holds at most " + std::to_string(capacity()) + " colours; this has " + std::to_string(colours);
+}
+
 Palette Palette::forWorld(const core::World& world)
 {
   Palette p;
@@ -137,10 +144,9 @@ Palette Palette::forWorld(const core::World& world)
 
 Palette Palette::fromColours(const std::vector<PaletteColour>& landmarks, const std::vector<PaletteColour>& objects)
 {
-  const size_t total = landmarks.size() + objects.size();
-  if (total > static_cast<size_t>(capacity()))
-    throw PaletteError("landmarks", "a palette holds at most " + std::to_string(capacity()) + " colours; this has " +
-                                        std::to_string(total));
+  const std::string too_many = countProblem(landmarks.size() + objects.size());
+  if (!too_many.empty())
+    throw PaletteError("landmarks", too_many);
   Palette p;
   std::vector<std::string> fields;
   auto add = [&](const std::vector<PaletteColour>& list, const std::string& key)

@@ -96,15 +96,18 @@ TEST(ImagePerception, BgrRgbaAndPaddedRowsReadAsRgb)
   const lm_nav::core::World world = lm_nav::core::loadWorld(kWorld);
   const Walk w = walk(world, 4);
   int k = 0;
-  for (const auto& [encoding, code, channels] : {std::tuple<std::string, int, int>{"bgr8", cv::COLOR_RGB2BGR, 3},
+  // rgb8 with padded rows too: it is read in place, row by row (-1: no conversion).
+  for (const auto& [encoding, code, channels] : {std::tuple<std::string, int, int>{"rgb8", -1, 3},
+                                                 {"bgr8", cv::COLOR_RGB2BGR, 3},
                                                  {"rgba8", cv::COLOR_RGB2RGBA, 4},
                                                  {"bgra8", cv::COLOR_RGB2BGRA, 4}})
   {
     ImagePerception perception(lm_nav::vision::Palette::forWorld(world), lm_nav::core::CameraParams());
     for (size_t f = 0; f < w.frames.size(); ++f, ++k)
     {
-      cv::Mat converted;
-      cv::cvtColor(w.frames[f], converted, code);
+      cv::Mat converted = w.frames[f];
+      if (code >= 0)
+        cv::cvtColor(w.frames[f], converted, code);
       sensor_msgs::Image m;
       m.header = stamped(k);
       m.encoding = encoding;

@@ -11,6 +11,8 @@
 
 namespace lm_nav
 {
+/// One follower's figures, named `robot` (spawned: it has an outcome).
+FollowerResult toMsg(const core::FollowerOutcome& o, const std::string& robot);
 /// `followers` names the follower robots, one per r.followers entry; `csv` is filled as lm_trial
 /// --csv writes the trial (no follower rows when a scout ran and found no route).
 TrialResult toMsg(const core::TrialResult& r, const std::vector<std::string>& followers, bool has_scout);

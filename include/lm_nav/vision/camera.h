@@ -76,6 +76,9 @@ public:
   static constexpr int kMinSeparation = 40;
   /// A pixel farther than this from every colour of the palette and the background is of no class.
   static constexpr int kMaxDistance = 90;
+  /// What is wrong with a palette of `colours` entries: "" within capacity(), else the limit and
+  /// the count (checked by a reader before it reads the entries, and by fromColours).
+  static std::string countProblem(size_t colours);
   /// Throws std::invalid_argument naming the count when the world has more colours than capacity().
   static Palette forWorld(const core::World& world);
   /// A palette of given colours. Throws PaletteError naming the entry: a name the route format
