@@ -171,17 +171,24 @@ def plot(presets, path):
     axes[0].legend()
     fig.suptitle("Table 3 per cell: the paper and lm_nav's two presets (failure: our 95 % interval)")
     fig.tight_layout()
-    tmp = path + ".part.png"
-    fig.savefig(tmp, dpi=90)
-    os.replace(tmp, path)
+    write_atomically(path, lambda f: fig.savefig(f, format="png", dpi=90), binary=True)
 
 
-def write_atomically(path, text):
+def write_atomically(path, content, binary=False):
+    """Writes `content` (text, or a function that writes to the open file) to a temporary file
+    beside `path`, then renames it over `path`; the file gets the mode the umask gives a new file
+    (mkstemp's own is 0600)."""
     d = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(dir=d, prefix=".reproduction.")
     try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)
+        with os.fdopen(fd, "wb" if binary else "w") as f:
+            if callable(content):
+                content(f)
+            else:
+                f.write(content)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
