@@ -7,6 +7,7 @@
 #include <signal.h>
 #include <std_srvs/Trigger.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -125,6 +126,46 @@ inline KeptRunning runUntilLogged(const std::string& cmd, const std::string& log
   r.log = slurp(log_file);
   return r;
 }
+
+/// `cmd` run in the background, its output in `log`, until stop() or the end of the scope: a
+/// failed assertion does not leave it running on the master.
+class Background
+{
+public:
+  Background(const std::string& cmd, const std::string& log)
+  {
+    run(cmd + " > '" + log + "' 2>&1 & echo $! > '" + log + ".pid'");
+    pid_ = static_cast<pid_t>(std::atol(slurp(log + ".pid").c_str()));
+  }
+  Background(const Background&) = delete;
+  Background& operator=(const Background&) = delete;
+  ~Background()
+  {
+    stop();
+  }
+  void stop()
+  {
+    if (pid_ <= 0)
+      return;
+    const pid_t pid = pid_;
+    pid_ = 0;
+    ::kill(pid, SIGINT);
+    // Wall time, no ROS spinning (a test may not have started its node); a zombie has ended.
+    for (int k = 0; k < 400 && alive(pid); ++k)
+      ::usleep(50000);
+  }
+  static bool alive(pid_t pid)
+  {
+    if (::kill(pid, 0) != 0)
+      return false;
+    const std::string stat = slurp("/proc/" + std::to_string(pid) + "/stat");
+    const size_t paren = stat.rfind(')');
+    return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
+  }
+
+private:
+  pid_t pid_ = 0;
+};
 
 }  // namespace test
 }  // namespace lm_nav

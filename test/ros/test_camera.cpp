@@ -18,6 +18,7 @@
 
 namespace
 {
+using lm_nav::test::Background;
 using lm_nav::test::run;
 using lm_nav::test::slurp;
 using lm_nav::test::waitFor;
@@ -57,20 +58,6 @@ std::vector<uint8_t> wire(lm_nav::Observation m)
   return bytes;
 }
 
-/// Starts `cmd` in the background, its output in `log`; returns its pid.
-pid_t start(const std::string& cmd, const std::string& log)
-{
-  run(cmd + " > '" + log + "' 2>&1 & echo $! > '" + log + ".pid'");
-  return static_cast<pid_t>(std::atol(slurp(log + ".pid").c_str()));
-}
-
-void stop(pid_t pid)
-{
-  if (pid > 0)
-    ::kill(pid, SIGINT);
-  waitFor([pid] { return ::kill(pid, 0) != 0; }, 20);
-}
-
 class Camera : public ::testing::Test
 {
 protected:
@@ -83,14 +70,14 @@ protected:
         "/clock /scout/camera/image_raw /scout/camera/camera_info /scout/camera/landmarks "
         "/scout/observation /follower/camera/image_raw /follower/camera/landmarks "
         "/follower/observation /follower/command /scout/route";
-    const pid_t recorder =
-        start("rosbag record -O " + dir_ + "/camera.bag " + topics + " __name:=camera_record", dir_ + "/record.log");
+    Background recorder("rosbag record -O " + dir_ + "/camera.bag " + topics + " __name:=camera_record",
+                        dir_ + "/record.log");
     // Paced (step_delay): a recorder's subscriber queue (100 messages) overflows at full speed.
     rc_ =
         run("timeout 150 roslaunch lm_nav experiment.launch camera:=true seed:=2 'wait_for:=[camera_record]' "
             "step_delay:=0.01 out:=" +
             dir_ + "/ros.csv store_directory:=" + dir_ + "/routes > " + dir_ + "/launch.log 2>&1");
-    stop(recorder);
+    recorder.stop();
   }
 
   static std::string dir_;
@@ -154,14 +141,14 @@ TEST_F(Camera, ABagOfImagesReplaysThroughCameraLaunchIntoTheSameObservations)
   std::vector<lm_nav::Observation::ConstPtr> replayed;
   ros::Subscriber sub = nh.subscribe<lm_nav::Observation>(
       "/replay/landmarks", 10000, [&](const lm_nav::Observation::ConstPtr& m) { replayed.push_back(m); });
-  const pid_t perception = start("roslaunch lm_nav camera.launch image:=/replay/image_raw palette:=" + dir_ +
-                                     "/palette.yaml landmarks:=/replay/landmarks name:=replay_perception",
-                                 dir_ + "/replay.log");
+  Background perception("roslaunch lm_nav camera.launch image:=/replay/image_raw palette:=" + dir_ +
+                            "/palette.yaml landmarks:=/replay/landmarks name:=replay_perception",
+                        dir_ + "/replay.log");
   ASSERT_TRUE(waitFor([&] { return sub.getNumPublishers() > 0; }, 60)) << slurp(dir_ + "/replay.log");
   ASSERT_EQ(
       run("rosbag play -q " + bag + " --topics /scout/camera/image_raw /scout/camera/image_raw:=/replay/image_raw"), 0);
   waitFor([&] { return replayed.size() >= images; }, 30);
-  stop(perception);
+  perception.stop();
   ASSERT_EQ(replayed.size(), images) << "every image read\n" << slurp(dir_ + "/replay.log");
   for (size_t k = 0; k < replayed.size(); ++k)
   {
@@ -200,8 +187,8 @@ TEST_F(Camera, TheFollowerRunsFromTheBagAsItRanLive)
                                                         else
                                                           replayed.push_back(decision(*c));
                                                       });
-  const pid_t nodes = start("roslaunch '" + std::string(LM_NAV_TEST_DIR) + "/config/follower_from_bag.launch' seed:=2",
-                            dir_ + "/follower_replay.log");
+  Background nodes("roslaunch '" + std::string(LM_NAV_TEST_DIR) + "/config/follower_from_bag.launch' seed:=2",
+                   dir_ + "/follower_replay.log");
   // The route first: the follower says hello once it has one, and then takes observations. The
   // player waits a second after advertising, for the follower to connect.
   ASSERT_TRUE(waitFor([&] { return sub.getNumPublishers() > 0; }, 60)) << slurp(dir_ + "/follower_replay.log");
@@ -209,7 +196,7 @@ TEST_F(Camera, TheFollowerRunsFromTheBagAsItRanLive)
   ASSERT_TRUE(waitFor([&] { return hello; }, 60)) << slurp(dir_ + "/follower_replay.log");
   ASSERT_EQ(run("rosbag play -q -d 1 " + bag + " --topics /follower/observation /follower/camera/image_raw"), 0);
   waitFor([&] { return replayed.size() >= live.size(); }, 30);
-  stop(nodes);
+  nodes.stop();
   ASSERT_EQ(replayed.size(), live.size()) << slurp(dir_ + "/follower_replay.log");
   for (size_t k = 0; k < live.size(); ++k)
     ASSERT_EQ(replayed[k], live[k]) << "command " << k;
@@ -223,7 +210,7 @@ TEST_F(Camera, FramesItCannotReadAreRefusedAndTheNextIsRead)
       "/bad/landmarks", 100, [&](const lm_nav::Observation::ConstPtr& m) { out.push_back(m); });
   ros::Publisher pub = nh.advertise<sensor_msgs::Image>("/bad/image_raw", 100);
   const std::string log = dir_ + "/bad.log";
-  const pid_t perception = start(
+  Background perception(
       "roslaunch lm_nav camera.launch image:=/bad/image_raw landmarks:=/bad/landmarks "
       "name:=bad_perception",
       log);
@@ -248,7 +235,7 @@ TEST_F(Camera, FramesItCannotReadAreRefusedAndTheNextIsRead)
   frame(2.5, "rgb8", 360);   // refused: late
   frame(4.0, "rgb8", 360);   // read
   waitFor([&] { return out.size() >= 2 && slurp(log).find("a late frame") != std::string::npos; }, 20);
-  stop(perception);
+  perception.stop();
   ASSERT_EQ(out.size(), 2u) << slurp(log);
   EXPECT_EQ(out[0]->header.stamp, ros::Time(3.0));
   EXPECT_EQ(out[1]->header.stamp, ros::Time(4.0));

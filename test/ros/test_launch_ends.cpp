@@ -143,10 +143,11 @@ TEST(LaunchEnds, EveryTopicAndServiceWorksFromTheCommandLine)
 {
   const std::string dir = tempDir("command_line");
   const std::string log = dir + "/launch.log";
-  run("roslaunch lm_nav experiment.launch camera:=true wait_for_start:=true exit_when_over:=false step_delay:=0.02 "
+  lm_nav::test::Background launch(
+      "roslaunch lm_nav experiment.launch camera:=true wait_for_start:=true exit_when_over:=false step_delay:=0.02 "
       "store_directory:=" +
-      dir + "/routes > '" + log + "' 2>&1 & echo $! > '" + log + ".pid'");
-  const pid_t pid = static_cast<pid_t>(std::atol(slurp(log + ".pid").c_str()));
+          dir + "/routes",
+      log);
   ASSERT_EQ(run("timeout 60 bash -c 'until rosservice list 2>/dev/null | grep -q /lm_sim/start; do sleep 0.5; done'"),
             0)
       << slurp(log);
@@ -188,8 +189,7 @@ TEST(LaunchEnds, EveryTopicAndServiceWorksFromTheCommandLine)
   call("/lm_sim/load_world", "{world_file: '" + kWorld + "'}", "success: True");
   call("/lm_sim/reset", "{seed: 3}", "success: True");
   echo("/trial", "seed: 3", 20);
-  ::kill(pid, SIGINT);
-  run("timeout 30 bash -c 'while kill -0 " + std::to_string(pid) + " 2>/dev/null; do sleep 0.2; done'");
+  launch.stop();
 }
 
 /// Each launch resolves with each of its switches (roslaunch checks substitutions only when it
