@@ -132,7 +132,7 @@ macro(lm_nav_ros_target target)
 endmacro()
 
 add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/robot_link.cpp src/lm_ros/compact_route.cpp
-  src/lm_ros/frames.cpp)
+  src/lm_ros/frames.cpp src/lm_ros/graph.cpp)
 lm_nav_ros_target(lm_nav_ros)
 # Images in and out: the simulator's camera topic and lm_perception's reading of any camera.
 add_library(lm_nav_ros_vision src/lm_ros/perception.cpp)

@@ -23,6 +23,7 @@
 #include "lm_nav/ros/names.h"
 #include "lm_nav/ros/node_main.h"
 #include "lm_nav/ros/robot_link.h"
+#include "lm_nav/ros/wall_throttle.h"
 
 namespace lm_nav
 {
@@ -166,7 +167,8 @@ private:
       }
       why = store_srv_.response.message.empty() ? "the call failed" : store_srv_.response.message;
     }
-    ROS_WARN_THROTTLE(10, "lm_scout: route not stored yet (%s on %s); retrying", why.c_str(), service.c_str());
+    if (store_said_.due())
+      ROS_WARN("lm_scout: route not stored yet (%s on %s); retrying", why.c_str(), service.c_str());
   }
 
   ros::NodeHandle nh_;
@@ -182,6 +184,7 @@ private:
   std::string source_prefix_;
   StoreRoute store_srv_;
   ros::WallTimer store_timer_;
+  WallThrottle store_said_{10.0};
   std::unique_ptr<RobotLink> link_;
   ros::Publisher route_pub_;
   ros::Publisher compact_pub_;

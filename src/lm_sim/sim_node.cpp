@@ -21,6 +21,7 @@
 #include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/world_io.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav/ros/graph.h"
 #include "lm_nav/ros/names.h"
 #include "lm_nav/ros/node_main.h"
 #include "lm_nav/ros/perception.h"
@@ -154,10 +155,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
   if (entries.empty())
     throw std::invalid_argument("parameter '~robots' is empty");
 
-  // Who subscribes to /clock: ~wait_for names nodes (a recorder, a viewer) the first tick waits for.
-  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue,
-                                                   [this](const ros::SingleSubscriberPublisher& p)
-                                                   { clock_subscribers_.insert(p.getSubscriberName()); });
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>(names::kMap, 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>(names::kLandmarks, 1, true);
   result_pub_ = nh_.advertise<TrialResult>(names::kResult, 1, true);
@@ -186,7 +184,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
                                       if (started_)
                                         return;
                                       publishClock();
-                                      if (!wait_for_start_ && gateOpen())
+                                      if (!wait_for_start_ && waitingFor().empty())
                                         start();
                                     });
   watchdog_timer_ = nh_.createWallTimer(ros::WallDuration(command_timeout_), &SimNode::watchdog, this);
@@ -292,7 +290,7 @@ const SimNode::Robot* SimNode::robotNamed(const std::string& name) const
   return nullptr;
 }
 
-bool SimNode::gateOpen() const
+bool SimNode::robotsConnected() const
 {
   for (const auto& r : robots_)
   {
@@ -302,12 +300,22 @@ bool SimNode::gateOpen() const
     if (!publish_landmarks_ && r->camera_pub.getNumSubscribers() == 0)
       return false;
   }
+  return true;
+}
+
+std::string SimNode::waitingFor() const
+{
+  if (!robotsConnected())
+    return "every robot in ~robots must connect";
+  // A node that subscribes to /clock first and to the rest after (rosbag record does, topic by
+  // topic) would miss the start of the run if the gate waited only for its /clock.
   for (const std::string& name : wait_for_)
   {
-    if (clock_subscribers_.count("/" + name) == 0 && clock_subscribers_.count(name) == 0)
-      return false;
+    const std::string gap = subscriptionGap(name);
+    if (!gap.empty())
+      return "~wait_for: " + gap;
   }
-  return true;
+  return "";
 }
 
 void SimNode::start()
@@ -819,7 +827,7 @@ std::string SimNode::busy() const
   // Each robot node hears /trial (latched) before it subscribes to its observation, so a robot
   // connected is one that will hear the trial. /trial's own count would not do: the nodelets of one
   // manager share one subscription.
-  if (!gateOpen() || trial_pub_.getNumSubscribers() == 0)
+  if (!robotsConnected() || trial_pub_.getNumSubscribers() == 0)
     return "waiting for every robot in ~robots to connect";
   return "";
 }
@@ -891,10 +899,10 @@ bool SimNode::onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res)
   res.success = res.message.empty();
   // Not now (a batch driver calls until it is taken, while the robots connect) is no fault: said
   // once in a while. A world that cannot be taken is.
-  if (!res.success && not_now)
-    ROS_INFO_THROTTLE(10, "lm_sim: load_world not taken yet: %s", res.message.c_str());
-  else if (!res.success)
+  if (!res.success && !not_now)
     ROS_WARN("lm_sim: load_world refused: %s", res.message.c_str());
+  else if (!res.success && not_now_said_.due())
+    ROS_INFO("lm_sim: load_world not taken yet: %s", res.message.c_str());
   return true;
 }
 
@@ -909,15 +917,15 @@ void SimNode::watchdog(const ros::WallTimerEvent&)
   const ros::WallTime now = ros::WallTime::now();
   for (const auto& r : robots_)
   {
-    if (r->state == State::Active && !r->answer && (now - r->last_heard).toSec() > command_timeout_)
-      ROS_WARN_THROTTLE(30, "lm_sim: %s has not answered observation %u for %.0f s", r->name.c_str(), r->tick,
-                        (now - r->last_heard).toSec());
+    if (r->state == State::Active && !r->answer && (now - r->last_heard).toSec() > command_timeout_ &&
+        r->silence_said.due())
+      ROS_WARN("lm_sim: %s has not answered observation %u for %.0f s", r->name.c_str(), r->tick,
+               (now - r->last_heard).toSec());
   }
-  if (!started_)
-    ROS_WARN_THROTTLE(30, "lm_sim: waiting to start (%s)",
-                      wait_for_start_ ? "call ~start" : "every robot in ~robots and node in ~wait_for must connect");
-  if (holding())
-    ROS_WARN_THROTTLE(30, "lm_sim: the target is found; waiting for every robot in ~robots to say hello");
+  if (!started_ && waiting_said_.due())
+    ROS_WARN("lm_sim: waiting to start (%s)", wait_for_start_ ? "call ~start" : waitingFor().c_str());
+  if (holding() && waiting_said_.due())
+    ROS_WARN("lm_sim: the target is found; waiting for every robot in ~robots to say hello");
 }
 
 }  // namespace lm_nav

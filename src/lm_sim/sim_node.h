@@ -26,6 +26,7 @@
 #include "lm_nav/core/world.h"
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/ros/frames.h"
+#include "lm_nav/ros/wall_throttle.h"
 
 namespace lm_nav
 {
@@ -49,7 +50,8 @@ std::vector<RobotEntry> parseRobotEntries(const std::vector<std::string>& items)
 /// same seed agree step for step.
 ///
 /// Start: the first tick waits until every robot in ~robots is connected and every node in
-/// ~wait_for subscribes to /clock (or, with ~wait_for_start, until the `~start` service is called).
+/// ~wait_for is connected to every publisher of every topic it subscribes to, so that a recorder
+/// hears the run from its first tick (or, with ~wait_for_start, until the `~start` service is called).
 /// A robot spawns at home when it says hello (a command for tick 0). Once a scout has found the
 /// target the world holds until every robot not yet spawned has spawned (a follower starts when
 /// it gets the route), so that it joins at the same tick in every run. When every spawned robot's
@@ -128,6 +130,7 @@ private:
     bool moved = false;  ///< carried out an action this tick: the odometer counts it once observed
     core::Action action = core::Action::Stop;
     ros::WallTime last_heard;
+    WallThrottle silence_said{30.0};  ///< "has not answered", at most every 30 s
   };
 
   void readParams(ros::NodeHandle& pnh);
@@ -137,7 +140,8 @@ private:
   void onCommand(const Command::ConstPtr& msg, Robot& robot);
   void spawn(Robot& robot);
   void start();
-  bool gateOpen() const;
+  bool robotsConnected() const;
+  std::string waitingFor() const;
   bool holding() const;
   void tryStep();
   void step();
@@ -178,7 +182,6 @@ private:
   std::string out_;
   std::string robots_out_;  ///< one named row per robot (~robots_out)
   std::vector<std::string> wait_for_;
-  std::set<std::string> clock_subscribers_;
 
   uint64_t tick_ = 1;              ///< the world tick: /clock is tick_ x tick_period_
   uint64_t trial_first_tick_ = 1;  ///< the world tick the current trial started at
@@ -196,6 +199,8 @@ private:
   ros::Publisher trial_pub_;
   tf2_ros::TransformBroadcaster tf_;
   ros::WallTimer watchdog_timer_;
+  WallThrottle waiting_said_{30.0};  ///< "waiting to start" / "waiting for every robot"
+  WallThrottle not_now_said_{10.0};  ///< "load_world not taken yet"
   ros::WallTimer gate_timer_;
   ros::WallTimer end_timer_;
 };

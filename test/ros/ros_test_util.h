@@ -154,6 +154,10 @@ public:
     for (int k = 0; k < 400 && alive(pid); ++k)
       ::usleep(50000);
   }
+  bool running() const
+  {
+    return pid_ > 0 && alive(pid_);
+  }
   static bool alive(pid_t pid)
   {
     if (::kill(pid, 0) != 0)

@@ -25,6 +25,10 @@ using lm_nav::test::waitFor;
 
 const std::string kBin = LM_NAV_BIN_DIR;
 const std::string kWorld = std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml";
+// A replay loses nothing on a busy machine: the player starts once every topic has its subscriber
+// connected (a fixed delay after advertising is not always enough), and its outgoing queue holds
+// the whole run, where the default 100 messages drop frames when a reader falls behind.
+const std::string kPlay = "-q --wait-for-subscribers --queue=100000 ";
 
 std::string tempDir(const std::string& name)
 {
@@ -145,8 +149,9 @@ TEST_F(Camera, ABagOfImagesReplaysThroughCameraLaunchIntoTheSameObservations)
                             "/palette.yaml landmarks:=/replay/landmarks name:=replay_perception",
                         dir_ + "/replay.log");
   ASSERT_TRUE(waitFor([&] { return sub.getNumPublishers() > 0; }, 60)) << slurp(dir_ + "/replay.log");
-  ASSERT_EQ(
-      run("rosbag play -q " + bag + " --topics /scout/camera/image_raw /scout/camera/image_raw:=/replay/image_raw"), 0);
+  ASSERT_EQ(run("rosbag play " + kPlay + bag +
+                " --topics /scout/camera/image_raw /scout/camera/image_raw:=/replay/image_raw"),
+            0);
   waitFor([&] { return replayed.size() >= images; }, 30);
   perception.stop();
   ASSERT_EQ(replayed.size(), images) << "every image read\n" << slurp(dir_ + "/replay.log");
@@ -189,12 +194,11 @@ TEST_F(Camera, TheFollowerRunsFromTheBagAsItRanLive)
                                                       });
   Background nodes("roslaunch '" + std::string(LM_NAV_TEST_DIR) + "/config/follower_from_bag.launch' seed:=2",
                    dir_ + "/follower_replay.log");
-  // The route first: the follower says hello once it has one, and then takes observations. The
-  // player waits a second after advertising, for the follower to connect.
+  // The route first: the follower says hello once it has one, and then takes observations.
   ASSERT_TRUE(waitFor([&] { return sub.getNumPublishers() > 0; }, 60)) << slurp(dir_ + "/follower_replay.log");
-  ASSERT_EQ(run("rosbag play -q -d 1 " + bag + " --topics /scout/route"), 0);
+  ASSERT_EQ(run("rosbag play " + kPlay + bag + " --topics /scout/route"), 0);
   ASSERT_TRUE(waitFor([&] { return hello; }, 60)) << slurp(dir_ + "/follower_replay.log");
-  ASSERT_EQ(run("rosbag play -q -d 1 " + bag + " --topics /follower/observation /follower/camera/image_raw"), 0);
+  ASSERT_EQ(run("rosbag play " + kPlay + bag + " --topics /follower/observation /follower/camera/image_raw"), 0);
   waitFor([&] { return replayed.size() >= live.size(); }, 30);
   nodes.stop();
   ASSERT_EQ(replayed.size(), live.size()) << slurp(dir_ + "/follower_replay.log");

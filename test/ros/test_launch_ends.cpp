@@ -1,6 +1,7 @@
 // Runs inside launch_ends.test: starts whole launches as a user would (against the test's master),
 // with a timeout that turns a launch that never ends into a failure.
 #include <gtest/gtest.h>
+#include <ros/master.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -253,6 +254,54 @@ TEST(LaunchEnds, RecordHoldsEveryTickOfEveryRobotFromTheFirst)
   }
   EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery("/result")).size(), 1u);
   EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery("/map")).size(), 1u);
+}
+
+/// A publisher of `topic` that the master lists and nobody can connect to: a node that is up
+/// but slow to be reached (its address answers nothing).
+bool ghost(const std::string& verb, const std::string& topic, const std::string& type)
+{
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = "/ghost";
+  request[1] = topic;
+  if (verb == "registerPublisher")
+    request[2] = type;
+  request[verb == "registerPublisher" ? 3 : 2] = "http://127.0.0.1:9/";
+  return ros::master::execute(verb, request, response, payload, false);
+}
+
+/// A node the simulator waits for (~wait_for) hears every topic it subscribes to from the first
+/// tick: the run starts once the node is connected to every publisher of each of them, not as
+/// soon as it hears /clock (rosbag record subscribes to /clock, then to each topic after it).
+TEST(LaunchEnds, AWaitedNodeHearsEveryTopicItSubscribesToFromTheFirstTick)
+{
+  const std::string dir = tempDir("wait_for");
+  ros::NodeHandle nh;
+  ros::Subscriber clock = nh.subscribe<rosgraph_msgs::Clock>(
+      "/clock", 10000, [&](const rosgraph_msgs::Clock::ConstPtr&) {});  // a capture: not a function pointer
+  std::vector<uint32_t> ticks;
+  ros::Subscriber observations = nh.subscribe<lm_nav::Observation>(
+      "/scout/observation", 10000, [&](const lm_nav::Observation::ConstPtr& o) { ticks.push_back(o->tick); });
+  ros::Subscriber held = nh.subscribe<lm_nav::Command>("/held", 1, [&](const lm_nav::Command::ConstPtr&) {});
+  ASSERT_TRUE(ghost("registerPublisher", "/held", "lm_nav/Command"));
+  const std::string me = ros::this_node::getName().substr(1);
+  lm_nav::test::Background launch(
+      "roslaunch lm_nav experiment.launch seed:=1 'wait_for:=[" + me + "]' store_directory:=" + dir + "/routes",
+      dir + "/launch.log");
+  ASSERT_TRUE(lm_nav::test::waitFor([&] { return clock.getNumPublishers() > 0; }, 60)) << slurp(dir + "/launch.log");
+  // The simulator says what it waits for at its first watchdog (~command_timeout, 5 s): time for a
+  // whole trial of this seed, had the run started with /clock alone.
+  lm_nav::test::waitFor(
+      [&] { return slurp(dir + "/launch.log").find("waiting to start (~wait_for") != std::string::npos; }, 20);
+  EXPECT_TRUE(launch.running());
+  EXPECT_TRUE(ticks.empty()) << "the run started without this node";
+  EXPECT_NE(slurp(dir + "/launch.log")
+                .find("waiting to start (~wait_for: /" + me + " is not connected to /ghost on /held yet)"),
+            std::string::npos)
+      << slurp(dir + "/launch.log");
+  ASSERT_TRUE(ghost("unregisterPublisher", "/held", ""));
+  ASSERT_TRUE(lm_nav::test::waitFor([&] { return ticks.size() >= 5; }, 60)) << slurp(dir + "/launch.log");
+  launch.stop();
+  EXPECT_EQ(ticks.front(), 1u) << "the first observation heard";
 }
 
 /// The number after `before` in `text` (the first occurrence), or -1.
