@@ -132,6 +132,32 @@ geometry_msgs::Transform toMsg(const tf2::Transform& t)
   return m;
 }
 
+bool extendPath(nav_msgs::Path& path, const geometry_msgs::PoseStamped& pose)
+{
+  const size_t n = path.poses.size();
+  if (n >= 1)
+  {
+    const geometry_msgs::Point& b = path.poses[n - 1].pose.position;
+    const geometry_msgs::Point& c = pose.pose.position;
+    const double bcx = c.x - b.x, bcy = c.y - b.y;
+    bool straight = std::abs(bcx) < 1e-9 && std::abs(bcy) < 1e-9;  // a turn in place, or a bump
+    if (n >= 2 && !straight)
+    {
+      const geometry_msgs::Point& a = path.poses[n - 2].pose.position;
+      const double abx = b.x - a.x, aby = b.y - a.y;
+      const double cross = abx * bcy - aby * bcx, dot = abx * bcx + aby * bcy;
+      straight = dot > 0.0 && std::abs(cross) <= 1e-9 * dot;
+    }
+    if (straight)
+    {
+      path.poses[n - 1] = pose;
+      return false;
+    }
+  }
+  path.poses.push_back(pose);
+  return true;
+}
+
 geometry_msgs::Pose poseMsg(const tf2::Transform& t)
 {
   const geometry_msgs::Transform m = toMsg(t);

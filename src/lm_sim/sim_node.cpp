@@ -32,6 +32,8 @@ namespace lm_nav
 {
 namespace
 {
+constexpr uint32_t kPathEvery = 10;  ///< steps between two sendings of a robot's path, at least
+
 core::World loadOrGenerate(const ros::NodeHandle& pnh, const core::SensorParams& sensors)
 {
   std::string file, spec;
@@ -357,6 +359,8 @@ void SimNode::spawn(Robot& robot)
   robot.legs[0] = robot.legs[1] = LegTally();
   robot.event = core::MissionEvent::None;
   robot.path.poses.clear();
+  robot.path_unsent = false;
+  robot.path_sent_at = 0;
   robot.odometer.reset();
   robot.moved = false;
   ROS_INFO("lm_sim: %s spawned at home (%d, %d) at tick %lu", robot.name.c_str(), world_.home().cell.x,
@@ -600,12 +604,21 @@ void SimNode::publish(Robot& robot)
   ps.header.frame_id = frames_.map;
   ps.pose = poseMsg(truth);
   robot.path.header.stamp = now;
-  robot.path.poses.push_back(ps);
-  // The whole path is a growing message: every 10 steps and at events is enough for rviz and keeps
-  // bags small.
-  const bool event = robot.event != core::MissionEvent::None;
-  if (robot.steps % 10 == 0 || event || robot.state == State::Done)
+  // The path holds its corners (extendPath) and goes out every 10 steps and at events: sent whole
+  // each time, it is then a small share of a bag (it was most of it). A robot whose mission is
+  // over is still published each tick (its pose, for tf and rviz); its path, which no longer
+  // changes, once more.
+  extendPath(robot.path, ps);
+  robot.path_unsent = robot.path_unsent || robot.state == State::Active;
+  // (The event stays the last command's until the next one: a finished robot's is its last.)
+  const bool event = robot.state == State::Active && robot.event != core::MissionEvent::None;
+  const bool due = robot.steps >= robot.path_sent_at + kPathEvery || robot.state == State::Done;
+  if ((robot.path_unsent && due) || event)
+  {
     robot.path_pub.publish(robot.path);
+    robot.path_unsent = false;
+    robot.path_sent_at = robot.steps;
+  }
   if (robot.state != State::Active)
     return;
   // The frame first: lm_perception reads it while the observation is on its way.

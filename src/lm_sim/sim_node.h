@@ -126,6 +126,8 @@ private:
     /// The camera's last frame, the observation's: a new message each tick (published by pointer).
     sensor_msgs::ImagePtr image;
     nav_msgs::Path path;
+    bool path_unsent = false;   ///< moved since the path last went out
+    uint32_t path_sent_at = 0;  ///< the step the path last went out at
     Odometer odometer;
     bool moved = false;  ///< carried out an action this tick: the odometer counts it once observed
     core::Action action = core::Action::Stop;

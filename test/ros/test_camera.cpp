@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -26,9 +27,10 @@ using lm_nav::test::waitFor;
 const std::string kBin = LM_NAV_BIN_DIR;
 const std::string kWorld = std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml";
 // A replay loses nothing on a busy machine: the player starts once every topic has its subscriber
-// connected (a fixed delay after advertising is not always enough), and its outgoing queue holds
-// the whole run, where the default 100 messages drop frames when a reader falls behind.
-const std::string kPlay = "-q --wait-for-subscribers --queue=100000 ";
+// connected (a fixed delay after advertising is not always enough), its outgoing queue holds the
+// whole run (the default 100 messages drop frames when a reader falls behind), and it stays up
+// until the test has heard the end (a player that exits at once can drop its last messages).
+const std::string kPlay = "rosbag play -q --wait-for-subscribers --queue=100000 --keep-alive ";
 
 std::string tempDir(const std::string& name)
 {
@@ -149,10 +151,10 @@ TEST_F(Camera, ABagOfImagesReplaysThroughCameraLaunchIntoTheSameObservations)
                             "/palette.yaml landmarks:=/replay/landmarks name:=replay_perception",
                         dir_ + "/replay.log");
   ASSERT_TRUE(waitFor([&] { return sub.getNumPublishers() > 0; }, 60)) << slurp(dir_ + "/replay.log");
-  ASSERT_EQ(run("rosbag play " + kPlay + bag +
-                " --topics /scout/camera/image_raw /scout/camera/image_raw:=/replay/image_raw"),
-            0);
-  waitFor([&] { return replayed.size() >= images; }, 30);
+  Background player(kPlay + bag + " --topics /scout/camera/image_raw /scout/camera/image_raw:=/replay/image_raw",
+                    dir_ + "/play.log");
+  waitFor([&] { return replayed.size() >= images; }, 60);
+  player.stop();
   perception.stop();
   ASSERT_EQ(replayed.size(), images) << "every image read\n" << slurp(dir_ + "/replay.log");
   for (size_t k = 0; k < replayed.size(); ++k)
@@ -196,14 +198,16 @@ TEST_F(Camera, TheFollowerRunsFromTheBagAsItRanLive)
                    dir_ + "/follower_replay.log");
   // The route first: the follower says hello once it has one, and then takes observations.
   ASSERT_TRUE(waitFor([&] { return sub.getNumPublishers() > 0; }, 60)) << slurp(dir_ + "/follower_replay.log");
-  ASSERT_EQ(run("rosbag play " + kPlay + bag + " --topics /scout/route"), 0);
+  Background route(kPlay + bag + " --topics /scout/route", dir_ + "/play_route.log");
   ASSERT_TRUE(waitFor([&] { return hello; }, 60)) << slurp(dir_ + "/follower_replay.log");
-  ASSERT_EQ(run("rosbag play " + kPlay + bag + " --topics /follower/observation /follower/camera/image_raw"), 0);
-  waitFor([&] { return replayed.size() >= live.size(); }, 30);
+  Background player(kPlay + bag + " --topics /follower/observation /follower/camera/image_raw", dir_ + "/play.log");
+  waitFor([&] { return replayed.size() >= live.size(); }, 60);
+  player.stop();
+  route.stop();
   nodes.stop();
-  ASSERT_EQ(replayed.size(), live.size()) << slurp(dir_ + "/follower_replay.log");
-  for (size_t k = 0; k < live.size(); ++k)
+  for (size_t k = 0; k < std::min(live.size(), replayed.size()); ++k)
     ASSERT_EQ(replayed[k], live[k]) << "command " << k;
+  ASSERT_EQ(replayed.size(), live.size()) << slurp(dir_ + "/follower_replay.log");
 }
 
 TEST_F(Camera, FramesItCannotReadAreRefusedAndTheNextIsRead)

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <tf2/utils.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/ros/frames.h"
@@ -145,5 +147,122 @@ TEST(Frames, TheSlipModelsVarianceIsWhatTheSimulatorsSlipGives)
   const double mean = sum / runs, variance = sum2 / runs - mean * mean;
   EXPECT_NEAR(predicted, 20 * 0.1 * 0.9, 1e-9);
   EXPECT_NEAR(variance / predicted, 1.0, 0.1) << "measured " << variance << ", predicted " << predicted;
+}
+
+/// A robot's path as the simulator builds it: each pose of the simulator's robot after an action.
+struct Drive
+{
+  explicit Drive(lm_nav::core::Topology topology, lm_nav::core::Pose start)
+    : world(20, 20, topology), sim(world, lm_nav::core::SimParams(), lm_nav::core::Rng(3))
+  {
+    id = sim.addRobot(start);
+    add();
+  }
+  bool add()
+  {
+    geometry_msgs::PoseStamped p;
+    p.pose = lm_nav::poseMsg(frames.toTf(sim.pose(id)));
+    visited.push_back(p.pose);
+    return lm_nav::extendPath(path, p);
+  }
+  bool act(Action a)
+  {
+    sim.apply(id, a);
+    sim.advance();
+    return add();
+  }
+  lm_nav::core::World world;
+  lm_nav::core::Simulator sim;
+  lm_nav::Frames frames;
+  int id = 0;
+  nav_msgs::Path path;
+  std::vector<geometry_msgs::Pose> visited;
+};
+
+TEST(Frames, AStraightRunIsOneSegmentAndTheLastPoseIsTheRobots)
+{
+  Drive d(lm_nav::core::Topology::Bounded, lm_nav::core::poseAt({2, 2}, 0.0));
+  EXPECT_TRUE(d.act(Action::GoFwd)) << "the second pose starts the first segment";
+  for (int i = 0; i < 8; ++i)
+    EXPECT_FALSE(d.act(Action::GoFwd)) << i;
+  ASSERT_EQ(d.path.poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.path.poses.back().pose.position.x, d.visited.back().position.x);
+  EXPECT_DOUBLE_EQ(d.path.poses.back().pose.position.x - d.path.poses.front().pose.position.x, 9.0);
+  // A turn in place turns the last pose; the next move starts a segment from it.
+  EXPECT_FALSE(d.act(Action::GoLeft));
+  EXPECT_DOUBLE_EQ(d.path.poses.back().pose.orientation.z, d.visited.back().orientation.z);
+  EXPECT_TRUE(d.act(Action::GoFwd));
+  EXPECT_FALSE(d.act(Action::GoFwd));
+  EXPECT_EQ(d.path.poses.size(), 3u);
+  // Back the way it came: a corner.
+  EXPECT_TRUE(d.act(Action::GoBack));
+}
+
+TEST(Frames, StandingStillAddsNothingAndASeamJumpStartsASegment)
+{
+  Drive d(lm_nav::core::Topology::Torus, lm_nav::core::poseAt({17, 5}, 0.0));
+  EXPECT_TRUE(d.act(Action::GoFwd));
+  EXPECT_FALSE(d.act(Action::GoFwd));  // x = 19, the last column
+  const size_t before = d.path.poses.size();
+  EXPECT_TRUE(d.act(Action::GoFwd)) << "across the seam to x = 0: a jump back, not a straight line";
+  EXPECT_EQ(d.path.poses.size(), before + 1);
+  EXPECT_LT(d.path.poses.back().pose.position.x, d.path.poses[before - 1].pose.position.x);
+
+  Drive wall(lm_nav::core::Topology::Bounded, lm_nav::core::poseAt({19, 5}, 0.0));
+  for (int i = 0; i < 5; ++i)
+    EXPECT_FALSE(wall.act(Action::GoFwd)) << "blocked by the world's edge: the same pose";
+  EXPECT_EQ(wall.path.poses.size(), 1u);
+}
+
+/// The distance from `p` to the segment a-b, metres.
+double toSegment(const geometry_msgs::Point& p, const geometry_msgs::Point& a, const geometry_msgs::Point& b)
+{
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t = len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
+}
+
+TEST(Frames, ThePathOfCornersPassesThroughEveryPoseOfARandomWalk)
+{
+  // Runs ahead between random actions, as the scout's walk, bumps into the edges included.
+  Drive d(lm_nav::core::Topology::Bounded, lm_nav::core::poseAt({10, 10}, 0.0));
+  lm_nav::core::Rng choice(5);
+  for (int i = 0; i < 300; ++i)
+  {
+    d.act(static_cast<Action>(choice.uniformInt(0, 4)));
+    for (int run = choice.uniformInt(0, 8); run > 0; --run)
+      d.act(Action::GoFwd);
+  }
+  const auto& corners = d.path.poses;
+  ASSERT_GE(corners.size(), 2u);
+  EXPECT_LT(corners.size(), d.visited.size() / 2) << "fewer poses than steps";
+  // Walked in order, the path passes through every pose: pose k lies on a segment reachable from
+  // one that held pose k - 1, past at most one segment with a length (a step adds one corner).
+  const size_t segments = corners.size() - 1;
+  auto on = [&](size_t k, size_t s)
+  { return toSegment(d.visited[k].position, corners[s].pose.position, corners[s + 1].pose.position) < 1e-9; };
+  auto length = [&](size_t s)
+  {
+    const auto &a = corners[s].pose.position, &b = corners[s + 1].pose.position;
+    return std::hypot(b.x - a.x, b.y - a.y);
+  };
+  std::vector<bool> reach(segments, false);
+  reach[0] = on(0, 0);
+  ASSERT_TRUE(reach[0]);
+  for (size_t k = 1; k < d.visited.size(); ++k)
+  {
+    std::vector<bool> next(segments, false);
+    int from = -1;  // the lengths passed since the last segment that held pose k - 1
+    for (size_t s = 0; s < segments; ++s)
+    {
+      if (reach[s])
+        from = 0;
+      else if (from >= 0 && length(s - 1) > 0.0)
+        ++from;
+      next[s] = from >= 0 && from <= 1 && on(k, s);
+    }
+    ASSERT_NE(std::count(next.begin(), next.end(), true), 0) << "pose " << k << " is off the path";
+    reach = next;
+  }
 }
 }  // namespace

@@ -1,6 +1,7 @@
 // Runs inside launch_ends.test: starts whole launches as a user would (against the test's master),
 // with a timeout that turns a launch that never ends into a failure.
 #include <gtest/gtest.h>
+#include <nav_msgs/Path.h>
 #include <ros/master.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
@@ -22,6 +23,7 @@
 
 #include "lm_nav/Command.h"
 #include "lm_nav/Observation.h"
+#include "lm_nav/RobotStatus.h"
 #include "ros_test_util.h"
 
 namespace
@@ -251,6 +253,20 @@ TEST(LaunchEnds, RecordHoldsEveryTickOfEveryRobotFromTheFirst)
     for (const ros::Time& t : stamps)
       clocked += clock.count(t);
     EXPECT_EQ(clocked, stamps.size()) << robot << ": /clock at every observation's tick";
+    // The path: its corners, a few times over (every 10 steps and at events), ending where the
+    // robot ended.
+    nav_msgs::Path::ConstPtr path;
+    size_t paths = 0;
+    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(robot + "/path")))
+      path = m.instantiate<nav_msgs::Path>(), ++paths;
+    lm_nav::RobotStatus::ConstPtr status;
+    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(robot + "/status")))
+      status = m.instantiate<lm_nav::RobotStatus>();
+    ASSERT_TRUE(path && status) << robot;
+    EXPECT_LE(paths, seen.size() / 10 + 6) << robot;
+    EXPECT_LT(path->poses.size(), seen.size() / 2) << robot << ": corners, not steps";
+    EXPECT_DOUBLE_EQ(path->poses.back().pose.position.x, status->x) << robot;
+    EXPECT_DOUBLE_EQ(path->poses.back().pose.position.y, status->y) << robot;
   }
   EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery("/result")).size(), 1u);
   EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery("/map")).size(), 1u);

@@ -5,6 +5,7 @@
 
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Path.h>
 #include <ros/node_handle.h>
 #include <tf2/LinearMath/Transform.h>
 
@@ -95,6 +96,14 @@ private:
   double dx_ = 0.0, dyaw_ = 0.0;
   double var_xx_ = 0.0, var_xy_ = 0.0, var_yy_ = 0.0, var_yaw_ = 0.0;
 };
+
+/// Adds a robot's pose to the path it has driven, as rviz draws it: a line through the poses. A
+/// pose where the last one is (a turn in place, a bump) or on straight from it replaces it
+/// instead of being added (the line is the same), so the path holds the corners and, last, the
+/// robot's pose: a nav_msgs/Path is sent whole each time, and grew with every step where it now
+/// grows with every corner. A step back or a jump (the torus seam) is a corner. Returns true when
+/// a pose was added, false when the last one moved.
+bool extendPath(nav_msgs::Path& path, const geometry_msgs::PoseStamped& pose);
 
 /// `t` as a message transform / pose.
 geometry_msgs::Transform toMsg(const tf2::Transform& t);
