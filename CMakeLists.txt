@@ -12,7 +12,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
   geometry_msgs image_transport message_generation nav_msgs nodelet pluginlib rosbag roscpp rosgraph_msgs
-  sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs)
+  sensor_msgs std_msgs std_srvs tf2 tf2_msgs tf2_ros visualization_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
@@ -27,7 +27,7 @@ catkin_package(
   LIBRARIES lm_nav_core lm_nav_vision lm_nav_lab lm_nav_ros lm_nav_ros_vision
   CATKIN_DEPENDS
     geometry_msgs image_transport message_runtime nav_msgs nodelet pluginlib rosbag roscpp rosgraph_msgs sensor_msgs
-    std_msgs std_srvs tf2 tf2_ros visualization_msgs
+    std_msgs std_srvs tf2 tf2_msgs tf2_ros visualization_msgs
   DEPENDS OpenCV
 )
 

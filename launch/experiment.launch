@@ -57,6 +57,8 @@
 
   <node clear_params="true" pkg="lm_nav" type="lm_route_store" name="route_store" required="true" output="screen">
     <param name="directory" value="$(arg store_directory)"/>
+    <!-- The scout's route from its topic (and its service); no robot sends the compact format. -->
+    <rosparam param="listen">[routes]</rosparam>
     <remap from="routes" to="/scout/route"/>
   </node>
 

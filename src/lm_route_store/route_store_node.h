@@ -2,7 +2,8 @@
 // on disk; topic `routes`, or `routes_compact` in the compact format) in bag files under ~directory
 // and answers `get_route` by id or latest, optionally marked reversed for homing. Routes survive a
 // restart or a crash; one id is stored once; a malformed route is refused and logged, and the
-// node keeps running.
+// node keeps running. ~listen names the topics it takes routes from (default both); a launch
+// whose robots send none on one leaves it out, so that no subscription waits unconnected.
 #ifndef LM_NAV_ROUTE_STORE_ROUTE_STORE_NODE_H
 #define LM_NAV_ROUTE_STORE_ROUTE_STORE_NODE_H
 
@@ -10,8 +11,11 @@
 
 #include <boost/make_shared.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "lm_nav/GetRoute.h"
 #include "lm_nav/StoreRoute.h"
@@ -27,7 +31,15 @@ class RouteStoreNode
 public:
   RouteStoreNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   {
-    warnUnknownParams(pnh, {"directory"});
+    warnUnknownParams(pnh, {"directory", "listen"});
+    const std::vector<std::string> listen = readNames(pnh, "listen", {"routes", "routes_compact"});
+    for (size_t i = 0; i < listen.size(); ++i)
+    {
+      if (listen[i] != "routes" && listen[i] != "routes_compact")
+        throw std::invalid_argument("parameter '~listen' item " + std::to_string(i) + " = '" + listen[i] +
+                                    "': expected routes or routes_compact");
+    }
+    auto listens = [&](const char* topic) { return std::find(listen.begin(), listen.end(), topic) != listen.end(); };
     const char* home = std::getenv("HOME");
     std::string dir;
     pnh.param<std::string>("directory", dir, std::string(home ? home : ".") + "/.ros/lm_nav_routes");
@@ -39,8 +51,10 @@ public:
     latest_pub_ = pnh.advertise<PackedRoute>("latest", 1, true);
     if (auto latest = archive_->get(""))
       latest_pub_.publish(*latest);
-    route_sub_ = nh.subscribe("routes", 10, &RouteStoreNode::onRoute, this);
-    compact_sub_ = nh.subscribe("routes_compact", 10, &RouteStoreNode::onCompactRoute, this);
+    if (listens("routes"))
+      route_sub_ = nh.subscribe("routes", 10, &RouteStoreNode::onRoute, this);
+    if (listens("routes_compact"))
+      compact_sub_ = nh.subscribe("routes_compact", 10, &RouteStoreNode::onCompactRoute, this);
     service_ = nh.advertiseService("get_route", &RouteStoreNode::onGet, this);
     store_service_ = nh.advertiseService("store_route", &RouteStoreNode::onStore, this);
     ROS_INFO("lm_route_store: %zu routes in %s", archive_->size(), dir.c_str());

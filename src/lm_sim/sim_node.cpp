@@ -64,28 +64,6 @@ double nonNegative(const ros::NodeHandle& pnh, const std::string& key, double fa
   return v;
 }
 
-/// A list of plain names (no '/'), as ~robots and ~wait_for take them; anything else is refused.
-std::vector<std::string> readNames(const ros::NodeHandle& pnh, const std::string& key, std::vector<std::string> names)
-{
-  XmlRpc::XmlRpcValue v;
-  if (!pnh.getParam(key, v))
-    return names;
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
-    throw std::invalid_argument("parameter '~" + key + "': expected a list of names");
-  names.clear();
-  for (int i = 0; i < v.size(); ++i)
-  {
-    if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString)
-      throw std::invalid_argument("parameter '~" + key + "' item " + std::to_string(i) + ": expected a name");
-    const std::string name = static_cast<std::string>(v[i]);
-    if (name.empty() || name.find('/') != std::string::npos)
-      throw std::invalid_argument("parameter '~" + key + "' item " + std::to_string(i) + " = '" + name +
-                                  "': expected a plain name");
-    names.push_back(name);
-  }
-  return names;
-}
-
 std::string itemOf(const std::vector<std::string>& items, size_t i)
 {
   return "parameter '~robots' item " + std::to_string(i) + " = '" + items[i] + "'";

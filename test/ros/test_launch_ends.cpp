@@ -10,6 +10,7 @@
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <dirent.h>
 #include <algorithm>
@@ -170,6 +171,18 @@ TEST(LaunchEnds, EveryTopicAndServiceWorksFromTheCommandLine)
     EXPECT_NE(slurp(out).find(expect), std::string::npos) << topic << "\n" << slurp(out);
   };
   call("/lm_sim/start", "{}", "success: True");
+  // As roswtf checks it: no subscription of the launch waits on a topic nobody publishes.
+  XmlRpc::XmlRpcValue request, response, state;
+  request[0] = ros::this_node::getName();
+  ASSERT_TRUE(ros::master::execute("getSystemState", request, response, state, false));
+  std::set<std::string> published;
+  for (int k = 0; k < state[0].size(); ++k)
+    published.insert(static_cast<std::string>(state[0][k][0]));
+  for (int k = 0; k < state[1].size(); ++k)
+  {
+    const std::string topic = static_cast<std::string>(state[1][k][0]);
+    EXPECT_EQ(published.count(topic), 1u) << topic << " is subscribed and has no publisher";
+  }
   // While the trial runs.
   echo("/clock", "clock:", 20);
   echo("/tf", "transforms", 20);
@@ -268,6 +281,17 @@ TEST(LaunchEnds, RecordHoldsEveryTickOfEveryRobotFromTheFirst)
     EXPECT_DOUBLE_EQ(path->poses.back().pose.position.x, status->x) << robot;
     EXPECT_DOUBLE_EQ(path->poses.back().pose.position.y, status->y) << robot;
   }
+  // Every transform is stamped with a tick /clock gave (published after /clock's message of that
+  // tick; a listener may still read it first: two connections).
+  size_t transforms = 0, clocked = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/tf")))
+  {
+    const auto tf = m.instantiate<tf2_msgs::TFMessage>();
+    for (const auto& t : tf->transforms)
+      ++transforms, clocked += clock.count(t.header.stamp);
+  }
+  EXPECT_GT(transforms, 100u);
+  EXPECT_EQ(clocked, transforms);
   EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery("/result")).size(), 1u);
   EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery("/map")).size(), 1u);
 }

@@ -117,6 +117,16 @@ TEST(NodeParams, FollowerRefusesAnUnknownRouteSource)
   EXPECT_NE(r.err.find("parameter '~route_source' = 'pigeon': expected topic or store"), std::string::npos) << r.err;
 }
 
+TEST(NodeParams, StoreRefusesATopicItDoesNotListenOn)
+{
+  ros::param::set("/bad_store/directory", ::testing::TempDir() + "lm_nav_bad_store_" + std::to_string(getpid()));
+  ros::param::set("/bad_store/listen", std::vector<std::string>{"routes", "pigeons"});
+  const NodeRun r = startNode("lm_route_store", "bad_store");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~listen' item 1 = 'pigeons': expected routes or routes_compact"), std::string::npos)
+      << r.err;
+}
+
 TEST(NodeParams, FollowerRefusesInconsistentRanges)
 {
   ros::param::set("/bad_ranges/walk_run_min", 9);

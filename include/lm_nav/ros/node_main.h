@@ -12,6 +12,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "lm_nav/core/mission.h"
 
@@ -92,6 +93,30 @@ inline std::string readLandmarksFrom(const ros::NodeHandle& pnh)
   if (!topic.empty() && !ros::names::validate(topic, why))
     throw std::invalid_argument("parameter '~landmarks_from' = '" + topic + "': " + why);
   return topic;
+}
+
+/// A list of plain names (no '/'), as the simulator's ~robots and ~wait_for and the store's ~listen
+/// take them; anything else is refused, naming the item. `names` when the parameter is not set.
+inline std::vector<std::string> readNames(const ros::NodeHandle& pnh, const std::string& key,
+                                          std::vector<std::string> names)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam(key, v))
+    return names;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
+    throw std::invalid_argument("parameter '~" + key + "': expected a list of names");
+  names.clear();
+  for (int i = 0; i < v.size(); ++i)
+  {
+    if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw std::invalid_argument("parameter '~" + key + "' item " + std::to_string(i) + ": expected a name");
+    const std::string name = static_cast<std::string>(v[i]);
+    if (name.empty() || name.find('/') != std::string::npos)
+      throw std::invalid_argument("parameter '~" + key + "' item " + std::to_string(i) + " = '" + name +
+                                  "': expected a plain name");
+    names.push_back(name);
+  }
+  return names;
 }
 
 /// Whether a node class says how its process ends (`int exitStatus() const`).
