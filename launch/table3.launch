@@ -13,13 +13,14 @@
   <arg name="params" default="$(find lm_nav)/config/params.yaml" doc="trial parameters"/>
   <arg name="headless" default="true" doc="also run the same trials headless and print both speeds"/>
   <arg name="nodelets" default="false" doc="run lm_sim, lm_scout and lm_follower as nodelets of one manager"/>
+  <arg name="sim_time" default="false" doc="use_sim_time: every process then wakes for each tick's /clock (no lm_nav node reads the clock)"/>
   <!-- A node is its executable, or with nodelets:=true a loader of its nodelet into the manager. -->
   <arg name="pkg" value="$(eval 'nodelet' if arg('nodelets') else 'lm_nav')"/>
 
   <node if="$(arg nodelets)" clear_params="true" pkg="nodelet" type="nodelet" name="lm_manager" args="manager" required="true"
         output="screen"/>
 
-  <param name="use_sim_time" value="true"/>
+  <param name="use_sim_time" value="$(arg sim_time)"/>
 
   <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_sim')" name="lm_sim" required="true"
         output="screen" args="$(eval 'load lm_nav/Sim /lm_manager --no-bond' if arg('nodelets') else '')">

@@ -54,25 +54,29 @@ int positiveInt(const ros::NodeHandle& pnh, const std::string& key, int fallback
   return n;
 }
 
-/// Calls `service` until the simulator takes the request (it refuses while a trial runs or the robots
-/// are not connected yet); throws after `seconds` naming the last reason.
+/// Calls the service until the simulator takes the request (it refuses while a trial runs or the
+/// robots are not connected yet); throws after `seconds` naming the last reason. The client is
+/// persistent, one connection for the whole batch (a plain call looks the service up and connects
+/// each time, a few milliseconds a trial), and made again when its connection is lost.
 template <typename Srv>
-void callUntilTaken(const std::string& service, Srv& srv, double seconds)
+void callUntilTaken(ros::ServiceClient& client, Srv& srv, double seconds)
 {
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
   std::string why = "the service is not there";
   while (ros::ok() && ros::WallTime::now() < end)
   {
-    if (ros::service::call(service, srv))
+    if (!client.isValid())
+      client = ros::NodeHandle().serviceClient<Srv>(client.getService(), true);
+    if (client.call(srv))
     {
       if (srv.response.success)
         return;
       why = srv.response.message;
     }
-    ros::WallDuration(0.01).sleep();
+    ros::WallDuration(0.001).sleep();
     ros::spinOnce();
   }
-  throw std::runtime_error(service + ": " + why);
+  throw std::runtime_error(client.getService() + ": " + why);
 }
 
 class BatchNode
@@ -150,10 +154,10 @@ private:
     core::saveWorld(*t.world, world_file);
     LoadWorld load;
     load.request.world_file = world_file;
-    callUntilTaken("/lm_sim/load_world", load, trial_timeout_);
+    callUntilTaken(load_world_, load, trial_timeout_);
     Reset reset;
     reset.request.seed = t.seed;
-    callUntilTaken("/lm_sim/reset", reset, trial_timeout_);
+    callUntilTaken(reset_, reset, trial_timeout_);
     const TrialResult::ConstPtr result = waitForResult(reset.response.number);
     core::TrialRow row;
     row.kind = t.kind;
@@ -202,6 +206,8 @@ private:
   bool headless_ = true;
   std::vector<core::PaperRow> paper_rows_;
   ros::Subscriber result_sub_;
+  ros::ServiceClient load_world_ = ros::NodeHandle().serviceClient<LoadWorld>("/lm_sim/load_world", true);
+  ros::ServiceClient reset_ = ros::NodeHandle().serviceClient<Reset>("/lm_sim/reset", true);
   std::map<uint32_t, TrialResult::ConstPtr> results_;
 };
 }  // namespace

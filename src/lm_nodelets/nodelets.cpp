@@ -1,5 +1,7 @@
 // The nodes as nodelets (nodelet_plugins.xml names them lm_nav/Sim, lm_nav/Scout, lm_nav/Follower
-// lm_nav/RouteStore and lm_nav/Perception).
+// lm_nav/RouteStore and lm_nav/Perception). The simulator, the robots and their perception share
+// the process's lockstep thread; the store, whose services the robots call from their callbacks,
+// has a thread of its own.
 #include <pluginlib/class_list_macros.hpp>
 
 #include "lm_follower/follower_node.h"
@@ -11,11 +13,11 @@
 
 namespace lm_nav
 {
-using SimNodelet = NodeletOf<SimNode>;
-using ScoutNodelet = NodeletOf<ScoutNode>;
-using FollowerNodelet = NodeletOf<FollowerNode>;
-using RouteStoreNodelet = NodeletOf<RouteStoreNode>;
-using PerceptionNodelet = NodeletOf<PerceptionNode>;
+using SimNodelet = NodeletOf<SimNode, Thread::Lockstep>;
+using ScoutNodelet = NodeletOf<ScoutNode, Thread::Lockstep>;
+using FollowerNodelet = NodeletOf<FollowerNode, Thread::Lockstep>;
+using RouteStoreNodelet = NodeletOf<RouteStoreNode, Thread::Own>;
+using PerceptionNodelet = NodeletOf<PerceptionNode, Thread::Lockstep>;
 }  // namespace lm_nav
 
 PLUGINLIB_EXPORT_CLASS(lm_nav::SimNodelet, nodelet::Nodelet)

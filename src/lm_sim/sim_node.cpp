@@ -253,7 +253,11 @@ void SimNode::addRobot(const RobotEntry& entry)
   robot.odometer = Odometer(trial_.sim.kinematics, frames_.cell_size, trial_.sim.slip);
   if (robot.role == core::Role::Scout)
   {
-    auto keep = [&robot](const PackedRoute::ConstPtr& m) { robot.route = m; };
+    auto keep = [this, &robot](const PackedRoute::ConstPtr& m)
+    {
+      robot.route = m;
+      finishOnceRoutesAreIn();
+    };
     robot.route_sub = rnh.subscribe<PackedRoute>(names::kRoute, 1, keep);
     robot.unfinished_sub = rnh.subscribe<PackedRoute>(names::kUnfinishedRoute, 1, keep);
   }
@@ -657,19 +661,24 @@ void SimNode::checkOver()
   if (!any_done)
     return;
   over_ = true;
-  // A route (or an unfinished one) was published before its scout's Found (GaveUp) answer, on its
-  // own connection: wait for every one.
-  end_timer_ = nh_.createWallTimer(ros::WallDuration(0.05),
-                                   [this](const ros::WallTimerEvent&)
-                                   {
-                                     for (const auto& r : robots_)
-                                     {
-                                       if ((r->found || r->gave_up) && !r->route)
-                                         return;
-                                     }
-                                     end_timer_.stop();
-                                     finish();
-                                   });
+  figures_pending_ = true;
+  finishOnceRoutesAreIn();
+}
+
+/// A route (or an unfinished one) was published before its scout's Found (GaveUp) answer, on a
+/// connection of its own, and may come after it: the figures go out once every such route is in
+/// (called again as each arrives).
+void SimNode::finishOnceRoutesAreIn()
+{
+  if (!figures_pending_)
+    return;
+  for (const auto& r : robots_)
+  {
+    if ((r->found || r->gave_up) && !r->route)
+      return;
+  }
+  figures_pending_ = false;
+  finish();
 }
 
 core::TrialResult SimNode::tally(const Robot* scout, bool all_followers) const
@@ -813,8 +822,8 @@ std::string SimNode::busy() const
   const bool on = std::any_of(robots_.begin(), robots_.end(), [](const auto& r) { return r->state != State::Waiting; });
   if (started_ && !over_ && on)
     return "a trial is running (world tick " + std::to_string(tick_) + ")";
-  if (over_ && end_timer_.hasStarted())
-    return "the trial's figures are not out yet";
+  if (over_ && figures_pending_)
+    return "the trial's figures are not out yet (a scout's route has not come)";
   // Each robot node hears /trial (latched) before it subscribes to its observation, so a robot
   // connected is one that will hear the trial. /trial's own count would not do: the nodelets of one
   // manager share one subscription.

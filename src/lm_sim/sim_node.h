@@ -154,6 +154,7 @@ private:
   void publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now);
   void publishClock();
   void checkOver();
+  void finishOnceRoutesAreIn();
   /// The trial's figures as the headless trial has them: `scout`'s (default the first spawned
   /// scout's) and the spawned followers' (all of them, or only `scout`'s).
   core::TrialResult tally(const Robot* scout = nullptr, bool all_followers = true) const;
@@ -190,6 +191,7 @@ private:
   uint32_t trial_number_ = 0;      ///< 0 for the trial at start, then one more per reset
   bool started_ = false;
   bool over_ = false;
+  bool figures_pending_ = false;  ///< the trial is over and its figures wait for a scout's route
   std::vector<std::unique_ptr<Robot>> robots_;
   ros::Publisher clock_pub_;
   ros::Publisher map_pub_;
