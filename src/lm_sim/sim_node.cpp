@@ -566,7 +566,11 @@ void SimNode::publish(Robot& robot)
   robot.moved = false;
 
   const tf2::Transform truth = frames_.toTf(pose);
-  RobotStatus status;
+  // Published by pointer, as every per-tick message of the lockstep: a message given by value is
+  // serialised and wakes roscpp's network thread even when no subscriber is across a socket, and
+  // that thread then contends with this one for roscpp's topic lock (a fifth of a nodelet tick).
+  const auto msg_status = boost::make_shared<RobotStatus>();
+  RobotStatus& status = *msg_status;
   status.header.stamp = now;
   status.header.frame_id = frames_.map;
   status.robot = robot.name;
@@ -578,7 +582,7 @@ void SimNode::publish(Robot& robot)
   status.event = toMsg(robot.event);
   status.at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, trial_.follower.reach);
   status.at_home = robot.sim->reached(robot.id, world_.home().cell, trial_.follower.reach);
-  robot.status_pub.publish(status);
+  robot.status_pub.publish(msg_status);
   publishFrames(robot, truth, now);
 
   geometry_msgs::PoseStamped ps;
@@ -597,7 +601,7 @@ void SimNode::publish(Robot& robot)
   const bool due = robot.steps >= robot.path_sent_at + kPathEvery || robot.state == State::Done;
   if ((robot.path_unsent && due) || event)
   {
-    robot.path_pub.publish(robot.path);
+    robot.path_pub.publish(boost::make_shared<nav_msgs::Path>(robot.path));
     robot.path_unsent = false;
     robot.path_sent_at = robot.steps;
   }
