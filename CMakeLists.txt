@@ -265,7 +265,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(lm_nav_experiment_test test/ros/experiment.test test/ros/test_experiment.cpp)
   lm_nav_ros_target(lm_nav_experiment_test)
   target_link_libraries(lm_nav_experiment_test lm_nav_ros lm_nav_lab)
-  add_dependencies(lm_nav_experiment_test lm_sim lm_scout lm_follower lm_route_store)
+  add_dependencies(lm_nav_experiment_test lm_sim lm_scout lm_follower lm_route_store lm_nav_nodelets)
+  add_rostest(test/ros/experiment_nodelets.test DEPENDENCIES lm_nav_experiment_test)
 
   # REP-105 frames and odometry drift under slip, through tf2.
   add_rostest_gtest(lm_nav_frames_test test/ros/frames.test test/ros/test_frames_ros.cpp)

@@ -30,7 +30,16 @@
 
   <param name="use_sim_time" value="true"/>
 
-  <node clear_params="true" pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
+  <!-- With nodelets:=true the simulator, the robots, their perception and the store are nodelets
+       of one manager (their messages pass as pointers; the same run). A node is then a loader of
+       its nodelet; the launch ends with the manager. -->
+  <arg name="nodelets" default="false" doc="run every lm_nav node as a nodelet of one manager, /lm_manager"/>
+  <arg name="pkg" value="$(eval 'nodelet' if arg('nodelets') else 'lm_nav')"/>
+  <node if="$(arg nodelets)" clear_params="true" pkg="nodelet" type="nodelet" name="lm_manager" args="manager"
+        required="true" output="screen"/>
+
+  <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_sim')"
+        args="$(eval 'load lm_nav/Sim /lm_manager --no-bond' if arg('nodelets') else '')" name="lm_sim" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="world_file" value="$(arg world_file)"/>
@@ -46,7 +55,8 @@
     <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
   </node>
 
-  <node clear_params="true" pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" required="true" output="screen">
+  <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_scout')"
+        args="$(eval 'load lm_nav/Scout /lm_manager --no-bond' if arg('nodelets') else '')" name="scout_controller" ns="scout" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -55,14 +65,16 @@
     <remap from="store_route" to="/store_route"/>
   </node>
 
-  <node clear_params="true" pkg="lm_nav" type="lm_route_store" name="route_store" required="true" output="screen">
+  <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_route_store')"
+        args="$(eval 'load lm_nav/RouteStore /lm_manager --no-bond' if arg('nodelets') else '')" name="route_store" required="true" output="screen">
     <param name="directory" value="$(arg store_directory)"/>
     <!-- The scout's route from its topic (and its service); no robot sends the compact format. -->
     <rosparam param="listen">[routes]</rosparam>
     <remap from="routes" to="/scout/route"/>
   </node>
 
-  <node clear_params="true" pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
+  <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_follower')"
+        args="$(eval 'load lm_nav/Follower /lm_manager --no-bond' if arg('nodelets') else '')" name="follower_controller" ns="follower" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -73,12 +85,14 @@
   </node>
 
   <group if="$(arg camera)">
-    <node clear_params="true" pkg="lm_nav" type="lm_perception" name="perception" ns="scout" required="true" output="screen">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_perception')"
+        args="$(eval 'load lm_nav/Perception /lm_manager --no-bond' if arg('nodelets') else '')" name="perception" ns="scout" required="true" output="screen">
       <rosparam command="load" file="$(arg params)"/>
       <rosparam command="load" file="$(arg extra_params)"/>
       <param name="world_file" value="$(arg world_file)"/>
     </node>
-    <node clear_params="true" pkg="lm_nav" type="lm_perception" name="perception" ns="follower" required="true" output="screen">
+    <node clear_params="true" pkg="$(arg pkg)" type="$(eval 'nodelet' if arg('nodelets') else 'lm_perception')"
+        args="$(eval 'load lm_nav/Perception /lm_manager --no-bond' if arg('nodelets') else '')" name="perception" ns="follower" required="true" output="screen">
       <rosparam command="load" file="$(arg params)"/>
       <rosparam command="load" file="$(arg extra_params)"/>
       <param name="world_file" value="$(arg world_file)"/>

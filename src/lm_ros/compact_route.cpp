@@ -1,5 +1,7 @@
 #include "lm_nav/ros/compact_route.h"
 
+#include <cstdio>
+
 #include "lm_nav/core/route_codec.h"
 #include "lm_nav/ros/conversions.h"
 
@@ -36,6 +38,15 @@ PackedRoute packedMsgOf(const CompactRoute& msg)
   PackedRoute m = toMsg(fromMsg(msg), false, 0, 0);
   m.header = msg.header;
   return m;
+}
+
+std::string contentId(const CompactRoute& msg)
+{
+  if (msg.data.size() < 4)
+    throw MessageError("data: " + std::to_string(msg.data.size()) + " bytes, too short for a frame and its CRC");
+  char hex[16];
+  std::snprintf(hex, sizeof(hex), "%08x", core::crc32(msg.data.data(), msg.data.size() - 4, 0));
+  return hex;
 }
 
 }  // namespace lm_nav

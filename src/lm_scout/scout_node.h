@@ -104,7 +104,7 @@ private:
     {
       ROS_ERROR("lm_scout: no compact route: %s", e.what());
     }
-    msg.id = source_prefix_ + "/" + routeId(encoded ? compact.data : serialised(msg));
+    msg.id = source_prefix_ + "/" + (encoded ? contentId(compact) : routeId(serialised(msg)));
     route_pub_.publish(msg);
     if (store_)
       storeUntilAcknowledged(msg);
@@ -116,8 +116,8 @@ private:
     ROS_INFO("lm_scout: route of %zu records (%zu raw triples)", route.size(), scout_->rawRoute().size());
   }
 
-  /// A route's id from its content, 8 hex digits: the CRC-32 of its compact encoding (records and
-  /// target), or, for a route the format cannot carry, of its message before the id is set.
+  /// The id of a route the compact format cannot carry, 8 hex digits: the CRC-32 of its message
+  /// before the id is set (a route it can carry has its frame's, contentId).
   static std::string routeId(const std::vector<uint8_t>& content)
   {
     char hex[16];

@@ -136,6 +136,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
     throw std::invalid_argument("parameter '~robots' is empty");
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue);
+  tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", names::kLockstepQueue);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>(names::kMap, 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>(names::kLandmarks, 1, true);
   result_pub_ = nh_.advertise<TrialResult>(names::kResult, 1, true);
@@ -626,7 +627,9 @@ void SimNode::publishFrame(Robot& robot, const std_msgs::Header& header)
 void SimNode::publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now)
 {
   const tf2::Transform odom = robot.odometer.pose();
-  std::vector<geometry_msgs::TransformStamped> tfs(2);
+  const auto tf = boost::make_shared<tf2_msgs::TFMessage>();
+  std::vector<geometry_msgs::TransformStamped>& tfs = tf->transforms;
+  tfs.resize(2);
   tfs[0].header.stamp = now;
   tfs[0].header.frame_id = frames_.map;
   tfs[0].child_frame_id = frames_.odomOf(robot.name);
@@ -635,7 +638,7 @@ void SimNode::publishFrames(Robot& robot, const tf2::Transform& truth, const ros
   tfs[1].header.frame_id = frames_.odomOf(robot.name);
   tfs[1].child_frame_id = frames_.baseOf(robot.name);
   tfs[1].transform = toMsg(odom);
-  tf_.sendTransform(tfs);
+  tf_pub_.publish(tf);
 
   nav_msgs::Odometry o;
   o.header.stamp = now;

@@ -8,7 +8,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 #include <std_srvs/Trigger.h>
-#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <memory>
 #include <set>
@@ -201,7 +201,9 @@ private:
   ros::ServiceServer reset_srv_;
   ros::ServiceServer load_world_srv_;
   ros::Publisher trial_pub_;
-  tf2_ros::TransformBroadcaster tf_;
+  /// /tf, as tf2_ros::TransformBroadcaster publishes it but with the lockstep's deep queue (the
+  /// broadcaster's 100 messages drop transforms for a subscriber across a socket at full speed).
+  ros::Publisher tf_pub_;
   ros::WallTimer watchdog_timer_;
   WallThrottle waiting_said_{30.0};  ///< "waiting to start" / "waiting for every robot"
   WallThrottle not_now_said_{10.0};  ///< "load_world not taken yet"

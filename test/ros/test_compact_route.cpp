@@ -1,6 +1,9 @@
 // CompactRoute conversions: the route through the compact format and back, and damaged data.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "../core/random_route.h"
 #include "../error_of.h"
 #include "lm_nav/core/route_codec.h"
@@ -33,6 +36,31 @@ TEST(CompactRoute, RouteRoundTripThroughTheMessage)
     EXPECT_EQ(lm_nav::fromMsg(packed).records(), route.records());
     EXPECT_EQ(lm_nav::planOf(packed, lm_nav::core::FollowerParams()).size(), route.size());
   }
+}
+
+TEST(CompactRoute, ARoutesIdIsItsFramesCrcAndDiffersBetweenRoutes)
+{
+  std::set<std::string> ids;
+  for (uint64_t seed = 1; seed <= 200; ++seed)
+  {
+    lm_nav::core::PackedRoute route = lm_nav::test::randomRoute(seed);
+    if (route.targetColour().empty())
+      route = lm_nav::core::PackedRoute(route.records(), "food");
+    const lm_nav::CompactRoute msg = lm_nav::toCompactMsg(route);
+    const std::string id = lm_nav::contentId(msg);
+    ASSERT_EQ(id.size(), 8u);
+    // The frame's own CRC, least significant byte first.
+    const size_t n = msg.data.size();
+    const uint32_t stored = static_cast<uint32_t>(msg.data[n - 4]) | static_cast<uint32_t>(msg.data[n - 3]) << 8 |
+                            static_cast<uint32_t>(msg.data[n - 2]) << 16 | static_cast<uint32_t>(msg.data[n - 1]) << 24;
+    EXPECT_EQ(std::stoul(id, nullptr, 16), stored) << "seed " << seed;
+    EXPECT_NE(id, "2144df1c") << "the CRC of a whole frame: the same for every route";
+    ids.insert(id);
+  }
+  EXPECT_GT(ids.size(), 150u) << "random routes repeat, but not that often";
+  lm_nav::CompactRoute bad;
+  bad.data = {1, 2, 3};
+  EXPECT_EQ(lm_nav::test::errorOf([&] { lm_nav::contentId(bad); }), "data: 3 bytes, too short for a frame and its CRC");
 }
 
 TEST(CompactRoute, DamagedDataAndRoutesTheFormatCannotCarryNameTheProblem)

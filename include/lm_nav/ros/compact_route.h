@@ -7,6 +7,8 @@
 #include "lm_nav/PackedRoute.h"
 #include "lm_nav/core/route.h"
 
+#include <string>
+
 namespace lm_nav
 {
 /// Throws MessageError naming what the format cannot carry.
@@ -16,6 +18,10 @@ core::PackedRoute fromMsg(const CompactRoute& msg);
 /// The same route as a PackedRoute message with the same header (not reversed; raw_points and
 /// scout_steps 0: the compact format does not carry them).
 PackedRoute packedMsgOf(const CompactRoute& msg);
+/// A route's id from its content, 8 hex digits: the CRC-32 of its compact frame's bytes before the
+/// CRC, which is the CRC the frame carries. (The CRC-32 of a whole frame, its own CRC included, is
+/// one constant, 0x2144df1c, for every frame.) Throws MessageError for data too short to be a frame.
+std::string contentId(const CompactRoute& msg);
 
 }  // namespace lm_nav
 
