@@ -140,6 +140,21 @@ TEST(LaunchEnds, LaunchesOneAfterAnotherOnOneMasterLeaveNothingBehind)
   EXPECT_NE(slurp(dir + "/plain.log").find("stored (it was already)"), std::string::npos) << slurp(dir + "/plain.log");
 }
 
+/// A normal run through lm_launch prints a screen, not roslaunch's summary of every parameter, and
+/// says at the end how every node ended.
+TEST(LaunchEnds, ANormalRunThroughLmLaunchPrintsAScreen)
+{
+  const std::string dir = tempDir("screen");
+  ASSERT_EQ(run("timeout 120 '" + std::string(LM_NAV_SCRIPTS_DIR) + "/lm_launch' lm_nav experiment.launch seed:=1 " +
+                "store_directory:=" + dir + "/routes > " + dir + "/out.log 2>&1"),
+            0)
+      << slurp(dir + "/out.log");
+  const std::string out = slurp(dir + "/out.log");
+  EXPECT_EQ(out.find("PARAMETERS"), std::string::npos) << out;
+  EXPECT_LT(std::count(out.begin(), out.end(), '\n'), 60) << out;
+  EXPECT_NE(out.find("lm_launch: the launch ended; every node ended with status 0"), std::string::npos) << out;
+}
+
 /// A user looks at the graph from the command line: one message of every topic type comes out of
 /// rostopic echo, and every service answers rosservice call (the set-up installs the Python
 /// message packages they need).
