@@ -65,12 +65,14 @@ public:
             if (mission_)
               return;
             const double waited = (ros::WallTime::now() - since).toSec();
-            ROS_WARN("lm_follower: no route on %s or %s after %.0f s", route_sub_.getTopic().c_str(),
+            // Wall time: the world's clock may not run while this node waits (no trial yet); a
+            // paced run's scout may still be searching.
+            ROS_WARN("lm_follower: no route on %s or %s after %.0f s of wall time", route_sub_.getTopic().c_str(),
                      compact_sub_.getTopic().c_str(), waited);
             if (give_up > 0.0 && waited >= give_up)
             {
               // A launch that replays a bag without a route ends, with a failure.
-              ROS_ERROR("lm_follower: giving up after %.0f s without a route (~route_give_up)", give_up);
+              ROS_ERROR("lm_follower: giving up after %.0f s of wall time without a route (~route_give_up)", give_up);
               gave_up_ = true;
               ros::requestShutdown();
             }

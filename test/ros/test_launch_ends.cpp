@@ -83,9 +83,11 @@ TEST(LaunchEnds, ExperimentEndsAndWritesTheHeadlessTrialsCsv)
   const std::string silent_log = slurp(dir + "/silent.log");
   EXPECT_NE(silent, 0) << silent_log;
   EXPECT_NE(silent, 124) << "the launch did not end\n" << silent_log;
-  EXPECT_NE(silent_log.find("no route on /replayed_route or /follower/route_compact after 1 s"), std::string::npos)
+  EXPECT_NE(silent_log.find("no route on /replayed_route or /follower/route_compact after 1 s of wall time"),
+            std::string::npos)
       << silent_log;
-  EXPECT_NE(silent_log.find("lm_follower: giving up after 4 s without a route (~route_give_up)"), std::string::npos)
+  EXPECT_NE(silent_log.find("lm_follower: giving up after 4 s of wall time without a route (~route_give_up)"),
+            std::string::npos)
       << silent_log;
 }
 
