@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # rviz seen working: runs experiment.launch with rviz (config/lm_nav.rviz) under a virtual X server,
 # takes a screenshot of the screen while the follower repeats the route, and checks that it shows the
-# map (its free-cell grey), the scout's path (orange) and the follower's (blue). Skips, saying so,
+# map (its free-cell grey), the scout's path (orange) and the follower's (blue), the rings under the
+# route's landmarks (yellow) and under the follower's current record (magenta), and the nest (teal). Skips, saying so,
 # only when no display server can start.
 #   scripts/rviz_test.sh [--picture FILE]   (the workspace must be built and sourced)
 set -euo pipefail
@@ -38,11 +39,20 @@ total=$((1280 * 800))
 map=$(count 172 172 172 6)
 scout=$(count 240 140 20 40)
 follower=$(count 30 90 230 40)
-echo "rviz test: ${map} map pixels of ${total}, ${scout} scout path, ${follower} follower path"
+route=$(count 255 215 0 40)
+current=$(count 230 0 230 40)
+nest=$(count 0 170 170 40)
+echo "rviz test: ${map} map pixels of ${total}, ${scout} scout path, ${follower} follower path," \
+  "${route} route rings, ${current} current record, ${nest} nest"
 status=0
 [ $((map * 10)) -ge ${total} ] || { echo "rviz test: FAILED: the map is not on the screen"; status=1; }
 [ "${scout}" -ge 50 ] || { echo "rviz test: FAILED: no scout path on the screen"; status=1; }
 [ "${follower}" -ge 20 ] || { echo "rviz test: FAILED: no follower path on the screen"; status=1; }
+# Above what landmarks of these colours would give (a landmark is about 90 pixels, a route ring
+# about 300, the current record's about 900).
+[ "${route}" -ge 600 ] || { echo "rviz test: FAILED: the route's landmarks are not marked"; status=1; }
+[ "${current}" -ge 450 ] || { echo "rviz test: FAILED: the follower's current record is not marked"; status=1; }
+[ "${nest}" -ge 400 ] || { echo "rviz test: FAILED: the nest is not on the screen"; status=1; }
 exit ${status}
 CHECK
 

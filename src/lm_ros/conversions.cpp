@@ -252,37 +252,94 @@ nav_msgs::OccupancyGrid mapMsg(const core::World& world, const Frames& frames)
   return grid;
 }
 
+namespace
+{
+/// A marker on the map at a cell's centre, in metres: `size` wide, `height` tall, standing on the
+/// ground.
+visualization_msgs::Marker cellMarker(const Frames& frames, const core::Cell& c, const std::string& ns, int id,
+                                      int type, double size, double height, const core::Rgb& colour, float alpha)
+{
+  const double s = frames.cell_size;
+  visualization_msgs::Marker m;
+  m.header.frame_id = frames.map;
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.position.x = (c.x + 0.5) * s;
+  m.pose.position.y = (c.y + 0.5) * s;
+  m.pose.position.z = 0.5 * height * s;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = m.scale.y = size * s;
+  m.scale.z = height * s;
+  m.color.r = static_cast<float>(colour.r / 255.0);
+  m.color.g = static_cast<float>(colour.g / 255.0);
+  m.color.b = static_cast<float>(colour.b / 255.0);
+  m.color.a = alpha;
+  return m;
+}
+
+/// A name `dy` cells above a cell (below, negative) as seen from the top, facing the viewer, in
+/// black: legible on the map's grey.
+visualization_msgs::Marker label(const Frames& frames, const core::Cell& c, const std::string& ns, int id,
+                                 const std::string& text, double dy = 2.0)
+{
+  visualization_msgs::Marker m =
+      cellMarker(frames, c, ns, id, visualization_msgs::Marker::TEXT_VIEW_FACING, 1.0, 2.2, {0, 0, 0}, 1.0f);
+  m.pose.position.y += dy * frames.cell_size;
+  m.pose.position.z = 3.0 * frames.cell_size;
+  m.text = text;
+  return m;
+}
+
+constexpr core::Rgb kTargetColour{230, 25, 25};
+constexpr core::Rgb kNestColour{0, 170, 170};  // not the follower path's blue
+}  // namespace
+
 visualization_msgs::MarkerArray landmarkMarkers(const core::World& world, const Frames& frames)
 {
   visualization_msgs::MarkerArray markers;
-  const double s = frames.cell_size;
-  auto marker = [&](int id, const core::Cell& c, double r, double g, double b, const std::string& ns)
-  {
-    visualization_msgs::Marker m;
-    m.header.frame_id = frames.map;
-    m.ns = ns;
-    m.id = id;
-    m.type = visualization_msgs::Marker::CYLINDER;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.position.x = (c.x + 0.5) * s;
-    m.pose.position.y = (c.y + 0.5) * s;
-    m.pose.position.z = 0.5 * s;
-    m.pose.orientation.w = 1.0;
-    m.scale.x = m.scale.y = m.scale.z = s;
-    m.color.r = static_cast<float>(r);
-    m.color.g = static_cast<float>(g);
-    m.color.b = static_cast<float>(b);
-    m.color.a = 1.0f;
-    markers.markers.push_back(m);
-  };
+  auto add = [&](const visualization_msgs::Marker& m) { markers.markers.push_back(m); };
   for (size_t i = 0; i < world.landmarks().size(); ++i)
   {
     const core::Landmark& lm = world.landmarks()[i];
-    marker(static_cast<int>(i), lm.cell, lm.display.r / 255.0, lm.display.g / 255.0, lm.display.b / 255.0, "landmarks");
+    const int id = static_cast<int>(i);
+    add(cellMarker(frames, lm.cell, "landmarks", id, visualization_msgs::Marker::CYLINDER, 1.6, 2.0, lm.display, 1.0f));
+    add(label(frames, lm.cell, "landmark_names", id, lm.colour));
   }
+  // The target and the nest unlike any landmark: a tall red block, and a flat teal disc.
   if (world.target())
-    marker(0, world.target()->cell, 0.9, 0.1, 0.1, "target");
-  marker(0, world.home().cell, 0.1, 0.3, 0.9, "home");
+  {
+    add(cellMarker(frames, world.target()->cell, "target", 0, visualization_msgs::Marker::CUBE, 2.4, 3.0, kTargetColour,
+                   1.0f));
+    add(label(frames, world.target()->cell, "target", 1, "target: " + world.target()->colour));
+  }
+  add(cellMarker(frames, world.home().cell, "home", 0, visualization_msgs::Marker::CYLINDER, 5.0, 0.2, kNestColour,
+                 1.0f));
+  add(label(frames, world.home().cell, "home", 1, "nest", -3.5));  // below: a landmark's name may be above
+  return markers;
+}
+
+visualization_msgs::MarkerArray routeMarkers(const core::World& world, const std::vector<std::string>& route,
+                                             const std::vector<std::string>& current, const Frames& frames)
+{
+  visualization_msgs::MarkerArray markers;
+  visualization_msgs::Marker clear;
+  clear.header.frame_id = frames.map;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  markers.markers.push_back(clear);
+  int id = 0;
+  for (const core::Landmark& lm : world.landmarks())
+  {
+    // A yellow ring under each landmark the route names; a wide magenta one under each a follower
+    // is at (its current record).
+    if (std::find(route.begin(), route.end(), lm.colour) != route.end())
+      markers.markers.push_back(cellMarker(frames, lm.cell, "route", id++, visualization_msgs::Marker::CYLINDER, 3.2,
+                                           0.1, {255, 215, 0}, 0.9f));
+    if (std::find(current.begin(), current.end(), lm.colour) != current.end())
+      markers.markers.push_back(cellMarker(frames, lm.cell, "current_record", id++,
+                                           visualization_msgs::Marker::CYLINDER, 6.0, 0.05, {230, 0, 230}, 1.0f));
+  }
   return markers;
 }
 

@@ -137,6 +137,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue);
   tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", names::kLockstepQueue);
+  route_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>(names::kRouteMarkers, 1, true);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>(names::kMap, 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>(names::kLandmarks, 1, true);
   result_pub_ = nh_.advertise<TrialResult>(names::kResult, 1, true);
@@ -257,6 +258,7 @@ void SimNode::addRobot(const RobotEntry& entry)
     auto keep = [this, &robot](const PackedRoute::ConstPtr& m)
     {
       robot.route = m;
+      publishRouteMarkers();
       finishOnceRoutesAreIn();
     };
     robot.route_sub = rnh.subscribe<PackedRoute>(names::kRoute, 1, keep);
@@ -505,6 +507,11 @@ void SimNode::settle(Robot& robot)
   const Command& c = *robot.answer;
   robot.answer.reset();
   robot.event = eventFromMsg(c.event);
+  if (robot.role == core::Role::Follower && c.current_point != robot.current_point)
+  {
+    robot.current_point = c.current_point;
+    publishRouteMarkers();
+  }
   LegTally& leg = robot.legs[robot.leg];
   leg.search_ticks += c.searching ? 1 : 0;
   if (robot.event == core::MissionEvent::None)
@@ -855,7 +862,9 @@ bool SimNode::onReset(Reset::Request& req, Reset::Response& res)
     r->found = false;
     r->gave_up = false;
     r->route.reset();
+    r->current_point = -1;
   }
+  publishRouteMarkers();
   over_ = false;
   // The next world tick: the clock never goes back, and no stamp of the last trial repeats.
   ++tick_;
@@ -911,6 +920,30 @@ bool SimNode::onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res)
   else if (!res.success && not_now_said_.due())
     ROS_INFO("lm_sim: load_world not taken yet: %s", res.message.c_str());
   return true;
+}
+
+/// The scouts' routes and the records the followers are at, for rviz (`route_markers`, latched),
+/// each time one of them changes (a few times a route).
+void SimNode::publishRouteMarkers()
+{
+  std::vector<std::string> route, current;
+  for (const auto& r : robots_)
+  {
+    if (!r->route)
+      continue;
+    for (const RouteEntry& e : r->route->entries)
+      route.push_back(e.colour);
+    for (const auto& f : robots_)
+    {
+      if (f->role != core::Role::Follower || f->scout != r->name || f->current_point < 0)
+        continue;
+      const std::vector<core::PlanStep> plan = planOf(*r->route, trial_.follower);
+      if (static_cast<size_t>(f->current_point) < plan.size())
+        current.push_back(plan[static_cast<size_t>(f->current_point)].colour);
+    }
+  }
+  route_markers_pub_.publish(
+      boost::make_shared<visualization_msgs::MarkerArray>(routeMarkers(world_, route, current, frames_)));
 }
 
 void SimNode::publishWorld()

@@ -103,6 +103,7 @@ private:
     bool found = false;  ///< a scout has found the target in this trial
     bool gave_up = false;
     PackedRoute::ConstPtr route;  ///< a scout's route (or unfinished route) of this trial
+    int32_t current_point = -1;   ///< a follower's place in its plan, as its last command said
     ros::Subscriber route_sub;
     ros::Subscriber unfinished_sub;
     std::unique_ptr<core::Simulator> sim;
@@ -155,6 +156,7 @@ private:
   void publishClock();
   void checkOver();
   void finishOnceRoutesAreIn();
+  void publishRouteMarkers();
   /// The trial's figures as the headless trial has them: `scout`'s (default the first spawned
   /// scout's) and the spawned followers' (all of them, or only `scout`'s).
   core::TrialResult tally(const Robot* scout = nullptr, bool all_followers = true) const;
@@ -204,6 +206,7 @@ private:
   /// /tf, as tf2_ros::TransformBroadcaster publishes it but with the lockstep's deep queue (the
   /// broadcaster's 100 messages drop transforms for a subscriber across a socket at full speed).
   ros::Publisher tf_pub_;
+  ros::Publisher route_markers_pub_;
   ros::WallTimer watchdog_timer_;
   WallThrottle waiting_said_{30.0};  ///< "waiting to start" / "waiting for every robot"
   WallThrottle not_now_said_{10.0};  ///< "load_world not taken yet"

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "../error_of.h"
 #include "lm_nav/ros/conversions.h"
@@ -163,12 +165,41 @@ TEST(Conversions, MapMarksBlockedCellsAndMarkersNameEveryObject)
   EXPECT_EQ(g.data[2 * 4 + 3], 0);
   EXPECT_EQ(g.data[0], 100) << "a landmark blocks movement";
   const auto markers = lm_nav::landmarkMarkers(w, frames);
-  ASSERT_EQ(markers.markers.size(), 3u);
-  EXPECT_EQ(markers.markers[0].ns, "landmarks");
-  EXPECT_EQ(markers.markers[1].ns, "target");
-  EXPECT_EQ(markers.markers[2].ns, "home");
-  EXPECT_EQ(markers.markers[1].header.frame_id, "world");
-  EXPECT_DOUBLE_EQ(markers.markers[1].pose.position.x, 1.75) << "the target's cell (3, 0) centre, in metres";
-  EXPECT_DOUBLE_EQ(markers.markers[1].scale.x, 0.5);
+  // The landmark and its name, the target (a block) and its name, the nest (a disc) and its name.
+  ASSERT_EQ(markers.markers.size(), 6u);
+  const auto& m = markers.markers;
+  EXPECT_EQ(m[0].ns, "landmarks");
+  EXPECT_EQ(m[0].type, visualization_msgs::Marker::CYLINDER);
+  EXPECT_EQ(m[1].type, visualization_msgs::Marker::TEXT_VIEW_FACING);
+  EXPECT_EQ(m[1].text, "red");
+  EXPECT_EQ(m[2].ns, "target");
+  EXPECT_EQ(m[2].type, visualization_msgs::Marker::CUBE);
+  EXPECT_EQ(m[3].text, "target: food");
+  EXPECT_EQ(m[4].ns, "home");
+  EXPECT_EQ(m[4].type, visualization_msgs::Marker::CYLINDER);
+  EXPECT_LT(m[4].scale.z, m[0].scale.z) << "the nest is a flat disc, unlike a landmark";
+  EXPECT_EQ(m[5].text, "nest");
+  EXPECT_EQ(m[2].header.frame_id, "world");
+  EXPECT_DOUBLE_EQ(m[2].pose.position.x, 1.75) << "the target's cell (3, 0) centre, in metres";
+  EXPECT_DOUBLE_EQ(m[2].scale.x, 2.4 * 0.5);
+}
+
+TEST(Conversions, RouteMarkersRingTheRoutesLandmarksAndTheCurrentRecord)
+{
+  lm_nav::core::World w(10, 10, lm_nav::core::Topology::Bounded);
+  w.addLandmark({{1, 1}, "red", {}});
+  w.addLandmark({{5, 7}, "green", {}});
+  w.addLandmark({{8, 2}, "blue", {}});
+  lm_nav::Frames frames;
+  const auto none = lm_nav::routeMarkers(w, {}, {}, frames);
+  ASSERT_EQ(none.markers.size(), 1u);
+  EXPECT_EQ(none.markers[0].action, visualization_msgs::Marker::DELETEALL) << "the last route's rings go";
+  const auto some = lm_nav::routeMarkers(w, {"green", "red", "green"}, {"green"}, frames);
+  ASSERT_EQ(some.markers.size(), 4u);
+  std::vector<std::string> rings;
+  for (size_t k = 1; k < some.markers.size(); ++k)
+    rings.push_back(some.markers[k].ns + "@" + std::to_string(static_cast<int>(some.markers[k].pose.position.x)));
+  EXPECT_EQ(rings, (std::vector<std::string>{"route@1", "route@5", "current_record@5"}));
+  EXPECT_GT(some.markers[3].scale.x, some.markers[2].scale.x) << "the current record's ring shows around the route's";
 }
 }  // namespace

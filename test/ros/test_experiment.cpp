@@ -25,7 +25,9 @@ struct Robot
 {
   std::vector<lm_nav::Command> commands;  ///< every answer to an observation (tick > 0)
   lm_nav::RobotStatus::ConstPtr last_event;
-  bool over = false;
+  bool over = false;       ///< the simulator's status says the mission is over
+  bool said_over = false;  ///< the robot's last command (over) is in: status and commands come on
+                           ///< connections of their own, in either order
 };
 
 using lm_nav::test::waitFor;
@@ -38,6 +40,7 @@ std::vector<ros::Subscriber> watch(ros::NodeHandle& nh, const std::string& name,
                                                {
                                                  if (m->tick > 0)
                                                    r.commands.push_back(*m);
+                                                 r.said_over = r.said_over || m->over;
                                                }));
   subs.push_back(nh.subscribe<lm_nav::RobotStatus>("/" + name + "/status", 5000,
                                                    [&r](const lm_nav::RobotStatus::ConstPtr& m)
@@ -144,7 +147,8 @@ TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
   EXPECT_EQ(route->raw_points, headless.raw_points);
   EXPECT_EQ(lm_nav::fromMsg(*route).records(), headless.scout.packed.records());
 
-  ASSERT_TRUE(waitFor([&] { return scout.over && follower.over; }, 60)) << "a mission never ended";
+  ASSERT_TRUE(waitFor([&] { return scout.over && follower.over && scout.said_over && follower.said_over; }, 60))
+      << "a mission never ended";
   EXPECT_EQ(follower.last_event->event, lm_nav::Command::EVENT_HOME);
   EXPECT_EQ(scout.last_event->event, lm_nav::Command::EVENT_HOME);
   EXPECT_EQ(static_cast<int>(follower.last_event->steps), hf.steps + hf.home_steps);
@@ -166,6 +170,9 @@ TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
   const size_t scout_steps = static_cast<size_t>(headless.scout_steps);
   const size_t ticks = std::max(1 + scout.commands.size(), 2 + scout_steps + follower.commands.size());
   EXPECT_EQ(result->ticks, ticks);
+  // The transforms come on a connection of their own: the last may still be on its way.
+  waitFor([&] { return tf_stamps["scout/base_link"].size() >= ticks; }, 10);
+  waitFor([&] { return tf_stamps["follower/base_link"].size() >= ticks - scout_steps - 1; }, 10);
   EXPECT_EQ(tf_stamps["scout/base_link"].size(), ticks) << "one transform a tick from the scout's spawning on";
   EXPECT_EQ(tf_stamps["follower/base_link"].size(), ticks - scout_steps - 1);
   EXPECT_EQ(result->csv, lm_nav::core::trialCsvHeader() + "\n" + lm_nav::core::trialCsvRows(headless, "trial"));

@@ -59,7 +59,14 @@ std::vector<core::PlanStep> planOf(const PackedRoute& msg, const core::FollowerP
 
 /// The simulator's messages about the world (ground truth, for viewers), in `frames.map`, metres.
 nav_msgs::OccupancyGrid mapMsg(const core::World& world, const Frames& frames);
+/// The world for rviz: each landmark a cylinder of its colour with its colour's name above it, the
+/// target a tall red block, the nest a flat teal disc, each labelled.
 visualization_msgs::MarkerArray landmarkMarkers(const core::World& world, const Frames& frames);
+/// A route on the map (the simulator's `route_markers`): a ring under each landmark whose colour is
+/// in `route`, a wider one under each in `current` (the records the followers are at); the first
+/// marker clears the last array's.
+visualization_msgs::MarkerArray routeMarkers(const core::World& world, const std::vector<std::string>& route,
+                                             const std::vector<std::string>& current, const Frames& frames);
 
 /// Reads every trial parameter the core knows (core::trialParamKeys()) that is set under the
 /// private namespace `pnh`, on top of the defaults, and validates the whole. A value of the wrong

@@ -19,6 +19,7 @@ constexpr const char* kUnfinishedRoute = "unfinished_route";
 constexpr const char* kClock = "/clock";
 constexpr const char* kMap = "map";
 constexpr const char* kLandmarks = "landmarks";
+constexpr const char* kRouteMarkers = "route_markers";
 constexpr const char* kResult = "result";  ///< the trial's figures when it is over (latched)
 constexpr const char* kTrial = "/trial";   ///< a new trial started by the simulator's reset (latched)
 // The route store.
