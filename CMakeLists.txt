@@ -226,6 +226,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_off_route.cpp
     test/core/test_params.cpp
     test/core/test_vision.cpp
+    test/core/test_paper_table.cpp
     test/tools/test_lm_route.cpp
     test/tools/test_lm_route_codec.cpp
     test/tools/test_tools.cpp

@@ -1,10 +1,14 @@
 #include "lm_nav/lab/experiment.h"
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -327,51 +331,122 @@ Estimate successGain(const std::vector<const TrialRow*>& rows, FollowerKind a, F
   return estimate(d);
 }
 
+namespace
+{
+const char* const kPaperHeader = "obstacles,landmarks,route_class,packed_length_pct,step_change_pct,failure_pct";
+
+/// A figure of the paper's table: a plain decimal number (digits, one point, an exponent; no sign,
+/// no hexadecimal, no spaces), finite, within [0, max].
+double paperFigure(const std::string& field, const char* name, double max)
+{
+  const bool plain = !field.empty() && std::isdigit(static_cast<unsigned char>(field[0])) &&
+                     field.find_first_not_of("0123456789.eE+-") == std::string::npos;
+  char* end = nullptr;
+  const double v = plain ? std::strtod(field.c_str(), &end) : 0.0;
+  if (!plain || end != field.c_str() + field.size())
+    throw std::invalid_argument(std::string(name) + " '" + field + "': expected a number");
+  if (!std::isfinite(v) || v > max)
+    throw std::invalid_argument(std::string(name) + " '" + field + "': expected a number from 0 to " +
+                                std::to_string(static_cast<int>(max)));
+  return v;
+}
+
+PaperRow paperRow(const std::vector<std::string>& f)
+{
+  PaperRow r;
+  if (f[0] != "yes" && f[0] != "no")
+    throw std::invalid_argument("obstacles '" + f[0] + "': expected yes or no");
+  r.obstacles = f[0] == "yes";
+  const auto layout = parseLandmarkLayout(f[1]);
+  if (!layout)
+    throw std::invalid_argument("landmarks '" + f[1] + "': expected regular or irregular");
+  r.layout = *layout;
+  if (f[2] == "short")
+    r.route_class = RouteClass::Short;
+  else if (f[2] == "medium")
+    r.route_class = RouteClass::Medium;
+  else if (f[2] == "long")
+    r.route_class = RouteClass::Long;
+  else
+    throw std::invalid_argument("route_class '" + f[2] + "': expected short, medium or long");
+  r.packed_pct = paperFigure(f[3], "packed_length_pct", 100.0);
+  r.step_change_pct = paperFigure(f[4], "step_change_pct", 10000.0);
+  r.failure_pct = paperFigure(f[5], "failure_pct", 100.0);
+  return r;
+}
+
+std::string cellName(const PaperRow& r)
+{
+  return std::string("obstacles=") + (r.obstacles ? "yes" : "no") + ",landmarks=" + toString(r.layout) + "," +
+         toString(r.route_class);
+}
+}  // namespace
+
 std::vector<PaperRow> loadPaperTable(const std::string& path)
 {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0)
+    throw std::runtime_error(path + ": cannot open the file");
+  if (!S_ISREG(st.st_mode))
+    throw std::runtime_error(path + ": not a file");
+  if (st.st_size > kMaxPaperTableBytes)
+    throw std::runtime_error(path + ": " + std::to_string(st.st_size) + " bytes, more than the " +
+                             std::to_string(kMaxPaperTableBytes) + " a table may have");
   std::ifstream in(path);
   if (!in)
     throw std::runtime_error(path + ": cannot open the file");
   std::vector<PaperRow> rows;
+  std::map<std::string, int> seen;  // each cell's line
   std::string line;
   int n = 0;
   while (std::getline(in, line))
   {
     ++n;
-    if (n == 1 || line.empty())
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();  // a table saved with CRLF line ends
+    if (n == 1)
+    {
+      if (line != kPaperHeader)
+        throw std::runtime_error(path + ": line 1: expected the header '" + kPaperHeader + "'");
       continue;
+    }
+    if (line.empty())
+      continue;
+    std::vector<std::string> f;
     std::stringstream ss(line);
-    std::string f[6];
-    for (std::string& x : f)
-      std::getline(ss, x, ',');
-    PaperRow r;
+    for (std::string x; std::getline(ss, x, ',');)
+      f.push_back(x);
+    if (!line.empty() && line.back() == ',')
+      f.push_back("");
     try
     {
-      if (f[0] != "yes" && f[0] != "no")
-        throw std::invalid_argument("obstacles '" + f[0] + "'");
-      r.obstacles = f[0] == "yes";
-      const auto layout = parseLandmarkLayout(f[1]);
-      if (!layout)
-        throw std::invalid_argument("landmarks '" + f[1] + "'");
-      r.layout = *layout;
-      if (f[2] == "short")
-        r.route_class = RouteClass::Short;
-      else if (f[2] == "medium")
-        r.route_class = RouteClass::Medium;
-      else if (f[2] == "long")
-        r.route_class = RouteClass::Long;
-      else
-        throw std::invalid_argument("route_class '" + f[2] + "'");
-      r.packed_pct = std::stod(f[3]);
-      r.step_change_pct = std::stod(f[4]);
-      r.failure_pct = std::stod(f[5]);
+      if (f.size() != 6)
+        throw std::invalid_argument(std::to_string(f.size()) + " fields, expected 6");
+      const PaperRow r = paperRow(f);
+      const auto [at, fresh] = seen.emplace(cellName(r), n);
+      if (!fresh)
+        throw std::invalid_argument("the cell " + cellName(r) + " again (first on line " + std::to_string(at->second) +
+                                    ")");
+      rows.push_back(r);
     }
-    catch (const std::exception& e)
+    catch (const std::invalid_argument& e)
     {
-      throw std::runtime_error(path + ": line " + std::to_string(n) + ": bad value: " + e.what());
+      throw std::runtime_error(path + ": line " + std::to_string(n) + ": " + e.what());
     }
-    rows.push_back(r);
   }
+  if (n == 0)
+    throw std::runtime_error(path + ": empty: expected the header '" + std::string(kPaperHeader) + "'");
+  for (const bool obstacles : {false, true})
+    for (const LandmarkLayout layout : {LandmarkLayout::Regular, LandmarkLayout::Irregular})
+      for (const RouteClass c : {RouteClass::Short, RouteClass::Medium, RouteClass::Long})
+      {
+        PaperRow want;
+        want.obstacles = obstacles;
+        want.layout = layout;
+        want.route_class = c;
+        if (!seen.count(cellName(want)))
+          throw std::runtime_error(path + ": no row for the cell " + cellName(want) + " (the table has 12)");
+      }
   return rows;
 }
 

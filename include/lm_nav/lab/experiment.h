@@ -152,8 +152,12 @@ struct PaperRow
   double step_change_pct = 0.0;
   double failure_pct = 0.0;
 };
+/// The largest paper table read, in bytes (refused unread above it): twelve rows take about 300.
+constexpr long kMaxPaperTableBytes = 64 * 1024;
 /// Reads the paper's table (obstacles,landmarks,route_class,packed_length_pct,step_change_pct,
-/// failure_pct). Throws std::runtime_error naming the file and line.
+/// failure_pct): that header, then one row per cell of Table 3, each of the 12 once, in any order;
+/// figures plain decimal numbers, packed and failure from 0 to 100, the step change from 0 to
+/// 10000. Throws std::runtime_error naming the file, the line and the field.
 std::vector<PaperRow> loadPaperTable(const std::string& path);
 
 /// Table 3 beside the paper: one line per kind, route class and follower, CSV.
