@@ -14,8 +14,8 @@ namespace lm_nav
 {
 namespace test
 {
-/// The .yaml files of `dir`, sorted.
-inline std::vector<std::string> listYaml(const std::string& dir)
+/// The files of `dir` whose names end in `ext` (".csv"), sorted.
+inline std::vector<std::string> listFiles(const std::string& dir, const std::string& ext)
 {
   std::vector<std::string> out;
   if (DIR* d = opendir(dir.c_str()))
@@ -23,13 +23,19 @@ inline std::vector<std::string> listYaml(const std::string& dir)
     while (dirent* e = readdir(d))
     {
       const std::string n = e->d_name;
-      if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml")
+      if (n.size() > ext.size() && n.compare(n.size() - ext.size(), ext.size(), ext) == 0)
         out.push_back(dir + "/" + n);
     }
     closedir(d);
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+/// The .yaml files of `dir`, sorted.
+inline std::vector<std::string> listYaml(const std::string& dir)
+{
+  return listFiles(dir, ".yaml");
 }
 
 /// What a fixture's first line, "# expect: MESSAGE", says its error is; "" without one.

@@ -44,8 +44,13 @@ std::string contentId(const CompactRoute& msg)
 {
   if (msg.data.size() < 4)
     throw MessageError("data: " + std::to_string(msg.data.size()) + " bytes, too short for a frame and its CRC");
+  return crcHex(msg.data.data(), msg.data.size() - 4);
+}
+
+std::string crcHex(const uint8_t* data, size_t size)
+{
   char hex[16];
-  std::snprintf(hex, sizeof(hex), "%08x", core::crc32(msg.data.data(), msg.data.size() - 4, 0));
+  std::snprintf(hex, sizeof(hex), "%08x", core::crc32(data, size, 0));
   return hex;
 }
 

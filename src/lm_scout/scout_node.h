@@ -67,7 +67,7 @@ private:
   void begin(uint64_t seed)
   {
     store_timer_.stop();
-    // A route's id is its seed and its content (routeId): the same run gives the same id, so the
+    // A route's id is its seed and its content (contentId): the same run gives the same id, so the
     // store keeps a relatched or retried route once, and a different route never shares an id.
     source_prefix_ = name_ + "/seed_" + std::to_string(seed);
     mission_ = core::scoutMission(params_, goals_, seed, &scout_, index_);
@@ -104,7 +104,9 @@ private:
     {
       ROS_ERROR("lm_scout: no compact route: %s", e.what());
     }
-    msg.id = source_prefix_ + "/" + (encoded ? contentId(compact) : routeId(serialised(msg)));
+    // A route the compact format cannot carry: the CRC of its message before the id is set.
+    const std::vector<uint8_t> bytes = encoded ? std::vector<uint8_t>() : serialised(msg);
+    msg.id = source_prefix_ + "/" + (encoded ? contentId(compact) : crcHex(bytes.data(), bytes.size()));
     route_pub_.publish(msg);
     if (store_)
       storeUntilAcknowledged(msg);
@@ -114,15 +116,6 @@ private:
       compact_pub_.publish(compact);
     }
     ROS_INFO("lm_scout: route of %zu records (%zu raw triples)", route.size(), scout_->rawRoute().size());
-  }
-
-  /// The id of a route the compact format cannot carry, 8 hex digits: the CRC-32 of its message
-  /// before the id is set (a route it can carry has its frame's, contentId).
-  static std::string routeId(const std::vector<uint8_t>& content)
-  {
-    char hex[16];
-    std::snprintf(hex, sizeof(hex), "%08x", core::crc32(content.data(), content.size(), 0));
-    return hex;
   }
 
   static std::vector<uint8_t> serialised(const PackedRoute& msg)

@@ -258,6 +258,16 @@ void SimNode::addRobot(const RobotEntry& entry)
     auto keep = [this, &robot](const PackedRoute::ConstPtr& m)
     {
       robot.route = m;
+      robot.plan.clear();
+      try
+      {
+        robot.plan = planOf(*m, trial_.follower);
+      }
+      catch (const MessageError& e)
+      {
+        // Only rviz's markers need it: the trial's figures go on without.
+        ROS_ERROR("lm_sim: %s's route is not drawn: %s", robot.name.c_str(), e.what());
+      }
       publishRouteMarkers();
       finishOnceRoutesAreIn();
     };
@@ -862,6 +872,7 @@ bool SimNode::onReset(Reset::Request& req, Reset::Response& res)
     r->found = false;
     r->gave_up = false;
     r->route.reset();
+    r->plan.clear();
     r->current_point = -1;
   }
   publishRouteMarkers();
@@ -935,11 +946,9 @@ void SimNode::publishRouteMarkers()
       route.push_back(e.colour);
     for (const auto& f : robots_)
     {
-      if (f->role != core::Role::Follower || f->scout != r->name || f->current_point < 0)
-        continue;
-      const std::vector<core::PlanStep> plan = planOf(*r->route, trial_.follower);
-      if (static_cast<size_t>(f->current_point) < plan.size())
-        current.push_back(plan[static_cast<size_t>(f->current_point)].colour);
+      if (f->role == core::Role::Follower && f->scout == r->name && f->current_point >= 0 &&
+          static_cast<size_t>(f->current_point) < r->plan.size())
+        current.push_back(r->plan[static_cast<size_t>(f->current_point)].colour);
     }
   }
   route_markers_pub_.publish(

@@ -102,8 +102,9 @@ private:
     std::string scout;   ///< a follower's scout, whose finding it waits for ("" when there is none)
     bool found = false;  ///< a scout has found the target in this trial
     bool gave_up = false;
-    PackedRoute::ConstPtr route;  ///< a scout's route (or unfinished route) of this trial
-    int32_t current_point = -1;   ///< a follower's place in its plan, as its last command said
+    PackedRoute::ConstPtr route;       ///< a scout's route (or unfinished route) of this trial
+    std::vector<core::PlanStep> plan;  ///< its followers' plan of it, for route_markers (once a route)
+    int32_t current_point = -1;        ///< a follower's place in its plan, as its last command said
     ros::Subscriber route_sub;
     ros::Subscriber unfinished_sub;
     std::unique_ptr<core::Simulator> sim;

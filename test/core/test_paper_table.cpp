@@ -1,6 +1,5 @@
 // The paper's Table 3 as lm_experiment reads it (--paper): the shipped table, and one fixture per
 // invalid input, each refused with the message its .expect file gives, naming the file and line.
-#include <dirent.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -11,28 +10,12 @@
 #include <vector>
 
 #include "../error_of.h"
+#include "../fixture_files.h"
 #include "lm_nav/lab/experiment.h"
 
 namespace
 {
 const std::string kInvalid = std::string(LM_NAV_TEST_FIXTURES) + "/paper/invalid";
-
-std::vector<std::string> csvFiles(const std::string& dir)
-{
-  std::vector<std::string> out;
-  if (DIR* d = opendir(dir.c_str()))
-  {
-    while (dirent* e = readdir(d))
-    {
-      const std::string n = e->d_name;
-      if (n.size() > 4 && n.substr(n.size() - 4) == ".csv")
-        out.push_back(dir + "/" + n);
-    }
-    closedir(d);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 std::string firstLine(const std::string& path)
 {
@@ -58,7 +41,7 @@ TEST(PaperTable, TheShippedTableHasEveryCellOnce)
 
 TEST(PaperTable, EveryInvalidFixtureIsRefusedNamingTheFileLineAndField)
 {
-  const auto files = csvFiles(kInvalid);
+  const auto files = lm_nav::test::listFiles(kInvalid, ".csv");
   ASSERT_GE(files.size(), 20u);
   for (const std::string& f : files)
   {

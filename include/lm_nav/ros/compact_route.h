@@ -7,6 +7,8 @@
 #include "lm_nav/PackedRoute.h"
 #include "lm_nav/core/route.h"
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace lm_nav
@@ -22,6 +24,9 @@ PackedRoute packedMsgOf(const CompactRoute& msg);
 /// CRC, which is the CRC the frame carries. (The CRC-32 of a whole frame, its own CRC included, is
 /// one constant, 0x2144df1c, for every frame.) Throws MessageError for data too short to be a frame.
 std::string contentId(const CompactRoute& msg);
+/// The CRC-32 of `size` bytes as 8 hex digits: a route's id from its content (contentId, and the
+/// scout's id of a route the compact format cannot carry).
+std::string crcHex(const uint8_t* data, size_t size);
 
 }  // namespace lm_nav
 
