@@ -221,6 +221,60 @@ check "experiment merge: a part missing" 2 '[ ! -e m ]' '"$E" --trials 3 $K --sh
 check "experiment: a kind with no routes reports no success" 0 '! grep -q "100.0 +- 0.0" ../out' \
   '"$E" --trials 2 $K --params max_ticks=1'
 
+# --- a set of outputs is all or nothing (issue 27, class 1) -----------------------------------------
+# An immutable file (chattr +i) cannot be replaced even by root; "old" files must stay as they were.
+if chattr +i "${T}/ok.yaml" 2> /dev/null; then
+  chattr -i "${T}/ok.yaml"
+  immutable() { echo "$2" > "$1" && chattr +i "$1"; }
+  export -f immutable
+  kept='[ "$(cat a)" = olda ] && [ "$(cat b)" = oldb ] && chattr -i b && [ "$(ls -A)" = "$(printf "a\nb")" ]'
+  check "trial: --trace unreplaceable keeps --csv" 2 "${kept}" \
+    'echo olda > a && immutable b oldb && "$TR" --world "$DEF" --csv a --trace b'
+  check "trial: --png unreplaceable keeps --csv" 2 "${kept}" \
+    'echo olda > a && immutable b oldb && "$TR" --world "$DEF" --csv a --png b'
+  check "world generate: --png unreplaceable keeps --out" 2 "${kept}" \
+    'echo olda > a && immutable b oldb && "$W" generate --out a --png b'
+  check "world show: --palette unreplaceable keeps --png" 2 "${kept}" \
+    'echo olda > a && immutable b oldb && "$W" show "$DEF" --png a --palette b'
+  check "experiment: report.txt unreplaceable keeps the folder" 2 \
+    '[ "$(cat o/trials.csv)" = old ] && [ ! -e o/table3.csv ] && chattr -i o/report.txt && [ "$(ls -A o)" = "$(printf "report.txt\ntrials.csv")" ]' \
+    'mkdir o && echo old > o/trials.csv && immutable o/report.txt old && "$E" --trials 1 $K --out o'
+  check "experiment merge: report.txt unreplaceable keeps the folder" 2 \
+    '[ "$(cat m/trials.csv)" = old ] && chattr -i m/report.txt && [ "$(ls -A m)" = "$(printf "report.txt\ntrials.csv")" ]' \
+    '"$E" --trials 2 $K --shard 1/1 --out p > /dev/null && mkdir m && echo old > m/trials.csv &&
+     immutable m/report.txt old && "$E" merge p --out m'
+  check "experiment: a shard's rows.csv unreplaceable keeps shard.txt" 2 \
+    '[ "$(cat p/shard.txt)" = old ] && chattr -i p/rows.csv' \
+    'mkdir p && echo old > p/shard.txt && immutable p/rows.csv old && "$E" --trials 2 $K --shard 1/2 --out p'
+fi
+check "trial: stdout on a full disk keeps --csv" 2 '[ "$(cat a)" = olda ] && [ "$(ls -A)" = a ]' \
+  'echo olda > a && "$TR" --world "$DEF" --csv a > /dev/full'
+check "world generate: stdout on a full disk keeps --out" 2 '[ "$(cat a)" = olda ] && [ "$(ls -A)" = a ]' \
+  'echo olda > a && "$W" generate --out a > /dev/full'
+check "experiment: stdout on a full disk makes no --out" 2 '[ -z "$(ls -A)" ]' '"$E" --trials 1 $K --out o > /dev/full'
+check "trial: one file for --csv and --trace" 2 '[ "$(cat a)" = olda ]' 'echo olda > a && "$TR" --world "$DEF" --csv a --trace a'
+check "trial: one file for --csv and --trace, once through a link" 2 '[ "$(cat a)" = olda ] && [ -L l ]' \
+  'echo olda > a && ln -s a l && "$TR" --world "$DEF" --csv a --trace l'
+check "trial: one file for --csv and --png, spelt ./a" 2 '[ "$(cat a)" = olda ]' \
+  'echo olda > a && "$TR" --world "$DEF" --csv a --png ./a'
+check "world generate: one file for --out and --png" 2 '[ ! -e a ]' '"$W" generate --out a --png a'
+check "trial: a name of 255 bytes" "0|1" '[ -s "$(printf "n%.0s" $(seq 251)).csv" ] && [ "$(ls -A | wc -l)" = 1 ]' \
+  '"$TR" --world "$DEF" --csv "$(printf "n%.0s" $(seq 251)).csv"'
+check "experiment: a new report removes a stale sweep.csv" 0 '[ ! -e o/sweep.csv ] && [ ! -e o/sweep_slip.png ] && [ -s o/report.txt ]' \
+  'mkdir o && echo stale > o/sweep.csv && echo stale > o/sweep_slip.png && "$E" --trials 1 $K --out o'
+check "experiment: a sweep keeps its picture's name" 0 '[ -s o/sweep.csv ] && [ -e o/sweep_slip.png ]' \
+  'mkdir o && echo old > o/sweep_slip.png && "$E" --trials 1 $K --sweep slip=0,0.1 --out o'
+
+# --- signals leave nothing behind (class 5) -------------------------------------------------------
+for sig in INT TERM HUP; do
+  check "experiment: SIG${sig} during the run leaves no --out" 124 '[ -z "$(ls -A)" ]' \
+    "timeout -s ${sig} 1 \"\$E\" --trials 50000 --quiet --out o"
+  check "experiment: SIG${sig} during a shard leaves no part" 124 '[ -z "$(ls -A)" ]' \
+    "timeout -s ${sig} 1 \"\$E\" --trials 50000 --quiet --shard 1/2 --out p"
+  check "experiment: SIG${sig} keeps an old --out" 124 '[ "$(ls -A o)" = trials.csv ] && [ "$(cat o/trials.csv)" = old ]' \
+    "mkdir o && echo old > o/trials.csv && timeout -s ${sig} 1 \"\$E\" --trials 50000 --quiet --out o"
+done
+
 # --- the other tools ------------------------------------------------------------------------------
 check "benchmark: --help" 0 "" '"$B" --help'
 check "benchmark: an unknown option" 2 "" '"$B" --frobnicate'

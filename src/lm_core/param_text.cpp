@@ -39,6 +39,40 @@ std::optional<int64_t> parseInt64(const std::string& text)
   return static_cast<int64_t>(*magnitude);
 }
 
+std::optional<double> parseNumber(const std::string& text)
+{
+  size_t i = text.size() > 0 && text[0] == '-' ? 1 : 0;
+  const auto digits = [&]
+  {
+    const size_t from = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9')
+      ++i;
+    return i - from;
+  };
+  size_t mantissa = digits();
+  if (i < text.size() && text[i] == '.')
+  {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0)
+    return std::nullopt;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E'))
+  {
+    ++i;
+    if (i < text.size() && (text[i] == '-' || text[i] == '+'))
+      ++i;
+    if (digits() == 0)
+      return std::nullopt;
+  }
+  if (i != text.size())
+    return std::nullopt;
+  const double v = std::strtod(text.c_str(), nullptr);
+  if (!std::isfinite(v))
+    return std::nullopt;
+  return v;
+}
+
 std::optional<int64_t> parseIntIn(const std::string& text, int64_t lo, int64_t hi)
 {
   const auto v = parseInt64(text);
@@ -58,19 +92,10 @@ int parseIntParam(const std::string& key, const std::string& v)
 
 double parseDoubleParam(const std::string& key, const std::string& v)
 {
-  size_t used = 0;
-  double out = 0;
-  try
-  {
-    out = std::stod(v, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used == 0 || used != v.size() || !std::isfinite(out))
+  const auto out = parseNumber(v);
+  if (!out)
     throw std::invalid_argument("parameter '" + key + "' = '" + v + "': expected a number");
-  return out;
+  return *out;
 }
 
 bool parseYesNoParam(const std::string& key, const std::string& v)

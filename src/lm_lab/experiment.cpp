@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "lm_nav/core/param_text.h"
+
 namespace lm_nav
 {
 namespace core
@@ -339,13 +341,11 @@ const char* const kPaperHeader = "obstacles,landmarks,route_class,packed_length_
 /// no hexadecimal, no spaces), finite, within [0, max].
 double paperFigure(const std::string& field, const char* name, double max)
 {
-  const bool plain = !field.empty() && std::isdigit(static_cast<unsigned char>(field[0])) &&
-                     field.find_first_not_of("0123456789.eE+-") == std::string::npos;
-  char* end = nullptr;
-  const double v = plain ? std::strtod(field.c_str(), &end) : 0.0;
-  if (!plain || end != field.c_str() + field.size())
+  const auto number = parseNumber(field);
+  if (!number || field[0] == '-')
     throw std::invalid_argument(std::string(name) + " '" + field + "': expected a number");
-  if (!std::isfinite(v) || v > max)
+  const double v = *number;
+  if (v > max)
     throw std::invalid_argument(std::string(name) + " '" + field + "': expected a number from 0 to " +
                                 std::to_string(static_cast<int>(max)));
   return v;

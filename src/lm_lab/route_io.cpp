@@ -9,6 +9,8 @@
 #include <cstring>
 #include <string_view>
 
+#include "lm_nav/core/param_text.h"
+
 namespace lm_nav
 {
 namespace core
@@ -67,16 +69,16 @@ int parseStep(std::string_view view, const char* name, int line)
   const std::string field(view);
   if (field.empty())
     throw RouteFormatError(line, std::string("empty ") + name);
-  errno = 0;
-  char* end = nullptr;
-  const long v = std::strtol(field.c_str(), &end, 10);
-  if (*end != '\0')
-    throw RouteFormatError(line, std::string(name) + " '" + field + "' is not a number");
-  if (v < 0)
+  // The one integer grammar (parseUint64): digits only, so no '+1', and '-0' is negative too.
+  const bool digits = field.find_first_not_of("0123456789") == std::string::npos;
+  if (field[0] == '-' && field.size() > 1 && field.find_first_not_of("0123456789", 1) == std::string::npos)
     throw RouteFormatError(line, std::string(name) + " " + field + " is negative");
-  if (errno == ERANGE || v > INT_MAX)
+  if (!digits)
+    throw RouteFormatError(line, std::string(name) + " '" + field + "' is not a number");
+  const auto v = parseUint64(field);
+  if (!v || *v > static_cast<uint64_t>(INT_MAX))
     throw RouteFormatError(line, std::string(name) + " " + field + " is too large");
-  return static_cast<int>(v);
+  return static_cast<int>(*v);
 }
 
 constexpr Direction kDirections[] = {Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L};

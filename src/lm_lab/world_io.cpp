@@ -88,11 +88,10 @@ public:
     if (!n.IsScalar())
       fail(path, "expected a number");
     const std::string s = n.Scalar();
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(v))
+    const auto v = parseNumber(s);
+    if (!v)
       fail(path, "expected a number, got '" + s + "'");
-    return v;
+    return *v;
   }
 
   std::string asString(const YAML::Node& n, const std::string& path) const

@@ -77,15 +77,21 @@ uint64_t parseSeed(const std::string& name, const std::string& text)
   return *out;
 }
 
+void checkSeedRange(const std::string& seed_name, uint64_t seed, const std::string& count_name, uint64_t count)
+{
+  if (count > 0 && count - 1 > UINT64_MAX - seed)
+    throw UsageError(seed_name + " " + std::to_string(seed) + " with " + count_name + " " + std::to_string(count) +
+                     ": the last seed would pass 2^64 - 1 (seeds do not wrap)");
+}
+
 double parseDouble(const std::string& name, const std::string& text, double lo, double hi)
 {
-  char* end = nullptr;
-  const double out = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(out))
+  const auto out = core::parseNumber(text);
+  if (!out)
     throw UsageError(name + " '" + text + "': expected a number");
-  if (!(out > lo && out <= hi))
+  if (!(*out > lo && *out <= hi))
     throw UsageError(name + " " + text + ": must be > " + shortest(lo) + " and <= " + shortest(hi));
-  return out;
+  return *out;
 }
 
 // Every value is taken as text and converted by the checked parsers above: CLI11's own integer
@@ -130,7 +136,20 @@ Command& Command::text(const std::string& name, const std::string& meta, std::op
 
 Command& Command::flag(const std::string& name, bool& value, const std::string& help)
 {
-  app_->add_flag("--" + name, value, help)->disable_flag_override();
+  // A flag given twice is refused as an option given twice is: the second says nothing.
+  app_->add_flag("--" + name, value, help)->disable_flag_override()->multi_option_policy(CLI::MultiOptionPolicy::Throw);
+  return *this;
+}
+
+Command& Command::needs(const std::string& name, const std::string& other)
+{
+  app_->get_option("--" + name)->needs("--" + other);
+  return *this;
+}
+
+Command& Command::excludes(const std::string& name, const std::string& other)
+{
+  app_->get_option("--" + name)->excludes("--" + other);
   return *this;
 }
 
@@ -158,6 +177,8 @@ CommandLine::CommandLine(const std::string& tool, const std::string& description
   app_->footer(footer);
   // Unknown options and arguments are reported below, in the tools' words.
   app_->allow_extras();
+  // One subcommand a run: "pack plan FILE" is pack with two inputs, not pack and plan.
+  app_->require_subcommand(0, 1);
   auto formatter = std::make_shared<Formatter>();
   formatter->column_width(26);
   app_->formatter(formatter);

@@ -32,6 +32,8 @@ public:
 /// the option's ("--trials"); out of range is refused with "NAME V: must be in LO..HI".
 long parseInt(const std::string& name, const std::string& text, long lo, long hi);
 uint64_t parseSeed(const std::string& name, const std::string& text);
+/// Refuses a run of `count` seeds from `seed` whose last seed would pass 2^64 - 1.
+void checkSeedRange(const std::string& seed_name, uint64_t seed, const std::string& count_name, uint64_t count);
 /// A finite number in (lo, hi] (lo excluded: a range or size that must be positive).
 double parseDouble(const std::string& name, const std::string& text, double lo, double hi);
 
@@ -50,7 +52,12 @@ public:
                   const std::string& help);
   Command& text(const std::string& name, const std::string& meta, std::optional<std::string>& value,
                 const std::string& help);
+  /// A switch; given twice, it is refused.
   Command& flag(const std::string& name, bool& value, const std::string& help);
+  /// After the options are added: `name` only with `other` ("--NAME requires --OTHER"), or never
+  /// with it ("--NAME excludes --OTHER"): an option that would do nothing is refused.
+  Command& needs(const std::string& name, const std::string& other);
+  Command& excludes(const std::string& name, const std::string& other);
   /// The arguments that are not options (the tool checks how many).
   Command& positional(const std::string& meta, std::vector<std::string>& values, const std::string& help);
   /// A subcommand; chosen() tells, after parsing, whether it was the one given.

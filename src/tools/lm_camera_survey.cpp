@@ -59,6 +59,7 @@ int main(int argc, char** argv)
         .flag("quiet", quiet, "no progress line");
     if (!cl.parse(argc, argv))
       return 0;
+    lm_nav::cli::checkSeedRange("--seed", seed, "--trials", static_cast<uint64_t>(trials));
     base.trials_per_kind = static_cast<int>(trials);
     base.first_seed = seed;
     base.jobs = static_cast<int>(jobs);

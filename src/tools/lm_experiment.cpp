@@ -1,6 +1,7 @@
 // lm_experiment: the paper's whole table of experiments in batch, with the table, a picture of one
 // trial and the per-trial CSV written to an output folder; a batch split into shards (one per
 // machine or core) and the shards merged into exactly the files one run writes.
+#include <dirent.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -363,6 +364,31 @@ void pictures(const core::ExperimentParams& p, const std::vector<core::TrialRow>
   }
 }
 
+/// Removes, with the commit, every file in `out` that a run of this tool writes and this one does
+/// not (`ours`; a sweep's picture is plot_sweep.py's, from this run's sweep.csv): a sweep's files
+/// beside a report without a sweep would be read as this run's.
+void removeStale(const std::string& out, const std::vector<std::string>& ours, core::OutputFiles& files)
+{
+  std::vector<std::string> names = {
+      "trials.csv",          "table3.csv",       "report.txt",           "report.md",         "sweep.csv", "trial.png",
+      "outcome_repeats.png", "outcome_cuts.png", "outcome_recovers.png", "outcome_fails.png", "shard.txt", "rows.csv"};
+  if (DIR* d = opendir(out.c_str()))
+  {
+    while (const dirent* e = readdir(d))
+    {
+      const std::string name = e->d_name;
+      if (name.size() > 10 && name.compare(0, 6, "sweep_") == 0 && name.compare(name.size() - 4, 4, ".png") == 0)
+        names.push_back(name);
+    }
+    closedir(d);
+  }
+  for (const std::string& name : names)
+  {
+    if (std::find(ours.begin(), ours.end(), name) == ours.end())
+      files.removeStale(out + "/" + name);
+  }
+}
+
 /// The report and, with `out`, every file of the folder, from the rows of every planned batch;
 /// returns what goes to standard output.
 std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows, const std::optional<std::string>& out,
@@ -417,7 +443,12 @@ std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows
   std::string printed = text;
   if (!out)
     return printed;
-  auto write = [&](const std::string& name, const std::string& content) { files.add(*out + "/" + name, content); };
+  std::vector<std::string> written;
+  auto write = [&](const std::string& name, const std::string& content)
+  {
+    files.add(*out + "/" + name, content);
+    written.push_back(name);
+  };
   write("trials.csv", core::trialsCsv(main_rows));
   write("table3.csv", core::table3Csv(main_rows, b.paper, p.followers));
   write("report.txt", text);
@@ -425,6 +456,9 @@ std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows
     write("sweep.csv", sweep_csv);
   pictures(p, main_rows, write, report_in.pictures);
   write("report.md", core::reportMarkdown(report_in));
+  for (const auto& sw : report_in.sweeps)
+    written.push_back(sw.png);
+  removeStale(*out, written, files);
   printed +=
       lm_nav::cli::format("\nwritten: %s/{report.txt,report.md,table3.csv,trials.csv,trial.png,outcome_*.png%s}\n",
                           out->c_str(), sweep_csv.empty() ? "" : ",sweep.csv");
@@ -475,7 +509,10 @@ void addBatchOptions(lm_nav::cli::Command& c, BatchOptions& o)
             "target_distance=LO-HI): success and step change per value and follower;\n"
             "several sweeps separated by ';'")
       .integer("sweep-trials", "N", o.sweep_trials, 1, core::kMaxTrials,
-               "trials per kind for each sweep value (default: --trials)");
+               "trials per kind for each sweep value (default: --trials)")
+      .needs("sweep-trials", "sweep")
+      .excludes("world", "world-params")
+      .excludes("world", "topology");
 }
 
 /// Reads and checks the shards of `dirs`, and prepares the merged run's report and files.
@@ -518,6 +555,7 @@ std::string shardOutput(const Batch& b, const std::vector<Planned>& planned,
   }
   files.add(out + "/shard.txt", manifest_text);
   files.add(out + "/rows.csv", text);
+  removeStale(out, {"shard.txt", "rows.csv"}, files);
   return lm_nav::cli::format("shard %d/%d: %zu trials; written: %s/{shard.txt,rows.csv}\n", b.p.shard_index,
                              b.p.shard_count, trials, out.c_str());
 }
@@ -582,6 +620,8 @@ int main(int argc, char** argv)
       files.commit(merge(merge_dirs, merge_out, files));
       return 0;
     }
+    lm_nav::cli::checkSeedRange("--seed", o.seed, "--trials",
+                                static_cast<uint64_t>(std::max(o.trials, o.sweep_trials)));
     Batch b = configure(o);
     b.p.jobs = static_cast<int>(jobs);
     if (shard_text)
@@ -593,7 +633,8 @@ int main(int argc, char** argv)
     std::vector<Planned> planned = plan(b);
     const std::string manifest_text = shard_text ? shardManifest(b, o) : "";
     // Every output is prepared first and committed together once every check has passed; the
-    // folder is made (and checked) before the batch, and removed again if nothing goes in it.
+    // folder is checked before the batch and made with the commit, so an interrupted run leaves
+    // nothing behind.
     if (out)
       files.makeFolder(*out);
     const bool quiet = quiet_flag || !isatty(fileno(stderr));

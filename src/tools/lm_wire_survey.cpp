@@ -123,6 +123,7 @@ int main(int argc, char** argv)
         .integer("max-ticks", "T", max_ticks, 1, kMaxTicks, "each scout's tick budget (default 1000)");
     if (!cl.parse(argc, argv))
       return 0;
+    lm_nav::cli::checkSeedRange("--first-seed", first_seed, "--trials", static_cast<uint64_t>(trials));
   }
   catch (const std::exception& e)
   {

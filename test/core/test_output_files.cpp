@@ -1,6 +1,9 @@
 // OutputFiles: all outputs or none; never renaming over anything but a regular file. Also the
 // checked integer parsers every number read from text goes through.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <linux/fs.h>
+#include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -106,6 +109,121 @@ TEST(OutputFiles, ADeviceIsWrittenInPlaceAndItsErrorReported)
   struct stat st;
   ASSERT_EQ(stat("/dev/null", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode));
+}
+
+/// Sets or clears the file's immutable flag (root only); false when the file system has none.
+bool setImmutable(const std::string& path, bool on)
+{
+  const int fd = open(path.c_str(), O_RDONLY);
+  int flags = 0;
+  bool ok = fd >= 0 && ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0;
+  flags = on ? (flags | FS_IMMUTABLE_FL) : (flags & ~FS_IMMUTABLE_FL);
+  ok = ok && ioctl(fd, FS_IOC_SETFLAGS, &flags) == 0;
+  if (fd >= 0)
+    close(fd);
+  return ok;
+}
+
+TEST(OutputFiles, AFileThatCannotBeReplacedLeavesEveryOtherAsItWas)
+{
+  const std::string dir = freshDir("outputs_immutable");
+  std::ofstream(dir + "a.txt") << "old a\n";
+  std::ofstream(dir + "c.txt") << "old c\n";
+  if (!setImmutable(dir + "c.txt", true))
+    GTEST_SKIP() << "no immutable files here";
+  OutputFiles files;
+  files.makeFolder(dir + "made");
+  files.add(dir + "made/x.txt", "x\n");
+  files.add(dir + "a.txt", "new a\n");
+  files.add(dir + "b.txt", "new b\n");
+  files.add(dir + "c.txt", "new c\n");
+  const std::string error = lm_nav::test::errorOf<std::runtime_error>([&] { files.commit("summary\n"); });
+  setImmutable(dir + "c.txt", false);
+  EXPECT_EQ(error, dir + "c.txt: cannot replace the file: Operation not permitted");
+  EXPECT_EQ(slurp(dir + "a.txt"), "old a\n");
+  EXPECT_EQ(slurp(dir + "c.txt"), "old c\n");
+  EXPECT_FALSE(exists(dir + "b.txt"));
+  EXPECT_FALSE(exists(dir + "made"));
+  EXPECT_EQ(entries(dir), 2);  // no temporary, no second name left
+}
+
+TEST(OutputFiles, NoFolderIsMadeBeforeTheCommit)
+{
+  const std::string dir = freshDir("outputs_late_folder");
+  {
+    OutputFiles files;
+    files.makeFolder(dir + "run");
+    files.add(dir + "run/a.txt", "a\n");
+    EXPECT_FALSE(exists(dir + "run"));  // an interrupted run leaves nothing
+    files.commit();
+  }
+  EXPECT_EQ(slurp(dir + "run/a.txt"), "a\n");
+  OutputFiles again;
+  again.makeFolder(dir + "run/");  // there already: kept, and not removed by a failure
+  again.add(dir + "run/b.txt", "b\n");
+  again.discard();
+  EXPECT_EQ(entries(dir + "run"), 1);
+  EXPECT_EQ(lm_nav::test::errorOf<std::runtime_error>([&] { again.makeFolder(dir + "no/run"); }),
+            dir + "no/run: cannot make the folder: No such file or directory");
+  EXPECT_EQ(lm_nav::test::errorOf<std::runtime_error>([&] { again.makeFolder(dir + "run/a.txt"); }),
+            dir + "run/a.txt: exists and is not a folder");
+}
+
+TEST(OutputFiles, OneFileNamedForTwoOutputsIsRefused)
+{
+  const std::string dir = freshDir("outputs_twice");
+  ASSERT_EQ(symlink("a.txt", (dir + "link.txt").c_str()), 0);
+  std::ofstream(dir + "a.txt") << "old\n";
+  OutputFiles files;
+  files.add(dir + "a.txt", "first\n");
+  const std::string twice = "named for two outputs (the second would overwrite the first)";
+  EXPECT_EQ(lm_nav::test::errorOf<std::runtime_error>([&] { files.add(dir + "./a.txt", "second\n"); }),
+            dir + "./a.txt: " + twice);
+  EXPECT_EQ(lm_nav::test::errorOf<std::runtime_error>([&] { files.add(dir + "link.txt", "third\n"); }),
+            dir + "link.txt: " + twice);
+  files.makeFolder(dir + "new");
+  files.add(dir + "new/b.txt", "b\n");
+  EXPECT_EQ(lm_nav::test::errorOf<std::runtime_error>([&] { files.add(dir + "new/b.txt", "b\n"); }),
+            dir + "new/b.txt: " + twice);
+  files.commit();
+  EXPECT_EQ(slurp(dir + "a.txt"), "first\n");
+}
+
+TEST(OutputFiles, AStaleFileGoesWithTheCommitAndStaysOnAFailure)
+{
+  const std::string dir = freshDir("outputs_stale");
+  std::ofstream(dir + "stale.csv") << "old run\n";
+  {
+    OutputFiles files;
+    files.removeStale(dir + "stale.csv");
+    EXPECT_FALSE(lm_nav::test::errorOf<std::runtime_error>([&] { files.add(dir + "nodev/x", "x"); }).empty());
+  }  // not committed
+  {
+    OutputFiles files;
+    files.removeStale(dir + "stale.csv");
+    files.add("/dev/full", "x");
+    EXPECT_FALSE(lm_nav::test::errorOf<std::runtime_error>([&] { files.commit(); }).empty());
+  }
+  EXPECT_EQ(slurp(dir + "stale.csv"), "old run\n");
+  OutputFiles files;
+  files.removeStale(dir + "stale.csv");
+  files.removeStale(dir + "never_there.csv");
+  files.add(dir + "report.txt", "new run\n");
+  files.commit();
+  EXPECT_FALSE(exists(dir + "stale.csv"));
+  EXPECT_EQ(entries(dir), 1);
+}
+
+TEST(OutputFiles, ANameOf255BytesIsWritten)
+{
+  const std::string dir = freshDir("outputs_long_name");
+  const std::string name = dir + std::string(251, 'n') + ".csv";
+  std::ofstream(name) << "old\n";
+  OutputFiles files;
+  files.add(name, "new\n");
+  files.commit();
+  EXPECT_EQ(slurp(name), "new\n");
+  EXPECT_EQ(entries(dir), 1);
 }
 
 TEST(CheckedIntegers, EdgesAndEverythingElseRefused)

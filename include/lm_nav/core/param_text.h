@@ -16,6 +16,10 @@ namespace core
 /// saturated one.
 std::optional<int64_t> parseInt64(const std::string& text);
 std::optional<uint64_t> parseUint64(const std::string& text);
+/// A finite decimal number: an optional '-', digits with at most one '.', an optional exponent
+/// (e, an optional sign, digits); no spaces, no '+', no hexadecimal, no inf or nan. The one number
+/// grammar of every reader (parameters, world files, presets, command lines).
+std::optional<double> parseNumber(const std::string& text);
 /// As parseInt64, nullopt also outside [lo, hi].
 std::optional<int64_t> parseIntIn(const std::string& text, int64_t lo, int64_t hi);
 

@@ -15,12 +15,15 @@ namespace lm_nav
 {
 namespace core
 {
-/// A set of output files written together. add() writes each regular file's new content to a
-/// temporary file beside it; commit() writes the outputs that cannot be renamed over (a device, a
-/// FIFO) in place, then standard output, then renames the temporaries over their names. A symbolic
-/// link is written through (its target is replaced, the link kept); a folder or a socket is
-/// refused. Until commit() succeeds nothing named is touched; whatever is not committed is removed
-/// (also by the destructor). Every failure throws std::runtime_error("PATH: what went wrong").
+/// A set of output files written together, all or none. add() and makeFolder() check a name
+/// (its folder exists or is one of the set's; not a folder or a socket; not named twice) and keep
+/// the content; nothing is written until commit(). commit() makes the folders, writes every file
+/// to a temporary beside its name and links each old file to a second name; then it writes the
+/// outputs that cannot be renamed over (a device, a FIFO) in place, renames the temporaries over
+/// the names and writes standard output. A failure at any step puts every old file back and
+/// removes every new file and folder, so the set is either wholly in or as it was; the signals
+/// that end a run wait until the commit is over. A symbolic link is written through (its target
+/// is replaced, the link kept). Every failure throws std::runtime_error("PATH: what went wrong").
 class OutputFiles
 {
 public:
@@ -29,28 +32,50 @@ public:
   OutputFiles& operator=(const OutputFiles&) = delete;
   ~OutputFiles();
 
-  /// Makes the folder `path` (its parent must exist) unless it is one already; removed again by
-  /// discard() when this set made it and it is empty.
+  /// The folder `path` (its parent must exist) unless it is one already; made by commit().
   void makeFolder(const std::string& path);
   void add(const std::string& path, const std::string& bytes);
+  /// Removes the regular file `path` with the commit, if it is there: an output of an earlier run
+  /// that this one does not make, which would be read as this run's.
+  void removeStale(const std::string& path);
   void commit();
-  /// As commit(), writing `stdout_text` to standard output after the in-place outputs and before
-  /// the renames.
+  /// As commit(), writing `stdout_text` to standard output once every file is in (a failure to
+  /// write it puts the old files back too).
   void commit(const std::string& stdout_text);
+  /// Forgets every staged output; nothing named is touched.
   void discard();
 
 private:
-  void writeInPlace();
-  void commitWith(const std::string* stdout_text);
-
+  enum class Kind
+  {
+    Replace,
+    InPlace,
+    Remove
+  };
   struct Pending
   {
     std::string path;  ///< where the content goes (a symbolic link's target)
-    std::string temp;  ///< the temporary file beside it; empty when written in place
+    std::string key;   ///< the name with its folder resolved: one output per name
     std::string bytes;
+    Kind kind = Kind::Replace;
+    bool existed = false;  ///< an old file was there at commit
+    bool swapped = false;  ///< renamed in (or removed); undone by rollBack()
+    std::string temp;      ///< the new content beside the name, during commit
+    std::string backup;    ///< the old file's second name, during commit
   };
+
+  void stage(const std::string& path, const std::string& bytes, Kind kind);
+  bool isPendingFolder(const std::string& path) const;
+  void prepare();
+  void writeTemp(Pending& p, unsigned mask);
+  void writeInPlace();
+  void swapIn();
+  void commitWith(const std::string* stdout_text);
+  void rollBack();
+
   std::vector<Pending> pending_;
-  std::vector<std::string> made_folders_;
+  std::vector<std::string> folders_;  ///< to be made by commit()
+  std::vector<std::string> made_;     ///< made by this commit, removed again by rollBack()
 };
 
 /// Writes all of `text` to standard output and flushes it; throws std::runtime_error("write error
