@@ -92,6 +92,7 @@ add_library(lm_nav_lab
   src/lm_lab/trial_render.cpp
   src/lm_lab/experiment.cpp
   src/lm_lab/output_files.cpp
+  src/lm_lab/yaml_text.cpp
   src/lm_lab/perception.cpp
   src/lm_lab/palette_io.cpp
 )

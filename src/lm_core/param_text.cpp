@@ -1,8 +1,10 @@
 #include "lm_nav/core/param_text.h"
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace lm_nav
 {
@@ -109,6 +111,8 @@ bool parseYesNoParam(const std::string& key, const std::string& v)
 
 void forEachKeyValue(const std::string& spec, const std::function<void(const std::string&, const std::string&)>& set)
 {
+  // A key given twice is refused: which one would count is a guess either way.
+  std::vector<std::string> seen;
   size_t start = 0;
   while (start <= spec.size())
   {
@@ -121,7 +125,11 @@ void forEachKeyValue(const std::string& spec, const std::function<void(const std
       const size_t eq = item.find('=');
       if (eq == std::string::npos || eq == 0)
         throw std::invalid_argument("parameter item '" + item + "': expected key=value");
-      set(item.substr(0, eq), item.substr(eq + 1));
+      const std::string key = item.substr(0, eq);
+      if (std::find(seen.begin(), seen.end(), key) != seen.end())
+        throw std::invalid_argument("parameter '" + key + "' given twice");
+      seen.push_back(key);
+      set(key, item.substr(eq + 1));
     }
     start = end + 1;
   }

@@ -255,6 +255,15 @@ std::string colourProblem(const std::string& c, bool may_be_empty)
   return "";
 }
 
+std::string colourError(const std::string& c, bool may_be_empty)
+{
+  const std::string bad = colourProblem(c, may_be_empty);
+  if (bad.empty())
+    return bad;
+  const bool shown = c.size() <= 64 && std::all_of(c.begin(), c.end(), [](char ch) { return ch >= ' ' && ch <= '~'; });
+  return "colour " + (shown ? "'" + c + "' " : std::string()) + bad;
+}
+
 uint32_t crc32(const uint8_t* data, size_t size, uint32_t crc)
 {
   static const std::array<uint32_t, 256> table = makeCrcTable();

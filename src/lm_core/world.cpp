@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lm_nav/core/route_codec.h"
+
 namespace lm_nav
 {
 namespace core
@@ -148,14 +150,13 @@ int World::obstacleCellCount() const
 
 void World::addLandmark(const Landmark& lm)
 {
+  // The route format's colour grammar: a colour no route can carry is refused here, not mid-run.
+  const std::string bad = colourError(lm.colour);
+  if (!bad.empty())
+    throw std::invalid_argument("landmark at " + cellText(lm.cell) + ": " + bad);
   checkInside(lm.cell, "landmark '" + lm.colour + "' at");
-  if (lm.colour.empty())
-    throw std::invalid_argument("landmark at " + cellText(lm.cell) + " has an empty colour");
-  for (const Landmark& other : landmarks_)
-  {
-    if (other.colour == lm.colour)
-      throw std::invalid_argument("duplicate landmark colour '" + lm.colour + "'");
-  }
+  if (colours_.count(lm.colour))
+    throw std::invalid_argument("duplicate landmark colour '" + lm.colour + "'");
   if (blocksMovement(lm.cell))
     throw std::invalid_argument("landmark '" + lm.colour + "' at " + cellText(lm.cell) + " is on an occupied cell");
   if (home_.cell == lm.cell)
@@ -167,22 +168,21 @@ void World::addLandmark(const Landmark& lm)
   landmark_index_[cellIndex(lm.cell)] = static_cast<int>(landmarks_.size());
   sight_[cellIndex(lm.cell)] = 1;
   landmarks_.push_back(lm);
+  colours_.insert(lm.colour);
 }
 
 void World::setTarget(const Target& t)
 {
   checkInside(t.cell, "target at");
-  if (t.colour.empty())
-    throw std::invalid_argument("the target has an empty colour");
+  const std::string bad = colourError(t.colour);
+  if (!bad.empty())
+    throw std::invalid_argument("the target's " + bad);
   if (blocksSight(t.cell))
     throw std::invalid_argument("target at " + cellText(t.cell) + " is on an obstacle or a landmark");
   if (home_.cell == t.cell)
     throw std::invalid_argument("target at " + cellText(t.cell) + " is on home");
-  for (const Landmark& lm : landmarks_)
-  {
-    if (lm.colour == t.colour)
-      throw std::invalid_argument("target colour '" + t.colour + "' is also a landmark's colour");
-  }
+  if (colours_.count(t.colour))
+    throw std::invalid_argument("target colour '" + t.colour + "' is also a landmark's colour");
   target_ = t;
 }
 
@@ -191,8 +191,13 @@ void World::setHome(const Home& h)
   checkInside(h.cell, "home at");
   if (blocksMovement(h.cell))
     throw std::invalid_argument("home at " + cellText(h.cell) + " is on an occupied cell");
+  const std::string bad = colourError(h.nest_colour);
+  if (!bad.empty())
+    throw std::invalid_argument("the nest's " + bad);
   if (!std::isfinite(h.heading_deg))
     throw std::invalid_argument("home heading is not a finite number");
+  if (std::abs(h.heading_deg) > 360.0)
+    throw std::invalid_argument("home heading " + std::to_string(h.heading_deg) + " is outside -360..360");
   home_ = h;
 }
 

@@ -1,7 +1,6 @@
 #include "lm_nav/lab/palette_io.h"
 
 #include <sys/stat.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "lm_nav/core/param_text.h"
+#include "lm_nav/lab/yaml_text.h"
 
 namespace lm_nav
 {
@@ -19,52 +19,6 @@ namespace
 std::string compose(const std::string& file, const std::string& field, const std::string& problem)
 {
   return field.empty() ? file + ": " + problem : file + ": field '" + field + "': " + problem;
-}
-
-/// Counts documents without building them.
-class DocumentCounter : public YAML::EventHandler
-{
-public:
-  void OnDocumentStart(const YAML::Mark&) override
-  {
-  }
-  void OnDocumentEnd() override
-  {
-  }
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override
-  {
-  }
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override
-  {
-  }
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override
-  {
-  }
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override
-  {
-  }
-  void OnSequenceEnd() override
-  {
-  }
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override
-  {
-  }
-  void OnMapEnd() override
-  {
-  }
-};
-
-/// How many documents the text holds, counted up to 2. Not YAML::LoadAll: yaml-cpp 0.7's never
-/// ends on some malformed text (a leading ','), whose parser yields document after document.
-size_t documents(const std::string& text)
-{
-  std::istringstream in(text);
-  YAML::Parser parser(in);
-  DocumentCounter counter;
-  size_t n = 0;
-  while (n < 2 && parser.HandleNextDocument(counter))
-    ++n;
-  return n;
 }
 
 class PaletteReader
@@ -168,25 +122,20 @@ PaletteFileError::PaletteFileError(const std::string& file, const std::string& f
 
 vision::Palette parsePalette(const std::string& yaml_text, const std::string& source)
 {
-  if (yaml_text.size() > static_cast<size_t>(kMaxPaletteFileBytes))
-    throw PaletteFileError(source, "",
-                           "has " + std::to_string(yaml_text.size()) + " bytes (the limit is " +
-                               std::to_string(kMaxPaletteFileBytes) + ")");
+  YamlLimits limits;
+  limits.max_bytes = kMaxPaletteFileBytes;
+  // A palette of 1 MiB in flow style has fewer nodes than this; no limit on its lists' lengths
+  // beyond the bytes.
+  limits.max_nodes = kMaxPaletteFileBytes / 4;
   YAML::Node root;
-  size_t docs = 0;
   try
   {
-    docs = documents(yaml_text);
-    root = YAML::Load(yaml_text);
+    root = loadYaml(yaml_text, limits);
   }
-  catch (const YAML::ParserException& e)
+  catch (const YamlInputError& e)
   {
-    throw PaletteFileError(source, "",
-                           "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
-                               std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw PaletteFileError(source, e.field(), e.problem());
   }
-  if (docs > 1)
-    throw PaletteFileError(source, "", "has more than one YAML document");
   if (!root || root.IsNull())
     throw PaletteFileError(source, "", "the file is empty");
   try
@@ -201,23 +150,14 @@ vision::Palette parsePalette(const std::string& yaml_text, const std::string& so
 
 vision::Palette loadPalette(const std::string& path)
 {
-  struct stat st
+  try
   {
-  };
-  if (::stat(path.c_str(), &st) != 0)
-    throw PaletteFileError(path, "", "cannot open the file");
-  if (!S_ISREG(st.st_mode))
-    throw PaletteFileError(path, "", "is not a regular file");
-  if (st.st_size > kMaxPaletteFileBytes)
-    throw PaletteFileError(
-        path, "",
-        "has " + std::to_string(st.st_size) + " bytes (the limit is " + std::to_string(kMaxPaletteFileBytes) + ")");
-  std::ifstream in(path);
-  if (!in)
-    throw PaletteFileError(path, "", "cannot open the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parsePalette(ss.str(), path);
+    return parsePalette(readYamlFile(path, kMaxPaletteFileBytes), path);
+  }
+  catch (const YamlInputError& e)
+  {
+    throw PaletteFileError(path, e.field(), e.problem());
+  }
 }
 
 }  // namespace core

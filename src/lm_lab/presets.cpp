@@ -7,24 +7,25 @@
 #include <set>
 #include <stdexcept>
 
+#include "lm_nav/lab/yaml_text.h"
+
 namespace lm_nav
 {
 namespace core
 {
 std::vector<std::pair<std::string, std::string>> loadParamFile(const std::string& path)
 {
+  YamlLimits limits;
+  limits.max_bytes = kMaxParamFileBytes;
+  limits.max_nodes = kMaxParamFileNodes;
   YAML::Node root;
   try
   {
-    root = YAML::LoadFile(path);
+    root = loadYaml(readYamlFile(path, limits.max_bytes), limits);
   }
-  catch (const YAML::BadFile&)
+  catch (const YamlInputError& e)
   {
-    throw std::runtime_error(path + ": cannot open the file");
-  }
-  catch (const YAML::Exception& e)
-  {
-    throw std::runtime_error(path + ": not YAML: " + e.what());
+    throw std::runtime_error(path + ": " + e.problem());
   }
   std::vector<std::pair<std::string, std::string>> out;
   if (root.IsNull())

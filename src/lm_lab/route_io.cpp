@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "lm_nav/core/param_text.h"
+#include "lm_nav/core/route_codec.h"
 
 namespace lm_nav
 {
@@ -79,6 +80,19 @@ int parseStep(std::string_view view, const char* name, int line)
   if (!v || *v > static_cast<uint64_t>(INT_MAX))
     throw RouteFormatError(line, std::string(name) + " " + field + " is too large");
   return static_cast<int>(*v);
+}
+
+/// The route format's colour grammar (colourProblem), checked once a run of lines: a route's
+/// colours repeat line after line, and the check is then a comparison.
+void checkColour(std::string_view colour, std::string& last_checked, int line)
+{
+  if (colour == last_checked)
+    return;
+  const std::string c(colour);
+  const std::string bad = colourError(c);
+  if (!bad.empty())
+    throw RouteFormatError(line, bad);
+  last_checked = c;
 }
 
 constexpr Direction kDirections[] = {Direction::R, Direction::FR, Direction::F, Direction::FL, Direction::L};
@@ -245,8 +259,10 @@ void readRawTriples(std::istream& in, const std::function<void(const RawTriple&)
   bool any = false;
   int last = 0;
   RawTriple t;
+  std::string checked;
   auto accept = [&](int step, Direction dir, std::string_view colour, int n)
   {
+    checkColour(colour, checked, n);
     if (any && step < last)
       throw RouteFormatError(n, "step " + std::to_string(step) + " comes after step " + std::to_string(last) +
                                     " (steps must not go backwards)");
@@ -293,6 +309,7 @@ std::vector<RawTriple> readRawTriples(std::istream& in)
 std::vector<RouteRecord> readRecords(std::istream& in)
 {
   std::vector<RouteRecord> out;
+  std::string checked;
   forEachLine(
       in, kRecordHeader, 5,
       [&](const std::vector<std::string_view>& f, int n)
@@ -304,6 +321,7 @@ std::vector<RouteRecord> readRecords(std::istream& in)
         r.last_dir = parseDir(f[3], n);
         if (f[4].empty())
           throw RouteFormatError(n, "empty colour");
+        checkColour(f[4], checked, n);
         r.colour.assign(f[4].data(), f[4].size());
         if (r.last_step < r.first_step)
           throw RouteFormatError(

@@ -39,6 +39,17 @@ std::vector<std::pair<std::string, std::vector<std::string>>> parseSweeps(const 
     if (end == std::string::npos)
       end = spec.size();
     sweeps.push_back(parseSweep(spec.substr(start, end - start)));
+    for (size_t i = 0; i + 1 < sweeps.size(); ++i)
+    {
+      if (sweeps[i].first == sweeps.back().first)
+        throw std::invalid_argument("sweep '" + sweeps.back().first + "' given twice");
+    }
+    const auto& values = sweeps.back().second;
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      if (std::find(values.begin(), values.begin() + i, values[i]) != values.begin() + i)
+        throw std::invalid_argument("sweep '" + sweeps.back().first + "' value '" + values[i] + "' given twice");
+    }
     for (const std::string& v : sweeps.back().second)
       withSweepValue(params, sweeps.back().first, v);
     start = end + 1;

@@ -12,8 +12,10 @@
 #include <sstream>
 
 #include "lm_nav/core/param_text.h"
+#include "lm_nav/core/route_codec.h"
 #include "lm_nav/lab/limits.h"
 #include "lm_nav/lab/output_files.h"
+#include "lm_nav/lab/yaml_text.h"
 
 namespace lm_nav
 {
@@ -101,6 +103,16 @@ public:
     if (n.Scalar().empty())
       fail(path, "is empty");
     return n.Scalar();
+  }
+
+  /// A colour in the route format's grammar (colourProblem), so that every route can carry it.
+  std::string asColour(const YAML::Node& n, const std::string& path) const
+  {
+    const std::string c = asString(n, path);
+    const std::string bad = colourError(c);
+    if (!bad.empty())
+      fail(path, bad);
+    return c;
   }
 
   /// `count` integers, each checked against [lo, hi] before it is narrowed.
@@ -226,9 +238,14 @@ private:
     home_.cell = r_.asCell(r_.require(node, "cell", "home.cell"), "home.cell");
     onGrid(w, home_.cell, "home.cell");
     if (node["heading"])
+    {
+      // Degrees; beyond a turn either way is a typing error, and 2^63 would leave the grid.
       home_.heading_deg = r_.asDouble(node["heading"], "home.heading");
+      if (home_.heading_deg < -360.0 || home_.heading_deg > 360.0)
+        r_.fail("home.heading", "value " + node["heading"].Scalar() + " is outside -360..360");
+    }
     if (node["nest_colour"])
-      home_.nest_colour = r_.asString(node["nest_colour"], "home.nest_colour");
+      home_.nest_colour = r_.asColour(node["nest_colour"], "home.nest_colour");
   }
 
   std::vector<ObstacleBlock> obstacles(const World& w) const
@@ -305,7 +322,7 @@ private:
     r_.requireMap(n, path);
     r_.onlyKeys(n, {"colour", "cell", "display"}, path + ".");
     Landmark lm;
-    lm.colour = r_.asString(r_.require(n, "colour", path + ".colour"), path + ".colour");
+    lm.colour = r_.asColour(r_.require(n, "colour", path + ".colour"), path + ".colour");
     lm.cell = r_.asCell(r_.require(n, "cell", path + ".cell"), path + ".cell");
     onGrid(w, lm.cell, path + ".cell");
     const auto dup = colours_.find(lm.colour);
@@ -329,7 +346,7 @@ private:
     r_.requireMap(t, "target");
     r_.onlyKeys(t, {"colour", "cell"}, "target.");
     Target target;
-    target.colour = r_.asString(r_.require(t, "colour", "target.colour"), "target.colour");
+    target.colour = r_.asColour(r_.require(t, "colour", "target.colour"), "target.colour");
     target.cell = r_.asCell(r_.require(t, "cell", "target.cell"), "target.cell");
     onGrid(w, target.cell, "target.cell");
     const auto same = colours_.find(target.colour);
@@ -375,16 +392,18 @@ WorldFileError::WorldFileError(const std::string& file, const std::string& field
 
 World parseWorld(const std::string& yaml_text, const std::string& source)
 {
+  YamlLimits limits;
+  limits.max_bytes = kMaxWorldFileBytes;
+  limits.max_nodes = kMaxWorldNodes;
+  limits.lists = {{"obstacles", kMaxObstacleBlocks, "obstacle blocks"}, {"landmarks", kMaxLandmarks, "landmarks"}};
   YAML::Node root;
   try
   {
-    root = YAML::Load(yaml_text);
+    root = loadYaml(yaml_text, limits);
   }
-  catch (const YAML::ParserException& e)
+  catch (const YamlInputError& e)
   {
-    throw WorldFileError(source, "",
-                         "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
-                             std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw WorldFileError(source, e.field(), e.problem());
   }
   if (!root || root.IsNull())
     throw WorldFileError(source, "", "the file is empty");
@@ -401,12 +420,14 @@ World parseWorld(const std::string& yaml_text, const std::string& source)
 
 World loadWorld(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in)
-    throw WorldFileError(path, "", "cannot open the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseWorld(ss.str(), path);
+  try
+  {
+    return parseWorld(readYamlFile(path, kMaxWorldFileBytes), path);
+  }
+  catch (const YamlInputError& e)
+  {
+    throw WorldFileError(path, e.field(), e.problem());
+  }
 }
 
 std::string worldToYaml(const World& w)

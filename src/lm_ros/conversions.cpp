@@ -8,6 +8,7 @@
 #include <set>
 #include <utility>
 
+#include "lm_nav/core/route_codec.h"
 #include "lm_nav/ros/names.h"
 
 namespace lm_nav
@@ -43,8 +44,8 @@ Landmark toMsg(const core::SeenObject& o)
 
 core::SeenObject fromMsg(const Landmark& m, const std::string& field)
 {
-  if (m.colour.empty())
-    throw MessageError(field + ".colour is empty");
+  if (const std::string bad = core::colourProblem(m.colour); !bad.empty())
+    throw MessageError(field + ".colour " + bad);
   core::SeenObject o;
   o.colour = m.colour;
   o.bearing_deg = m.bearing;
@@ -197,8 +198,9 @@ PackedRoute toMsg(const core::PackedRoute& route, bool reversed, size_t raw_poin
 
 core::PackedRoute fromMsg(const PackedRoute& m)
 {
-  if (m.target_colour.empty())
-    throw MessageError("target_colour is empty");
+  // The route format's colour grammar, as every reader of a colour checks it.
+  if (const std::string bad = core::colourProblem(m.target_colour); !bad.empty())
+    throw MessageError("target_colour " + bad);
   std::vector<core::RouteRecord> records;
   for (size_t i = 0; i < m.entries.size(); ++i)
   {
@@ -216,8 +218,8 @@ core::PackedRoute fromMsg(const PackedRoute& m)
     r.first_dir = directionFrom(e.first_dir, field + ".first_dir");
     r.last_step = static_cast<int>(e.last_step);
     r.last_dir = directionFrom(e.last_dir, field + ".last_dir");
-    if (e.colour.empty())
-      throw MessageError(field + ".colour is empty");
+    if (const std::string bad = core::colourProblem(e.colour); !bad.empty())
+      throw MessageError(field + ".colour " + bad);
     r.colour = e.colour;
     if (r.last_step < r.first_step)
       throw MessageError(field + ": last_step " + std::to_string(r.last_step) + " is before first_step " +

@@ -183,7 +183,14 @@ std::vector<core::WorldKind> parseKinds(const std::string& kinds)
     if (end == std::string::npos)
       end = kinds.size();
     if (end > start)
+    {
       out.push_back(parseKind(kinds.substr(start, end - start)));
+      for (size_t i = 0; i + 1 < out.size(); ++i)
+      {
+        if (out[i].name() == out.back().name())
+          throw std::invalid_argument("kind '" + out.back().name() + "' given twice");
+      }
+    }
     start = end + 1;
   }
   return out;

@@ -10,6 +10,7 @@
 #include "../fixture_files.h"
 #include "../tools/run_tool.h"
 #include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/limits.h"
 #include "lm_nav/lab/world_io.h"
 
 namespace
@@ -50,6 +51,73 @@ TEST(WorldFile, MissingFileNamesThePath)
   catch (const lm_nav::core::WorldFileError& e)
   {
     EXPECT_STREQ(e.what(), "/nonexistent/world.yaml: cannot open the file");
+  }
+}
+
+std::string errorOfWorld(const std::string& text)
+{
+  try
+  {
+    lm_nav::core::parseWorld(text, "w.yaml");
+  }
+  catch (const lm_nav::core::WorldFileError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kHead =
+    "width: 1000\nheight: 1000\ntopology: bounded\nhome: {cell: [2, 2], heading: 0}\n"
+    "target: {colour: food, cell: [15, 15]}\n";
+
+TEST(WorldFile, ListsAndNodesBeyondTheLimitsAreRefusedBeforeTheyAreBuilt)
+{
+  using lm_nav::core::kMaxLandmarks;
+  using lm_nav::core::kMaxObstacleBlocks;
+  std::string blocks = std::string(kHead) + "landmarks: [{colour: a, cell: [5, 5]}]\nobstacles: [";
+  for (int64_t i = 0; i <= kMaxObstacleBlocks; ++i)
+    blocks += "[0, 9, 1, 1],";
+  EXPECT_EQ(errorOfWorld(blocks + "]\n"), "w.yaml: field 'obstacles': more than 100000 obstacle blocks (the limit)");
+  std::string lms = std::string(kHead) + "landmarks:\n";
+  for (int64_t i = 0; i <= kMaxLandmarks; ++i)
+    lms += "  - {colour: a, cell: [5, 5]}\n";
+  EXPECT_EQ(errorOfWorld(lms), "w.yaml: field 'landmarks': more than 100000 landmarks (the limit)");
+  // Nodes anywhere count, a list that is not one of the limited ones too.
+  std::string nodes = std::string(kHead) + "landmarks: [{colour: a, cell: [5, 5], display: [";
+  for (int64_t i = 0; i <= lm_nav::core::kMaxWorldNodes; ++i)
+    nodes += "1,";
+  EXPECT_EQ(errorOfWorld(nodes + "1]}]\n"), "w.yaml: holds more than 2101000 YAML nodes (the limit)");
+  // At the limits: refused by the next check, the landmarks' and blocks' own.
+  std::string at = std::string(kHead) + "landmarks: [{colour: a, cell: [5, 5], display: [";
+  for (int64_t i = 0; i < 1000; ++i)
+    at += "1,";
+  EXPECT_EQ(errorOfWorld(at + "1]}]\n"), "w.yaml: field 'landmarks[0].display': expected [r, g, b]");
+}
+
+TEST(WorldFile, AFileOverTheByteLimitIsRefusedUnread)
+{
+  const std::string text(static_cast<size_t>(lm_nav::core::kMaxWorldFileBytes) + 1, '#');
+  EXPECT_EQ(errorOfWorld(text), "w.yaml: has 16777217 bytes (the limit is 16777216)");
+  const std::string path = lm_nav::test::processTempDir() + "big_world.yaml";
+  std::ofstream(path) << text;
+  try
+  {
+    lm_nav::core::loadWorld(path);
+    ADD_FAILURE() << "loaded";
+  }
+  catch (const lm_nav::core::WorldFileError& e)
+  {
+    EXPECT_EQ(std::string(e.what()), path + ": has 16777217 bytes (the limit is 16777216)");
+  }
+  try
+  {
+    lm_nav::core::loadWorld(kFixtures);
+    ADD_FAILURE() << "a folder loaded";
+  }
+  catch (const lm_nav::core::WorldFileError& e)
+  {
+    EXPECT_EQ(std::string(e.what()), kFixtures + ": is not a regular file");
   }
 }
 

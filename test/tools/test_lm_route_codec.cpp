@@ -132,7 +132,12 @@ TEST(LmRouteCodec, EncodeRefusesBadRecordsAndWhatTheFormatCannotCarry)
   r = run("encode", "1,F,4,R,dark red\n");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err, "record 0: colour 'dark red' has byte 0x20 at 4 (only '!'..'~' except ',' are allowed)\n");
+  // The CSV reader holds every colour to the format's grammar, naming the line.
+  EXPECT_EQ(r.err, "line 1: colour 'dark red' has byte 0x20 at 4 (only '!'..'~' except ',' are allowed)\n");
+  r = run("pack", "1,R,\xff\xfe\n");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "line 1: colour has byte 0xff at 0 (only '!'..'~' except ',' are allowed)\n");
   r = run("encode --target 'a b'", "");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "target colour 'a b' has byte 0x20 at 1 (only '!'..'~' except ',' are allowed)\n");

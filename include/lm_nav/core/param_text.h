@@ -30,7 +30,7 @@ double parseDoubleParam(const std::string& key, const std::string& value);
 bool parseYesNoParam(const std::string& key, const std::string& value);
 
 /// Splits "key=value,key=value" and calls set(key, value) for each item; throws
-/// std::invalid_argument naming an item that is not key=value.
+/// std::invalid_argument naming an item that is not key=value, or a key given twice.
 void forEachKeyValue(const std::string& spec, const std::function<void(const std::string&, const std::string&)>& set);
 
 }  // namespace core

@@ -30,6 +30,9 @@ constexpr size_t kRouteMaxBytes = 16 * 1024 * 1024;
 /// What is wrong with `c` as a colour name of the route format (empty when nothing is): the one
 /// colour grammar, '!'..'~' except ',', at most kRouteMaxColourLength bytes.
 std::string colourProblem(const std::string& c, bool may_be_empty = false);
+/// colourProblem() as a message: "colour 'C' PROBLEM", the colour left out when it cannot be read
+/// (over 64 bytes, or bytes outside ' '..'~'); empty when nothing is wrong.
+std::string colourError(const std::string& c, bool may_be_empty = false);
 
 /// A route the format cannot carry, or bytes that are not a valid encoded route; what() says what
 /// is wrong ("bad CRC: ...", "truncated at byte N: ...", "unknown version N ...", "bad magic ...").

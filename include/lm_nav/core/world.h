@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace lm_nav
@@ -251,6 +252,9 @@ private:
   std::vector<uint8_t> sight_;  ///< obstacle or landmark, kept in step with both
   std::vector<ObstacleBlock> blocks_;
   std::vector<Landmark> landmarks_;
+  /// The landmarks' colours, for the duplicate check: a scan of landmarks_ made 10^5 landmarks
+  /// take minutes to load.
+  std::unordered_set<std::string> colours_;
   std::optional<Target> target_;
   Home home_;
 };

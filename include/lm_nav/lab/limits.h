@@ -18,6 +18,11 @@ constexpr int64_t kMaxObstacleBlocks = 100000;
 constexpr int64_t kMaxLandmarks = 100000;
 /// The cells of all obstacle blocks of a world file, summed (overlaps counted each time).
 constexpr int64_t kMaxBlockCells = 4000000;
+/// A world file's bytes, read only when within (a world at every other limit, with short colour
+/// names, takes about 6 MB), and its YAML nodes: 16 a landmark, 5 a block, and the rest. Within
+/// them a tool reading a world takes at most about 1.2 GB (yaml-cpp's nodes, ~500 bytes each).
+constexpr int64_t kMaxWorldFileBytes = 16 * 1024 * 1024;
+constexpr int64_t kMaxWorldNodes = kMaxLandmarks * 16 + kMaxObstacleBlocks * 5 + 1000;
 /// Generated obstacle blocks: the largest side.
 constexpr int64_t kMaxBlockSide = 1000;
 /// Sensor range, in cells (coverage checks grow with its square).

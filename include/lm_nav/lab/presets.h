@@ -3,6 +3,7 @@
 #ifndef LM_NAV_LAB_PRESETS_H
 #define LM_NAV_LAB_PRESETS_H
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,8 +14,13 @@ namespace lm_nav
 {
 namespace core
 {
+/// A parameter file's limits: bytes (refused unread beyond) and YAML nodes (a preset has about 60
+/// keys).
+constexpr int64_t kMaxParamFileBytes = 64 * 1024;
+constexpr int64_t kMaxParamFileNodes = 4096;
 /// The keys and values of a flat parameter file, in file order. Throws std::runtime_error
-/// "<file>: ..." for an unreadable file, a value that is not a scalar, a repeated key.
+/// "<file>: ..." for an unreadable file, one beyond the limits, more than one YAML document, a
+/// value that is not a scalar, a repeated key.
 std::vector<std::pair<std::string, std::string>> loadParamFile(const std::string& path);
 /// Applies a parameter file over `params` and validates; errors name the file and the field.
 void applyParamFile(TrialParams& params, const std::string& path);
