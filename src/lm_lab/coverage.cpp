@@ -302,6 +302,20 @@ std::vector<Cell> CoverageGrid::uncovered(const World& w)
     }
     return out;
   }
+  if (!inner_)
+  {
+    // A disk that wraps or is clipped: marking landmark after landmark would walk a line of sight
+    // per cell and landmark (minutes on 1000 x 1000 at a range of 1000); each free cell looks for
+    // its nearest landmarks first instead, and most see one within a few cells.
+    bucketLandmarks(w);
+    for (size_t k = 0; k < w.cellCount(); ++k)
+    {
+      const Cell c{static_cast<int>(k % width), static_cast<int>(k / width)};
+      if (w.isFree(c) && !seesALandmark(w, c))
+        out.push_back(c);
+    }
+    return out;
+  }
   covered_.assign(w.cellCount(), 0);
   for (const Landmark& lm : w.landmarks())
     markAll(w, lm, covered_);
@@ -311,6 +325,65 @@ std::vector<Cell> CoverageGrid::uncovered(const World& w)
       consider(k);
   }
   return out;
+}
+
+void CoverageGrid::bucketLandmarks(const World& w)
+{
+  buckets_x_ = (w.width() + kBucket - 1) / kBucket;
+  buckets_y_ = (w.height() + kBucket - 1) / kBucket;
+  buckets_.assign(static_cast<size_t>(buckets_x_) * buckets_y_, {});
+  for (const Landmark& lm : w.landmarks())
+    buckets_[static_cast<size_t>(lm.cell.y / kBucket) * buckets_x_ + lm.cell.x / kBucket].push_back(lm.cell);
+}
+
+bool CoverageGrid::seesALandmark(const World& w, Cell c) const
+{
+  const bool torus = w.topology() == Topology::Torus;
+  // The offset markAll() would reach `c` by: on a torus the shortest of the laps, each axis alone.
+  auto offset = [&](int d, int side)
+  {
+    if (!torus)
+      return std::abs(d);
+    const int m = ((d % side) + side) % side;
+    return std::min(m, side - m);
+  };
+  auto sees = [&](Cell l)
+  {
+    const int dx = offset(c.x - l.x, w.width()), dy = offset(c.y - l.y, w.height());
+    return dx <= reach_ && dy <= reach_ && dx * dx + dy * dy <= range_ * range_ && visible(w, c, l);
+  };
+  const int bx = c.x / kBucket, by = c.y / kBucket;
+  const int rings = std::max(buckets_x_, buckets_y_);
+  for (int r = 0; r <= rings; ++r)
+  {
+    // Every cell of ring r is at least (r - 1) buckets away.
+    if (r > 1 && static_cast<double>(r - 1) * kBucket > range_)
+      return false;
+    for (int j = -r; j <= r; ++j)
+    {
+      for (int i = -r; i <= r; ++i)
+      {
+        if (std::max(std::abs(i), std::abs(j)) != r)
+          continue;
+        int x = bx + i, y = by + j;
+        if (torus)
+        {
+          x = ((x % buckets_x_) + buckets_x_) % buckets_x_;
+          y = ((y % buckets_y_) + buckets_y_) % buckets_y_;
+        }
+        else if (x < 0 || y < 0 || x >= buckets_x_ || y >= buckets_y_)
+        {
+          continue;
+        }
+        for (Cell l : buckets_[static_cast<size_t>(y) * buckets_x_ + x])
+        {
+          if (sees(l))
+            return true;
+        }
+      }
+    }
+  }
+  return false;
 }
 
 void CoverageGrid::markSeenBy(const World& w, size_t index, std::vector<uint8_t>& mask)

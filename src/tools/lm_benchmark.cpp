@@ -42,10 +42,16 @@ void benchLocator(const lm_nav::core::World& w, const std::string& label)
       poses.push_back(lm_nav::core::poseAt(c, rng.uniformInt(0, 7) * 45.0));
   }
   size_t seen = 0;
-  const int n = 200000;
+  // Up to 200000 observations, fewer when they take longer than kLocatorSeconds: an observation
+  // looks at every landmark, and a world of 10^5 of them would hold the benchmark for minutes.
+  constexpr double kLocatorSeconds = 2.0;
+  int n = 0;
   const auto t0 = Clock::now();
-  for (int i = 0; i < n; ++i)
-    seen += lm_nav::core::observe(w, poses[i % poses.size()], false, i, sp, rng).landmarks.size();
+  while (n < 200000 && (n % 1000 != 0 || secondsSince(t0) < kLocatorSeconds))
+  {
+    seen += lm_nav::core::observe(w, poses[n % poses.size()], false, n, sp, rng).landmarks.size();
+    ++n;
+  }
   const double s = secondsSince(t0);
   std::printf("locator (%s): %d observations in %.3f s = %.0f observations/s (%.2f landmarks seen each)\n",
               label.c_str(), n, s, n / s, static_cast<double>(seen) / n);
@@ -123,7 +129,7 @@ void benchTrials(int n)
 }  // namespace
 
 const char* kDescription = R"(Prints throughput figures of the core, as they are measured: the landmark locator on FILE
-(default: the shipped default world), the world generator on each kind of world, lm_route's
+(default: the shipped default world; up to 200000 observations or 2 s), the world generator on each kind of world, lm_route's
 packing of 10^6 raw triples, and whole trials. The figures depend on the machine; nothing is
 asserted.)";
 

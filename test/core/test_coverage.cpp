@@ -61,11 +61,22 @@ struct Case
 TEST(Coverage, TabulatedLinesAgreeWithWalkingEveryLine)
 {
   const Case cases[] = {
-      {100, 100, Topology::Bounded, 60, 25, 20.0, true}, {100, 100, Topology::Torus, 60, 25, 20.0, true},
-      {60, 40, Topology::Bounded, 80, 12, 7.5, true},    {60, 40, Topology::Torus, 80, 12, 7.5, true},
-      {15, 9, Topology::Torus, 6, 3, 20.0, true},        {15, 9, Topology::Bounded, 6, 3, 20.0, true},
-      {30, 30, Topology::Torus, 20, 4, 14.0, true},      {50, 50, Topology::Bounded, 40, 6, 10.0, false},
-      {1, 1, Topology::Torus, 0, 0, 3.0, true},          {200, 3, Topology::Torus, 10, 5, 70.0, true},
+      {100, 100, Topology::Bounded, 60, 25, 20.0, true},
+      {100, 100, Topology::Torus, 60, 25, 20.0, true},
+      {60, 40, Topology::Bounded, 80, 12, 7.5, true},
+      {60, 40, Topology::Torus, 80, 12, 7.5, true},
+      {15, 9, Topology::Torus, 6, 3, 20.0, true},
+      {15, 9, Topology::Bounded, 6, 3, 20.0, true},
+      {30, 30, Topology::Torus, 20, 4, 14.0, true},
+      {50, 50, Topology::Bounded, 40, 6, 10.0, false},
+      {1, 1, Topology::Torus, 0, 0, 3.0, true},
+      {200, 3, Topology::Torus, 10, 5, 70.0, true},
+      // Disks that wrap or are clipped, with many landmarks: looked for nearest first, by bucket.
+      {70, 50, Topology::Torus, 120, 60, 30.0, true},
+      {70, 50, Topology::Bounded, 120, 60, 30.0, true},
+      {90, 37, Topology::Torus, 150, 40, 120.0, true},
+      {90, 37, Topology::Bounded, 150, 40, 120.0, true},
+      {33, 47, Topology::Torus, 60, 30, 16.5, false},
   };
   size_t shadowed = 0;
   for (const Case& k : cases)

@@ -157,6 +157,51 @@ TEST(LaunchEnds, ANormalRunThroughLmLaunchPrintsAScreen)
   EXPECT_NE(out.find("lm_launch: the launch ended; every node ended with status 0"), std::string::npos) << out;
 }
 
+/// What lm_launch cannot run it refuses in one line on standard error, without a traceback:
+/// status 2 when the launch cannot be read, 1 when a node cannot be started (and it does not wait).
+TEST(LaunchEnds, LmLaunchRefusesWhatItCannotRunInOneLine)
+{
+  const std::string dir = tempDir("lm_launch_refuses");
+  std::ofstream(dir + "/bytes.launch") << std::string("\x01\xff<launch\x00 junk", 18);
+  std::ofstream(dir + "/no_pkg.launch") << "<launch><node name=\"a\" pkg=\"no_such_package\" type=\"x\"/></launch>";
+  std::ofstream(dir + "/find.launch") << "<launch><arg name=\"w\" default=\"$(find no_such_package)/x\"/></launch>";
+  const std::string tool = "timeout 60 '" + std::string(LM_NAV_SCRIPTS_DIR) + "/lm_launch' ";
+  struct Case
+  {
+    std::string args;
+    int status;
+    std::string first_line;
+  };
+  const Case cases[] = {
+      {"", 2, "lm_launch: missing the launch: PACKAGE FILE.launch [ARG:=VALUE ...] or FILE.launch"},
+      {"--frob", 2, "lm_launch: unknown option '--frob' (lm_launch takes none but --help)"},
+      {"no_such_package x.launch", 2,
+       "lm_launch: [x.launch] is neither a launch file in package [no_such_package] nor is [no_such_package] a "
+       "launch file name"},
+      {"lm_nav experiment.launch no_such_arg:=1", 2,
+       "lm_launch: the launch declares no argument 'no_such_arg' (it has: "},
+      {dir + "/bytes.launch", 2, "lm_launch: Invalid roslaunch XML syntax: "},
+      {dir + "/find.launch", 2, "lm_launch: The following package was not found in "},
+      {dir + "/no_pkg.launch", 1, ""},
+  };
+  for (const Case& c : cases)
+  {
+    const int rc = run(tool + c.args + " > " + dir + "/out.log 2> " + dir + "/err.log");
+    const std::string err = slurp(dir + "/err.log");
+    EXPECT_EQ(rc, c.status) << c.args << "\n" << err;
+    EXPECT_EQ(err.find("Traceback"), std::string::npos) << c.args << "\n" << err;
+    if (c.status == 2)
+    {
+      EXPECT_EQ(err.compare(0, c.first_line.size(), c.first_line), 0) << c.args << "\n" << err;
+      EXPECT_EQ(slurp(dir + "/out.log"), "") << c.args;
+    }
+    else
+    {
+      EXPECT_NE(err.find("lm_launch: a could not be started"), std::string::npos) << err;
+    }
+  }
+}
+
 /// A user looks at the graph from the command line: one message of every topic type comes out of
 /// rostopic echo, and every service answers rosservice call (the set-up installs the Python
 /// message packages they need).

@@ -128,6 +128,10 @@ private:
   template <typename Fn>
   void forEachDiskRun(const World& w, Cell l, Fn fn) const;
   void markAll(const World& w, const Landmark& lm, std::vector<uint8_t>& covered);
+  /// Whether the cell `c` sees a landmark (within the disk markAll() uses), looked for nearest
+  /// first in the buckets of bucketLandmarks().
+  bool seesALandmark(const World& w, Cell c) const;
+  void bucketLandmarks(const World& w);
   // Counting (incremental) mode.
   void countLandmark(const World& w, size_t index);
   void uncountLandmark(const World& w, size_t index);
@@ -146,6 +150,10 @@ private:
   // Tables: they depend only on the range.
   double tables_range_ = -1.0;
   int reach_ = 0;
+  /// Landmark cells by square buckets of kBucket cells a side, for seesALandmark().
+  static constexpr int kBucket = 16;
+  int buckets_x_ = 0, buckets_y_ = 0;
+  std::vector<std::vector<Cell>> buckets_;
   std::vector<Span> span_;       ///< by offset (dy, dx) from the start cell to the end cell
   std::vector<Offset> offsets_;  ///< from the start cell, span by span
   std::vector<DiskCell> disk_;
