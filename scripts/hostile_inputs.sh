@@ -21,9 +21,9 @@ memory_kb=${HOSTILE_MEMORY_KB:-4000000}
 T=$(mktemp -d "${TMPDIR:-/tmp}/lm_nav_hostile_XXXXXX")
 trap 'rm -rf "${T}"' EXIT
 W="${bin}/lm_world" R="${bin}/lm_route" TR="${bin}/lm_trial" E="${bin}/lm_experiment"
-B="${bin}/lm_benchmark" S="${bin}/lm_wire_survey"
+B="${bin}/lm_benchmark" S="${bin}/lm_wire_survey" CS="${bin}/lm_camera_survey"
 DEF="${repo}/config/worlds/default.yaml"
-export W R TR E B S T DEF
+export W R TR E B S CS T DEF
 
 tried=0 clean=0 crash=0 hang=0 wrong=0
 failed_names=()
@@ -46,10 +46,20 @@ ${extra}
 EOF
 }
 
-# check NAME EXPECTED CHECK COMMAND: runs COMMAND (bash) in a fresh folder T/work; EXPECTED is a
-# status or statuses like 0|1; CHECK is a bash condition run afterwards in the same folder.
+# literal TEXT: TEXT as an extended regular expression that matches it alone.
+literal() {
+  printf '%s' "$1" | sed 's/[][\.*^$(){}+?|/]/\\&/g'
+}
+
+# check NAME EXPECTED CHECK COMMAND [PATTERN]: runs COMMAND (bash) in a fresh folder T/work;
+# EXPECTED is a status or statuses like 0|1; CHECK is a bash condition run afterwards in the same
+# folder; PATTERN, an extended regular expression standard error must match (its message; by
+# default, for status 2, that the message names the tool, the input file or its line).
 check() {
-  local name=$1 expected=$2 extra=$3 cmd=$4
+  local name=$1 expected=$2 extra=$3 cmd=$4 pattern=${5:-}
+  # Without a pattern of its own, a refusal still says who refuses: the tool, or the input's line.
+  [ -z "${pattern}" ] && [ "${expected}" = 2 ] && pattern='^(lm_[a-z_]+: |line [0-9]+: |[^ :]+: )'
+
   rm -rf "${T}/work" && mkdir -p "${T}/work"
   local rc=0
   # The outer braces keep the shell's own "Killed" / "Aborted" notices off the report.
@@ -66,6 +76,8 @@ check() {
     verdict=wrong
   elif [ -n "${extra}" ] && ! (cd "${T}/work" && eval "${extra}"); then
     verdict=wrong
+  elif [ -n "${pattern}" ] && ! grep -qE -e "${pattern}" "${T}/err"; then
+    verdict=wrong
   fi
   tried=$((tried + 1))
   case ${verdict} in
@@ -75,7 +87,7 @@ check() {
     wrong) wrong=$((wrong + 1)) ;;
   esac
   if [ "${verdict}" != clean ]; then
-    failed_names+=("${verdict}: ${name} (status ${rc}, expected ${expected}): $(head -c 160 "${T}/err" | tr '\n' ' ')")
+    failed_names+=("${verdict}: ${name} (status ${rc}, expected ${expected}${pattern:+, /${pattern}/}): $(head -c 160 "${T}/err" | tr '\n' ' ')")
   fi
   [ -n "${HOSTILE_VERBOSE:-}" ] && echo "${verdict} ${name} (status ${rc})"
 }
@@ -282,6 +294,123 @@ check "wire survey: --trials 10^7" 2 "" '"$S" --trials 10000000'
 check "wire survey: --trials 2^32 + 1" 2 "" '"$S" --trials 4294967297'
 check "wire survey: --first-seed 2^64" 2 "" '"$S" --trials 1 --first-seed 18446744073709551616'
 check "wire survey: stdout on a full disk" 2 "" '"$S" --trials 1 > /dev/full'
+
+# --- one number grammar (class 6) -----------------------------------------------------------------
+# Integers: plain decimal; numbers: plain decimal with a point and an exponent. Each bad spelling
+# against each numeric option of each tool, refused naming the option.
+for v in '+5' '0x10' '1e3' ' 5' '5 ' '' '1.5' 'nan' '５' '--' '5k' '0b1'; do
+  check "experiment: --trials '${v}'" 2 "" "\"\$E\" --trials '${v}' \$K" "^lm_experiment: --trials"
+  check "experiment: --jobs '${v}'" 2 "" "\"\$E\" --trials 1 --jobs '${v}' \$K" "^lm_experiment: --jobs"
+  check "experiment: --seed '${v}'" 2 "" "\"\$E\" --trials 1 --seed '${v}' \$K" "^lm_experiment: --seed"
+  check "trial: --seed '${v}'" 2 "" "\"\$TR\" --world \"\$DEF\" --seed '${v}'" "^lm_trial: --seed"
+  check "world generate: --seed '${v}'" 2 "" "\"\$W\" generate --seed '${v}'" "^lm_world: --seed"
+  check "wire survey: --max-ticks '${v}'" 2 "" "\"\$S\" --trials 1 --max-ticks '${v}'" "^lm_wire_survey: --max-ticks"
+done
+for v in '+5' '0x10' 'nan' 'inf' '-inf' '1e' '.' '-' '5.' '1e999' ' 5' '5,0'; do
+  expect=2
+  [ "${v}" = '5.' ] && expect="0|1"
+  check "world show: --view-range '${v}'" "${expect}" "" "\"\$W\" show \"\$DEF\" --view-range '${v}'" \
+    "$([ "${expect}" = 2 ] && echo '^lm_world: --view-range')"
+done
+for kv in 'view_range=0x10' 'slip=0x1' 'max_ticks=+5' 'slip=nan' 'view_range=inf' 'max_ticks=1e3' 'slip=.5e' \
+  'max_ticks=010x' 'bearing_noise=+0' 'max_ticks=4294967296' 'slip=1,slip=0' 'max_ticks=10,max_ticks=20' \
+  'novalue' '=5' 'no_such_key=1' 'view_range='; do
+  check "trial: --params ${kv}" 2 "" "\"\$TR\" --world \"\$DEF\" --params '${kv}'" "^lm_trial: "
+done
+check "trial: --params max_ticks twice names it" 2 "" '"$TR" --world "$DEF" --params max_ticks=10,max_ticks=20' \
+  "parameter 'max_ticks' given twice"
+check "world generate: --spec width twice" 2 "" '"$W" generate --spec width=30,width=40' "parameter 'width' given twice"
+check "world generate: --spec width=0x18" 2 "" '"$W" generate --spec width=0x18' "width"
+check "world generate: --spec obstacle_density=+0.1" 2 "" '"$W" generate --spec obstacle_density=+0.1' "obstacle_density"
+printf 'view_range: 0x10\n' > "${T}/preset_hex.yaml"
+printf 'slip: 0.1\nslip: 0.2\n' > "${T}/preset_twice.yaml"
+printf 'slip: 0.1\n---\nslip: 0.2\n' > "${T}/preset_two_docs.yaml"
+printf -- '- slip\n- 0.1\n' > "${T}/preset_list.yaml"
+printf 'slip: [0.1]\n' > "${T}/preset_nested.yaml"
+printf 'slip: .inf\n' > "${T}/preset_inf.yaml"
+printf 'slip: +0.1\n' > "${T}/preset_plus.yaml"
+head -c 70000 /dev/zero | tr '\0' '#' > "${T}/preset_big.yaml"
+printf 'slip: [\n' > "${T}/preset_syntax.yaml"
+for f in hex twice two_docs list nested inf plus big syntax; do
+  check "trial: --preset ${f}" 2 "" "\"\$TR\" --world \"\$DEF\" --preset \"\$T/preset_${f}.yaml\"" "preset_${f}.yaml: "
+done
+check "trial: --preset a folder" 2 "" '"$TR" --world "$DEF" --preset "$T/"' "is not a regular file|cannot open"
+check "experiment: --preset with two documents" 2 "" '"$E" --trials 1 $K --preset "$T/preset_two_docs.yaml"' \
+  "more than one YAML document"
+
+# --- flags, keys and options with two meanings (class 6) -------------------------------------------
+for cmd in '"$E" --trials 1 $K --quiet' '"$E" --trials 1 $K --deviations --deviations' \
+  '"$E" --trials 1 $K --ablation --ablation' '"$R" plan --reverse --reverse "$T/packed.csv"' \
+  '"$R" plan --paper-sides --paper-sides "$T/packed.csv"' '"$R" stats --wire --wire "$T/raw.csv"' \
+  '"$S" --trials 1 --trials 1' '"$E" --trials 1 --seed 1 --seed 1 $K' '"$TR" --world "$DEF" --world "$DEF"' \
+  '"$TR" --world "$DEF" --seed 1 --seed 2' '"$W" generate --seed 1 --seed 1' '"$W" generate --out a --out b' \
+  '"$E" --trials 1 $K --out o --out p' '"$R" encode --target a --target b < "$T/packed.csv"' \
+  '"$B" --world "$DEF" --world "$DEF"'; do
+  check "given twice: ${cmd}" 2 '[ -z "$(ls -A)" ]' "${cmd}" "given more than once"
+done
+check "experiment: --sweep-trials without --sweep" 2 "" '"$E" --trials 1 --sweep-trials 3 $K' "requires --sweep"
+check "experiment: --world with --world-params" 2 "" '"$E" --trials 1 --world "$DEF" --world-params block_max=3' \
+  "excludes --world"
+check "experiment: --world with --topology" 2 "" '"$E" --trials 1 --world "$DEF" --topology torus' "excludes --world"
+check "experiment: a kind given twice" 2 "" '"$E" --trials 1 --quiet --kinds "obstacles=no,landmarks=regular;obstacles=no,landmarks=regular"' \
+  "given twice"
+check "experiment: a sweep key given twice" 2 "" '"$E" --trials 1 $K --sweep "slip=0,0.1;slip=0.2"' "sweep 'slip' given twice"
+check "experiment: a sweep value given twice" 2 "" '"$E" --trials 1 $K --sweep slip=0.1,0.1' "value '0.1' given twice"
+check "experiment: a follower given twice" 2 "" '"$E" --trials 1 $K --followers route,route' "listed twice"
+check "route: two subcommands (pack plan FILE)" 2 "" '"$R" pack plan "$T/raw.csv"' "more than one input file"
+check "route: plan with two files" 2 "" '"$R" plan "$T/packed.csv" "$T/packed.csv"' "more than one input file"
+check "experiment merge: a batch option after merge" 2 "" '"$E" merge a --trials 3' "unknown option|merge takes"
+check "experiment: seeds wrapping past 2^64-1" 2 "" '"$E" --seed 18446744073709551615 --trials 2 $K' "do not wrap"
+check "experiment: the last seed 2^64-1" 0 "" '"$E" --seed 18446744073709551614 --trials 2 $K'
+check "experiment: sweep trials wrapping past 2^64-1" 2 "" \
+  '"$E" --seed 18446744073709551615 --trials 1 --sweep slip=0 --sweep-trials 2 $K' "do not wrap"
+check "wire survey: seeds wrapping past 2^64-1" 2 "" '"$S" --first-seed 18446744073709551615 --trials 2' "do not wrap"
+check "camera survey: seeds wrapping past 2^64-1" 2 "" \
+  '"$CS" --seed 18446744073709551615 --trials 2 --quiet' "do not wrap"
+
+# --- route steps and colours: one grammar for every reader (classes 3 and 6) -----------------------
+i=0
+for line in '+1,R,red' '-0,R,red' '-1,R,red' '0x1,R,red' '1e2,R,red' '1.0,R,red' ' 1,R,dark red' '1,R,a	b' \
+  "1,R,$(printf '\xff')" "1,R,$(printf 'x%.0s' $(seq 300))" "1,R,é"; do
+  i=$((i + 1))
+  printf '%s\n' "${line}" > "${T}/triple_${i}.csv"
+  check "route pack: line '${line:0:24}'" 2 "" "\"\$R\" pack \"\$T/triple_${i}.csv\"" "^line 1: "
+  printf '1,F,%s\n' "${line#*,}" | sed 's/^1,F,R,/1,F,2,R,/' > "${T}/record_${i}.csv"
+done
+for i in 7 8 9 10 11; do
+  printf '1,F,2,R,%s\n' "$(sed 's/^[^,]*,[^,]*,//' "${T}/triple_${i}.csv")" > "${T}/record_${i}.csv"
+  check "route encode: a record's colour (case ${i})" 2 "" "\"\$R\" encode < \"\$T/record_${i}.csv\"" "^line 1: colour"
+done
+
+# --- world files: every invalid fixture through two tools (classes 2, 3, 6) ------------------------
+for f in "${repo}"/test/fixtures/worlds/invalid/*.yaml; do
+  expect=$(head -n 1 "${f}" | sed 's/^# expect: //')
+  name=$(basename "${f}" .yaml)
+  check "world show: fixture ${name}" 2 "" "\"\$W\" show '${f}'" "$(literal "${expect}")"
+  check "trial: fixture ${name}" 2 "" "\"\$TR\" --world '${f}'" "$(literal "${expect}")"
+done
+
+# --- memory: a world file beyond the limits is refused before it is read or built (class 2) --------
+# Each tool on a 50 MB file (refused unread), a 10 MB file of 10^6 blocks and one of 5 x 10^5
+# landmarks (refused in one streaming pass): GNU time's peak resident set stays under the bound.
+python3 - "${T}" << 'PY'
+import sys
+t = sys.argv[1]
+head = ("width: 1000\nheight: 1000\ntopology: bounded\nhome: {cell: [2, 2], heading: 0}\n"
+        "target: {colour: food, cell: [15, 15]}\n")
+open(t + "/fifty_mb.yaml", "w").write(head + "obstacles: [" + "[0,9,1,1]," * 5000000 + "[0,9,1,1]]\n")
+open(t + "/million_blocks.yaml", "w").write(head + "landmarks: [{colour: a, cell: [5, 5]}]\nobstacles: ["
+                                            + "[0,9,1,1]," * 1000000 + "[0,9,1,1]]\n")
+open(t + "/many_landmarks.yaml", "w").write(head + "landmarks:\n" + "  - {colour: a, cell: [5, 5]}\n" * 500000)
+PY
+bound_kb=${HOSTILE_WORLD_MEMORY_KB:-150000}
+export bound_kb
+for f in fifty_mb million_blocks many_landmarks; do
+  for tool in '"$W" show' '"$TR" --world' '"$E" --trials 1 --quiet --world' '"$B" --world'; do
+    check "memory: ${tool%% *} on ${f}" 2 '[ "$(tail -n 1 rss)" -lt "${bound_kb}" ]' \
+      "/usr/bin/time -o rss -f %M ${tool} \"\$T/${f}.yaml\"" "limit"
+  done
+done
 
 for f in "${failed_names[@]}"; do
   echo "  ${f}"
