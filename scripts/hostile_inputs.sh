@@ -287,6 +287,13 @@ for sig in INT TERM HUP; do
     "mkdir o && echo old > o/trials.csv && timeout -s ${sig} 1 \"\$E\" --trials 50000 --quiet --out o"
 done
 
+check "experiment merge: a manifest of 10^6 lines" 2 "" \
+  '"$E" --trials 2 $K --shard 1/1 --out p > /dev/null && yes "x: y" | head -n 1000000 >> p/shard.txt && "$E" merge p --out m' \
+  "more than 1000 lines"
+check "experiment merge: a rows.csv line of 100 MB" 2 '[ ! -e m ]' \
+  '"$E" --trials 2 $K --shard 1/1 --out p > /dev/null && head -c 100000000 /dev/zero | tr "\0" 1 >> p/rows.csv &&
+   (ulimit -v 1000000; "$E" merge p --out m)' "longer than 65536 bytes"
+
 # --- the other tools ------------------------------------------------------------------------------
 check "benchmark: --help" 0 "" '"$B" --help'
 check "benchmark: an unknown option" 2 "" '"$B" --frobnicate'

@@ -23,6 +23,27 @@ std::string shardText(int index, int count)
   return std::to_string(index) + "/" + std::to_string(count);
 }
 
+/// A shard's line is short (a row of four followers is under 1 KiB): a longer one is refused as
+/// it is read, before it is held in memory whole.
+constexpr size_t kMaxShardLine = 64 * 1024;
+
+/// std::getline, refusing a line longer than kMaxShardLine ("FILE line N: ...").
+bool getLine(std::istream& in, std::string& line, const std::string& file, size_t n)
+{
+  line.clear();
+  std::streambuf* buf = in.rdbuf();
+  for (int c = buf->sbumpc(); c != std::char_traits<char>::eof(); c = buf->sbumpc())
+  {
+    if (c == '\n')
+      return true;
+    if (line.size() == kMaxShardLine)
+      throw std::runtime_error(file + " line " + std::to_string(n) + ": longer than " + std::to_string(kMaxShardLine) +
+                               " bytes (the limit)");
+    line += static_cast<char>(c);
+  }
+  return !line.empty();
+}
+
 std::vector<std::string> split(const std::string& line)
 {
   std::vector<std::string> out(1);
@@ -211,11 +232,14 @@ ShardManifest readManifest(const std::string& dir)
   ShardManifest m;
   m.dir = dir;
   std::string line;
-  if (!std::getline(in, line) || line != kManifestTitle)
+  if (!getLine(in, line, file, 1) || line != kManifestTitle)
     throw std::runtime_error(file + " line 1: expected '" + kManifestTitle + "'");
   bool has_shard = false;
-  for (size_t n = 2; std::getline(in, line); ++n)
+  for (size_t n = 2; getLine(in, line, file, n); ++n)
   {
+    // A manifest holds the batch's options: a few dozen lines.
+    if (n > 1000)
+      throw std::runtime_error(file + ": more than 1000 lines (the limit)");
     const size_t colon = line.find(": ");
     if (colon == std::string::npos)
       throw std::runtime_error(file + " line " + std::to_string(n) + ": expected 'field: value'");
@@ -328,10 +352,10 @@ std::vector<std::vector<core::TrialRow>> mergeRows(const std::vector<ShardManife
     if (!in)
       throw std::runtime_error(file + ": cannot open the file");
     std::string line;
-    if (!std::getline(in, line) || line + "\n" != rowsHeader())
+    if (!getLine(in, line, file, 1) || line + "\n" != rowsHeader())
       throw std::runtime_error(file + " line 1: not the rows header");
     std::vector<size_t> counts(shapes.size(), 0);
-    for (size_t n = 2; std::getline(in, line); ++n)
+    for (size_t n = 2; getLine(in, line, file, n); ++n)
     {
       RowReader reader(file, n, line);
       const std::string& name = reader.text("batch");
