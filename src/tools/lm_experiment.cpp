@@ -47,8 +47,10 @@ merge needs every part of one configuration (the same options but --shard, --out
 and --preset files again, which must be where the shards found them, unchanged (shard.txt
 holds a digest of each).
 Limits: --trials and --sweep-trials 1..100000, --jobs 1..256, --shard N 1..100000, seeds below
-2^64; generated worlds as lm_world's. The report and every file of --out are written only when
-the whole batch has run, all together (nothing is left behind when one of them fails).
+2^64 (the last trial's seed too); generated worlds as lm_world's. The report and every file of
+--out are written only when the whole batch has run, all together (nothing is left behind when
+one of them fails, or when the run is interrupted); files an earlier run left in --out that this
+one does not write (a sweep's) are removed with the commit.
 Exit status: 0 done, 2 bad arguments or input, or an output that cannot be written.
 )";
 

@@ -23,9 +23,11 @@ const char* kFooter = R"(Generator parameters (--spec): width, height, topology 
 (regular|irregular), spacing, irregular_count, obstacles (yes|no), obstacle_density, block_min,
 block_max, view_range, occlusion (yes|no), target_min_distance, target_max_distance, home (x:y),
 home_heading.
-Limits: width and height 1..100000, at most 1000000 cells, 100000 obstacle blocks (each no larger
-than the grid, 4000000 block cells in all), 100000 landmarks; generated blocks up to 1000 cells
-a side; seeds below 2^64. Outputs are written only when every check has passed, all together.
+Limits: world files up to 16 MiB, one YAML document of at most 2101000 nodes; width and height
+1..100000, at most 1000000 cells, 100000 obstacle blocks (each no larger than the grid, 4000000
+block cells in all), 100000 landmarks; heading -360..360; colours of 1 to 255 bytes from '!'..'~'
+without ',' (what a route can carry); generated blocks up to 1000 cells a side; seeds below 2^64.
+Outputs are written only when every check has passed, all together, or none of them.
 Exit status: 0 ok, 1 the world fails its checks, 2 bad arguments or file, or an output that
 cannot be written (then no output is changed).
 )";
