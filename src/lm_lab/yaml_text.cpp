@@ -142,8 +142,8 @@ std::string readYamlFile(const std::string& path, int64_t max_bytes)
   if (!S_ISREG(st.st_mode))
     throw YamlInputError("", "is not a regular file");
   if (st.st_size > max_bytes)
-    throw YamlInputError("", "has " + std::to_string(st.st_size) + " bytes (the limit is " +
-                                 std::to_string(max_bytes) + ")");
+    throw YamlInputError(
+        "", "has " + std::to_string(st.st_size) + " bytes (the limit is " + std::to_string(max_bytes) + ")");
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f)
     throw YamlInputError("", "cannot open the file");
@@ -164,8 +164,8 @@ std::string readYamlFile(const std::string& path, int64_t max_bytes)
 YAML::Node loadYaml(const std::string& text, const YamlLimits& limits)
 {
   if (static_cast<int64_t>(text.size()) > limits.max_bytes)
-    throw YamlInputError("", "has " + std::to_string(text.size()) + " bytes (the limit is " +
-                                 std::to_string(limits.max_bytes) + ")");
+    throw YamlInputError(
+        "", "has " + std::to_string(text.size()) + " bytes (the limit is " + std::to_string(limits.max_bytes) + ")");
   try
   {
     std::istringstream in(text);

@@ -31,7 +31,7 @@ void RobotLink::hello()
   c->robot_index = index_;
   answered_ = 0;
   answered_event_ = false;
-  held_.reset();
+  held_.clear();
   spawned_ = true;
   stopped_ = false;
   command_pub_.publish(c);
@@ -70,7 +70,16 @@ void RobotLink::onObservation(const Observation::ConstPtr& msg)
     answer(*msg);
     return;
   }
-  held_ = msg;
+  // The same tick again (after an event) takes the place of the one held for it, as before.
+  if (!held_.empty() && held_.back()->header.stamp == msg->header.stamp)
+    held_.back() = msg;
+  else
+    held_.push_back(msg);
+  if (held_.size() > kMaxHeldLandmarks)
+  {
+    ROS_WARN("%s: observation %u dropped: its landmarks did not come", name_.c_str(), held_.front()->tick);
+    held_.pop_front();
+  }
   tryMerge();
 }
 
@@ -99,18 +108,19 @@ void RobotLink::onLandmarks(const Observation::ConstPtr& msg)
 
 void RobotLink::tryMerge()
 {
-  if (!held_)
-    return;
-  const auto it = landmarks_.find(held_->header.stamp);
-  if (it == landmarks_.end())
-    return;
-  Observation merged = *held_;
-  merged.landmarks = it->second->landmarks;
-  merged.objects = it->second->objects;
-  merged_ = held_->header.stamp;
-  landmarks_.erase(landmarks_.begin(), std::next(it));
-  held_.reset();
-  answer(merged);
+  while (!held_.empty())
+  {
+    const auto it = landmarks_.find(held_.front()->header.stamp);
+    if (it == landmarks_.end())
+      return;
+    Observation merged = *held_.front();
+    merged.landmarks = it->second->landmarks;
+    merged.objects = it->second->objects;
+    merged_ = held_.front()->header.stamp;
+    landmarks_.erase(landmarks_.begin(), std::next(it));
+    held_.pop_front();
+    answer(merged);
+  }
 }
 
 void RobotLink::answer(const Observation& msg)

@@ -1,6 +1,6 @@
 // The command lines of the lm_* tools, parsed by CLI11 behind this small interface (CLI11 is
 // compiled once, in cli.cpp): typed options whose values are checked here (integers neither wrap
-// nor saturate; ranges are the README's limits), the usage text written by the library, and every
+// nor saturate; ranges are doc/tools.md's limits), the usage text written by the library, and every
 // parse error reported as a UsageError (the tools print it and exit with status 2).
 #ifndef LM_NAV_TOOLS_CLI_H
 #define LM_NAV_TOOLS_CLI_H

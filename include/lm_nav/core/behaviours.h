@@ -53,7 +53,8 @@ struct FollowParams
   int around_fwd = 2;             ///< AroundL/R: ticks forward per segment
   int around_turn = 1;            ///< AroundL/R: ticks turning per segment
   /// AroundL/R: forward ticks added after every full lap. 0 is the paper's circle; the default widens
-  /// it into a spiral, which finds a lost route far more often (see README, "Beyond the paper").
+  /// it into a spiral, which finds a lost route far more often (doc/results.md, "Every deviation from the paper": a
+  /// widening circle when lost).
   int around_growth = 3;
   int around_lap_segments = 8;  ///< segments in a lap (360 / turn_step with the default turn)
   AroundShape around = AroundShape::Spiral;

@@ -1,4 +1,4 @@
-// The documented limits of world files, generated worlds and batches (README, "Limits and exit
+// The documented limits of world files, generated worlds and batches (doc/tools.md, "Limits and exit
 // statuses"): inputs beyond them are refused, naming the limit, before anything is allocated.
 #ifndef LM_NAV_LAB_LIMITS_H
 #define LM_NAV_LAB_LIMITS_H

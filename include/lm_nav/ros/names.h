@@ -37,7 +37,9 @@ constexpr const char* kCameraLandmarks = "camera/landmarks";
 /// speed.
 constexpr int kLockstepQueue = 1000;
 constexpr int kCommandInQueue = 10;
-constexpr int kObservationInQueue = 10;
+/// Live, one observation comes at a time; from a bag they come at the recorded pace, and a robot
+/// busy with one must not lose the next.
+constexpr int kObservationInQueue = kLockstepQueue;
 }  // namespace names
 }  // namespace lm_nav
 

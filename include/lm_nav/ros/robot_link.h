@@ -4,6 +4,7 @@
 
 #include <ros/ros.h>
 
+#include <deque>
 #include <functional>
 #include <map>
 #include <string>
@@ -48,10 +49,11 @@ public:
 private:
   void onObservation(const Observation::ConstPtr& msg);
   void onLandmarks(const Observation::ConstPtr& msg);
-  /// Answers the held observation once its landmarks have come.
+  /// Answers the held observations, in order, as their landmarks come.
   void tryMerge();
   void answer(const Observation& msg);
-  /// Landmark messages held at most, waiting for their observations (the oldest goes first).
+  /// Landmark messages (and observations) held at most, waiting for their other half (the oldest
+  /// goes first).
   static constexpr size_t kMaxHeldLandmarks = 64;
   void logEvent(const core::MissionStep& s) const;
 
@@ -61,7 +63,10 @@ private:
   ros::Publisher command_pub_;
   ros::Subscriber observation_sub_;
   ros::Subscriber landmarks_sub_;
-  Observation::ConstPtr held_;                            ///< an observation waiting for its landmarks
+  /// Observations waiting for their landmarks, in order. Live, the next comes only after the
+  /// answer; from a bag they come at the recorded pace, faster than a camera's landmarks, and
+  /// each must still be answered in turn (one held observation was overwritten by the next).
+  std::deque<Observation::ConstPtr> held_;
   std::map<ros::Time, Observation::ConstPtr> landmarks_;  ///< landmarks waiting for their observation
   ros::Time merged_;                                      ///< the stamp last answered with landmarks
   Step step_;
