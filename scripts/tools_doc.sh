@@ -3,7 +3,8 @@
 # drift from them:
 #   scripts/tools_doc.sh [--check] [BIN_DIR]   (default: the workspace's devel/lib/lm_nav)
 # writes that part between its two marker lines; with --check, changes nothing and exits with 1
-# (printing the difference) when the file is not what the tools print.
+# (printing the difference) when the file is not what the tools print. LM_NAV_TOOLS_DOC names
+# another copy of the file to check or write.
 set -euo pipefail
 
 export PATH=/usr/bin:/bin:${PATH}
@@ -14,7 +15,7 @@ if [ "${1:-}" = --check ]; then
   shift
 fi
 bin=${1:-${LM_NAV_WS:-${repo}/.ws}/devel/lib/lm_nav}
-doc=${repo}/doc/tools.md
+doc=${LM_NAV_TOOLS_DOC:-${repo}/doc/tools.md}
 begin='<!-- BEGIN: written by scripts/tools_doc.sh from each tool'"'"'s --help; edit the tools, not this -->'
 end='<!-- END: written by scripts/tools_doc.sh -->'
 

@@ -141,4 +141,28 @@ TEST(Reproduction, TheShippedDocIsWhatTheScriptWrites)
     EXPECT_NE(shipped.find("`" + key + ": " + value + "`"), std::string::npos) << key;
   }
 }
+/// doc/tools.md's reference is every tool's --help as the tools print it now, and the check fails
+/// on a copy whose reference says anything else.
+TEST(ToolsDoc, TheShippedReferenceIsEveryToolsHelp)
+{
+  const std::string script = "'" + kScripts + "/tools_doc.sh'";
+  const std::string bin = " '" + std::string(LM_NAV_BIN_DIR) + "'";
+  Result r = lm_nav::test::runTool("/bin/bash", script + " --check" + bin);
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  const std::string dir = freshDir("tools_doc");
+  std::string doc = slurp(kScripts + "/../doc/tools.md");
+  const size_t at = doc.find("  --trials N");
+  ASSERT_NE(at, std::string::npos);
+  doc.replace(at, 12, "  --trialz N");
+  std::ofstream(dir + "tools.md") << doc;
+  r = lm_nav::test::runTool("/usr/bin/env", "LM_NAV_TOOLS_DOC='" + dir + "tools.md' bash " + script + " --check" + bin);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("-  --trialz N"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("is not what the tools print"), std::string::npos) << r.err;
+  // Written again, the copy is what the tools print.
+  r = lm_nav::test::runTool("/usr/bin/env", "LM_NAV_TOOLS_DOC='" + dir + "tools.md' bash " + script + bin);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(dir + "tools.md"), slurp(kScripts + "/../doc/tools.md"));
+}
+
 }  // namespace
