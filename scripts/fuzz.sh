@@ -46,7 +46,8 @@ mkdir -p "${out}/obj"
 # header changed.
 lib_srcs=("${repo}"/src/lm_core/*.cpp "${repo}"/src/lm_lab/route_io.cpp "${repo}"/src/lm_lab/world_io.cpp
   "${repo}"/src/lm_lab/generator.cpp "${repo}"/src/lm_lab/coverage.cpp "${repo}"/src/lm_lab/output_files.cpp
-  "${repo}"/src/lm_lab/palette_io.cpp "${repo}"/src/lm_vision/palette.cpp)
+  "${repo}"/src/lm_lab/palette_io.cpp "${repo}"/src/lm_lab/yaml_text.cpp
+  "${repo}"/src/lm_vision/palette.cpp)
 newest_header=$(find "${repo}/include" -name '*.h' -printf '%T@\n' | sort -n | tail -1)
 objs=()
 for src in "${lib_srcs[@]}"; do

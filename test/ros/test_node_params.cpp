@@ -109,6 +109,21 @@ TEST(NodeParams, ScoutRefusesAnUnknownCut)
   EXPECT_NE(r.err.find("parameter '~cut' = 'sideways': expected furthest or nearest"), std::string::npos) << r.err;
 }
 
+TEST(NodeParams, RobotsRefuseAColourNoRouteCanCarry)
+{
+  ros::param::set("/bad_colour_scout/target_colour", std::string("dark red"));
+  NodeRun r = startNode("lm_scout", "bad_colour_scout");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~target_colour': colour 'dark red' has byte 0x20 at 4 (only '!'..'~' except ',' "
+                       "are allowed)"),
+            std::string::npos)
+      << r.err;
+  ros::param::set("/bad_colour_follower/nest_colour", std::string(""));
+  r = startNode("lm_follower", "bad_colour_follower");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~nest_colour': colour '' is empty"), std::string::npos) << r.err;
+}
+
 TEST(NodeParams, FollowerRefusesAnUnknownRouteSource)
 {
   ros::param::set("/bad_follower/route_source", std::string("pigeon"));

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "lm_nav/core/mission.h"
+#include "lm_nav/core/route_codec.h"
 
 namespace lm_nav
 {
@@ -68,14 +69,20 @@ inline uint32_t readRobotIndex(const ros::NodeHandle& pnh)
   return static_cast<uint32_t>(index);
 }
 
-/// ~target_colour (default "food") and ~nest_colour (default "nest"), neither empty.
+/// ~target_colour (default "food") and ~nest_colour (default "nest"), each in the route format's
+/// colour grammar (what a route and a world file can carry).
 inline core::MissionGoals readGoals(const ros::NodeHandle& pnh)
 {
   core::MissionGoals g;
   pnh.param<std::string>("target_colour", g.target_colour, g.target_colour);
   pnh.param<std::string>("nest_colour", g.nest_colour, g.nest_colour);
-  if (g.target_colour.empty() || g.nest_colour.empty())
-    throw std::invalid_argument("parameters '~target_colour' and '~nest_colour' must not be empty");
+  for (const auto& [key, colour] :
+       {std::make_pair("target_colour", &g.target_colour), std::make_pair("nest_colour", &g.nest_colour)})
+  {
+    const std::string bad = core::colourError(*colour);
+    if (!bad.empty())
+      throw std::invalid_argument(std::string("parameter '~") + key + "': " + bad);
+  }
   return g;
 }
 
