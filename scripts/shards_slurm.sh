@@ -53,19 +53,9 @@ while [ $# -gt 0 ]; do
     *) options+=("$1"); shift ;;
   esac
 done
-# Each shard runs --quiet with the script's own --jobs, --shard and --out: lm_experiment refuses
-# an option given twice, so the batch's own are dropped (--quiet) or refused here.
-batch=()
-for o in "${options[@]}"; do
-  case ${o} in
-    --quiet) ;;
-    --jobs | --jobs=* | --shard | --shard=* | --out=*)
-      echo "shards_slurm.sh: ${o%=*} is the script's to set (see the comment at the top of the script)" >&2
-      exit 2 ;;
-    *) batch+=("${o}") ;;
-  esac
-done
-options=("${batch[@]}")
+# shellcheck source=shard_options.sh
+source "${repo}/scripts/shard_options.sh"
+batch_options shards_slurm.sh "${options[@]}" || exit 2
 if [ -z "${out}" ]; then
   echo "shards_slurm.sh: --out DIR is needed (see the comment at the top of the script)" >&2
   exit 2
