@@ -2,6 +2,9 @@ cmake_minimum_required(VERSION 3.10)
 project(lm_nav)
 # The set-up scripts under scripts/ are run from the source tree, never installed.
 #catkin_lint: ignore uninstalled_script
+# lm_micro_benchmarks alone is built and not installed (catkin_lint reports it at the end of the
+# file, where no ignore_once can reach): every other target is in an install() below.
+#catkin_lint: ignore uninstalled_target
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -117,10 +120,14 @@ foreach(tool lm_world lm_route lm_wire_survey lm_trial lm_experiment lm_benchmar
 endforeach()
 target_sources(lm_experiment PRIVATE src/tools/experiment_shards.cpp)
 
-# Micro-benchmarks (Google Benchmark), run by scripts/bench.sh; never part of the tests.
-find_package(benchmark REQUIRED)
-add_executable(lm_micro_benchmarks bench/micro_benchmarks.cpp)
-target_link_libraries(lm_micro_benchmarks lm_nav_lab benchmark::benchmark)
+# Micro-benchmarks (Google Benchmark), run by scripts/bench.sh; never part of the tests, never
+# installed. -DLM_NAV_BUILD_BENCHMARKS=OFF builds without Google Benchmark.
+option(LM_NAV_BUILD_BENCHMARKS "build lm_micro_benchmarks (needs Google Benchmark)" ON)
+if(LM_NAV_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(lm_micro_benchmarks bench/micro_benchmarks.cpp)
+  target_link_libraries(lm_micro_benchmarks lm_nav_lab benchmark::benchmark)
+endif()
 
 # ---------------------------------------------------------------------------
 # ROS nodes: thin wrappers over the core. Only they get the catkin include
@@ -184,7 +191,7 @@ install(TARGETS lm_nav_ros lm_nav_ros_vision lm_nav_route_archive lm_nav_ros_lab
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_batch lm_benchmark lm_camera_survey lm_micro_benchmarks lm_experiment lm_follower lm_perception lm_route
+install(TARGETS lm_batch lm_benchmark lm_camera_survey lm_experiment lm_follower lm_perception lm_route
   lm_route_store lm_scout lm_sim
   lm_trial lm_wire_survey
   lm_world

@@ -39,14 +39,6 @@ int wrapIndex(int v, int n)
   return r < 0 ? r + n : r;
 }
 
-/// The offset from `a` to `b` (inside the grid) as displacement() gives it: across the seam of a
-/// torus once it is half a lap or more.
-int seamOffset(int d, int n, bool torus)
-{
-  if (torus && !(2 * std::abs(d) < n))
-    d -= d > 0 ? n : -n;
-  return d;
-}
 }  // namespace
 
 void CoverageGrid::reset(const World& w, double range, bool occlusion)
@@ -340,13 +332,7 @@ bool CoverageGrid::seesALandmark(const World& w, Cell c) const
 {
   const bool torus = w.topology() == Topology::Torus;
   // The offset markAll() would reach `c` by: on a torus the shortest of the laps, each axis alone.
-  auto offset = [&](int d, int side)
-  {
-    if (!torus)
-      return std::abs(d);
-    const int m = ((d % side) + side) % side;
-    return std::min(m, side - m);
-  };
+  auto offset = [&](int d, int side) { return std::abs(seamOffset(d, side, torus)); };
   auto sees = [&](Cell l)
   {
     const int dx = offset(c.x - l.x, w.width()), dy = offset(c.y - l.y, w.height());
@@ -368,8 +354,8 @@ bool CoverageGrid::seesALandmark(const World& w, Cell c) const
         int x = bx + i, y = by + j;
         if (torus)
         {
-          x = ((x % buckets_x_) + buckets_x_) % buckets_x_;
-          y = ((y % buckets_y_) + buckets_y_) % buckets_y_;
+          x = floorMod(x, buckets_x_);
+          y = floorMod(y, buckets_y_);
         }
         else if (x < 0 || y < 0 || x >= buckets_x_ || y >= buckets_y_)
         {

@@ -44,15 +44,6 @@ enum class Band
   Near,
   Inside
 };
-/// The offset from the centre of `a` to that of `b` (cells inside the grid) as displacement()
-/// gives it, in whole numbers: across the seam of a torus once it is half a lap or more.
-int seamOffset(int d, int n, bool torus)
-{
-  if (torus && !(2 * std::abs(d) < n))
-    d -= d > 0 ? n : -n;
-  return d;
-}
-
 /// The squared distance between the centres of two cells inside the grid, in whole cells.
 int64_t squaredCells(const World& w, Cell a, Cell b, bool torus)
 {
@@ -116,8 +107,8 @@ bool blockContains(const World& w, const ObstacleBlock& b, Cell c)
   int dy = c.y - b.y;
   if (w.topology() == Topology::Torus)
   {
-    dx = ((dx % w.width()) + w.width()) % w.width();
-    dy = ((dy % w.height()) + w.height()) % w.height();
+    dx = floorMod(dx, w.width());
+    dy = floorMod(dy, w.height());
   }
   return dx >= 0 && dy >= 0 && dx < b.w && dy < b.h;
 }

@@ -42,6 +42,30 @@ struct Rgb
   uint8_t b = 0;
 };
 
+/// v modulo n (n > 0) in [0, n) for any v, as a coordinate wraps on a torus; the common cases
+/// (inside, or one lap off) without a division.
+inline int floorMod(int v, int n)
+{
+  if (v >= 0 && v < n)
+    return v;
+  if (v < 0 && v >= -n)
+    return v + n;
+  if (v >= n && v < 2 * n)
+    return v - n;
+  const int r = v % n;
+  return r < 0 ? r + n : r;
+}
+
+/// The whole-cell offset `d` between two cells inside a grid of `n` cells along an axis (so |d| <
+/// n) as World::displacement() gives it between their centres: across the seam of a torus once it
+/// is half a lap or more. The one copy of that arithmetic for the lab's cell-by-cell loops.
+inline int seamOffset(int d, int n, bool torus)
+{
+  if (torus && !(2 * (d < 0 ? -d : d) < n))
+    d -= d > 0 ? n : -n;
+  return d;
+}
+
 /// A static landmark. Its colour string is its identifier (unique in a world); `display` is only
 /// how it is drawn.
 struct Landmark
@@ -224,17 +248,9 @@ public:
   std::vector<uint8_t> reachableFrom(Cell from) const;
 
 private:
-  /// floorMod(v, n) for any v; the common cases (inside, or one lap off) without a division.
   static int wrapCoordinate(int v, int n)
   {
-    if (v >= 0 && v < n)
-      return v;
-    if (v < 0 && v >= -n)
-      return v + n;
-    if (v >= n && v < 2 * n)
-      return v - n;
-    const int r = v % n;
-    return r < 0 ? r + n : r;
+    return floorMod(v, n);
   }
   void checkInside(Cell c, const std::string& what) const;
   /// Sets the cells of `blocks` in `grid` (zeroed, cellCount() entries); false when a block has a
