@@ -66,7 +66,9 @@ pid=\$!
 for _ in \$(seq 150); do rosparam get /run_id > /dev/null 2>&1 && break; sleep 0.2; done
 timeout 60 rostopic echo -n 1 /follower/status > ${tmp}/follower.txt 2>&1
 sleep 2.5
-deadline=\$((\$(date +%s) + 30))
+# On a loaded machine (the sanitized build runs beside this in the suite) rviz's software GL has
+# been seen to draw its first frame more than 30 s late.
+deadline=\$((\$(date +%s) + 90))
 while :; do
   import -window root ${tmp}/next.png && mv ${tmp}/next.png ${shot}
   bash ${tmp}/check.sh ${shot} > ${tmp}/check.txt 2> ${tmp}/check.err && break
@@ -77,10 +79,10 @@ kill -INT \$pid
 wait \$pid
 INNER
 start=$(date +%s)
-# Its worst case: 30 s for the master, 60 for the follower, 2.5 + 30 of shots, the shutdown.
+# Its worst case: 30 s for the master, 60 for the follower, 2.5 + 90 of shots, the shutdown.
 rc=0
-timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" bash "${tmp}/inner.sh" || rc=$?
-[ ${rc} -ne 124 ] || echo "rviz test: the run took more than 180 s and was stopped"
+timeout 240 xvfb-run -a -s "-screen 0 1280x800x24" bash "${tmp}/inner.sh" || rc=$?
+[ ${rc} -ne 124 ] || echo "rviz test: the run took more than 240 s and was stopped"
 if [ ! -s "${shot}" ]; then
   tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: no screenshot"; exit 1
 fi
