@@ -42,13 +42,6 @@ int writeAll(int fd, const std::string& bytes)
   return 0;
 }
 
-std::string trimSlashes(std::string path)
-{
-  while (path.size() > 1 && path.back() == '/')
-    path.pop_back();
-  return path;
-}
-
 std::string parentOf(const std::string& path)
 {
   const size_t slash = path.find_last_of('/');
@@ -348,6 +341,13 @@ void OutputFiles::rollBack()
   made_.clear();
   folders_.clear();
 }
+std::string trimSlashes(std::string path)
+{
+  while (path.size() > 1 && path.back() == '/')
+    path.pop_back();
+  return path;
+}
+
 void writeStdout(const std::string& text)
 {
   if ((!text.empty() && std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) || std::fflush(stdout) != 0)

@@ -125,6 +125,12 @@ private:
   int documents_ = 0;
 };
 
+/// The one message of an input over its byte limit, whether it is a file or a text.
+[[noreturn]] void tooLarge(int64_t bytes, int64_t max_bytes)
+{
+  throw YamlInputError("", "has " + std::to_string(bytes) + " bytes (the limit is " + std::to_string(max_bytes) + ")");
+}
+
 [[noreturn]] void syntaxError(const YAML::ParserException& e)
 {
   throw YamlInputError("", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
@@ -142,14 +148,13 @@ std::string readYamlFile(const std::string& path, int64_t max_bytes)
   if (!S_ISREG(st.st_mode))
     throw YamlInputError("", "is not a regular file");
   if (st.st_size > max_bytes)
-    throw YamlInputError(
-        "", "has " + std::to_string(st.st_size) + " bytes (the limit is " + std::to_string(max_bytes) + ")");
+    tooLarge(st.st_size, max_bytes);
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f)
     throw YamlInputError("", "cannot open the file");
   std::string text(static_cast<size_t>(st.st_size), '\0');
   const size_t got = std::fread(text.data(), 1, text.size(), f);
-  // A file that grew since stat is read up to the limit and refused by loadYaml's size check.
+  // Read up to the size stat gave: a file that grew since is refused, not read past its limit.
   const bool more = got == text.size() && std::fgetc(f) != EOF;
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
@@ -164,8 +169,7 @@ std::string readYamlFile(const std::string& path, int64_t max_bytes)
 YAML::Node loadYaml(const std::string& text, const YamlLimits& limits)
 {
   if (static_cast<int64_t>(text.size()) > limits.max_bytes)
-    throw YamlInputError(
-        "", "has " + std::to_string(text.size()) + " bytes (the limit is " + std::to_string(limits.max_bytes) + ")");
+    tooLarge(static_cast<int64_t>(text.size()), limits.max_bytes);
   try
   {
     std::istringstream in(text);

@@ -373,14 +373,6 @@ void pictures(const core::ExperimentParams& p, const std::vector<core::TrialRow>
   }
 }
 
-/// A folder as given, without trailing slashes ("out/" is named "out" in "out/report.txt").
-std::string folderName(std::string dir)
-{
-  while (dir.size() > 1 && dir.back() == '/')
-    dir.pop_back();
-  return dir;
-}
-
 /// Removes, with the commit, every file in `out` that a run of this tool writes and this one does
 /// not (`ours`; a sweep's picture is plot_sweep.py's, from this run's sweep.csv): a sweep's files
 /// beside a report without a sweep would be read as this run's.
@@ -478,7 +470,7 @@ std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows
   removeStale(*out, written, files);
   printed +=
       lm_nav::cli::format("\nwritten: %s/{report.txt,report.md,table3.csv,trials.csv,trial.png,outcome_*.png%s}\n",
-                          folderName(*out).c_str(), sweep_csv.empty() ? "" : ",sweep.csv");
+                          core::trimSlashes(*out).c_str(), sweep_csv.empty() ? "" : ",sweep.csv");
   return printed;
 }
 
@@ -574,7 +566,7 @@ std::string shardOutput(const Batch& b, const std::vector<Planned>& planned,
   files.add(out + "/rows.csv", text);
   removeStale(out, {"shard.txt", "rows.csv"}, files);
   return lm_nav::cli::format("shard %d/%d: %zu trials; written: %s/{shard.txt,rows.csv}\n", b.p.shard_index,
-                             b.p.shard_count, trials, folderName(out).c_str());
+                             b.p.shard_count, trials, core::trimSlashes(out).c_str());
 }
 
 /// Every planned batch in turn, on the run's jobs and shard.

@@ -78,6 +78,9 @@ private:
   std::vector<std::string> made_;     ///< made by this commit, removed again by rollBack()
 };
 
+/// `path` without its trailing slashes ("out/" is "out"; "/" stays "/"): how a folder is named.
+std::string trimSlashes(std::string path);
+
 /// Writes all of `text` to standard output and flushes it; throws std::runtime_error("write error
 /// on standard output: ...") when any byte could not be written.
 void writeStdout(const std::string& text);
