@@ -21,6 +21,7 @@
 namespace
 {
 using namespace lm_nav::core;
+using namespace lm_nav::lab;
 
 /// The world the tick benchmarks run on: obstacles, regular landmarks, as in the batch.
 World benchWorld()

@@ -13,13 +13,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   std::string saved;
   try
   {
-    saved = lm_nav::vision::paletteToYaml(lm_nav::core::parsePalette(text, "fuzz.yaml"));
+    saved = lm_nav::vision::paletteToYaml(lm_nav::lab::parsePalette(text, "fuzz.yaml"));
   }
-  catch (const lm_nav::core::PaletteFileError&)
+  catch (const lm_nav::lab::PaletteFileError&)
   {
     return 0;
   }
-  if (lm_nav::vision::paletteToYaml(lm_nav::core::parsePalette(saved, "saved.yaml")) != saved)
+  if (lm_nav::vision::paletteToYaml(lm_nav::lab::parsePalette(saved, "saved.yaml")) != saved)
     std::abort();
   return 0;
 }

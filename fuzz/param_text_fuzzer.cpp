@@ -35,8 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   }
   try
   {
-    lm_nav::core::GeneratorParams params;
-    lm_nav::core::applyGeneratorSpec(params, text);
+    lm_nav::lab::GeneratorParams params;
+    lm_nav::lab::applyGeneratorSpec(params, text);
     params.validate();
   }
   catch (const std::invalid_argument&)

@@ -16,26 +16,26 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     std::istringstream in(text);
     lm_nav::core::RoutePacker packer;
-    lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
+    lm_nav::lab::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
     (void)packer.packed().plan(lm_nav::core::FrontSides::Bypass);
   }
-  catch (const lm_nav::core::RouteFormatError&)
+  catch (const lm_nav::lab::RouteFormatError&)
   {
   }
   std::vector<lm_nav::core::RouteRecord> records;
   try
   {
     std::istringstream in(text);
-    records = lm_nav::core::readRecords(in);
+    records = lm_nav::lab::readRecords(in);
   }
-  catch (const lm_nav::core::RouteFormatError&)
+  catch (const lm_nav::lab::RouteFormatError&)
   {
     return 0;
   }
   std::ostringstream out;
-  lm_nav::core::writeRecords(out, records);
+  lm_nav::lab::writeRecords(out, records);
   std::istringstream again(out.str());
-  if (!(lm_nav::core::readRecords(again) == records))
+  if (!(lm_nav::lab::readRecords(again) == records))
     std::abort();
   const lm_nav::core::PackedRoute route(records);
   (void)route.plan(lm_nav::core::FrontSides::MoveTo);

@@ -13,13 +13,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   std::string saved;
   try
   {
-    saved = lm_nav::core::worldToYaml(lm_nav::core::parseWorld(text, "fuzz.yaml"));
+    saved = lm_nav::lab::worldToYaml(lm_nav::lab::parseWorld(text, "fuzz.yaml"));
   }
-  catch (const lm_nav::core::WorldFileError&)
+  catch (const lm_nav::lab::WorldFileError&)
   {
     return 0;
   }
-  if (lm_nav::core::worldToYaml(lm_nav::core::parseWorld(saved, "saved.yaml")) != saved)
+  if (lm_nav::lab::worldToYaml(lm_nav::lab::parseWorld(saved, "saved.yaml")) != saved)
     std::abort();
   return 0;
 }

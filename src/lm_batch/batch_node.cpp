@@ -28,13 +28,13 @@ namespace lm_nav
 namespace
 {
 /// Robot ticks: every step each robot took, outbound and home (the lockstep's work per robot).
-double robotTicks(const std::vector<core::TrialRow>& rows)
+double robotTicks(const std::vector<lab::TrialRow>& rows)
 {
   double n = 0;
-  for (const core::TrialRow& r : rows)
+  for (const lab::TrialRow& r : rows)
   {
     n += r.result.scout_steps + r.result.scout_home_steps;
-    for (const core::FollowerOutcome& f : r.result.followers)
+    for (const lab::FollowerOutcome& f : r.result.followers)
       n += f.steps + f.home_steps;
   }
   return n;
@@ -48,9 +48,9 @@ int positiveInt(const ros::NodeHandle& pnh, const std::string& key, int fallback
   if (v.getType() != XmlRpc::XmlRpcValue::TypeInt)
     throw std::invalid_argument("parameter '~" + key + "': expected an integer");
   const int n = static_cast<int>(v);
-  if (n < 1 || n > core::kMaxTrials)
+  if (n < 1 || n > lab::kMaxTrials)
     throw std::invalid_argument("parameter '~" + key + "' = " + std::to_string(n) + ": must be in 1.." +
-                                std::to_string(core::kMaxTrials));
+                                std::to_string(lab::kMaxTrials));
   return n;
 }
 
@@ -97,7 +97,7 @@ public:
     if (out_.empty() || paper_.empty())
       throw std::invalid_argument("parameters '~out' and '~paper' must be set");
     checkOutputPath("out", out_, true);
-    paper_rows_ = core::loadPaperTable(paper_);
+    paper_rows_ = lab::loadPaperTable(paper_);
     result_sub_ =
         nh.subscribe<TrialResult>("result", 10, [this](const TrialResult::ConstPtr& m) { results_[m->trial] = m; });
   }
@@ -110,7 +110,7 @@ public:
       throw std::runtime_error("cannot make a temporary folder for the worlds");
     const std::string world_file = std::string(tmpl) + "/world.yaml";
     const size_t total = params_.kinds.size() * static_cast<size_t>(params_.trials_per_kind);
-    std::vector<core::TrialRow> rows;
+    std::vector<lab::TrialRow> rows;
     uint64_t ticks = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (size_t i = 0; i < total && ros::ok(); ++i)
@@ -125,10 +125,10 @@ public:
       throw std::runtime_error("interrupted");
     const double ros_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    core::OutputFiles files;
+    lab::OutputFiles files;
     files.makeFolder(out_);
-    files.add(out_ + "/trials.csv", core::trialsCsv(rows));
-    files.add(out_ + "/table3.csv", core::table3Csv(rows, paper_rows_, params_.followers));
+    files.add(out_ + "/trials.csv", lab::trialsCsv(rows));
+    files.add(out_ + "/table3.csv", lab::table3Csv(rows, paper_rows_, params_.followers));
     files.commit();
     const double robot_ticks = robotTicks(rows);
     ROS_INFO(
@@ -144,14 +144,14 @@ private:
   /// and the result that trial's number brings.
   struct RosTrial
   {
-    core::TrialRow row;
+    lab::TrialRow row;
     uint64_t world_ticks;
   };
 
   RosTrial rosTrial(size_t i, const std::string& world_file)
   {
-    const core::ExperimentTrial t = core::experimentTrial(params_, i);
-    core::saveWorld(*t.world, world_file);
+    const lab::ExperimentTrial t = lab::experimentTrial(params_, i);
+    lab::saveWorld(*t.world, world_file);
     LoadWorld load;
     load.request.world_file = world_file;
     callUntilTaken(load_world_, load, trial_timeout_);
@@ -159,7 +159,7 @@ private:
     reset.request.seed = t.seed;
     callUntilTaken(reset_, reset, trial_timeout_);
     const TrialResult::ConstPtr result = waitForResult(reset.response.number);
-    core::TrialRow row;
+    lab::TrialRow row;
     row.kind = t.kind;
     row.topology = t.topology;
     row.result = fromMsg(*result);
@@ -167,17 +167,17 @@ private:
   }
 
   /// The same trials headless on one thread: its speed beside the graph's, and whether they agree.
-  void compareHeadless(const std::vector<core::TrialRow>& rows, double ros_s, uint64_t ticks) const
+  void compareHeadless(const std::vector<lab::TrialRow>& rows, double ros_s, uint64_t ticks) const
   {
     const double robot_ticks = robotTicks(rows);
     const auto h0 = std::chrono::steady_clock::now();
-    const std::vector<core::TrialRow> headless = core::runExperiment(params_);
+    const std::vector<lab::TrialRow> headless = lab::runExperiment(params_);
     const double h_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
     ROS_INFO(
         "lm_batch: the same %zu trials headless (1 thread) in %.3f s: %.1f trials/s, %.0f world ticks/s, %.0f "
         "robot ticks/s; ROS is %.0f x slower; CSVs %s",
         headless.size(), h_s, headless.size() / h_s, ticks / h_s, robot_ticks / h_s, ros_s / h_s,
-        core::trialsCsv(headless) == core::trialsCsv(rows) ? "identical" : "DIFFERENT");
+        lab::trialsCsv(headless) == lab::trialsCsv(rows) ? "identical" : "DIFFERENT");
   }
 
   TrialResult::ConstPtr waitForResult(uint32_t trial)
@@ -199,12 +199,12 @@ private:
                              std::to_string(trial_timeout_) + " s");
   }
 
-  core::ExperimentParams params_;
+  lab::ExperimentParams params_;
   std::string out_;
   std::string paper_;
   double trial_timeout_ = 120.0;
   bool headless_ = true;
-  std::vector<core::PaperRow> paper_rows_;
+  std::vector<lab::PaperRow> paper_rows_;
   ros::Subscriber result_sub_;
   ros::ServiceClient load_world_ = ros::NodeHandle().serviceClient<LoadWorld>("/lm_sim/load_world", true);
   ros::ServiceClient reset_ = ros::NodeHandle().serviceClient<Reset>("/lm_sim/reset", true);

@@ -8,8 +8,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 const FollowerKind kAllKinds[] = {FollowerKind::Route, FollowerKind::None, FollowerKind::Walk, FollowerKind::Replay};
@@ -111,5 +113,5 @@ std::unique_ptr<Mission> followerMissionOf(FollowerKind kind, const TrialParams&
   throw std::invalid_argument("followerMissionOf: unknown follower kind");
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

@@ -7,8 +7,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 /// Counts kept for at most this many (landmark, disk cell) pairs (2 bytes each); beyond, every
@@ -893,5 +895,5 @@ void CoverageGrid::stopCounting()
   edge_index_.shrink_to_fit();
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

@@ -18,8 +18,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 Estimate estimate(const std::vector<double>& xs)
@@ -737,5 +739,5 @@ std::string experimentReport(const std::vector<TrialRow>& rows, const std::vecto
   return out + wireSection(rows);
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

@@ -15,8 +15,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 constexpr int kMoveRounds = 12;
@@ -942,5 +944,5 @@ World generateWorld(const GeneratorParams& p, Rng& rng)
   return WorldGenerator().generate(p, rng);
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

@@ -7,8 +7,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 /// Both judges count ticks on the poses runMission recorded: one for each tick at least.
@@ -96,5 +98,5 @@ int offRouteTicks(const World& world, const std::vector<Pose>& route, const std:
   return RouteCorridor(world, route, radius).offTicks(poses, ticks);
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

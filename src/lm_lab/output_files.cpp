@@ -17,7 +17,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 namespace
 {
@@ -373,5 +373,5 @@ std::string encodePng(const cv::Mat& image)
   return std::string(buf.begin(), buf.end());
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

@@ -12,8 +12,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 std::string compose(const std::string& file, const std::string& field, const std::string& problem)
@@ -160,5 +162,5 @@ vision::Palette loadPalette(const std::string& path)
   }
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

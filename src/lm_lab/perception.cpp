@@ -10,8 +10,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 const char* const kBandNames[vision::PerceptionStats::kBands] = {"0-5", "5-10", "10-15", "15-20"};
@@ -193,5 +195,5 @@ std::string perceptionCsv(const std::vector<CameraComparison>& runs)
   return os.str();
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

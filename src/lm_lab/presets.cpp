@@ -11,8 +11,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 std::vector<std::pair<std::string, std::string>> loadParamFile(const std::string& path)
 {
   YamlLimits limits;
@@ -92,5 +94,5 @@ std::vector<std::string> presetNames(const std::string& config_dir)
   return names;
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

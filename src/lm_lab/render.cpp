@@ -7,8 +7,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 cv::Scalar bgr(Rgb c)
@@ -109,5 +111,5 @@ void writePng(const std::string& path, const cv::Mat& image)
     throw std::runtime_error(path + ": cannot write PNG");
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

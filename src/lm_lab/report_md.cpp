@@ -7,8 +7,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 
@@ -229,5 +231,5 @@ std::string reportMarkdown(const ReportInputs& in)
   return os.str();
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

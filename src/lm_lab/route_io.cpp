@@ -14,8 +14,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 /// isspace() of the "C" locale, which the tools keep: space, \t \n \v \f \r.
@@ -388,5 +390,5 @@ void writePlan(std::ostream& out, const std::vector<PlanStep>& plan)
     out << i << ',' << plan[i].colour << ',' << toString(plan[i].behaviour) << '\n';
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

@@ -6,8 +6,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 enum Class
@@ -90,5 +92,5 @@ SearchSplit splitSearch(const World& world, const SensorParams& sensors, const s
   return split;
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

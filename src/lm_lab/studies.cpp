@@ -11,8 +11,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 
@@ -288,5 +290,5 @@ std::string ablationTable(const std::vector<TrialRow>& all_rules, const std::vec
   return os.str();
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

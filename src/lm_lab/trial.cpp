@@ -6,8 +6,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 const char* toString(RouteClass c)
 {
   switch (c)
@@ -142,5 +144,5 @@ const FollowerOutcome* TrialResult::follower(FollowerKind kind) const
   return nullptr;
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

@@ -4,8 +4,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 std::string trialCsvHeader()
 {
   return "kind,seed,follower,scout_found,scout_steps,raw_points,packed_points,follower_steps,success,"
@@ -30,5 +32,5 @@ std::string trialCsvRows(const TrialResult& r, const std::string& kind, const st
   return os.str();
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

@@ -6,8 +6,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 cv::Mat renderTrial(const World& world, const TrialResult& r, const std::string& title)
 {
   cv::Mat img = renderWorld(world);
@@ -28,5 +30,5 @@ cv::Mat renderTrial(const World& world, const TrialResult& r, const std::string&
   return framed;
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

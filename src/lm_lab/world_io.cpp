@@ -19,8 +19,10 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
+using namespace core;
+
 namespace
 {
 std::string compose(const std::string& file, const std::string& field, const std::string& problem)
@@ -469,5 +471,5 @@ void saveWorld(const World& world, const std::string& path)
   out.commit();
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

@@ -9,7 +9,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 namespace
 {
@@ -188,5 +188,5 @@ YAML::Node loadYaml(const std::string& text, const YamlLimits& limits)
   }
 }
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav

@@ -58,7 +58,7 @@ private:
           "set one of '~palette' (a palette file) and '~world_file' (a world, whose palette the simulator draws)");
     try
     {
-      return palette.empty() ? vision::Palette::forWorld(core::loadWorld(world)) : core::loadPalette(palette);
+      return palette.empty() ? vision::Palette::forWorld(lab::loadWorld(world)) : lab::loadPalette(palette);
     }
     catch (const std::exception& e)
     {

@@ -4,7 +4,7 @@
 
 namespace lm_nav
 {
-FollowerResult toMsg(const core::FollowerOutcome& o, const std::string& robot)
+FollowerResult toMsg(const lab::FollowerOutcome& o, const std::string& robot)
 {
   FollowerResult f;
   f.robot = robot;
@@ -19,7 +19,7 @@ FollowerResult toMsg(const core::FollowerOutcome& o, const std::string& robot)
   return f;
 }
 
-TrialResult toMsg(const core::TrialResult& r, const std::vector<std::string>& followers, bool has_scout)
+TrialResult toMsg(const lab::TrialResult& r, const std::vector<std::string>& followers, bool has_scout)
 {
   TrialResult msg;
   msg.seed = r.seed;
@@ -27,32 +27,32 @@ TrialResult toMsg(const core::TrialResult& r, const std::vector<std::string>& fo
   msg.scout_steps = static_cast<uint32_t>(r.scout_steps);
   msg.raw_points = static_cast<uint32_t>(r.raw_points);
   msg.packed_points = static_cast<uint32_t>(r.packed_points);
-  msg.route_class = core::toString(r.route_class);
+  msg.route_class = lab::toString(r.route_class);
   msg.scout_home_run = r.scout_home_run;
   msg.scout_homed = r.scout_homed;
   msg.scout_home_steps = static_cast<uint32_t>(r.scout_home_steps);
   for (size_t k = 0; k < r.followers.size(); ++k)
     msg.followers.push_back(toMsg(r.followers[k], k < followers.size() ? followers[k] : ""));
   // As lm_trial --csv: no follower row when the trial's scout found no route.
-  core::TrialResult rows = r;
+  lab::TrialResult rows = r;
   if (has_scout && !rows.scout_found)
     rows.followers.clear();
-  msg.csv = core::trialCsvHeader() + "\n" + core::trialCsvRows(rows, "trial");
+  msg.csv = lab::trialCsvHeader() + "\n" + lab::trialCsvRows(rows, "trial");
   return msg;
 }
 
-core::TrialResult fromMsg(const TrialResult& msg)
+lab::TrialResult fromMsg(const TrialResult& msg)
 {
-  core::TrialResult r;
+  lab::TrialResult r;
   r.seed = msg.seed;
   r.scout_found = msg.scout_found;
   r.scout_steps = static_cast<int>(msg.scout_steps);
   r.raw_points = msg.raw_points;
   r.packed_points = msg.packed_points;
-  r.route_class = core::routeClassOf(r.scout_steps);
-  if (msg.route_class != core::toString(r.route_class))
+  r.route_class = lab::routeClassOf(r.scout_steps);
+  if (msg.route_class != lab::toString(r.route_class))
     throw MessageError("route_class = '" + msg.route_class + "': " + std::to_string(msg.scout_steps) +
-                       " scout steps make a " + core::toString(r.route_class) + " route");
+                       " scout steps make a " + lab::toString(r.route_class) + " route");
   r.scout_home_run = msg.scout_home_run;
   r.scout_homed = msg.scout_homed;
   r.scout_home_steps = static_cast<int>(msg.scout_home_steps);
@@ -63,8 +63,8 @@ core::TrialResult fromMsg(const TrialResult& msg)
   {
     if (!f.spawned)
       continue;  // a follower whose scout found no route: no outcome, as headless
-    core::FollowerOutcome o;
-    o.kind = core::FollowerKind::Route;
+    lab::FollowerOutcome o;
+    o.kind = lab::FollowerKind::Route;
     o.steps = static_cast<int>(f.steps);
     o.success = f.success;
     o.success_in_remaining = f.success_in_remaining;

@@ -42,16 +42,16 @@ core::World loadOrGenerate(const ros::NodeHandle& pnh, const core::SensorParams&
   if (file.empty() == spec.empty())
     throw std::invalid_argument("give exactly one of the parameters '~world_file' and '~generate'");
   if (!file.empty())
-    return core::loadWorld(file);
-  core::GeneratorParams gp;
-  core::applyGeneratorSpec(gp, spec);
-  core::useSensors(gp, sensors);
+    return lab::loadWorld(file);
+  lab::GeneratorParams gp;
+  lab::applyGeneratorSpec(gp, spec);
+  lab::useSensors(gp, sensors);
   int world_seed = 1;
   pnh.param("world_seed", world_seed, 1);
   if (world_seed < 0)
     throw std::invalid_argument("parameter '~world_seed' = " + std::to_string(world_seed) + ": must be >= 0");
   core::Rng rng(static_cast<uint64_t>(world_seed));
-  return core::generateWorld(gp, rng);
+  return lab::generateWorld(gp, rng);
 }
 
 double nonNegative(const ros::NodeHandle& pnh, const std::string& key, double fallback, bool zero_ok)
@@ -198,7 +198,7 @@ void SimNode::readParams(ros::NodeHandle& pnh)
     own.push_back(key);
   warnUnknownParams(pnh, own);
   // With sensing=camera each robot's observations come from its rendered view, as headless.
-  trial_ = core::withSensing(readTrialParams(pnh));
+  trial_ = lab::withSensing(readTrialParams(pnh));
   frames_ = readFrames(pnh);
   world_ = loadOrGenerate(pnh, trial_.sim.sensors);
   if (!world_.target())
@@ -705,9 +705,9 @@ void SimNode::finishOnceRoutesAreIn()
   finish();
 }
 
-core::TrialResult SimNode::tally(const Robot* scout, bool all_followers) const
+lab::TrialResult SimNode::tally(const Robot* scout, bool all_followers) const
 {
-  core::TrialResult r;
+  lab::TrialResult r;
   r.seed = seed_;
   for (const auto& robot : robots_)
   {
@@ -716,7 +716,7 @@ core::TrialResult SimNode::tally(const Robot* scout, bool all_followers) const
       continue;
     r.scout_found = robot->legs[0].done;
     r.scout_steps = robot->legs[0].steps;
-    r.route_class = core::routeClassOf(r.scout_steps);
+    r.route_class = lab::routeClassOf(r.scout_steps);
     r.scout_home_run = robot->homing_run;
     r.scout_homed = robot->legs[1].done;
     r.scout_home_steps = robot->legs[1].steps;
@@ -740,10 +740,10 @@ core::TrialResult SimNode::tally(const Robot* scout, bool all_followers) const
 
 /// A follower's figures as the headless trial counts them; `scout_steps` for the paper's
 /// accounting (success within what the scout left of max_ticks).
-core::FollowerOutcome SimNode::outcomeOf(const Robot& follower, int scout_steps) const
+lab::FollowerOutcome SimNode::outcomeOf(const Robot& follower, int scout_steps) const
 {
-  core::FollowerOutcome o;
-  o.kind = core::FollowerKind::Route;
+  lab::FollowerOutcome o;
+  o.kind = lab::FollowerKind::Route;
   o.success = follower.legs[0].done;
   o.steps = follower.legs[0].steps;
   o.lost_ticks = follower.legs[0].search_ticks;
@@ -760,7 +760,7 @@ void SimNode::nameRobots(TrialResult& msg) const
 {
   msg.scouts.clear();
   msg.followers.clear();
-  std::string csv = core::trialCsvHeader() + "\n";
+  std::string csv = lab::trialCsvHeader() + "\n";
   size_t scouts = 0;
   for (const auto& robot : robots_)
   {
@@ -769,7 +769,7 @@ void SimNode::nameRobots(TrialResult& msg) const
     {
       ++scouts;
       // Its figures and its own followers', as a headless trial of it alone has them.
-      core::TrialResult mine = tally(robot.get(), false);
+      lab::TrialResult mine = tally(robot.get(), false);
       ScoutResult s;
       s.robot = robot->name;
       s.spawned = spawned;
@@ -778,14 +778,14 @@ void SimNode::nameRobots(TrialResult& msg) const
       s.steps = static_cast<uint32_t>(mine.scout_steps);
       s.raw_points = static_cast<uint32_t>(mine.raw_points);
       s.packed_points = static_cast<uint32_t>(mine.packed_points);
-      s.route_class = core::toString(mine.route_class);
+      s.route_class = lab::toString(mine.route_class);
       s.home_run = mine.scout_home_run;
       s.homed = mine.scout_homed;
       s.home_steps = static_cast<uint32_t>(mine.scout_home_steps);
       msg.scouts.push_back(s);
       if (!mine.scout_found)
         mine.followers.clear();  // as lm_trial --csv
-      csv += core::trialCsvRows(mine, "trial");
+      csv += lab::trialCsvRows(mine, "trial");
       continue;
     }
     const Robot* scout = robotNamed(robot->scout);
@@ -803,7 +803,7 @@ void SimNode::nameRobots(TrialResult& msg) const
 
 void SimNode::finish()
 {
-  const core::TrialResult r = tally();
+  const lab::TrialResult r = tally();
   const bool has_scout =
       std::any_of(robots_.begin(), robots_.end(), [](const auto& robot) { return robot->role == core::Role::Scout; });
   // The first scout's figures and lm_trial's CSV; every robot's own entry, named, comes next.
@@ -822,7 +822,7 @@ void SimNode::finish()
     // Both are written together, or neither.
     try
     {
-      core::OutputFiles files;
+      lab::OutputFiles files;
       if (!out_.empty())
         files.add(out_, msg.csv);
       if (!robots_out_.empty())
@@ -904,14 +904,14 @@ bool SimNode::onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res)
       if (req.world_file.empty() == req.generate.empty())
         throw std::invalid_argument("give exactly one of 'world_file' and 'generate'");
       core::World w =
-          req.world_file.empty() ? core::World(1, 1, core::Topology::Bounded) : core::loadWorld(req.world_file);
+          req.world_file.empty() ? core::World(1, 1, core::Topology::Bounded) : lab::loadWorld(req.world_file);
       if (!req.generate.empty())
       {
-        core::GeneratorParams gp;
-        core::applyGeneratorSpec(gp, req.generate);
-        core::useSensors(gp, trial_.sim.sensors);
+        lab::GeneratorParams gp;
+        lab::applyGeneratorSpec(gp, req.generate);
+        lab::useSensors(gp, trial_.sim.sensors);
         core::Rng rng(req.world_seed);
-        w = core::generateWorld(gp, rng);
+        w = lab::generateWorld(gp, rng);
       }
       if (!w.target())
         throw std::invalid_argument("the world has no target");

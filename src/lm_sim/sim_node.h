@@ -160,8 +160,8 @@ private:
   void publishRouteMarkers();
   /// The trial's figures as the headless trial has them: `scout`'s (default the first spawned
   /// scout's) and the spawned followers' (all of them, or only `scout`'s).
-  core::TrialResult tally(const Robot* scout = nullptr, bool all_followers = true) const;
-  core::FollowerOutcome outcomeOf(const Robot& follower, int scout_steps) const;
+  lab::TrialResult tally(const Robot* scout = nullptr, bool all_followers = true) const;
+  lab::FollowerOutcome outcomeOf(const Robot& follower, int scout_steps) const;
   void nameRobots(TrialResult& msg) const;
   void finish();
   void watchdog(const ros::WallTimerEvent&);

@@ -199,7 +199,7 @@ bool CommandLine::parse(int argc, char** argv)
   }
   catch (const CLI::CallForHelp&)
   {
-    core::writeStdout(help());
+    lab::writeStdout(help());
     return false;
   }
   catch (const CLI::ParseError& e)

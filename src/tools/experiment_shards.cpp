@@ -127,18 +127,18 @@ private:
   size_t next_ = 0;
 };
 
-std::string rowLine(const std::string& batch, size_t kind, const core::TrialRow& row)
+std::string rowLine(const std::string& batch, size_t kind, const lab::TrialRow& row)
 {
-  const core::TrialResult& r = row.result;
+  const lab::TrialResult& r = row.result;
   const core::WireCost& w = r.wire;
   std::ostringstream os;
   os << batch << ',' << kind << ',' << r.seed << ',' << core::toString(row.topology) << ',' << r.scout_found << ','
-     << r.scout_steps << ',' << r.raw_points << ',' << r.packed_points << ',' << core::toString(r.route_class) << ','
+     << r.scout_steps << ',' << r.raw_points << ',' << r.packed_points << ',' << lab::toString(r.route_class) << ','
      << r.scout_home_run << ',' << r.scout_homed << ',' << r.scout_home_steps << ',' << w.records << ',' << w.raw_points
      << ',' << w.scout_steps << ',' << w.raw_csv << ',' << w.packed_message << ',' << w.compact << ',' << w.trajectory
      << ',' << r.scout_blind_ticks << ',' << r.followers.size();
-  for (const core::FollowerOutcome& f : r.followers)
-    os << ',' << core::toString(f.kind) << ',' << f.success << ',' << f.steps << ',' << f.lost_ticks << ','
+  for (const lab::FollowerOutcome& f : r.followers)
+    os << ',' << lab::toString(f.kind) << ',' << f.success << ',' << f.steps << ',' << f.lost_ticks << ','
        << f.success_in_remaining << ',' << f.home_run << ',' << f.homed << ',' << f.home_steps << ','
        << f.search.in_view << ',' << f.search.behind << ',' << f.search.hidden << ',' << f.search.out_of_range << ','
        << f.off_route_ticks << ',' << f.blind_ticks;
@@ -146,10 +146,10 @@ std::string rowLine(const std::string& batch, size_t kind, const core::TrialRow&
   return os.str();
 }
 
-core::TrialRow readRow(RowReader& in)
+lab::TrialRow readRow(RowReader& in)
 {
-  core::TrialRow row;
-  core::TrialResult& r = row.result;
+  lab::TrialRow row;
+  lab::TrialResult& r = row.result;
   core::WireCost& w = r.wire;
   r.seed = in.seed("seed");
   row.topology = in.choice("topology", std::vector<core::Topology>{core::Topology::Bounded, core::Topology::Torus},
@@ -158,10 +158,10 @@ core::TrialRow readRow(RowReader& in)
   r.scout_steps = in.count("scout_steps");
   r.raw_points = in.size("raw_points");
   r.packed_points = in.size("packed_points");
-  r.route_class = in.choice(
-      "route_class",
-      std::vector<core::RouteClass>{core::RouteClass::Short, core::RouteClass::Medium, core::RouteClass::Long},
-      [](core::RouteClass c) { return std::string(core::toString(c)); });
+  r.route_class =
+      in.choice("route_class",
+                std::vector<lab::RouteClass>{lab::RouteClass::Short, lab::RouteClass::Medium, lab::RouteClass::Long},
+                [](lab::RouteClass c) { return std::string(lab::toString(c)); });
   r.scout_home_run = in.flag("scout_home_run");
   r.scout_homed = in.flag("scout_homed");
   r.scout_home_steps = in.count("scout_home_steps");
@@ -176,11 +176,11 @@ core::TrialRow readRow(RowReader& in)
   const int followers = static_cast<int>(in.integer("followers", 0, 4));
   for (int i = 0; i < followers; ++i)
   {
-    core::FollowerOutcome f;
+    lab::FollowerOutcome f;
     f.kind = in.choice("follower",
-                       std::vector<core::FollowerKind>{core::FollowerKind::Route, core::FollowerKind::None,
-                                                       core::FollowerKind::Walk, core::FollowerKind::Replay},
-                       [](core::FollowerKind k) { return std::string(core::toString(k)); });
+                       std::vector<lab::FollowerKind>{lab::FollowerKind::Route, lab::FollowerKind::None,
+                                                      lab::FollowerKind::Walk, lab::FollowerKind::Replay},
+                       [](lab::FollowerKind k) { return std::string(lab::toString(k)); });
     f.success = in.flag("success");
     f.steps = in.count("steps");
     f.lost_ticks = in.count("lost_ticks");
@@ -206,7 +206,7 @@ std::pair<int, int> parseShard(const std::string& option, const std::string& tex
   const size_t slash = text.find('/');
   if (slash == std::string::npos)
     throw cli::UsageError(option + " '" + text + "': expected K/N, e.g. 2/3");
-  const long count = cli::parseInt(option + " count", text.substr(slash + 1), 1, core::kMaxTrials);
+  const long count = cli::parseInt(option + " count", text.substr(slash + 1), 1, lab::kMaxTrials);
   const long index = cli::parseInt(option + " part", text.substr(0, slash), 1, count);
   return {static_cast<int>(index), static_cast<int>(count)};
 }
@@ -320,11 +320,11 @@ std::string rowsHeader()
          "search_behind;search_hidden;search_out_of_range;off_route_ticks;blind_ticks\n";
 }
 
-std::string rowsText(const std::string& batch, const std::vector<core::TrialRow>& rows,
-                     const std::vector<core::WorldKind>& kinds)
+std::string rowsText(const std::string& batch, const std::vector<lab::TrialRow>& rows,
+                     const std::vector<lab::WorldKind>& kinds)
 {
   std::string out;
-  for (const core::TrialRow& row : rows)
+  for (const lab::TrialRow& row : rows)
   {
     size_t kind = 0;
     while (kind < kinds.size() && kinds[kind].name() != row.kind.name())
@@ -334,11 +334,11 @@ std::string rowsText(const std::string& batch, const std::vector<core::TrialRow>
   return out;
 }
 
-std::vector<std::vector<core::TrialRow>> mergeRows(const std::vector<ShardManifest>& shards,
-                                                   const std::vector<BatchShape>& shapes,
-                                                   const std::vector<core::WorldKind>& kinds, uint64_t first_seed)
+std::vector<std::vector<lab::TrialRow>> mergeRows(const std::vector<ShardManifest>& shards,
+                                                  const std::vector<BatchShape>& shapes,
+                                                  const std::vector<lab::WorldKind>& kinds, uint64_t first_seed)
 {
-  std::vector<std::vector<core::TrialRow>> out(shapes.size());
+  std::vector<std::vector<lab::TrialRow>> out(shapes.size());
   std::vector<std::vector<char>> filled(shapes.size());
   for (size_t b = 0; b < shapes.size(); ++b)
   {
@@ -365,8 +365,8 @@ std::vector<std::vector<core::TrialRow>> mergeRows(const std::vector<ShardManife
       if (b == shapes.size())
         reader.fail("batch", "'" + name + "' is no batch of this configuration");
       const auto kind = static_cast<size_t>(reader.integer("kind", 0, static_cast<int64_t>(kinds.size()) - 1));
-      core::TrialRow row = readRow(reader);
-      const auto [lo, hi] = core::shardTrials(shapes[b].trials, s.index, s.count);
+      lab::TrialRow row = readRow(reader);
+      const auto [lo, hi] = lab::shardTrials(shapes[b].trials, s.index, s.count);
       if (row.result.seed < first_seed + lo || row.result.seed >= first_seed + hi)
         reader.fail("seed", std::to_string(row.result.seed) + " is not in shard " + shardText(s.index, s.count) +
                                 " (seeds " + std::to_string(first_seed + lo) + ".." +
@@ -383,7 +383,7 @@ std::vector<std::vector<core::TrialRow>> mergeRows(const std::vector<ShardManife
       throw std::runtime_error(file + ": read error");
     for (size_t b = 0; b < shapes.size(); ++b)
     {
-      const auto [lo, hi] = core::shardTrials(shapes[b].trials, s.index, s.count);
+      const auto [lo, hi] = lab::shardTrials(shapes[b].trials, s.index, s.count);
       if (counts[b] != (hi - lo) * kinds.size())
         throw std::runtime_error(file + ": field 'batch': '" + shapes[b].name + "' has " + std::to_string(counts[b]) +
                                  " rows, shard " + shardText(s.index, s.count) + " runs " +

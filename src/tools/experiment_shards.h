@@ -44,15 +44,15 @@ struct BatchShape
   size_t trials = 0;
 };
 /// The rows of one shard's batch, as rows.csv lines.
-std::string rowsText(const std::string& batch, const std::vector<core::TrialRow>& rows,
-                     const std::vector<core::WorldKind>& kinds);
+std::string rowsText(const std::string& batch, const std::vector<lab::TrialRow>& rows,
+                     const std::vector<lab::WorldKind>& kinds);
 /// rows.csv's first line.
 std::string rowsHeader();
 /// Every shard's rows put back in the order one run gives them, one vector per batch of `shapes`.
 /// A row outside its shard's part, given twice or missing is refused, naming the file and field.
-std::vector<std::vector<core::TrialRow>> mergeRows(const std::vector<ShardManifest>& shards,
-                                                   const std::vector<BatchShape>& shapes,
-                                                   const std::vector<core::WorldKind>& kinds, uint64_t first_seed);
+std::vector<std::vector<lab::TrialRow>> mergeRows(const std::vector<ShardManifest>& shards,
+                                                  const std::vector<BatchShape>& shapes,
+                                                  const std::vector<lab::WorldKind>& kinds, uint64_t first_seed);
 
 }  // namespace tools
 }  // namespace lm_nav

@@ -59,11 +59,11 @@ void benchLocator(const lm_nav::core::World& w, const std::string& label)
 
 void benchGenerator(const std::string& spec, int n)
 {
-  lm_nav::core::GeneratorParams p;
-  lm_nav::core::applyGeneratorSpec(p, spec);
+  lm_nav::lab::GeneratorParams p;
+  lm_nav::lab::applyGeneratorSpec(p, spec);
   const auto t0 = Clock::now();
   size_t landmarks = 0;
-  lm_nav::core::WorldGenerator generator;  // one for every world, as the batch keeps one per thread
+  lm_nav::lab::WorldGenerator generator;  // one for every world, as the batch keeps one per thread
   for (int i = 0; i < n; ++i)
   {
     lm_nav::core::Rng rng(1000 + i);
@@ -94,9 +94,9 @@ void benchPack()
   const auto t0 = Clock::now();
   std::istringstream in(text);
   lm_nav::core::RoutePacker packer;
-  lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
+  lm_nav::lab::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
   std::ostringstream out;
-  lm_nav::core::writeRecords(out, packer.packed().records());
+  lm_nav::lab::writeRecords(out, packer.packed().records());
   const double s = secondsSince(t0);
   std::printf("lm_route pack: %zu triples (%.1f MB) -> %zu records in %.3f s = %.2f M triples/s\n", triples,
               text.size() / 1e6, packer.records().size(), s, triples / s / 1e6);
@@ -104,19 +104,19 @@ void benchPack()
 
 void benchTrials(int n)
 {
-  lm_nav::core::GeneratorParams gp;
+  lm_nav::lab::GeneratorParams gp;
   gp.obstacles = true;
   std::vector<lm_nav::core::World> worlds;
   for (int i = 0; i < n; ++i)
   {
     lm_nav::core::Rng rng(500 + i);
-    worlds.push_back(lm_nav::core::generateWorld(gp, rng));
+    worlds.push_back(lm_nav::lab::generateWorld(gp, rng));
   }
   const auto t0 = Clock::now();
   long ticks = 0;
   for (int i = 0; i < n; ++i)
   {
-    const lm_nav::core::TrialResult r = lm_nav::core::runTrial(worlds[i], lm_nav::core::TrialParams(), 500 + i);
+    const lm_nav::lab::TrialResult r = lm_nav::lab::runTrial(worlds[i], lm_nav::core::TrialParams(), 500 + i);
     ticks += r.scout_steps + r.scout_home_steps;
     for (const auto& f : r.followers)
       ticks += f.steps + f.home_steps;
@@ -147,13 +147,13 @@ int main(int argc, char** argv)
     if (!cl.parse(argc, argv))
       return 0;
     const std::string world_file = world_opt.value_or(lm_nav::tools::configDir() + "/worlds/default.yaml");
-    benchLocator(lm_nav::core::loadWorld(world_file), world_file);
+    benchLocator(lm_nav::lab::loadWorld(world_file), world_file);
     for (const char* spec : {"obstacles=no,landmarks=regular", "obstacles=no,landmarks=irregular",
                              "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
       benchGenerator(spec, 40);
     benchPack();
     benchTrials(100);
-    lm_nav::core::writeStdout("");  // flushes and checks what was printed
+    lm_nav::lab::writeStdout("");  // flushes and checks what was printed
   }
   catch (const UsageError& e)
   {

@@ -38,23 +38,23 @@ constexpr size_t kMaxSettings = 16;
 
 int main(int argc, char** argv)
 {
-  long trials = 100, jobs = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), lm_nav::core::kMaxJobs);
+  long trials = 100, jobs = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), lm_nav::lab::kMaxJobs);
   uint64_t seed = 1;
   std::optional<std::string> preset, params, sweep, out;
   bool quiet = false;
-  lm_nav::core::ExperimentParams base;
-  std::vector<std::pair<std::string, lm_nav::core::ExperimentParams>> settings;
+  lm_nav::lab::ExperimentParams base;
+  std::vector<std::pair<std::string, lm_nav::lab::ExperimentParams>> settings;
   try
   {
     lm_nav::cli::CommandLine cl("lm_camera_survey", kDescription, kFooter);
     cl.root()
-        .integer("trials", "N", trials, 1, lm_nav::core::kMaxTrials, "trials per kind (default 100)")
+        .integer("trials", "N", trials, 1, lm_nav::lab::kMaxTrials, "trials per kind (default 100)")
         .seed("seed", "S", seed, "the first seed (default 1)")
         .text("preset", "P", preset, "a parameter preset applied before --params (paper, lm_nav, or a YAML file)")
         .text("params", "SPEC", params, "trial parameters key=value,... as for lm_trial (image_* among them)")
         .text("sweep", "KEY=V1,V2,...[;KEY=...]", sweep,
               "camera settings compared besides the default (default image_noise=4,8,16;image_width=180,720)")
-        .integer("jobs", "J", jobs, 1, lm_nav::core::kMaxJobs, "worker threads (results do not depend on it)")
+        .integer("jobs", "J", jobs, 1, lm_nav::lab::kMaxJobs, "worker threads (results do not depend on it)")
         .text("out", "DIR", out, "writes DIR/perception.md and DIR/perception.csv")
         .flag("quiet", quiet, "no progress line");
     if (!cl.parse(argc, argv))
@@ -64,7 +64,7 @@ int main(int argc, char** argv)
     base.first_seed = seed;
     base.jobs = static_cast<int>(jobs);
     if (preset && !preset->empty())
-      lm_nav::core::applyParamFile(base.trial, lm_nav::core::presetPath(*preset, lm_nav::tools::configDir()));
+      lm_nav::lab::applyParamFile(base.trial, lm_nav::lab::presetPath(*preset, lm_nav::tools::configDir()));
     try
     {
       lm_nav::core::applyTrialSpec(base.trial, params.value_or(""));
@@ -77,10 +77,10 @@ int main(int argc, char** argv)
     try
     {
       for (const auto& [key, values] :
-           lm_nav::core::parseSweeps(base, sweep.value_or("image_noise=4,8,16;image_width=180,720")))
+           lm_nav::lab::parseSweeps(base, sweep.value_or("image_noise=4,8,16;image_width=180,720")))
       {
         for (const std::string& v : values)
-          settings.emplace_back(key + "=" + v, lm_nav::core::withSweepValue(base, key, v));
+          settings.emplace_back(key + "=" + v, lm_nav::lab::withSweepValue(base, key, v));
       }
     }
     catch (const std::invalid_argument& e)
@@ -98,28 +98,28 @@ int main(int argc, char** argv)
   }
   try
   {
-    std::vector<lm_nav::core::CameraComparison> runs;
+    std::vector<lm_nav::lab::CameraComparison> runs;
     for (const auto& [label, p] : settings)
     {
       std::function<void(size_t, size_t)> progress;
       if (!quiet)
         progress = [&label](size_t done, size_t total)
         { std::cerr << "\rlm_camera_survey: " << label << " " << done << "/" << total << std::flush; };
-      runs.push_back(lm_nav::core::compareCamera(p, label, progress));
+      runs.push_back(lm_nav::lab::compareCamera(p, label, progress));
       if (!quiet)
         std::cerr << "\n";
     }
     const std::string text = "the camera beside the truth (route follower, " + std::to_string(trials) +
                              " trials per kind, seeds " + std::to_string(seed) + ".." +
                              std::to_string(seed + static_cast<uint64_t>(trials) - 1) + "):\n" +
-                             lm_nav::core::perceptionReport(runs, false);
-    lm_nav::core::OutputFiles files;
+                             lm_nav::lab::perceptionReport(runs, false);
+    lm_nav::lab::OutputFiles files;
     if (out)
     {
       files.makeFolder(*out);
       files.add(*out + "/perception.md",
-                "# The camera beside the truth\n\n" + lm_nav::core::perceptionReport(runs, true));
-      files.add(*out + "/perception.csv", lm_nav::core::perceptionCsv(runs));
+                "# The camera beside the truth\n\n" + lm_nav::lab::perceptionReport(runs, true));
+      files.add(*out + "/perception.csv", lm_nav::lab::perceptionCsv(runs));
     }
     files.commit(text);
   }

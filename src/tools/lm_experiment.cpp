@@ -31,6 +31,7 @@
 namespace
 {
 namespace core = lm_nav::core;
+namespace lab = lm_nav::lab;
 using lm_nav::cli::UsageError;
 
 const char* kDescription = R"(Runs N seeded trials (default 50) on each kind of generated world (obstacles yes/no x
@@ -94,9 +95,9 @@ lm_nav::tools::Fields digests(const BatchOptions& o)
   if (o.world)
     files.emplace_back("digest-world", *o.world);
   if (o.preset && !o.preset->empty())
-    files.emplace_back("digest-preset", core::presetPath(*o.preset, config_dir));
+    files.emplace_back("digest-preset", lab::presetPath(*o.preset, config_dir));
   if (o.deviations)
-    files.emplace_back("digest-paper-preset", core::presetPath("paper", config_dir));
+    files.emplace_back("digest-paper-preset", lab::presetPath("paper", config_dir));
   lm_nav::tools::Fields out;
   for (const auto& [key, path] : files)
   {
@@ -134,9 +135,9 @@ BatchOptions fromFields(const lm_nav::tools::ShardManifest& m)
       if (text)
         *text = value;
       else if (key == "trials")
-        o.trials = lm_nav::cli::parseInt("field 'trials'", value, 1, core::kMaxTrials);
+        o.trials = lm_nav::cli::parseInt("field 'trials'", value, 1, lab::kMaxTrials);
       else if (key == "sweep-trials")
-        o.sweep_trials = lm_nav::cli::parseInt("field 'sweep-trials'", value, 0, core::kMaxTrials);
+        o.sweep_trials = lm_nav::cli::parseInt("field 'sweep-trials'", value, 0, lab::kMaxTrials);
       else if (key == "seed")
         o.seed = lm_nav::cli::parseSeed("field 'seed'", value);
       else if (key == "deviations" && (value == "yes" || value == "no"))
@@ -154,30 +155,30 @@ BatchOptions fromFields(const lm_nav::tools::ShardManifest& m)
   return o;
 }
 
-core::WorldKind parseKind(const std::string& text)
+lab::WorldKind parseKind(const std::string& text)
 {
-  core::GeneratorParams gp;
-  core::applyGeneratorSpec(gp, text);
-  return core::WorldKind{gp.obstacles, gp.layout, {}};
+  lab::GeneratorParams gp;
+  lab::applyGeneratorSpec(gp, text);
+  return lab::WorldKind{gp.obstacles, gp.layout, {}};
 }
 
 /// A batch configured from its options, every check on them done.
 struct Batch
 {
-  core::ExperimentParams p;
-  std::vector<core::PaperRow> paper;
+  lab::ExperimentParams p;
+  std::vector<lab::PaperRow> paper;
   std::string preset;
   std::vector<std::pair<std::string, std::vector<std::string>>> sweeps;
   std::vector<std::pair<std::string, std::string>> paper_values;  ///< with --deviations
-  std::vector<core::Deviation> ablation;                          ///< with --ablation: the rules, no rows yet
+  std::vector<lab::Deviation> ablation;                           ///< with --ablation: the rules, no rows yet
   int sweep_trials = 0;
 };
 
-std::vector<core::WorldKind> parseKinds(const std::string& kinds)
+std::vector<lab::WorldKind> parseKinds(const std::string& kinds)
 {
   if (kinds == "all")
-    return core::tableKinds();
-  std::vector<core::WorldKind> out;
+    return lab::tableKinds();
+  std::vector<lab::WorldKind> out;
   size_t start = 0;
   while (start <= kinds.size())
   {
@@ -198,11 +199,11 @@ std::vector<core::WorldKind> parseKinds(const std::string& kinds)
   return out;
 }
 
-void configureWorlds(core::ExperimentParams& p, const BatchOptions& o)
+void configureWorlds(lab::ExperimentParams& p, const BatchOptions& o)
 {
   try
   {
-    core::applyGeneratorSpec(p.world, o.world_params.value_or(""));
+    lab::applyGeneratorSpec(p.world, o.world_params.value_or(""));
     p.kinds = parseKinds(o.kinds.value_or("all"));
   }
   catch (const std::invalid_argument& e)
@@ -211,8 +212,8 @@ void configureWorlds(core::ExperimentParams& p, const BatchOptions& o)
   }
   if (const auto& file = o.world)
   {
-    auto world = std::make_shared<core::World>(core::loadWorld(*file));
-    core::WorldKind kind = p.kinds.size() == 1 ? p.kinds[0] : core::WorldKind();
+    auto world = std::make_shared<core::World>(lab::loadWorld(*file));
+    lab::WorldKind kind = p.kinds.size() == 1 ? p.kinds[0] : lab::WorldKind();
     kind.obstacles = world->obstacleCellCount() > 0;
     const size_t slash = file->find_last_of('/');
     kind.label = "world " + (slash == std::string::npos ? *file : file->substr(slash + 1));
@@ -224,21 +225,21 @@ void configureWorlds(core::ExperimentParams& p, const BatchOptions& o)
 Batch configure(const BatchOptions& o)
 {
   Batch b;
-  core::ExperimentParams& p = b.p;
+  lab::ExperimentParams& p = b.p;
   p.trials_per_kind = static_cast<int>(o.trials);
   p.first_seed = o.seed;
   const std::string topo = o.topology.value_or("mixed");
   if (topo == "mixed")
-    p.topology = core::TopologyMix::Mixed;
+    p.topology = lab::TopologyMix::Mixed;
   else if (topo == "bounded")
-    p.topology = core::TopologyMix::Bounded;
+    p.topology = lab::TopologyMix::Bounded;
   else if (topo == "torus")
-    p.topology = core::TopologyMix::Torus;
+    p.topology = lab::TopologyMix::Torus;
   else
     throw UsageError("--topology '" + topo + "': expected mixed, bounded or torus");
   try
   {
-    p.followers = core::parseFollowerKinds(o.followers.value_or("route"));
+    p.followers = lab::parseFollowerKinds(o.followers.value_or("route"));
   }
   catch (const std::invalid_argument& e)
   {
@@ -247,7 +248,7 @@ Batch configure(const BatchOptions& o)
   const std::string config_dir = lm_nav::tools::configDir();
   b.preset = o.preset.value_or("");
   if (!b.preset.empty())
-    core::applyParamFile(p.trial, core::presetPath(b.preset, config_dir));
+    lab::applyParamFile(p.trial, lab::presetPath(b.preset, config_dir));
   try
   {
     core::applyTrialSpec(p.trial, o.params.value_or(""));
@@ -257,10 +258,10 @@ Batch configure(const BatchOptions& o)
     throw UsageError(std::string("--params: ") + e.what());
   }
   configureWorlds(p, o);
-  b.paper = core::loadPaperTable(o.paper.value_or(config_dir + "/reference/paper_table3.csv"));
+  b.paper = lab::loadPaperTable(o.paper.value_or(config_dir + "/reference/paper_table3.csv"));
   try
   {
-    b.sweeps = core::parseSweeps(p, o.sweep.value_or(""));
+    b.sweeps = lab::parseSweeps(p, o.sweep.value_or(""));
   }
   catch (const std::invalid_argument& e)
   {
@@ -268,9 +269,9 @@ Batch configure(const BatchOptions& o)
   }
   b.sweep_trials = o.sweep_trials > 0 ? static_cast<int>(o.sweep_trials) : p.trials_per_kind;
   if (o.deviations)
-    b.paper_values = core::loadParamFile(core::presetPath("paper", config_dir));
+    b.paper_values = lab::loadParamFile(lab::presetPath("paper", config_dir));
   if (o.ablation)
-    b.ablation = core::ablationRules(p.trial);
+    b.ablation = lab::ablationRules(p.trial);
   return b;
 }
 
@@ -279,7 +280,7 @@ struct Planned
 {
   lm_nav::tools::BatchShape shape;  ///< its name in a shard's rows.csv
   std::string progress;
-  core::ExperimentParams params;
+  lab::ExperimentParams params;
 };
 
 std::vector<Planned> plan(const Batch& b)
@@ -287,15 +288,15 @@ std::vector<Planned> plan(const Batch& b)
   std::vector<Planned> out = {{{"main", static_cast<size_t>(b.p.trials_per_kind)}, "trials", b.p}};
   for (const auto& [key, value] : b.paper_values)
   {
-    core::ExperimentParams d = b.p;
-    d.followers = {core::FollowerKind::Route};
+    lab::ExperimentParams d = b.p;
+    d.followers = {lab::FollowerKind::Route};
     core::setTrialParam(d.trial, key, value);
     out.push_back({{"deviation " + key, static_cast<size_t>(d.trials_per_kind)}, "deviation " + key, d});
   }
-  for (const core::Deviation& rule : b.ablation)
+  for (const lab::Deviation& rule : b.ablation)
   {
-    core::ExperimentParams a = b.p;
-    a.followers = {core::FollowerKind::Route};
+    lab::ExperimentParams a = b.p;
+    a.followers = {lab::FollowerKind::Route};
     core::setTrialParam(a.trial, rule.key, rule.paper);
     out.push_back({{"ablation " + rule.key, static_cast<size_t>(a.trials_per_kind)}, "without " + rule.key, a});
   }
@@ -303,7 +304,7 @@ std::vector<Planned> plan(const Batch& b)
   {
     for (const std::string& v : values)
     {
-      core::ExperimentParams sp = core::withSweepValue(b.p, key, v);
+      lab::ExperimentParams sp = lab::withSweepValue(b.p, key, v);
       sp.trials_per_kind = b.sweep_trials;
       out.push_back(
           {{"sweep " + key + "=" + v, static_cast<size_t>(sp.trials_per_kind)}, "sweep " + key + "=" + v, sp});
@@ -312,8 +313,8 @@ std::vector<Planned> plan(const Batch& b)
   return out;
 }
 
-/// The index core::experimentTrial takes for row `r` of the batch `p`.
-size_t trialIndexOf(const core::ExperimentParams& p, const core::TrialRow& r)
+/// The index lab::experimentTrial takes for row `r` of the batch `p`.
+size_t trialIndexOf(const lab::ExperimentParams& p, const lab::TrialRow& r)
 {
   for (size_t k = 0; k < p.kinds.size(); ++k)
   {
@@ -324,22 +325,22 @@ size_t trialIndexOf(const core::ExperimentParams& p, const core::TrialRow& r)
 }
 
 /// A trial rerun in full for its picture (the batch keeps figures only), on the trial's own world.
-std::string picture(const core::ExperimentParams& p, const core::TrialRow& r)
+std::string picture(const lab::ExperimentParams& p, const lab::TrialRow& r)
 {
-  const core::ExperimentTrial t = core::experimentTrial(p, trialIndexOf(p, r));
-  const core::TrialResult full = core::runTrial(*t.world, p.trial, t.seed, {p.followers.front()});
-  return core::encodePng(core::renderTrial(
+  const lab::ExperimentTrial t = lab::experimentTrial(p, trialIndexOf(p, r));
+  const lab::TrialResult full = lab::runTrial(*t.world, p.trial, t.seed, {p.followers.front()});
+  return lab::encodePng(lab::renderTrial(
       *t.world, full, t.kind.name() + ", " + core::toString(t.topology) + ", seed " + std::to_string(t.seed)));
 }
 
 /// The main picture and one example of each outcome, in the style of the paper's figure 5.
-void pictures(const core::ExperimentParams& p, const std::vector<core::TrialRow>& rows,
+void pictures(const lab::ExperimentParams& p, const std::vector<lab::TrialRow>& rows,
               const std::function<void(const std::string&, const std::string&)>& write,
               std::vector<std::pair<std::string, std::string>>& listed)
 {
   // The main picture: of the last kind's successful trials, the one whose scout route is closest
   // to 300 steps (a long route, where cutting the path shows).
-  const core::TrialRow* pick = nullptr;
+  const lab::TrialRow* pick = nullptr;
   for (const auto& r : rows)
   {
     const auto* f = r.result.followers.empty() ? nullptr : &r.result.followers.front();
@@ -349,7 +350,7 @@ void pictures(const core::ExperimentParams& p, const std::vector<core::TrialRow>
   }
   if (pick)
     write("trial.png", picture(p, *pick));
-  using Outcome = std::function<bool(const core::TrialResult&, const core::FollowerOutcome&)>;
+  using Outcome = std::function<bool(const lab::TrialResult&, const lab::FollowerOutcome&)>;
   const std::vector<std::tuple<std::string, std::string, Outcome>> outcomes = {
       {"repeats the route", "outcome_repeats.png",
        [](const auto& r, const auto& f)
@@ -376,7 +377,7 @@ void pictures(const core::ExperimentParams& p, const std::vector<core::TrialRow>
 /// Removes, with the commit, every file in `out` that a run of this tool writes and this one does
 /// not (`ours`; a sweep's picture is plot_sweep.py's, from this run's sweep.csv): a sweep's files
 /// beside a report without a sweep would be read as this run's.
-void removeStale(const std::string& out, const std::vector<std::string>& ours, core::OutputFiles& files)
+void removeStale(const std::string& out, const std::vector<std::string>& ours, lab::OutputFiles& files)
 {
   std::vector<std::string> names = {
       "trials.csv",          "table3.csv",       "report.txt",           "report.md",         "sweep.csv", "trial.png",
@@ -400,16 +401,16 @@ void removeStale(const std::string& out, const std::vector<std::string>& ours, c
 
 /// The report and, with `out`, every file of the folder, from the rows of every planned batch;
 /// returns what goes to standard output.
-std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows, const std::optional<std::string>& out,
-                   core::OutputFiles& files)
+std::string report(const Batch& b, std::vector<std::vector<lab::TrialRow>> rows, const std::optional<std::string>& out,
+                   lab::OutputFiles& files)
 {
-  const core::ExperimentParams& p = b.p;
-  const std::vector<core::TrialRow>& main_rows = rows[0];
-  std::vector<core::Deviation> deviations;
+  const lab::ExperimentParams& p = b.p;
+  const std::vector<lab::TrialRow>& main_rows = rows[0];
+  std::vector<lab::Deviation> deviations;
   size_t next = 1;
   for (const auto& [key, value] : b.paper_values)
   {
-    core::Deviation dev;
+    lab::Deviation dev;
     dev.key = key;
     for (const auto& kv : core::trialParamValues(p.trial))
       dev.ours = kv.first == key ? kv.second : dev.ours;
@@ -417,10 +418,10 @@ std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows
     dev.rows = std::move(rows[next++]);
     deviations.push_back(std::move(dev));
   }
-  std::vector<core::Deviation> ablation = b.ablation;
-  for (core::Deviation& rule : ablation)
+  std::vector<lab::Deviation> ablation = b.ablation;
+  for (lab::Deviation& rule : ablation)
     rule.rows = std::move(rows[next++]);
-  core::ReportInputs report_in;
+  lab::ReportInputs report_in;
   report_in.params = &p;
   report_in.rows = &main_rows;
   report_in.paper = &b.paper;
@@ -430,25 +431,25 @@ std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows
   std::string sweep_csv;
   for (const auto& [key, values] : b.sweeps)
   {
-    core::ReportInputs::Sweep sw;
+    lab::ReportInputs::Sweep sw;
     sw.key = key;
     sw.png = "sweep_" + key + ".png";
     for (const std::string& v : values)
       sw.points.push_back({v, std::move(rows[next++])});
-    const std::string csv = core::sweepCsv(key, sw.points, p);
+    const std::string csv = lab::sweepCsv(key, sw.points, p);
     sweep_csv += sweep_csv.empty() ? csv : csv.substr(csv.find('\n') + 1);
     report_in.sweeps.push_back(std::move(sw));
   }
 
-  std::string text = core::experimentReport(main_rows, b.paper, p);
+  std::string text = lab::experimentReport(main_rows, b.paper, p);
   if (!deviations.empty())
     text +=
         "\ndeviations from the paper (follower route, all kinds; each parameter at the paper's value, all "
         "else default; change paired by trial):\n" +
-        core::deviationsTable(main_rows, deviations, false);
+        lab::deviationsTable(main_rows, deviations, false);
   if (!ablation.empty())
     text += "\nablation (follower route, all kinds; each rule removed alone; change paired by trial):\n" +
-            core::ablationTable(main_rows, ablation, false);
+            lab::ablationTable(main_rows, ablation, false);
   std::string printed = text;
   if (!out)
     return printed;
@@ -458,19 +459,19 @@ std::string report(const Batch& b, std::vector<std::vector<core::TrialRow>> rows
     files.add(*out + "/" + name, content);
     written.push_back(name);
   };
-  write("trials.csv", core::trialsCsv(main_rows));
-  write("table3.csv", core::table3Csv(main_rows, b.paper, p.followers));
+  write("trials.csv", lab::trialsCsv(main_rows));
+  write("table3.csv", lab::table3Csv(main_rows, b.paper, p.followers));
   write("report.txt", text);
   if (!sweep_csv.empty())
     write("sweep.csv", sweep_csv);
   pictures(p, main_rows, write, report_in.pictures);
-  write("report.md", core::reportMarkdown(report_in));
+  write("report.md", lab::reportMarkdown(report_in));
   for (const auto& sw : report_in.sweeps)
     written.push_back(sw.png);
   removeStale(*out, written, files);
   printed +=
       lm_nav::cli::format("\nwritten: %s/{report.txt,report.md,table3.csv,trials.csv,trial.png,outcome_*.png%s}\n",
-                          core::trimSlashes(*out).c_str(), sweep_csv.empty() ? "" : ",sweep.csv");
+                          lab::trimSlashes(*out).c_str(), sweep_csv.empty() ? "" : ",sweep.csv");
   return printed;
 }
 
@@ -488,7 +489,7 @@ std::function<void(size_t, size_t)> progress(bool quiet, const std::string& what
 
 void addBatchOptions(lm_nav::cli::Command& c, BatchOptions& o)
 {
-  c.integer("trials", "N", o.trials, 1, core::kMaxTrials,
+  c.integer("trials", "N", o.trials, 1, lab::kMaxTrials,
             "trials per kind; trial i uses seed S + i for its world and its robots")
       .seed("seed", "S", o.seed, "first seed (default 1)")
       .text("topology", "T", o.topology, "mixed (default: bounded and torus alternating by seed), bounded or torus")
@@ -517,7 +518,7 @@ void addBatchOptions(lm_nav::cli::Command& c, BatchOptions& o)
             "repeats the batch per value of a parameter (trial or generator parameter, or\n"
             "target_distance=LO-HI): success and step change per value and follower;\n"
             "several sweeps separated by ';'")
-      .integer("sweep-trials", "N", o.sweep_trials, 1, core::kMaxTrials,
+      .integer("sweep-trials", "N", o.sweep_trials, 1, lab::kMaxTrials,
                "trials per kind for each sweep value (default: --trials)")
       .needs("sweep-trials", "sweep")
       .excludes("world", "world-params")
@@ -525,7 +526,7 @@ void addBatchOptions(lm_nav::cli::Command& c, BatchOptions& o)
 }
 
 /// Reads and checks the shards of `dirs`, and prepares the merged run's report and files.
-std::string merge(const std::vector<std::string>& dirs, const std::optional<std::string>& out, core::OutputFiles& files)
+std::string merge(const std::vector<std::string>& dirs, const std::optional<std::string>& out, lab::OutputFiles& files)
 {
   std::vector<lm_nav::tools::ShardManifest> shards;
   for (const std::string& dir : dirs)
@@ -552,8 +553,8 @@ std::string merge(const std::vector<std::string>& dirs, const std::optional<std:
 }
 /// A shard's folder: its manifest and the rows of every planned batch; returns the note printed.
 std::string shardOutput(const Batch& b, const std::vector<Planned>& planned,
-                        const std::vector<std::vector<core::TrialRow>>& rows, const std::string& manifest_text,
-                        const std::string& out, core::OutputFiles& files)
+                        const std::vector<std::vector<lab::TrialRow>>& rows, const std::string& manifest_text,
+                        const std::string& out, lab::OutputFiles& files)
 {
   std::string text = lm_nav::tools::rowsHeader();
   size_t trials = 0;
@@ -566,19 +567,19 @@ std::string shardOutput(const Batch& b, const std::vector<Planned>& planned,
   files.add(out + "/rows.csv", text);
   removeStale(out, {"shard.txt", "rows.csv"}, files);
   return lm_nav::cli::format("shard %d/%d: %zu trials; written: %s/{shard.txt,rows.csv}\n", b.p.shard_index,
-                             b.p.shard_count, trials, core::trimSlashes(out).c_str());
+                             b.p.shard_count, trials, lab::trimSlashes(out).c_str());
 }
 
 /// Every planned batch in turn, on the run's jobs and shard.
-std::vector<std::vector<core::TrialRow>> runPlanned(const Batch& b, std::vector<Planned>& planned, bool quiet)
+std::vector<std::vector<lab::TrialRow>> runPlanned(const Batch& b, std::vector<Planned>& planned, bool quiet)
 {
-  std::vector<std::vector<core::TrialRow>> rows;
+  std::vector<std::vector<lab::TrialRow>> rows;
   for (Planned& pl : planned)
   {
     pl.params.jobs = b.p.jobs;
     pl.params.shard_index = b.p.shard_index;
     pl.params.shard_count = b.p.shard_count;
-    rows.push_back(core::runExperiment(pl.params, progress(quiet, pl.progress)));
+    rows.push_back(lab::runExperiment(pl.params, progress(quiet, pl.progress)));
   }
   return rows;
 }
@@ -599,13 +600,13 @@ int main(int argc, char** argv)
   {
     lm_nav::cli::CommandLine cl("lm_experiment", kDescription, kFooter);
     BatchOptions o;
-    long jobs = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), core::kMaxJobs);
+    long jobs = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), lab::kMaxJobs);
     std::optional<std::string> out, shard_text, merge_out;
     bool quiet_flag = false;
     std::vector<std::string> merge_dirs;
     addBatchOptions(cl.root(), o);
     cl.root()
-        .integer("jobs", "J", jobs, 1, core::kMaxJobs,
+        .integer("jobs", "J", jobs, 1, lab::kMaxJobs,
                  "worker threads (default: the number of cores); results do not depend on it")
         .text("shard", "K/N", shard_text, "runs part K of N of every batch only, for merge (needs --out)")
         .text("out", "DIR", out,
@@ -620,7 +621,7 @@ int main(int argc, char** argv)
     if (!cl.parse(argc, argv))
       return 0;
 
-    core::OutputFiles files;
+    lab::OutputFiles files;
     if (merge_cmd.chosen())
     {
       // The batch's options come from the shards: one given here would be silently ignored.
@@ -647,7 +648,7 @@ int main(int argc, char** argv)
     if (out)
       files.makeFolder(*out);
     const bool quiet = quiet_flag || !isatty(fileno(stderr));
-    std::vector<std::vector<core::TrialRow>> rows = runPlanned(b, planned, quiet);
+    std::vector<std::vector<lab::TrialRow>> rows = runPlanned(b, planned, quiet);
     if (!shard_text)
     {
       files.commit(report(b, std::move(rows), out, files));

@@ -127,7 +127,7 @@ int encode(std::istream& in, const std::string& target)
   std::vector<uint8_t> bytes;
   try
   {
-    bytes = lm_nav::core::encodeRoute(lm_nav::core::PackedRoute(lm_nav::core::readRecords(in), target));
+    bytes = lm_nav::core::encodeRoute(lm_nav::core::PackedRoute(lm_nav::lab::readRecords(in), target));
   }
   catch (const std::runtime_error& e)  // RouteFormatError, RouteCodecError
   {
@@ -152,7 +152,7 @@ int decode(const std::string& file)
     const lm_nav::core::PackedRoute route = lm_nav::core::decodeRoute(bytes);
     if (!route.targetColour().empty())
       out << "# target: " << route.targetColour() << '\n';
-    lm_nav::core::writeRecords(out, route.records());
+    lm_nav::lab::writeRecords(out, route.records());
   }
   catch (const lm_nav::core::RouteCodecError& e)
   {
@@ -176,7 +176,7 @@ int wireStats(std::istream& in, std::ostream& out)
   lm_nav::core::WireCost w;
   try
   {
-    raw = lm_nav::core::readRawTriples(in);
+    raw = lm_nav::lab::readRawTriples(in);
     w = lm_nav::core::wireCost(lm_nav::core::pack(raw), raw, raw.empty() ? 0 : raw.back().step);
   }
   catch (const std::runtime_error& e)
@@ -202,7 +202,7 @@ int packStreaming(std::istream& in, const std::string& file)
     std::cerr << "lm_route: cannot create a temporary file for the output: " << std::strerror(errno) << "\n";
     return 2;
   }
-  std::string chunk = std::string(lm_nav::core::kRecordHeader) + "\n";
+  std::string chunk = std::string(lm_nav::lab::kRecordHeader) + "\n";
   bool spooled = true;
   auto flush = [&]()
   {
@@ -212,15 +212,15 @@ int packStreaming(std::istream& in, const std::string& file)
   lm_nav::core::StreamingRoutePacker packer(
       [&](const lm_nav::core::RouteRecord& r)
       {
-        lm_nav::core::appendRecord(chunk, r);
+        lm_nav::lab::appendRecord(chunk, r);
         if (chunk.size() >= (1u << 16))
           flush();
       });
   try
   {
-    lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
+    lm_nav::lab::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
   }
-  catch (const lm_nav::core::RouteFormatError& e)
+  catch (const lm_nav::lab::RouteFormatError& e)
   {
     std::cerr << e.what() << "\n";
     return 2;
@@ -256,7 +256,7 @@ int packStreaming(std::istream& in, const std::string& file)
 void countStats(std::istream& in, std::ostream& out)
 {
   lm_nav::core::StreamingRoutePacker packer([](const lm_nav::core::RouteRecord&) {});
-  lm_nav::core::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
+  lm_nav::lab::readRawTriples(in, [&](const lm_nav::core::RawTriple& t) { packer.add(t); });
   const size_t raw = packer.rawCount();
   const size_t packed = packer.recordCount();
   char ratio[64];
@@ -282,13 +282,13 @@ int statsOrPlan(std::istream& in, const std::string& file, bool stats, bool wire
     }
     else
     {
-      const lm_nav::core::PackedRoute route(lm_nav::core::readRecords(in));
+      const lm_nav::core::PackedRoute route(lm_nav::lab::readRecords(in));
       lm_nav::core::FollowerParams follower;
       follower.side_bypass = !paper_sides;
-      lm_nav::core::writePlan(out, lm_nav::core::followerPlan(route, follower, reverse));
+      lm_nav::lab::writePlan(out, lm_nav::core::followerPlan(route, follower, reverse));
     }
   }
-  catch (const lm_nav::core::RouteFormatError& e)
+  catch (const lm_nav::lab::RouteFormatError& e)
   {
     std::cerr << e.what() << "\n";
     return 2;

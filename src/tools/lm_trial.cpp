@@ -30,7 +30,7 @@ Exit status: 0 the first follower reached the target, 1 it did not, 2 bad argume
 an output that cannot be written (then no output is changed).
 )";
 
-std::string traceCsv(const lm_nav::core::TrialResult& r)
+std::string traceCsv(const lm_nav::lab::TrialResult& r)
 {
   std::ostringstream out;
   out << "robot,tick,automaton,state,action,current_point,x,y,heading_deg\n";
@@ -54,7 +54,7 @@ std::string traceCsv(const lm_nav::core::TrialResult& r)
   for (const auto& f : r.followers)
   {
     // The route follower keeps its plain name; a baseline is named by its kind.
-    const std::string name = f.kind == lm_nav::core::FollowerKind::Route ? "follower" : toString(f.kind);
+    const std::string name = f.kind == lm_nav::lab::FollowerKind::Route ? "follower" : toString(f.kind);
     dump(name, f.run.trace, f.run.trajectory);
     if (f.home_run)
       dump(name + "_home", f.home.trace, f.home.trajectory);
@@ -64,7 +64,7 @@ std::string traceCsv(const lm_nav::core::TrialResult& r)
 }
 
 std::string summary(const std::string& world_name, const lm_nav::core::World& world,
-                    const lm_nav::core::TrialParams& params, const lm_nav::core::TrialResult& r)
+                    const lm_nav::core::TrialParams& params, const lm_nav::lab::TrialResult& r)
 {
   using lm_nav::cli::format;
   std::string out = format("world: %s, %d x %d %s, %zu landmarks\n", world_name.c_str(), world.width(), world.height(),
@@ -72,7 +72,7 @@ std::string summary(const std::string& world_name, const lm_nav::core::World& wo
   out += format("scout: %s after %d steps; raw route %zu triples, packed %zu records (%.1f %%); %s route\n",
                 r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.raw_points,
                 r.packed_points, r.raw_points ? 100.0 * r.packed_points / r.raw_points : 0.0,
-                lm_nav::core::toString(r.route_class));
+                lm_nav::lab::toString(r.route_class));
   for (const auto& f : r.followers)
   {
     out += format("follower %s: %s after %d steps (%.0f %% of the scout's), %d searching, cut=%s, budget %s\n",
@@ -98,7 +98,7 @@ lm_nav::core::TrialParams trialParams(const std::optional<std::string>& preset, 
 {
   lm_nav::core::TrialParams params;
   if (preset)
-    lm_nav::core::applyParamFile(params, lm_nav::core::presetPath(*preset, lm_nav::tools::configDir()));
+    lm_nav::lab::applyParamFile(params, lm_nav::lab::presetPath(*preset, lm_nav::tools::configDir()));
   try
   {
     lm_nav::core::applyTrialSpec(params, spec.value_or(""));
@@ -110,11 +110,11 @@ lm_nav::core::TrialParams trialParams(const std::optional<std::string>& preset, 
   return params;
 }
 
-std::vector<lm_nav::core::FollowerKind> followerKinds(const std::string& list)
+std::vector<lm_nav::lab::FollowerKind> followerKinds(const std::string& list)
 {
   try
   {
-    return lm_nav::core::parseFollowerKinds(list);
+    return lm_nav::lab::parseFollowerKinds(list);
   }
   catch (const std::invalid_argument& e)
   {
@@ -125,18 +125,18 @@ std::vector<lm_nav::core::FollowerKind> followerKinds(const std::string& list)
 /// The world the trial's own seed generates, its sensors' range the trial's.
 lm_nav::core::World generatedWorld(const std::string& spec, const lm_nav::core::TrialParams& params, uint64_t seed)
 {
-  lm_nav::core::GeneratorParams gp;
+  lm_nav::lab::GeneratorParams gp;
   try
   {
-    lm_nav::core::applyGeneratorSpec(gp, spec);
+    lm_nav::lab::applyGeneratorSpec(gp, spec);
   }
   catch (const std::invalid_argument& e)
   {
     throw lm_nav::cli::UsageError(std::string("--generate: ") + e.what());
   }
-  lm_nav::core::useSensors(gp, params.sim.sensors);
+  lm_nav::lab::useSensors(gp, params.sim.sensors);
   lm_nav::core::Rng rng(seed);
-  return lm_nav::core::generateWorld(gp, rng);
+  return lm_nav::lab::generateWorld(gp, rng);
 }
 }  // namespace
 
@@ -177,16 +177,16 @@ int main(int argc, char** argv)
     if (world_file.has_value() == generate.has_value())
       throw UsageError("give exactly one of --world FILE and --generate SPEC");
     const lm_nav::core::TrialParams params = trialParams(preset, params_spec);
-    const std::vector<lm_nav::core::FollowerKind> followers = followerKinds(followers_list.value_or("route"));
+    const std::vector<lm_nav::lab::FollowerKind> followers = followerKinds(followers_list.value_or("route"));
     const std::string world_name = world_file ? *world_file : "generated (" + *generate + ")";
     const lm_nav::core::World world =
-        world_file ? lm_nav::core::loadWorld(*world_file) : generatedWorld(*generate, params, seed);
+        world_file ? lm_nav::lab::loadWorld(*world_file) : generatedWorld(*generate, params, seed);
 
-    const lm_nav::core::TrialResult r = lm_nav::core::runTrial(world, params, seed, followers);
+    const lm_nav::lab::TrialResult r = lm_nav::lab::runTrial(world, params, seed, followers);
     // Every output is prepared first and committed together once every check has passed.
-    lm_nav::core::OutputFiles files;
+    lm_nav::lab::OutputFiles files;
     if (csv)
-      files.add(*csv, lm_nav::core::trialCsvHeader() + "\n" + lm_nav::core::trialCsvRows(r, "trial"));
+      files.add(*csv, lm_nav::lab::trialCsvHeader() + "\n" + lm_nav::lab::trialCsvRows(r, "trial"));
     if (trace)
       files.add(*trace, traceCsv(r));
     if (png)
@@ -194,7 +194,7 @@ int main(int argc, char** argv)
       const size_t slash = world_name.find_last_of('/');
       const std::string name = slash == std::string::npos ? world_name : world_name.substr(slash + 1);
       files.add(*png,
-                lm_nav::core::encodePng(lm_nav::core::renderTrial(world, r, name + ", seed " + std::to_string(seed))));
+                lm_nav::lab::encodePng(lm_nav::lab::renderTrial(world, r, name + ", seed " + std::to_string(seed))));
     }
     files.commit(summary(world_name, world, params, r));
     return !r.followers.empty() && r.followers.front().success ? 0 : 1;

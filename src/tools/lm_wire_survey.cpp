@@ -118,7 +118,7 @@ int main(int argc, char** argv)
   {
     lm_nav::cli::CommandLine cl("lm_wire_survey", kDescription, kFooter);
     cl.root()
-        .integer("trials", "N", trials, 1, lm_nav::core::kMaxTrials, "scouts per kind of world (default 500)")
+        .integer("trials", "N", trials, 1, lm_nav::lab::kMaxTrials, "scouts per kind of world (default 500)")
         .seed("first-seed", "S", first_seed, "the first seed (default 1)")
         .integer("max-ticks", "T", max_ticks, 1, kMaxTicks, "each scout's tick budget (default 1000)");
     if (!cl.parse(argc, argv))
@@ -137,24 +137,24 @@ int main(int argc, char** argv)
       lm_nav::cli::format("%-36s %-6s %6s %7s %5s | %7s %5s %5s %5s | %5s %5s | %7s %5s %5s %5s | %7s | %7s\n", "kind",
                           "class", "routes", "records", "max", "compact", "max", "/rec", "max", "only", "max",
                           "message", "max", "/rec", "max", "raw CSV", "traj");
-  for (const lm_nav::core::WorldKind& kind : lm_nav::core::tableKinds())
+  for (const lm_nav::lab::WorldKind& kind : lm_nav::lab::tableKinds())
   {
     std::map<std::string, Tally> by_class;
     for (long i = 0; i < trials; ++i)
     {
       const uint64_t seed = first_seed + static_cast<uint64_t>(i);
-      lm_nav::core::GeneratorParams gp;
+      lm_nav::lab::GeneratorParams gp;
       gp.obstacles = kind.obstacles;
       gp.layout = kind.layout;
       gp.topology = seed % 2 == 0 ? lm_nav::core::Topology::Torus : lm_nav::core::Topology::Bounded;
-      lm_nav::core::useSensors(gp, tp.sim.sensors);
+      lm_nav::lab::useSensors(gp, tp.sim.sensors);
       lm_nav::core::Rng rng(seed);
-      const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
+      const lm_nav::core::World world = lm_nav::lab::generateWorld(gp, rng);
       const lm_nav::core::ScoutRun run = lm_nav::core::runScout(world, tp, seed);
       if (!run.found)
         continue;
       const lm_nav::core::WireCost w = lm_nav::core::wireCost(run.packed, run.raw, run.steps);
-      const std::string cls = lm_nav::core::toString(lm_nav::core::routeClassOf(run.steps));
+      const std::string cls = lm_nav::lab::toString(lm_nav::lab::routeClassOf(run.steps));
       const size_t overhead = compactOverhead(run.packed, w.compact);
       for (Tally* t : {&by_class[cls], &by_class["all"], &all_by_class[cls], &all_by_class["all"]})
         t->add(w, overhead);
@@ -166,7 +166,7 @@ int main(int argc, char** argv)
     printRow(out, "all kinds", cls, all_by_class[cls]);
   try
   {
-    lm_nav::core::writeStdout(out);
+    lm_nav::lab::writeStdout(out);
   }
   catch (const std::exception& e)
   {

@@ -51,7 +51,7 @@ std::string summarise(const lm_nav::core::World& w, double view_range, int& stat
     out += format("target: '%s' at (%d, %d), %.1f cells from home\n", w.target()->colour.c_str(), w.target()->cell.x,
                   w.target()->cell.y, std::hypot(dx, dy));
   }
-  const auto uncovered = lm_nav::core::uncoveredCells(w, view_range, true);
+  const auto uncovered = lm_nav::lab::uncoveredCells(w, view_range, true);
   out += format("coverage: %zu free cells see no landmark within %.0f cells\n", uncovered.size(), view_range);
   status = uncovered.empty() ? 0 : 1;
   return out;
@@ -77,40 +77,40 @@ int main(int argc, char** argv)
         .text("out", "FILE.yaml", out, "writes the world file")
         .text("png", "FILE.png", png, png_help)
         .text("palette", "FILE.yaml", palette, palette_help)
-        .number("view-range", "R", view_range, 0.0, lm_nav::core::kMaxViewRange, range_help);
+        .number("view-range", "R", view_range, 0.0, lm_nav::lab::kMaxViewRange, range_help);
     lm_nav::cli::Command show = cl.root().subcommand("show", "loads a world file, checks it and prints its summary");
     show.positional("FILE.yaml", files_in, "the world file")
         .text("png", "FILE.png", png, png_help)
         .text("palette", "FILE.yaml", palette, palette_help)
-        .number("view-range", "R", view_range, 0.0, lm_nav::core::kMaxViewRange, range_help);
+        .number("view-range", "R", view_range, 0.0, lm_nav::lab::kMaxViewRange, range_help);
     cl.requireSubcommand("command", "generate or show");
     if (!cl.parse(argc, argv))
       return 0;
     lm_nav::core::World world(1, 1, lm_nav::core::Topology::Bounded);
     // Every output is prepared first and committed together once every check has passed.
-    lm_nav::core::OutputFiles files;
+    lm_nav::lab::OutputFiles files;
     if (generate.chosen())
     {
-      lm_nav::core::GeneratorParams params;
+      lm_nav::lab::GeneratorParams params;
       params.view_range = view_range;
       if (spec)
-        lm_nav::core::applyGeneratorSpec(params, *spec);
+        lm_nav::lab::applyGeneratorSpec(params, *spec);
       lm_nav::core::Rng rng(seed);
-      world = lm_nav::core::generateWorld(params, rng);
+      world = lm_nav::lab::generateWorld(params, rng);
       if (out)
-        files.add(*out, lm_nav::core::worldToYaml(world));
+        files.add(*out, lm_nav::lab::worldToYaml(world));
     }
     else
     {
       if (files_in.size() != 1)
         throw UsageError("show needs exactly one world file");
-      world = lm_nav::core::loadWorld(files_in[0]);
+      world = lm_nav::lab::loadWorld(files_in[0]);
     }
     int status = 0;
     std::string summary = summarise(world, view_range, status);
     if (png)
     {
-      files.add(*png, lm_nav::core::encodePng(lm_nav::core::renderWorld(world)));
+      files.add(*png, lm_nav::lab::encodePng(lm_nav::lab::renderWorld(world)));
       summary += "picture: " + *png + "\n";
     }
     if (palette)

@@ -17,14 +17,14 @@
 
 namespace
 {
-using lm_nav::core::FollowerKind;
+using lm_nav::lab::FollowerKind;
 
 const std::string kConfig = LM_NAV_CONFIG_DIR;
 const std::string kFixtures = LM_NAV_TEST_FIXTURES;
 
 lm_nav::core::World defaultWorld()
 {
-  return lm_nav::core::loadWorld(kConfig + "/worlds/default.yaml");
+  return lm_nav::lab::loadWorld(kConfig + "/worlds/default.yaml");
 }
 
 TEST(Baselines, ReplayWithoutSlipRetracesTheScoutExactly)
@@ -33,7 +33,7 @@ TEST(Baselines, ReplayWithoutSlipRetracesTheScoutExactly)
   int checked = 0;
   for (uint64_t seed = 1; seed <= 6; ++seed)
   {
-    const auto r = lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), seed, {FollowerKind::Replay});
+    const auto r = lm_nav::lab::runTrial(w, lm_nav::core::TrialParams(), seed, {FollowerKind::Replay});
     if (!r.scout_found)
       continue;
     ++checked;
@@ -59,7 +59,7 @@ TEST(Baselines, ReplayDriftsWithSlipWhileTheScoutIsUnchangedInKind)
   int drifted = 0, found = 0;
   for (uint64_t seed = 1; seed <= 8; ++seed)
   {
-    const auto r = lm_nav::core::runTrial(w, p, seed, {FollowerKind::Replay});
+    const auto r = lm_nav::lab::runTrial(w, p, seed, {FollowerKind::Replay});
     if (!r.scout_found)
       continue;
     ++found;
@@ -75,11 +75,11 @@ TEST(Baselines, EveryFollowerIsIndependentOfTheOthers)
 {
   const lm_nav::core::World w = defaultWorld();
   const auto all =
-      lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), 3,
-                             {FollowerKind::Route, FollowerKind::None, FollowerKind::Walk, FollowerKind::Replay});
+      lm_nav::lab::runTrial(w, lm_nav::core::TrialParams(), 3,
+                            {FollowerKind::Route, FollowerKind::None, FollowerKind::Walk, FollowerKind::Replay});
   for (FollowerKind k : {FollowerKind::Route, FollowerKind::None, FollowerKind::Walk, FollowerKind::Replay})
   {
-    const auto one = lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), 3, {k});
+    const auto one = lm_nav::lab::runTrial(w, lm_nav::core::TrialParams(), 3, {k});
     ASSERT_NE(all.follower(k), nullptr);
     EXPECT_EQ(all.follower(k)->steps, one.followers.at(0).steps) << toString(k);
     EXPECT_EQ(all.follower(k)->success, one.followers.at(0).success) << toString(k);
@@ -95,7 +95,7 @@ TEST(Baselines, SuccessInRemainingUsesWhatTheScoutLeft)
   const lm_nav::core::World w = defaultWorld();
   for (uint64_t seed = 1; seed <= 10; ++seed)
   {
-    const auto r = lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), seed);
+    const auto r = lm_nav::lab::runTrial(w, lm_nav::core::TrialParams(), seed);
     for (const auto& f : r.followers)
       EXPECT_EQ(f.success_in_remaining, f.success && f.steps <= 1000 - r.scout_steps) << seed;
   }
@@ -103,10 +103,10 @@ TEST(Baselines, SuccessInRemainingUsesWhatTheScoutLeft)
 
 TEST(Baselines, FollowerListsAreCheckedByName)
 {
-  EXPECT_EQ(lm_nav::core::parseFollowerKinds("route,replay"),
+  EXPECT_EQ(lm_nav::lab::parseFollowerKinds("route,replay"),
             (std::vector<FollowerKind>{FollowerKind::Route, FollowerKind::Replay}));
   auto error = [](const std::string& s)
-  { return lm_nav::test::errorOf<std::invalid_argument>([&] { lm_nav::core::parseFollowerKinds(s); }); };
+  { return lm_nav::test::errorOf<std::invalid_argument>([&] { lm_nav::lab::parseFollowerKinds(s); }); };
   EXPECT_EQ(error("route,ghost"), "unknown follower 'ghost' (expected route, none, walk or replay)");
   EXPECT_EQ(error("none,none"), "follower 'none' is listed twice");
   EXPECT_EQ(error(""), "unknown follower '' (expected route, none, walk or replay)");
@@ -198,7 +198,7 @@ TEST(Follower, ThePapersPlainCircleStaysInASmallBox)
 TEST(Presets, ThePapersPresetIsTheReadingDocReproductionGives)
 {
   lm_nav::core::TrialParams p;
-  lm_nav::core::applyParamFile(p, lm_nav::core::presetPath("paper", kConfig));
+  lm_nav::lab::applyParamFile(p, lm_nav::lab::presetPath("paper", kConfig));
   // Where the paper is silent, the readings Table 3 allows (doc/reproduction.md): never a robot
   // stopped by a reached landmark or circling on the spot for ever, the full budget.
   EXPECT_TRUE(p.full_budget);
@@ -208,43 +208,43 @@ TEST(Presets, ThePapersPresetIsTheReadingDocReproductionGives)
   EXPECT_FALSE(p.follower.search_last_side) << "AroundL or AroundR at random";
   // Sight by distance alone, in the sensors (and, through useSensors, the generator).
   EXPECT_FALSE(p.sim.sensors.occlusion);
-  lm_nav::core::GeneratorParams gp;
-  lm_nav::core::useSensors(gp, p.sim.sensors);
+  lm_nav::lab::GeneratorParams gp;
+  lm_nav::lab::useSensors(gp, p.sim.sensors);
   EXPECT_FALSE(gp.occlusion);
   // Table 2 as written, the paper's look-ahead, none of lm_nav's follower rules.
   EXPECT_FALSE(p.follower.side_bypass);
   EXPECT_EQ(p.follower.max_skip, -1);
   EXPECT_FALSE(p.follower.bypass_final_arc);
-  EXPECT_TRUE(lm_nav::core::ablationRules(p).empty()) << "no rule beyond the paper is in use";
+  EXPECT_TRUE(lm_nav::lab::ablationRules(p).empty()) << "no rule beyond the paper is in use";
   EXPECT_EQ(p.follower.cappedReflex().turn_max, p.scout.reflex.turn_max) << "one Reflex for both robots";
   EXPECT_EQ(p.follower.cappedReflex().back_max, p.scout.reflex.back_max);
   lm_nav::core::TrialParams q;
-  lm_nav::core::applyParamFile(q, lm_nav::core::presetPath("lm_nav", kConfig));
+  lm_nav::lab::applyParamFile(q, lm_nav::lab::presetPath("lm_nav", kConfig));
   EXPECT_EQ(lm_nav::core::trialParamSpec(q), lm_nav::core::trialParamSpec(lm_nav::core::TrialParams()))
       << "the lm_nav preset is the defaults";
   EXPECT_TRUE(q.sim.sensors.occlusion);
-  EXPECT_EQ(lm_nav::core::presetNames(kConfig), (std::vector<std::string>{"lm_nav", "paper"}));
+  EXPECT_EQ(lm_nav::lab::presetNames(kConfig), (std::vector<std::string>{"lm_nav", "paper"}));
 }
 
 TEST(Presets, AnExperimentsWorldsAreCoveredForItsSensors)
 {
   // occlusion=no in the trial makes the generator's coverage test by distance alone too: the
   // batch's worlds are the ones generateWorld gives with occlusion off, not on.
-  lm_nav::core::ExperimentParams ep;
+  lm_nav::lab::ExperimentParams ep;
   ep.trials_per_kind = 1;
-  ep.kinds = {lm_nav::core::WorldKind{true, lm_nav::core::LandmarkLayout::Irregular, {}}};
+  ep.kinds = {lm_nav::lab::WorldKind{true, lm_nav::lab::LandmarkLayout::Irregular, {}}};
   ep.trial.sim.sensors.occlusion = false;
-  const auto t = lm_nav::core::experimentTrial(ep, 0, nullptr);
-  lm_nav::core::GeneratorParams gp;
+  const auto t = lm_nav::lab::experimentTrial(ep, 0, nullptr);
+  lm_nav::lab::GeneratorParams gp;
   gp.obstacles = true;
-  gp.layout = lm_nav::core::LandmarkLayout::Irregular;
+  gp.layout = lm_nav::lab::LandmarkLayout::Irregular;
   gp.topology = t.topology;
   gp.occlusion = false;
   lm_nav::core::Rng rng(t.seed);
-  EXPECT_EQ(lm_nav::core::worldToYaml(*t.world), lm_nav::core::worldToYaml(lm_nav::core::generateWorld(gp, rng)));
+  EXPECT_EQ(lm_nav::lab::worldToYaml(*t.world), lm_nav::lab::worldToYaml(lm_nav::lab::generateWorld(gp, rng)));
   gp.occlusion = true;
   lm_nav::core::Rng rng2(t.seed);
-  EXPECT_NE(lm_nav::core::worldToYaml(*t.world), lm_nav::core::worldToYaml(lm_nav::core::generateWorld(gp, rng2)))
+  EXPECT_NE(lm_nav::lab::worldToYaml(*t.world), lm_nav::lab::worldToYaml(lm_nav::lab::generateWorld(gp, rng2)))
       << "with line of sight the generator adds landmarks for coverage";
 }
 
@@ -254,7 +254,7 @@ TEST(Presets, EachBadFileIsRefusedNamingTheFileAndField)
   auto error = [](const std::string& path)
   {
     lm_nav::core::TrialParams p;
-    return lm_nav::test::errorOf<std::runtime_error>([&] { lm_nav::core::applyParamFile(p, path); });
+    return lm_nav::test::errorOf<std::runtime_error>([&] { lm_nav::lab::applyParamFile(p, path); });
   };
   EXPECT_EQ(error(dir + "unknown_key.yaml"),
             dir + "unknown_key.yaml: field 'no_such_parameter': unknown trial parameter 'no_such_parameter'");
@@ -268,43 +268,43 @@ TEST(Presets, EachBadFileIsRefusedNamingTheFileAndField)
 
 TEST(Sweeps, ValuesGoToTheirParameters)
 {
-  lm_nav::core::ExperimentParams p;
-  auto q = lm_nav::core::withSweepValue(p, "slip", "0.2");
+  lm_nav::lab::ExperimentParams p;
+  auto q = lm_nav::lab::withSweepValue(p, "slip", "0.2");
   EXPECT_DOUBLE_EQ(q.trial.sim.slip, 0.2);
-  q = lm_nav::core::withSweepValue(p, "obstacle_density", "0.025");
+  q = lm_nav::lab::withSweepValue(p, "obstacle_density", "0.025");
   EXPECT_DOUBLE_EQ(q.world.obstacle_density, 0.025);
-  q = lm_nav::core::withSweepValue(p, "target_distance", "80-95");
+  q = lm_nav::lab::withSweepValue(p, "target_distance", "80-95");
   EXPECT_DOUBLE_EQ(q.world.target_min_distance, 80);
   EXPECT_DOUBLE_EQ(q.world.target_max_distance, 95);
-  EXPECT_EQ(q.topology, lm_nav::core::TopologyMix::Bounded);
-  q = lm_nav::core::withSweepValue(p, "view_range", "10");
+  EXPECT_EQ(q.topology, lm_nav::lab::TopologyMix::Bounded);
+  q = lm_nav::lab::withSweepValue(p, "view_range", "10");
   EXPECT_EQ(q.world.spacing, 10) << "a denser lattice for a shorter view";
-  const auto [key, values] = lm_nav::core::parseSweep("view_range=10,15,20");
+  const auto [key, values] = lm_nav::lab::parseSweep("view_range=10,15,20");
   EXPECT_EQ(key, "view_range");
   EXPECT_EQ(values, (std::vector<std::string>{"10", "15", "20"}));
   auto error = [&p](const std::string& k, const std::string& v)
-  { return lm_nav::test::errorOf<std::invalid_argument>([&] { lm_nav::core::withSweepValue(p, k, v); }); };
+  { return lm_nav::test::errorOf<std::invalid_argument>([&] { lm_nav::lab::withSweepValue(p, k, v); }); };
   EXPECT_EQ(error("target_distance", "80"), "sweep 'target_distance' value '80': expected LO-HI, e.g. 20-40");
-  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([] { lm_nav::core::parseSweep("slip"); }),
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([] { lm_nav::lab::parseSweep("slip"); }),
             "sweep 'slip': expected KEY=V1,V2,...");
-  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([] { lm_nav::core::parseSweep("slip=0,,1"); }),
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([] { lm_nav::lab::parseSweep("slip=0,,1"); }),
             "sweep 'slip=0,,1': an empty value");
 }
 TEST(Ablation, EachRuleInUseIsRemovedAloneOnTheSameSeeds)
 {
-  lm_nav::core::ExperimentParams p;
+  lm_nav::lab::ExperimentParams p;
   p.kinds.resize(1);
   p.trials_per_kind = 3;
   p.first_seed = 7;
   p.followers = {FollowerKind::Route, FollowerKind::None};
   p.trial.follower.target_lookback = 0;  // this rule is not in use: nothing to remove
   std::vector<std::string> named;
-  const auto ablation = lm_nav::core::runAblation(p,
-                                                  [&named](const std::string& what)
-                                                  {
-                                                    named.push_back(what);
-                                                    return std::function<void(size_t, size_t)>();
-                                                  });
+  const auto ablation = lm_nav::lab::runAblation(p,
+                                                 [&named](const std::string& what)
+                                                 {
+                                                   named.push_back(what);
+                                                   return std::function<void(size_t, size_t)>();
+                                                 });
   std::vector<std::string> keys;
   for (const auto& d : ablation)
   {
@@ -312,7 +312,7 @@ TEST(Ablation, EachRuleInUseIsRemovedAloneOnTheSameSeeds)
     ASSERT_EQ(d.rows.size(), 3u) << d.key;
     EXPECT_EQ(d.rows[0].result.seed, 7u) << "the same seeds";
     EXPECT_EQ(d.rows[0].result.followers.size(), 1u) << "the route follower only";
-    for (const auto& rule : lm_nav::core::followerRules())
+    for (const auto& rule : lm_nav::lab::followerRules())
     {
       if (rule.key == d.key)
       {
@@ -327,18 +327,18 @@ TEST(Ablation, EachRuleInUseIsRemovedAloneOnTheSameSeeds)
   EXPECT_EQ(keys, (std::vector<std::string>{"home_walk_cap", "search_keeps_phase", "wall_follow", "backtrack_after",
                                             "retry_other_side", "side_bypass", "reflex_back_cap", "reflex_turn_cap"}));
   EXPECT_EQ(named.size(), keys.size());
-  const auto rows = lm_nav::core::runExperiment(p);
-  const std::string table = lm_nav::core::ablationTable(rows, ablation, true);
+  const auto rows = lm_nav::lab::runExperiment(p);
+  const std::string table = lm_nav::lab::ablationTable(rows, ablation, true);
   EXPECT_NE(table.find("| (all rules) |"), std::string::npos);
   EXPECT_NE(table.find("| backtrack to an earlier record | `backtrack_after=0` |"), std::string::npos) << table;
   EXPECT_NE(table.find("| retry search on the other side | `retry_other_side=no` |"), std::string::npos) << table;
   EXPECT_NE(table.find("| bypass FL/FR on their side | `side_bypass=no` |"), std::string::npos) << table;
   EXPECT_NE(table.find("| follower Reflex turn cap | `reflex_turn_cap=0` |"), std::string::npos) << table;
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3 + 8);
-  EXPECT_TRUE(lm_nav::core::runAblation(p, {}).size() == 8u) << "no progress callback is fine";
+  EXPECT_TRUE(lm_nav::lab::runAblation(p, {}).size() == 8u) << "no progress callback is fine";
   // The bounded cut is off by default (no limit): set, it is removed in turn like any other rule.
   p.trial.follower.max_skip = 5;
-  const auto bounded = lm_nav::core::ablationRules(p.trial);
+  const auto bounded = lm_nav::lab::ablationRules(p.trial);
   ASSERT_EQ(bounded.size(), 9u);
   EXPECT_EQ(bounded.back().key, "max_skip");
   EXPECT_EQ(bounded.back().ours, "5");
@@ -487,7 +487,7 @@ TEST(Follower, NewRuleParametersAreChecked)
 namespace
 {
 /// Every tick a route behaviour drove, what the record it acted on ends with, as "automaton:dir".
-std::set<std::string> actedOn(const lm_nav::core::TrialResult& r, lm_nav::core::FrontSides sides)
+std::set<std::string> actedOn(const lm_nav::lab::TrialResult& r, lm_nav::core::FrontSides sides)
 {
   std::set<std::string> seen;
   const auto plan = r.scout.packed.plan(sides);
@@ -510,9 +510,9 @@ TEST(SideBypass, ARecordLastSeenFrontLeftOrRightIsBypassedOnThatSide)
     lm_nav::core::TrialParams p;
     p.homing = false;
     ASSERT_TRUE(p.follower.side_bypass) << "lm_nav's default";
-    const auto with = lm_nav::core::runTrial(w, p, seed);
+    const auto with = lm_nav::lab::runTrial(w, p, seed);
     p.follower.side_bypass = false;
-    const auto without = lm_nav::core::runTrial(w, p, seed);
+    const auto without = lm_nav::lab::runTrial(w, p, seed);
     if (!with.scout_found)
       continue;
     for (const std::string& s : actedOn(with, lm_nav::core::FrontSides::Bypass))
@@ -535,19 +535,19 @@ namespace
 {
 TEST(ReportText, SuccessOfAGroupAndTheRowsOfAReport)
 {
-  lm_nav::core::GroupStats s;
-  EXPECT_EQ(lm_nav::core::successText(s), "-") << "a group without a route has no success to print";
+  lm_nav::lab::GroupStats s;
+  EXPECT_EQ(lm_nav::lab::successText(s), "-") << "a group without a route has no success to print";
   s.trials = 10;
   s.failure_pct.mean = 10.0;
   s.failure_pct.ci95 = 2.54;
-  EXPECT_EQ(lm_nav::core::successText(s), "90.0 +- 2.5");
-  EXPECT_EQ(lm_nav::core::successText(s, "±"), "90.0 ± 2.5");
-  const std::vector<lm_nav::core::WorldKind> kinds(2);
-  const auto rows = lm_nav::core::kindsThenAll(kinds);
+  EXPECT_EQ(lm_nav::lab::successText(s), "90.0 +- 2.5");
+  EXPECT_EQ(lm_nav::lab::successText(s, "±"), "90.0 ± 2.5");
+  const std::vector<lm_nav::lab::WorldKind> kinds(2);
+  const auto rows = lm_nav::lab::kindsThenAll(kinds);
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0], &kinds[0]);
   EXPECT_EQ(rows[1], &kinds[1]);
   EXPECT_EQ(rows[2], nullptr) << "all kinds together, last";
-  EXPECT_EQ(lm_nav::core::kindsThenAll({}), std::vector<const lm_nav::core::WorldKind*>{nullptr});
+  EXPECT_EQ(lm_nav::lab::kindsThenAll({}), std::vector<const lm_nav::lab::WorldKind*>{nullptr});
 }
 }  // namespace

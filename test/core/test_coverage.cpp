@@ -41,7 +41,7 @@ World randomWorld(int width, int height, Topology topology, int blocks, int land
     const Cell c{rng.uniformInt(0, width - 1), rng.uniformInt(0, height - 1)};
     if (!w.isFree(c) || c == w.home().cell)
       continue;
-    w.addLandmark(lm_nav::core::Landmark{c, lm_nav::core::landmarkColourName(i), {}});
+    w.addLandmark(lm_nav::core::Landmark{c, lm_nav::lab::landmarkColourName(i), {}});
     ++i;
   }
   return w;
@@ -85,7 +85,7 @@ TEST(Coverage, TabulatedLinesAgreeWithWalkingEveryLine)
     {
       const World w = randomWorld(k.width, k.height, k.topology, k.blocks, k.landmarks, seed);
       const std::vector<Cell> expected = lm_nav::test::bruteForceUncovered(w, k.range, k.occlusion);
-      const std::vector<Cell> got = lm_nav::core::uncoveredCells(w, k.range, k.occlusion);
+      const std::vector<Cell> got = lm_nav::lab::uncoveredCells(w, k.range, k.occlusion);
       ASSERT_EQ(got.size(), expected.size()) << k.width << "x" << k.height << " seed " << seed;
       for (size_t i = 0; i < got.size(); ++i)
         ASSERT_TRUE(got[i] == expected[i]) << k.width << "x" << k.height << " seed " << seed << " cell " << i;
@@ -130,7 +130,7 @@ TEST(Coverage, KeptUpToDateAsBlocksMoveAndLandmarksComeAgreesWithWalkingEveryLin
   {
     World w = randomWorld(k.width, k.height, k.topology, k.blocks, k.landmarks, 7);
     lm_nav::core::Rng rng(99);
-    lm_nav::core::CoverageGrid grid;
+    lm_nav::lab::CoverageGrid grid;
     grid.reset(w, k.range, k.occlusion);
     for (int step = 0; step < 12; ++step)
     {
@@ -204,8 +204,8 @@ void walkOneCellBlock(Topology t, double range, size_t edge_indices)
   const Cell landmarks[] = {{3, 3}, {13, 11}, {24, 20}, {0, 12}, {20, 1}, {20, 9}};
   for (const Cell c : landmarks)
     w.addLandmark(
-        lm_nav::core::Landmark{c, lm_nav::core::landmarkColourName(static_cast<int>(w.landmarks().size())), {}});
-  lm_nav::core::CoverageGrid grid;
+        lm_nav::core::Landmark{c, lm_nav::lab::landmarkColourName(static_cast<int>(w.landmarks().size())), {}});
+  lm_nav::lab::CoverageGrid grid;
   grid.limitEdgeIndices(edge_indices);
   grid.reset(w, range, true);
   size_t steps = 0, shadowed = 0;

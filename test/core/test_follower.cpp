@@ -564,11 +564,11 @@ TEST(Homing, ReturnsHomeOnSeededWorlds)
   int tried = 0, homed = 0, follower_tried = 0, follower_homed = 0;
   for (uint64_t seed = 1; seed <= 12; ++seed)
   {
-    lm_nav::core::GeneratorParams gp;
+    lm_nav::lab::GeneratorParams gp;
     gp.obstacles = seed % 2 == 0;
     lm_nav::core::Rng rng(seed);
-    const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
-    const lm_nav::core::TrialResult r = lm_nav::core::runTrial(world, lm_nav::core::TrialParams(), seed);
+    const lm_nav::core::World world = lm_nav::lab::generateWorld(gp, rng);
+    const lm_nav::lab::TrialResult r = lm_nav::lab::runTrial(world, lm_nav::core::TrialParams(), seed);
     if (!r.scout_found)
       continue;
     ++tried;
@@ -592,14 +592,14 @@ TEST(Homing, ReturnsHomeOnSeededWorlds)
 
 TEST(Trial, SameSeedSameTrialFigureForFigure)
 {
-  lm_nav::core::GeneratorParams gp;
+  lm_nav::lab::GeneratorParams gp;
   gp.obstacles = true;
-  gp.layout = lm_nav::core::LandmarkLayout::Irregular;
+  gp.layout = lm_nav::lab::LandmarkLayout::Irregular;
   lm_nav::core::Rng r1(8), r2(8);
-  const lm_nav::core::World w1 = lm_nav::core::generateWorld(gp, r1), w2 = lm_nav::core::generateWorld(gp, r2);
-  const auto a = lm_nav::core::runTrial(w1, lm_nav::core::TrialParams(), 8);
-  const auto b = lm_nav::core::runTrial(w2, lm_nav::core::TrialParams(), 8);
-  EXPECT_EQ(lm_nav::core::trialCsvRows(a), lm_nav::core::trialCsvRows(b));
+  const lm_nav::core::World w1 = lm_nav::lab::generateWorld(gp, r1), w2 = lm_nav::lab::generateWorld(gp, r2);
+  const auto a = lm_nav::lab::runTrial(w1, lm_nav::core::TrialParams(), 8);
+  const auto b = lm_nav::lab::runTrial(w2, lm_nav::core::TrialParams(), 8);
+  EXPECT_EQ(lm_nav::lab::trialCsvRows(a), lm_nav::lab::trialCsvRows(b));
   const auto& fa = a.followers.at(0).run.trajectory;
   const auto& fb = b.followers.at(0).run.trajectory;
   ASSERT_EQ(fa.size(), fb.size());
@@ -608,16 +608,16 @@ TEST(Trial, SameSeedSameTrialFigureForFigure)
     ASSERT_EQ(fa[i].x, fb[i].x);
     ASSERT_EQ(fa[i].heading_deg, fb[i].heading_deg);
   }
-  const auto c = lm_nav::core::runTrial(w1, lm_nav::core::TrialParams(), 9);
-  EXPECT_NE(lm_nav::core::trialCsvRows(a), lm_nav::core::trialCsvRows(c));
+  const auto c = lm_nav::lab::runTrial(w1, lm_nav::core::TrialParams(), 9);
+  EXPECT_NE(lm_nav::lab::trialCsvRows(a), lm_nav::lab::trialCsvRows(c));
 }
 
 TEST(Trial, RouteClassesAndBudget)
 {
-  EXPECT_EQ(lm_nav::core::routeClassOf(150), lm_nav::core::RouteClass::Short);
-  EXPECT_EQ(lm_nav::core::routeClassOf(151), lm_nav::core::RouteClass::Medium);
-  EXPECT_EQ(lm_nav::core::routeClassOf(250), lm_nav::core::RouteClass::Medium);
-  EXPECT_EQ(lm_nav::core::routeClassOf(251), lm_nav::core::RouteClass::Long);
+  EXPECT_EQ(lm_nav::lab::routeClassOf(150), lm_nav::lab::RouteClass::Short);
+  EXPECT_EQ(lm_nav::lab::routeClassOf(151), lm_nav::lab::RouteClass::Medium);
+  EXPECT_EQ(lm_nav::lab::routeClassOf(250), lm_nav::lab::RouteClass::Medium);
+  EXPECT_EQ(lm_nav::lab::routeClassOf(251), lm_nav::lab::RouteClass::Long);
   lm_nav::core::TrialParams p;
   auto error = [](const std::string& spec)
   {

@@ -10,8 +10,8 @@
 #include "lm_nav/lab/world_io.h"
 
 using lm_nav::core::Cell;
-using lm_nav::core::GeneratorParams;
 using lm_nav::core::World;
+using lm_nav::lab::GeneratorParams;
 
 namespace
 {
@@ -27,11 +27,11 @@ class GeneratedWorlds : public ::testing::TestWithParam<Kind>
 TEST_P(GeneratedWorlds, EveryFreeCellSeesALandmarkAndTheTargetIsReachable)
 {
   GeneratorParams p;
-  lm_nav::core::applyGeneratorSpec(p, GetParam().spec);
+  lm_nav::lab::applyGeneratorSpec(p, GetParam().spec);
   for (uint64_t seed = 1; seed <= 20; ++seed)
   {
     lm_nav::core::Rng rng(seed);
-    const World w = lm_nav::core::generateWorld(p, rng);
+    const World w = lm_nav::lab::generateWorld(p, rng);
     EXPECT_EQ(lm_nav::test::bruteForceUncovered(w, p.view_range).size(), 0u) << GetParam().spec << " seed " << seed;
     ASSERT_TRUE(w.target().has_value());
     // The target blocks movement: some 4-neighbour of it must be reachable from home.
@@ -69,7 +69,7 @@ TEST(Generator, RegularLatticeStaysRegular)
   GeneratorParams p;
   p.obstacles = true;
   lm_nav::core::Rng rng(4);
-  const World w = lm_nav::core::generateWorld(p, rng);
+  const World w = lm_nav::lab::generateWorld(p, rng);
   ASSERT_EQ(w.landmarks().size(), 25u);
   for (const auto& lm : w.landmarks())
   {
@@ -83,12 +83,12 @@ TEST(Generator, RegularLatticeStaysRegular)
 TEST(Generator, IrregularStartsWithTheLatticeCount)
 {
   GeneratorParams p;
-  p.layout = lm_nav::core::LandmarkLayout::Irregular;
+  p.layout = lm_nav::lab::LandmarkLayout::Irregular;
   lm_nav::core::Rng rng(4);
-  EXPECT_GE(lm_nav::core::generateWorld(p, rng).landmarks().size(), 25u);
+  EXPECT_GE(lm_nav::lab::generateWorld(p, rng).landmarks().size(), 25u);
   p.irregular_count = 40;
   lm_nav::core::Rng rng2(4);
-  EXPECT_GE(lm_nav::core::generateWorld(p, rng2).landmarks().size(), 40u);
+  EXPECT_GE(lm_nav::lab::generateWorld(p, rng2).landmarks().size(), 40u);
 }
 
 TEST(Generator, IrregularCellNearACornerGetsALandmarkWhenEveryRandomTryMisses)
@@ -96,13 +96,13 @@ TEST(Generator, IrregularCellNearACornerGetsALandmarkWhenEveryRandomTryMisses)
   // On these seeds a cell by the edge ((99, 99) and (94, 0)) has no landmark in range and most of
   // the random tries around it fall off the grid: the repair draws from every cell in sight of it.
   GeneratorParams p;
-  lm_nav::core::applyGeneratorSpec(p, "obstacles=yes,landmarks=irregular,topology=bounded");
+  lm_nav::lab::applyGeneratorSpec(p, "obstacles=yes,landmarks=irregular,topology=bounded");
   for (uint64_t seed : {402u, 589u})
   {
     lm_nav::core::Rng rng(seed), again(seed);
-    const World w = lm_nav::core::generateWorld(p, rng);
+    const World w = lm_nav::lab::generateWorld(p, rng);
     EXPECT_EQ(lm_nav::test::bruteForceUncovered(w, p.view_range).size(), 0u) << "seed " << seed;
-    EXPECT_EQ(lm_nav::core::worldToYaml(w), lm_nav::core::worldToYaml(lm_nav::core::generateWorld(p, again)))
+    EXPECT_EQ(lm_nav::lab::worldToYaml(w), lm_nav::lab::worldToYaml(lm_nav::lab::generateWorld(p, again)))
         << "seed " << seed;
   }
 }
@@ -112,11 +112,11 @@ TEST(Generator, SameSeedSameWorldDifferentSeedDifferentWorld)
   for (const char* spec : {"obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
   {
     GeneratorParams p;
-    lm_nav::core::applyGeneratorSpec(p, spec);
+    lm_nav::lab::applyGeneratorSpec(p, spec);
     lm_nav::core::Rng a(11), b(11), c(12);
-    const std::string wa = lm_nav::core::worldToYaml(lm_nav::core::generateWorld(p, a));
-    EXPECT_EQ(wa, lm_nav::core::worldToYaml(lm_nav::core::generateWorld(p, b))) << spec;
-    EXPECT_NE(wa, lm_nav::core::worldToYaml(lm_nav::core::generateWorld(p, c))) << spec;
+    const std::string wa = lm_nav::lab::worldToYaml(lm_nav::lab::generateWorld(p, a));
+    EXPECT_EQ(wa, lm_nav::lab::worldToYaml(lm_nav::lab::generateWorld(p, b))) << spec;
+    EXPECT_NE(wa, lm_nav::lab::worldToYaml(lm_nav::lab::generateWorld(p, c))) << spec;
   }
 }
 
@@ -127,7 +127,7 @@ TEST(Generator, HomeIsHonouredAndClearOfObstacles)
   p.obstacle_density = 0.3;
   p.home = Cell{33, 47};
   lm_nav::core::Rng rng(8);
-  const World w = lm_nav::core::generateWorld(p, rng);
+  const World w = lm_nav::lab::generateWorld(p, rng);
   EXPECT_EQ(w.home().cell, (Cell{33, 47}));
   for (int dy = -p.home_clearance; dy <= p.home_clearance; ++dy)
     for (int dx = -p.home_clearance; dx <= p.home_clearance; ++dx)
@@ -140,9 +140,9 @@ std::string errorOf(const std::string& spec)
       [&]
       {
         GeneratorParams p;
-        lm_nav::core::applyGeneratorSpec(p, spec);
+        lm_nav::lab::applyGeneratorSpec(p, spec);
         lm_nav::core::Rng rng(1);
-        lm_nav::core::generateWorld(p, rng);
+        lm_nav::lab::generateWorld(p, rng);
       });
 }
 
@@ -184,7 +184,7 @@ TEST(Generator, SmallAndNonSquareWorlds)
   for (uint64_t seed = 1; seed <= 5; ++seed)
   {
     lm_nav::core::Rng rng(seed);
-    const World w = lm_nav::core::generateWorld(p, rng);
+    const World w = lm_nav::lab::generateWorld(p, rng);
     EXPECT_EQ(lm_nav::test::bruteForceUncovered(w, p.view_range).size(), 0u);
     EXPECT_EQ(w.landmarks().size(), 3u);
   }
@@ -205,21 +205,21 @@ TEST(Generator, OneGeneratorForManyWorldsGivesTheWorldsOfFreshOnes)
       "obstacles=no,landmarks=regular,occlusion=no",
       "obstacles=yes,landmarks=regular,obstacle_density=0.3",
   };
-  lm_nav::core::WorldGenerator generator;
+  lm_nav::lab::WorldGenerator generator;
   size_t refused = 0;
   for (int pass = 0; pass < 2; ++pass)
   {
     for (const char* spec : specs)
     {
       GeneratorParams p;
-      lm_nav::core::applyGeneratorSpec(p, spec);
+      lm_nav::lab::applyGeneratorSpec(p, spec);
       for (uint64_t seed = 1; seed <= 3; ++seed)
       {
         lm_nav::core::Rng fresh_rng(seed), kept_rng(seed);
         std::string fresh, kept;
         try
         {
-          fresh = lm_nav::core::worldToYaml(lm_nav::core::generateWorld(p, fresh_rng));
+          fresh = lm_nav::lab::worldToYaml(lm_nav::lab::generateWorld(p, fresh_rng));
         }
         catch (const std::exception& e)
         {
@@ -228,7 +228,7 @@ TEST(Generator, OneGeneratorForManyWorldsGivesTheWorldsOfFreshOnes)
         }
         try
         {
-          kept = lm_nav::core::worldToYaml(generator.generate(p, kept_rng));
+          kept = lm_nav::lab::worldToYaml(generator.generate(p, kept_rng));
         }
         catch (const std::exception& e)
         {

@@ -214,12 +214,12 @@ TEST(Mission, TrialHomingContinuesTheRobotsOwnSensorStream)
 {
   // With noise, homing depends on the stream the robot's simulator has used so far: the trial's
   // homing leg is the same as driving the whole mission in one simulator by hand.
-  const lm_nav::core::World world = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  const lm_nav::core::World world = lm_nav::lab::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
   lm_nav::core::TrialParams p;
   p.sim.sensors.bearing_noise_deg = 4;
   p.sim.sensors.distance_noise_pct = 10;
   const uint64_t seed = 3;
-  const lm_nav::core::TrialResult r = lm_nav::core::runTrial(world, p, seed);
+  const lm_nav::lab::TrialResult r = lm_nav::lab::runTrial(world, p, seed);
   ASSERT_TRUE(r.scout_found);
   ASSERT_TRUE(r.scout_home_run);
 

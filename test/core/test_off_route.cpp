@@ -9,16 +9,16 @@
 #include "lm_nav/lab/world_io.h"
 
 using lm_nav::core::Cell;
-using lm_nav::core::FollowerKind;
-using lm_nav::core::kOffRouteCells;
-using lm_nav::core::offRouteTicks;
 using lm_nav::core::PackedRoute;
 using lm_nav::core::Pose;
-using lm_nav::core::RouteLandmarks;
 using lm_nav::core::RouteRecord;
 using lm_nav::core::SensorParams;
 using lm_nav::core::Topology;
 using lm_nav::core::World;
+using lm_nav::lab::FollowerKind;
+using lm_nav::lab::kOffRouteCells;
+using lm_nav::lab::offRouteTicks;
+using lm_nav::lab::RouteLandmarks;
 
 namespace
 {
@@ -98,20 +98,20 @@ TEST(OffRoute, BadInputsAreRefusedNamingThem)
 
 const World& defaultWorld()
 {
-  static const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  static const World w = lm_nav::lab::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
   return w;
 }
 
 /// Seeds 1-12 on the default world with the default parameters, route, none and replay on each
 /// route: run once, judged by the off-route and the blind tests alike.
-const std::vector<lm_nav::core::TrialResult>& defaultTrials()
+const std::vector<lm_nav::lab::TrialResult>& defaultTrials()
 {
-  static const std::vector<lm_nav::core::TrialResult> trials = []
+  static const std::vector<lm_nav::lab::TrialResult> trials = []
   {
-    std::vector<lm_nav::core::TrialResult> out;
+    std::vector<lm_nav::lab::TrialResult> out;
     for (uint64_t seed = 1; seed <= 12; ++seed)
-      out.push_back(lm_nav::core::runTrial(defaultWorld(), lm_nav::core::TrialParams(), seed,
-                                           {FollowerKind::Route, FollowerKind::None, FollowerKind::Replay}));
+      out.push_back(lm_nav::lab::runTrial(defaultWorld(), lm_nav::core::TrialParams(), seed,
+                                          {FollowerKind::Route, FollowerKind::None, FollowerKind::Replay}));
     return out;
   }();
   return trials;
@@ -268,7 +268,7 @@ TEST(BlindTicks, TrialsJudgeWithTheTrialsSensors)
   int differs = 0;
   for (uint64_t seed = 1; seed <= 6; ++seed)
   {
-    const auto r = lm_nav::core::runTrial(w, params, seed);
+    const auto r = lm_nav::lab::runTrial(w, params, seed);
     if (!r.scout_found)
       continue;
     const auto steps = static_cast<size_t>(r.scout_steps);
@@ -291,7 +291,7 @@ TEST(BlindTicks, UnderColourConfusionTheRecordsStillNameLandmarksAndReplayMatche
   int routes = 0;
   for (uint64_t seed = 1; seed <= 10; ++seed)
   {
-    const auto r = lm_nav::core::runTrial(w, params, seed, {FollowerKind::Route, FollowerKind::Replay});
+    const auto r = lm_nav::lab::runTrial(w, params, seed, {FollowerKind::Route, FollowerKind::Replay});
     if (!r.scout_found)
       continue;
     ++routes;

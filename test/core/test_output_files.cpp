@@ -20,7 +20,7 @@
 
 namespace
 {
-using lm_nav::core::OutputFiles;
+using lm_nav::lab::OutputFiles;
 using lm_nav::test::slurp;
 
 std::string freshDir(const std::string& name)

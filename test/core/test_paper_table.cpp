@@ -27,12 +27,12 @@ std::string firstLine(const std::string& path)
 
 std::string loadError(const std::string& path)
 {
-  return lm_nav::test::errorOf([&] { lm_nav::core::loadPaperTable(path); });
+  return lm_nav::test::errorOf([&] { lm_nav::lab::loadPaperTable(path); });
 }
 
 TEST(PaperTable, TheShippedTableHasEveryCellOnce)
 {
-  const auto rows = lm_nav::core::loadPaperTable(std::string(LM_NAV_CONFIG_DIR) + "/reference/paper_table3.csv");
+  const auto rows = lm_nav::lab::loadPaperTable(std::string(LM_NAV_CONFIG_DIR) + "/reference/paper_table3.csv");
   ASSERT_EQ(rows.size(), 12u);
   EXPECT_DOUBLE_EQ(rows[0].packed_pct, 8.7);
   EXPECT_DOUBLE_EQ(rows[0].step_change_pct, 127.0);
@@ -60,7 +60,7 @@ TEST(PaperTable, AFolderAMissingFileAndAHugeFileAreRefusedUnread)
   const std::string huge = dir + "/huge.csv";
   {
     std::ofstream out(huge);
-    out << std::string(lm_nav::core::kMaxPaperTableBytes + 1, 'x');
+    out << std::string(lm_nav::lab::kMaxPaperTableBytes + 1, 'x');
   }
   EXPECT_EQ(loadError(huge), huge + ": 65537 bytes, more than the 65536 a table may have");
   unlink(huge.c_str());
@@ -80,7 +80,7 @@ TEST(PaperTable, CrlfLineEndsAndRowsInAnyOrderAreRead)
     for (const std::string& l : lines)
       out << l << "\r\n";
   }
-  const auto rows = lm_nav::core::loadPaperTable(path);
+  const auto rows = lm_nav::lab::loadPaperTable(path);
   unlink(path.c_str());
   ASSERT_EQ(rows.size(), 12u);
   EXPECT_TRUE(rows[0].obstacles) << "the last row first";

@@ -18,14 +18,14 @@ const std::string kFixtures = LM_NAV_TEST_FIXTURES;
 lm_nav::core::PackedRoute packText(const std::string& text)
 {
   std::istringstream in(text);
-  return lm_nav::core::pack(lm_nav::core::readRawTriples(in));
+  return lm_nav::core::pack(lm_nav::lab::readRawTriples(in));
 }
 
 TEST(Packing, PaperWorkedExample)
 {
   std::ifstream in(kFixtures + "/routes/paper_example.csv");
   ASSERT_TRUE(in.good());
-  const auto raw = lm_nav::core::readRawTriples(in);
+  const auto raw = lm_nav::lab::readRawTriples(in);
   ASSERT_EQ(raw.size(), 16u);
   const lm_nav::core::PackedRoute r = lm_nav::core::pack(raw);
   const std::vector<RouteRecord> expected{{2, Direction::FL, 3, Direction::L, "yellow"},
@@ -204,24 +204,24 @@ TEST(Table2, ReversedPlanReversesAndSwapsSides)
 TEST(RouteText, RecordsRoundTrip)
 {
   std::ifstream in(kFixtures + "/routes/paper_example.csv");
-  const auto r = lm_nav::core::pack(lm_nav::core::readRawTriples(in));
+  const auto r = lm_nav::core::pack(lm_nav::lab::readRawTriples(in));
   std::ostringstream out;
-  lm_nav::core::writeRecords(out, r.records());
+  lm_nav::lab::writeRecords(out, r.records());
   std::ifstream golden(kFixtures + "/routes/paper_example.packed.csv");
   std::stringstream g;
   g << golden.rdbuf();
   EXPECT_EQ(out.str(), g.str());
   std::istringstream back(out.str());
-  EXPECT_EQ(lm_nav::core::readRecords(back), r.records());
+  EXPECT_EQ(lm_nav::lab::readRecords(back), r.records());
 }
 
 std::string rawError(const std::string& text)
 {
-  return lm_nav::test::errorOf<lm_nav::core::RouteFormatError>(
+  return lm_nav::test::errorOf<lm_nav::lab::RouteFormatError>(
       [&]
       {
         std::istringstream in(text);
-        lm_nav::core::readRawTriples(in);
+        lm_nav::lab::readRawTriples(in);
       });
 }
 
@@ -245,11 +245,11 @@ TEST(RouteText, BadRecordsNameTheLine)
 {
   auto err = [](const std::string& text)
   {
-    return lm_nav::test::errorOf<lm_nav::core::RouteFormatError>(
+    return lm_nav::test::errorOf<lm_nav::lab::RouteFormatError>(
         [&]
         {
           std::istringstream in(text);
-          lm_nav::core::readRecords(in);
+          lm_nav::lab::readRecords(in);
         });
   };
   EXPECT_EQ(err("1,F,3,R,a\n1,F,2,R,b\n"), "line 2: records must be sorted by last_step (2 after 3)");

@@ -106,11 +106,11 @@ TEST(RouteCodec, PackedCsvThroughTheCodecIsUnchanged)
   for (uint64_t seed = 1; seed <= 2000; ++seed)
   {
     std::ostringstream csv;
-    lm_nav::core::writeRecords(csv, lm_nav::test::randomRoute(seed).records());
+    lm_nav::lab::writeRecords(csv, lm_nav::test::randomRoute(seed).records());
     std::istringstream in(csv.str());
-    const PackedRoute back = decodeRoute(encodeRoute(PackedRoute(lm_nav::core::readRecords(in))));
+    const PackedRoute back = decodeRoute(encodeRoute(PackedRoute(lm_nav::lab::readRecords(in))));
     std::ostringstream again;
-    lm_nav::core::writeRecords(again, back.records());
+    lm_nav::lab::writeRecords(again, back.records());
     ASSERT_EQ(again.str(), csv.str()) << "seed " << seed;
   }
 }
@@ -120,11 +120,11 @@ TEST(RouteCodec, RoundTripOfSeededScoutRuns)
   size_t found = 0;
   for (uint64_t seed = 1; seed <= 40; ++seed)
   {
-    lm_nav::core::GeneratorParams gp;
+    lm_nav::lab::GeneratorParams gp;
     gp.obstacles = seed % 2 == 0;
-    gp.layout = seed % 4 < 2 ? lm_nav::core::LandmarkLayout::Regular : lm_nav::core::LandmarkLayout::Irregular;
+    gp.layout = seed % 4 < 2 ? lm_nav::lab::LandmarkLayout::Regular : lm_nav::lab::LandmarkLayout::Irregular;
     lm_nav::core::Rng rng(seed);
-    const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
+    const lm_nav::core::World world = lm_nav::lab::generateWorld(gp, rng);
     const lm_nav::core::ScoutRun run = lm_nav::core::runScout(world, lm_nav::core::TrialParams(), seed);
     found += run.found;
     expectRoundTrip(run.packed);
@@ -157,7 +157,7 @@ TEST(RouteCodec, ALongRouteFitsInUnder500Bytes)
   // 70 records over 25 landmarks, steps a few apart: a typical long scout route.
   std::vector<RouteRecord> records;
   for (int i = 0; i < 70; ++i)
-    records.push_back({5 * i, kDirs[i % 5], 5 * i + 3, kDirs[(i + 2) % 5], lm_nav::core::landmarkColourName(i % 25)});
+    records.push_back({5 * i, kDirs[i % 5], 5 * i + 3, kDirs[(i + 2) % 5], lm_nav::lab::landmarkColourName(i % 25)});
   const Bytes b = encodeRoute(PackedRoute(records, "food"));
   const size_t table = 25 * 6;  // "lm_NN" and its length
   EXPECT_LE(b.size(), 4 * 70 + table + 16);

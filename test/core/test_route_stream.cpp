@@ -139,14 +139,14 @@ TEST(RouteText, LinesAcrossReadBlocksCrlfAndNoFinalNewline)
     text += std::to_string(i) + " , FL , landmark_with_a_long_name_" + std::to_string(i % 7) + "\r\n";
   text += "20000,R,last";
   std::istringstream in(text);
-  const std::vector<RawTriple> raw = lm_nav::core::readRawTriples(in);
+  const std::vector<RawTriple> raw = lm_nav::lab::readRawTriples(in);
   ASSERT_EQ(raw.size(), static_cast<size_t>(lines) + 1);
   EXPECT_EQ(raw[12345].step, 12345);
   EXPECT_EQ(raw[12345].dir, Direction::FL);
   EXPECT_EQ(raw[12345].colour, "landmark_with_a_long_name_4");
   EXPECT_EQ(raw.back().colour, "last");
   std::istringstream bad(text.substr(0, text.size() - 13) + "\n5,F,x\n");
-  EXPECT_EQ(lm_nav::test::errorOf([&] { lm_nav::core::readRawTriples(bad); }),
+  EXPECT_EQ(lm_nav::test::errorOf([&] { lm_nav::lab::readRawTriples(bad); }),
             "line 20002: step 5 comes after step 19999 (steps must not go backwards)");
 }
 
@@ -154,11 +154,11 @@ TEST(LmRoutePack, StreamsTheSameOutputAsTheWholeRoutePacked)
 {
   const std::vector<RawTriple> raw = randomRoute(77, 50000, 12, 3);
   std::ostringstream in;
-  in << lm_nav::core::kRawHeader << "\n";
+  in << lm_nav::lab::kRawHeader << "\n";
   for (const RawTriple& t : raw)
     in << t.step << "," << lm_nav::core::toString(t.dir) << "," << t.colour << "\n";
   std::ostringstream expected;
-  lm_nav::core::writeRecords(expected, lm_nav::core::pack(raw).records());
+  lm_nav::lab::writeRecords(expected, lm_nav::core::pack(raw).records());
   const lm_nav::test::ToolResult r = lm_nav::test::runTool(LM_ROUTE_EXE, "pack", in.str());
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, expected.str());
@@ -188,7 +188,7 @@ std::string readOutcome(const std::string& text)
   std::string out;
   try
   {
-    for (const RawTriple& t : lm_nav::core::readRawTriples(in))
+    for (const RawTriple& t : lm_nav::lab::readRawTriples(in))
       out += std::to_string(t.step) + "|" + lm_nav::core::toString(t.dir) + "|" + t.colour + "\n";
   }
   catch (const std::exception& e)

@@ -83,11 +83,11 @@ TEST(Scout, FindsTheTargetOnSeededWorldsAndPacksItsOwnRawRoute)
   int found = 0;
   for (uint64_t seed = 1; seed <= 10; ++seed)
   {
-    lm_nav::core::GeneratorParams gp;
+    lm_nav::lab::GeneratorParams gp;
     gp.obstacles = seed % 2 == 0;
-    gp.layout = seed % 3 == 0 ? lm_nav::core::LandmarkLayout::Irregular : lm_nav::core::LandmarkLayout::Regular;
+    gp.layout = seed % 3 == 0 ? lm_nav::lab::LandmarkLayout::Irregular : lm_nav::lab::LandmarkLayout::Regular;
     lm_nav::core::Rng rng(seed);
-    const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
+    const lm_nav::core::World world = lm_nav::lab::generateWorld(gp, rng);
     const lm_nav::core::ScoutRun run = lm_nav::core::runScout(world, lm_nav::core::TrialParams(), seed);
     found += run.found;
     EXPECT_EQ(run.packed.records(), lm_nav::core::pack(run.raw).records()) << "seed " << seed;
@@ -109,10 +109,10 @@ TEST(Scout, FindsTheTargetOnSeededWorldsAndPacksItsOwnRawRoute)
 
 TEST(Scout, SameSeedSameRun)
 {
-  lm_nav::core::GeneratorParams gp;
+  lm_nav::lab::GeneratorParams gp;
   gp.obstacles = true;
   lm_nav::core::Rng rng(21);
-  const lm_nav::core::World world = lm_nav::core::generateWorld(gp, rng);
+  const lm_nav::core::World world = lm_nav::lab::generateWorld(gp, rng);
   const auto a = lm_nav::core::runScout(world, lm_nav::core::TrialParams(), 5);
   const auto b = lm_nav::core::runScout(world, lm_nav::core::TrialParams(), 5);
   const auto c = lm_nav::core::runScout(world, lm_nav::core::TrialParams(), 6);

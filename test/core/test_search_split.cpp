@@ -9,14 +9,14 @@
 #include "lm_nav/lab/world_io.h"
 
 using lm_nav::core::Cell;
-using lm_nav::core::FollowerKind;
 using lm_nav::core::PlanStep;
 using lm_nav::core::Pose;
-using lm_nav::core::SearchSplit;
 using lm_nav::core::SensorParams;
 using lm_nav::core::Topology;
 using lm_nav::core::TraceEntry;
 using lm_nav::core::World;
+using lm_nav::lab::FollowerKind;
+using lm_nav::lab::SearchSplit;
 
 namespace
 {
@@ -54,7 +54,7 @@ TraceEntry tick(int current_point, bool searching = true)
 SearchSplit one(const World& w, const std::vector<std::string>& plan, int current = -1,
                 const SensorParams& sensors = SensorParams(), const Pose& pose = kPose)
 {
-  return lm_nav::core::splitSearch(w, sensors, planOf(plan), {tick(current)}, {pose});
+  return lm_nav::lab::splitSearch(w, sensors, planOf(plan), {tick(current)}, {pose});
 }
 
 bool is(const SearchSplit& s, int in_view, int behind, int hidden, int out_of_range)
@@ -123,10 +123,10 @@ TEST(SearchSplit, OnlySearchTicksAreCounted)
   const auto plan = planOf({"ahead", "behind"});
   const std::vector<TraceEntry> trace = {tick(-1, false), tick(0), tick(-1), tick(1, false), tick(1)};
   const std::vector<Pose> poses(trace.size(), kPose);
-  const SearchSplit s = lm_nav::core::splitSearch(w, SensorParams(), plan, trace, poses);
+  const SearchSplit s = lm_nav::lab::splitSearch(w, SensorParams(), plan, trace, poses);
   EXPECT_TRUE(is(s, 1, 1, 0, 1)) << s.in_view << " " << s.behind << " " << s.hidden << " " << s.out_of_range;
   EXPECT_EQ(s.total(), 3);
-  EXPECT_TRUE(is(lm_nav::core::splitSearch(w, SensorParams(), plan, {}, {}), 0, 0, 0, 0)) << "an empty leg";
+  EXPECT_TRUE(is(lm_nav::lab::splitSearch(w, SensorParams(), plan, {}, {}), 0, 0, 0, 0)) << "an empty leg";
 }
 
 TEST(SearchSplit, ABadInputIsRefusedNamingIt)
@@ -134,7 +134,7 @@ TEST(SearchSplit, ABadInputIsRefusedNamingIt)
   const World w = worldWith({{"ahead", {50, 60}}});
   EXPECT_EQ(lm_nav::test::errorOf(
                 [&] {
-                  lm_nav::core::splitSearch(w, SensorParams(), planOf({"ahead"}), {tick(0), tick(0)}, {kPose});
+                  lm_nav::lab::splitSearch(w, SensorParams(), planOf({"ahead"}), {tick(0), tick(0)}, {kPose});
                 }),
             "splitSearch: 1 poses for 2 trace entries");
   EXPECT_EQ(lm_nav::test::errorOf(
@@ -146,12 +146,12 @@ TEST(SearchSplit, ABadInputIsRefusedNamingIt)
 
 TEST(SearchSplit, ATrialSplitsEveryTickItsRouteFollowerSearched)
 {
-  const World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  const World w = lm_nav::lab::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
   int searched = 0;
   for (uint64_t seed = 1; seed <= 12; ++seed)
   {
     const auto r =
-        lm_nav::core::runTrial(w, lm_nav::core::TrialParams(), seed, {FollowerKind::Route, FollowerKind::None});
+        lm_nav::lab::runTrial(w, lm_nav::core::TrialParams(), seed, {FollowerKind::Route, FollowerKind::None});
     if (!r.scout_found)
       continue;
     const auto* route = r.follower(FollowerKind::Route);

@@ -159,7 +159,7 @@ TEST(Palette, AWorldsPaletteFileReadsBackAndDetectsAsTheWorldsOwn)
   w.addLandmark({{10, 20}, "lm_b", {}});
   w.addLandmark({{14, 20}, "lm_a", {}});
   const Palette world = Palette::forWorld(w);
-  const Palette file = lm_nav::core::parsePalette(lm_nav::vision::paletteToYaml(world), "w.yaml");
+  const Palette file = lm_nav::lab::parsePalette(lm_nav::vision::paletteToYaml(world), "w.yaml");
   ASSERT_EQ(file.size(), world.size());
   EXPECT_EQ(file.landmarks(), world.landmarks());
   for (int e = 1; e <= world.size(); ++e)
@@ -193,7 +193,7 @@ TEST(PaletteFile, EveryInvalidFixtureFailsWithItsExactMessage)
   {
     const std::string expected = lm_nav::test::expectedMessage(f);
     ASSERT_FALSE(expected.empty()) << f << " has no '# expect:' first line";
-    EXPECT_EQ(lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([&] { lm_nav::core::loadPalette(f); }),
+    EXPECT_EQ(lm_nav::test::errorOf<lm_nav::lab::PaletteFileError>([&] { lm_nav::lab::loadPalette(f); }),
               f + ": " + expected);
   }
 }
@@ -201,11 +201,10 @@ TEST(PaletteFile, EveryInvalidFixtureFailsWithItsExactMessage)
 TEST(PaletteFile, TheShippedPalettesLoadAndAFileOverTheLimitIsRefusedUnread)
 {
   for (const std::string& f : lm_nav::test::listYaml(std::string(LM_NAV_CONFIG_DIR) + "/palettes"))
-    EXPECT_NO_THROW(lm_nav::core::loadPalette(f)) << f;
-  EXPECT_EQ(
-      lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([] { lm_nav::core::loadPalette("/nonexistent.yaml"); }),
-      "/nonexistent.yaml: cannot open the file");
-  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([] { lm_nav::core::loadPalette("/tmp"); }),
+    EXPECT_NO_THROW(lm_nav::lab::loadPalette(f)) << f;
+  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::lab::PaletteFileError>([] { lm_nav::lab::loadPalette("/nonexistent.yaml"); }),
+            "/nonexistent.yaml: cannot open the file");
+  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::lab::PaletteFileError>([] { lm_nav::lab::loadPalette("/tmp"); }),
             "/tmp: is not a regular file");
   char dir[] = "/tmp/lm_nav_palette_XXXXXX";
   ASSERT_NE(mkdtemp(dir), nullptr);
@@ -214,10 +213,10 @@ TEST(PaletteFile, TheShippedPalettesLoadAndAFileOverTheLimitIsRefusedUnread)
     std::ofstream out(big);
     out << "landmarks: []\nobjects: []\n";
   }
-  ASSERT_EQ(truncate(big.c_str(), lm_nav::core::kMaxPaletteFileBytes + 1), 0);  // sparse: nothing is written
-  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::core::PaletteFileError>([&] { lm_nav::core::loadPalette(big); }),
-            big + ": has " + std::to_string(lm_nav::core::kMaxPaletteFileBytes + 1) + " bytes (the limit is " +
-                std::to_string(lm_nav::core::kMaxPaletteFileBytes) + ")");
+  ASSERT_EQ(truncate(big.c_str(), lm_nav::lab::kMaxPaletteFileBytes + 1), 0);  // sparse: nothing is written
+  EXPECT_EQ(lm_nav::test::errorOf<lm_nav::lab::PaletteFileError>([&] { lm_nav::lab::loadPalette(big); }),
+            big + ": has " + std::to_string(lm_nav::lab::kMaxPaletteFileBytes + 1) + " bytes (the limit is " +
+                std::to_string(lm_nav::lab::kMaxPaletteFileBytes) + ")");
   unlink(big.c_str());
   rmdir(dir);
 }
@@ -391,13 +390,13 @@ TEST(Camera, InASimulatorItMatchesTheTruthItReplaces)
   auto stats = std::make_shared<lm_nav::vision::PerceptionStats>();
   for (const bool obstacles : {false, true})
   {
-    for (const auto layout : {lm_nav::core::LandmarkLayout::Regular, lm_nav::core::LandmarkLayout::Irregular})
+    for (const auto layout : {lm_nav::lab::LandmarkLayout::Regular, lm_nav::lab::LandmarkLayout::Irregular})
     {
-      lm_nav::core::GeneratorParams gp;
+      lm_nav::lab::GeneratorParams gp;
       gp.obstacles = obstacles;
       gp.layout = layout;
       lm_nav::core::Rng rng(11);
-      const World w = lm_nav::core::generateWorld(gp, rng);
+      const World w = lm_nav::lab::generateWorld(gp, rng);
       lm_nav::core::TrialParams p;
       p.sim.sensing = lm_nav::core::Sensing::Camera;
       p.sim.locator = lm_nav::vision::cameraLocator(p.sim.camera, p.sim.sensors, stats);
@@ -426,23 +425,23 @@ TEST(Camera, InASimulatorItMatchesTheTruthItReplaces)
 
 TEST(Camera, ATrialThroughTheCameraIsReproducibleAndNoiseIsSeeded)
 {
-  lm_nav::core::GeneratorParams gp;
+  lm_nav::lab::GeneratorParams gp;
   gp.obstacles = true;
   lm_nav::core::Rng rng(5);
-  const World w = lm_nav::core::generateWorld(gp, rng);
+  const World w = lm_nav::lab::generateWorld(gp, rng);
   lm_nav::core::TrialParams p;
   lm_nav::core::applyTrialSpec(p, "sensing=camera,image_noise=6");
-  const auto a = lm_nav::core::runTrial(w, p, 5, {lm_nav::core::FollowerKind::Route});
-  const auto b = lm_nav::core::runTrial(w, p, 5, {lm_nav::core::FollowerKind::Route});
+  const auto a = lm_nav::lab::runTrial(w, p, 5, {lm_nav::lab::FollowerKind::Route});
+  const auto b = lm_nav::lab::runTrial(w, p, 5, {lm_nav::lab::FollowerKind::Route});
   ASSERT_TRUE(a.scout_found);
   EXPECT_EQ(a.scout_steps, b.scout_steps);
   EXPECT_EQ(a.raw_points, b.raw_points);
   ASSERT_EQ(a.followers.size(), 1u);
   EXPECT_EQ(a.followers[0].steps, b.followers[0].steps);
   lm_nav::core::applyTrialSpec(p, "image_noise=0");
-  const auto clean = lm_nav::core::runTrial(w, p, 5, {lm_nav::core::FollowerKind::Route});
+  const auto clean = lm_nav::lab::runTrial(w, p, 5, {lm_nav::lab::FollowerKind::Route});
   lm_nav::core::applyTrialSpec(p, "sensing=truth");
-  const auto truth = lm_nav::core::runTrial(w, p, 5, {lm_nav::core::FollowerKind::Route});
+  const auto truth = lm_nav::lab::runTrial(w, p, 5, {lm_nav::lab::FollowerKind::Route});
   ASSERT_TRUE(clean.scout_found && truth.scout_found);
   // The walk does not read landmarks; the target's sighting and reach decide where it ends.
   EXPECT_NEAR(clean.scout_steps, truth.scout_steps, 3);

@@ -30,10 +30,10 @@ TEST(WorldFile, EveryInvalidFixtureFailsWithItsExactMessage)
     ASSERT_FALSE(expected.empty()) << f << " has no '# expect:' first line";
     try
     {
-      lm_nav::core::loadWorld(f);
+      lm_nav::lab::loadWorld(f);
       ADD_FAILURE() << f << " loaded without error";
     }
-    catch (const lm_nav::core::WorldFileError& e)
+    catch (const lm_nav::lab::WorldFileError& e)
     {
       EXPECT_EQ(std::string(e.what()), f + ": " + expected);
       EXPECT_EQ(e.file(), f);
@@ -45,10 +45,10 @@ TEST(WorldFile, MissingFileNamesThePath)
 {
   try
   {
-    lm_nav::core::loadWorld("/nonexistent/world.yaml");
+    lm_nav::lab::loadWorld("/nonexistent/world.yaml");
     FAIL();
   }
-  catch (const lm_nav::core::WorldFileError& e)
+  catch (const lm_nav::lab::WorldFileError& e)
   {
     EXPECT_STREQ(e.what(), "/nonexistent/world.yaml: cannot open the file");
   }
@@ -58,9 +58,9 @@ std::string errorOfWorld(const std::string& text)
 {
   try
   {
-    lm_nav::core::parseWorld(text, "w.yaml");
+    lm_nav::lab::parseWorld(text, "w.yaml");
   }
-  catch (const lm_nav::core::WorldFileError& e)
+  catch (const lm_nav::lab::WorldFileError& e)
   {
     return e.what();
   }
@@ -73,8 +73,8 @@ const char* kHead =
 
 TEST(WorldFile, ListsAndNodesBeyondTheLimitsAreRefusedBeforeTheyAreBuilt)
 {
-  using lm_nav::core::kMaxLandmarks;
-  using lm_nav::core::kMaxObstacleBlocks;
+  using lm_nav::lab::kMaxLandmarks;
+  using lm_nav::lab::kMaxObstacleBlocks;
   std::string blocks = std::string(kHead) + "landmarks: [{colour: a, cell: [5, 5]}]\nobstacles: [";
   for (int64_t i = 0; i <= kMaxObstacleBlocks; ++i)
     blocks += "[0, 9, 1, 1],";
@@ -85,7 +85,7 @@ TEST(WorldFile, ListsAndNodesBeyondTheLimitsAreRefusedBeforeTheyAreBuilt)
   EXPECT_EQ(errorOfWorld(lms), "w.yaml: field 'landmarks': more than 100000 landmarks (the limit)");
   // Nodes anywhere count, a list that is not one of the limited ones too.
   std::string nodes = std::string(kHead) + "landmarks: [{colour: a, cell: [5, 5], display: [";
-  for (int64_t i = 0; i <= lm_nav::core::kMaxWorldNodes; ++i)
+  for (int64_t i = 0; i <= lm_nav::lab::kMaxWorldNodes; ++i)
     nodes += "1,";
   EXPECT_EQ(errorOfWorld(nodes + "1]}]\n"), "w.yaml: holds more than 2101000 YAML nodes (the limit)");
   // At the limits: refused by the next check, the landmarks' and blocks' own.
@@ -97,25 +97,25 @@ TEST(WorldFile, ListsAndNodesBeyondTheLimitsAreRefusedBeforeTheyAreBuilt)
 
 TEST(WorldFile, AFileOverTheByteLimitIsRefusedUnread)
 {
-  const std::string text(static_cast<size_t>(lm_nav::core::kMaxWorldFileBytes) + 1, '#');
+  const std::string text(static_cast<size_t>(lm_nav::lab::kMaxWorldFileBytes) + 1, '#');
   EXPECT_EQ(errorOfWorld(text), "w.yaml: has 16777217 bytes (the limit is 16777216)");
   const std::string path = lm_nav::test::processTempDir() + "big_world.yaml";
   std::ofstream(path) << text;
   try
   {
-    lm_nav::core::loadWorld(path);
+    lm_nav::lab::loadWorld(path);
     ADD_FAILURE() << "loaded";
   }
-  catch (const lm_nav::core::WorldFileError& e)
+  catch (const lm_nav::lab::WorldFileError& e)
   {
     EXPECT_EQ(std::string(e.what()), path + ": has 16777217 bytes (the limit is 16777216)");
   }
   try
   {
-    lm_nav::core::loadWorld(kFixtures);
+    lm_nav::lab::loadWorld(kFixtures);
     ADD_FAILURE() << "a folder loaded";
   }
-  catch (const lm_nav::core::WorldFileError& e)
+  catch (const lm_nav::lab::WorldFileError& e)
   {
     EXPECT_EQ(std::string(e.what()), kFixtures + ": is not a regular file");
   }
@@ -123,7 +123,7 @@ TEST(WorldFile, AFileOverTheByteLimitIsRefusedUnread)
 
 TEST(WorldFile, LoadsAHandWrittenWorld)
 {
-  const lm_nav::core::World w = lm_nav::core::loadWorld(kFixtures + "/worlds/valid/small_torus.yaml");
+  const lm_nav::core::World w = lm_nav::lab::loadWorld(kFixtures + "/worlds/valid/small_torus.yaml");
   EXPECT_EQ(w.width(), 20);
   EXPECT_EQ(w.height(), 10);
   EXPECT_EQ(w.topology(), lm_nav::core::Topology::Torus);
@@ -141,14 +141,14 @@ TEST(WorldFile, RoundTripOfGeneratedWorlds)
 {
   for (const char* spec : {"obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular,topology=torus"})
   {
-    lm_nav::core::GeneratorParams p;
-    lm_nav::core::applyGeneratorSpec(p, spec);
+    lm_nav::lab::GeneratorParams p;
+    lm_nav::lab::applyGeneratorSpec(p, spec);
     p.home_heading_deg = 22.5;
     lm_nav::core::Rng rng(5);
-    const lm_nav::core::World w = lm_nav::core::generateWorld(p, rng);
-    const std::string text = lm_nav::core::worldToYaml(w);
-    const lm_nav::core::World back = lm_nav::core::parseWorld(text, "roundtrip");
-    EXPECT_EQ(lm_nav::core::worldToYaml(back), text);
+    const lm_nav::core::World w = lm_nav::lab::generateWorld(p, rng);
+    const std::string text = lm_nav::lab::worldToYaml(w);
+    const lm_nav::core::World back = lm_nav::lab::parseWorld(text, "roundtrip");
+    EXPECT_EQ(lm_nav::lab::worldToYaml(back), text);
     EXPECT_EQ(back.landmarks().size(), w.landmarks().size());
     EXPECT_EQ(back.obstacleCellCount(), w.obstacleCellCount());
     EXPECT_EQ(back.target()->cell, w.target()->cell);
@@ -161,28 +161,28 @@ TEST(WorldFile, RoundTripOfGeneratedWorlds)
 
 TEST(WorldFile, SaveAndLoad)
 {
-  lm_nav::core::GeneratorParams p;
+  lm_nav::lab::GeneratorParams p;
   lm_nav::core::Rng rng(2);
-  const lm_nav::core::World w = lm_nav::core::generateWorld(p, rng);
+  const lm_nav::core::World w = lm_nav::lab::generateWorld(p, rng);
   const std::string path = lm_nav::test::processTempDir() + "lm_nav_world_io_test.yaml";
-  lm_nav::core::saveWorld(w, path);
-  EXPECT_EQ(lm_nav::core::worldToYaml(lm_nav::core::loadWorld(path)), lm_nav::core::worldToYaml(w));
-  EXPECT_THROW(lm_nav::core::saveWorld(w, "/nonexistent/dir/w.yaml"), std::runtime_error);
+  lm_nav::lab::saveWorld(w, path);
+  EXPECT_EQ(lm_nav::lab::worldToYaml(lm_nav::lab::loadWorld(path)), lm_nav::lab::worldToYaml(w));
+  EXPECT_THROW(lm_nav::lab::saveWorld(w, "/nonexistent/dir/w.yaml"), std::runtime_error);
 }
 
 TEST(WorldFile, DefaultWorldShipsAndIsCovered)
 {
-  const lm_nav::core::World w = lm_nav::core::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  const lm_nav::core::World w = lm_nav::lab::loadWorld(std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
   EXPECT_EQ(w.width(), 100);
   EXPECT_EQ(w.height(), 100);
   EXPECT_TRUE(w.target().has_value());
-  EXPECT_TRUE(lm_nav::core::uncoveredCells(w, 20.0, true).empty());
+  EXPECT_TRUE(lm_nav::lab::uncoveredCells(w, 20.0, true).empty());
 }
 // The home is placed before the obstacle blocks: a block over the grid's centre (where a world
 // starts its home) is fine when the file's home is elsewhere.
 TEST(WorldFile, ObstaclesOverTheGridCentreWithTheHomeElsewhere)
 {
-  const lm_nav::core::World w = lm_nav::core::loadWorld(kFixtures + "/worlds/valid/obstacles_on_centre.yaml");
+  const lm_nav::core::World w = lm_nav::lab::loadWorld(kFixtures + "/worlds/valid/obstacles_on_centre.yaml");
   EXPECT_EQ(w.home().cell, (lm_nav::core::Cell{2, 2}));
   EXPECT_TRUE(w.isObstacle(lm_nav::core::Cell{10, 10}));
   EXPECT_EQ(w.obstacleCellCount(), 25);

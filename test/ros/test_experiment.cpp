@@ -135,10 +135,10 @@ TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
       subs.push_back(&sub);
   ASSERT_EQ(lm_nav::test::startWhenConnected(subs), "");
 
-  const lm_nav::core::World world = lm_nav::core::loadWorld(world_file);
-  const lm_nav::core::TrialResult headless = lm_nav::core::runTrial(world, params, static_cast<uint64_t>(seed));
+  const lm_nav::core::World world = lm_nav::lab::loadWorld(world_file);
+  const lm_nav::lab::TrialResult headless = lm_nav::lab::runTrial(world, params, static_cast<uint64_t>(seed));
   ASSERT_EQ(headless.followers.size(), 1u);
-  const lm_nav::core::FollowerOutcome& hf = headless.followers[0];
+  const lm_nav::lab::FollowerOutcome& hf = headless.followers[0];
   ASSERT_TRUE(headless.scout_found && hf.success && headless.scout_homed && hf.homed)
       << "pick a seed whose robots all reach their goals";
 
@@ -175,7 +175,7 @@ TEST(Experiment, RosRunAgreesWithTheHeadlessRunTickForTickWithHomingAndNoise)
   waitFor([&] { return tf_stamps["follower/base_link"].size() >= ticks - scout_steps - 1; }, 10);
   EXPECT_EQ(tf_stamps["scout/base_link"].size(), ticks) << "one transform a tick from the scout's spawning on";
   EXPECT_EQ(tf_stamps["follower/base_link"].size(), ticks - scout_steps - 1);
-  EXPECT_EQ(result->csv, lm_nav::core::trialCsvHeader() + "\n" + lm_nav::core::trialCsvRows(headless, "trial"));
+  EXPECT_EQ(result->csv, lm_nav::lab::trialCsvHeader() + "\n" + lm_nav::lab::trialCsvRows(headless, "trial"));
 
   // The route store kept the route and gives it back, also marked for homing.
   ASSERT_TRUE(ros::service::waitForService("/get_route", 10000));

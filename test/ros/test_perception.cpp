@@ -76,7 +76,7 @@ void expectSame(const lm_nav::Observation& got, const lm_nav::core::Observation&
 
 TEST(ImagePerception, TheSimulatorsFramesReadBackIntoTheCameraLocatorsObservations)
 {
-  const lm_nav::core::World world = lm_nav::core::loadWorld(kWorld);
+  const lm_nav::core::World world = lm_nav::lab::loadWorld(kWorld);
   const Walk w = walk(world, 40);
   ImagePerception perception(lm_nav::vision::Palette::forWorld(world), lm_nav::core::CameraParams());
   size_t landmarks = 0;
@@ -93,7 +93,7 @@ TEST(ImagePerception, TheSimulatorsFramesReadBackIntoTheCameraLocatorsObservatio
 
 TEST(ImagePerception, BgrRgbaAndPaddedRowsReadAsRgb)
 {
-  const lm_nav::core::World world = lm_nav::core::loadWorld(kWorld);
+  const lm_nav::core::World world = lm_nav::lab::loadWorld(kWorld);
   const Walk w = walk(world, 4);
   int k = 0;
   // rgb8 with padded rows too: it is read in place, row by row (-1: no conversion).
@@ -125,7 +125,7 @@ TEST(ImagePerception, BgrRgbaAndPaddedRowsReadAsRgb)
 
 TEST(ImagePerception, EachFrameItCannotReadIsRefusedByNameAndTheNextIsRead)
 {
-  const lm_nav::core::World world = lm_nav::core::loadWorld(kWorld);
+  const lm_nav::core::World world = lm_nav::lab::loadWorld(kWorld);
   const Walk w = walk(world, 1);
   ImagePerception perception(lm_nav::vision::Palette::forWorld(world), lm_nav::core::CameraParams());
   const sensor_msgs::Image good = lm_nav::imageMsg(w.frames[0], stamped(5));

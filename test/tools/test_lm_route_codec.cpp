@@ -28,7 +28,7 @@ Result run(const std::string& args, const std::string& input = "")
 std::string csvOf(const lm_nav::core::PackedRoute& route)
 {
   std::ostringstream out;
-  lm_nav::core::writeRecords(out, route.records());
+  lm_nav::lab::writeRecords(out, route.records());
   return out.str();
 }
 
@@ -184,12 +184,12 @@ TEST(LmRouteCodec, WireStatsOfThePaperExample)
   std::string line;
   size_t raw_bytes = 0;
   while (std::getline(in, line))
-    raw_bytes += line.empty() || line[0] == '#' || line == lm_nav::core::kRawHeader ? 0 : line.size() + 1;
+    raw_bytes += line.empty() || line[0] == '#' || line == lm_nav::lab::kRawHeader ? 0 : line.size() + 1;
   const Result packed = run("pack '" + raw + "'");
   const size_t compact = run("encode", packed.out).out.size();
   std::istringstream records(packed.out);
   const size_t message =
-      lm_nav::core::packedRouteMessageBytes(lm_nav::core::PackedRoute(lm_nav::core::readRecords(records)));
+      lm_nav::core::packedRouteMessageBytes(lm_nav::core::PackedRoute(lm_nav::lab::readRecords(records)));
   char expected[512];
   std::snprintf(
       expected, sizeof(expected),

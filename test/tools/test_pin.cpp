@@ -66,16 +66,16 @@ TEST(Pin, GeneratedWorldsAreUnchanged)
     for (const char* kind : {"obstacles=no,landmarks=regular", "obstacles=no,landmarks=irregular",
                              "obstacles=yes,landmarks=regular", "obstacles=yes,landmarks=irregular"})
     {
-      lm_nav::core::GeneratorParams p;
+      lm_nav::lab::GeneratorParams p;
       const std::string spec = std::string(kind) + ",topology=" + topology;
-      lm_nav::core::applyGeneratorSpec(p, spec);
+      lm_nav::lab::applyGeneratorSpec(p, spec);
       for (uint64_t seed = 1; seed <= 5; ++seed)
       {
         lm_nav::core::Rng rng(seed);
-        const lm_nav::core::World w = lm_nav::core::generateWorld(p, rng);
+        const lm_nav::core::World w = lm_nav::lab::generateWorld(p, rng);
         char hash[20];
         std::snprintf(hash, sizeof(hash), "%016llx",
-                      static_cast<unsigned long long>(fnv1a(lm_nav::core::worldToYaml(w))));
+                      static_cast<unsigned long long>(fnv1a(lm_nav::lab::worldToYaml(w))));
         lines << spec << " seed " << seed << " landmarks " << w.landmarks().size() << " obstacle_cells "
               << w.obstacleCellCount() << " " << hash << "\n";
       }

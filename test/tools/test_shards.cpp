@@ -80,7 +80,7 @@ TEST(Shards, PartsCoverEveryTrialOnceInOrder)
       size_t next = 0;
       for (int k = 1; k <= count; ++k)
       {
-        const auto [first, last] = lm_nav::core::shardTrials(trials, k, count);
+        const auto [first, last] = lm_nav::lab::shardTrials(trials, k, count);
         ASSERT_EQ(first, next) << trials << " " << k << "/" << count;
         ASSERT_LE(first, last);
         ASSERT_LE(last - first, trials / static_cast<size_t>(count) + 1);
@@ -89,9 +89,9 @@ TEST(Shards, PartsCoverEveryTrialOnceInOrder)
       EXPECT_EQ(next, trials) << trials << " " << count;
     }
   }
-  EXPECT_THROW(lm_nav::core::shardTrials(5, 0, 3), std::invalid_argument);
-  EXPECT_THROW(lm_nav::core::shardTrials(5, 4, 3), std::invalid_argument);
-  EXPECT_THROW(lm_nav::core::shardTrials(5, 1, 0), std::invalid_argument);
+  EXPECT_THROW(lm_nav::lab::shardTrials(5, 0, 3), std::invalid_argument);
+  EXPECT_THROW(lm_nav::lab::shardTrials(5, 4, 3), std::invalid_argument);
+  EXPECT_THROW(lm_nav::lab::shardTrials(5, 1, 0), std::invalid_argument);
 }
 
 TEST(Shards, ThreeMergedAreOneRunByteForByte)

@@ -13,7 +13,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 enum class FollowerKind
 {
@@ -29,11 +29,11 @@ std::vector<FollowerKind> parseFollowerKinds(const std::string& list);
 
 /// Replays a fixed action sequence, then stops; believes it has arrived when, after the last
 /// action, the goal object is in view within `reach` (what the scout saw when it stopped).
-class Replay : public Controller
+class Replay : public core::Controller
 {
 public:
-  Replay(std::vector<Action> actions, std::string goal_colour, double reach);
-  Action step(const Observation& obs) override;
+  Replay(std::vector<core::Action> actions, std::string goal_colour, double reach);
+  core::Action step(const core::Observation& obs) override;
   bool done() const override
   {
     return done_;
@@ -48,7 +48,7 @@ public:
   }
 
 private:
-  std::vector<Action> actions_;
+  std::vector<core::Action> actions_;
   std::string goal_colour_;
   double reach_;
   size_t next_ = 0;
@@ -60,18 +60,19 @@ private:
 /// What the follower of a trial is given by its scout.
 struct ScoutHandover
 {
-  const PackedRoute* route = nullptr;
-  std::vector<Action> actions;  ///< the scout's actions, in order (for replay)
+  const core::PackedRoute* route = nullptr;
+  std::vector<core::Action> actions;  ///< the scout's actions, in order (for replay)
   int scout_steps = 0;
 };
 
 /// The mission of follower `kind`, starting at home. Only the route follower homes (the
 /// baselines have no route to home by). The role whose streams the robot's simulator must use
 /// is returned in `role`.
-std::unique_ptr<Mission> followerMissionOf(FollowerKind kind, const TrialParams& params, const MissionGoals& goals,
-                                           const ScoutHandover& scout, uint64_t seed, Role* role);
+std::unique_ptr<core::Mission> followerMissionOf(FollowerKind kind, const core::TrialParams& params,
+                                                 const core::MissionGoals& goals, const ScoutHandover& scout,
+                                                 uint64_t seed, core::Role* role);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_BASELINES_H

@@ -11,7 +11,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// Coverage by cell-centre lines of sight, as lineOfSight() decides them, without walking: between
 /// two cell centres the crossed cells depend only on the offset, so they are tabulated once per
@@ -25,15 +25,15 @@ class CoverageGrid
 {
 public:
   /// Starts over on `w`; the tables are kept when the range is that of the last reset.
-  void reset(const World& w, double range, bool occlusion);
+  void reset(const core::World& w, double range, bool occlusion);
   /// Takes in the world's obstacles and landmarks after they changed (landmarks are only added).
-  void refresh(const World& w);
+  void refresh(const core::World& w);
   /// Takes in the world's last landmark, added since the last refresh (nothing else changed).
-  void landmarkAdded(const World& w);
+  void landmarkAdded(const core::World& w);
   /// Free cells that see no landmark, row by row.
-  std::vector<Cell> uncovered(const World& w);
+  std::vector<core::Cell> uncovered(const core::World& w);
   /// Sets mask[cellIndex(c)] = 1 for every cell c that sees landmark `index` (taken in already).
-  void markSeenBy(const World& w, size_t index, std::vector<uint8_t>& mask);
+  void markSeenBy(const core::World& w, size_t index, std::vector<uint8_t>& mask);
 
   /// Tabulates at most `n` cell indices (4 bytes each) for the disks that reach past the edge of
   /// the grid (kept from the next reset on; 2^20 unless set): beyond, their shadows wrap or clip
@@ -44,22 +44,22 @@ public:
   }
 
   /// lineOfSight() between the centres of two cells inside the grid.
-  bool visible(const World& w, Cell from, Cell to) const;
+  bool visible(const core::World& w, core::Cell from, core::Cell to) const;
 
   /// Calls fn(cell) for each of cellsBetween() the centres of two cells inside the grid.
   template <typename Fn>
-  void forEachCellBetween(const World& w, Cell from, Cell to, Fn fn) const
+  void forEachCellBetween(const core::World& w, core::Cell from, core::Cell to, Fn fn) const
   {
     const Span* sp = spanBetween(w, from, to);
     if (!sp)
     {
-      for (Cell c : cellsBetween(w, from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5))
+      for (core::Cell c : cellsBetween(w, from.x + 0.5, from.y + 0.5, to.x + 0.5, to.y + 0.5))
         fn(c);
       return;
     }
     for (uint32_t k = sp->begin; k < sp->end; ++k)
     {
-      if (auto c = w.wrap(Cell{from.x + offsets_[k].x, from.y + offsets_[k].y}))
+      if (auto c = w.wrap(core::Cell{from.x + offsets_[k].x, from.y + offsets_[k].y}))
         fn(*c);
     }
   }
@@ -67,13 +67,13 @@ public:
   /// As forEachCellBetween(), only for the cells that block sight as the world was last taken in
   /// (reset, refresh, landmarkAdded): the clear cells are skipped in the padded mask.
   template <typename Fn>
-  void forEachBlockingCellBetween(const World& w, Cell from, Cell to, Fn fn) const
+  void forEachBlockingCellBetween(const core::World& w, core::Cell from, core::Cell to, Fn fn) const
   {
     const Span* sp = spanBetween(w, from, to);
     if (!sp)
     {
       forEachCellBetween(w, from, to,
-                         [&](Cell c)
+                         [&](core::Cell c)
                          {
                            if (w.blocksSight(c))
                              fn(c);
@@ -85,7 +85,7 @@ public:
     {
       if (!start[offsets_[k].y * stride_ + offsets_[k].x])
         continue;
-      if (auto c = w.wrap(Cell{from.x + offsets_[k].x, from.y + offsets_[k].y}))
+      if (auto c = w.wrap(core::Cell{from.x + offsets_[k].x, from.y + offsets_[k].y}))
         fn(*c);
     }
   }
@@ -116,34 +116,34 @@ private:
     uint32_t first;
   };
 
-  const Span* spanBetween(const World& w, Cell from, Cell to) const;
+  const Span* spanBetween(const core::World& w, core::Cell from, core::Cell to) const;
   void buildTables(double range);
   void tabulateLines(double range, int side);
   void tabulateDisk(double range, int side);
-  void copyPadded(const World& w);
-  void setPadded(const World& w, Cell c, uint8_t v);
-  void inSight(Cell l, uint8_t* in_sight) const;
+  void copyPadded(const core::World& w);
+  void setPadded(const core::World& w, core::Cell c, uint8_t v);
+  void inSight(core::Cell l, uint8_t* in_sight) const;
   template <typename Fn>
-  void forEachBlocker(Cell l, Fn fn) const;
+  void forEachBlocker(core::Cell l, Fn fn) const;
   template <typename Fn>
-  void forEachDiskRun(const World& w, Cell l, Fn fn) const;
-  void markAll(const World& w, const Landmark& lm, std::vector<uint8_t>& covered);
+  void forEachDiskRun(const core::World& w, core::Cell l, Fn fn) const;
+  void markAll(const core::World& w, const core::Landmark& lm, std::vector<uint8_t>& covered);
   /// Whether the cell `c` sees a landmark (within the disk markAll() uses), looked for nearest
   /// first in the buckets of bucketLandmarks().
-  bool seesALandmark(const World& w, Cell c) const;
-  void bucketLandmarks(const World& w);
+  bool seesALandmark(const core::World& w, core::Cell c) const;
+  void bucketLandmarks(const core::World& w);
   // Counting (incremental) mode.
-  void countLandmark(const World& w, size_t index);
-  void uncountLandmark(const World& w, size_t index);
-  void shadowChanged(const World& w, size_t index, int disk_cell, bool now_blocking);
+  void countLandmark(const core::World& w, size_t index);
+  void uncountLandmark(const core::World& w, size_t index);
+  void shadowChanged(const core::World& w, size_t index, int disk_cell, bool now_blocking);
   template <typename Fn>
   static void walkShadow(uint16_t* hidden, const uint16_t* k, const uint16_t* end, bool now_blocking, Fn seen_by);
-  void seenChanged(const World& w, Cell l, int disk_cell, int by);
-  int diskCellOf(const World& w, Cell l, Cell c) const;
-  void findChanges(const World& w);
-  size_t diskChanges(const World& w, Cell l);
-  void countNewLandmarks(const World& w);
-  uint32_t tabulateEdgeDisk(const World& w, Cell l);
+  void seenChanged(const core::World& w, core::Cell l, int disk_cell, int by);
+  int diskCellOf(const core::World& w, core::Cell l, core::Cell c) const;
+  void findChanges(const core::World& w);
+  size_t diskChanges(const core::World& w, core::Cell l);
+  void countNewLandmarks(const core::World& w);
+  uint32_t tabulateEdgeDisk(const core::World& w, core::Cell l);
   void stopCounting();
 
   static constexpr int kMaxTabulatedReach = 64;  ///< about 2 MB of tables at most
@@ -153,7 +153,7 @@ private:
   /// Landmark cells by square buckets of kBucket cells a side, for seesALandmark().
   static constexpr int kBucket = 16;
   int buckets_x_ = 0, buckets_y_ = 0;
-  std::vector<std::vector<Cell>> buckets_;
+  std::vector<std::vector<core::Cell>> buckets_;
   std::vector<Span> span_;       ///< by offset (dy, dx) from the start cell to the end cell
   std::vector<Offset> offsets_;  ///< from the start cell, span by span
   std::vector<DiskCell> disk_;
@@ -185,8 +185,8 @@ private:
   size_t max_edge_indices_ = size_t{1} << 20;
   std::vector<size_t> edge_walked_;  ///< by landmark: its shadow cells walked before its table
   std::vector<uint32_t> edge_index_;
-  std::vector<Cell> changed_;      ///< refresh()'s scratch: cells whose sight changed, row by row
-  std::vector<size_t> row_first_;  ///< refresh()'s scratch: by row, where its cells start in changed_
+  std::vector<core::Cell> changed_;  ///< refresh()'s scratch: cells whose sight changed, row by row
+  std::vector<size_t> row_first_;    ///< refresh()'s scratch: by row, where its cells start in changed_
   /// refresh()'s scratch, by changed cell: +1 blocking or -1 clear, and y * (2 * reach + 1) + x
   /// (the offset from a landmark into disk_index_ is then one subtraction).
   std::vector<int> changed_sign_;
@@ -197,7 +197,7 @@ private:
   std::vector<uint8_t> covered_;   ///< uncovered()'s scratch, by cell index (not counting)
 };
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_COVERAGE_H

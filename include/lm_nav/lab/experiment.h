@@ -14,7 +14,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// One kind of world: obstacles yes/no x landmarks regular/irregular.
 struct WorldKind
@@ -37,7 +37,7 @@ enum class TopologyMix
 struct ExperimentParams
 {
   GeneratorParams world;  ///< base generator settings; obstacles and layout come from the kind
-  TrialParams trial;
+  core::TrialParams trial;
   std::vector<FollowerKind> followers = {FollowerKind::Route};  ///< each runs on every route
   std::vector<WorldKind> kinds = tableKinds();
   int trials_per_kind = 50;
@@ -46,7 +46,7 @@ struct ExperimentParams
   int jobs = 1;  ///< worker threads; results do not depend on it
   /// When set, every trial runs on this world (seeds vary the robots only) and `kinds` must hold
   /// the one kind that describes it.
-  std::shared_ptr<const World> fixed_world;
+  std::shared_ptr<const core::World> fixed_world;
   /// Only part shard_index (1-based) of shard_count runs: see shardTrials.
   int shard_index = 1;
   int shard_count = 1;
@@ -64,7 +64,7 @@ std::pair<size_t, size_t> shardTrials(size_t trials, int index, int count);
 struct TrialRow
 {
   WorldKind kind;
-  Topology topology = Topology::Bounded;
+  core::Topology topology = core::Topology::Bounded;
   TrialResult result;
 };
 
@@ -75,8 +75,8 @@ struct ExperimentTrial
 {
   WorldKind kind;
   uint64_t seed = 0;
-  Topology topology = Topology::Bounded;
-  std::shared_ptr<const World> world;
+  core::Topology topology = core::Topology::Bounded;
+  std::shared_ptr<const core::World> world;
 };
 /// A `generator` given keeps its tables from one call to the next (the same worlds).
 ExperimentTrial experimentTrial(const ExperimentParams& params, size_t i, WorldGenerator* generator = nullptr);
@@ -167,7 +167,7 @@ std::string table3Csv(const std::vector<TrialRow>& rows, const std::vector<Paper
 std::string experimentReport(const std::vector<TrialRow>& rows, const std::vector<PaperRow>& paper,
                              const ExperimentParams& params);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_EXPERIMENT_H

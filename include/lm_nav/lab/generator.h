@@ -13,7 +13,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 enum class LandmarkLayout
 {
@@ -27,7 +27,7 @@ struct GeneratorParams
 {
   int width = 100;
   int height = 100;
-  Topology topology = Topology::Bounded;
+  core::Topology topology = core::Topology::Bounded;
   LandmarkLayout layout = LandmarkLayout::Regular;
   int spacing = 20;               ///< regular lattice spacing (cells)
   int irregular_count = 0;        ///< irregular landmarks placed first; 0 = as many as the lattice has
@@ -40,7 +40,7 @@ struct GeneratorParams
   bool occlusion = true;              ///< coverage needs line of sight
   double target_min_distance = 20.0;  ///< target distance from home (cells, straight line)
   double target_max_distance = 60.0;
-  std::optional<Cell> home;  ///< default: a random cell
+  std::optional<core::Cell> home;  ///< default: a random cell
   double home_heading_deg = 90.0;
   int home_clearance = 2;  ///< no obstacle within this many cells of home
   std::string target_colour = "food";
@@ -52,7 +52,7 @@ struct GeneratorParams
 /// Generates a world: home, obstacles, landmarks with the coverage guarantee, target reachable from
 /// home. Throws std::invalid_argument for bad parameters (including a coverage that cannot be met)
 /// and std::runtime_error when no target cell fits.
-World generateWorld(const GeneratorParams& params, Rng& rng);
+core::World generateWorld(const GeneratorParams& params, core::Rng& rng);
 
 /// generateWorld() keeping its tables and buffers from one world to the next (the tables of lines
 /// of sight depend only on view_range): for batches. The same world as generateWorld() for the
@@ -66,22 +66,22 @@ public:
   WorldGenerator& operator=(WorldGenerator&&) noexcept;
 
   /// As generateWorld().
-  World generate(const GeneratorParams& params, Rng& rng);
+  core::World generate(const GeneratorParams& params, core::Rng& rng);
 
 private:
   struct Scratch;
-  void repairCoverage(World& w, const GeneratorParams& p, Rng& rng);
+  void repairCoverage(core::World& w, const GeneratorParams& p, core::Rng& rng);
   std::unique_ptr<Scratch> scratch_;
 };
 
 /// Coverage judged with the robots' own sensors: their view range, and whether obstacles and
 /// landmarks block sight (occlusion=no, the paper's reading, makes the generator's test by distance
 /// alone too). Every caller that generates a world for a trial goes through it.
-void useSensors(GeneratorParams& params, const SensorParams& sensors);
+void useSensors(GeneratorParams& params, const core::SensorParams& sensors);
 
 /// Free cells from which no landmark lies within `view_range` (and, with occlusion, in line of
 /// sight), looking in any direction.
-std::vector<Cell> uncoveredCells(const World& world, double view_range, bool occlusion);
+std::vector<core::Cell> uncoveredCells(const core::World& world, double view_range, bool occlusion);
 
 /// Sets one generator parameter from text, as command lines and presets give it: width, height,
 /// topology (bounded|torus), landmarks (regular|irregular), spacing, irregular_count, obstacles
@@ -95,9 +95,9 @@ void applyGeneratorSpec(GeneratorParams& params, const std::string& spec);
 
 /// Landmark colours: identifiers "lm_00", "lm_01", ... and well-spread display colours.
 std::string landmarkColourName(int index);
-Rgb landmarkDisplayColour(int index);
+core::Rgb landmarkDisplayColour(int index);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_GENERATOR_H

@@ -7,7 +7,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// Each side of a world, in cells.
 constexpr int64_t kMaxWorldSide = 100000;
@@ -31,7 +31,7 @@ constexpr double kMaxViewRange = 1000.0;
 constexpr int64_t kMaxTrials = 100000;
 constexpr int64_t kMaxJobs = 256;
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_LIMITS_H

@@ -13,7 +13,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// A tick is off the route when the robot's cell is more than this many cells (Chebyshev, across
 /// the seam on a torus) from every cell of the scout's outbound path: a bypass passes its landmark
@@ -26,15 +26,15 @@ class RouteCorridor
 {
 public:
   /// Throws std::invalid_argument when `radius` is negative.
-  RouteCorridor(const World& world, const std::vector<Pose>& route, int radius = kOffRouteCells);
+  RouteCorridor(const core::World& world, const std::vector<core::Pose>& route, int radius = kOffRouteCells);
   /// How many of the poses `poses[0 .. ticks-1]` (as runMission records them: the pose at which
   /// each tick was observed, so the pose after the last action is not counted, as `ticks` counts
   /// actions) lie outside the corridor. Throws std::invalid_argument when `poses` has fewer than
   /// `ticks` poses.
-  int offTicks(const std::vector<Pose>& poses, size_t ticks) const;
+  int offTicks(const std::vector<core::Pose>& poses, size_t ticks) const;
 
 private:
-  const World& world_;
+  const core::World& world_;
   std::vector<char> near_;  ///< per cell, row by row: within the corridor
 };
 
@@ -47,23 +47,23 @@ class RouteLandmarks
 {
 public:
   /// Throws std::invalid_argument when a record's colour is no landmark of `world`.
-  RouteLandmarks(const World& world, const SensorParams& sensors, const PackedRoute& route);
+  RouteLandmarks(const core::World& world, const core::SensorParams& sensors, const core::PackedRoute& route);
   /// How many of the poses `poses[0 .. ticks-1]` (as RouteCorridor::offTicks counts them) had no
   /// landmark of the route in view; every one of them for an empty route. Throws
   /// std::invalid_argument when `poses` has fewer than `ticks` poses.
-  int blindTicks(const std::vector<Pose>& poses, size_t ticks) const;
+  int blindTicks(const std::vector<core::Pose>& poses, size_t ticks) const;
 
 private:
-  const World& world_;
-  SensorParams sensors_;
-  std::vector<Cell> cells_;  ///< one per colour the records name
+  const core::World& world_;
+  core::SensorParams sensors_;
+  std::vector<core::Cell> cells_;  ///< one per colour the records name
 };
 
 /// RouteCorridor(world, route, radius).offTicks(poses, ticks), for a single follower.
-int offRouteTicks(const World& world, const std::vector<Pose>& route, const std::vector<Pose>& poses, size_t ticks,
-                  int radius = kOffRouteCells);
+int offRouteTicks(const core::World& world, const std::vector<core::Pose>& route, const std::vector<core::Pose>& poses,
+                  size_t ticks, int radius = kOffRouteCells);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_OFF_ROUTE_H

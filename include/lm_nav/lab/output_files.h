@@ -13,7 +13,7 @@ class Mat;
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// A set of output files written together, all or none. add() and makeFolder() check a name
 /// (its folder exists or is one of the set's; not a folder or a socket; not named twice) and keep
@@ -88,7 +88,7 @@ void writeStdout(const std::string& text);
 /// The image as PNG file content.
 std::string encodePng(const cv::Mat& image);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_OUTPUT_FILES_H

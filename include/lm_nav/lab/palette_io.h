@@ -10,7 +10,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// The largest palette file read, in bytes: a full palette (Palette::capacity() entries with the
 /// longest names) is under 64 KiB.
@@ -34,7 +34,7 @@ vision::Palette parsePalette(const std::string& yaml_text, const std::string& so
 /// Reads a palette file, refused before reading when larger than kMaxPaletteFileBytes.
 vision::Palette loadPalette(const std::string& path);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_PALETTE_IO_H

@@ -11,7 +11,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// One camera setting against the truth on the same seeds (the route follower only).
 struct CameraComparison
@@ -35,7 +35,7 @@ std::string perceptionReport(const std::vector<CameraComparison>& runs, bool mar
 /// The same figures, a row per setting.
 std::string perceptionCsv(const std::vector<CameraComparison>& runs);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_PERCEPTION_H

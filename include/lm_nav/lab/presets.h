@@ -12,7 +12,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// A parameter file's limits: bytes (refused unread beyond) and YAML nodes (a preset has about 60
 /// keys).
@@ -23,14 +23,14 @@ constexpr int64_t kMaxParamFileNodes = 4096;
 /// value that is not a scalar, a repeated key.
 std::vector<std::pair<std::string, std::string>> loadParamFile(const std::string& path);
 /// Applies a parameter file over `params` and validates; errors name the file and the field.
-void applyParamFile(TrialParams& params, const std::string& path);
+void applyParamFile(core::TrialParams& params, const std::string& path);
 /// A preset by name (`<config_dir>/presets/<name>.yaml`) or, when `name` holds a '/' or ends in
 /// .yaml, by path.
 std::string presetPath(const std::string& name, const std::string& config_dir);
 /// The preset names shipped in `<config_dir>/presets`, sorted.
 std::vector<std::string> presetNames(const std::string& config_dir);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_PRESETS_H

@@ -11,7 +11,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 struct RenderOptions
 {
@@ -21,14 +21,14 @@ struct RenderOptions
 
 /// The world, north up: grid, obstacles (dark grey), landmarks (their display colour, labelled),
 /// home (blue ring), target (red diamond).
-cv::Mat renderWorld(const World& world, const RenderOptions& options = RenderOptions());
+cv::Mat renderWorld(const core::World& world, const RenderOptions& options = RenderOptions());
 
 /// Home and the target again, so that they stay visible on top of trajectories.
-void drawMarkers(cv::Mat& image, const World& world, const RenderOptions& options = RenderOptions());
+void drawMarkers(cv::Mat& image, const core::World& world, const RenderOptions& options = RenderOptions());
 
 /// Draws a trajectory as a polyline; a jump across a torus seam is not drawn as a line.
-void drawTrajectory(cv::Mat& image, const World& world, const std::vector<Pose>& trajectory, Rgb colour,
-                    const RenderOptions& options = RenderOptions(), int thickness = 2);
+void drawTrajectory(cv::Mat& image, const core::World& world, const std::vector<core::Pose>& trajectory,
+                    core::Rgb colour, const RenderOptions& options = RenderOptions(), int thickness = 2);
 
 /// A one-line caption at the top left.
 void drawCaption(cv::Mat& image, const std::string& text, int line = 0);
@@ -36,7 +36,7 @@ void drawCaption(cv::Mat& image, const std::string& text, int line = 0);
 /// Writes a PNG; throws std::runtime_error naming the path when it cannot.
 void writePng(const std::string& path, const cv::Mat& image);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_RENDER_H

@@ -10,7 +10,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 struct ReportInputs
 {
@@ -34,7 +34,7 @@ struct ReportInputs
 
 std::string reportMarkdown(const ReportInputs& in);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_REPORT_MD_H

@@ -17,7 +17,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// Bad route text; what() reads "line N: what is wrong".
 class RouteFormatError : public std::runtime_error
@@ -38,20 +38,20 @@ constexpr const char* kRecordHeader = "first_step,first_dir,last_step,last_dir,c
 constexpr const char* kPlanHeader = "index,colour,behaviour";
 
 /// Streams raw triples to `sink` (constant memory); steps must not decrease.
-void readRawTriples(std::istream& in, const std::function<void(const RawTriple&)>& sink);
-std::vector<RawTriple> readRawTriples(std::istream& in);
+void readRawTriples(std::istream& in, const std::function<void(const core::RawTriple&)>& sink);
+std::vector<core::RawTriple> readRawTriples(std::istream& in);
 /// Packed records in route order (sorted by last_step, as written by writeRecords()).
-std::vector<RouteRecord> readRecords(std::istream& in);
+std::vector<core::RouteRecord> readRecords(std::istream& in);
 
 /// The header line, then one line per record.
-void writeRecords(std::ostream& out, const std::vector<RouteRecord>& records);
+void writeRecords(std::ostream& out, const std::vector<core::RouteRecord>& records);
 /// One record's line, without the header.
-void writeRecord(std::ostream& out, const RouteRecord& record);
+void writeRecord(std::ostream& out, const core::RouteRecord& record);
 /// The same line appended to a string.
-void appendRecord(std::string& out, const RouteRecord& record);
-void writePlan(std::ostream& out, const std::vector<PlanStep>& plan);
+void appendRecord(std::string& out, const core::RouteRecord& record);
+void writePlan(std::ostream& out, const std::vector<core::PlanStep>& plan);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_ROUTE_IO_H

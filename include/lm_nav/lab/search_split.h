@@ -12,7 +12,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// The search ticks of one leg by what lay ahead on the route then: the landmarks of the records
 /// after CurrPoint. Each tick counts once, in the first class that holds for one of them, in this
@@ -34,10 +34,11 @@ struct SearchSplit
 /// The split of `trace`'s search ticks; `trajectory[i]` is the pose at which `trace[i]` was
 /// observed (as runMission records them). Throws std::invalid_argument when the trajectory is
 /// shorter than the trace or a record's colour is no landmark of `world`.
-SearchSplit splitSearch(const World& world, const SensorParams& sensors, const std::vector<PlanStep>& plan,
-                        const std::vector<TraceEntry>& trace, const std::vector<Pose>& trajectory);
+SearchSplit splitSearch(const core::World& world, const core::SensorParams& sensors,
+                        const std::vector<core::PlanStep>& plan, const std::vector<core::TraceEntry>& trace,
+                        const std::vector<core::Pose>& trajectory);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_SEARCH_SPLIT_H

@@ -12,7 +12,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// Sets one swept value on a copy of the batch: a trial parameter, a generator parameter, or
 /// target_distance=LO-HI (the target's distance from home, cells; on bounded worlds with home at
@@ -65,7 +65,7 @@ const std::vector<FollowerRule>& followerRules();
 
 /// The rules in use (parameter not already at its off value), in followerRules() order, as
 /// deviations without rows: `ours` the value in `trial`, `paper` the value that removes the rule.
-std::vector<Deviation> ablationRules(const TrialParams& trial);
+std::vector<Deviation> ablationRules(const core::TrialParams& trial);
 
 /// The ablation: per rule in use (its parameter not already at its off value), the batch
 /// (follower route) with that rule alone removed, on the same seeds. `progress` gives each
@@ -79,7 +79,7 @@ std::vector<Deviation> runAblation(
 std::string ablationTable(const std::vector<TrialRow>& all_rules, const std::vector<Deviation>& ablation,
                           bool markdown);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_STUDIES_H

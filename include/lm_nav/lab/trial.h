@@ -18,7 +18,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// Route classes by the scout's step count.
 enum class RouteClass
@@ -50,8 +50,8 @@ struct FollowerOutcome
   bool home_run = false;              ///< homing was attempted
   bool homed = false;
   int home_steps = 0;
-  Episode run;
-  Episode home;
+  core::Episode run;
+  core::Episode home;
 };
 
 struct TrialResult
@@ -70,10 +70,10 @@ struct TrialResult
   int scout_blind_ticks = 0;
 
   /// What the route costs on the wire (zero when there is no route or it cannot be encoded).
-  WireCost wire;
+  core::WireCost wire;
 
-  ScoutRun scout;
-  Episode scout_home;
+  core::ScoutRun scout;
+  core::Episode scout_home;
   /// One per follower asked for, in that order; empty when the scout did not find the target.
   std::vector<FollowerOutcome> followers;
 
@@ -87,9 +87,10 @@ struct TrialResult
 /// `params` with a camera for its simulators when sensing=camera and it has none (the core has no
 /// camera of its own); `perception`, when given, collects how the camera's detections matched the
 /// truth. Otherwise `params` as they are.
-TrialParams withSensing(const TrialParams& params, std::shared_ptr<vision::PerceptionStats> perception = nullptr);
+core::TrialParams withSensing(const core::TrialParams& params,
+                              std::shared_ptr<vision::PerceptionStats> perception = nullptr);
 
-TrialResult runTrial(const World& world, const TrialParams& params, uint64_t seed,
+TrialResult runTrial(const core::World& world, const core::TrialParams& params, uint64_t seed,
                      const std::vector<FollowerKind>& followers = {FollowerKind::Route});
 
 /// CSV header and the rows of a trial's figures: one per follower, or one with an empty follower
@@ -97,7 +98,7 @@ TrialResult runTrial(const World& world, const TrialParams& params, uint64_t see
 std::string trialCsvHeader();
 std::string trialCsvRows(const TrialResult& r, const std::string& kind = "", const std::string& extra = "");
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_TRIAL_H

@@ -10,13 +10,13 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// The world, the scout's trajectory in orange, the first follower's in blue, and above the world a
 /// band of 44 pixels with `title` and the step counts.
-cv::Mat renderTrial(const World& world, const TrialResult& result, const std::string& title);
+cv::Mat renderTrial(const core::World& world, const TrialResult& result, const std::string& title);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_TRIAL_RENDER_H

@@ -9,7 +9,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// A world file that cannot be used. what() reads "<file>: field '<field>': <problem>" (or
 /// "<file>: <problem>" when no single field is at fault).
@@ -37,15 +37,15 @@ private:
 };
 
 /// Reads a world file. Throws WorldFileError.
-World loadWorld(const std::string& path);
+core::World loadWorld(const std::string& path);
 /// Parses world YAML text; `source` names it in errors.
-World parseWorld(const std::string& yaml_text, const std::string& source);
+core::World parseWorld(const std::string& yaml_text, const std::string& source);
 /// YAML text of a world; parseWorld(worldToYaml(w)) gives w back.
-std::string worldToYaml(const World& world);
+std::string worldToYaml(const core::World& world);
 /// Writes a world file atomically (temporary file, then rename). Throws std::runtime_error.
-void saveWorld(const World& world, const std::string& path);
+void saveWorld(const core::World& world, const std::string& path);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_WORLD_IO_H

@@ -14,7 +14,7 @@
 
 namespace lm_nav
 {
-namespace core
+namespace lab
 {
 /// What a YAML input may hold.
 struct YamlLimits
@@ -64,7 +64,7 @@ std::string readYamlFile(const std::string& path, int64_t max_bytes);
 /// "more than N blocks (the limit)"). An empty text or document gives a null node.
 YAML::Node loadYaml(const std::string& text, const YamlLimits& limits);
 
-}  // namespace core
+}  // namespace lab
 }  // namespace lm_nav
 
 #endif  // LM_NAV_LAB_YAML_TEXT_H
