@@ -212,52 +212,67 @@ install(DIRECTORY launch/. DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launc
 # Tests: gtest on the core, no master needed.
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(lm_nav_core_test
+  # One binary per layer under test, each with the test helpers (test/include) and the paths of the
+  # fixtures, the config and the tools. The core's tests link the lab too: generated worlds and
+  # whole trials are their fixtures.
+  function(lm_nav_gtest target)
+    catkin_add_gtest(${target} ${ARGN} test/test_main.cpp)
+    if(TARGET ${target})
+      target_include_directories(${target} PRIVATE test/include)
+      target_link_libraries(${target} lm_nav_lab)
+      target_compile_definitions(${target} PRIVATE
+        LM_NAV_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/test/fixtures"
+        LM_NAV_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/fuzz/corpus/route_codec"
+        LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+        LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+        LM_ROUTE_EXE="$<TARGET_FILE:lm_route>"
+        LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")
+      add_dependencies(${target} lm_route lm_trial lm_world lm_experiment lm_benchmark lm_wire_survey
+        lm_camera_survey)
+    endif()
+  endfunction()
+  lm_nav_gtest(lm_nav_core_test
+    test/core/test_automaton.cpp
+    test/core/test_behaviours.cpp
     test/core/test_direction.cpp
-    test/core/test_world.cpp
-    test/core/test_sensors.cpp
-    test/core/test_sensor_shortcuts.cpp
-    test/core/test_generator.cpp
-    test/core/test_world_io.cpp
+    test/core/test_follower.cpp
+    test/core/test_follower_rules.cpp
+    test/core/test_mission.cpp
+    test/core/test_params.cpp
     test/core/test_rng.cpp
     test/core/test_route.cpp
     test/core/test_route_codec.cpp
     test/core/test_route_stream.cpp
-    test/core/test_coverage.cpp
-    test/core/test_automaton.cpp
-    test/core/test_behaviours.cpp
     test/core/test_scout.cpp
-    test/core/test_follower.cpp
-    test/core/test_mission.cpp
-    test/core/test_baselines.cpp
-    test/core/test_search_split.cpp
-    test/core/test_off_route.cpp
-    test/core/test_params.cpp
-    test/core/test_vision.cpp
-    test/core/test_paper_table.cpp
+    test/core/test_sensor_shortcuts.cpp
+    test/core/test_sensors.cpp
+    test/core/test_side_bypass.cpp
+    test/core/test_slip.cpp
+    test/core/test_world.cpp)
+  lm_nav_gtest(lm_nav_lab_test
+    test/lab/test_ablation.cpp
+    test/lab/test_baselines.cpp
+    test/lab/test_coverage.cpp
+    test/lab/test_generator.cpp
+    test/lab/test_off_route.cpp
+    test/lab/test_output_files.cpp
+    test/lab/test_paper_table.cpp
+    test/lab/test_presets.cpp
+    test/lab/test_report_text.cpp
+    test/lab/test_search_split.cpp
+    test/lab/test_sweeps.cpp
+    test/lab/test_world_io.cpp)
+  lm_nav_gtest(lm_nav_vision_test test/vision/test_vision.cpp)
+  lm_nav_gtest(lm_nav_tools_test
+    test/tools/test_check_goals.cpp
+    test/tools/test_cli.cpp
     test/tools/test_lm_route.cpp
     test/tools/test_lm_route_codec.cpp
-    test/tools/test_tools.cpp
     test/tools/test_pin.cpp
     test/tools/test_reliability.cpp
-    test/tools/test_cli.cpp
-    test/tools/test_shards.cpp
-    test/tools/test_check_goals.cpp
     test/tools/test_reproduction.cpp
-    test/core/test_output_files.cpp
-    test/test_main.cpp
-  )
-  if(TARGET lm_nav_core_test)
-    target_link_libraries(lm_nav_core_test lm_nav_lab)
-    target_compile_definitions(lm_nav_core_test PRIVATE
-      LM_NAV_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/test/fixtures"
-      LM_NAV_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/fuzz/corpus/route_codec"
-      LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
-      LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
-      LM_ROUTE_EXE="$<TARGET_FILE:lm_route>"
-      LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")
-    add_dependencies(lm_nav_core_test lm_route lm_trial lm_world lm_experiment lm_benchmark lm_wire_survey lm_camera_survey)
-  endif()
+    test/tools/test_shards.cpp
+    test/tools/test_tools.cpp)
 
   # Message conversion and the route archive: no master needed.
   catkin_add_gtest(lm_nav_ros_unit_test test/ros/test_conversions.cpp test/ros/test_route_archive.cpp
@@ -265,6 +280,7 @@ if(CATKIN_ENABLE_TESTING)
     test/ros/test_trial_result.cpp test/ros/test_perception.cpp test/test_main.cpp)
   if(TARGET lm_nav_ros_unit_test)
     lm_nav_ros_target(lm_nav_ros_unit_test)
+    target_include_directories(lm_nav_ros_unit_test PRIVATE test/include)
     target_link_libraries(lm_nav_ros_unit_test lm_nav_route_archive lm_nav_ros_lab lm_nav_ros_vision)
     target_compile_definitions(lm_nav_ros_unit_test PRIVATE LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   endif()

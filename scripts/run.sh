@@ -159,35 +159,40 @@ lint() {
   return ${ok}
 }
 
-# The core and tool tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer in a
+# The core, lab, vision and tool tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer in a
 # workspace of their own (${ws}/asan); any report fails the suite.
 run_sanitized_tests() {
   local asan="${ws}/asan"
   # -O1, the sanitizers' usual level: it compiles in far less time than -O3 and still finds what
   # they find (the build is most of this step). A build type of its own adds no other flags.
+  local gtests="lm_nav_core_test lm_nav_lab_test lm_nav_vision_test lm_nav_tools_test"
   local flags="-O1 -DNDEBUG -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
   link_package "${asan}"
   if ! (cd "${asan}" && catkin_make -j"${jobs}" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Sanitize \
       -DCMAKE_CXX_FLAGS="${flags}" -DCMAKE_EXE_LINKER_FLAGS="${flags}" -DCMAKE_SHARED_LINKER_FLAGS="${flags}" \
-      lm_nav_core_test > "${asan}/build.log" 2>&1); then
+      ${gtests} > "${asan}/build.log" 2>&1); then
     tail -30 "${asan}/build.log"; echo "lm_nav: the sanitizer build failed (log: ${asan}/build.log)"; return 1
   fi
-  # Two shards at once: many of the tests wait on the tools they run, one at a time.
-  local rc=0 pids=() i
-  for i in 0 1; do
-    (cd "${asan}" && GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=${i} ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 \
-      UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-      "${asan}/devel/lib/lm_nav/lm_nav_core_test" > "${asan}/test.${i}.log" 2>&1) &
-    pids+=($!)
+  # Two shards of each binary at once: many of the tests wait on the tools they run, one at a time.
+  local rc=0 pids=() i test
+  : > "${asan}/test.log"
+  for test in ${gtests}; do
+    pids=()
+    for i in 0 1; do
+      (cd "${asan}" && GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=${i} ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 \
+        UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+        "${asan}/devel/lib/lm_nav/${test}" > "${asan}/test.${i}.log" 2>&1) &
+      pids+=($!)
+    done
+    for i in "${pids[@]}"; do wait "${i}" || rc=$?; done
+    cat "${asan}/test.0.log" "${asan}/test.1.log" >> "${asan}/test.log"
   done
-  for i in "${pids[@]}"; do wait "${i}" || rc=$?; done
-  cat "${asan}/test.0.log" "${asan}/test.1.log" > "${asan}/test.log"
   grep -E '^\[==========\] [0-9]+ tests? from .* ran|^\[  FAILED  \]' "${asan}/test.log" | sed 's/^/sanitized: /' || true
   if [ ${rc} -ne 0 ] || grep -qE 'runtime error:|ERROR: (Address|Leak)Sanitizer' "${asan}/test.log"; then
     grep -E -A8 'runtime error:|ERROR: (Address|Leak)Sanitizer' "${asan}/test.log" | head -40
     echo "lm_nav: the sanitized tests failed (log: ${asan}/test.log)"; return 1
   fi
-  echo "lm_nav: sanitized core and tool tests clean (AddressSanitizer, UndefinedBehaviorSanitizer)"
+  echo "lm_nav: sanitized core, lab, vision and tool tests clean (AddressSanitizer, UndefinedBehaviorSanitizer)"
 }
 
 run_tests() {

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "../error_of.h"
 #include "behaviour_oracle.h"
 #include "lm_nav/core/automaton.h"
 #include "lm_nav/core/behaviours.h"
+#include "lm_nav_test/error_of.h"
 
 using lm_nav::core::Action;
 using lm_nav::core::Automaton;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "../error_of.h"
 #include "lm_nav/core/behaviours.h"
+#include "lm_nav_test/error_of.h"
 
 using lm_nav::core::Action;
 using lm_nav::core::Direction;

@@ -6,11 +6,11 @@
 #include <limits>
 #include <vector>
 
-#include "../error_of.h"
 #include "lm_nav/core/follower.h"
 #include "lm_nav/core/mission_run.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/trial.h"
+#include "lm_nav_test/error_of.h"
 
 using lm_nav::core::Action;
 using lm_nav::core::Cell;

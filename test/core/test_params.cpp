@@ -4,8 +4,8 @@
 #include <map>
 #include <set>
 
-#include "../error_of.h"
 #include "lm_nav/core/trial_params.h"
+#include "lm_nav_test/error_of.h"
 
 namespace
 {

@@ -3,9 +3,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "../error_of.h"
 #include "lm_nav/core/route.h"
 #include "lm_nav/lab/route_io.h"
+#include "lm_nav_test/error_of.h"
 
 using lm_nav::core::Direction;
 using lm_nav::core::RouteBehaviour;

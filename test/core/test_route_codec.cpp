@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "../error_of.h"
 #include "lm_nav/core/mission_run.h"
 #include "lm_nav/core/route_codec.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/route_io.h"
-#include "random_route.h"
+#include "lm_nav_test/error_of.h"
+#include "lm_nav_test/random_route.h"
 
 using lm_nav::core::decodeRoute;
 using lm_nav::core::Direction;

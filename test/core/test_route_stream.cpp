@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "../error_of.h"
-#include "../tools/run_tool.h"
 #include "lm_nav/core/rng.h"
 #include "lm_nav/core/route.h"
 #include "lm_nav/lab/route_io.h"
+#include "lm_nav_test/error_of.h"
+#include "lm_nav_test/run_tool.h"
 
 using lm_nav::core::Direction;
 using lm_nav::core::RawTriple;

@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "../error_of.h"
 #include "lm_nav/core/rng.h"
 #include "lm_nav/core/world.h"
+#include "lm_nav_test/error_of.h"
 
 using lm_nav::core::Cell;
 using lm_nav::core::Topology;

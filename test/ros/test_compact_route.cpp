@@ -4,11 +4,11 @@
 #include <set>
 #include <string>
 
-#include "../core/random_route.h"
-#include "../error_of.h"
 #include "lm_nav/core/route_codec.h"
 #include "lm_nav/ros/compact_route.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav_test/error_of.h"
+#include "lm_nav_test/random_route.h"
 
 namespace
 {

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "../error_of.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav_test/error_of.h"
 
 namespace
 {

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "../error_of.h"
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/lab/world_io.h"
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/perception.h"
+#include "lm_nav_test/error_of.h"
 
 namespace
 {

@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 #include <ros/serialization.h>
 
-#include "../core/random_route.h"
 #include "lm_nav/core/route_codec.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav_test/random_route.h"
 
 namespace
 {

@@ -2,10 +2,10 @@
 // itself is refused by field.
 #include <gtest/gtest.h>
 
-#include "../error_of.h"
 #include "lm_nav/lab/world_io.h"
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/trial_result.h"
+#include "lm_nav_test/error_of.h"
 
 namespace
 {

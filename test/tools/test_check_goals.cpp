@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "run_tool.h"
+#include "lm_nav_test/run_tool.h"
 
 namespace
 {

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "run_tool.h"
+#include "lm_nav_test/run_tool.h"
 
 namespace
 {

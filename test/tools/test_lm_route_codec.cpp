@@ -6,10 +6,10 @@
 #include <sstream>
 #include <string>
 
-#include "../core/random_route.h"
 #include "lm_nav/core/route_codec.h"
 #include "lm_nav/lab/route_io.h"
-#include "run_tool.h"
+#include "lm_nav_test/random_route.h"
+#include "lm_nav_test/run_tool.h"
 
 namespace
 {

@@ -12,7 +12,7 @@
 
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/world_io.h"
-#include "run_tool.h"
+#include "lm_nav_test/run_tool.h"
 
 namespace
 {

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-#include "run_tool.h"
+#include "lm_nav_test/run_tool.h"
 
 namespace
 {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "lm_nav/lab/experiment.h"
-#include "run_tool.h"
+#include "lm_nav_test/run_tool.h"
 
 namespace
 {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "../error_of.h"
-#include "../fixture_files.h"
 #include "lm_nav/lab/experiment.h"
+#include "lm_nav_test/error_of.h"
+#include "lm_nav_test/fixture_files.h"
 
 namespace
 {

@@ -13,10 +13,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "../error_of.h"
-#include "../tools/run_tool.h"
 #include "lm_nav/core/param_text.h"
 #include "lm_nav/lab/output_files.h"
+#include "lm_nav_test/error_of.h"
+#include "lm_nav_test/run_tool.h"
 
 namespace
 {

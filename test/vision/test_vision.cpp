@@ -15,14 +15,14 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "../error_of.h"
-#include "../fixture_files.h"
 #include "lm_nav/core/mission_run.h"
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/palette_io.h"
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/vision/camera.h"
+#include "lm_nav_test/error_of.h"
+#include "lm_nav_test/fixture_files.h"
 
 namespace
 {

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "../error_of.h"
 #include "coverage_oracle.h"
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/world_io.h"
+#include "lm_nav_test/error_of.h"
 
 using lm_nav::core::Cell;
 using lm_nav::core::World;

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "../fixture_files.h"
-#include "../tools/run_tool.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/limits.h"
 #include "lm_nav/lab/world_io.h"
+#include "lm_nav_test/fixture_files.h"
+#include "lm_nav_test/run_tool.h"
 
 namespace
 {

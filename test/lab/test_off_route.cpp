@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "../error_of.h"
 #include "lm_nav/lab/off_route.h"
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/lab/world_io.h"
+#include "lm_nav_test/error_of.h"
 
 using lm_nav::core::Cell;
 using lm_nav::core::PackedRoute;
