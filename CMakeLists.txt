@@ -54,6 +54,7 @@ add_library(lm_nav_core
   src/lm_core/simulator.cpp
   src/lm_core/scout.cpp
   src/lm_core/follower.cpp
+  src/lm_core/param_table.cpp
   src/lm_core/param_text.cpp
   src/lm_core/trial_params.cpp
   src/lm_core/mission.cpp
@@ -139,7 +140,7 @@ macro(lm_nav_ros_target target)
   add_dependencies(${target} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 endmacro()
 
-add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/robot_link.cpp src/lm_ros/compact_route.cpp
+add_library(lm_nav_ros src/lm_ros/conversions.cpp src/lm_ros/params.cpp src/lm_ros/robot_link.cpp src/lm_ros/compact_route.cpp
   src/lm_ros/frames.cpp src/lm_ros/graph.cpp)
 lm_nav_ros_target(lm_nav_ros)
 # Images in and out: the simulator's camera topic and lm_perception's reading of any camera.
@@ -335,5 +336,5 @@ if(CATKIN_ENABLE_TESTING)
   lm_nav_ros_target(lm_nav_node_params_test)
   target_compile_definitions(lm_nav_node_params_test PRIVATE
     LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>" LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  add_dependencies(lm_nav_node_params_test lm_sim lm_scout lm_follower lm_perception lm_nav_nodelets)
+  add_dependencies(lm_nav_node_params_test lm_sim lm_scout lm_follower lm_perception lm_route_store lm_nav_nodelets)
 endif()

@@ -42,15 +42,10 @@ double robotTicks(const std::vector<lab::TrialRow>& rows)
 
 int positiveInt(const ros::NodeHandle& pnh, const std::string& key, int fallback)
 {
-  XmlRpc::XmlRpcValue v;
-  if (!pnh.getParam(key, v))
-    return fallback;
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt)
-    throw std::invalid_argument("parameter '~" + key + "': expected an integer");
-  const int n = static_cast<int>(v);
+  const int n = readInt(pnh, key, fallback);
   if (n < 1 || n > lab::kMaxTrials)
-    throw std::invalid_argument("parameter '~" + key + "' = " + std::to_string(n) + ": must be in 1.." +
-                                std::to_string(lab::kMaxTrials));
+    throw std::invalid_argument(
+        core::paramError(privateName(key), n, "must be in 1.." + std::to_string(lab::kMaxTrials)));
   return n;
 }
 
@@ -90,10 +85,10 @@ public:
     params_.first_seed = readSeed(pnh);
     params_.jobs = 1;
     params_.validate();
-    pnh.param<std::string>("out", out_, "");
-    pnh.param<std::string>("paper", paper_, "");
-    pnh.param("trial_timeout", trial_timeout_, 120.0);
-    pnh.param("headless", headless_, true);
+    out_ = readString(pnh, "out", "");
+    paper_ = readString(pnh, "paper", "");
+    trial_timeout_ = readNumber(pnh, "trial_timeout", 120.0);
+    headless_ = readBool(pnh, "headless", true);
     if (out_.empty() || paper_.empty())
       throw std::invalid_argument("parameters '~out' and '~paper' must be set");
     checkOutputPath("out", out_, true);

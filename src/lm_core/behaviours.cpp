@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "lm_nav/core/param_text.h"
 
 namespace lm_nav
 {
@@ -14,27 +15,16 @@ namespace
 void checkRange(const char* min_name, int min, const char* max_name, int max, int floor)
 {
   if (min < floor)
-  {
-    std::ostringstream os;
-    os << "parameter '" << min_name << "' = " << min << ": must be >= " << floor;
-    throw std::invalid_argument(os.str());
-  }
+    throw std::invalid_argument(paramError(min_name, min, "must be >= " + std::to_string(floor)));
   if (max < min)
-  {
-    std::ostringstream os;
-    os << "parameter '" << max_name << "' = " << max << ": must be >= " << min_name << " (" << min << ")";
-    throw std::invalid_argument(os.str());
-  }
+    throw std::invalid_argument(
+        paramError(max_name, max, std::string("must be >= ") + min_name + " (" + std::to_string(min) + ")"));
 }
 
 void checkPositive(const char* name, double v)
 {
   if (!(v > 0.0))
-  {
-    std::ostringstream os;
-    os << "parameter '" << name << "' = " << v << ": must be > 0";
-    throw std::invalid_argument(os.str());
-  }
+    throw std::invalid_argument(paramError(name, v, "must be > 0"));
 }
 
 bool isLeftSide(Direction d)
@@ -733,7 +723,7 @@ GoalArbiter::GoalArbiter(const ReflexParams& reflex, Rng& rng, std::string goal_
     arrive_after_(arrive_after)
 {
   if (goal_colour_.empty())
-    throw std::invalid_argument("parameter 'goal_colour' is empty");
+    throw std::invalid_argument(paramName("goal_colour") + " is empty");
   checkRange("arrive_after", arrive_after_, "arrive_after", arrive_after_, 1);
 }
 

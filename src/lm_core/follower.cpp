@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lm_nav/core/param_text.h"
+
 namespace lm_nav
 {
 namespace core
@@ -60,27 +62,27 @@ void FollowerParams::validate() const
   behaviours.validate();
   reflex.validate();
   if (!(reach > 0.0))
-    throw std::invalid_argument("parameter 'reach' = " + std::to_string(reach) + ": must be > 0");
+    throw std::invalid_argument(paramError("reach", reach, "must be > 0"));
   if (arrive_after < 1)
-    throw std::invalid_argument("parameter 'arrive_after' = " + std::to_string(arrive_after) + ": must be >= 1");
+    throw std::invalid_argument(paramError("arrive_after", arrive_after, "must be >= 1"));
   if (home_walk_cap < 0)
-    throw std::invalid_argument("parameter 'home_walk_cap' = " + std::to_string(home_walk_cap) + ": must be >= 0");
+    throw std::invalid_argument(paramError("home_walk_cap", home_walk_cap, "must be >= 0"));
   if (target_lookback < 0)
-    throw std::invalid_argument("parameter 'target_lookback' = " + std::to_string(target_lookback) + ": must be >= 0");
+    throw std::invalid_argument(paramError("target_lookback", target_lookback, "must be >= 0"));
   if (target_memory < 1)
-    throw std::invalid_argument("parameter 'target_memory' = " + std::to_string(target_memory) + ": must be >= 1");
+    throw std::invalid_argument(paramError("target_memory", target_memory, "must be >= 1"));
   if (backtrack_after < 0)
-    throw std::invalid_argument("parameter 'backtrack_after' = " + std::to_string(backtrack_after) + ": must be >= 0");
+    throw std::invalid_argument(paramError("backtrack_after", backtrack_after, "must be >= 0"));
   if (wall_follow < 0)
-    throw std::invalid_argument("parameter 'wall_follow' = " + std::to_string(wall_follow) + ": must be >= 0");
+    throw std::invalid_argument(paramError("wall_follow", wall_follow, "must be >= 0"));
   if (max_skip < -1)
-    throw std::invalid_argument("parameter 'max_skip' = " + std::to_string(max_skip) + ": must be >= -1");
+    throw std::invalid_argument(paramError("max_skip", max_skip, "must be >= -1"));
   if (wall_hug < 1)
-    throw std::invalid_argument("parameter 'wall_hug' = " + std::to_string(wall_hug) + ": must be >= 1");
+    throw std::invalid_argument(paramError("wall_hug", wall_hug, "must be >= 1"));
   if (reflex_back_cap < 0)
-    throw std::invalid_argument("parameter 'reflex_back_cap' = " + std::to_string(reflex_back_cap) + ": must be >= 0");
+    throw std::invalid_argument(paramError("reflex_back_cap", reflex_back_cap, "must be >= 0"));
   if (reflex_turn_cap < 0)
-    throw std::invalid_argument("parameter 'reflex_turn_cap' = " + std::to_string(reflex_turn_cap) + ": must be >= 0");
+    throw std::invalid_argument(paramError("reflex_turn_cap", reflex_turn_cap, "must be >= 0"));
 }
 
 ReflexParams FollowerParams::cappedReflex() const

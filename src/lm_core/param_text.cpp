@@ -83,12 +83,27 @@ std::optional<int64_t> parseIntIn(const std::string& text, int64_t lo, int64_t h
   return v;
 }
 
+std::string paramName(const std::string& key)
+{
+  return "parameter '" + key + "'";
+}
+
+std::string paramError(const std::string& key, const std::string& rule)
+{
+  return paramName(key) + ": " + rule;
+}
+
+std::string paramTextError(const std::string& key, const std::string& text, const std::string& rule)
+{
+  return paramName(key) + " = '" + text + "': " + rule;
+}
+
 int parseIntParam(const std::string& key, const std::string& v)
 {
   const auto out = parseIntIn(v, INT32_MIN, INT32_MAX);
   if (!out)
-    throw std::invalid_argument("parameter '" + key + "' = '" + v + "': expected " +
-                                (parseInt64(v) ? "a 32-bit integer" : "an integer"));
+    throw std::invalid_argument(
+        paramTextError(key, v, parseInt64(v) ? "expected a 32-bit integer" : "expected an integer"));
   return static_cast<int>(*out);
 }
 
@@ -96,7 +111,7 @@ double parseDoubleParam(const std::string& key, const std::string& v)
 {
   const auto out = parseNumber(v);
   if (!out)
-    throw std::invalid_argument("parameter '" + key + "' = '" + v + "': expected a number");
+    throw std::invalid_argument(paramTextError(key, v, "expected a number"));
   return *out;
 }
 
@@ -106,7 +121,7 @@ bool parseYesNoParam(const std::string& key, const std::string& v)
     return true;
   if (v == "no" || v == "false" || v == "0")
     return false;
-  throw std::invalid_argument("parameter '" + key + "' = '" + v + "': expected yes or no");
+  throw std::invalid_argument(paramTextError(key, v, "expected yes or no"));
 }
 
 void forEachKeyValue(const std::string& spec, const std::function<void(const std::string&, const std::string&)>& set)
@@ -127,7 +142,7 @@ void forEachKeyValue(const std::string& spec, const std::function<void(const std
         throw std::invalid_argument("parameter item '" + item + "': expected key=value");
       const std::string key = item.substr(0, eq);
       if (std::find(seen.begin(), seen.end(), key) != seen.end())
-        throw std::invalid_argument("parameter '" + key + "' given twice");
+        throw std::invalid_argument(paramName(key) + " given twice");
       seen.push_back(key);
       set(key, item.substr(eq + 1));
     }

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "lm_nav/core/param_text.h"
+
 namespace lm_nav
 {
 namespace core
@@ -11,11 +13,11 @@ void ScoutParams::validate() const
   walk.validate();
   reflex.validate();
   if (!(reach > 0.0))
-    throw std::invalid_argument("parameter 'reach' = " + std::to_string(reach) + ": must be > 0");
+    throw std::invalid_argument(paramError("reach", reach, "must be > 0"));
   if (arrive_after < 1)
-    throw std::invalid_argument("parameter 'arrive_after' = " + std::to_string(arrive_after) + ": must be >= 1");
+    throw std::invalid_argument(paramError("arrive_after", arrive_after, "must be >= 1"));
   if (target_colour.empty())
-    throw std::invalid_argument("parameter 'target_colour' is empty");
+    throw std::invalid_argument(paramName("target_colour") + " is empty");
 }
 
 Scout::Scout(const ScoutParams& params, Rng rng)

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
+
+#include "lm_nav/core/param_text.h"
 
 namespace lm_nav
 {
@@ -23,13 +24,6 @@ double clearlyOutOfRangeSquared(double range)
 bool clearlyOutOfRange(double d2, double range)
 {
   return d2 > clearlyOutOfRangeSquared(range);
-}
-
-std::string paramError(const std::string& name, double value, const std::string& rule)
-{
-  std::ostringstream os;
-  os << "parameter '" << name << "' = " << value << ": " << rule;
-  return os.str();
 }
 
 /// The cells a segment crosses, one step at a time (cells unwrapped): the one walk that moves,

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
+
+#include "lm_nav/core/param_text.h"
 
 namespace lm_nav
 {
@@ -16,17 +17,10 @@ const char* toString(Sensing s)
 
 namespace
 {
-std::string numberText(double v)
-{
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 void require(bool ok, const char* key, double value, const char* what)
 {
   if (!ok)
-    throw std::invalid_argument(std::string("parameter '") + key + "' = " + numberText(value) + ": " + what);
+    throw std::invalid_argument(paramError(key, value, what));
 }
 }  // namespace
 
@@ -56,7 +50,7 @@ void SimParams::validate() const
   kinematics.validate();
   camera.validate();
   if (!(slip >= 0.0 && slip <= 1.0))
-    throw std::invalid_argument("parameter 'slip' = " + std::to_string(slip) + ": must be in [0, 1]");
+    throw std::invalid_argument(paramError("slip", slip, "must be in [0, 1]"));
 }
 
 Simulator::Simulator(const World& world, const SimParams& params, Rng rng) : world_(world), params_(params), rng_(rng)
@@ -67,7 +61,7 @@ Simulator::Simulator(const World& world, const SimParams& params, Rng rng) : wor
   if (params_.sensing == Sensing::Camera)
   {
     if (!params_.locator)
-      throw std::invalid_argument("parameter 'sensing' = 'camera': no camera was given to this simulator");
+      throw std::invalid_argument(paramTextError("sensing", "camera", "no camera was given to this simulator"));
     locator_ = (*params_.locator)(world_, rng_.fork(kCameraStream));
   }
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lm_nav/core/param_text.h"
 #include "lm_nav/core/route_codec.h"
 
 namespace lm_nav
@@ -35,9 +36,9 @@ std::optional<Topology> parseTopology(const std::string& s)
 World::World(int width, int height, Topology topology) : width_(width), height_(height), topology_(topology)
 {
   if (width < 1)
-    throw std::invalid_argument("parameter 'width' = " + std::to_string(width) + ": must be >= 1");
+    throw std::invalid_argument(paramError("width", width, "must be >= 1"));
   if (height < 1)
-    throw std::invalid_argument("parameter 'height' = " + std::to_string(height) + ": must be >= 1");
+    throw std::invalid_argument(paramError("height", height, "must be >= 1"));
   const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
   obstacle_.assign(n, 0);
   landmark_index_.assign(n, -1);

@@ -38,8 +38,7 @@ public:
                                        seed_ = t->seed;
                                        mission_.reset();
                                      });
-    std::string source;
-    pnh.param<std::string>("route_source", source, "topic");
+    const std::string source = readString(pnh, "route_source", "topic");
     link_ = std::make_unique<RobotLink>(
         nh, "lm_follower", core::Role::Follower, index_, [this](const core::Observation& obs) { return step(obs); },
         readLandmarksFrom(pnh));
@@ -49,14 +48,12 @@ public:
       compact_sub_ = nh.subscribe(names::kRouteCompact, 1, &FollowerNode::onCompactRoute, this);
       ROS_INFO("lm_follower: waiting for a route on %s", route_sub_.getTopic().c_str());
       // A bag or a scout without a route would otherwise leave it waiting without a word.
-      double patience = 5.0;
-      pnh.param("route_timeout", patience, 5.0);
+      const double patience = readNumber(pnh, "route_timeout", 5.0);
       if (!(patience > 0.0))
-        throw std::invalid_argument("parameter '~route_timeout' = " + std::to_string(patience) + ": must be > 0");
-      double give_up = 0.0;
-      pnh.param("route_give_up", give_up, 0.0);
+        throw std::invalid_argument(core::paramError("~route_timeout", patience, "must be > 0"));
+      const double give_up = readNumber(pnh, "route_give_up", 0.0);
       if (!(give_up >= 0.0))
-        throw std::invalid_argument("parameter '~route_give_up' = " + std::to_string(give_up) + ": must be >= 0");
+        throw std::invalid_argument(core::paramError("~route_give_up", give_up, "must be >= 0"));
       const ros::WallTime since = ros::WallTime::now();
       wait_timer_ = nh.createWallTimer(
           ros::WallDuration(patience),
@@ -80,13 +77,11 @@ public:
     }
     else if (source == "store")
     {
-      std::string id;
-      pnh.param<std::string>("route_id", id, "");
-      fetch(id);
+      fetch(readString(pnh, "route_id", ""));
     }
     else
     {
-      throw std::invalid_argument("parameter '~route_source' = '" + source + "': expected topic or store");
+      throw std::invalid_argument(core::paramTextError("~route_source", source, "expected topic or store"));
     }
   }
 

@@ -139,14 +139,14 @@ void ExperimentParams::validate() const
   world.validate();
   trial.validate();
   if (trials_per_kind < 1)
-    throw std::invalid_argument("parameter 'trials' = " + std::to_string(trials_per_kind) + ": must be >= 1");
+    throw std::invalid_argument(paramError("trials", trials_per_kind, "must be >= 1"));
   if (jobs < 1)
-    throw std::invalid_argument("parameter 'jobs' = " + std::to_string(jobs) + ": must be >= 1");
+    throw std::invalid_argument(paramError("jobs", jobs, "must be >= 1"));
   shardTrials(static_cast<size_t>(trials_per_kind), shard_index, shard_count);
   if (kinds.empty())
-    throw std::invalid_argument("parameter 'kinds' is empty");
+    throw std::invalid_argument(paramName("kinds") + " is empty");
   if (followers.empty())
-    throw std::invalid_argument("parameter 'followers' is empty");
+    throw std::invalid_argument(paramName("followers") + " is empty");
   if (fixed_world && kinds.size() != 1)
     throw std::invalid_argument("a fixed world takes exactly one kind, got " + std::to_string(kinds.size()));
 }

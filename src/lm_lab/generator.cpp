@@ -5,10 +5,9 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
-#include "lm_nav/core/param_text.h"
+#include "lm_nav/core/param_table.h"
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/lab/coverage.h"
 #include "lm_nav/lab/limits.h"
@@ -22,14 +21,6 @@ using namespace core;
 namespace
 {
 constexpr int kMoveRounds = 12;
-
-template <typename T>
-std::string paramError(const std::string& name, T value, const std::string& rule)
-{
-  std::ostringstream os;
-  os << "parameter '" << name << "' = " << value << ": " << rule;
-  return os.str();
-}
 
 double distanceBetween(const World& w, Cell a, Cell b)
 {
@@ -804,64 +795,78 @@ Rgb landmarkDisplayColour(int index)
   return Rgb{static_cast<uint8_t>(r), static_cast<uint8_t>(g), static_cast<uint8_t>(b)};
 }
 
+namespace
+{
+using GeneratorTable = ParamTable<GeneratorParams>;
+
+/// "x:y", each an integer.
+void setHome(GeneratorParams& p, const ParamValue& value)
+{
+  const std::string& v = paramText("home", value);
+  const size_t colon = v.find(':');
+  if (colon == std::string::npos)
+    throw std::invalid_argument(paramTextError("home", v, "expected x:y"));
+  p.home = Cell{parseIntParam("home", v.substr(0, colon)), parseIntParam("home", v.substr(colon + 1))};
+}
+
+GeneratorTable buildGeneratorTable()
+{
+  GeneratorTable t("generator");
+  t.addInt(
+      "width", [](auto& p) -> auto& { return p.width; });
+  t.addInt(
+      "height", [](auto& p) -> auto& { return p.height; });
+  t.addChoice(
+      "topology", std::vector<Topology>{Topology::Bounded, Topology::Torus},
+      [](auto& p) -> auto& { return p.topology; });
+  t.addChoice(
+      "landmarks", std::vector<LandmarkLayout>{LandmarkLayout::Regular, LandmarkLayout::Irregular},
+      [](auto& p) -> auto& { return p.layout; });
+  t.addInt(
+      "spacing", [](auto& p) -> auto& { return p.spacing; });
+  t.addInt(
+      "irregular_count", [](auto& p) -> auto& { return p.irregular_count; });
+  t.addInt(
+      "max_extra_landmarks", [](auto& p) -> auto& { return p.max_extra_landmarks; });
+  t.addYesNo(
+      "obstacles", [](auto& p) -> auto& { return p.obstacles; });
+  t.addDouble(
+      "obstacle_density", [](auto& p) -> auto& { return p.obstacle_density; });
+  t.addInt(
+      "block_min", [](auto& p) -> auto& { return p.block_min; });
+  t.addInt(
+      "block_max", [](auto& p) -> auto& { return p.block_max; });
+  t.addDouble(
+      "view_range", [](auto& p) -> auto& { return p.view_range; });
+  t.addYesNo(
+      "occlusion", [](auto& p) -> auto& { return p.occlusion; });
+  t.addDouble(
+      "target_min_distance", [](auto& p) -> auto& { return p.target_min_distance; });
+  t.addDouble(
+      "target_max_distance", [](auto& p) -> auto& { return p.target_max_distance; });
+  t.addDouble(
+      "home_heading", [](auto& p) -> auto& { return p.home_heading_deg; });
+  t.add("home", {ParamType::Text, {}, setHome, [](const GeneratorParams& p) {
+                   return p.home ? std::to_string(p.home->x) + ":" + std::to_string(p.home->y) : std::string();
+                 }});
+  return t;
+}
+
+const GeneratorTable& generatorTable()
+{
+  static const GeneratorTable t = buildGeneratorTable();
+  return t;
+}
+}  // namespace
+
 void setGeneratorParam(GeneratorParams& p, const std::string& key, const std::string& v)
 {
-  if (key == "width")
-    p.width = parseIntParam(key, v);
-  else if (key == "height")
-    p.height = parseIntParam(key, v);
-  else if (key == "topology")
-  {
-    const auto t = parseTopology(v);
-    if (!t)
-      throw std::invalid_argument("parameter 'topology' = '" + v + "': expected bounded or torus");
-    p.topology = *t;
-  }
-  else if (key == "landmarks")
-  {
-    const auto l = parseLandmarkLayout(v);
-    if (!l)
-      throw std::invalid_argument("parameter 'landmarks' = '" + v + "': expected regular or irregular");
-    p.layout = *l;
-  }
-  else if (key == "spacing")
-    p.spacing = parseIntParam(key, v);
-  else if (key == "irregular_count")
-    p.irregular_count = parseIntParam(key, v);
-  else if (key == "max_extra_landmarks")
-    p.max_extra_landmarks = parseIntParam(key, v);
-  else if (key == "obstacles")
-    p.obstacles = parseYesNoParam(key, v);
-  else if (key == "obstacle_density")
-    p.obstacle_density = parseDoubleParam(key, v);
-  else if (key == "block_min")
-    p.block_min = parseIntParam(key, v);
-  else if (key == "block_max")
-    p.block_max = parseIntParam(key, v);
-  else if (key == "view_range")
-    p.view_range = parseDoubleParam(key, v);
-  else if (key == "occlusion")
-    p.occlusion = parseYesNoParam(key, v);
-  else if (key == "target_min_distance")
-    p.target_min_distance = parseDoubleParam(key, v);
-  else if (key == "target_max_distance")
-    p.target_max_distance = parseDoubleParam(key, v);
-  else if (key == "home_heading")
-    p.home_heading_deg = parseDoubleParam(key, v);
-  else if (key == "home")
-  {
-    const size_t colon = v.find(':');
-    if (colon == std::string::npos)
-      throw std::invalid_argument("parameter 'home' = '" + v + "': expected x:y");
-    p.home = Cell{parseIntParam(key, v.substr(0, colon)), parseIntParam(key, v.substr(colon + 1))};
-  }
-  else
-    throw std::invalid_argument("unknown generator parameter '" + key + "'");
+  generatorTable().setText(p, key, v);
 }
 
 void applyGeneratorSpec(GeneratorParams& p, const std::string& spec)
 {
-  forEachKeyValue(spec, [&p](const std::string& k, const std::string& v) { setGeneratorParam(p, k, v); });
+  generatorTable().applySpec(p, spec);
 }
 
 void GeneratorParams::validate() const
@@ -920,10 +925,10 @@ void GeneratorParams::validate() const
   if (home_clearance < 0)
     throw std::invalid_argument(paramError("home_clearance", home_clearance, "must be >= 0"));
   if (home && (home->x < 0 || home->y < 0 || home->x >= width || home->y >= height))
-    throw std::invalid_argument("parameter 'home' = (" + std::to_string(home->x) + ", " + std::to_string(home->y) +
+    throw std::invalid_argument(paramName("home") + " = (" + std::to_string(home->x) + ", " + std::to_string(home->y) +
                                 "): off the grid");
   if (target_colour.empty())
-    throw std::invalid_argument("parameter 'target_colour' is empty");
+    throw std::invalid_argument(paramName("target_colour") + " is empty");
 }
 
 void useSensors(GeneratorParams& params, const SensorParams& sensors)

@@ -21,6 +21,7 @@
 #include "lm_nav/lab/world_io.h"
 #include "lm_nav/ros/conversions.h"
 #include "lm_nav/ros/names.h"
+#include "lm_nav/ros/params.h"
 #include "lm_nav/ros/perception.h"
 
 namespace lm_nav
@@ -32,10 +33,9 @@ public:
   {
     warnUnknownParams(pnh, {"palette", "world_file", "queue"});
     const core::TrialParams trial = readTrialParams(pnh);
-    int queue = names::kLockstepQueue;
-    pnh.param("queue", queue, queue);
+    const int queue = readInt(pnh, "queue", names::kLockstepQueue);
     if (queue < 1)
-      throw std::invalid_argument("parameter '~queue' = " + std::to_string(queue) + ": must be >= 1");
+      throw std::invalid_argument(core::paramError("~queue", queue, "must be >= 1"));
     perception_ = std::make_unique<ImagePerception>(readPalette(pnh), trial.sim.camera);
     // Latched: a robot that connects after the first frame was read still gets it (the simulator
     // waits for this node's subscription to the images, not for the robot's to this).
@@ -50,9 +50,8 @@ public:
 private:
   static vision::Palette readPalette(const ros::NodeHandle& pnh)
   {
-    std::string palette, world;
-    pnh.param<std::string>("palette", palette, "");
-    pnh.param<std::string>("world_file", world, "");
+    const std::string palette = readString(pnh, "palette", "");
+    const std::string world = readString(pnh, "world_file", "");
     if (palette.empty() == world.empty())
       throw std::invalid_argument(
           "set one of '~palette' (a palette file) and '~world_file' (a world, whose palette the simulator draws)");
@@ -62,8 +61,7 @@ private:
     }
     catch (const std::exception& e)
     {
-      throw std::invalid_argument("parameter '~" + std::string(palette.empty() ? "world_file" : "palette") +
-                                  "': " + e.what());
+      throw std::invalid_argument(core::paramError(privateName(palette.empty() ? "world_file" : "palette"), e.what()));
     }
   }
 

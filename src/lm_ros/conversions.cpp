@@ -53,24 +53,6 @@ core::SeenObject fromMsg(const Landmark& m, const std::string& field)
   o.distance = m.distance;
   return o;
 }
-
-/// A typed value of an XmlRpc parameter.
-core::ParamValue paramValue(XmlRpc::XmlRpcValue& v, const std::string& name)
-{
-  switch (v.getType())
-  {
-    case XmlRpc::XmlRpcValue::TypeBoolean:
-      return static_cast<bool>(v);
-    case XmlRpc::XmlRpcValue::TypeInt:
-      return static_cast<int64_t>(static_cast<int>(v));
-    case XmlRpc::XmlRpcValue::TypeDouble:
-      return static_cast<double>(v);
-    case XmlRpc::XmlRpcValue::TypeString:
-      return static_cast<std::string>(v);
-    default:
-      throw std::invalid_argument("parameter '" + name + "': expected a number, a string or a boolean");
-  }
-}
 }  // namespace
 
 Observation toMsg(const core::Observation& obs)
@@ -343,65 +325,6 @@ visualization_msgs::MarkerArray routeMarkers(const core::World& world, const std
                                            visualization_msgs::Marker::CYLINDER, 6.0, 0.05, {230, 0, 230}, 1.0f));
   }
   return markers;
-}
-
-core::TrialParams readTrialParams(const ros::NodeHandle& pnh)
-{
-  core::TrialParams p;
-  for (const std::string& key : core::trialParamKeys())
-  {
-    XmlRpc::XmlRpcValue v;
-    if (!pnh.getParam(key, v))
-      continue;
-    const std::string name = "~" + key;
-    try
-    {
-      core::setTrialParam(p, key, paramValue(v, name));
-    }
-    catch (const std::invalid_argument& e)
-    {
-      std::string what = e.what();
-      const std::string plain = "parameter '" + key + "'";
-      if (what.compare(0, plain.size(), plain) == 0)
-        what = "parameter '" + name + "'" + what.substr(plain.size());
-      throw std::invalid_argument(what);
-    }
-  }
-  try
-  {
-    p.validate();
-  }
-  catch (const std::invalid_argument& e)
-  {
-    throw std::invalid_argument(std::string(e.what()) + " (set under " + pnh.getNamespace() + ")");
-  }
-  return p;
-}
-
-std::vector<std::string> unknownParams(const ros::NodeHandle& pnh, const std::vector<std::string>& own)
-{
-  std::set<std::string> known(own.begin(), own.end());
-  for (const std::string& key : core::trialParamKeys())
-    known.insert(key);
-  const std::string prefix = pnh.getNamespace() + "/";
-  std::vector<std::string> all;
-  ros::param::getParamNames(all);
-  std::set<std::string> unknown;
-  for (const std::string& name : all)
-  {
-    if (name.compare(0, prefix.size(), prefix) != 0)
-      continue;
-    const std::string key = name.substr(prefix.size(), name.find('/', prefix.size()) - prefix.size());
-    if (!known.count(key))
-      unknown.insert(key);
-  }
-  return {unknown.begin(), unknown.end()};
-}
-
-void warnUnknownParams(const ros::NodeHandle& pnh, const std::vector<std::string>& own)
-{
-  for (const std::string& key : unknownParams(pnh, own))
-    ROS_WARN("%s: unknown parameter '~%s' ignored", pnh.getNamespace().c_str(), key.c_str());
 }
 
 }  // namespace lm_nav

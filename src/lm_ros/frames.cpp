@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lm_nav/ros/params.h"
+
 namespace lm_nav
 {
 namespace
@@ -13,15 +15,10 @@ constexpr double kDegToRad = M_PI / 180.0;
 
 std::string readFrameId(const ros::NodeHandle& pnh, const std::string& key, const std::string& fallback)
 {
-  XmlRpc::XmlRpcValue v;
-  if (!pnh.getParam(key, v))
-    return fallback;
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeString)
-    throw std::invalid_argument("parameter '~" + key + "': expected a string");
-  const std::string id = static_cast<std::string>(v);
+  const std::string id = readString(pnh, key, fallback);
   // A robot's frames are "<robot>/<id>": a '/' in the id would make them ambiguous.
   if (id.empty() || id.find('/') != std::string::npos)
-    throw std::invalid_argument("parameter '~" + key + "' = '" + id + "': expected a plain frame id (no '/')");
+    throw std::invalid_argument(core::paramTextError(privateName(key), id, "expected a plain frame id (no '/')"));
   return id;
 }
 }  // namespace
@@ -41,18 +38,9 @@ Frames readFrames(const ros::NodeHandle& pnh)
   f.base = readFrameId(pnh, "base_frame", f.base);
   if (f.odom == f.base)
     throw std::invalid_argument("parameters '~odom_frame' and '~base_frame' are both '" + f.odom + "'");
-  XmlRpc::XmlRpcValue v;
-  if (pnh.getParam("cell_size", v))
-  {
-    if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble)
-      f.cell_size = static_cast<double>(v);
-    else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt)
-      f.cell_size = static_cast<int>(v);
-    else
-      throw std::invalid_argument("parameter '~cell_size': expected a number");
-    if (!(f.cell_size > 0.0 && std::isfinite(f.cell_size)))
-      throw std::invalid_argument("parameter '~cell_size' = " + std::to_string(f.cell_size) + ": must be > 0");
-  }
+  f.cell_size = readNumber(pnh, "cell_size", f.cell_size);
+  if (!(f.cell_size > 0.0 && std::isfinite(f.cell_size)))
+    throw std::invalid_argument(core::paramError("~cell_size", f.cell_size, "must be > 0"));
   return f;
 }
 

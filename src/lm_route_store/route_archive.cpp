@@ -13,6 +13,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "lm_nav/core/param_text.h"
 #include "lm_nav/ros/conversions.h"
 
 namespace lm_nav
@@ -93,7 +94,7 @@ std::vector<std::string> filesEndingWith(const std::string& dir, const std::stri
 RouteArchive::RouteArchive(const std::string& directory) : directory_(directory)
 {
   if (directory_.empty())
-    throw std::invalid_argument("parameter '~directory' is empty");
+    throw std::invalid_argument(core::paramName("~directory") + " is empty");
   makeDirectories(directory_);
   for (const std::string& name : filesEndingWith(directory_, ".bag"))
   {

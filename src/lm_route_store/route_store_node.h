@@ -36,13 +36,12 @@ public:
     for (size_t i = 0; i < listen.size(); ++i)
     {
       if (listen[i] != "routes" && listen[i] != "routes_compact")
-        throw std::invalid_argument("parameter '~listen' item " + std::to_string(i) + " = '" + listen[i] +
+        throw std::invalid_argument(core::paramName("~listen") + " item " + std::to_string(i) + " = '" + listen[i] +
                                     "': expected routes or routes_compact");
     }
     auto listens = [&](const char* topic) { return std::find(listen.begin(), listen.end(), topic) != listen.end(); };
     const char* home = std::getenv("HOME");
-    std::string dir;
-    pnh.param<std::string>("directory", dir, std::string(home ? home : ".") + "/.ros/lm_nav_routes");
+    const std::string dir = readString(pnh, "directory", std::string(home ? home : ".") + "/.ros/lm_nav_routes");
     archive_ = std::make_unique<RouteArchive>(dir);
     for (const std::string& p : archive_->problems())
       ROS_ERROR("lm_route_store: skipped %s", p.c_str());

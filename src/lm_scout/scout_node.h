@@ -38,9 +38,8 @@ public:
     goals_ = readGoals(pnh);
     const uint64_t seed = readSeed(pnh);
     index_ = readRobotIndex(pnh);
-    bool wait_for_trial = false;
-    pnh.param("store", store_, true);
-    pnh.param("wait_for_trial", wait_for_trial, false);
+    store_ = readBool(pnh, "store", true);
+    const bool wait_for_trial = readBool(pnh, "wait_for_trial", false);
     route_pub_ = nh.advertise<PackedRoute>(names::kRoute, 1, true);
     compact_pub_ = nh.advertise<CompactRoute>(names::kRouteCompact, 1, true);
     unfinished_pub_ = nh.advertise<PackedRoute>(names::kUnfinishedRoute, 1, true);

@@ -36,9 +36,8 @@ constexpr uint32_t kPathEvery = 10;  ///< steps between two sendings of a robot'
 
 core::World loadOrGenerate(const ros::NodeHandle& pnh, const core::SensorParams& sensors)
 {
-  std::string file, spec;
-  pnh.param<std::string>("world_file", file, "");
-  pnh.param<std::string>("generate", spec, "");
+  const std::string file = readString(pnh, "world_file", "");
+  const std::string spec = readString(pnh, "generate", "");
   if (file.empty() == spec.empty())
     throw std::invalid_argument("give exactly one of the parameters '~world_file' and '~generate'");
   if (!file.empty())
@@ -46,27 +45,24 @@ core::World loadOrGenerate(const ros::NodeHandle& pnh, const core::SensorParams&
   lab::GeneratorParams gp;
   lab::applyGeneratorSpec(gp, spec);
   lab::useSensors(gp, sensors);
-  int world_seed = 1;
-  pnh.param("world_seed", world_seed, 1);
+  const int world_seed = readInt(pnh, "world_seed", 1);
   if (world_seed < 0)
-    throw std::invalid_argument("parameter '~world_seed' = " + std::to_string(world_seed) + ": must be >= 0");
+    throw std::invalid_argument(core::paramError("~world_seed", world_seed, "must be >= 0"));
   core::Rng rng(static_cast<uint64_t>(world_seed));
   return lab::generateWorld(gp, rng);
 }
 
 double nonNegative(const ros::NodeHandle& pnh, const std::string& key, double fallback, bool zero_ok)
 {
-  double v = fallback;
-  pnh.param(key, v, fallback);
+  const double v = readNumber(pnh, key, fallback);
   if (!(zero_ok ? v >= 0.0 : v > 0.0))
-    throw std::invalid_argument("parameter '~" + key + "' = " + std::to_string(v) +
-                                (zero_ok ? ": must be >= 0" : ": must be > 0"));
+    throw std::invalid_argument(core::paramError(privateName(key), v, zero_ok ? "must be >= 0" : "must be > 0"));
   return v;
 }
 
 std::string itemOf(const std::vector<std::string>& items, size_t i)
 {
-  return "parameter '~robots' item " + std::to_string(i) + " = '" + items[i] + "'";
+  return core::paramName("~robots") + " item " + std::to_string(i) + " = '" + items[i] + "'";
 }
 
 /// One entry's name, role and scout, as written: "name", "name:role" or "name:follower:scout".
@@ -133,7 +129,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
   readParams(pnh);
   const std::vector<RobotEntry> entries = parseRobotEntries(readNames(pnh, "robots", {"scout", "follower"}));
   if (entries.empty())
-    throw std::invalid_argument("parameter '~robots' is empty");
+    throw std::invalid_argument(core::paramName("~robots") + " is empty");
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue);
   tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", names::kLockstepQueue);
@@ -208,24 +204,25 @@ void SimNode::readParams(ros::NodeHandle& pnh)
   step_delay_ = nonNegative(pnh, "step_delay", 0.0, true);
   command_timeout_ = nonNegative(pnh, "command_timeout", 5.0, false);
   linger_ = nonNegative(pnh, "linger", 1.0, true);
-  pnh.param("exit_when_over", exit_when_over_, true);
-  pnh.param("wait_for_start", wait_for_start_, false);
-  pnh.param("robots_are_obstacles", robots_are_obstacles_, false);
-  pnh.param<std::string>("out", out_, "");
+  exit_when_over_ = readBool(pnh, "exit_when_over", true);
+  wait_for_start_ = readBool(pnh, "wait_for_start", false);
+  robots_are_obstacles_ = readBool(pnh, "robots_are_obstacles", false);
+  out_ = readString(pnh, "out", "");
   if (!out_.empty())
     checkOutputPath("out", out_, false);
-  pnh.param<std::string>("robots_out", robots_out_, "");
+  robots_out_ = readString(pnh, "robots_out", "");
   if (!robots_out_.empty())
     checkOutputPath("robots_out", robots_out_, false);
   wait_for_ = readNames(pnh, "wait_for", {});
   const bool camera = trial_.sim.sensing == core::Sensing::Camera;
-  pnh.param("publish_images", publish_images_, camera);
-  pnh.param("publish_landmarks", publish_landmarks_, true);
+  publish_images_ = readBool(pnh, "publish_images", camera);
+  publish_landmarks_ = readBool(pnh, "publish_landmarks", true);
   if (publish_images_ && !camera)
-    throw std::invalid_argument("parameter '~publish_images': needs sensing: camera (only then are frames rendered)");
-  if (!publish_landmarks_ && !publish_images_)
     throw std::invalid_argument(
-        "parameter '~publish_landmarks' = false: needs ~publish_images (the robots would see no landmarks at all)");
+        core::paramError("~publish_images", "needs sensing: camera (only then are frames rendered)"));
+  if (!publish_landmarks_ && !publish_images_)
+    throw std::invalid_argument(core::paramName("~publish_landmarks") +
+                                " = false: needs ~publish_images (the robots would see no landmarks at all)");
 }
 
 void SimNode::addRobot(const RobotEntry& entry)

@@ -32,6 +32,6 @@ TEST(Slip, AMoveThatSlipsDoesNotHappenAndTheRobotIsNotTold)
   EXPECT_EQ(headings, (std::set<double>{0.0, 90.0})) << "a slipped turn is 0 or 2 steps of 45 degrees";
   sp.slip = 1.5;
   EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([&] { sp.validate(); }),
-            "parameter 'slip' = 1.500000: must be in [0, 1]");
+            "parameter 'slip' = 1.5: must be in [0, 1]");
 }
 }  // namespace

@@ -166,6 +166,12 @@ TEST(Generator, BadParametersAreRefusedByNameAndValue)
   EXPECT_EQ(errorOf("topology=sphere"), "parameter 'topology' = 'sphere': expected bounded or torus");
   EXPECT_EQ(errorOf("width=ten"), "parameter 'width' = 'ten': expected an integer");
   EXPECT_EQ(errorOf("colour=red"), "unknown generator parameter 'colour'");
+  EXPECT_EQ(errorOf("landmarks=grid"), "parameter 'landmarks' = 'grid': expected regular or irregular");
+  EXPECT_EQ(errorOf("home=5"), "parameter 'home' = '5': expected x:y");
+  EXPECT_EQ(errorOf("home=a:3"), "parameter 'home' = 'a': expected an integer");
+  EXPECT_EQ(errorOf("home=3:4:5"), "parameter 'home' = '4:5': expected an integer");
+  EXPECT_EQ(errorOf("home=300:4"), "parameter 'home' = (300, 4): off the grid");
+  EXPECT_EQ(errorOf("width=5,width=6"), "parameter 'width' given twice");
   EXPECT_EQ(errorOf("obstacles"), "parameter item 'obstacles': expected key=value");
   EXPECT_EQ(errorOf("target_min_distance=500,target_max_distance=600"),
             "no free cell reachable from home lies between target_min_distance = 500.000000 and "

@@ -16,6 +16,7 @@
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/lab/world_io.h"
 #include "lm_nav/ros/conversions.h"
+#include "lm_nav/ros/params.h"
 #include "ros_test_util.h"
 
 namespace

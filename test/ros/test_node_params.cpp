@@ -49,7 +49,7 @@ TEST(NodeParams, SimRefusesANonPositiveCellSize)
   ros::param::set("/bad_cell/cell_size", 0.0);
   const NodeRun r = startNode("lm_sim", "bad_cell");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("parameter '~cell_size' = 0.000000: must be > 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("parameter '~cell_size' = 0: must be > 0"), std::string::npos) << r.err;
 }
 
 TEST(NodeParams, SimRefusesAFrameIdWithASlashOrOfTheWrongType)
@@ -160,6 +160,25 @@ TEST(NodeParams, ScoutRefusesAParameterOfTheWrongType)
   r = startNode("lm_follower", "typed_follower");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("parameter '~max_ticks': expected an integer, got a number"), std::string::npos) << r.err;
+}
+
+TEST(NodeParams, ANodesOwnParameterOfTheWrongTypeIsRefusedNotReplacedByItsDefault)
+{
+  // Each node's own keys go through the same typed readers as the trial's: a string where a
+  // boolean or a number is wanted stops the node, where a plain NodeHandle::param took the default.
+  ros::param::set("/typed_sim/world_file", std::string(LM_NAV_CONFIG_DIR) + "/worlds/default.yaml");
+  ros::param::set("/typed_sim/exit_when_over", std::string("no"));
+  NodeRun r = startNode("lm_sim", "typed_sim");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~exit_when_over': expected a boolean, got a string"), std::string::npos) << r.err;
+  ros::param::set("/typed_wait/route_timeout", std::string("5"));
+  r = startNode("lm_follower", "typed_wait");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~route_timeout': expected a number, got a string"), std::string::npos) << r.err;
+  ros::param::set("/typed_store/directory", 7);
+  r = startNode("lm_route_store", "typed_store");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~directory': expected a string, got an integer"), std::string::npos) << r.err;
 }
 
 TEST(NodeParams, FollowerRefusesAFractionalSeed)

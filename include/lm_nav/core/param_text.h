@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <type_traits>
 
 namespace lm_nav
 {
@@ -22,6 +24,21 @@ std::optional<uint64_t> parseUint64(const std::string& text);
 std::optional<double> parseNumber(const std::string& text);
 /// As parseInt64, nullopt also outside [lo, hi].
 std::optional<int64_t> parseIntIn(const std::string& text, int64_t lo, int64_t hi);
+
+/// Every message about a parameter names it one way: "parameter '<key>'" (a ROS node's private
+/// parameter as '~name'). paramError gives "parameter 'key': rule"; with a number,
+/// "parameter 'key' = 1.5: rule" (the value as a stream writes it); paramTextError quotes a text
+/// value, "parameter 'key' = 'text': rule".
+std::string paramName(const std::string& key);
+std::string paramError(const std::string& key, const std::string& rule);
+std::string paramTextError(const std::string& key, const std::string& text, const std::string& rule);
+template <typename T, typename = std::enable_if_t<std::is_arithmetic<T>::value && !std::is_same<T, bool>::value>>
+std::string paramError(const std::string& key, T value, const std::string& rule)
+{
+  std::ostringstream os;
+  os << paramName(key) << " = " << value << ": " << rule;
+  return os.str();
+}
 
 /// Each throws std::invalid_argument "parameter '<key>' = '<value>': expected ...".
 int parseIntParam(const std::string& key, const std::string& value);

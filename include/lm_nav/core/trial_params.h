@@ -6,10 +6,10 @@
 #include <cstdint>
 #include <string>
 #include <utility>
-#include <variant>
 #include <vector>
 
 #include "lm_nav/core/follower.h"
+#include "lm_nav/core/param_table.h"
 #include "lm_nav/core/scout.h"
 #include "lm_nav/core/simulator.h"
 
@@ -33,17 +33,6 @@ struct TrialParams
   /// The follower's budget after a scout that took `scout_steps` (method section 9).
   int followerBudget(int scout_steps) const;
 };
-
-/// How a parameter is written.
-enum class ParamType
-{
-  Int,
-  Double,
-  YesNo,
-  Choice  ///< one of a few words
-};
-/// A value as a typed source (a ROS parameter server) gives it.
-using ParamValue = std::variant<bool, int64_t, double, std::string>;
 
 /// Sets one parameter from text. Throws std::invalid_argument naming the key and the value:
 /// "unknown trial parameter 'k'", "parameter 'k' = 'v': expected an integer".

@@ -68,17 +68,6 @@ visualization_msgs::MarkerArray landmarkMarkers(const core::World& world, const 
 visualization_msgs::MarkerArray routeMarkers(const core::World& world, const std::vector<std::string>& route,
                                              const std::vector<std::string>& current, const Frames& frames);
 
-/// Reads every trial parameter the core knows (core::trialParamKeys()) that is set under the
-/// private namespace `pnh`, on top of the defaults, and validates the whole. A value of the wrong
-/// type is refused. Throws std::invalid_argument naming the parameter ("~cut" ...) and the value.
-core::TrialParams readTrialParams(const ros::NodeHandle& pnh);
-
-/// The private parameters under `pnh` that are neither trial parameters nor in `own` (the node's
-/// own keys), sorted: a misspelt key would otherwise be ignored without a word.
-std::vector<std::string> unknownParams(const ros::NodeHandle& pnh, const std::vector<std::string>& own);
-/// Logs a warning naming each of unknownParams(pnh, own).
-void warnUnknownParams(const ros::NodeHandle& pnh, const std::vector<std::string>& own);
-
 }  // namespace lm_nav
 
 #endif  // LM_NAV_ROS_CONVERSIONS_H
