@@ -7,7 +7,7 @@ namespace lm_nav
 {
 namespace core
 {
-AutomatonTable::AutomatonTable(std::string name) : name_(std::move(name)), states_{"S", "T"}, arcs_(2), labels_(2)
+AutomatonTable::AutomatonTable(std::string name) : name_(std::move(name)), states_{"S", "T"}, shapes_(2)
 {
 }
 
@@ -19,34 +19,30 @@ int AutomatonTable::addState(const std::string& name)
       throw std::invalid_argument(name_ + ": duplicate state '" + name + "'");
   }
   states_.push_back(name);
-  arcs_.emplace_back();
-  labels_.emplace_back();
+  shapes_.emplace_back();
   return static_cast<int>(states_.size()) - 1;
 }
 
-void AutomatonTable::addArc(int from, int to, int guard, Action action, int effect, std::string label)
+void AutomatonTable::addShape(int from, int to, Action action, std::string label)
 {
   const int n = static_cast<int>(states_.size());
   if (from < 0 || from >= n || to < 0 || to >= n)
     throw std::invalid_argument(name_ + ": arc between unknown states");
   if (from == kFinal)
     throw std::invalid_argument(name_ + ": no arc may leave T");
-  arcs_[static_cast<size_t>(from)].push_back(Arc{to, guard, effect, action});
-  labels_[static_cast<size_t>(from)].push_back(std::move(label));
+  shapes_[static_cast<size_t>(from)].push_back(ArcShape{to, action, std::move(label)});
 }
 
 std::string AutomatonTable::toDot() const
 {
   std::ostringstream os;
   os << "digraph \"" << name_ << "\" {\n  rankdir=LR;\n  T [shape=doublecircle];\n";
-  for (size_t from = 0; from < arcs_.size(); ++from)
+  for (size_t from = 0; from < shapes_.size(); ++from)
   {
-    for (size_t i = 0; i < arcs_[from].size(); ++i)
+    for (const ArcShape& a : shapes_[from])
     {
-      const Arc& a = arcs_[from][i];
-      const std::string& label = labels_[from][i];
       os << "  \"" << states_[from] << "\" -> \"" << states_[static_cast<size_t>(a.to)] << "\" [label=\""
-         << (label.empty() ? "true" : label) << " / " << toString(a.action) << "\"];\n";
+         << (a.label.empty() ? "true" : a.label) << " / " << toString(a.action) << "\"];\n";
     }
   }
   os << "}\n";

@@ -76,331 +76,53 @@ const char* toString(AroundShape s)
   return "?";
 }
 
-// Each behaviour's guards and effects by number: the arcs of its table name them, its step says
-// what they mean. The tables are built once (function-local statics) and never change.
+// Each behaviour's table is built once (a function-local static) and never changes; its arcs carry
+// their guards and effects, lambdas over the behaviour's own members.
 namespace
 {
-using Table = AutomatonTable;
-constexpr int kS = Table::kStart;
-constexpr int kT = Table::kFinal;
-constexpr int kAlways = Table::kAlways;
-constexpr int kNothing = Table::kNothing;
-
-namespace walk
-{
-enum Guard
-{
-  Counting,
-  DoneLeft,
-  DoneRight
-};
-enum Effect
-{
-  Dec,
-  StartRun,
-  StartTurn
-};
-
-Table table()
-{
-  Table t("Walk");
-  const int run = t.addState("Run");
-  const int turn_l = t.addState("TurnLeft");
-  const int turn_r = t.addState("TurnRight");
-  t.addArc(kS, run, kAlways, Action::GoFwd, StartRun, "start");
-  t.addArc(run, run, Counting, Action::GoFwd, Dec, "N>0");
-  t.addArc(run, turn_l, DoneLeft, Action::GoLeft, StartTurn, "N=0 & RandomTurn=L");
-  t.addArc(run, turn_r, DoneRight, Action::GoRight, StartTurn, "N=0 & RandomTurn=R");
-  t.addArc(turn_l, turn_l, Counting, Action::GoLeft, Dec, "N>0");
-  t.addArc(turn_l, run, kAlways, Action::GoFwd, StartRun, "N=0");
-  t.addArc(turn_r, turn_r, Counting, Action::GoRight, Dec, "N>0");
-  t.addArc(turn_r, run, kAlways, Action::GoFwd, StartRun, "N=0");
-  return t;
-}
-
-const Table& shared()
-{
-  static const Table t = table();
-  return t;
-}
-}  // namespace walk
-
-namespace reflex
-{
-enum Guard
-{
-  Blocked,
-  Backing,
-  ToLeft,
-  ToRight,
-  Turning,
-  LastFwd
-};
-enum Effect
-{
-  Arm,
-  DecBack,
-  DecTurn,
-  DecFwd
-};
-
-Table table()
-{
-  Table t("Reflex");
-  const int back = t.addState("Back");
-  const int turn_l = t.addState("TurnLeft");
-  const int turn_r = t.addState("TurnRight");
-  const int fwd = t.addState("Forward");
-  t.addArc(kS, back, Blocked, Action::GoBack, Arm, "IsLF | IsRF");
-  t.addArc(back, back, Backing, Action::GoBack, DecBack, "N>0");
-  t.addArc(back, turn_l, ToLeft, Action::GoLeft, DecTurn, "N=0 & away=L");
-  t.addArc(back, turn_r, ToRight, Action::GoRight, DecTurn, "N=0 & away=R");
-  for (int s : {turn_l, turn_r})
-  {
-    const Action a = s == turn_l ? Action::GoLeft : Action::GoRight;
-    t.addArc(s, s, Turning, a, DecTurn, "N>0");
-    // Still blocked after turning: back off again rather than drive into it.
-    t.addArc(s, back, Blocked, Action::GoBack, Arm, "N=0 & (IsLF | IsRF)");
-    t.addArc(s, kT, LastFwd, Action::GoFwd, kNothing, "N=0 & M=1");
-    t.addArc(s, fwd, kAlways, Action::GoFwd, DecFwd, "N=0");
-  }
-  t.addArc(fwd, back, Blocked, Action::GoBack, Arm, "IsLF | IsRF");
-  t.addArc(fwd, kT, LastFwd, Action::GoFwd, kNothing, "M=1");
-  t.addArc(fwd, fwd, kAlways, Action::GoFwd, DecFwd, "M>1");
-  return t;
-}
-
-const Table& shared()
-{
-  static const Table t = table();
-  return t;
-}
-}  // namespace reflex
-
-namespace steer
-{
-enum Guard
-{
-  Lost,
-  Reached,
-  Ahead,
-  OnLeft
-};
-
-Table table(const std::string& name)
-{
-  Table t(name);
-  const int steering = t.addState("Steer");
-  for (int s : {kS, steering})
-  {
-    t.addArc(s, kT, Lost, Action::Stop, kNothing, "X not visible");
-    t.addArc(s, kT, Reached, Action::Stop, kNothing, "D(X) <= reach");
-    t.addArc(s, steering, Ahead, Action::GoFwd, kNothing, "F(X)");
-    t.addArc(s, steering, OnLeft, Action::GoLeft, kNothing, "FL(X) | L(X)");
-    t.addArc(s, steering, kAlways, Action::GoRight, kNothing, "FR(X) | R(X)");
-  }
-  return t;
-}
-
-/// The table of the names the robots use, shared; nullptr for any other name.
-const Table* shared(const std::string& name)
-{
-  static const Table move_to = table("MoveTo");
-  static const Table end_of_path = table("EndOfPath");
-  if (name == move_to.name())
-    return &move_to;
-  if (name == end_of_path.name())
-    return &end_of_path;
-  return nullptr;
-}
-}  // namespace steer
-
-namespace bypass
-{
-enum Guard
-{
-  Gone,
-  WrongSide,
-  AheadFar,
-  Ahead,
-  TooClose
-};
-
-Table table(bool keep_on_right)
-{
-  Table t(keep_on_right ? "BypassLeft" : "BypassRight");
-  const int approach = t.addState("Approach");
-  const int swerve = t.addState("Swerve");
-  const int pass = t.addState("Pass");
-  // Turning away from X: for BypassLeft (X on the right) that is a left turn.
-  const Action away = keep_on_right ? Action::GoLeft : Action::GoRight;
-  for (int s : {kS, approach, swerve, pass})
-  {
-    t.addArc(s, kT, Gone, Action::GoFwd, kNothing, "X not visible");
-    t.addArc(s, swerve, WrongSide, away, kNothing, "X on the wrong side");
-    t.addArc(s, approach, AheadFar, Action::GoFwd, kNothing, "F(X) & D(X) > far");
-    t.addArc(s, swerve, Ahead, away, kNothing, "F(X) & D(X) <= far");
-    t.addArc(s, swerve, TooClose, away, kNothing, "D(X) < clearance");
-    t.addArc(s, pass, kAlways, Action::GoFwd, kNothing, "X on the required side");
-  }
-  return t;
-}
-
-const Table& shared(bool keep_on_right)
-{
-  static const Table left = table(true);
-  static const Table right = table(false);
-  return keep_on_right ? left : right;
-}
-}  // namespace bypass
-
-namespace around
-{
-enum Guard
-{
-  Counting
-};
-enum Effect
-{
-  Start,
-  Dec,
-  StartTurn,
-  NextSegment
-};
-
-Table table(bool left)
-{
-  Table t(left ? "AroundL" : "AroundR");
-  const int fwd = t.addState("Forward");
-  const int turn = t.addState("Turn");
-  const Action a = left ? Action::GoLeft : Action::GoRight;
-  t.addArc(kS, fwd, kAlways, Action::GoFwd, Start, "start");
-  t.addArc(fwd, fwd, Counting, Action::GoFwd, Dec, "N>0");
-  t.addArc(fwd, turn, kAlways, a, StartTurn, "N=0");
-  t.addArc(turn, turn, Counting, a, Dec, "N>0");
-  t.addArc(turn, fwd, kAlways, Action::GoFwd, NextSegment, "N=0");
-  return t;
-}
-
-const Table& shared(bool left)
-{
-  static const Table l = table(true);
-  static const Table r = table(false);
-  return left ? l : r;
-}
-}  // namespace around
-
-namespace around_place
-{
-enum Guard
-{
-  TurnIn,
-  TurnOut
-};
-enum Effect
-{
-  Track
-};
-
-Table table(bool left)
-{
-  Table t(left ? "AroundL" : "AroundR");
-  const int fwd = t.addState("Forward");
-  const int in = t.addState("In");
-  const int out = t.addState("Out");
-  const Action towards = left ? Action::GoLeft : Action::GoRight;
-  const Action away = left ? Action::GoRight : Action::GoLeft;
-  for (int s : {kS, fwd, in, out})
-  {
-    t.addArc(s, in, TurnIn, towards, Track, "tangent on the centre's side");
-    t.addArc(s, out, TurnOut, away, Track, "tangent on the other side");
-    t.addArc(s, fwd, kAlways, Action::GoFwd, Track, "on the tangent");
-  }
-  return t;
-}
-
-const Table& shared(bool left)
-{
-  static const Table l = table(true);
-  static const Table r = table(false);
-  return left ? l : r;
-}
-}  // namespace around_place
-
-namespace wall
-{
-enum Guard
-{
-  Blocked,
-  HugNow
-};
-enum Effect
-{
-  Touch,
-  Count
-};
-
-Table table(bool wall_on_right)
-{
-  Table t(wall_on_right ? "WallFollowR" : "WallFollowL");
-  const int follow = t.addState("Follow");
-  const Action away = wall_on_right ? Action::GoLeft : Action::GoRight;
-  const Action towards = wall_on_right ? Action::GoRight : Action::GoLeft;
-  for (int s : {kS, follow})
-  {
-    t.addArc(s, follow, Blocked, away, Touch, "IsLF | IsRF");
-    t.addArc(s, follow, HugNow, towards, Touch, "free for hug ticks");
-    t.addArc(s, follow, kAlways, Action::GoFwd, Count, "free");
-  }
-  return t;
-}
-
-const Table& shared(bool wall_on_right)
-{
-  static const Table r = table(true);
-  static const Table l = table(false);
-  return wall_on_right ? r : l;
-}
-}  // namespace wall
+constexpr int kS = AutomatonTable::kStart;
+constexpr int kT = AutomatonTable::kFinal;
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
-Walk::Walk(const WalkParams& params, Rng& rng) : Behaviour(walk::shared()), p_(params), rng_(rng)
+const ArcTable<Walk>& Walk::table()
+{
+  static const ArcTable<Walk> shared = []
+  {
+    ArcTable<Walk> t("Walk");
+    const int run = t.addState("Run");
+    const int turn_l = t.addState("TurnLeft");
+    const int turn_r = t.addState("TurnRight");
+    const Guard<Walk> counting{"N>0", [](const Walk& w, const Observation&) { return w.count_ > 0; }};
+    const Guard<Walk> done_left{"N=0 & RandomTurn=L",
+                                [](const Walk& w, const Observation&) { return w.count_ == 0 && w.left_; }};
+    const Guard<Walk> done_right{"N=0 & RandomTurn=R",
+                                 [](const Walk& w, const Observation&) { return w.count_ == 0 && !w.left_; }};
+    const Effect<Walk> dec = [](Walk& w, const Observation&) { --w.count_; };
+    const Effect<Walk> start_run = [](Walk& w, const Observation&) { w.startRun(); };
+    const Effect<Walk> start_turn = [](Walk& w, const Observation&)
+    { w.count_ = w.rng_.uniformInt(w.p_.turn_min, w.p_.turn_max) - 1; };
+    t.addArc(kS, run, {"start", nullptr}, Action::GoFwd, start_run);
+    t.addArc(run, run, counting, Action::GoFwd, dec);
+    t.addArc(run, turn_l, done_left, Action::GoLeft, start_turn);
+    t.addArc(run, turn_r, done_right, Action::GoRight, start_turn);
+    t.addArc(turn_l, turn_l, counting, Action::GoLeft, dec);
+    t.addArc(turn_l, run, {"N=0", nullptr}, Action::GoFwd, start_run);
+    t.addArc(turn_r, turn_r, counting, Action::GoRight, dec);
+    t.addArc(turn_r, run, {"N=0", nullptr}, Action::GoFwd, start_run);
+    return t;
+  }();
+  return shared;
+}
+
+Walk::Walk(const WalkParams& params, Rng& rng) : Behaviour(table()), p_(params), rng_(rng)
 {
   p_.validate();
 }
 
-Action Walk::step(const Observation&)
+Action Walk::step(const Observation& obs)
 {
-  auto holds = [this](int guard)
-  {
-    switch (guard)
-    {
-      case walk::Counting:
-        return count_ > 0;
-      case walk::DoneLeft:
-        return count_ == 0 && left_;
-      case walk::DoneRight:
-        return count_ == 0 && !left_;
-    }
-    return false;
-  };
-  auto apply = [this](int effect)
-  {
-    switch (effect)
-    {
-      case walk::Dec:
-        --count_;
-        break;
-      case walk::StartRun:
-        startRun();
-        break;
-      case walk::StartTurn:
-        count_ = rng_.uniformInt(p_.turn_min, p_.turn_max) - 1;
-        break;
-    }
-  };
-  return automaton_.step(holds, apply);
+  return automaton_.step(*this, obs);
 }
 
 void Walk::startRun()
@@ -411,51 +133,55 @@ void Walk::startRun()
 }
 
 // ---------------------------------------------------------------------------------------------
-Reflex::Reflex(const ReflexParams& params, Rng& rng) : Behaviour(reflex::shared()), p_(params), rng_(rng)
+const ArcTable<Reflex>& Reflex::table()
+{
+  static const ArcTable<Reflex> shared = []
+  {
+    ArcTable<Reflex> t("Reflex");
+    const int back = t.addState("Back");
+    const int turn_l = t.addState("TurnLeft");
+    const int turn_r = t.addState("TurnRight");
+    const int fwd = t.addState("Forward");
+    const auto blocked = [](const Reflex&, const Observation& o) { return triggered(o); };
+    const auto last_fwd = [](const Reflex& r, const Observation&) { return r.fwd_ <= 1; };
+    const Effect<Reflex> arm = [](Reflex& r, const Observation& o) { r.arm(o); };
+    const Effect<Reflex> dec_back = [](Reflex& r, const Observation&) { --r.back_; };
+    const Effect<Reflex> dec_turn = [](Reflex& r, const Observation&) { --r.turn_; };
+    const Effect<Reflex> dec_fwd = [](Reflex& r, const Observation&) { --r.fwd_; };
+    t.addArc(kS, back, {"IsLF | IsRF", blocked}, Action::GoBack, arm);
+    t.addArc(back, back, {"N>0", [](const Reflex& r, const Observation&) { return r.back_ > 0; }}, Action::GoBack,
+             dec_back);
+    t.addArc(back, turn_l,
+             {"N=0 & away=L", [](const Reflex& r, const Observation&) { return r.back_ == 0 && r.away_left_; }},
+             Action::GoLeft, dec_turn);
+    t.addArc(back, turn_r,
+             {"N=0 & away=R", [](const Reflex& r, const Observation&) { return r.back_ == 0 && !r.away_left_; }},
+             Action::GoRight, dec_turn);
+    for (int s : {turn_l, turn_r})
+    {
+      const Action a = s == turn_l ? Action::GoLeft : Action::GoRight;
+      t.addArc(s, s, {"N>0", [](const Reflex& r, const Observation&) { return r.turn_ > 0; }}, a, dec_turn);
+      // Still blocked after turning: back off again rather than drive into it.
+      t.addArc(s, back, {"N=0 & (IsLF | IsRF)", blocked}, Action::GoBack, arm);
+      t.addArc(s, kT, {"N=0 & M=1", last_fwd}, Action::GoFwd);
+      t.addArc(s, fwd, {"N=0", nullptr}, Action::GoFwd, dec_fwd);
+    }
+    t.addArc(fwd, back, {"IsLF | IsRF", blocked}, Action::GoBack, arm);
+    t.addArc(fwd, kT, {"M=1", last_fwd}, Action::GoFwd);
+    t.addArc(fwd, fwd, {"M>1", nullptr}, Action::GoFwd, dec_fwd);
+    return t;
+  }();
+  return shared;
+}
+
+Reflex::Reflex(const ReflexParams& params, Rng& rng) : Behaviour(table()), p_(params), rng_(rng)
 {
   p_.validate();
 }
 
 Action Reflex::step(const Observation& obs)
 {
-  auto holds = [this, &obs](int guard)
-  {
-    switch (guard)
-    {
-      case reflex::Blocked:
-        return triggered(obs);
-      case reflex::Backing:
-        return back_ > 0;
-      case reflex::ToLeft:
-        return back_ == 0 && away_left_;
-      case reflex::ToRight:
-        return back_ == 0 && !away_left_;
-      case reflex::Turning:
-        return turn_ > 0;
-      case reflex::LastFwd:
-        return fwd_ <= 1;
-    }
-    return false;
-  };
-  auto apply = [this, &obs](int effect)
-  {
-    switch (effect)
-    {
-      case reflex::Arm:
-        arm(obs);
-        break;
-      case reflex::DecBack:
-        --back_;
-        break;
-      case reflex::DecTurn:
-        --turn_;
-        break;
-      case reflex::DecFwd:
-        --fwd_;
-        break;
-    }
-  };
-  return automaton_.step(holds, apply);
+  return automaton_.step(*this, obs);
 }
 
 void Reflex::arm(const Observation& o)
@@ -473,13 +199,45 @@ void Reflex::arm(const Observation& o)
 }
 
 // ---------------------------------------------------------------------------------------------
+ArcTable<SteerTo> SteerTo::makeTable(const std::string& name)
+{
+  ArcTable<SteerTo> t(name);
+  const int steering = t.addState("Steer");
+  for (int s : {kS, steering})
+  {
+    t.addArc(s, kT, {"X not visible", [](const SteerTo& b, const Observation&) { return b.x_ == nullptr; }},
+             Action::Stop);
+    t.addArc(s, kT, {"D(X) <= reach", [](const SteerTo& b, const Observation&) { return b.x_->distance <= b.reach_; }},
+             Action::Stop);
+    t.addArc(s, steering,
+             {"F(X)", [](const SteerTo& b, const Observation&) { return b.x_->direction == Direction::F; }},
+             Action::GoFwd);
+    t.addArc(s, steering,
+             {"FL(X) | L(X)", [](const SteerTo& b, const Observation&) { return isLeftSide(b.x_->direction); }},
+             Action::GoLeft);
+    t.addArc(s, steering, {"FR(X) | R(X)", nullptr}, Action::GoRight);
+  }
+  return t;
+}
+
+const ArcTable<SteerTo>* SteerTo::sharedTable(const std::string& name)
+{
+  static const ArcTable<SteerTo> move_to = makeTable("MoveTo");
+  static const ArcTable<SteerTo> end_of_path = makeTable("EndOfPath");
+  if (name == move_to.name())
+    return &move_to;
+  if (name == end_of_path.name())
+    return &end_of_path;
+  return nullptr;
+}
+
 SteerTo::SteerTo(const std::string& name, Kind kind, std::string colour, double reach)
-  : SteerTo(steer::shared(name), name, kind, std::move(colour), reach)
+  : SteerTo(sharedTable(name), name, kind, std::move(colour), reach)
 {
 }
 
 SteerTo::SteerTo(const AutomatonTable* shared, const std::string& name, Kind kind, std::string colour, double reach)
-  : Behaviour(shared, shared ? nullptr : std::make_unique<const AutomatonTable>(steer::table(name))),
+  : Behaviour(shared, shared ? nullptr : std::make_unique<const ArcTable<SteerTo>>(makeTable(name))),
     kind_(kind),
     colour_(std::move(colour)),
     reach_(reach)
@@ -490,28 +248,52 @@ SteerTo::SteerTo(const AutomatonTable* shared, const std::string& name, Kind kin
 Action SteerTo::step(const Observation& obs)
 {
   // X looked up once a tick: every guard after the first asks about the same X.
-  const SeenObject* x = kind_ == Kind::Landmark ? obs.findLandmark(colour_) : obs.findObject(colour_);
-  auto holds = [this, x](int guard)
-  {
-    switch (guard)
-    {
-      case steer::Lost:
-        return x == nullptr;
-      case steer::Reached:
-        return x->distance <= reach_;
-      case steer::Ahead:
-        return x->direction == Direction::F;
-      case steer::OnLeft:
-        return isLeftSide(x->direction);
-    }
-    return false;
-  };
-  return automaton_.step(holds, [](int) {});
+  x_ = kind_ == Kind::Landmark ? obs.findLandmark(colour_) : obs.findObject(colour_);
+  return automaton_.step(*this, obs);
 }
 
 // ---------------------------------------------------------------------------------------------
+ArcTable<Bypass> Bypass::makeTable(bool keep_on_right)
+{
+  ArcTable<Bypass> t(keep_on_right ? "BypassLeft" : "BypassRight");
+  const int approach = t.addState("Approach");
+  const int swerve = t.addState("Swerve");
+  const int pass = t.addState("Pass");
+  // Turning away from X: for BypassLeft (X on the right) that is a left turn.
+  const Action away = keep_on_right ? Action::GoLeft : Action::GoRight;
+  const Guard<Bypass> gone{"X not visible", [](const Bypass& b, const Observation&) { return b.x_ == nullptr; }};
+  const Guard<Bypass> wrong_side{"X on the wrong side", [](const Bypass& b, const Observation&) {
+                                   return b.keep_on_right_ ? isLeftSide(b.x_->direction) : isRightSide(b.x_->direction);
+                                 }};
+  const Guard<Bypass> ahead_far{"F(X) & D(X) > far", [](const Bypass& b, const Observation&)
+                                { return b.x_->direction == Direction::F && b.x_->distance > b.far_; }};
+  const Guard<Bypass> ahead{"F(X) & D(X) <= far",
+                            [](const Bypass& b, const Observation&) { return b.x_->direction == Direction::F; }};
+  const Guard<Bypass> too_close{"D(X) < clearance", [](const Bypass& b, const Observation&) {
+                                  return b.x_->direction == (b.keep_on_right_ ? Direction::FR : Direction::FL) &&
+                                         b.x_->distance < b.clearance_;
+                                }};
+  for (int s : {kS, approach, swerve, pass})
+  {
+    t.addArc(s, kT, gone, Action::GoFwd);
+    t.addArc(s, swerve, wrong_side, away);
+    t.addArc(s, approach, ahead_far, Action::GoFwd);
+    t.addArc(s, swerve, ahead, away);
+    t.addArc(s, swerve, too_close, away);
+    t.addArc(s, pass, {"X on the required side", nullptr}, Action::GoFwd);
+  }
+  return t;
+}
+
+const ArcTable<Bypass>& Bypass::table(bool keep_on_right)
+{
+  static const ArcTable<Bypass> left = makeTable(true);
+  static const ArcTable<Bypass> right = makeTable(false);
+  return keep_on_right ? left : right;
+}
+
 Bypass::Bypass(bool keep_on_right, std::string colour, const FollowParams& params)
-  : Behaviour(bypass::shared(keep_on_right)),
+  : Behaviour(table(keep_on_right)),
     keep_on_right_(keep_on_right),
     colour_(std::move(colour)),
     far_(params.bypass_far),
@@ -522,60 +304,56 @@ Bypass::Bypass(bool keep_on_right, std::string colour, const FollowParams& param
 
 Action Bypass::step(const Observation& obs)
 {
-  const SeenObject* x = obs.findLandmark(colour_);
-  auto holds = [this, x](int guard)
-  {
-    switch (guard)
-    {
-      case bypass::Gone:
-        return x == nullptr;
-      case bypass::WrongSide:
-        return keep_on_right_ ? isLeftSide(x->direction) : isRightSide(x->direction);
-      case bypass::AheadFar:
-        return x->direction == Direction::F && x->distance > far_;
-      case bypass::Ahead:
-        return x->direction == Direction::F;
-      case bypass::TooClose:
-        return x->direction == (keep_on_right_ ? Direction::FR : Direction::FL) && x->distance < clearance_;
-    }
-    return false;
-  };
-  return automaton_.step(holds, [](int) {});
+  x_ = obs.findLandmark(colour_);
+  return automaton_.step(*this, obs);
 }
 
 // ---------------------------------------------------------------------------------------------
-Around::Around(bool left, const FollowParams& params) : Behaviour(around::shared(left)), p_(params)
+ArcTable<Around> Around::makeTable(bool left)
+{
+  ArcTable<Around> t(left ? "AroundL" : "AroundR");
+  const int fwd = t.addState("Forward");
+  const int turn = t.addState("Turn");
+  const Action a = left ? Action::GoLeft : Action::GoRight;
+  const Guard<Around> counting{"N>0", [](const Around& b, const Observation&) { return b.count_ > 0; }};
+  const Effect<Around> dec = [](Around& b, const Observation&) { --b.count_; };
+  const Effect<Around> start = [](Around& b, const Observation&)
+  {
+    b.fwd_len_ = b.p_.around_fwd;
+    b.segment_ = 0;
+    b.count_ = b.fwd_len_ - 1;
+  };
+  const Effect<Around> start_turn = [](Around& b, const Observation&) { b.count_ = b.p_.around_turn - 1; };
+  const Effect<Around> next_segment = [](Around& b, const Observation&)
+  {
+    // A widening spiral searches new ground when a circle showed nothing.
+    if (++b.segment_ % b.p_.around_lap_segments == 0 && b.p_.around != AroundShape::Closed)
+      b.fwd_len_ += b.p_.around_growth;
+    b.count_ = b.fwd_len_ - 1;
+  };
+  t.addArc(kS, fwd, {"start", nullptr}, Action::GoFwd, start);
+  t.addArc(fwd, fwd, counting, Action::GoFwd, dec);
+  t.addArc(fwd, turn, {"N=0", nullptr}, a, start_turn);
+  t.addArc(turn, turn, counting, a, dec);
+  t.addArc(turn, fwd, {"N=0", nullptr}, Action::GoFwd, next_segment);
+  return t;
+}
+
+const ArcTable<Around>& Around::table(bool left)
+{
+  static const ArcTable<Around> l = makeTable(true);
+  static const ArcTable<Around> r = makeTable(false);
+  return left ? l : r;
+}
+
+Around::Around(bool left, const FollowParams& params) : Behaviour(table(left)), p_(params)
 {
   p_.validate();
 }
 
-Action Around::step(const Observation&)
+Action Around::step(const Observation& obs)
 {
-  auto holds = [this](int guard) { return guard == around::Counting && count_ > 0; };
-  auto apply = [this](int effect)
-  {
-    switch (effect)
-    {
-      case around::Start:
-        fwd_len_ = p_.around_fwd;
-        segment_ = 0;
-        count_ = fwd_len_ - 1;
-        break;
-      case around::Dec:
-        --count_;
-        break;
-      case around::StartTurn:
-        count_ = p_.around_turn - 1;
-        break;
-      case around::NextSegment:
-        // A widening spiral searches new ground when a circle showed nothing.
-        if (++segment_ % p_.around_lap_segments == 0 && p_.around != AroundShape::Closed)
-          fwd_len_ += p_.around_growth;
-        count_ = fwd_len_ - 1;
-        break;
-    }
-  };
-  return automaton_.step(holds, apply);
+  return automaton_.step(*this, obs);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -626,8 +404,39 @@ void Odometry::locate(double bearing_deg, double distance, double& ox, double& o
   oy = y + distance * std::sin(a);
 }
 
+ArcTable<AroundPlace> AroundPlace::makeTable(bool left)
+{
+  ArcTable<AroundPlace> t(left ? "AroundL" : "AroundR");
+  const int fwd = t.addState("Forward");
+  const int in = t.addState("In");
+  const int out = t.addState("Out");
+  const Action towards = left ? Action::GoLeft : Action::GoRight;
+  const Action away = left ? Action::GoRight : Action::GoLeft;
+  const Effect<AroundPlace> track = [](AroundPlace& b, const Observation&) { b.track(); };
+  for (int s : {kS, fwd, in, out})
+  {
+    t.addArc(s, in,
+             {"tangent on the centre's side",
+              [](const AroundPlace& b, const Observation&) { return b.towards_ > b.p_.turn_step_deg / 2.0; }},
+             towards, track);
+    t.addArc(s, out,
+             {"tangent on the other side",
+              [](const AroundPlace& b, const Observation&) { return b.towards_ < -b.p_.turn_step_deg / 2.0; }},
+             away, track);
+    t.addArc(s, fwd, {"on the tangent", nullptr}, Action::GoFwd, track);
+  }
+  return t;
+}
+
+const ArcTable<AroundPlace>& AroundPlace::table(bool left)
+{
+  static const ArcTable<AroundPlace> l = makeTable(true);
+  static const ArcTable<AroundPlace> r = makeTable(false);
+  return left ? l : r;
+}
+
 AroundPlace::AroundPlace(bool left, double cx, double cy, const Odometry& odometry, const FollowParams& params)
-  : Behaviour(around_place::shared(left)), left_(left), cx_(cx), cy_(cy), odo_(odometry), p_(params)
+  : Behaviour(table(left)), left_(left), cx_(cx), cy_(cy), odo_(odometry), p_(params)
 {
   p_.validate();
 }
@@ -661,57 +470,54 @@ void AroundPlace::track()
   }
 }
 
-Action AroundPlace::step(const Observation&)
+Action AroundPlace::step(const Observation& obs)
 {
   if (radius_ < 0.0)
   {
     radius_ = std::max(kMinRadius, std::hypot(odo_.x - cx_, odo_.y - cy_));
     angle_ = std::atan2(odo_.y - cy_, odo_.x - cx_) / kDegToRad;
   }
-  const double half = p_.turn_step_deg / 2.0;
   const double error = headingError();
-  auto holds = [this, error, half](int guard)
-  {
-    const double towards = left_ ? error : -error;  // > 0: the tangent lies on the centre's side
-    return guard == around_place::TurnIn ? towards > half : towards < -half;
-  };
-  auto apply = [this](int) { track(); };
-  return automaton_.step(holds, apply);
+  towards_ = left_ ? error : -error;
+  return automaton_.step(*this, obs);
 }
 
 // ---------------------------------------------------------------------------------------------
+ArcTable<WallFollow> WallFollow::makeTable(bool wall_on_right)
+{
+  ArcTable<WallFollow> t(wall_on_right ? "WallFollowR" : "WallFollowL");
+  const int follow = t.addState("Follow");
+  const Action away = wall_on_right ? Action::GoLeft : Action::GoRight;
+  const Action towards = wall_on_right ? Action::GoRight : Action::GoLeft;
+  const Effect<WallFollow> touch = [](WallFollow& b, const Observation&) { b.free_ = 0; };
+  for (int s : {kS, follow})
+  {
+    t.addArc(s, follow, {"IsLF | IsRF", [](const WallFollow&, const Observation& o) { return Reflex::triggered(o); }},
+             away, touch);
+    t.addArc(s, follow,
+             {"free for hug ticks", [](const WallFollow& b, const Observation&) { return b.free_ + 1 >= b.hug_; }},
+             towards, touch);
+    t.addArc(s, follow, {"free", nullptr}, Action::GoFwd, [](WallFollow& b, const Observation&) { ++b.free_; });
+  }
+  return t;
+}
+
+const ArcTable<WallFollow>& WallFollow::table(bool wall_on_right)
+{
+  static const ArcTable<WallFollow> r = makeTable(true);
+  static const ArcTable<WallFollow> l = makeTable(false);
+  return wall_on_right ? r : l;
+}
+
 WallFollow::WallFollow(bool wall_on_right, int hug)
-  : Behaviour(wall::shared(wall_on_right)), wall_on_right_(wall_on_right), hug_(hug)
+  : Behaviour(table(wall_on_right)), wall_on_right_(wall_on_right), hug_(hug)
 {
   checkRange("wall_hug", hug_, "wall_hug", hug_, 1);
 }
 
 Action WallFollow::step(const Observation& obs)
 {
-  auto holds = [this, &obs](int guard)
-  {
-    switch (guard)
-    {
-      case wall::Blocked:
-        return Reflex::triggered(obs);
-      case wall::HugNow:
-        return free_ + 1 >= hug_;
-    }
-    return false;
-  };
-  auto apply = [this](int effect)
-  {
-    switch (effect)
-    {
-      case wall::Touch:
-        free_ = 0;
-        break;
-      case wall::Count:
-        ++free_;
-        break;
-    }
-  };
-  return automaton_.step(holds, apply);
+  return automaton_.step(*this, obs);
 }
 
 // ---------------------------------------------------------------------------------------------

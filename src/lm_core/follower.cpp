@@ -18,25 +18,24 @@ class Repeat : public Behaviour
 {
 public:
   Repeat(const std::string& name, const std::string& state, Action action, int ticks)
-    : Behaviour(nullptr, std::make_unique<const AutomatonTable>(table(name, state, action))), left_(ticks)
+    : Behaviour(nullptr, std::make_unique<const ArcTable<Repeat>>(table(name, state, action))), left_(ticks)
   {
   }
-  Action step(const Observation&) override
+  Action step(const Observation& obs) override
   {
-    return automaton_.step([this](int) { return left_ <= 1; }, [this](int) { --left_; });
+    return automaton_.step(*this, obs);
   }
 
 private:
-  static AutomatonTable table(const std::string& name, const std::string& state, Action action)
+  static ArcTable<Repeat> table(const std::string& name, const std::string& state, Action action)
   {
-    constexpr int kLast = 0;  // the only guard: N=1
-    constexpr int kDec = 0;   // the only effect
-    AutomatonTable t(name);
+    ArcTable<Repeat> t(name);
     const int s1 = t.addState(state);
     for (int s : {AutomatonTable::kStart, s1})
     {
-      t.addArc(s, AutomatonTable::kFinal, kLast, action, AutomatonTable::kNothing, "N=1");
-      t.addArc(s, s1, AutomatonTable::kAlways, action, kDec, "N>1");
+      t.addArc(s, AutomatonTable::kFinal, {"N=1", [](const Repeat& r, const Observation&) { return r.left_ <= 1; }},
+               action);
+      t.addArc(s, s1, {"N>1", nullptr}, action, [](Repeat& r, const Observation&) { --r.left_; });
     }
     return t;
   }

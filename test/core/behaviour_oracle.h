@@ -1,9 +1,9 @@
 // The behaviours as they were first written, plainly: each one an automaton whose arcs hold their
 // guards and effects as std::function, built afresh for every instance. The core's behaviours
-// (shared tables, guards and effects by number) must walk exactly the same states, emit the same
-// actions and draw the same random numbers as these. The oracle's automaton also counts how often
-// each arc fired, and an arc can be made wrong, so that the tests can show every arc is exercised
-// and a wrong one is caught.
+// (static shared tables whose arcs hold plain function pointers) must walk exactly the same
+// states, emit the same actions and draw the same random numbers as these. The oracle's automaton
+// also counts how often each arc fired, and an arc can be made wrong, so that the tests can show
+// every arc is exercised and a wrong one is caught.
 #ifndef LM_NAV_TEST_CORE_BEHAVIOUR_ORACLE_H
 #define LM_NAV_TEST_CORE_BEHAVIOUR_ORACLE_H
 

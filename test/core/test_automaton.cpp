@@ -21,38 +21,33 @@ using lm_nav::test::errorOf;
 
 namespace
 {
+/// What the test automata's guards and effects read and change.
+struct Counter
+{
+  int count = 0;
+};
+using CounterTable = lm_nav::core::ArcTable<Counter>;
+const lm_nav::core::Guard<Counter> kAlways{"", nullptr};
+
 TEST(Automaton, FirstMatchingArcFiresAndEmitsItsAction)
 {
-  enum Guard
-  {
-    Zero,
-    Blocked
-  };
-  enum Effect
-  {
-    Arm,
-    Dec
-  };
-  AutomatonTable t("Test");
+  CounterTable t("Test");
   const int run = t.addState("Run");
-  t.addArc(AutomatonTable::kStart, run, AutomatonTable::kAlways, Action::GoFwd, Arm);
-  t.addArc(run, AutomatonTable::kFinal, Zero, Action::Stop);
-  t.addArc(run, run, Blocked, Action::GoRight);
-  t.addArc(run, run, AutomatonTable::kAlways, Action::GoFwd, Dec);
-  int count = 0;
+  t.addArc(AutomatonTable::kStart, run, kAlways, Action::GoFwd, [](Counter& c, const Observation&) { c.count = 2; });
+  t.addArc(run, AutomatonTable::kFinal, {"N=0", [](const Counter& c, const Observation&) { return c.count == 0; }},
+           Action::Stop);
+  t.addArc(run, run, {"IsLF", [](const Counter&, const Observation& o) { return o.obstacle_left; }}, Action::GoRight);
+  t.addArc(run, run, kAlways, Action::GoFwd, [](Counter& c, const Observation&) { --c.count; });
+  Counter counter;
   Automaton a(t);
-  auto step = [&](const Observation& o)
-  {
-    return a.step([&](int g) { return g == Zero ? count == 0 : o.obstacle_left; },
-                  [&](int e) { count = e == Arm ? 2 : count - 1; });
-  };
+  auto step = [&](const Observation& o) { return a.step(counter, o); };
   Observation clear, blocked;
   blocked.obstacle_left = true;
   EXPECT_EQ(a.stateName(), "S");
   EXPECT_EQ(step(clear), Action::GoFwd);
   EXPECT_EQ(a.stateName(), "Run");
   EXPECT_EQ(step(blocked), Action::GoRight);
-  EXPECT_EQ(count, 2) << "the blocked arc has no effect";
+  EXPECT_EQ(counter.count, 2) << "the blocked arc has no effect";
   EXPECT_EQ(step(clear), Action::GoFwd);
   EXPECT_EQ(step(clear), Action::GoFwd);
   EXPECT_FALSE(a.finished());
@@ -66,39 +61,42 @@ TEST(Automaton, FirstMatchingArcFiresAndEmitsItsAction)
 
 TEST(Automaton, ModellingErrorsAreRefused)
 {
-  AutomatonTable t("Bad");
+  CounterTable t("Bad");
   const int x = t.addState("X");
   EXPECT_EQ(errorOf<std::invalid_argument>([&] { t.addState("X"); }), "Bad: duplicate state 'X'");
   EXPECT_EQ(errorOf<std::invalid_argument>([&] { t.addState("T"); }), "Bad: duplicate state 'T'");
-  EXPECT_EQ(errorOf<std::invalid_argument>([&] { t.addArc(AutomatonTable::kFinal, x, 0, Action::Stop); }),
+  EXPECT_EQ(errorOf<std::invalid_argument>([&] { t.addArc(AutomatonTable::kFinal, x, kAlways, Action::Stop); }),
             "Bad: no arc may leave T");
-  EXPECT_EQ(errorOf<std::invalid_argument>([&] { t.addArc(0, 99, 0, Action::Stop); }),
+  EXPECT_EQ(errorOf<std::invalid_argument>([&] { t.addArc(0, 99, kAlways, Action::Stop); }),
             "Bad: arc between unknown states");
-  EXPECT_EQ(errorOf<std::invalid_argument>([&] { t.addArc(-1, x, 0, Action::Stop); }),
+  EXPECT_EQ(errorOf<std::invalid_argument>([&] { t.addArc(-1, x, kAlways, Action::Stop); }),
             "Bad: arc between unknown states");
-  t.addArc(AutomatonTable::kStart, x, AutomatonTable::kAlways, Action::GoFwd);
+  EXPECT_TRUE(t.shape(AutomatonTable::kFinal).empty()) << "a refused arc leaves no trace";
+  t.addArc(AutomatonTable::kStart, x, kAlways, Action::GoFwd);
   Automaton a(t);
-  auto never = [](int) { return false; };
-  auto nothing = [](int) {};
-  a.step(never, nothing);
-  EXPECT_EQ(errorOf<std::logic_error>([&] { a.step(never, nothing); }), "Bad: no arc fires in state X")
+  Counter c;
+  a.step(c, Observation());
+  EXPECT_EQ(errorOf<std::logic_error>([&] { a.step(c, Observation()); }), "Bad: no arc fires in state X")
       << "no arc leaves X";
+  t.addArc(x, x, {"never", [](const Counter&, const Observation&) { return false; }}, Action::GoFwd);
+  EXPECT_EQ(errorOf<std::logic_error>([&] { a.step(c, Observation()); }), "Bad: no arc fires in state X")
+      << "no guard of X holds";
 }
 
 TEST(Automaton, InstancesShareATableAndKeepTheirOwnStates)
 {
-  AutomatonTable t("Shared");
+  CounterTable t("Shared");
   const int x = t.addState("X");
-  t.addArc(AutomatonTable::kStart, x, AutomatonTable::kAlways, Action::GoLeft);
-  t.addArc(x, AutomatonTable::kFinal, AutomatonTable::kAlways, Action::Stop);
+  t.addArc(AutomatonTable::kStart, x, kAlways, Action::GoLeft);
+  t.addArc(x, AutomatonTable::kFinal, kAlways, Action::Stop);
   Automaton a(t), b(t);
-  auto always = [](int) { return true; };
-  auto nothing = [](int) {};
-  EXPECT_EQ(a.step(always, nothing), Action::GoLeft);
+  Counter c;
+  const Observation o;
+  EXPECT_EQ(a.step(c, o), Action::GoLeft);
   EXPECT_EQ(a.stateName(), "X");
   EXPECT_EQ(b.stateName(), "S") << "stepping one instance leaves the other where it was";
-  EXPECT_EQ(a.step(always, nothing), Action::Stop);
-  EXPECT_EQ(b.step(always, nothing), Action::GoLeft);
+  EXPECT_EQ(a.step(c, o), Action::Stop);
+  EXPECT_EQ(b.step(c, o), Action::GoLeft);
   EXPECT_TRUE(a.finished());
   EXPECT_FALSE(b.finished());
   EXPECT_EQ(&a.table(), &b.table());
@@ -106,10 +104,10 @@ TEST(Automaton, InstancesShareATableAndKeepTheirOwnStates)
 
 TEST(Automaton, DotNamesStatesAndArcs)
 {
-  AutomatonTable t("Dot");
+  CounterTable t("Dot");
   const int x = t.addState("X");
-  t.addArc(AutomatonTable::kStart, x, AutomatonTable::kAlways, Action::GoLeft, AutomatonTable::kNothing, "always");
-  t.addArc(x, AutomatonTable::kFinal, 3, Action::Stop);
+  t.addArc(AutomatonTable::kStart, x, {"always", nullptr}, Action::GoLeft);
+  t.addArc(x, AutomatonTable::kFinal, {"", [](const Counter&, const Observation&) { return true; }}, Action::Stop);
   const std::string dot = t.toDot();
   EXPECT_EQ(dot,
             "digraph \"Dot\" {\n  rankdir=LR;\n  T [shape=doublecircle];\n"

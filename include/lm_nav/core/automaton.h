@@ -1,10 +1,12 @@
 // A small explicit Mealy automaton: named states, arcs with a condition on the input and the action
 // they emit, start state S and final state T (method section 6).
 //
-// An automaton is a table (AutomatonTable: its states and arcs, conditions and effects named by
-// number) and a current state (Automaton). A behaviour's table is built once and shared by all its
-// instances: the follower starts a behaviour for every record it acts on, and its automaton is then
-// a pointer to the table and a state, with no arc, condition or name built for it.
+// An automaton is a table and a current state (Automaton). A behaviour's table (ArcTable<B>) is
+// built once and shared by all its instances; each arc carries what it does, as boost.sml's
+// `src + event[guard] / action = dst`: its target, its guard (a function of the behaviour and the
+// tick's observation, with the label toDot prints), its effect and its action. The follower starts
+// a behaviour for every record it acts on, and its automaton is then a pointer to the table and a
+// state, with no arc, condition or name built for it.
 #ifndef LM_NAV_CORE_AUTOMATON_H
 #define LM_NAV_CORE_AUTOMATON_H
 
@@ -17,32 +19,27 @@ namespace lm_nav
 {
 namespace core
 {
+/// The shape of an automaton, whatever drives it: its states and, per state, its arcs' targets,
+/// actions and labels, in the order they are tried (for traces, toDot and the tests).
 class AutomatonTable
 {
 public:
-  static constexpr int kStart = 0;     ///< S
-  static constexpr int kFinal = 1;     ///< T
-  static constexpr int kAlways = -1;   ///< the guard of an arc that always fires
-  static constexpr int kNothing = -1;  ///< the effect of an arc that does nothing but emit
+  static constexpr int kStart = 0;  ///< S
+  static constexpr int kFinal = 1;  ///< T
 
-  /// An arc leaving a state: when its guard holds it runs its effect, emits `action` and moves to
-  /// `to`. Guards and effects are the owning behaviour's numbers (kAlways, kNothing: none).
-  struct Arc
+  struct ArcShape
   {
     int to;
-    int guard;
-    int effect;
     Action action;
+    std::string label;  ///< the condition, "" for one that always holds
   };
 
   /// Creates the table with its states S and T.
   explicit AutomatonTable(std::string name);
+  virtual ~AutomatonTable() = default;
 
   /// Adds a state; names are unique (std::invalid_argument otherwise). Returns its id.
   int addState(const std::string& name);
-  /// Adds an arc. Arcs leaving a state are tried in the order they were added; the first whose
-  /// guard holds fires. `label` names the condition in toDot.
-  void addArc(int from, int to, int guard, Action action, int effect = kNothing, std::string label = "");
 
   const std::string& name() const
   {
@@ -53,18 +50,66 @@ public:
     return states_;
   }
   /// The arcs leaving `state`, in the order they are tried.
-  const std::vector<Arc>& arcs(int state) const
+  const std::vector<ArcShape>& shape(int state) const
   {
-    return arcs_[static_cast<size_t>(state)];
+    return shapes_[static_cast<size_t>(state)];
   }
   /// Graphviz text of the automaton, arcs labelled "condition / action".
   std::string toDot() const;
 
+protected:
+  /// Checks an arc from `from` to `to` and records its shape (std::invalid_argument for one
+  /// between unknown states or leaving T).
+  void addShape(int from, int to, Action action, std::string label);
+
 private:
   std::string name_;
   std::vector<std::string> states_;
-  std::vector<std::vector<Arc>> arcs_;            ///< by source state
-  std::vector<std::vector<std::string>> labels_;  ///< beside arcs_
+  std::vector<std::vector<ArcShape>> shapes_;  ///< by source state
+};
+
+/// A guard of behaviour B: the label toDot prints and the condition (nullptr: always holds).
+template <typename B>
+struct Guard
+{
+  const char* label;
+  bool (*holds)(const B&, const Observation&);
+};
+/// An effect of behaviour B (counters, latched random choices); nullptr: none.
+template <typename B>
+using Effect = void (*)(B&, const Observation&);
+
+/// The table of behaviour B: every arc with its guard and effect.
+template <typename B>
+class ArcTable : public AutomatonTable
+{
+public:
+  struct Arc
+  {
+    int to;
+    bool (*guard)(const B&, const Observation&);
+    Effect<B> effect;
+    Action action;
+  };
+
+  using AutomatonTable::AutomatonTable;
+
+  /// `from` + observation[guard] / effect, emit `action`, = `to`. Arcs leaving a state are tried in
+  /// the order they were added; the first whose guard holds fires.
+  void addArc(int from, int to, Guard<B> guard, Action action, Effect<B> effect = nullptr)
+  {
+    addShape(from, to, action, guard.label);
+    arcs_.resize(states().size());
+    arcs_[static_cast<size_t>(from)].push_back(Arc{to, guard.holds, effect, action});
+  }
+  const std::vector<Arc>& arcs(int state) const
+  {
+    static const std::vector<Arc> none;
+    return static_cast<size_t>(state) < arcs_.size() ? arcs_[static_cast<size_t>(state)] : none;
+  }
+
+private:
+  std::vector<std::vector<Arc>> arcs_;  ///< by source state, beside the shapes
 };
 
 /// A table and the state it is in. The table outlives it (behaviours' tables are static).
@@ -78,21 +123,21 @@ public:
   {
   }
 
-  /// One tick: the first arc leaving the current state whose guard holds (`holds(guard)`) fires:
-  /// `apply(effect)` runs its effect (counters, latched random choices), the automaton moves to
-  /// the arc's target and the arc's action is returned. Throws std::logic_error when the automaton
-  /// is in T or no arc fires: both are modelling bugs, never a run-time condition.
-  template <typename Holds, typename Apply>
-  Action step(Holds&& holds, Apply&& apply)
+  /// One tick of behaviour `b` (whose table this automaton was made with, an ArcTable<B>): the
+  /// first arc leaving the current state whose guard holds fires: its effect runs, the automaton
+  /// moves to the arc's target and the arc's action is returned. Throws std::logic_error when the
+  /// automaton is in T or no arc fires: both are modelling bugs, never a run-time condition.
+  template <typename B>
+  Action step(B& b, const Observation& obs)
   {
     if (state_ == kFinal)
       steppedInFinal();
-    for (const AutomatonTable::Arc& a : table_->arcs(state_))
+    for (const auto& a : static_cast<const ArcTable<B>*>(table_)->arcs(state_))
     {
-      if (a.guard == AutomatonTable::kAlways || holds(a.guard))
+      if (!a.guard || a.guard(b, obs))
       {
-        if (a.effect != AutomatonTable::kNothing)
-          apply(a.effect);
+        if (a.effect)
+          a.effect(b, obs);
         state_ = a.to;
         return a.action;
       }

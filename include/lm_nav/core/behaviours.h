@@ -64,7 +64,8 @@ struct FollowParams
 };
 
 /// Base of all behaviours: an automaton (a table shared by the instances of a behaviour, and a
-/// state) and, in each behaviour's step, what the table's guards and effects mean.
+/// state). Each behaviour's table (ArcTable of its own class) holds its guards and effects, written
+/// over the behaviour's members; its step sets what the guards read this tick and steps.
 class Behaviour
 {
 public:
@@ -117,6 +118,7 @@ public:
   Action step(const Observation& obs) override;
 
 private:
+  static const ArcTable<Walk>& table();
   void startRun();
   WalkParams p_;
   Rng& rng_;
@@ -138,6 +140,7 @@ public:
   }
 
 private:
+  static const ArcTable<Reflex>& table();
   void arm(const Observation& obs);
   ReflexParams p_;
   Rng& rng_;
@@ -166,10 +169,14 @@ public:
   }
 
 private:
+  static ArcTable<SteerTo> makeTable(const std::string& name);
+  /// The table of the names the robots use, shared; nullptr for any other name.
+  static const ArcTable<SteerTo>* sharedTable(const std::string& name);
   SteerTo(const AutomatonTable* shared, const std::string& name, Kind kind, std::string colour, double reach);
   Kind kind_;
   std::string colour_;
   double reach_;
+  const SeenObject* x_ = nullptr;  ///< X this tick, for the guards
 };
 
 /// BypassLeft(X) (keep X on the right) or BypassRight(X) (keep X on the left): straight on while X
@@ -190,10 +197,13 @@ public:
   }
 
 private:
+  static ArcTable<Bypass> makeTable(bool keep_on_right);
+  static const ArcTable<Bypass>& table(bool keep_on_right);
   bool keep_on_right_;
   std::string colour_;
   double far_;
   double clearance_;
+  const SeenObject* x_ = nullptr;  ///< X this tick, for the guards
 };
 
 /// Where a robot believes it is from its own actions alone: dead reckoning in its own frame, from
@@ -231,6 +241,8 @@ public:
   }
 
 private:
+  static ArcTable<AroundPlace> makeTable(bool left);
+  static const ArcTable<AroundPlace>& table(bool left);
   /// The heading change that would put the robot on its circle's tangent, in (-180, 180].
   double headingError() const;
   void track();
@@ -243,6 +255,7 @@ private:
   double angle_ = 0.0;    ///< the robot's angle round the centre, degrees, last tick
   double swept_ = 0.0;    ///< degrees turned round the centre in this lap
   int laps_ = 0;
+  double towards_ = 0.0;  ///< this tick's heading error, > 0 when the tangent lies on the centre's side
 };
 
 /// AroundL / AroundR: a circle (or, with around_growth, a widening spiral) turning left / right.
@@ -253,6 +266,8 @@ public:
   Action step(const Observation& obs) override;
 
 private:
+  static ArcTable<Around> makeTable(bool left);
+  static const ArcTable<Around>& table(bool left);
   FollowParams p_;
   int count_ = 0;
   int segment_ = 0;
@@ -273,6 +288,8 @@ public:
   }
 
 private:
+  static ArcTable<WallFollow> makeTable(bool wall_on_right);
+  static const ArcTable<WallFollow>& table(bool wall_on_right);
   bool wall_on_right_;
   int hug_;
   int free_ = 0;
