@@ -9,35 +9,54 @@ namespace lm_nav
 {
 namespace core
 {
+LegTick LegRecorder::record(bool searching, MissionEvent event, bool over, const std::function<bool()>& reached)
+{
+  Episode& e = leg();
+  e.search_ticks += searching ? 1 : 0;
+  if (event == MissionEvent::None)
+  {
+    ++e.steps;
+    return LegTick::Acted;
+  }
+  e.end = event;
+  e.done = event != MissionEvent::GaveUp && reached();
+  if (over || !outbound())
+    return LegTick::Ended;
+  run_.homing_run = true;
+  return LegTick::Homing;
+}
+
+LegGoal legGoal(const World& world, const TrialParams& params, Role role, Leg leg)
+{
+  if (leg == Leg::Outbound)
+    return {world.target()->cell, role == Role::Scout ? params.scout.reach : params.follower.reach};
+  return {world.home().cell, params.follower.reach};
+}
+
 MissionRun runMission(Simulator& sim, int id, Mission& mission, const Judge& judge)
 {
-  MissionRun run;
-  Episode* leg = &run.outbound;
-  leg->trajectory.push_back(sim.pose(id));
+  LegRecorder legs;
+  legs.leg().trajectory.push_back(sim.pose(id));
   while (!mission.over())
   {
     const Observation obs = sim.observe(id);
     const MissionStep s = mission.step(obs);
-    leg->trace.push_back(TraceEntry{obs.tick, s.automaton, s.state, s.action, s.current_point, s.searching});
-    leg->search_ticks += s.searching ? 1 : 0;
-    if (s.event == MissionEvent::None)
+    legs.leg().trace.push_back(TraceEntry{obs.tick, s.automaton, s.state, s.action, s.current_point, s.searching});
+    switch (legs.record(s.searching, s.event, mission.over(), [&] { return judge(s.leg); }))
     {
-      sim.apply(id, s.action);
-      sim.advance();
-      leg->trajectory.push_back(sim.pose(id));
-      continue;
-    }
-    leg->end = s.event;
-    leg->steps = s.leg_steps;
-    leg->done = s.event != MissionEvent::GaveUp && judge(s.leg);
-    if (mission.leg() == Leg::Homing && leg == &run.outbound)
-    {
-      run.homing_run = true;
-      leg = &run.homing;
-      leg->trajectory.push_back(sim.pose(id));
+      case LegTick::Acted:
+        sim.apply(id, s.action);
+        sim.advance();
+        legs.leg().trajectory.push_back(sim.pose(id));
+        break;
+      case LegTick::Homing:
+        legs.leg().trajectory.push_back(sim.pose(id));
+        break;
+      case LegTick::Ended:
+        break;
     }
   }
-  return run;
+  return legs.take();
 }
 
 ScoutRun runScout(const World& world, const TrialParams& params, uint64_t seed)

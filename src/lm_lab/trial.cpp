@@ -41,15 +41,38 @@ MissionRun runFromHome(const World& world, const TrialParams& params, uint64_t s
 {
   Simulator sim(world, params.sim, robotStreams(seed, role).sensor);
   const int id = sim.addRobot(poseAt(world.home().cell, world.home().heading_deg));
-  const double reach = role == Role::Scout ? params.scout.reach : params.follower.reach;
   return runMission(sim, id, mission,
                     [&](Leg leg)
                     {
-                      const Cell goal = leg == Leg::Outbound ? world.target()->cell : world.home().cell;
-                      return sim.reached(id, goal, leg == Leg::Outbound ? reach : params.follower.reach);
+                      const LegGoal goal = legGoal(world, params, role, leg);
+                      return sim.reached(id, goal.cell, goal.reach);
                     });
 }
 }  // namespace
+
+void setScoutFigures(TrialResult& r, const MissionRun& scout)
+{
+  r.scout_found = scout.outbound.done;
+  r.scout_steps = scout.outbound.steps;
+  r.route_class = routeClassOf(r.scout_steps);
+  r.scout_home_run = scout.homing_run;
+  r.scout_homed = scout.homing.done;
+  r.scout_home_steps = scout.homing.steps;
+}
+
+FollowerOutcome followerOutcome(FollowerKind kind, const MissionRun& run, int scout_steps, int max_ticks)
+{
+  FollowerOutcome o;
+  o.kind = kind;
+  o.success = run.outbound.done;
+  o.steps = run.outbound.steps;
+  o.lost_ticks = run.outbound.search_ticks;
+  o.success_in_remaining = o.success && o.steps <= max_ticks - scout_steps;
+  o.home_run = run.homing_run;
+  o.homed = run.homing.done;
+  o.home_steps = run.homing.steps;
+  return o;
+}
 
 TrialParams withSensing(const TrialParams& params, std::shared_ptr<vision::PerceptionStats> perception)
 {
@@ -73,18 +96,15 @@ TrialResult runTrial(const World& world, const TrialParams& given, uint64_t seed
   const Scout* scout = nullptr;
   const auto scout_mission = scoutMission(params, goals, seed, &scout);
   MissionRun s = runFromHome(world, params, seed, Role::Scout, *scout_mission);
-  r.scout.found = r.scout_found = s.outbound.done;
-  r.scout.steps = r.scout_steps = s.outbound.steps;
+  setScoutFigures(r, s);
+  r.scout.found = r.scout_found;
+  r.scout.steps = r.scout_steps;
   r.scout.raw = scout->rawRoute();
   r.scout.packed = scout->packedRoute();
   r.scout.trajectory = std::move(s.outbound.trajectory);
   r.scout.trace = std::move(s.outbound.trace);
   r.raw_points = r.scout.raw.size();
   r.packed_points = r.scout.packed.size();
-  r.route_class = routeClassOf(r.scout_steps);
-  r.scout_home_run = s.homing_run;
-  r.scout_homed = s.homing.done;
-  r.scout_home_steps = s.homing.steps;
   r.scout_home = std::move(s.homing);
   if (!r.scout_found)
     return r;
@@ -113,20 +133,12 @@ TrialResult runTrial(const World& world, const TrialParams& given, uint64_t seed
     Role role = Role::Follower;
     const auto mission = followerMissionOf(kind, params, follower_goals, handover, seed, &role);
     MissionRun f = runFromHome(world, params, seed, role, *mission);
-    FollowerOutcome o;
-    o.kind = kind;
-    o.success = f.outbound.done;
-    o.steps = f.outbound.steps;
-    o.lost_ticks = f.outbound.search_ticks;
+    FollowerOutcome o = followerOutcome(kind, f, r.scout_steps, params.max_ticks);
     if (kind == FollowerKind::Route && o.lost_ticks > 0)
       o.search = splitSearch(world, params.sim.sensors, followerPlan(r.scout.packed, params.follower), f.outbound.trace,
                              f.outbound.trajectory);
     o.off_route_ticks = corridor.offTicks(f.outbound.trajectory, static_cast<size_t>(o.steps));
     o.blind_ticks = landmarks.blindTicks(f.outbound.trajectory, static_cast<size_t>(o.steps));
-    o.success_in_remaining = o.success && o.steps <= params.max_ticks - r.scout_steps;
-    o.home_run = f.homing_run;
-    o.homed = f.homing.done;
-    o.home_steps = f.homing.steps;
     o.run = std::move(f.outbound);
     o.home = std::move(f.homing);
     r.followers.push_back(std::move(o));

@@ -345,10 +345,7 @@ void SimNode::spawn(Robot& robot)
   robot.state = State::Active;
   robot.answer.reset();
   robot.steps = 0;
-  robot.leg_start = 0;
-  robot.leg = 0;
-  robot.homing_run = false;
-  robot.legs[0] = robot.legs[1] = LegTally();
+  robot.legs = core::LegRecorder();
   robot.event = core::MissionEvent::None;
   robot.path.poses.clear();
   robot.path_unsent = false;
@@ -519,9 +516,14 @@ void SimNode::settle(Robot& robot)
     robot.current_point = c.current_point;
     publishRouteMarkers();
   }
-  LegTally& leg = robot.legs[robot.leg];
-  leg.search_ticks += c.searching ? 1 : 0;
-  if (robot.event == core::MissionEvent::None)
+  const bool outbound = robot.legs.outbound();
+  const core::Leg leg_now = outbound ? core::Leg::Outbound : core::Leg::Homing;
+  const auto reached = [&]
+  {
+    const core::LegGoal goal = core::legGoal(world_, trial_, robot.role, leg_now);
+    return robot.sim->reached(robot.id, goal.cell, goal.reach);
+  };
+  if (robot.legs.record(c.searching, robot.event, c.over, reached) == core::LegTick::Acted)
   {
     robot.action = actionFromMsg(c.action);
     robot.sim->apply(robot.id, robot.action);
@@ -531,24 +533,14 @@ void SimNode::settle(Robot& robot)
   }
   else
   {
-    const bool outbound = robot.leg == 0;
-    const double reach = outbound && robot.role == core::Role::Scout ? trial_.scout.reach : trial_.follower.reach;
-    const core::Cell goal = outbound ? world_.target()->cell : world_.home().cell;
-    leg.steps = static_cast<int>(robot.steps - robot.leg_start);
-    leg.done = robot.event != core::MissionEvent::GaveUp && robot.sim->reached(robot.id, goal, reach);
+    const core::Episode& leg = outbound ? robot.legs.run().outbound : robot.legs.run().homing;
     ROS_INFO("lm_sim: %s: event '%s' after %d steps, %u since spawning (reached %s: %s)", robot.name.c_str(),
              core::toString(robot.event), leg.steps, robot.steps, outbound ? "the target" : "home",
              leg.done ? "yes" : "no");
-    robot.leg_start = robot.steps;
     if (robot.role == core::Role::Scout && outbound && robot.event == core::MissionEvent::Found)
       robot.found = true;
     if (robot.role == core::Role::Scout && outbound && robot.event == core::MissionEvent::GaveUp)
       robot.gave_up = true;
-    if (!c.over && outbound)
-    {
-      robot.leg = 1;
-      robot.homing_run = true;
-    }
   }
   if (c.over)
     robot.state = State::Done;
@@ -711,12 +703,7 @@ lab::TrialResult SimNode::tally(const Robot* scout, bool all_followers) const
     const bool chosen = scout ? robot.get() == scout : robot->role == core::Role::Scout;
     if (!chosen || robot->state == State::Waiting)
       continue;
-    r.scout_found = robot->legs[0].done;
-    r.scout_steps = robot->legs[0].steps;
-    r.route_class = lab::routeClassOf(r.scout_steps);
-    r.scout_home_run = robot->homing_run;
-    r.scout_homed = robot->legs[1].done;
-    r.scout_home_steps = robot->legs[1].steps;
+    lab::setScoutFigures(r, robot->legs.run());
     if (robot->route)
     {
       r.raw_points = robot->route->raw_points;
@@ -739,16 +726,7 @@ lab::TrialResult SimNode::tally(const Robot* scout, bool all_followers) const
 /// accounting (success within what the scout left of max_ticks).
 lab::FollowerOutcome SimNode::outcomeOf(const Robot& follower, int scout_steps) const
 {
-  lab::FollowerOutcome o;
-  o.kind = lab::FollowerKind::Route;
-  o.success = follower.legs[0].done;
-  o.steps = follower.legs[0].steps;
-  o.lost_ticks = follower.legs[0].search_ticks;
-  o.success_in_remaining = o.success && o.steps <= trial_.max_ticks - scout_steps;
-  o.home_run = follower.homing_run;
-  o.homed = follower.legs[1].done;
-  o.home_steps = follower.legs[1].steps;
-  return o;
+  return lab::followerOutcome(lab::FollowerKind::Route, follower.legs.run(), scout_steps, trial_.max_ticks);
 }
 
 /// Every robot of ~robots by name, in list order, whatever it did; with several scouts, the CSV
@@ -786,7 +764,7 @@ void SimNode::nameRobots(TrialResult& msg) const
       continue;
     }
     const Robot* scout = robotNamed(robot->scout);
-    FollowerResult f = spawned ? toMsg(outcomeOf(*robot, scout ? scout->legs[0].steps : 0), robot->name)
+    FollowerResult f = spawned ? toMsg(outcomeOf(*robot, scout ? scout->legs.run().outbound.steps : 0), robot->name)
                                : FollowerResult();  // never started: every figure 0
     f.robot = robot->name;
     f.scout = robot->scout;

@@ -21,6 +21,7 @@
 #include "lm_nav/Reset.h"
 #include "lm_nav/TrialResult.h"
 #include "lm_nav/core/mission.h"
+#include "lm_nav/core/mission_run.h"
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/core/streams.h"
 #include "lm_nav/core/world.h"
@@ -87,13 +88,6 @@ private:
     Active,   ///< has an observation to answer at the current world tick
     Done      ///< its mission is over
   };
-  /// One leg of a robot's mission as the simulator judged it (the headless Episode's figures).
-  struct LegTally
-  {
-    int steps = 0;
-    int search_ticks = 0;
-    bool done = false;
-  };
   struct Robot
   {
     std::string name;
@@ -113,11 +107,8 @@ private:
     bool hello_pending = false;  ///< said hello before the start
     uint32_t tick = 0;           ///< the observation tick the robot must answer
     Command::ConstPtr answer;    ///< its answer for the current world tick, if any
-    uint32_t steps = 0;
-    uint32_t leg_start = 0;  ///< steps at the last event: a leg is find-the-target, or homing
-    int leg = 0;             ///< 0 outbound, 1 homing
-    bool homing_run = false;
-    LegTally legs[2];
+    uint32_t steps = 0;          ///< actions carried out since spawning
+    core::LegRecorder legs;      ///< its mission's legs as judged here, as runMission keeps them
     core::MissionEvent event = core::MissionEvent::None;
     ros::Subscriber command_sub;
     ros::Publisher observation_pub;

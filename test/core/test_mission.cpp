@@ -237,3 +237,50 @@ TEST(Mission, TrialHomingContinuesTheRobotsOwnSensorStream)
   EXPECT_EQ(r.scout_home.trace.front().tick, r.scout.trace.back().tick);
 }
 }  // namespace
+
+namespace
+{
+using lm_nav::core::LegRecorder;
+using lm_nav::core::LegTick;
+using lm_nav::core::MissionEvent;
+
+TEST(LegRecorder, CountsStepsAndSearchesThenOpensTheHomingLegAtTheOutboundEnd)
+{
+  LegRecorder legs;
+  int judged = 0;
+  const auto yes = [&] { return ++judged, true; };
+  EXPECT_EQ(legs.record(true, MissionEvent::None, false, yes), LegTick::Acted);
+  EXPECT_EQ(legs.record(false, MissionEvent::None, false, yes), LegTick::Acted);
+  EXPECT_EQ(judged, 0) << "the goal is judged at a leg's end only";
+  EXPECT_EQ(legs.record(true, MissionEvent::Found, false, yes), LegTick::Homing);
+  EXPECT_EQ(judged, 1);
+  EXPECT_FALSE(legs.outbound());
+  EXPECT_EQ(legs.record(false, MissionEvent::None, false, yes), LegTick::Acted);
+  EXPECT_EQ(legs.record(false, MissionEvent::Home, true, [] { return false; }), LegTick::Ended);
+  const auto& run = legs.run();
+  EXPECT_EQ(run.outbound.steps, 2) << "the tick of the event carries out no action";
+  EXPECT_EQ(run.outbound.search_ticks, 2) << "the event's tick searched too";
+  EXPECT_TRUE(run.outbound.done);
+  EXPECT_EQ(run.outbound.end, MissionEvent::Found);
+  EXPECT_TRUE(run.homing_run);
+  EXPECT_EQ(run.homing.steps, 1);
+  EXPECT_FALSE(run.homing.done) << "claimed home, but the judge says no";
+  EXPECT_EQ(run.homing.end, MissionEvent::Home);
+}
+
+TEST(LegRecorder, AGivenUpLegIsNeverJudgedAndAnEventThatEndsTheMissionOpensNoLeg)
+{
+  LegRecorder legs;
+  bool asked = false;
+  EXPECT_EQ(legs.record(false, MissionEvent::GaveUp, true, [&] { return asked = true; }), LegTick::Ended);
+  EXPECT_FALSE(asked);
+  EXPECT_FALSE(legs.run().outbound.done);
+  EXPECT_EQ(legs.run().outbound.steps, 0) << "a zero-step leg";
+  EXPECT_FALSE(legs.run().homing_run);
+  EXPECT_TRUE(legs.outbound());
+  LegRecorder found;
+  EXPECT_EQ(found.record(false, MissionEvent::Found, true, [] { return true; }), LegTick::Ended)
+      << "found with homing off: the mission is over";
+  EXPECT_FALSE(found.run().homing_run);
+}
+}  // namespace

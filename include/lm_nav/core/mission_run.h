@@ -5,10 +5,13 @@
 #define LM_NAV_CORE_MISSION_RUN_H
 
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "lm_nav/core/mission.h"
 #include "lm_nav/core/simulator.h"
+#include "lm_nav/core/streams.h"
+#include "lm_nav/core/trial_params.h"
 
 namespace lm_nav
 {
@@ -31,6 +34,55 @@ struct MissionRun
   bool homing_run = false;  ///< the mission had a homing leg (the outbound goal was claimed)
   Episode homing;
 };
+
+/// What a leg's end means for the figures, and what the caller does next.
+enum class LegTick
+{
+  Acted,  ///< no event: the step's action is carried out
+  Ended,  ///< the leg ended and so did the mission
+  Homing  ///< the outbound leg ended and the homing leg starts, from the same pose and tick
+};
+
+/// The figures of a mission's legs, kept tick by tick as the simulator judges them: the one
+/// bookkeeping of runMission and of lm_sim, which gets each tick's step from a robot node.
+class LegRecorder
+{
+public:
+  /// One tick's step of the mission: a searching tick is counted; without an event its action is
+  /// carried out (counted as a step of the leg); with one the leg ends, `reached` (asked only then)
+  /// confirms its goal from ground truth unless the robot gave up, and a leg that ends while the
+  /// mission goes on (`over` false) opens the homing leg.
+  LegTick record(bool searching, MissionEvent event, bool over, const std::function<bool()>& reached);
+  /// The leg under way (the last one once the mission is over): for its trajectory and trace.
+  Episode& leg()
+  {
+    return run_.homing_run ? run_.homing : run_.outbound;
+  }
+  bool outbound() const
+  {
+    return !run_.homing_run;
+  }
+  const MissionRun& run() const
+  {
+    return run_;
+  }
+  MissionRun take()
+  {
+    return std::move(run_);
+  }
+
+private:
+  MissionRun run_;
+};
+
+/// Where a leg's goal is and how close counts as there: the target on the way out (with the
+/// role's reach), the nest on the way home.
+struct LegGoal
+{
+  Cell cell;
+  double reach = 1.0;
+};
+LegGoal legGoal(const World& world, const TrialParams& params, Role role, Leg leg);
 
 /// Confirms from ground truth that the robot has reached the goal of `leg`.
 using Judge = std::function<bool(Leg leg)>;

@@ -84,6 +84,13 @@ struct TrialResult
 /// Runs one trial on `world` (which must have a target): the scout, then each of `followers` on
 /// its route from home. Deterministic in (world, params, seed); each follower's result does not
 /// depend on which others run.
+/// The scout's figures of `r` (found, steps, route class, homing) from its mission's legs.
+void setScoutFigures(TrialResult& r, const core::MissionRun& scout);
+/// A follower's figures from its mission's legs; `scout_steps` and `max_ticks` for the paper's
+/// accounting (success within what the scout left). The judged-from-the-trajectory figures
+/// (search split, off-route and blind ticks) are the caller's.
+FollowerOutcome followerOutcome(FollowerKind kind, const core::MissionRun& run, int scout_steps, int max_ticks);
+
 /// `params` with a camera for its simulators when sensing=camera and it has none (the core has no
 /// camera of its own); `perception`, when given, collects how the camera's detections matched the
 /// truth. Otherwise `params` as they are.
