@@ -33,103 +33,13 @@ namespace lm_nav
 namespace
 {
 constexpr uint32_t kPathEvery = 10;  ///< steps between two sendings of a robot's path, at least
-
-core::World loadOrGenerate(const ros::NodeHandle& pnh, const core::SensorParams& sensors)
-{
-  const std::string file = readString(pnh, "world_file", "");
-  const std::string spec = readString(pnh, "generate", "");
-  if (file.empty() == spec.empty())
-    throw std::invalid_argument("give exactly one of the parameters '~world_file' and '~generate'");
-  if (!file.empty())
-    return lab::loadWorld(file);
-  lab::GeneratorParams gp;
-  lab::applyGeneratorSpec(gp, spec);
-  lab::useSensors(gp, sensors);
-  const int world_seed = readInt(pnh, "world_seed", 1);
-  if (world_seed < 0)
-    throw std::invalid_argument(core::paramError("~world_seed", world_seed, "must be >= 0"));
-  core::Rng rng(static_cast<uint64_t>(world_seed));
-  return lab::generateWorld(gp, rng);
-}
-
-double nonNegative(const ros::NodeHandle& pnh, const std::string& key, double fallback, bool zero_ok)
-{
-  const double v = readNumber(pnh, key, fallback);
-  if (!(zero_ok ? v >= 0.0 : v > 0.0))
-    throw std::invalid_argument(core::paramError(privateName(key), v, zero_ok ? "must be >= 0" : "must be > 0"));
-  return v;
-}
-
-std::string itemOf(const std::vector<std::string>& items, size_t i)
-{
-  return core::paramName("~robots") + " item " + std::to_string(i) + " = '" + items[i] + "'";
-}
-
-/// One entry's name, role and scout, as written: "name", "name:role" or "name:follower:scout".
-RobotEntry parseEntry(const std::string& item, const std::string& where)
-{
-  std::vector<std::string> parts;
-  size_t from = 0;
-  for (size_t colon; (colon = item.find(':', from)) != std::string::npos; from = colon + 1)
-    parts.push_back(item.substr(from, colon - from));
-  parts.push_back(item.substr(from));
-  if (parts.size() > 3 || parts[0].empty())
-    throw std::invalid_argument(where + ": expected name, name:role or name:follower:scout");
-  RobotEntry e;
-  e.name = parts[0];
-  const std::string role = parts.size() > 1 ? parts[1] : (e.name == "scout" ? "scout" : "follower");
-  if (role != "scout" && role != "follower")
-    throw std::invalid_argument(where + ": role '" + role + "' is neither 'scout' nor 'follower'");
-  e.role = role == "scout" ? core::Role::Scout : core::Role::Follower;
-  if (parts.size() == 3 && e.role == core::Role::Scout)
-    throw std::invalid_argument(where + ": a scout follows no scout");
-  if (parts.size() == 3 && parts[2].empty())
-    throw std::invalid_argument(where + ": the scout's name is empty");
-  e.scout = parts.size() == 3 ? parts[2] : "";
-  return e;
-}
 }  // namespace
 
-std::vector<RobotEntry> parseRobotEntries(const std::vector<std::string>& items)
+SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+  : nh_(nh), options_(readSimOptions(pnh)), world_(std::move(options_.world)), trial_(options_.trial)
 {
-  std::vector<RobotEntry> entries;
-  std::vector<std::string> scouts;
-  uint32_t counts[3] = {0, 0, 0};
-  for (size_t i = 0; i < items.size(); ++i)
-  {
-    RobotEntry e = parseEntry(items[i], itemOf(items, i));
-    for (const RobotEntry& other : entries)
-    {
-      if (other.name == e.name)
-        throw std::invalid_argument(itemOf(items, i) + ": robot '" + e.name + "' is listed twice");
-    }
-    e.index = counts[static_cast<int>(e.role)]++;
-    if (e.role == core::Role::Scout)
-      scouts.push_back(e.name);
-    entries.push_back(e);
-  }
-  for (size_t i = 0; i < entries.size(); ++i)
-  {
-    RobotEntry& e = entries[i];
-    if (e.role == core::Role::Scout)
-      continue;
-    if (!e.scout.empty() && std::find(scouts.begin(), scouts.end(), e.scout) == scouts.end())
-      throw std::invalid_argument(itemOf(items, i) + ": '" + e.scout + "' is not a scout in the list");
-    if (e.scout.empty() && scouts.size() > 1)
-      throw std::invalid_argument(itemOf(items, i) + ": there are " + std::to_string(scouts.size()) +
-                                  " scouts: name the one it follows (name:follower:scout)");
-    if (e.scout.empty() && scouts.size() == 1)
-      e.scout = scouts[0];
-  }
-  return entries;
-}
-
-SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1, core::Topology::Bounded)
-{
-  readParams(pnh);
-  const std::vector<RobotEntry> entries = parseRobotEntries(readNames(pnh, "robots", {"scout", "follower"}));
-  if (entries.empty())
-    throw std::invalid_argument(core::paramName("~robots") + " is empty");
+  frames_ = options_.frames;
+  seed_ = options_.seed;
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue);
   tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", names::kLockstepQueue);
@@ -150,7 +60,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
   trial_pub_ = nh_.advertise<Trial>(names::kTrial, 1, true);
   reset_srv_ = pnh.advertiseService("reset", &SimNode::onReset, this);
   load_world_srv_ = pnh.advertiseService("load_world", &SimNode::onLoadWorld, this);
-  for (const RobotEntry& entry : entries)
+  for (const RobotEntry& entry : options_.robots)
     addRobot(entry);
   publishWorld();
   publishClock();
@@ -162,67 +72,13 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), world_(1, 1
                                       if (started_)
                                         return;
                                       publishClock();
-                                      if (!wait_for_start_ && waitingFor().empty())
+                                      if (!options_.wait_for_start && waitingFor().empty())
                                         start();
                                     });
-  watchdog_timer_ = nh_.createWallTimer(ros::WallDuration(command_timeout_), &SimNode::watchdog, this);
+  watchdog_timer_ = nh_.createWallTimer(ros::WallDuration(options_.command_timeout), &SimNode::watchdog, this);
   ROS_INFO("lm_sim: %d x %d %s world, %zu landmarks, %zu robots, seed %lu", world_.width(), world_.height(),
            core::toString(world_.topology()), world_.landmarks().size(), robots_.size(),
            static_cast<unsigned long>(seed_));
-}
-
-void SimNode::readParams(ros::NodeHandle& pnh)
-{
-  std::vector<std::string> own{"world_file",
-                               "generate",
-                               "world_seed",
-                               "seed",
-                               "tick_period",
-                               "step_delay",
-                               "command_timeout",
-                               "linger",
-                               "exit_when_over",
-                               "wait_for_start",
-                               "out",
-                               "robots_out",
-                               "robots",
-                               "wait_for",
-                               "robots_are_obstacles",
-                               "publish_images",
-                               "publish_landmarks"};
-  for (const std::string& key : frameParamKeys())
-    own.push_back(key);
-  warnUnknownParams(pnh, own);
-  // With sensing=camera each robot's observations come from its rendered view, as headless.
-  trial_ = lab::withSensing(readTrialParams(pnh));
-  frames_ = readFrames(pnh);
-  world_ = loadOrGenerate(pnh, trial_.sim.sensors);
-  if (!world_.target())
-    throw std::invalid_argument("the world has no target");
-  seed_ = readSeed(pnh);
-  tick_period_ = nonNegative(pnh, "tick_period", 0.1, false);
-  step_delay_ = nonNegative(pnh, "step_delay", 0.0, true);
-  command_timeout_ = nonNegative(pnh, "command_timeout", 5.0, false);
-  linger_ = nonNegative(pnh, "linger", 1.0, true);
-  exit_when_over_ = readBool(pnh, "exit_when_over", true);
-  wait_for_start_ = readBool(pnh, "wait_for_start", false);
-  robots_are_obstacles_ = readBool(pnh, "robots_are_obstacles", false);
-  out_ = readString(pnh, "out", "");
-  if (!out_.empty())
-    checkOutputPath("out", out_, false);
-  robots_out_ = readString(pnh, "robots_out", "");
-  if (!robots_out_.empty())
-    checkOutputPath("robots_out", robots_out_, false);
-  wait_for_ = readNames(pnh, "wait_for", {});
-  const bool camera = trial_.sim.sensing == core::Sensing::Camera;
-  publish_images_ = readBool(pnh, "publish_images", camera);
-  publish_landmarks_ = readBool(pnh, "publish_landmarks", true);
-  if (publish_images_ && !camera)
-    throw std::invalid_argument(
-        core::paramError("~publish_images", "needs sensing: camera (only then are frames rendered)"));
-  if (!publish_landmarks_ && !publish_images_)
-    throw std::invalid_argument(core::paramName("~publish_landmarks") +
-                                " = false: needs ~publish_images (the robots would see no landmarks at all)");
 }
 
 void SimNode::addRobot(const RobotEntry& entry)
@@ -243,7 +99,7 @@ void SimNode::addRobot(const RobotEntry& entry)
   robot.odom_pub = rnh.advertise<nav_msgs::Odometry>(names::kOdom, names::kLockstepQueue);
   // Latched as the observations: a perception that connects after the first frame (the gate opens
   // on any subscriber, a recorder's too) still gets it.
-  if (publish_images_)
+  if (options_.publish_images)
     robot.camera_pub =
         image_transport::ImageTransport(rnh).advertiseCamera(names::kCameraImage, names::kLockstepQueue, true);
   robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
@@ -291,7 +147,7 @@ bool SimNode::robotsConnected() const
     if (r->command_sub.getNumPublishers() == 0 || r->observation_pub.getNumSubscribers() == 0)
       return false;
     // Robots that see through lm_perception: it must hear the first frame.
-    if (!publish_landmarks_ && r->camera_pub.getNumSubscribers() == 0)
+    if (!options_.publish_landmarks && r->camera_pub.getNumSubscribers() == 0)
       return false;
   }
   return true;
@@ -303,7 +159,7 @@ std::string SimNode::waitingFor() const
     return "every robot in ~robots must connect";
   // A node that subscribes to /clock first and to the rest after (rosbag record does, topic by
   // topic) would miss the start of the run if the gate waited only for its /clock.
-  for (const std::string& name : wait_for_)
+  for (const std::string& name : options_.wait_for)
   {
     const std::string gap = subscriptionGap(name);
     if (!gap.empty())
@@ -332,7 +188,7 @@ void SimNode::spawn(Robot& robot)
 {
   core::SimParams sim = trial_.sim;
   // The same camera as headless, its frames kept for the robot's camera topic.
-  if (publish_images_)
+  if (options_.publish_images)
     sim.locator = vision::cameraLocator(
         sim.camera, sim.sensors, nullptr, nullptr,
         [&robot](const cv::Mat& frame)
@@ -458,7 +314,7 @@ void SimNode::tryStep()
 /// they stand at this point of the tick, so that every robot sees the same world in every run.
 void SimNode::shareCells()
 {
-  if (!robots_are_obstacles_)
+  if (!options_.robots_are_obstacles)
     return;
   std::vector<core::Cell> cells;
   for (const auto& r : robots_)
@@ -486,8 +342,8 @@ void SimNode::step()
       settle(*r);
   }
   ++tick_;
-  if (step_delay_ > 0.0)
-    ros::WallDuration(step_delay_).sleep();
+  if (options_.step_delay > 0.0)
+    ros::WallDuration(options_.step_delay).sleep();
   publishClock();
   for (const auto& r : robots_)
   {
@@ -549,7 +405,7 @@ void SimNode::settle(Robot& robot)
 void SimNode::publishClock()
 {
   rosgraph_msgs::Clock clock;
-  clock.clock.fromSec(static_cast<double>(tick_) * tick_period_);
+  clock.clock.fromSec(static_cast<double>(tick_) * options_.tick_period);
   clock_pub_.publish(clock);
 }
 
@@ -558,7 +414,7 @@ void SimNode::publish(Robot& robot)
   shareCells();  // robots spawned or moved since the last observation
   const core::Pose& pose = robot.sim->pose(robot.id);
   ros::Time now;
-  now.fromSec(static_cast<double>(tick_) * tick_period_);
+  now.fromSec(static_cast<double>(tick_) * options_.tick_period);
 
   core::Observation obs = robot.sim->observe(robot.id);
   robot.tick = static_cast<uint32_t>(obs.tick);
@@ -566,7 +422,7 @@ void SimNode::publish(Robot& robot)
   const auto msg = boost::make_shared<Observation>(toMsg(obs));
   msg->header.stamp = now;
   msg->header.frame_id = frames_.baseOf(robot.name);
-  if (!publish_landmarks_)
+  if (!options_.publish_landmarks)
     msg->landmarks.clear(), msg->objects.clear();
   // The odometer counts the action just carried out as the robot's bump sensor saw it.
   robot.odometer.count(robot.moved ? robot.action : core::Action::Stop, obs.bump);
@@ -615,7 +471,7 @@ void SimNode::publish(Robot& robot)
   if (robot.state != State::Active)
     return;
   // The frame first: lm_perception reads it while the observation is on its way.
-  if (publish_images_)
+  if (options_.publish_images)
     publishFrame(robot, msg->header);
   robot.observation_pub.publish(msg);
 }
@@ -651,10 +507,10 @@ void SimNode::publishFrames(Robot& robot, const tf2::Transform& truth, const ros
   o.header.frame_id = tfs[1].header.frame_id;
   o.child_frame_id = tfs[1].child_frame_id;
   o.pose.pose = poseMsg(odom);
-  o.twist.twist.linear.x = robot.odometer.lastForward() / tick_period_;
-  o.twist.twist.angular.z = robot.odometer.lastTurn() / tick_period_;
+  o.twist.twist.linear.x = robot.odometer.lastForward() / options_.tick_period;
+  o.twist.twist.angular.z = robot.odometer.lastTurn() / options_.tick_period;
   const auto pose_cov = robot.odometer.poseCovariance();
-  const auto twist_cov = robot.odometer.twistCovariance(tick_period_);
+  const auto twist_cov = robot.odometer.twistCovariance(options_.tick_period);
   std::copy(pose_cov.begin(), pose_cov.end(), o.pose.covariance.begin());
   std::copy(twist_cov.begin(), twist_cov.end(), o.twist.covariance.begin());
   robot.odom_pub.publish(o);
@@ -784,24 +640,24 @@ void SimNode::finish()
   // The first scout's figures and lm_trial's CSV; every robot's own entry, named, comes next.
   TrialResult msg = toMsg(r, {}, has_scout);
   nameRobots(msg);
-  msg.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
+  msg.header.stamp.fromSec(static_cast<double>(tick_) * options_.tick_period);
   msg.trial = trial_number_;
   msg.ticks = static_cast<uint32_t>(tick_ - trial_first_tick_ + 1);
   result_pub_.publish(msg);
   ROS_INFO("lm_sim: trial over at tick %lu: scout %s in %d steps, %zu follower(s)%s", static_cast<unsigned long>(tick_),
            r.scout_found ? "found the target" : "did not find the target", r.scout_steps, r.followers.size(),
-           out_.empty() ? "" : (", figures in " + out_).c_str());
-  if (!out_.empty() || !robots_out_.empty())
+           options_.out.empty() ? "" : (", figures in " + options_.out).c_str());
+  if (!options_.out.empty() || !options_.robots_out.empty())
   {
     // The figures are on /result already: files that cannot be written are logged, not fatal.
     // Both are written together, or neither.
     try
     {
       lab::OutputFiles files;
-      if (!out_.empty())
-        files.add(out_, msg.csv);
-      if (!robots_out_.empty())
-        files.add(robots_out_, msg.robots_csv);
+      if (!options_.out.empty())
+        files.add(options_.out, msg.csv);
+      if (!options_.robots_out.empty())
+        files.add(options_.robots_out, msg.robots_csv);
       files.commit();
     }
     catch (const std::exception& e)
@@ -809,11 +665,11 @@ void SimNode::finish()
       ROS_ERROR("lm_sim: the trial's figures are not written: %s", e.what());
     }
   }
-  if (!exit_when_over_)
+  if (!options_.exit_when_over)
     return;
   // Long enough for the latched result to reach the subscribers already connected.
   end_timer_ = nh_.createWallTimer(
-      ros::WallDuration(std::max(linger_, 0.01)), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
+      ros::WallDuration(std::max(options_.linger, 0.01)), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
 }
 
 std::string SimNode::busy() const
@@ -858,7 +714,7 @@ bool SimNode::onReset(Reset::Request& req, Reset::Response& res)
   started_ = true;
   publishClock();
   Trial t;
-  t.header.stamp.fromSec(static_cast<double>(tick_) * tick_period_);
+  t.header.stamp.fromSec(static_cast<double>(tick_) * options_.tick_period);
   t.number = trial_number_;
   t.seed = seed_;
   trial_pub_.publish(t);
@@ -941,13 +797,13 @@ void SimNode::watchdog(const ros::WallTimerEvent&)
   const ros::WallTime now = ros::WallTime::now();
   for (const auto& r : robots_)
   {
-    if (r->state == State::Active && !r->answer && (now - r->last_heard).toSec() > command_timeout_ &&
+    if (r->state == State::Active && !r->answer && (now - r->last_heard).toSec() > options_.command_timeout &&
         r->silence_said.due())
       ROS_WARN("lm_sim: %s has not answered observation %u for %.0f s", r->name.c_str(), r->tick,
                (now - r->last_heard).toSec());
   }
   if (!started_ && waiting_said_.due())
-    ROS_WARN("lm_sim: waiting to start (%s)", wait_for_start_ ? "call ~start" : waitingFor().c_str());
+    ROS_WARN("lm_sim: waiting to start (%s)", options_.wait_for_start ? "call ~start" : waitingFor().c_str());
   if (holding() && waiting_said_.due())
     ROS_WARN("lm_sim: the target is found; waiting for every robot in ~robots to say hello");
 }

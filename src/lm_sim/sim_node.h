@@ -28,22 +28,10 @@
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/ros/frames.h"
 #include "lm_nav/ros/wall_throttle.h"
+#include "sim_params.h"
 
 namespace lm_nav
 {
-/// One entry of ~robots: "name", "name:role" or "name:follower:scout". A bare "scout" is a scout and
-/// any other bare name a follower; a follower follows the scout it names, by default the only one.
-struct RobotEntry
-{
-  std::string name;
-  core::Role role = core::Role::Follower;
-  uint32_t index = 0;  ///< its number among the entries of its role, in list order
-  std::string scout;   ///< a follower's scout ("" when the list has no scout)
-};
-
-/// The entries of ~robots, each checked: a bad one is refused naming its item and what is wrong.
-std::vector<RobotEntry> parseRobotEntries(const std::vector<std::string>& items);
-
 /// One tick counter for the whole world: at world tick W every active robot gets its observation
 /// stamped W x ~tick_period and the world moves on to W + 1 only when all of them have answered,
 /// so stamps and /clock are the same in every run of a seed. Each robot keeps its own simulator
@@ -128,7 +116,6 @@ private:
     WallThrottle silence_said{30.0};  ///< "has not answered", at most every 30 s
   };
 
-  void readParams(ros::NodeHandle& pnh);
   void addRobot(const RobotEntry& entry);
   const Robot* robotNamed(const std::string& name) const;
   static std::string helloMismatch(const Command& hello, const Robot& robot);
@@ -163,22 +150,11 @@ private:
   void publishWorld();
 
   ros::NodeHandle nh_;
+  SimOptions options_;  ///< as started (its world moved into world_, which ~load_world replaces)
   core::World world_;
   core::TrialParams trial_;
   Frames frames_;
   uint64_t seed_ = 1;
-  double tick_period_ = 0.1;
-  double command_timeout_ = 5.0;
-  double step_delay_ = 0.0;  ///< wall seconds before each world tick's observations (~step_delay)
-  double linger_ = 1.0;      ///< wall seconds between the result and the node's end
-  bool exit_when_over_ = true;
-  bool wait_for_start_ = false;
-  bool robots_are_obstacles_ = false;  ///< robots block each other's moves and probes
-  bool publish_images_ = false;        ///< each robot's camera frames on <robot>/camera/image_raw
-  bool publish_landmarks_ = true;      ///< observations carry landmarks (off: lm_perception's)
-  std::string out_;
-  std::string robots_out_;  ///< one named row per robot (~robots_out)
-  std::vector<std::string> wait_for_;
 
   uint64_t tick_ = 1;              ///< the world tick: /clock is tick_ x tick_period_
   uint64_t trial_first_tick_ = 1;  ///< the world tick the current trial started at
