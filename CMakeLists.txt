@@ -158,7 +158,8 @@ target_link_libraries(lm_nav_ros_lab lm_nav_ros lm_nav_lab)
 
 # The simulator, scout, follower and store as nodelets (nodelet_plugins.xml); each node's executable
 # is the same class run alone.
-add_library(lm_nav_nodelets src/lm_nodelets/nodelets.cpp src/lm_sim/sim_node.cpp src/lm_sim/sim_params.cpp)
+add_library(lm_nav_nodelets src/lm_nodelets/nodelets.cpp src/lm_sim/sim_node.cpp src/lm_sim/sim_params.cpp
+  src/lm_sim/robot_publisher.cpp)
 lm_nav_ros_target(lm_nav_nodelets)
 target_include_directories(lm_nav_nodelets PRIVATE src)
 target_link_libraries(lm_nav_nodelets lm_nav_ros_lab lm_nav_ros_vision lm_nav_route_archive)

@@ -1,19 +1,14 @@
 #include "sim_node.h"
 
-#include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
-#include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <boost/make_shared.hpp>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 
 #include "lm_nav/Observation.h"
-#include "lm_nav/RobotStatus.h"
 #include "lm_nav/Trial.h"
 #include "lm_nav/TrialResult.h"
 #include "lm_nav/core/streams.h"
@@ -30,11 +25,6 @@
 
 namespace lm_nav
 {
-namespace
-{
-constexpr uint32_t kPathEvery = 10;  ///< steps between two sendings of a robot's path, at least
-}  // namespace
-
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), options_(readSimOptions(pnh)), world_(std::move(options_.world)), trial_(options_.trial)
 {
@@ -91,21 +81,9 @@ void SimNode::addRobot(const RobotEntry& entry)
   r->scout = entry.scout;
   Robot& robot = *r;
   ros::NodeHandle rnh(nh_, name);
-  // Latched both ways: whichever node starts first, the other gets the last message.
-  // Deep queues: a recorder must not lose ticks when a trial runs at full speed.
-  robot.observation_pub = rnh.advertise<Observation>(names::kObservation, names::kLockstepQueue, true);
-  robot.status_pub = rnh.advertise<RobotStatus>(names::kStatus, names::kLockstepQueue, true);
-  robot.path_pub = rnh.advertise<nav_msgs::Path>(names::kPath, 1, true);
-  robot.odom_pub = rnh.advertise<nav_msgs::Odometry>(names::kOdom, names::kLockstepQueue);
-  // Latched as the observations: a perception that connects after the first frame (the gate opens
-  // on any subscriber, a recorder's too) still gets it.
-  if (options_.publish_images)
-    robot.camera_pub =
-        image_transport::ImageTransport(rnh).advertiseCamera(names::kCameraImage, names::kLockstepQueue, true);
+  robot.out = std::make_unique<RobotPublisher>(rnh, name, frames_, trial_, options_);
   robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
                                              [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
-  robot.path.header.frame_id = frames_.map;
-  robot.odometer = Odometer(trial_.sim.kinematics, frames_.cell_size, trial_.sim.slip);
   if (robot.role == core::Role::Scout)
   {
     auto keep = [this, &robot](const PackedRoute::ConstPtr& m)
@@ -144,10 +122,10 @@ bool SimNode::robotsConnected() const
 {
   for (const auto& r : robots_)
   {
-    if (r->command_sub.getNumPublishers() == 0 || r->observation_pub.getNumSubscribers() == 0)
+    if (r->command_sub.getNumPublishers() == 0 || r->out->observationSubscribers() == 0)
       return false;
     // Robots that see through lm_perception: it must hear the first frame.
-    if (!options_.publish_landmarks && r->camera_pub.getNumSubscribers() == 0)
+    if (!options_.publish_landmarks && r->out->cameraSubscribers() == 0)
       return false;
   }
   return true;
@@ -194,7 +172,7 @@ void SimNode::spawn(Robot& robot)
         [&robot](const cv::Mat& frame)
         {
           // Straight into a new message: one copy of the frame.
-          robot.image = boost::make_shared<sensor_msgs::Image>(imageMsg(frame, std_msgs::Header()));
+          robot.out->image() = boost::make_shared<sensor_msgs::Image>(imageMsg(frame, std_msgs::Header()));
         });
   robot.sim = std::make_unique<core::Simulator>(world_, sim, core::robotStreams(seed_, robot.role, robot.index).sensor);
   robot.id = robot.sim->addRobot(core::poseAt(world_.home().cell, world_.home().heading_deg));
@@ -203,10 +181,7 @@ void SimNode::spawn(Robot& robot)
   robot.steps = 0;
   robot.legs = core::LegRecorder();
   robot.event = core::MissionEvent::None;
-  robot.path.poses.clear();
-  robot.path_unsent = false;
-  robot.path_sent_at = 0;
-  robot.odometer.reset();
+  robot.out->reset();
   robot.moved = false;
   ROS_INFO("lm_sim: %s spawned at home (%d, %d) at tick %lu", robot.name.c_str(), world_.home().cell.x,
            world_.home().cell.y, static_cast<unsigned long>(tick_));
@@ -412,108 +387,28 @@ void SimNode::publishClock()
 void SimNode::publish(Robot& robot)
 {
   shareCells();  // robots spawned or moved since the last observation
-  const core::Pose& pose = robot.sim->pose(robot.id);
   ros::Time now;
   now.fromSec(static_cast<double>(tick_) * options_.tick_period);
-
-  core::Observation obs = robot.sim->observe(robot.id);
+  const core::Observation obs = robot.sim->observe(robot.id);
   robot.tick = static_cast<uint32_t>(obs.tick);
+  RobotTick t;
   // A shared pointer: a robot in the same process (a nodelet) gets it without a copy.
-  const auto msg = boost::make_shared<Observation>(toMsg(obs));
-  msg->header.stamp = now;
-  msg->header.frame_id = frames_.baseOf(robot.name);
+  t.observation = boost::make_shared<Observation>(toMsg(obs));
+  t.observation->header.stamp = now;
+  t.observation->header.frame_id = frames_.baseOf(robot.name);
   if (!options_.publish_landmarks)
-    msg->landmarks.clear(), msg->objects.clear();
-  // The odometer counts the action just carried out as the robot's bump sensor saw it.
-  robot.odometer.count(robot.moved ? robot.action : core::Action::Stop, obs.bump);
+    t.observation->landmarks.clear(), t.observation->objects.clear();
+  t.pose = robot.sim->pose(robot.id);
+  t.carried_out = robot.moved ? robot.action : core::Action::Stop;
+  t.bump = obs.bump;
   robot.moved = false;
-
-  const tf2::Transform truth = frames_.toTf(pose);
-  // Published by pointer, as every per-tick message of the lockstep: a message given by value is
-  // serialised and wakes roscpp's network thread even when no subscriber is across a socket, and
-  // that thread then contends with this one for roscpp's topic lock (a fifth of a nodelet tick).
-  const auto msg_status = boost::make_shared<RobotStatus>();
-  RobotStatus& status = *msg_status;
-  status.header.stamp = now;
-  status.header.frame_id = frames_.map;
-  status.robot = robot.name;
-  status.tick = robot.tick;
-  status.x = truth.getOrigin().x();
-  status.y = truth.getOrigin().y();
-  status.yaw = std::remainder(pose.heading_deg * M_PI / 180.0, 2.0 * M_PI);
-  status.steps = robot.steps;
-  status.event = toMsg(robot.event);
-  status.at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, trial_.follower.reach);
-  status.at_home = robot.sim->reached(robot.id, world_.home().cell, trial_.follower.reach);
-  robot.status_pub.publish(msg_status);
-  publishFrames(robot, truth, now);
-
-  geometry_msgs::PoseStamped ps;
-  ps.header.stamp = now;
-  ps.header.frame_id = frames_.map;
-  ps.pose = poseMsg(truth);
-  robot.path.header.stamp = now;
-  // The path holds its corners (extendPath) and goes out every 10 steps and at events: sent whole
-  // each time, it is then a small share of a bag (it was most of it). A robot whose mission is
-  // over is still published each tick (its pose, for tf and rviz); its path, which no longer
-  // changes, once more.
-  extendPath(robot.path, ps);
-  robot.path_unsent = robot.path_unsent || robot.state == State::Active;
-  // (The event stays the last command's until the next one: a finished robot's is its last.)
-  const bool event = robot.state == State::Active && robot.event != core::MissionEvent::None;
-  const bool due = robot.steps >= robot.path_sent_at + kPathEvery || robot.state == State::Done;
-  if ((robot.path_unsent && due) || event)
-  {
-    robot.path_pub.publish(boost::make_shared<nav_msgs::Path>(robot.path));
-    robot.path_unsent = false;
-    robot.path_sent_at = robot.steps;
-  }
-  if (robot.state != State::Active)
-    return;
-  // The frame first: lm_perception reads it while the observation is on its way.
-  if (options_.publish_images)
-    publishFrame(robot, msg->header);
-  robot.observation_pub.publish(msg);
-}
-
-/// The frame the observation was read from: the camera is at the robot's centre, in its base frame.
-void SimNode::publishFrame(Robot& robot, const std_msgs::Header& header)
-{
-  robot.image->header = header;
-  const auto info = boost::make_shared<sensor_msgs::CameraInfo>(cameraInfoMsg(trial_.sim.camera, header));
-  robot.camera_pub.publish(robot.image, info);
-}
-
-/// map -> odom (the truth's correction of the odometry) and odom -> base_link (the odometry), one
-/// pair a tick, and the odometry as nav_msgs/Odometry.
-void SimNode::publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now)
-{
-  const tf2::Transform odom = robot.odometer.pose();
-  const auto tf = boost::make_shared<tf2_msgs::TFMessage>();
-  std::vector<geometry_msgs::TransformStamped>& tfs = tf->transforms;
-  tfs.resize(2);
-  tfs[0].header.stamp = now;
-  tfs[0].header.frame_id = frames_.map;
-  tfs[0].child_frame_id = frames_.odomOf(robot.name);
-  tfs[0].transform = toMsg(truth * odom.inverse());
-  tfs[1].header.stamp = now;
-  tfs[1].header.frame_id = frames_.odomOf(robot.name);
-  tfs[1].child_frame_id = frames_.baseOf(robot.name);
-  tfs[1].transform = toMsg(odom);
-  tf_pub_.publish(tf);
-
-  nav_msgs::Odometry o;
-  o.header.stamp = now;
-  o.header.frame_id = tfs[1].header.frame_id;
-  o.child_frame_id = tfs[1].child_frame_id;
-  o.pose.pose = poseMsg(odom);
-  o.twist.twist.linear.x = robot.odometer.lastForward() / options_.tick_period;
-  o.twist.twist.angular.z = robot.odometer.lastTurn() / options_.tick_period;
-  const auto pose_cov = robot.odometer.poseCovariance();
-  const auto twist_cov = robot.odometer.twistCovariance(options_.tick_period);
-  std::copy(pose_cov.begin(), pose_cov.end(), o.pose.covariance.begin());
-  std::copy(twist_cov.begin(), twist_cov.end(), o.twist.covariance.begin());
-  robot.odom_pub.publish(o);
+  t.steps = robot.steps;
+  t.event = robot.event;
+  t.active = robot.state == State::Active;
+  t.done = robot.state == State::Done;
+  t.at_target = world_.target() && robot.sim->reached(robot.id, world_.target()->cell, trial_.follower.reach);
+  t.at_home = robot.sim->reached(robot.id, world_.home().cell, trial_.follower.reach);
+  robot.out->publish(t, tf_pub_);
 }
 
 void SimNode::checkOver()

@@ -3,10 +3,7 @@
 #ifndef LM_NAV_SIM_SIM_NODE_H
 #define LM_NAV_SIM_SIM_NODE_H
 
-#include <image_transport/image_transport.h>
-#include <nav_msgs/Path.h>
 #include <ros/ros.h>
-#include <sensor_msgs/Image.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_msgs/TFMessage.h>
 
@@ -28,6 +25,7 @@
 #include "lm_nav/lab/trial.h"
 #include "lm_nav/ros/frames.h"
 #include "lm_nav/ros/wall_throttle.h"
+#include "robot_publisher.h"
 #include "sim_params.h"
 
 namespace lm_nav
@@ -99,18 +97,8 @@ private:
     core::LegRecorder legs;      ///< its mission's legs as judged here, as runMission keeps them
     core::MissionEvent event = core::MissionEvent::None;
     ros::Subscriber command_sub;
-    ros::Publisher observation_pub;
-    ros::Publisher status_pub;
-    ros::Publisher path_pub;
-    ros::Publisher odom_pub;
-    image_transport::CameraPublisher camera_pub;  ///< with ~publish_images
-    /// The camera's last frame, the observation's: a new message each tick (published by pointer).
-    sensor_msgs::ImagePtr image;
-    nav_msgs::Path path;
-    bool path_unsent = false;   ///< moved since the path last went out
-    uint32_t path_sent_at = 0;  ///< the step the path last went out at
-    Odometer odometer;
-    bool moved = false;  ///< carried out an action this tick: the odometer counts it once observed
+    std::unique_ptr<RobotPublisher> out;  ///< its topics
+    bool moved = false;                   ///< carried out an action this tick: the odometer counts it once observed
     core::Action action = core::Action::Stop;
     ros::WallTime last_heard;
     WallThrottle silence_said{30.0};  ///< "has not answered", at most every 30 s
@@ -130,8 +118,6 @@ private:
   void shareCells();
   void settle(Robot& robot);
   void publish(Robot& robot);
-  void publishFrame(Robot& robot, const std_msgs::Header& header);
-  void publishFrames(Robot& robot, const tf2::Transform& truth, const ros::Time& now);
   void publishClock();
   void checkOver();
   void finishOnceRoutesAreIn();
