@@ -123,10 +123,12 @@ public:
   {
   }
 
-  /// One tick of behaviour `b` (whose table this automaton was made with, an ArcTable<B>): the
-  /// first arc leaving the current state whose guard holds fires: its effect runs, the automaton
-  /// moves to the arc's target and the arc's action is returned. Throws std::logic_error when the
-  /// automaton is in T or no arc fires: both are modelling bugs, never a run-time condition.
+  /// One tick of behaviour `b`, whose table this automaton was made with: it must be an ArcTable
+  /// of b's own class (each behaviour builds its table and steps with `*this`; a subclass that
+  /// steps its parent's table passes the parent). The first arc leaving the current state whose
+  /// guard holds fires: its effect runs, the automaton moves to the arc's target and the arc's
+  /// action is returned. Throws std::logic_error when the automaton is in T or no arc fires: both
+  /// are modelling bugs, never a run-time condition.
   template <typename B>
   Action step(B& b, const Observation& obs)
   {

@@ -81,9 +81,6 @@ struct TrialResult
   const FollowerOutcome* follower(FollowerKind kind) const;
 };
 
-/// Runs one trial on `world` (which must have a target): the scout, then each of `followers` on
-/// its route from home. Deterministic in (world, params, seed); each follower's result does not
-/// depend on which others run.
 /// The scout's figures of `r` (found, steps, route class, homing) from its mission's legs.
 void setScoutFigures(TrialResult& r, const core::MissionRun& scout);
 /// A follower's figures from its mission's legs; `scout_steps` and `max_ticks` for the paper's
@@ -97,6 +94,9 @@ FollowerOutcome followerOutcome(FollowerKind kind, const core::MissionRun& run, 
 core::TrialParams withSensing(const core::TrialParams& params,
                               std::shared_ptr<vision::PerceptionStats> perception = nullptr);
 
+/// Runs one trial on `world` (which must have a target): the scout, then each of `followers` on
+/// its route from home. Deterministic in (world, params, seed); each follower's result does not
+/// depend on which others run.
 TrialResult runTrial(const core::World& world, const core::TrialParams& params, uint64_t seed,
                      const std::vector<FollowerKind>& followers = {FollowerKind::Route});
 
