@@ -90,6 +90,7 @@ add_library(lm_nav_lab
   src/lm_lab/studies.cpp
   src/lm_lab/report_md.cpp
   src/lm_lab/search_split.cpp
+  src/lm_lab/shortest_path.cpp
   src/lm_lab/off_route.cpp
   src/lm_lab/trial.cpp
   src/lm_lab/trial_csv.cpp
@@ -262,6 +263,7 @@ if(CATKIN_ENABLE_TESTING)
     test/lab/test_presets.cpp
     test/lab/test_report_text.cpp
     test/lab/test_search_split.cpp
+    test/lab/test_shortest_path.cpp
     test/lab/test_sweeps.cpp
     test/lab/test_world_io.cpp)
   lm_nav_gtest(lm_nav_vision_test test/vision/test_vision.cpp)

@@ -1,5 +1,6 @@
 // Micro-benchmarks of the hot paths (Google Benchmark): one observation, one scout tick, one
-// follower tick, one generated world of each kind, and packing a raw route as lm_route does.
+// follower tick, one generated world of each kind, packing a raw route as lm_route does, and the
+// oracle's shortest path across a world.
 // scripts/bench.sh runs them and compares each figure with bench/baseline.json.
 #include <benchmark/benchmark.h>
 
@@ -16,6 +17,7 @@
 #include "lm_nav/core/trial_params.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/route_io.h"
+#include "lm_nav/lab/shortest_path.h"
 #include "lm_nav/vision/camera.h"
 
 namespace
@@ -54,6 +56,16 @@ void BM_Observe(benchmark::State& state)
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }
 BENCHMARK(BM_Observe);
+
+/// The oracle's planner from home to the target of the tick benchmarks' world (A*, 8-connected).
+void BM_ShortestPath(benchmark::State& state)
+{
+  const World w = benchWorld();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(shortestPath(w, w.home().cell, w.target()->cell));
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_ShortestPath);
 
 /// Poses on free cells of `w`, drawn before timing.
 std::vector<Pose> freePoses(const World& w, Rng& rng)
