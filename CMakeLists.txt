@@ -91,6 +91,7 @@ add_library(lm_nav_lab
   src/lm_lab/report_md.cpp
   src/lm_lab/search_split.cpp
   src/lm_lab/shortest_path.cpp
+  src/lm_lab/lossy_link.cpp
   src/lm_lab/off_route.cpp
   src/lm_lab/trial.cpp
   src/lm_lab/trial_csv.cpp
@@ -257,6 +258,7 @@ if(CATKIN_ENABLE_TESTING)
     test/lab/test_baselines.cpp
     test/lab/test_coverage.cpp
     test/lab/test_generator.cpp
+    test/lab/test_lossy_link.cpp
     test/lab/test_off_route.cpp
     test/lab/test_output_files.cpp
     test/lab/test_paper_table.cpp
