@@ -21,6 +21,7 @@ constexpr uint64_t kFollowerHomingSeedMask = 0x5bd1e995ULL;
 // from this stream with their index: index 0 keeps the trial seed, so a lone robot's streams are
 // those it always had.
 constexpr uint64_t kRobotIndexStream = 9;
+constexpr uint64_t kLinkStream = 10;
 
 uint64_t robotSeed(uint64_t seed, Role role, uint32_t index)
 {
@@ -41,6 +42,11 @@ RobotStreams robotStreams(uint64_t trial_seed, Role role, uint32_t index)
     return {base.fork(kWalkerSensorStream), base.fork(kWalkerControlStream), base.fork(kHomingControlStream)};
   return {base.fork(kFollowerSensorStream), base.fork(kFollowerControlStream),
           Rng(seed ^ kFollowerHomingSeedMask).fork(kHomingControlStream)};
+}
+
+Rng linkStream(uint64_t seed)
+{
+  return Rng(seed).fork(kLinkStream);
 }
 
 }  // namespace core

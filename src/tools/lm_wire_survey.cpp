@@ -5,16 +5,21 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli.h"
 #include "lm_nav/core/mission_run.h"
+#include "lm_nav/core/param_text.h"
 #include "lm_nav/core/route_codec.h"
+#include "lm_nav/core/streams.h"
 #include "lm_nav/lab/experiment.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/limits.h"
+#include "lm_nav/lab/lossy_link.h"
 #include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/trial.h"
 
@@ -29,9 +34,17 @@ class what the routes of the scouts that found the target cost on the wire, in b
   records only    the compact format's record section alone (no header, no colour table), a record
   message         the PackedRoute message as ROS serialises it, a route and a record
   raw CSV         the raw triples as step,direction,colour lines, a route
-  trajectory      a trajectory replay: the scout's poses, 2 x float32 a step, a route)";
+  trajectory      a trajectory replay: the scout's poses, 2 x float32 a step, a route
+With --loss, each route is then handed over a link that loses or damages that share of sendings
+each way (lab/lossy_link.h: frames of --frame-payload bytes, each sent until acknowledged, up to
+--max-tries times, a CRC-32 a frame and the route format's own), all kinds together, per share:
+  delivered       routes the receiver took; given up: routes whose sender stopped on a frame
+  sendings        data frames sent a route, resendings included, and their bytes on the air
+  damaged         frames that arrived damaged, and how many of them a CRC refused
+  wrong           routes taken that differ from the route sent (the goal: none))";
 
-const char* kFooter = R"(Limits: --trials 1..100000, --max-ticks 1..1000000, seeds below 2^64.
+const char* kFooter = R"(Limits: --trials 1..100000, --max-ticks 1..1000000, seeds below 2^64, --loss at most 16 shares
+each in [0, 1], --frame-payload 1..65535, --max-tries 1..1000.
 Exit status: 0 ok, 2 bad arguments or standard output cannot be written (nothing is printed
 before the survey is done).
 )";
@@ -108,21 +121,90 @@ void printRow(std::string& out, const std::string& kind, const std::string& cls,
 }
 /// A scout's tick budget: the survey's work grows with it.
 constexpr long kMaxTicks = 1000000;
+constexpr size_t kMaxLossShares = 16;
+
+/// "--loss 0,0.1,0.3": each share a number in [0, 1], at most kMaxLossShares, none twice.
+std::vector<double> parseShares(const std::string& text)
+{
+  std::vector<double> out;
+  size_t from = 0;
+  for (;;)
+  {
+    const size_t comma = text.find(',', from);
+    const std::string item = text.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    const auto v = lm_nav::core::parseNumber(item);
+    if (!v || *v < 0.0 || *v > 1.0)
+      throw lm_nav::cli::UsageError("--loss '" + item + "': expected a share in [0, 1]");
+    if (std::find(out.begin(), out.end(), *v) != out.end())
+      throw lm_nav::cli::UsageError("--loss " + item + " is given twice");
+    out.push_back(*v);
+    if (out.size() > kMaxLossShares)
+      throw lm_nav::cli::UsageError("--loss: more than " + std::to_string(kMaxLossShares) + " shares");
+    if (comma == std::string::npos)
+      return out;
+    from = comma + 1;
+  }
+}
+
+/// Every route of the survey handed over the link at each share: the table --loss adds.
+std::string linkTable(const std::vector<std::pair<uint64_t, lm_nav::core::PackedRoute>>& routes,
+                      const std::vector<double>& shares, const lm_nav::lab::LinkParams& base)
+{
+  std::string out =
+      lm_nav::cli::format("\nhand-over over a lossy link: %zu routes, frames of %zu bytes, up to %d tries a frame\n",
+                          routes.size(), base.frame_payload, base.max_tries);
+  out += lm_nav::cli::format("%-6s %11s %10s %7s %9s %12s %8s %8s %6s\n", "loss", "delivered %", "given up %", "frames",
+                             "sendings", "bytes on air", "damaged", "refused", "wrong");
+  for (double share : shares)
+  {
+    lm_nav::lab::LinkParams p = base;
+    p.loss = share;
+    size_t delivered = 0, given_up = 0, wrong = 0;
+    double frames = 0, sent = 0, bytes = 0, damaged = 0, refused = 0;
+    for (const auto& [seed, route] : routes)
+    {
+      lm_nav::core::Rng rng = lm_nav::core::linkStream(seed);
+      const lm_nav::lab::LinkTransfer t = lm_nav::lab::sendRoute(route, p, rng);
+      delivered += t.route.has_value();
+      given_up += t.given_up;
+      wrong += t.route && lm_nav::core::encodeRoute(*t.route) != lm_nav::core::encodeRoute(route);
+      frames += t.frames;
+      sent += t.sent;
+      bytes += static_cast<double>(t.bytes_on_air);
+      damaged += t.damaged;
+      refused += t.damaged_refused;
+    }
+    const double n = routes.empty() ? 1.0 : static_cast<double>(routes.size());
+    out += lm_nav::cli::format("%-6.2f %11.1f %10.1f %7.2f %9.2f %12.1f %8.0f %8.0f %6zu\n", share,
+                               100.0 * static_cast<double>(delivered) / n, 100.0 * static_cast<double>(given_up) / n,
+                               frames / n, sent / n, bytes / n, damaged, refused, wrong);
+  }
+  return out;
+}
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  long trials = 500, max_ticks = 1000;
+  long trials = 500, max_ticks = 1000, frame_payload = 32, max_tries = 10;
   uint64_t first_seed = 1;
+  std::optional<std::string> loss_text;
+  std::vector<double> shares;
   try
   {
     lm_nav::cli::CommandLine cl("lm_wire_survey", kDescription, kFooter);
     cl.root()
         .integer("trials", "N", trials, 1, lm_nav::lab::kMaxTrials, "scouts per kind of world (default 500)")
         .seed("first-seed", "S", first_seed, "the first seed (default 1)")
-        .integer("max-ticks", "T", max_ticks, 1, kMaxTicks, "each scout's tick budget (default 1000)");
+        .integer("max-ticks", "T", max_ticks, 1, kMaxTicks, "each scout's tick budget (default 1000)")
+        .text("loss", "P,...", loss_text, "also hands every route over a lossy link at each share P (below)")
+        .integer("frame-payload", "B", frame_payload, 1, 65535, "route bytes a frame carries (default 32)")
+        .integer("max-tries", "N", max_tries, 1, 1000, "sendings of a frame before the sender gives up (default 10)")
+        .needs("frame-payload", "loss")
+        .needs("max-tries", "loss");
     if (!cl.parse(argc, argv))
       return 0;
+    if (loss_text)
+      shares = parseShares(*loss_text);
     lm_nav::cli::checkSeedRange("--first-seed", first_seed, "--trials", static_cast<uint64_t>(trials));
   }
   catch (const std::exception& e)
@@ -133,6 +215,7 @@ int main(int argc, char** argv)
   lm_nav::core::TrialParams tp;
   tp.max_ticks = static_cast<int>(max_ticks);
   std::map<std::string, Tally> all_by_class;
+  std::vector<std::pair<uint64_t, lm_nav::core::PackedRoute>> routes;  // kept for --loss
   std::string out =
       lm_nav::cli::format("%-36s %-6s %6s %7s %5s | %7s %5s %5s %5s | %5s %5s | %7s %5s %5s %5s | %7s | %7s\n", "kind",
                           "class", "routes", "records", "max", "compact", "max", "/rec", "max", "only", "max",
@@ -158,12 +241,21 @@ int main(int argc, char** argv)
       const size_t overhead = compactOverhead(run.packed, w.compact);
       for (Tally* t : {&by_class[cls], &by_class["all"], &all_by_class[cls], &all_by_class["all"]})
         t->add(w, overhead);
+      if (!shares.empty())
+        routes.emplace_back(seed, run.packed);
     }
     for (const char* cls : {"short", "medium", "long", "all"})
       printRow(out, kind.name(), cls, by_class[cls]);
   }
   for (const char* cls : {"short", "medium", "long", "all"})
     printRow(out, "all kinds", cls, all_by_class[cls]);
+  if (!shares.empty())
+  {
+    lm_nav::lab::LinkParams link;
+    link.frame_payload = static_cast<size_t>(frame_payload);
+    link.max_tries = static_cast<int>(max_tries);
+    out += linkTable(routes, shares, link);
+  }
   try
   {
     lm_nav::lab::writeStdout(out);

@@ -261,3 +261,33 @@ TEST(LmCameraSurvey, TheCameraBesideTheTruthPerSettingAndBadSweepsRefused)
 }
 
 }  // namespace
+
+namespace
+{
+TEST(LmWireSurvey, HandsEveryRouteOverALossyLinkPerShare)
+{
+  const Result r = run("lm_wire_survey", "--trials 4 --loss 0,1 --frame-payload 16 --max-tries 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const size_t at = r.out.find("\nhand-over over a lossy link: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("routes, frames of 16 bytes, up to 3 tries a frame\n", at), std::string::npos) << r.out;
+  // No loss: every route, every frame once; total loss: none, the first frame three times.
+  const size_t none = r.out.find("\n0.00 ", at), all = r.out.find("\n1.00 ", at);
+  ASSERT_NE(none, std::string::npos) << r.out;
+  ASSERT_NE(all, std::string::npos) << r.out;
+  const std::string row0 = r.out.substr(none + 1, r.out.find('\n', none + 1) - none - 1);
+  const std::string row1 = r.out.substr(all + 1, r.out.find('\n', all + 1) - all - 1);
+  std::istringstream s0(row0), s1(row1);
+  double loss, delivered, given_up, frames, sendings, bytes, damaged, refused, wrong;
+  s0 >> loss >> delivered >> given_up >> frames >> sendings >> bytes >> damaged >> refused >> wrong;
+  EXPECT_EQ(delivered, 100.0) << row0;
+  EXPECT_EQ(sendings, frames) << row0;
+  EXPECT_EQ(wrong, 0) << row0;
+  s1 >> loss >> delivered >> given_up >> frames >> sendings >> bytes >> damaged >> refused >> wrong;
+  EXPECT_EQ(delivered, 0.0) << row1;
+  EXPECT_EQ(given_up, 100.0) << row1;
+  EXPECT_EQ(sendings, 3.0) << row1;
+  EXPECT_EQ(damaged, refused) << row1;
+  EXPECT_EQ(run("lm_wire_survey", "--trials 4").out.find("lossy link"), std::string::npos) << "only with --loss";
+}
+}  // namespace

@@ -33,6 +33,8 @@ struct RobotStreams
 /// Index 0 is the single robot of that role the headless trial runs. Fixed numbers: runs stay
 /// reproducible across versions.
 RobotStreams robotStreams(uint64_t seed, Role role, uint32_t index = 0);
+/// The stream of the radio link a trial's route is handed over on (its losses and damage).
+Rng linkStream(uint64_t seed);
 
 }  // namespace core
 }  // namespace lm_nav
