@@ -1,9 +1,10 @@
 // Micro-benchmarks of the hot paths (Google Benchmark): one observation, one scout tick, one
 // follower tick, one generated world of each kind, packing a raw route as lm_route does, and the
-// oracle's shortest path across a world.
+// oracle's shortest path across a world, and many robots in one world.
 // scripts/bench.sh runs them and compares each figure with bench/baseline.json.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -143,6 +144,54 @@ void BM_ScoutTick(benchmark::State& state)
   runTicks(state, w, [&] { return std::make_unique<Scout>(sp, Rng(seed++)); });
 }
 BENCHMARK(BM_ScoutTick);
+
+/// N scouts in one world, each with its own simulator, blocking each other as lm_sim's robots do
+/// (every robot is told the cells the others hold before it moves): a tick is every robot's
+/// observe, step and move. Items are robot ticks, so N = 1 and N = 64 compare per robot; the
+/// colony's scale goal is 500,000 robot ticks/s per core at N = 64.
+void BM_SharedWorldTicks(benchmark::State& state)
+{
+  const World w = benchWorld();
+  const int n = static_cast<int>(state.range(0));
+  ScoutParams sp;
+  sp.target_colour = "nothing";  // never found: every robot walks for the whole run
+  const TrialParams tp;
+  std::vector<std::unique_ptr<Simulator>> sims;
+  std::vector<std::unique_ptr<Controller>> robots;
+  std::vector<Cell> cells;
+  Rng place(3);
+  for (int r = 0; r < n; ++r)
+  {
+    sims.push_back(std::make_unique<Simulator>(w, tp.sim, Rng(100 + static_cast<uint64_t>(r))));
+    Cell c{0, 0};
+    do
+      c = Cell{place.uniformInt(0, w.width() - 1), place.uniformInt(0, w.height() - 1)};
+    while (!w.isFree(c) || std::find(cells.begin(), cells.end(), c) != cells.end());
+    cells.push_back(c);
+    sims.back()->addRobot(poseAt(c, 45.0 * place.uniformInt(0, 7)));
+    robots.push_back(std::make_unique<Scout>(sp, Rng(200 + static_cast<uint64_t>(r))));
+  }
+  std::vector<Cell> others;
+  for (auto _ : state)
+  {
+    for (int r = 0; r < n; ++r)
+    {
+      others.clear();
+      for (int o = 0; o < n; ++o)
+      {
+        if (o != r)
+          others.push_back(cells[static_cast<size_t>(o)]);
+      }
+      Simulator& sim = *sims[static_cast<size_t>(r)];
+      sim.setOccupied(others);
+      sim.apply(0, robots[static_cast<size_t>(r)]->step(sim.observe(0)));
+      sim.advance();
+      cells[static_cast<size_t>(r)] = World::cellOf(sim.pose(0).x, sim.pose(0).y);
+    }
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * n);
+}
+BENCHMARK(BM_SharedWorldTicks)->Arg(1)->Arg(8)->Arg(64);
 
 void BM_FollowerTick(benchmark::State& state)
 {
