@@ -388,7 +388,7 @@ std::string fmtNumber(double v)
 }  // namespace
 
 WorldFileError::WorldFileError(const std::string& file, const std::string& field, const std::string& problem)
-  : std::runtime_error(compose(file, field, problem)), file_(file), field_(field), problem_(problem)
+  : FieldError(compose(file, field, problem), field, problem), file_(file)
 {
 }
 

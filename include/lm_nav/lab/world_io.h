@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "lm_nav/core/field_error.h"
 #include "lm_nav/core/world.h"
 
 namespace lm_nav
@@ -13,7 +14,7 @@ namespace lab
 {
 /// A world file that cannot be used. what() reads "<file>: field '<field>': <problem>" (or
 /// "<file>: <problem>" when no single field is at fault).
-class WorldFileError : public std::runtime_error
+class WorldFileError : public core::FieldError<std::runtime_error>
 {
 public:
   WorldFileError(const std::string& file, const std::string& field, const std::string& problem);
@@ -21,19 +22,9 @@ public:
   {
     return file_;
   }
-  const std::string& field() const
-  {
-    return field_;
-  }
-  const std::string& problem() const
-  {
-    return problem_;
-  }
 
 private:
   std::string file_;
-  std::string field_;
-  std::string problem_;
 };
 
 /// Reads a world file. Throws WorldFileError.

@@ -9,8 +9,9 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
+
+#include "lm_nav/core/field_error.h"
 
 namespace lm_nav
 {
@@ -34,25 +35,12 @@ struct YamlLimits
 
 /// An input refused by a limit or by the YAML syntax: field() is the top-level key at fault (empty
 /// when none is), problem() says what is wrong. The readers wrap it in their own error type.
-class YamlInputError : public std::runtime_error
+class YamlInputError : public core::FieldError<std::runtime_error>
 {
 public:
-  YamlInputError(std::string field, std::string problem)
-    : std::runtime_error(problem), field_(std::move(field)), problem_(std::move(problem))
+  YamlInputError(const std::string& field, const std::string& problem) : FieldError(problem, field, problem)
   {
   }
-  const std::string& field() const
-  {
-    return field_;
-  }
-  const std::string& problem() const
-  {
-    return problem_;
-  }
-
-private:
-  std::string field_;
-  std::string problem_;
 };
 
 /// The whole of the regular file `path`; refused unread ("cannot open the file", "is not a regular

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "lm_nav/core/field_error.h"
 #include "lm_nav/core/locator.h"
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/core/world.h"
@@ -40,25 +41,13 @@ struct PaletteColour
 };
 
 /// A palette that cannot be built: `field` names the entry (e.g. "landmarks[2].rgb").
-class PaletteError : public std::invalid_argument
+class PaletteError : public core::FieldError<std::invalid_argument>
 {
 public:
   PaletteError(const std::string& field, const std::string& problem)
-    : std::invalid_argument(field + ": " + problem), field_(field), problem_(problem)
+    : FieldError(field + ": " + problem, field, problem)
   {
   }
-  const std::string& field() const
-  {
-    return field_;
-  }
-  const std::string& problem() const
-  {
-    return problem_;
-  }
-
-private:
-  std::string field_;
-  std::string problem_;
 };
 
 /// The colours a camera tells apart: landmark colours (entries 1..landmarks), then objects' (the
