@@ -121,7 +121,9 @@ LinkTransfer sendRoute(const PackedRoute& route, const LinkParams& params, Rng& 
         damage(air, rng);
         ++t.damaged;
       }
-      if (!frameIntact(air))
+      // A frame that passed its CRC by chance but names another message's count or sequence
+      // number is refused as well: the receiver knows the count from the message's first frame.
+      if (!frameIntact(air) || getU16(air, 2) != frames.size())
       {
         ++t.damaged_refused;
         continue;  // no acknowledgement: the sender times out and sends it again
