@@ -22,9 +22,8 @@ namespace
 constexpr uint32_t kPathEvery = 10;  ///< steps between two sendings of a robot's path, at least
 }  // namespace
 
-RobotPublisher::RobotPublisher(ros::NodeHandle rnh, const std::string& name, const Frames& frames,
-                               const core::TrialParams& trial, const SimOptions& options)
-  : name_(name), frames_(frames), trial_(trial), options_(options)
+RobotPublisher::RobotPublisher(ros::NodeHandle rnh, const std::string& name, const SimOptions& options)
+  : name_(name), frames_(options.frames), trial_(options.trial), options_(options)
 {
   // Latched both ways: whichever node starts first, the other gets the last message.
   // Deep queues: a recorder must not lose ticks when a trial runs at full speed.

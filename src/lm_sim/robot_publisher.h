@@ -40,8 +40,7 @@ class RobotPublisher
 {
 public:
   /// Advertises the robot's topics under `rnh` (its name's namespace).
-  RobotPublisher(ros::NodeHandle rnh, const std::string& name, const Frames& frames, const core::TrialParams& trial,
-                 const SimOptions& options);
+  RobotPublisher(ros::NodeHandle rnh, const std::string& name, const SimOptions& options);
 
   /// A new trial: the path and the odometry start afresh.
   void reset();

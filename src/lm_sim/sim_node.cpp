@@ -26,11 +26,8 @@
 namespace lm_nav
 {
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), options_(readSimOptions(pnh)), world_(std::move(options_.world)), trial_(options_.trial)
+  : nh_(nh), options_(readSimOptions(pnh)), world_(std::move(options_.world)), seed_(options_.seed)
 {
-  frames_ = options_.frames;
-  seed_ = options_.seed;
-
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue);
   tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", names::kLockstepQueue);
   route_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>(names::kRouteMarkers, 1, true);
@@ -81,7 +78,7 @@ void SimNode::addRobot(const RobotEntry& entry)
   r->scout = entry.scout;
   Robot& robot = *r;
   ros::NodeHandle rnh(nh_, name);
-  robot.out = std::make_unique<RobotPublisher>(rnh, name, frames_, trial_, options_);
+  robot.out = std::make_unique<RobotPublisher>(rnh, name, options_);
   robot.command_sub = rnh.subscribe<Command>(names::kCommand, names::kCommandInQueue,
                                              [this, &robot](const Command::ConstPtr& msg) { onCommand(msg, robot); });
   if (robot.role == core::Role::Scout)

@@ -138,11 +138,11 @@ private:
   ros::NodeHandle nh_;
   SimOptions options_;  ///< as started (its world moved into world_, which ~load_world replaces)
   core::World world_;
-  core::TrialParams trial_;
-  Frames frames_;
+  const core::TrialParams& trial_ = options_.trial;  ///< as started: no service changes them
+  const Frames& frames_ = options_.frames;
   uint64_t seed_ = 1;
 
-  uint64_t tick_ = 1;              ///< the world tick: /clock is tick_ x tick_period_
+  uint64_t tick_ = 1;              ///< the world tick: /clock is tick_ x ~tick_period
   uint64_t trial_first_tick_ = 1;  ///< the world tick the current trial started at
   uint32_t trial_number_ = 0;      ///< 0 for the trial at start, then one more per reset
   bool started_ = false;
