@@ -124,29 +124,36 @@ bool parseYesNoParam(const std::string& key, const std::string& v)
   throw std::invalid_argument(paramTextError(key, v, "expected yes or no"));
 }
 
+std::vector<std::string> splitList(const std::string& text, char separator)
+{
+  std::vector<std::string> items;
+  size_t start = 0;
+  for (;;)
+  {
+    const size_t end = text.find(separator, start);
+    items.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos)
+      return items;
+    start = end + 1;
+  }
+}
+
 void forEachKeyValue(const std::string& spec, const std::function<void(const std::string&, const std::string&)>& set)
 {
   // A key given twice is refused: which one would count is a guess either way.
   std::vector<std::string> seen;
-  size_t start = 0;
-  while (start <= spec.size())
+  for (const std::string& item : splitList(spec))
   {
-    size_t end = spec.find(',', start);
-    if (end == std::string::npos)
-      end = spec.size();
-    const std::string item = spec.substr(start, end - start);
-    if (!item.empty())
-    {
-      const size_t eq = item.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw std::invalid_argument("parameter item '" + item + "': expected key=value");
-      const std::string key = item.substr(0, eq);
-      if (std::find(seen.begin(), seen.end(), key) != seen.end())
-        throw std::invalid_argument(paramName(key) + " given twice");
-      seen.push_back(key);
-      set(key, item.substr(eq + 1));
-    }
-    start = end + 1;
+    if (item.empty())
+      continue;
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("parameter item '" + item + "': expected key=value");
+    const std::string key = item.substr(0, eq);
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw std::invalid_argument(paramName(key) + " given twice");
+    seen.push_back(key);
+    set(key, item.substr(eq + 1));
   }
 }
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "lm_nav/core/follower.h"
+#include "lm_nav/core/param_text.h"
 #include "lm_nav/core/scout.h"
 #include "lm_nav/core/streams.h"
 
@@ -46,13 +47,8 @@ std::optional<FollowerKind> parseFollowerKind(const std::string& text)
 std::vector<FollowerKind> parseFollowerKinds(const std::string& list)
 {
   std::vector<FollowerKind> out;
-  size_t start = 0;
-  while (start <= list.size())
+  for (const std::string& name : splitList(list))
   {
-    size_t end = list.find(',', start);
-    if (end == std::string::npos)
-      end = list.size();
-    const std::string name = list.substr(start, end - start);
     const auto k = parseFollowerKind(name);
     if (!k)
       throw std::invalid_argument("unknown follower '" + name + "' (expected route, none, walk or replay)");
@@ -62,7 +58,6 @@ std::vector<FollowerKind> parseFollowerKinds(const std::string& list)
         throw std::invalid_argument("follower '" + name + "' is listed twice");
     }
     out.push_back(*k);
-    start = end + 1;
   }
   return out;
 }

@@ -34,13 +34,11 @@ std::vector<std::pair<std::string, std::vector<std::string>>> parseSweeps(const 
                                                                           const std::string& spec)
 {
   std::vector<std::pair<std::string, std::vector<std::string>>> sweeps;
-  size_t start = 0;
-  while (!spec.empty() && start <= spec.size())
+  if (spec.empty())
+    return sweeps;
+  for (const std::string& item : splitList(spec, ';'))
   {
-    size_t end = spec.find(';', start);
-    if (end == std::string::npos)
-      end = spec.size();
-    sweeps.push_back(parseSweep(spec.substr(start, end - start)));
+    sweeps.push_back(parseSweep(item));
     for (size_t i = 0; i + 1 < sweeps.size(); ++i)
     {
       if (sweeps[i].first == sweeps.back().first)
@@ -54,7 +52,6 @@ std::vector<std::pair<std::string, std::vector<std::string>>> parseSweeps(const 
     }
     for (const std::string& v : sweeps.back().second)
       withSweepValue(params, sweeps.back().first, v);
-    start = end + 1;
   }
   return sweeps;
 }

@@ -127,11 +127,8 @@ constexpr size_t kMaxLossShares = 16;
 std::vector<double> parseShares(const std::string& text)
 {
   std::vector<double> out;
-  size_t from = 0;
-  for (;;)
+  for (const std::string& item : lm_nav::core::splitList(text))
   {
-    const size_t comma = text.find(',', from);
-    const std::string item = text.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
     const auto v = lm_nav::core::parseNumber(item);
     if (!v || *v < 0.0 || *v > 1.0)
       throw lm_nav::cli::UsageError("--loss '" + item + "': expected a share in [0, 1]");
@@ -140,10 +137,8 @@ std::vector<double> parseShares(const std::string& text)
     out.push_back(*v);
     if (out.size() > kMaxLossShares)
       throw lm_nav::cli::UsageError("--loss: more than " + std::to_string(kMaxLossShares) + " shares");
-    if (comma == std::string::npos)
-      return out;
-    from = comma + 1;
   }
+  return out;
 }
 
 /// Every route of the survey handed over the link at each share: the table --loss adds.

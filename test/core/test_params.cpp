@@ -210,3 +210,17 @@ TEST(ParamTable, OneShapeForEveryMessageAboutAParameter)
             "parameter 'cut' = 'sideways': expected furthest or nearest");
 }
 }  // namespace
+
+namespace
+{
+TEST(ParamText, ListsSplitKeepingEmptyItemsForTheCallerToRefuse)
+{
+  using lm_nav::core::splitList;
+  using V = std::vector<std::string>;
+  EXPECT_EQ(splitList(""), V{""});
+  EXPECT_EQ(splitList("a"), V{"a"});
+  EXPECT_EQ(splitList("a,,b"), (V{"a", "", "b"}));
+  EXPECT_EQ(splitList(",a,"), (V{"", "a", ""}));
+  EXPECT_EQ(splitList("x=1,2;y=3", ';'), (V{"x=1,2", "y=3"}));
+}
+}  // namespace

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace lm_nav
 {
@@ -45,6 +46,10 @@ int parseIntParam(const std::string& key, const std::string& value);
 double parseDoubleParam(const std::string& key, const std::string& value);
 /// yes/no, true/false, 1/0.
 bool parseYesNoParam(const std::string& key, const std::string& value);
+
+/// The items of a `separator`-separated list, empty ones included ("" gives one empty item): the one
+/// splitting of the lists parameters and command lines take.
+std::vector<std::string> splitList(const std::string& text, char separator = ',');
 
 /// Splits "key=value,key=value" and calls set(key, value) for each item; throws
 /// std::invalid_argument naming an item that is not key=value, or a key given twice.
