@@ -92,6 +92,7 @@ add_library(lm_nav_lab
   src/lm_lab/search_split.cpp
   src/lm_lab/shortest_path.cpp
   src/lm_lab/lossy_link.cpp
+  src/lm_lab/colony.cpp
   src/lm_lab/off_route.cpp
   src/lm_lab/trial.cpp
   src/lm_lab/trial_csv.cpp
@@ -240,6 +241,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_behaviours.cpp
     test/core/test_direction.cpp
     test/core/test_follower.cpp
+    test/core/test_food_sources.cpp
     test/core/test_follower_rules.cpp
     test/core/test_mission.cpp
     test/core/test_params.cpp
@@ -256,6 +258,7 @@ if(CATKIN_ENABLE_TESTING)
   lm_nav_gtest(lm_nav_lab_test
     test/lab/test_ablation.cpp
     test/lab/test_baselines.cpp
+    test/lab/test_colony.cpp
     test/lab/test_coverage.cpp
     test/lab/test_generator.cpp
     test/lab/test_lossy_link.cpp

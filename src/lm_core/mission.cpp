@@ -121,6 +121,15 @@ std::unique_ptr<Mission> followerMission(const TrialParams& params, const Missio
                                          uint64_t seed, uint32_t index)
 {
   params.validate();
+  return followerMission(params, goals, std::move(plan), std::move(homing_plan),
+                         LegBudgets{params.followerBudget(scout_steps), params.max_ticks}, seed, index);
+}
+
+std::unique_ptr<Mission> followerMission(const TrialParams& params, const MissionGoals& goals,
+                                         std::vector<PlanStep> plan, std::vector<PlanStep> homing_plan,
+                                         LegBudgets budgets, uint64_t seed, uint32_t index)
+{
+  params.validate();
   RobotStreams streams = robotStreams(seed, Role::Follower, index);
   auto follower = std::make_unique<Follower>(std::move(plan), goals.target_colour, params.follower, streams.control);
   Mission::HomingFactory homing;
@@ -132,8 +141,7 @@ std::unique_ptr<Mission> followerMission(const TrialParams& params, const Missio
                                         turnRoundTicks(params.sim.kinematics));
     };
   }
-  return std::make_unique<Mission>(std::move(follower), params.followerBudget(scout_steps), std::move(homing),
-                                   params.max_ticks);
+  return std::make_unique<Mission>(std::move(follower), budgets.outbound, std::move(homing), budgets.homing);
 }
 
 }  // namespace core

@@ -526,6 +526,27 @@ private:
   size_t count_ = 0;
 };
 
+/// The food sources in view, nearest first: sources often share a colour, and a robot makes for
+/// the first object of the colour it looks for.
+template <typename Looker>
+void reportSources(const World& world, const Looker& looker, const Reporter& reporter, std::vector<SeenObject>& out)
+{
+  std::vector<std::pair<Sighting, size_t>> seen;
+  const std::vector<FoodSource>& sources = world.sources();
+  for (size_t i = 0; i < sources.size(); ++i)
+  {
+    if (sources[i].amount < 1)
+      continue;
+    const Sighting s = looker.look(sources[i].cell.x + 0.5, sources[i].cell.y + 0.5);
+    if (s.visible)
+      seen.emplace_back(s, i);
+  }
+  std::stable_sort(seen.begin(), seen.end(),
+                   [](const auto& a, const auto& b) { return a.first.distance < b.first.distance; });
+  for (const auto& s : seen)
+    reporter.report(sources[s.second].colour, s.first, out);
+}
+
 /// observe() over `count` landmarks, the n-th being landmark index_of(n).
 template <typename IndexOf>
 Observation observeWith(const World& world, const Pose& pose, bool bump, int tick, const SensorParams& params, Rng& rng,
@@ -552,6 +573,8 @@ Observation observeWith(const World& world, const Pose& pose, bool bump, int tic
     if (s.visible)
       reporter.report(world.target()->colour, s, obs.objects);
   }
+  if (!world.sources().empty())
+    reportSources(world, looker, reporter, obs.objects);
   const Cell home = world.home().cell;
   const Sighting nest = looker.look(home.x + 0.5, home.y + 0.5);
   if (nest.visible)

@@ -72,6 +72,13 @@ int Simulator::addRobot(const Pose& pose)
   return static_cast<int>(robots_.size()) - 1;
 }
 
+void Simulator::place(int id, const Pose& pose)
+{
+  Robot& r = robots_.at(static_cast<size_t>(id));
+  r.pose = pose;
+  r.bump = false;
+}
+
 std::pair<uint32_t, uint32_t> Simulator::landmarksNearSquare(Cell c)
 {
   const int across = (world_.width() + kNearSide - 1) / kNearSide;

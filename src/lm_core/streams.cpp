@@ -22,6 +22,8 @@ constexpr uint64_t kFollowerHomingSeedMask = 0x5bd1e995ULL;
 // those it always had.
 constexpr uint64_t kRobotIndexStream = 9;
 constexpr uint64_t kLinkStream = 10;
+constexpr uint64_t kColonyWorldStream = 11;
+constexpr uint64_t kColonyTripStream = 12;
 
 uint64_t robotSeed(uint64_t seed, Role role, uint32_t index)
 {
@@ -47,6 +49,16 @@ RobotStreams robotStreams(uint64_t trial_seed, Role role, uint32_t index)
 Rng linkStream(uint64_t seed)
 {
   return Rng(seed).fork(kLinkStream);
+}
+
+Rng colonyWorldStream(uint64_t seed)
+{
+  return Rng(seed).fork(kColonyWorldStream);
+}
+
+uint64_t colonyTripSeed(uint64_t seed, uint32_t robot, uint32_t trip)
+{
+  return Rng(seed).fork(kColonyTripStream).fork((static_cast<uint64_t>(robot) << 32) | trip).next();
 }
 
 }  // namespace core

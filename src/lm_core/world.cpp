@@ -113,6 +113,11 @@ bool World::rasterBlocks(const std::vector<ObstacleBlock>& blocks, std::vector<u
     if (grid[cellIndex(lm.cell)])
       return false;
   }
+  for (const FoodSource& f : sources_)
+  {
+    if (grid[cellIndex(f.cell)])
+      return false;
+  }
   return !(target_ && grid[cellIndex(target_->cell)]) && !grid[cellIndex(home_.cell)];
 }
 
@@ -136,6 +141,12 @@ void World::checkedRasterBlocks(const std::vector<ObstacleBlock>& blocks, std::v
             throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers the target at " + cellText(c));
           if (home_.cell == c)
             throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers home at " + cellText(c));
+          for (const FoodSource& f : sources_)
+          {
+            if (f.cell == c)
+              throw std::invalid_argument("obstacle block " + std::to_string(k) + " covers food source '" + f.colour +
+                                          "' at " + cellText(c));
+          }
           grid[cellIndex(c)] = 1;
         });
   }
@@ -164,6 +175,11 @@ void World::addLandmark(const Landmark& lm)
     throw std::invalid_argument("landmark '" + lm.colour + "' at " + cellText(lm.cell) + " is on home");
   if (target_ && lm.colour == target_->colour)
     throw std::invalid_argument("landmark colour '" + lm.colour + "' is the target's colour");
+  for (const FoodSource& f : sources_)
+  {
+    if (lm.colour == f.colour)
+      throw std::invalid_argument("landmark colour '" + lm.colour + "' is a food source's colour");
+  }
   if (lm.colour == home_.nest_colour)
     throw std::invalid_argument("landmark colour '" + lm.colour + "' is the nest's colour");
   landmark_index_[cellIndex(lm.cell)] = static_cast<int>(landmarks_.size());
@@ -187,6 +203,40 @@ void World::setTarget(const Target& t)
   target_ = t;
 }
 
+void World::addSource(const FoodSource& s)
+{
+  const std::string what = "food source '" + s.colour + "' at " + cellText(s.cell);
+  if (sources_.size() >= static_cast<size_t>(kMaxFoodSources))
+    throw std::invalid_argument(what + ": a world holds at most " + std::to_string(kMaxFoodSources) + " food sources");
+  const std::string bad = colourError(s.colour);
+  if (!bad.empty())
+    throw std::invalid_argument(what + ": " + bad);
+  checkInside(s.cell, "food source '" + s.colour + "' at");
+  if (s.amount < 1 || s.amount > kMaxFoodAmount)
+    throw std::invalid_argument(what + ": amount " + std::to_string(s.amount) + " is outside 1.." +
+                                std::to_string(kMaxFoodAmount));
+  if (blocksMovement(s.cell))
+    throw std::invalid_argument(what + " is on an occupied cell");
+  if (home_.cell == s.cell)
+    throw std::invalid_argument(what + " is on home");
+  if (colours_.count(s.colour))
+    throw std::invalid_argument(what + ": the colour is also a landmark's");
+  if (s.colour == home_.nest_colour)
+    throw std::invalid_argument(what + ": the colour is the nest's");
+  sources_.push_back(s);
+  ++live_sources_;
+}
+
+bool World::takeUnit(size_t index)
+{
+  FoodSource& f = sources_.at(index);
+  if (f.amount < 1)
+    return false;
+  if (--f.amount == 0)
+    --live_sources_;
+  return true;
+}
+
 void World::setHome(const Home& h)
 {
   checkInside(h.cell, "home at");
@@ -208,11 +258,17 @@ std::vector<uint8_t> World::reachableFrom(Cell from) const
   if (!inside(from) || blocksMovement(from))
     return seen;
   // A scanline fill: each seed's run of open cells in its row is filled at once, and the open
-  // runs next to it in the rows above and below become seeds. The target is the one cell that
-  // blocks movement without blocking sight: it is closed up front so that it is never entered.
+  // runs next to it in the rows above and below become seeds. The target and the food sources are
+  // the cells that block movement without blocking sight: they are closed up front so that they are
+  // never entered.
   std::vector<uint8_t> closed(sight_);
   if (target_)
     closed[cellIndex(target_->cell)] = 1;
+  for (const FoodSource& f : sources_)
+  {
+    if (f.amount > 0)
+      closed[cellIndex(f.cell)] = 1;
+  }
   const bool torus = topology_ == Topology::Torus;
   const int w = width_;
   std::vector<uint32_t> seeds{static_cast<uint32_t>(cellIndex(from))};

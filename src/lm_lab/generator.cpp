@@ -624,8 +624,9 @@ struct Repair
   }
 };
 
-/// The target goes last, on a free cell reachable from home, so home and target stay connected.
-void placeTarget(World& w, const GeneratorParams& p, Rng& rng)
+/// The free cells reachable from home (home excepted) within the target's distance band, row by
+/// row; throws std::runtime_error when there is none.
+std::vector<Cell> bandCandidates(const World& w, const GeneratorParams& p)
 {
   const std::vector<uint8_t> reach = w.reachableFrom(w.home().cell);
   const Cell home = w.home().cell;
@@ -667,7 +668,49 @@ void placeTarget(World& w, const GeneratorParams& p, Rng& rng)
     throw std::runtime_error(
         "no free cell reachable from home lies between target_min_distance = " + std::to_string(p.target_min_distance) +
         " and target_max_distance = " + std::to_string(p.target_max_distance));
-  w.setTarget(Target{p.target_colour, candidates[static_cast<size_t>(rng.uniformInt(0, candidates.size() - 1))]});
+  return candidates;
+}
+
+/// `p.sources` food sources of `p.source_amount` units on distinct band cells, none next to
+/// another (two side by side would wall off more than either).
+void placeSources(World& w, const GeneratorParams& p, std::vector<Cell> candidates, Rng& rng)
+{
+  int placed = 0;
+  while (placed < p.sources && !candidates.empty())
+  {
+    const size_t k = static_cast<size_t>(rng.uniformInt(0, candidates.size() - 1));
+    const Cell c = candidates[k];
+    candidates[k] = candidates.back();
+    candidates.pop_back();
+    bool apart = true;
+    for (const FoodSource& f : w.sources())
+    {
+      const int dx = std::abs(seamOffset(c.x - f.cell.x, w.width(), w.topology() == Topology::Torus));
+      const int dy = std::abs(seamOffset(c.y - f.cell.y, w.height(), w.topology() == Topology::Torus));
+      apart = apart && std::max(dx, dy) > 1;
+    }
+    if (!apart)
+      continue;
+    w.addSource(FoodSource{p.target_colour, c, p.source_amount});
+    ++placed;
+  }
+  if (placed < p.sources)
+    throw std::runtime_error(
+        "only " + std::to_string(placed) + " of sources = " + std::to_string(p.sources) +
+        " food sources fit, apart, between target_min_distance = " + std::to_string(p.target_min_distance) +
+        " and target_max_distance = " + std::to_string(p.target_max_distance));
+}
+
+/// The target (or the food sources) goes last, on free cells reachable from home, so home and the
+/// goal stay connected. The sources are drawn after everything else: a world without them is the
+/// same world it always was.
+void placeTarget(World& w, const GeneratorParams& p, Rng& rng)
+{
+  std::vector<Cell> candidates = bandCandidates(w, p);
+  if (p.sources > 0)
+    placeSources(w, p, std::move(candidates), rng);
+  else
+    w.setTarget(Target{p.target_colour, candidates[static_cast<size_t>(rng.uniformInt(0, candidates.size() - 1))]});
 }
 }  // namespace
 
@@ -844,6 +887,10 @@ GeneratorTable buildGeneratorTable()
       "target_min_distance", [](auto& p) -> auto& { return p.target_min_distance; });
   t.addDouble(
       "target_max_distance", [](auto& p) -> auto& { return p.target_max_distance; });
+  t.addInt(
+      "sources", [](auto& p) -> auto& { return p.sources; });
+  t.addInt(
+      "source_amount", [](auto& p) -> auto& { return p.source_amount; });
   t.addDouble(
       "home_heading", [](auto& p) -> auto& { return p.home_heading_deg; });
   t.add("home", {ParamType::Text, {}, setHome, [](const GeneratorParams& p) {
@@ -929,6 +976,12 @@ void GeneratorParams::validate() const
                                 "): off the grid");
   if (target_colour.empty())
     throw std::invalid_argument(paramName("target_colour") + " is empty");
+  if (sources < 0 || sources > kMaxFoodSources)
+    throw std::invalid_argument(
+        paramError("sources", sources, "must be in 0.." + std::to_string(kMaxFoodSources) + " (the limit)"));
+  if (source_amount < 1 || source_amount > kMaxFoodAmount)
+    throw std::invalid_argument(
+        paramError("source_amount", source_amount, "must be in 1.." + std::to_string(kMaxFoodAmount) + " (the limit)"));
 }
 
 void useSensors(GeneratorParams& params, const SensorParams& sensors)

@@ -112,6 +112,18 @@ std::unique_ptr<Mission> followerMission(const TrialParams& params, const Missio
                                          std::vector<PlanStep> plan, std::vector<PlanStep> homing_plan, int scout_steps,
                                          uint64_t seed, uint32_t index = 0);
 
+/// A mission's budgets: the outbound leg's actions, then the homing leg's.
+struct LegBudgets
+{
+  int outbound = 1000;
+  int homing = 1000;
+};
+/// followerMission() with budgets of the caller's (a forager of a colony takes its budget from
+/// the route it follows).
+std::unique_ptr<Mission> followerMission(const TrialParams& params, const MissionGoals& goals,
+                                         std::vector<PlanStep> plan, std::vector<PlanStep> homing_plan,
+                                         LegBudgets budgets, uint64_t seed, uint32_t index = 0);
+
 }  // namespace core
 }  // namespace lm_nav
 

@@ -98,6 +98,10 @@ public:
   {
     return target_colour_;
   }
+  bool operator==(const PackedRoute& o) const
+  {
+    return records_ == o.records_ && target_colour_ == o.target_colour_;
+  }
 
   /// The follower's plan, in route order.
   std::vector<PlanStep> plan(FrontSides sides) const;

@@ -41,6 +41,9 @@ public:
 
   /// Adds a robot at a pose; robots do not block each other. Returns its id.
   int addRobot(const Pose& pose);
+  /// Puts robot `id` at `pose` with no bump pending, as a robot leaving the nest of a colony
+  /// starts a trip (the simulator's doing: a controller never moves a robot but by its actions).
+  void place(int id, const Pose& pose);
   /// What robot `id` senses now (tick, locator, obstacle sensors, last bump).
   Observation observe(int id);
   /// Cells the other robots of a shared world hold this tick: they block moves and the IsLF/IsRF

@@ -33,8 +33,14 @@ struct RobotStreams
 /// Index 0 is the single robot of that role the headless trial runs. Fixed numbers: runs stay
 /// reproducible across versions.
 RobotStreams robotStreams(uint64_t seed, Role role, uint32_t index = 0);
-/// The stream of the radio link a trial's route is handed over on (its losses and damage).
+/// The stream of the radio link a trial's route is handed over on (its losses and damage); a
+/// colony's routes all go over the link of its seed, in the order they are sent.
 Rng linkStream(uint64_t seed);
+/// The stream of a colony's one simulator (its sensor and motion noise, for all its robots).
+Rng colonyWorldStream(uint64_t seed);
+/// The seed of trip `trip` (from 0) of robot `robot` of the colony with `seed`: the trip's mission
+/// takes its streams from it (robotStreams, index 0), so that each trip has streams of its own.
+uint64_t colonyTripSeed(uint64_t seed, uint32_t robot, uint32_t trip);
 
 }  // namespace core
 }  // namespace lm_nav

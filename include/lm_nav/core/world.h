@@ -91,6 +91,21 @@ struct Target
   Cell cell;
 };
 
+/// A food source of a colony's world: an object seen and blocking as the target does, holding
+/// `amount` units a forager takes one at a time. An empty source is gone: it is neither seen nor in
+/// the way.
+struct FoodSource
+{
+  std::string colour = "food";
+  Cell cell;
+  int amount = 1;
+};
+
+/// The most food sources a world holds (each robot looks at every one, every tick).
+constexpr int kMaxFoodSources = 64;
+/// The most units one source holds.
+constexpr int kMaxFoodAmount = 1000000;
+
 /// Where every route starts, with the common start heading, and the colour of the nest object that
 /// marks it for homing.
 struct Home
@@ -101,8 +116,8 @@ struct Home
 };
 
 /// Grid of width x height cells; x grows east, y grows north, headings are degrees counter-clockwise
-/// from +x. Cell (i, j) spans [i, i+1) x [j, j+1). Landmarks, obstacles and the target block
-/// movement; obstacles and landmarks block sight. The nest at home blocks nothing.
+/// from +x. Cell (i, j) spans [i, i+1) x [j, j+1). Landmarks, obstacles, the target and food
+/// sources with food left block movement; obstacles and landmarks block sight. The nest at home blocks nothing.
 class World
 {
 public:
@@ -181,7 +196,7 @@ public:
   }
   bool blocksMovement(Cell c) const
   {
-    return blocksSight(c) || (target_ && target_->cell == c);
+    return blocksSight(c) || (target_ && target_->cell == c) || (live_sources_ > 0 && sourceAt(c) >= 0);
   }
   bool blocksSight(Cell c) const
   {
@@ -233,6 +248,29 @@ public:
     return landmarks_;
   }
 
+  /// Adds a food source. Throws std::invalid_argument when off the grid, on an occupied cell or
+  /// home, with a landmark's or the nest's colour, an amount outside 1..kMaxFoodAmount, or past
+  /// kMaxFoodSources.
+  void addSource(const FoodSource& s);
+  /// Every source added, in order, with the units each has left (0: gone).
+  const std::vector<FoodSource>& sources() const
+  {
+    return sources_;
+  }
+  /// Index of the source on `c` that still holds food, or -1.
+  int sourceAt(Cell c) const
+  {
+    for (size_t i = 0; i < sources_.size(); ++i)
+    {
+      if (sources_[i].amount > 0 && sources_[i].cell == c)
+        return static_cast<int>(i);
+    }
+    return -1;
+  }
+  /// Takes one unit from source `index`: false when it has none left. The last unit taken removes
+  /// the source from sight and from the way.
+  bool takeUnit(size_t index);
+
   void setTarget(const Target& t);
   const std::optional<Target>& target() const
   {
@@ -272,6 +310,8 @@ private:
   /// take minutes to load.
   std::unordered_set<std::string> colours_;
   std::optional<Target> target_;
+  std::vector<FoodSource> sources_;
+  int live_sources_ = 0;  ///< sources with food left: none, and movement asks nothing more
   Home home_;
 };
 

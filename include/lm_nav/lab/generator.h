@@ -44,6 +44,10 @@ struct GeneratorParams
   double home_heading_deg = 90.0;
   int home_clearance = 2;  ///< no obstacle within this many cells of home
   std::string target_colour = "food";
+  /// Food sources for a colony, in the target's distance band and of its colour, instead of the
+  /// target: 0 places the target (a trial's world), up to kMaxFoodSources.
+  int sources = 0;
+  int source_amount = 20;  ///< units in each source, 1..kMaxFoodAmount
 
   /// Throws std::invalid_argument naming the parameter and its value.
   void validate() const;
@@ -86,7 +90,7 @@ std::vector<core::Cell> uncoveredCells(const core::World& world, double view_ran
 /// Sets one generator parameter from text, as command lines and presets give it: width, height,
 /// topology (bounded|torus), landmarks (regular|irregular), spacing, irregular_count, obstacles
 /// (yes|no), obstacle_density, block_min, block_max, view_range, occlusion (yes|no),
-/// target_min_distance, target_max_distance, home (x:y), home_heading.
+/// target_min_distance, target_max_distance, sources, source_amount, home (x:y), home_heading.
 /// Throws std::invalid_argument naming the key and the value.
 void setGeneratorParam(GeneratorParams& params, const std::string& key, const std::string& value);
 

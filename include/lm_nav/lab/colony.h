@@ -1,0 +1,126 @@
+// A foraging colony (issue 25, the paper's "foraging" made whole): scouts and foragers in one
+// world with several food sources, sharing routes through a store. A scout random-walks until it
+// finds food, takes a unit, goes home by its reversed route and hands the route to the store over
+// a lossy link; a forager takes a live route, follows it, takes a unit, comes home by the reversed
+// route and delivers it. A forager that finds nothing at the route's end reports the route stale
+// once home, and the store retires it. Deterministic in (world, params, colony params, seed).
+#ifndef LM_NAV_LAB_COLONY_H
+#define LM_NAV_LAB_COLONY_H
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lm_nav/core/trial_params.h"
+#include "lm_nav/core/world.h"
+#include "lm_nav/lab/lossy_link.h"
+
+namespace lm_nav
+{
+namespace lab
+{
+/// How the colony uses routes.
+enum class ColonyStrategy
+{
+  Shared,   ///< K scouts search, M foragers follow the scouts' routes from one store
+  Private,  ///< no sharing: each of the K + M robots searches, then forages with its own routes
+  Search,   ///< no memory: every trip of every robot is a fresh search, home by its reversed route
+  Oracle    ///< the bound: K + M robots on shortest paths from ground truth, never in each other's way
+};
+const char* toString(ColonyStrategy s);
+std::optional<ColonyStrategy> parseColonyStrategy(const std::string& text);
+
+/// Which live route a forager takes from the store.
+enum class RoutePolicy
+{
+  Newest,    ///< the last stored
+  Shortest,  ///< the fewest scout steps (then the newest)
+  LeastUsed  ///< the fewest trips taken on it (then the newest)
+};
+const char* toString(RoutePolicy p);
+std::optional<RoutePolicy> parseRoutePolicy(const std::string& text);
+
+/// The most robots (scouts and foragers) of one colony, and its longest run.
+constexpr int kMaxColonyRobots = 256;
+constexpr int kMaxColonyTicks = 1000000;
+
+struct ColonyParams
+{
+  int scouts = 2;    ///< K
+  int foragers = 8;  ///< M
+  int ticks = 5000;  ///< the run's length
+  RoutePolicy policy = RoutePolicy::Newest;
+  /// Shared: a scout at the nest waits while the store holds a live route (it searches again when
+  /// none is left); false: scouts keep searching, and the store gathers routes to choose from.
+  bool scouts_rest = true;
+  /// A forager's outbound budget: budget_factor x the route's scout steps + budget_margin actions,
+  /// at most the trial's max_ticks (it gives up sooner on a route whose food is gone).
+  double budget_factor = 2.0;
+  int budget_margin = 50;
+  /// A forager that reached food in fewer steps than its route's scout records its own way out as
+  /// a route and stores it (as a scout does): routes get shorter with use. Off: the scouts' alone.
+  bool refine = true;
+  LinkParams link;  ///< the robots' link to the store (Shared only)
+  /// Throws std::invalid_argument naming the parameter and its value.
+  void validate() const;
+};
+
+/// What a colony run did.
+struct ColonyResult
+{
+  int robots = 0;
+  int ticks = 0;
+  std::vector<int> delivery_ticks;  ///< the tick of every unit delivered at the nest, in order
+  int scout_trips = 0;              ///< searches started
+  int forage_trips = 0;             ///< trips started on a stored route
+  int failed_trips = 0;             ///< trips that came home with no food
+  int lost = 0;                     ///< robots that never came home (they stay where they stopped)
+  int door_waits = 0;               ///< robot ticks a trip waited for the nest's cell to clear
+  int64_t scout_trip_ticks = 0;     ///< summed over the searches that came home
+  int64_t forage_trip_ticks = 0;    ///< summed over the foraging trips that came home
+  int scout_trips_home = 0;
+  int forage_trips_home = 0;
+  std::vector<int> idle_ticks;  ///< per robot: ticks at the nest with nothing to do
+  // The store.
+  int routes_stored = 0;
+  int routes_retired = 0;
+  int stale_retired = 0;         ///< retired after their source ran out
+  int false_stale = 0;           ///< retired while their source still held food
+  int64_t stale_life_ticks = 0;  ///< summed over stale_retired: from the source's last unit to retirement
+  int stale_at_end = 0;          ///< still live at the end, their source empty
+  // The link (Shared).
+  int link_transfers = 0;
+  int link_delivered = 0;
+  int link_frames_sent = 0;
+  int link_damaged = 0;
+  int link_damaged_refused = 0;
+  int corrupt_followed = 0;  ///< routes followed that were not the route sent: counted, always 0
+
+  int delivered() const
+  {
+    return static_cast<int>(delivery_ticks.size());
+  }
+  /// Units delivered per 1000 ticks.
+  double throughput() const;
+  /// The tick of the first delivery, or -1.
+  int firstDelivery() const
+  {
+    return delivery_ticks.empty() ? -1 : delivery_ticks.front();
+  }
+  /// Units delivered by tick `t` (inclusive).
+  int deliveredBy(int t) const;
+  /// Share of robot ticks at the nest with nothing to do.
+  double idleShare() const;
+};
+
+/// Runs the colony on `world` (which must hold food sources) for cp.ticks ticks. `params` are the
+/// robots' (their sensing, behaviours, budgets); homing is always on. Throws std::invalid_argument
+/// for bad parameters or a world without food.
+ColonyResult runColony(const core::World& world, const core::TrialParams& params, const ColonyParams& cp,
+                       ColonyStrategy strategy, uint64_t seed);
+
+}  // namespace lab
+}  // namespace lm_nav
+
+#endif  // LM_NAV_LAB_COLONY_H

@@ -1,0 +1,629 @@
+#include "lm_nav/lab/colony.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <queue>
+#include <stdexcept>
+#include <utility>
+
+#include "lm_nav/core/follower.h"
+#include "lm_nav/core/mission.h"
+#include "lm_nav/core/param_text.h"
+#include "lm_nav/core/route_codec.h"
+#include "lm_nav/core/simulator.h"
+#include "lm_nav/core/streams.h"
+#include "lm_nav/lab/shortest_path.h"
+
+namespace lm_nav
+{
+namespace lab
+{
+using namespace core;
+
+namespace
+{
+const std::vector<std::pair<ColonyStrategy, const char*>> kStrategyNames = {{ColonyStrategy::Shared, "shared"},
+                                                                            {ColonyStrategy::Private, "private"},
+                                                                            {ColonyStrategy::Search, "search"},
+                                                                            {ColonyStrategy::Oracle, "oracle"}};
+const std::vector<std::pair<RoutePolicy, const char*>> kPolicyNames = {
+    {RoutePolicy::Newest, "newest"}, {RoutePolicy::Shortest, "shortest"}, {RoutePolicy::LeastUsed, "least_used"}};
+
+template <typename E>
+const char* nameOf(const std::vector<std::pair<E, const char*>>& names, E e)
+{
+  for (const auto& n : names)
+  {
+    if (n.first == e)
+      return n.second;
+  }
+  return "?";
+}
+
+template <typename E>
+std::optional<E> parseName(const std::vector<std::pair<E, const char*>>& names, const std::string& text)
+{
+  for (const auto& n : names)
+  {
+    if (text == n.second)
+      return n.first;
+  }
+  return std::nullopt;
+}
+
+/// A route in the store, with what the store knows of it and what the report is told.
+struct StoredRoute
+{
+  PackedRoute route;
+  std::vector<PlanStep> plan;
+  std::vector<PlanStep> homing_plan;
+  int steps = 0;   ///< the scout's outbound steps
+  int source = 0;  ///< the source the scout took food from (ground truth, for the report only)
+  int stored_tick = 0;
+  int uses = 0;
+  bool live = true;
+};
+
+/// The routes one store holds (the colony's, or one robot's own).
+class RouteStore
+{
+public:
+  /// Adds a route unless an identical one is live (a sender that lost the acknowledgements sends
+  /// the same route again). True when added.
+  bool add(StoredRoute r)
+  {
+    for (const StoredRoute& s : routes_)
+    {
+      if (s.live && s.route == r.route)
+        return false;
+    }
+    routes_.push_back(std::move(r));
+    return true;
+  }
+  /// The live route `policy` picks, or -1.
+  int pick(RoutePolicy policy) const
+  {
+    int best = -1;
+    for (size_t i = 0; i < routes_.size(); ++i)
+    {
+      const StoredRoute& r = routes_[i];
+      if (!r.live)
+        continue;
+      if (best < 0 || better(policy, r, routes_[static_cast<size_t>(best)]))
+        best = static_cast<int>(i);
+    }
+    return best;
+  }
+  bool anyLive() const
+  {
+    return std::any_of(routes_.begin(), routes_.end(), [](const StoredRoute& r) { return r.live; });
+  }
+  StoredRoute& at(int i)
+  {
+    return routes_.at(static_cast<size_t>(i));
+  }
+  const std::vector<StoredRoute>& routes() const
+  {
+    return routes_;
+  }
+
+private:
+  /// `a` is preferred to `b` (a later route is newer: ties go to it).
+  static bool better(RoutePolicy policy, const StoredRoute& a, const StoredRoute& b)
+  {
+    switch (policy)
+    {
+      case RoutePolicy::Shortest:
+        return a.steps <= b.steps;
+      case RoutePolicy::LeastUsed:
+        return a.uses <= b.uses;
+      case RoutePolicy::Newest:
+        break;
+    }
+    return a.stored_tick >= b.stored_tick;
+  }
+  std::vector<StoredRoute> routes_;
+};
+
+enum class Phase
+{
+  Nest,  ///< inside the nest: in nobody's way
+  Out,
+  Lost  ///< stopped out in the world for good (still in the way)
+};
+
+struct ColonyRobot
+{
+  int id = 0;
+  bool scout = false;  ///< Shared: one of the K scouts
+  Phase phase = Phase::Nest;
+  std::unique_ptr<Mission> mission;
+  const Scout* searcher = nullptr;  ///< the trip's scout, when the trip is a search
+  int route = -1;                   ///< the stored route followed, on a foraging trip
+  bool fallback = false;            ///< the trip gave up and the robot is making for home
+  bool report_stale = false;        ///< the route's end held no food: say so at home
+  bool carrying = false;
+  int source = -1;      ///< the source the food came from
+  int found_steps = 0;  ///< a search's outbound steps
+  uint32_t trips = 0;
+  uint64_t trip_seed = 0;
+  int trip_start = 0;                   ///< the tick the trip left the nest
+  std::optional<PackedRoute> to_store;  ///< a route found and not yet taken by the store
+  RoutePacker own;                      ///< a forager's own route on the way out (refine)
+  bool searched = false;                ///< the way out had a searching tick
+};
+
+class Colony
+{
+public:
+  Colony(const World& world, const TrialParams& params, const ColonyParams& cp, ColonyStrategy strategy, uint64_t seed)
+    : world_(world),
+      params_(params),
+      cp_(cp),
+      strategy_(strategy),
+      seed_(seed),
+      sim_(world_, params.sim, colonyWorldStream(seed)),
+      link_(linkStream(seed))
+  {
+    params_.homing = true;
+    const int robots = cp.scouts + cp.foragers;
+    stores_.resize(strategy == ColonyStrategy::Private ? static_cast<size_t>(robots) : 1);
+    const Pose home = poseAt(world_.home().cell, world_.home().heading_deg);
+    for (int i = 0; i < robots; ++i)
+    {
+      ColonyRobot r;
+      r.id = sim_.addRobot(home);
+      r.scout = i < cp.scouts;
+      robots_.push_back(std::move(r));
+    }
+    result_.robots = robots;
+    result_.ticks = cp.ticks;
+    result_.idle_ticks.assign(static_cast<size_t>(robots), 0);
+    empty_tick_.assign(world_.sources().size(), -1);
+  }
+
+  ColonyResult run()
+  {
+    for (int t = 1; t <= cp_.ticks; ++t)
+    {
+      for (ColonyRobot& r : robots_)
+      {
+        if (r.phase == Phase::Nest)
+          atNest(r, t);
+        else if (r.phase == Phase::Out)
+          stepOut(r, t);
+      }
+      sim_.advance();
+    }
+    for (const RouteStore& store : stores_)
+    {
+      for (const StoredRoute& s : store.routes())
+        result_.stale_at_end += s.live && world_.sources()[static_cast<size_t>(s.source)].amount == 0 ? 1 : 0;
+    }
+    return std::move(result_);
+  }
+
+private:
+  RouteStore& storeOf(const ColonyRobot& r)
+  {
+    return stores_[strategy_ == ColonyStrategy::Private ? static_cast<size_t>(r.id) : 0];
+  }
+
+  /// The cells of the robots out in the world but `self`.
+  std::vector<Cell> othersCells(const ColonyRobot& self) const
+  {
+    std::vector<Cell> cells;
+    for (const ColonyRobot& o : robots_)
+    {
+      if (o.id != self.id && o.phase != Phase::Nest)
+      {
+        const Pose& p = sim_.pose(o.id);
+        if (auto c = world_.wrap(World::cellOf(p.x, p.y)))
+          cells.push_back(*c);
+      }
+    }
+    return cells;
+  }
+
+  void atNest(ColonyRobot& r, int t)
+  {
+    if (r.to_store)
+    {
+      handOver(r, t);
+      return;
+    }
+    RouteStore& store = storeOf(r);
+    int route = -1;
+    bool search = false;
+    switch (strategy_)
+    {
+      case ColonyStrategy::Shared:
+        if (r.scout)
+          search = !cp_.scouts_rest || !store.anyLive();
+        else
+          route = store.pick(cp_.policy);
+        break;
+      case ColonyStrategy::Private:
+        route = store.pick(cp_.policy);
+        search = route < 0;
+        break;
+      case ColonyStrategy::Search:
+      case ColonyStrategy::Oracle:
+        search = true;
+        break;
+    }
+    if (!search && route < 0)
+    {
+      ++result_.idle_ticks[static_cast<size_t>(r.id)];
+      return;
+    }
+    // One robot at a time leaves by the nest's cell.
+    const Cell door = world_.home().cell;
+    for (const Cell& c : othersCells(r))
+    {
+      if (c == door)
+      {
+        ++result_.door_waits;
+        return;
+      }
+    }
+    r.trip_start = t;
+    startTrip(r, route);
+    stepOut(r, t);
+  }
+
+  /// A found route goes to the store: over the link for the colony's, straight into the robot's
+  /// own memory otherwise. A transfer the sender gave up is tried again at the next tick.
+  void handOver(ColonyRobot& r, int t)
+  {
+    StoredRoute s;
+    s.steps = r.found_steps;
+    s.source = r.source;
+    s.stored_tick = t;
+    if (strategy_ == ColonyStrategy::Shared)
+    {
+      const LinkTransfer x = sendRoute(*r.to_store, cp_.link, link_);
+      ++result_.link_transfers;
+      result_.link_frames_sent += x.sent;
+      result_.link_damaged += x.damaged;
+      result_.link_damaged_refused += x.damaged_refused;
+      if (x.route)
+      {
+        ++result_.link_delivered;
+        result_.corrupt_followed += *x.route == *r.to_store ? 0 : 1;
+        s.route = *x.route;
+      }
+      if (!x.given_up)
+        r.to_store.reset();
+      if (!x.route)
+        return;
+    }
+    else
+    {
+      s.route = std::move(*r.to_store);
+      r.to_store.reset();
+    }
+    s.plan = followerPlan(s.route, params_.follower, false);
+    s.homing_plan = followerPlan(s.route, params_.follower, true);
+    if (storeOf(r).add(std::move(s)))
+      ++result_.routes_stored;
+  }
+
+  void startTrip(ColonyRobot& r, int route)
+  {
+    r.trip_seed = colonyTripSeed(seed_, static_cast<uint32_t>(r.id), r.trips++);
+    r.phase = Phase::Out;
+    r.route = route;
+    r.fallback = false;
+    r.report_stale = false;
+    r.carrying = false;
+    r.source = -1;
+    r.searcher = nullptr;
+    r.own = RoutePacker();
+    r.searched = false;
+    sim_.place(r.id, poseAt(world_.home().cell, world_.home().heading_deg));
+    const MissionGoals goals{world_.sources().front().colour, world_.home().nest_colour};
+    if (route < 0)
+    {
+      ++result_.scout_trips;
+      r.mission = scoutMission(params_, goals, r.trip_seed, &r.searcher);
+      return;
+    }
+    ++result_.forage_trips;
+    StoredRoute& s = storeOf(r).at(route);
+    ++s.uses;
+    const int budget = static_cast<int>(std::min<double>(
+        params_.max_ticks, std::ceil(cp_.budget_factor * s.steps) + static_cast<double>(cp_.budget_margin)));
+    r.mission =
+        followerMission(params_, goals, s.plan, s.homing_plan, LegBudgets{budget, params_.max_ticks}, r.trip_seed);
+  }
+
+  void stepOut(ColonyRobot& r, int t)
+  {
+    sim_.setOccupied(othersCells(r));
+    Observation obs = sim_.observe(r.id);
+    // The robot's own clock counts the trip's steps from 1, as a route's steps are counted.
+    obs.tick = t - r.trip_start + 1;
+    if (cp_.refine && r.route >= 0 && !r.fallback && r.mission->leg() == Leg::Outbound)
+    {
+      for (const SeenObject& lm : obs.landmarks)
+        r.own.add(obs.tick, lm.direction, lm.colour);
+    }
+    const MissionStep s = r.mission->step(obs);
+    r.searched = r.searched || (s.searching && s.leg == Leg::Outbound);
+    switch (s.event)
+    {
+      case MissionEvent::None:
+        sim_.apply(r.id, s.action);
+        break;
+      case MissionEvent::Found:
+        if (r.fallback)
+          arrive(r, t);
+        else
+          takeFood(r, s.leg_steps);
+        break;
+      case MissionEvent::Home:
+        arrive(r, t);
+        break;
+      case MissionEvent::GaveUp:
+        if (s.leg == Leg::Outbound && !r.fallback)
+          makeForHome(r);
+        else
+          loseRobot(r);
+        break;
+    }
+  }
+
+  /// The robot believes it is at food: the tick it takes a unit, if there is one within its reach.
+  /// The mission goes on to its homing leg either way.
+  void takeFood(ColonyRobot& r, int steps)
+  {
+    const double reach = r.searcher ? params_.scout.reach : params_.follower.reach;
+    const std::vector<FoodSource>& sources = world_.sources();
+    for (size_t i = 0; i < sources.size(); ++i)
+    {
+      if (sources[i].amount > 0 && sim_.reached(r.id, sources[i].cell, reach))
+      {
+        world_.takeUnit(i);
+        if (sources[i].amount == 0)
+          empty_tick_[i] = sim_.tick();
+        r.carrying = true;
+        r.source = static_cast<int>(i);
+        break;
+      }
+    }
+    if (!r.carrying || strategy_ == ColonyStrategy::Search)
+      return;
+    if (r.searcher)
+    {
+      r.found_steps = steps;
+      r.to_store = r.searcher->packedRoute();
+    }
+    else if (cp_.refine && !r.searched && steps < storeOf(r).at(r.route).steps)
+    {
+      // The way it came is shorter than the route it followed: it becomes a route of its own.
+      r.found_steps = steps;
+      r.to_store = r.own.packed(world_.sources().front().colour);
+    }
+  }
+
+  /// The outbound leg gave up: home by the reversed route it has (its own, or the one it
+  /// followed, whose end held no food).
+  void makeForHome(ColonyRobot& r)
+  {
+    std::vector<PlanStep> plan;
+    if (r.searcher)
+    {
+      plan = followerPlan(r.searcher->packedRoute(), params_.follower, true);
+    }
+    else
+    {
+      plan = storeOf(r).at(r.route).homing_plan;
+      r.report_stale = true;
+    }
+    const RobotStreams streams = robotStreams(r.trip_seed, r.searcher ? Role::Scout : Role::Follower);
+    r.mission = std::make_unique<Mission>(
+        std::make_unique<Follower>(std::move(plan), world_.home().nest_colour, params_.follower, streams.homing,
+                                   turnRoundTicks(params_.sim.kinematics)),
+        params_.max_ticks, Mission::HomingFactory{}, 0);
+    r.fallback = true;
+  }
+
+  void arrive(ColonyRobot& r, int t)
+  {
+    if (!sim_.reached(r.id, world_.home().cell, params_.follower.reach))
+    {
+      loseRobot(r);
+      return;
+    }
+    r.phase = Phase::Nest;
+    r.mission.reset();
+    if (r.route < 0)
+    {
+      ++result_.scout_trips_home;
+      result_.scout_trip_ticks += t - r.trip_start + 1;
+    }
+    else
+    {
+      ++result_.forage_trips_home;
+      result_.forage_trip_ticks += t - r.trip_start + 1;
+    }
+    if (r.carrying)
+      result_.delivery_ticks.push_back(t);
+    else
+      ++result_.failed_trips;
+    if (r.report_stale)
+      retire(r, t);
+    r.searcher = nullptr;
+  }
+
+  void retire(ColonyRobot& r, int t)
+  {
+    StoredRoute& s = storeOf(r).at(r.route);
+    if (!s.live)
+      return;
+    s.live = false;
+    ++result_.routes_retired;
+    const int emptied = empty_tick_[static_cast<size_t>(s.source)];
+    if (emptied < 0)
+    {
+      ++result_.false_stale;
+      return;
+    }
+    ++result_.stale_retired;
+    result_.stale_life_ticks += t - emptied;
+  }
+
+  void loseRobot(ColonyRobot& r)
+  {
+    if (!r.carrying)
+      ++result_.failed_trips;
+    r.phase = Phase::Lost;
+    r.mission.reset();
+    r.to_store.reset();
+    ++result_.lost;
+  }
+
+  World world_;  ///< the colony's own copy: its sources run out
+  TrialParams params_;
+  ColonyParams cp_;
+  ColonyStrategy strategy_;
+  uint64_t seed_;
+  Simulator sim_;
+  Rng link_;
+  std::vector<ColonyRobot> robots_;
+  std::vector<RouteStore> stores_;
+  std::vector<int> empty_tick_;  ///< per source: the tick its last unit was taken, or -1
+  ColonyResult result_;
+};
+
+/// The oracle's bound: each robot in turn takes the source with food left (none reserved beyond
+/// its units) whose round trip is shortest on the grid, moving a cell's length every tick, turning
+/// round at the source in the fewest turns, with no robot ever in another's way.
+ColonyResult oracleColony(const World& world, const TrialParams& params, const ColonyParams& cp)
+{
+  ColonyResult result;
+  result.robots = cp.scouts + cp.foragers;
+  result.ticks = cp.ticks;
+  result.idle_ticks.assign(static_cast<size_t>(result.robots), 0);
+  const std::vector<FoodSource>& sources = world.sources();
+  std::vector<int> trip(sources.size(), -1);  // -1: out of reach
+  std::vector<int> left(sources.size(), 0);
+  const double reach = std::min(params.scout.reach, params.follower.reach);
+  for (size_t i = 0; i < sources.size(); ++i)
+  {
+    left[i] = sources[i].amount;
+    const GridPath path = shortestPath(world, world.home().cell, sources[i].cell);
+    if (path.cells.empty())
+      continue;
+    const double cells = static_cast<double>(path.cost) / static_cast<double>(kStraightCost);
+    const int one_way = static_cast<int>(std::ceil(std::max(0.0, cells - reach)));
+    trip[i] = 2 * one_way + 1 + turnRoundTicks(params.sim.kinematics);
+  }
+  // (tick the robot is at the nest and free, robot): earliest first, then the lower index.
+  using Free = std::pair<int, int>;
+  std::priority_queue<Free, std::vector<Free>, std::greater<Free>> free;
+  for (int i = 0; i < result.robots; ++i)
+    free.push({1, i});
+  while (!free.empty())
+  {
+    const Free f = free.top();
+    free.pop();
+    int best = -1;
+    for (size_t i = 0; i < sources.size(); ++i)
+    {
+      if (trip[i] >= 0 && left[i] > 0 && (best < 0 || trip[i] < trip[static_cast<size_t>(best)]))
+        best = static_cast<int>(i);
+    }
+    if (best < 0)
+    {
+      result.idle_ticks[static_cast<size_t>(f.second)] += std::max(0, cp.ticks - f.first + 1);
+      continue;
+    }
+    const int back = f.first + trip[static_cast<size_t>(best)];
+    if (back > cp.ticks)
+      continue;  // a trip the run ends before
+
+    --left[static_cast<size_t>(best)];
+    ++result.forage_trips;
+    result.delivery_ticks.push_back(back);
+    free.push({back, f.second});
+  }
+  std::sort(result.delivery_ticks.begin(), result.delivery_ticks.end());
+  return result;
+}
+}  // namespace
+
+const char* toString(ColonyStrategy s)
+{
+  return nameOf(kStrategyNames, s);
+}
+
+std::optional<ColonyStrategy> parseColonyStrategy(const std::string& text)
+{
+  return parseName(kStrategyNames, text);
+}
+
+const char* toString(RoutePolicy p)
+{
+  return nameOf(kPolicyNames, p);
+}
+
+std::optional<RoutePolicy> parseRoutePolicy(const std::string& text)
+{
+  return parseName(kPolicyNames, text);
+}
+
+void ColonyParams::validate() const
+{
+  if (scouts < 0)
+    throw std::invalid_argument(paramError("scouts", scouts, "must be >= 0"));
+  if (foragers < 0)
+    throw std::invalid_argument(paramError("foragers", foragers, "must be >= 0"));
+  if (scouts + foragers < 1 || scouts + foragers > kMaxColonyRobots)
+    throw std::invalid_argument("parameters 'scouts' + 'foragers' = " + std::to_string(scouts + foragers) +
+                                ": must be in 1.." + std::to_string(kMaxColonyRobots) + " (the limit)");
+  if (ticks < 1 || ticks > kMaxColonyTicks)
+    throw std::invalid_argument(
+        paramError("ticks", ticks, "must be in 1.." + std::to_string(kMaxColonyTicks) + " (the limit)"));
+  if (!(budget_factor > 0.0 && budget_factor <= 100.0))
+    throw std::invalid_argument(paramError("budget_factor", budget_factor, "must be in (0, 100]"));
+  if (budget_margin < 0)
+    throw std::invalid_argument(paramError("budget_margin", budget_margin, "must be >= 0"));
+  link.validate();
+}
+
+double ColonyResult::throughput() const
+{
+  return ticks > 0 ? 1000.0 * delivered() / ticks : 0.0;
+}
+
+int ColonyResult::deliveredBy(int t) const
+{
+  return static_cast<int>(std::upper_bound(delivery_ticks.begin(), delivery_ticks.end(), t) - delivery_ticks.begin());
+}
+
+double ColonyResult::idleShare() const
+{
+  int64_t idle = 0;
+  for (int i : idle_ticks)
+    idle += i;
+  const int64_t all = static_cast<int64_t>(robots) * ticks;
+  return all > 0 ? static_cast<double>(idle) / static_cast<double>(all) : 0.0;
+}
+
+ColonyResult runColony(const World& world, const TrialParams& params, const ColonyParams& cp, ColonyStrategy strategy,
+                       uint64_t seed)
+{
+  cp.validate();
+  params.validate();
+  if (world.sources().empty())
+    throw std::invalid_argument("runColony: the world has no food sources");
+  if (strategy == ColonyStrategy::Oracle)
+    return oracleColony(world, params, cp);
+  return Colony(world, params, cp, strategy, seed).run();
+}
+
+}  // namespace lab
+}  // namespace lm_nav
