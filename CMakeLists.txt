@@ -93,6 +93,7 @@ add_library(lm_nav_lab
   src/lm_lab/shortest_path.cpp
   src/lm_lab/lossy_link.cpp
   src/lm_lab/colony.cpp
+  src/lm_lab/colony_study.cpp
   src/lm_lab/off_route.cpp
   src/lm_lab/trial.cpp
   src/lm_lab/trial_csv.cpp
@@ -118,11 +119,12 @@ target_link_libraries(lm_nav_cli PUBLIC lm_nav_lab PRIVATE CLI11::CLI11)
 # link to the source tree's, the install space a copy. No source path is compiled in.
 file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION})
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/config ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/config SYMBOLIC)
-foreach(tool lm_world lm_route lm_wire_survey lm_trial lm_experiment lm_benchmark lm_camera_survey)
+foreach(tool lm_world lm_route lm_wire_survey lm_trial lm_experiment lm_benchmark lm_camera_survey lm_colony)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} lm_nav_cli)
 endforeach()
 target_sources(lm_experiment PRIVATE src/tools/experiment_shards.cpp)
+target_sources(lm_colony PRIVATE src/tools/experiment_shards.cpp)
 
 # Micro-benchmarks (Google Benchmark), run by scripts/bench.sh; never part of the tests, never
 # installed. -DLM_NAV_BUILD_BENCHMARKS=OFF builds without Google Benchmark.
@@ -196,7 +198,7 @@ install(TARGETS lm_nav_ros lm_nav_ros_vision lm_nav_route_archive lm_nav_ros_lab
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_batch lm_benchmark lm_camera_survey lm_experiment lm_follower lm_perception lm_route
+install(TARGETS lm_batch lm_benchmark lm_camera_survey lm_colony lm_experiment lm_follower lm_perception lm_route
   lm_route_store lm_scout lm_sim
   lm_trial lm_wire_survey
   lm_world
@@ -232,7 +234,7 @@ if(CATKIN_ENABLE_TESTING)
         LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
         LM_ROUTE_EXE="$<TARGET_FILE:lm_route>"
         LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_route>")
-      add_dependencies(${target} lm_route lm_trial lm_world lm_experiment lm_benchmark lm_wire_survey
+      add_dependencies(${target} lm_route lm_trial lm_world lm_experiment lm_benchmark lm_wire_survey lm_colony
         lm_camera_survey)
     endif()
   endfunction()
@@ -259,6 +261,7 @@ if(CATKIN_ENABLE_TESTING)
     test/lab/test_ablation.cpp
     test/lab/test_baselines.cpp
     test/lab/test_colony.cpp
+    test/lab/test_colony_study.cpp
     test/lab/test_coverage.cpp
     test/lab/test_generator.cpp
     test/lab/test_lossy_link.cpp

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "lm_nav/core/param_text.h"
+#include "lm_nav/lab/parallel.h"
 
 namespace lm_nav
 {
@@ -205,16 +206,10 @@ std::vector<TrialRow> runExperiment(const ExperimentParams& given, const std::fu
   const size_t per_kind = range.second - range.first;
   const size_t total = per_kind * params.kinds.size();
   std::vector<TrialRow> rows(total);
-  std::atomic<size_t> next{0};
-  std::atomic<size_t> done{0};
-  std::mutex report_mutex;
-  std::exception_ptr failure;
-  auto worker = [&]
-  {
-    WorldGenerator generator;  // one per thread
-    for (size_t i = next++; i < total; i = next++)
-    {
-      try
+  // One generator per thread: its tables and buffers go from one world to the next.
+  parallelFor<WorldGenerator>(
+      total, params.jobs,
+      [&](size_t i, WorldGenerator& generator)
       {
         // The shard's i-th trial is trial first + i % per_kind of its kind in the whole batch.
         const size_t kind_index = i / per_kind;
@@ -230,31 +225,8 @@ std::vector<TrialRow> runExperiment(const ExperimentParams& given, const std::fu
         for (FollowerOutcome& f : row.result.followers)
           f.run = f.home = Episode();
         rows[i] = std::move(row);
-      }
-      catch (...)
-      {
-        std::lock_guard<std::mutex> lock(report_mutex);
-        if (!failure)
-          failure = std::current_exception();
-        next = total;
-        return;
-      }
-      const size_t n = ++done;
-      if (progress)
-      {
-        std::lock_guard<std::mutex> lock(report_mutex);
-        progress(n, total);
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 1; j < params.jobs; ++j)
-    threads.emplace_back(worker);
-  worker();
-  for (std::thread& t : threads)
-    t.join();
-  if (failure)
-    std::rethrow_exception(failure);
+      },
+      progress);
   return rows;
 }
 

@@ -80,7 +80,26 @@ INSTANTIATE_TEST_SUITE_P(
         BadCommandLine{"lm_world", "show", "show needs exactly one world file"},
         BadCommandLine{"lm_route", "", "missing subcommand (pack, plan, stats, encode or decode)"},
         BadCommandLine{"lm_route", "stats --reverse", "unknown option '--reverse' for stats"},
-        BadCommandLine{"lm_route", "pack a b", "more than one input file"}));
+        BadCommandLine{"lm_route", "pack a b", "more than one input file"},
+        BadCommandLine{"lm_colony", "--seeds 0", "--seeds 0: must be in 1..100000"},
+        BadCommandLine{"lm_colony", "--foragers 1,x", "--foragers 'x': expected an integer in 0..256"},
+        BadCommandLine{"lm_colony", "--foragers 2,2", "--foragers 2 is given twice"},
+        BadCommandLine{"lm_colony", "--foragers 255",
+                       "parameter 'foragers' = 255: must be in 0..254 (scouts + foragers <= the limit)"},
+        BadCommandLine{"lm_colony", "--loss 0,1.5", "--loss '1.5': expected a share in [0, 1]"},
+        BadCommandLine{"lm_colony", "--vary sources", "--vary 'sources': expected KEY=V1,V2,..."},
+        BadCommandLine{"lm_colony", "--vary band=10", "parameter 'band' = '10': expected LO-HI"},
+        BadCommandLine{"lm_colony", "--arms shared,walk",
+                       "--world/--preset/--params/--arms: unknown colony arm 'walk' (expected "
+                       "shared,paper,private,search,oracle)"},
+        BadCommandLine{"lm_colony", "--policy oldest", "--policy 'oldest': expected newest, shortest or least_used"},
+        BadCommandLine{"lm_colony", "--refine maybe", "--refine 'maybe': expected yes or no"},
+        BadCommandLine{"lm_colony", "--world sources=0", "parameter 'sources' = 0: must be >= 1 for a colony"},
+        BadCommandLine{"lm_colony", "--shard 1/2", "--shard needs --out DIR (the shard's part goes there)"},
+        BadCommandLine{"lm_colony", "merge", "merge needs the shards' folders"},
+        BadCommandLine{"lm_colony", "--seeds 2 merge x",
+                       "merge takes the study's options from the shards, and its "
+                       "--out after 'merge'"}));
 
 struct HelpCase
 {
@@ -107,6 +126,10 @@ TEST(CommandLine, HelpIsStatus0OnStandardOutputWithEveryOptionAndLimit)
        {"--help",
         {"--trials", "--first-seed", "--max-ticks", "--loss", "--frame-payload", "--max-tries",
          "--trials 1..100000, --max-ticks 1..1000000"}}},
+      {"lm_colony",
+       {"--help", {"--seeds",  "--seed", "--ticks", "--scouts", "--foragers", "--headline", "--arms",
+                   "--loss",   "--vary", "--world", "--preset", "--params",   "--policy",   "--scouts-rest",
+                   "--refine", "--jobs", "--shard", "--out",    "merge",      "Limits:"}}},
       {"lm_camera_survey",
        {"--help",
         {"--trials", "--seed", "--preset", "--params", "--sweep", "--jobs", "--out", "--quiet",

@@ -291,3 +291,41 @@ TEST(LmWireSurvey, HandsEveryRouteOverALossyLinkPerShare)
   EXPECT_EQ(run("lm_wire_survey", "--trials 4").out.find("lossy link"), std::string::npos) << "only with --loss";
 }
 }  // namespace
+
+namespace
+{
+const char* kColonyStudy =
+    "--seeds 3 --ticks 700 --foragers 1,2 --headline 2 --arms shared,search,oracle --loss 0,0.5 "
+    "--world home=5:5,target_min_distance=15,target_max_distance=25,sources=2,source_amount=10 --quiet";
+
+TEST(LmColony, WritesTheStudyAndShardsMergeIntoTheSameFiles)
+{
+  const std::string dir = lm_nav::test::processTempDir() + "colony/";
+  std::filesystem::create_directories(dir);
+  const Result whole = run("lm_colony", std::string(kColonyStudy) + " --out " + dir + "whole");
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  EXPECT_NE(whole.out.find("colony (2 scouts, 2 foragers, 700 ticks, 3 seeds): food per 1000 ticks\n  shared "),
+            std::string::npos)
+      << whole.out;
+  const std::string runs = slurp(dir + "whole/runs.csv");
+  // 2 sizes x 3 arms and one loss more, 3 seeds each, and the header.
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 7 * 3);
+  EXPECT_NE(slurp(dir + "whole/report.md").find("## Against link loss (shared, 2 foragers)"), std::string::npos);
+  EXPECT_NE(slurp(dir + "whole/summary.csv").find("\n2,0,,,shared,3,"), std::string::npos);
+  EXPECT_NE(slurp(dir + "whole/food_over_time.csv").find("\nsearch,700,"), std::string::npos);
+  for (const char* k : {"1/2", "2/2"})
+  {
+    const Result part = run("lm_colony", std::string(kColonyStudy) + " --jobs 1 --shard " + k + " --out " + dir +
+                                             "part" + std::string(k).substr(0, 1));
+    ASSERT_EQ(part.status, 0) << part.err;
+  }
+  const Result merged = run("lm_colony", "merge " + dir + "part2 " + dir + "part1 --out " + dir + "merged");
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  for (const char* f : {"runs.csv", "summary.csv", "food_over_time.csv", "report.md"})
+    EXPECT_EQ(slurp(dir + "merged/" + f), slurp(dir + "whole/" + f)) << f;
+  const Result missing = run("lm_colony", "merge " + dir + "part1 --out " + dir + "merged2");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("2/2"), std::string::npos) << missing.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "merged2"));
+}
+}  // namespace

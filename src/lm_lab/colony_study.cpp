@@ -1,0 +1,738 @@
+#include "lm_nav/lab/colony_study.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "lm_nav/core/param_text.h"
+#include "lm_nav/core/rng.h"
+#include "lm_nav/lab/parallel.h"
+
+namespace lm_nav
+{
+namespace lab
+{
+using namespace core;
+
+namespace
+{
+const std::vector<ColonyArm> kArms = {{"shared", ColonyStrategy::Shared, false},
+                                      {"paper", ColonyStrategy::Shared, true},
+                                      {"private", ColonyStrategy::Private, false},
+                                      {"search", ColonyStrategy::Search, false},
+                                      {"oracle", ColonyStrategy::Oracle, false}};
+
+const ColonyArm& armNamed(const std::string& name)
+{
+  for (const ColonyArm& a : kArms)
+  {
+    if (a.name == name)
+      return a;
+  }
+  throw std::invalid_argument("unknown colony arm '" + name + "' (expected " + allColonyArms() + ")");
+}
+
+/// The most values of all the study's lists together: the study's runs grow with their product.
+constexpr size_t kMaxListValues = 64;
+
+std::string numberText(double v)
+{
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+/// A set of runs the summaries group by: one size, loss and variation.
+struct SetKey
+{
+  int foragers = 0;
+  double loss = 0.0;
+  std::string vary_key, vary_value;
+  bool operator<(const SetKey& o) const
+  {
+    return std::tie(foragers, loss, vary_key, vary_value) < std::tie(o.foragers, o.loss, o.vary_key, o.vary_value);
+  }
+};
+
+SetKey keyOf(const ColonyRunSpec& s)
+{
+  return {s.foragers, s.loss, s.vary_key, s.vary_value};
+}
+
+/// The rows of one set, per arm, in seed order.
+using ArmRows = std::map<std::string, std::vector<const ColonyRow*>>;
+
+std::map<SetKey, ArmRows> groupRows(const std::vector<ColonyRow>& rows)
+{
+  std::map<SetKey, ArmRows> sets;
+  for (const ColonyRow& r : rows)
+    sets[keyOf(r.spec)][r.spec.arm].push_back(&r);
+  for (auto& set : sets)
+  {
+    for (auto& arm : set.second)
+      std::stable_sort(arm.second.begin(), arm.second.end(),
+                       [](const ColonyRow* a, const ColonyRow* b) { return a->spec.seed < b->spec.seed; });
+  }
+  return sets;
+}
+
+template <typename Fn>
+std::vector<double> figures(const std::vector<const ColonyRow*>& rows, Fn fn)
+{
+  std::vector<double> out;
+  for (const ColonyRow* r : rows)
+    out.push_back(fn(*r));
+  return out;
+}
+
+std::vector<double> throughputs(const std::vector<const ColonyRow*>& rows)
+{
+  return figures(rows, [](const ColonyRow& r) { return r.throughput(); });
+}
+
+/// The two arms' throughputs over the seeds both ran.
+Ratio ratioOf(const ArmRows& set, const std::string& a, const std::string& b)
+{
+  const auto ia = set.find(a), ib = set.find(b);
+  if (ia == set.end() || ib == set.end())
+    return Ratio();
+  std::vector<double> x, y;
+  size_t j = 0;
+  for (const ColonyRow* r : ia->second)
+  {
+    while (j < ib->second.size() && ib->second[j]->spec.seed < r->spec.seed)
+      ++j;
+    if (j < ib->second.size() && ib->second[j]->spec.seed == r->spec.seed)
+    {
+      x.push_back(r->throughput());
+      y.push_back(ib->second[j]->throughput());
+    }
+  }
+  return pairedRatio(x, y);
+}
+
+std::string ratioText(const Ratio& r)
+{
+  if (r.n == 0 || !std::isfinite(r.value))
+    return "-";
+  return formatNumber("%.2f", r.value) + " [" + formatNumber("%.2f", r.lo) + ", " + formatNumber("%.2f", r.hi) + "]";
+}
+
+std::string estimateText(const Estimate& e, const char* fmt = "%.2f")
+{
+  return formatNumber(fmt, e.mean) + " ± " + formatNumber(fmt, e.ci95);
+}
+
+double share(double part, double whole)
+{
+  return whole > 0 ? part / whole : 0.0;
+}
+
+/// The generator parameters with one variation applied; throws std::invalid_argument naming the
+/// key and value.
+GeneratorParams varied(const GeneratorParams& base, const std::string& key, const std::string& value)
+{
+  GeneratorParams g = base;
+  if (key.empty())
+    return g;
+  if (key != "band")
+  {
+    setGeneratorParam(g, key, value);
+    return g;
+  }
+  const size_t dash = value.find('-');
+  if (dash == std::string::npos)
+    throw std::invalid_argument(paramTextError("band", value, "expected LO-HI"));
+  setGeneratorParam(g, "target_min_distance", value.substr(0, dash));
+  setGeneratorParam(g, "target_max_distance", value.substr(dash + 1));
+  return g;
+}
+
+/// The colony parameters of one run.
+ColonyParams runParams(const ColonyStudyParams& p, const ColonyRunSpec& s)
+{
+  ColonyParams cp = p.colony;
+  cp.foragers = s.foragers;
+  cp.link.loss = s.loss;
+  return cp;
+}
+
+ColonyRow rowOf(const ColonyRunSpec& spec, const ColonyResult& r, int series_step)
+{
+  ColonyRow row;
+  row.spec = spec;
+  row.ticks = r.ticks;
+  row.robots = r.robots;
+  row.delivered = r.delivered();
+  row.first_delivery = r.firstDelivery();
+  row.scout_trips = r.scout_trips;
+  row.forage_trips = r.forage_trips;
+  row.failed_trips = r.failed_trips;
+  row.lost = r.lost;
+  row.idle_share = r.idleShare();
+  row.door_waits = r.door_waits;
+  row.mean_scout_trip = r.scout_trips_home ? static_cast<double>(r.scout_trip_ticks) / r.scout_trips_home : 0.0;
+  row.mean_forage_trip = r.forage_trips_home ? static_cast<double>(r.forage_trip_ticks) / r.forage_trips_home : 0.0;
+  row.routes_stored = r.routes_stored;
+  row.stale_retired = r.stale_retired;
+  row.mean_stale_life = r.stale_retired ? static_cast<double>(r.stale_life_ticks) / r.stale_retired : 0.0;
+  row.false_stale = r.false_stale;
+  row.stale_at_end = r.stale_at_end;
+  row.link_transfers = r.link_transfers;
+  row.link_delivered = r.link_delivered;
+  row.link_damaged = r.link_damaged;
+  row.link_damaged_refused = r.link_damaged_refused;
+  row.corrupt_followed = r.corrupt_followed;
+  for (int t = series_step; t <= r.ticks; t += series_step)
+    row.series.push_back(r.deliveredBy(t));
+  return row;
+}
+
+const char* const kCsvHeader =
+    "arm,foragers,loss,vary_key,vary_value,seed,ticks,robots,delivered,throughput,first_delivery,scout_trips,"
+    "forage_trips,failed_trips,lost,idle_share,door_waits,mean_scout_trip,mean_forage_trip,routes_stored,"
+    "stale_retired,mean_stale_life,false_stale,stale_at_end,link_transfers,link_delivered,link_damaged,"
+    "link_damaged_refused,corrupt_followed,series";
+}  // namespace
+
+std::string allColonyArms()
+{
+  std::string s;
+  for (const ColonyArm& a : kArms)
+    s += (s.empty() ? "" : ",") + a.name;
+  return s;
+}
+
+std::vector<ColonyArm> parseColonyArms(const std::string& list)
+{
+  std::vector<ColonyArm> arms;
+  for (const std::string& name : splitList(list))
+  {
+    const ColonyArm& a = armNamed(name);
+    for (const ColonyArm& b : arms)
+    {
+      if (b.name == a.name)
+        throw std::invalid_argument("colony arm '" + name + "' is given twice");
+    }
+    arms.push_back(a);
+  }
+  return arms;
+}
+
+void ColonyStudyParams::validate() const
+{
+  world.validate();
+  trial.validate();
+  paper.validate();
+  colony.validate();
+  if (world.sources < 1)
+    throw std::invalid_argument(paramError("sources", world.sources, "must be >= 1 for a colony"));
+  if (arms.empty())
+    throw std::invalid_argument(paramName("arms") + " is empty");
+  if (foragers.empty())
+    throw std::invalid_argument(paramName("foragers") + " is empty");
+  for (int m : foragers)
+  {
+    if (m < 0 || colony.scouts + m > kMaxColonyRobots)
+      throw std::invalid_argument(paramError(
+          "foragers", m,
+          "must be in 0.." + std::to_string(kMaxColonyRobots - colony.scouts) + " (scouts + foragers <= the limit)"));
+  }
+  if (headline_foragers < 0 || colony.scouts + headline_foragers > kMaxColonyRobots)
+    throw std::invalid_argument(paramError("headline_foragers", headline_foragers,
+                                           "must be in 0.." + std::to_string(kMaxColonyRobots - colony.scouts)));
+  for (double p : losses)
+  {
+    if (!(p >= 0.0 && p <= 1.0))
+      throw std::invalid_argument(paramError("loss", p, "must be in [0, 1]"));
+  }
+  size_t values = foragers.size() + losses.size();
+  for (const ColonyVariation& v : variations)
+    values += v.second.size();
+  if (values > kMaxListValues)
+    throw std::invalid_argument("the study's sizes, losses and variations hold " + std::to_string(values) +
+                                " values: more than the limit of " + std::to_string(kMaxListValues));
+  if (seeds < 1 || seeds > 100000)
+    throw std::invalid_argument(paramError("seeds", seeds, "must be in 1..100000"));
+  if (jobs < 1)
+    throw std::invalid_argument(paramError("jobs", jobs, "must be >= 1"));
+  if (series_step < 1)
+    throw std::invalid_argument(paramError("series_step", series_step, "must be >= 1"));
+  shardTrials(static_cast<size_t>(seeds), shard_index, shard_count);
+  for (const ColonyVariation& v : variations)
+  {
+    for (const std::string& value : v.second)
+      varied(world, v.first, value).validate();
+  }
+}
+
+std::vector<ColonyRunSpec> planColonyRuns(const ColonyStudyParams& p)
+{
+  const auto range = shardTrials(static_cast<size_t>(p.seeds), p.shard_index, p.shard_count);
+  std::vector<ColonyRunSpec> runs;
+  auto add = [&](const std::string& arm, int m, double loss, const std::string& key, const std::string& value)
+  {
+    for (size_t i = range.first; i < range.second; ++i)
+      runs.push_back(ColonyRunSpec{arm, m, loss, key, value, p.first_seed + i});
+  };
+  for (int m : p.foragers)
+  {
+    for (const ColonyArm& a : p.arms)
+      add(a.name, m, p.colony.link.loss, "", "");
+  }
+  for (double loss : p.losses)
+  {
+    if (loss != p.colony.link.loss)
+      add("shared", p.headline_foragers, loss, "", "");
+  }
+  for (const ColonyVariation& v : p.variations)
+  {
+    for (const std::string& value : v.second)
+    {
+      for (const ColonyArm& a : p.arms)
+        add(a.name, p.headline_foragers, p.colony.link.loss, v.first, value);
+    }
+  }
+  return runs;
+}
+
+World colonyWorld(const ColonyStudyParams& p, const ColonyRunSpec& s, WorldGenerator& generator)
+{
+  const GeneratorParams g = varied(p.world, s.vary_key, s.vary_value);
+  Rng rng(s.seed);
+  return generator.generate(g, rng);
+}
+
+std::vector<ColonyRow> runColonyStudy(const ColonyStudyParams& p, const std::function<void(size_t, size_t)>& progress)
+{
+  p.validate();
+  const std::vector<ColonyRunSpec> runs = planColonyRuns(p);
+  std::vector<ColonyRow> rows(runs.size());
+  parallelFor<WorldGenerator>(
+      runs.size(), p.jobs,
+      [&](size_t i, WorldGenerator& generator)
+      {
+        const ColonyRunSpec& s = runs[i];
+        const ColonyArm& arm = armNamed(s.arm);
+        const World world = colonyWorld(p, s, generator);
+        const ColonyResult r = runColony(world, arm.paper ? p.paper : p.trial, runParams(p, s), arm.strategy, s.seed);
+        rows[i] = rowOf(s, r, p.series_step);
+      },
+      progress);
+  return rows;
+}
+
+std::string colonyRowsCsv(const std::vector<ColonyRow>& rows)
+{
+  std::ostringstream os;
+  os << kCsvHeader << '\n';
+  for (const ColonyRow& r : rows)
+  {
+    os << r.spec.arm << ',' << r.spec.foragers << ',' << numberText(r.spec.loss) << ',' << r.spec.vary_key << ','
+       << r.spec.vary_value << ',' << r.spec.seed << ',' << r.ticks << ',' << r.robots << ',' << r.delivered << ','
+       << formatNumber("%.3f", r.throughput()) << ',' << r.first_delivery << ',' << r.scout_trips << ','
+       << r.forage_trips << ',' << r.failed_trips << ',' << r.lost << ',' << formatNumber("%.6f", r.idle_share) << ','
+       << r.door_waits << ',' << formatNumber("%.3f", r.mean_scout_trip) << ','
+       << formatNumber("%.3f", r.mean_forage_trip) << ',' << r.routes_stored << ',' << r.stale_retired << ','
+       << formatNumber("%.3f", r.mean_stale_life) << ',' << r.false_stale << ',' << r.stale_at_end << ','
+       << r.link_transfers << ',' << r.link_delivered << ',' << r.link_damaged << ',' << r.link_damaged_refused << ','
+       << r.corrupt_followed << ',';
+    for (size_t k = 0; k < r.series.size(); ++k)
+      os << (k ? ";" : "") << r.series[k];
+    os << '\n';
+  }
+  return os.str();
+}
+
+std::vector<ColonyRow> parseColonyRowsCsv(const std::string& text, const std::string& file)
+{
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line != kCsvHeader)
+    throw std::runtime_error(file + ": line 1: expected the header '" + std::string(kCsvHeader) + "'");
+  std::vector<ColonyRow> rows;
+  int number = 1;
+  while (std::getline(in, line))
+  {
+    ++number;
+    const std::vector<std::string> f = splitList(line);
+    const std::string where = file + ": line " + std::to_string(number) + ": ";
+    if (f.size() != 30)
+      throw std::runtime_error(where + "expected 30 columns, got " + std::to_string(f.size()));
+    size_t col = 0;
+    auto integer = [&]() -> int64_t
+    {
+      const auto v = parseInt64(f[col]);
+      if (!v)
+        throw std::runtime_error(where + "column " + std::to_string(col + 1) + ": expected an integer, got '" + f[col] +
+                                 "'");
+      ++col;
+      return *v;
+    };
+    auto number_of = [&]() -> double
+    {
+      const auto v = parseNumber(f[col]);
+      if (!v)
+        throw std::runtime_error(where + "column " + std::to_string(col + 1) + ": expected a number, got '" + f[col] +
+                                 "'");
+      ++col;
+      return *v;
+    };
+    ColonyRow r;
+    r.spec.arm = f[col++];
+    armNamed(r.spec.arm);
+    r.spec.foragers = static_cast<int>(integer());
+    r.spec.loss = number_of();
+    r.spec.vary_key = f[col++];
+    r.spec.vary_value = f[col++];
+    r.spec.seed = static_cast<uint64_t>(integer());
+    r.ticks = static_cast<int>(integer());
+    r.robots = static_cast<int>(integer());
+    r.delivered = static_cast<int>(integer());
+    number_of();  // throughput: made from delivered and ticks
+    r.first_delivery = static_cast<int>(integer());
+    r.scout_trips = static_cast<int>(integer());
+    r.forage_trips = static_cast<int>(integer());
+    r.failed_trips = static_cast<int>(integer());
+    r.lost = static_cast<int>(integer());
+    r.idle_share = number_of();
+    r.door_waits = static_cast<int>(integer());
+    r.mean_scout_trip = number_of();
+    r.mean_forage_trip = number_of();
+    r.routes_stored = static_cast<int>(integer());
+    r.stale_retired = static_cast<int>(integer());
+    r.mean_stale_life = number_of();
+    r.false_stale = static_cast<int>(integer());
+    r.stale_at_end = static_cast<int>(integer());
+    r.link_transfers = static_cast<int>(integer());
+    r.link_delivered = static_cast<int>(integer());
+    r.link_damaged = static_cast<int>(integer());
+    r.link_damaged_refused = static_cast<int>(integer());
+    r.corrupt_followed = static_cast<int>(integer());
+    for (const std::string& item : f[col].empty() ? std::vector<std::string>() : splitList(f[col], ';'))
+    {
+      const auto v = parseInt64(item);
+      if (!v)
+        throw std::runtime_error(where + "column 30: expected integers separated by ';', got '" + f[col] + "'");
+      r.series.push_back(static_cast<int>(*v));
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+Estimate meanOf(const std::vector<double>& v)
+{
+  Estimate e;
+  e.n = v.size();
+  if (v.empty())
+    return e;
+  double sum = 0.0;
+  for (double x : v)
+    sum += x;
+  e.mean = sum / static_cast<double>(v.size());
+  if (v.size() < 2)
+    return e;
+  double ss = 0.0;
+  for (double x : v)
+    ss += (x - e.mean) * (x - e.mean);
+  e.ci95 = 1.96 * std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+  return e;
+}
+
+Ratio pairedRatio(const std::vector<double>& a, const std::vector<double>& b)
+{
+  Ratio r;
+  r.n = std::min(a.size(), b.size());
+  if (r.n == 0)
+    return r;
+  auto ratio = [&](const std::vector<size_t>& idx)
+  {
+    double x = 0.0, y = 0.0;
+    for (size_t i : idx)
+    {
+      x += a[i];
+      y += b[i];
+    }
+    return y > 0.0 ? x / y : std::numeric_limits<double>::infinity();
+  };
+  std::vector<size_t> idx(r.n);
+  for (size_t i = 0; i < r.n; ++i)
+    idx[i] = i;
+  r.value = ratio(idx);
+  Rng rng(1);
+  constexpr int kResamples = 2000;
+  std::vector<double> draws;
+  draws.reserve(kResamples);
+  for (int k = 0; k < kResamples; ++k)
+  {
+    for (size_t& i : idx)
+      i = static_cast<size_t>(rng.uniformInt(0, static_cast<int>(r.n) - 1));
+    draws.push_back(ratio(idx));
+  }
+  std::sort(draws.begin(), draws.end());
+  r.lo = draws[static_cast<size_t>(0.025 * kResamples)];
+  r.hi = draws[static_cast<size_t>(0.975 * kResamples) - 1];
+  return r;
+}
+
+std::string colonySummaryCsv(const std::vector<ColonyRow>& rows)
+{
+  std::ostringstream os;
+  os << "foragers,loss,vary_key,vary_value,arm,seeds,throughput,throughput_ci95,vs_search,vs_search_lo,vs_search_hi,"
+        "vs_oracle,vs_oracle_lo,vs_oracle_hi,first_delivery,failed_share,lost_robots,idle_share,mean_forage_trip,"
+        "mean_stale_life,corrupt_followed\n";
+  for (const auto& set : groupRows(rows))
+  {
+    for (const ColonyArm& a : kArms)
+    {
+      const auto it = set.second.find(a.name);
+      if (it == set.second.end())
+        continue;
+      const auto& rs = it->second;
+      const Estimate thr = meanOf(throughputs(rs));
+      const Ratio vs_search = ratioOf(set.second, a.name, "search");
+      const Ratio vs_oracle = ratioOf(set.second, a.name, "oracle");
+      const Estimate first = meanOf(figures(rs, [](const ColonyRow& r) { return r.first_delivery; }));
+      const Estimate failed =
+          meanOf(figures(rs, [](const ColonyRow& r) { return share(r.failed_trips, r.scout_trips + r.forage_trips); }));
+      const Estimate lost = meanOf(figures(rs, [](const ColonyRow& r) { return r.lost; }));
+      const Estimate idle = meanOf(figures(rs, [](const ColonyRow& r) { return r.idle_share; }));
+      const Estimate trip = meanOf(figures(rs, [](const ColonyRow& r) { return r.mean_forage_trip; }));
+      const Estimate stale = meanOf(figures(rs, [](const ColonyRow& r) { return r.mean_stale_life; }));
+      int corrupt = 0;
+      for (const ColonyRow* r : rs)
+        corrupt += r->corrupt_followed;
+      auto finite = [](double v) { return std::isfinite(v) ? formatNumber("%.3f", v) : std::string(); };
+      os << set.first.foragers << ',' << numberText(set.first.loss) << ',' << set.first.vary_key << ','
+         << set.first.vary_value << ',' << a.name << ',' << rs.size() << ',' << formatNumber("%.3f", thr.mean) << ','
+         << formatNumber("%.3f", thr.ci95) << ',' << (vs_search.n ? finite(vs_search.value) : "") << ','
+         << (vs_search.n ? finite(vs_search.lo) : "") << ',' << (vs_search.n ? finite(vs_search.hi) : "") << ','
+         << (vs_oracle.n ? finite(vs_oracle.value) : "") << ',' << (vs_oracle.n ? finite(vs_oracle.lo) : "") << ','
+         << (vs_oracle.n ? finite(vs_oracle.hi) : "") << ',' << formatNumber("%.1f", first.mean) << ','
+         << formatNumber("%.4f", failed.mean) << ',' << formatNumber("%.3f", lost.mean) << ','
+         << formatNumber("%.4f", idle.mean) << ',' << formatNumber("%.1f", trip.mean) << ','
+         << formatNumber("%.1f", stale.mean) << ',' << corrupt << '\n';
+    }
+  }
+  return os.str();
+}
+
+std::string colonyFoodCsv(const ColonyStudyParams& p, const std::vector<ColonyRow>& rows)
+{
+  std::ostringstream os;
+  os << "arm,tick,delivered_mean,delivered_ci95\n";
+  const auto sets = groupRows(rows);
+  const auto it = sets.find(SetKey{p.headline_foragers, p.colony.link.loss, "", ""});
+  if (it == sets.end())
+    return os.str();
+  for (const ColonyArm& a : kArms)
+  {
+    const auto arm = it->second.find(a.name);
+    if (arm == it->second.end() || arm->second.empty())
+      continue;
+    const size_t points = arm->second.front()->series.size();
+    for (size_t k = 0; k < points; ++k)
+    {
+      std::vector<double> v;
+      for (const ColonyRow* r : arm->second)
+        v.push_back(k < r->series.size() ? r->series[k] : 0.0);
+      const Estimate e = meanOf(v);
+      os << a.name << ',' << (k + 1) * static_cast<size_t>(p.series_step) << ',' << formatNumber("%.3f", e.mean) << ','
+         << formatNumber("%.3f", e.ci95) << '\n';
+    }
+  }
+  return os.str();
+}
+
+namespace
+{
+/// One set's table: an arm a line.
+std::string setTable(const ArmRows& set)
+{
+  std::ostringstream os;
+  os << "| arm | food / 1000 ticks | x search | x oracle | first delivery | failed trips | lost robots | idle | "
+        "foraging trip |\n";
+  os << "|---|---:|---|---|---:|---:|---:|---:|---:|\n";
+  for (const ColonyArm& a : kArms)
+  {
+    const auto it = set.find(a.name);
+    if (it == set.end())
+      continue;
+    const auto& rs = it->second;
+    const Estimate first = meanOf(figures(rs, [](const ColonyRow& r) { return r.first_delivery; }));
+    double failed = 0, trips = 0, lost = 0;
+    for (const ColonyRow* r : rs)
+    {
+      failed += r->failed_trips;
+      trips += r->scout_trips + r->forage_trips;
+      lost += r->lost;
+    }
+    const Estimate idle = meanOf(figures(rs, [](const ColonyRow& r) { return r.idle_share; }));
+    const Estimate trip = meanOf(figures(rs, [](const ColonyRow& r) { return r.mean_forage_trip; }));
+    os << "| " << a.name << " | " << estimateText(meanOf(throughputs(rs))) << " | "
+       << (a.name == "search" ? "1" : ratioText(ratioOf(set, a.name, "search"))) << " | "
+       << (a.name == "oracle" ? "1" : ratioText(ratioOf(set, a.name, "oracle"))) << " | "
+       << formatNumber("%.0f", first.mean) << " | " << formatNumber("%.1f", 100.0 * share(failed, trips)) << " % | "
+       << formatNumber("%.2f", lost / static_cast<double>(rs.size())) << " | "
+       << formatNumber("%.0f", 100.0 * idle.mean) << " % | "
+       << (trip.mean > 0 ? formatNumber("%.0f", trip.mean) : std::string("-")) << " |\n";
+  }
+  return os.str();
+}
+
+bool overlaps(const Estimate& a, const Estimate& b)
+{
+  return a.mean - a.ci95 <= b.mean + b.ci95 && b.mean - b.ci95 <= a.mean + a.ci95;
+}
+}  // namespace
+
+std::string colonyHeadline(const ColonyStudyParams& p, const std::vector<ColonyRow>& rows)
+{
+  const auto sets = groupRows(rows);
+  const auto it = sets.find(SetKey{p.headline_foragers, p.colony.link.loss, "", ""});
+  if (it == sets.end())
+    return "colony: no runs at the headline size\n";
+  std::ostringstream os;
+  os << "colony (" << p.colony.scouts << " scouts, " << p.headline_foragers << " foragers, " << p.colony.ticks
+     << " ticks, " << p.seeds << " seeds): food per 1000 ticks\n";
+  for (const ColonyArm& a : kArms)
+  {
+    const auto arm = it->second.find(a.name);
+    if (arm == it->second.end())
+      continue;
+    os << "  " << a.name << std::string(9 - std::min<size_t>(8, a.name.size()), ' ')
+       << estimateText(meanOf(throughputs(arm->second)));
+    if (a.name != "search" && it->second.count("search"))
+      os << "   x search " << ratioText(ratioOf(it->second, a.name, "search"));
+    if (a.name != "oracle" && it->second.count("oracle"))
+      os << "   x oracle " << ratioText(ratioOf(it->second, a.name, "oracle"));
+    os << '\n';
+  }
+  return os.str();
+}
+
+std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow>& rows)
+{
+  const auto sets = groupRows(rows);
+  std::ostringstream os;
+  os << "# lm_nav colony\n\n";
+  os << p.colony.scouts << " scouts and M foragers (the search, private and oracle arms have as many robots, "
+     << "all of one kind), " << p.colony.ticks << " ticks a run, " << p.seeds << " seeds from " << p.first_seed
+     << ", the same worlds for every arm; " << p.world.sources << " food sources of " << p.world.source_amount
+     << " units, " << numberText(p.world.target_min_distance) << "-" << numberText(p.world.target_max_distance)
+     << " cells from the nest; route policy " << toString(p.colony.policy) << ", scouts "
+     << (p.colony.scouts_rest ? "rest while a route is live" : "keep searching") << ", refine "
+     << (p.colony.refine ? "on" : "off") << ". Intervals are 95 %: ± 1.96 standard errors over the seeds for the "
+     << "means, 2000 bootstrap resamples of the seeds for the ratios.\n\n";
+  os << "Arms: **shared** the colony (scouts hand routes to the store, foragers follow them); **paper** the same "
+        "with the paper preset's robots; **private** no sharing, each robot searches and then forages with its "
+        "own routes; **search** no memory, every trip a search; **oracle** the bound: every robot on shortest "
+        "paths from ground truth, a cell a tick, never in another's way.\n\n";
+
+  const auto head = sets.find(SetKey{p.headline_foragers, p.colony.link.loss, "", ""});
+  if (head != sets.end())
+  {
+    os << "## At " << p.headline_foragers << " foragers\n\n" << setTable(head->second) << '\n';
+  }
+
+  os << "## Against colony size\n\n";
+  os << "| foragers | shared | private | search | oracle | shared x search | shared x oracle | intervals apart |\n";
+  os << "|---:|---:|---:|---:|---:|---|---|---|\n";
+  for (int m : p.foragers)
+  {
+    const auto it = sets.find(SetKey{m, p.colony.link.loss, "", ""});
+    if (it == sets.end())
+      continue;
+    auto thr = [&](const std::string& arm)
+    {
+      const auto a = it->second.find(arm);
+      return a == it->second.end() ? Estimate() : meanOf(throughputs(a->second));
+    };
+    const Estimate sh = thr("shared"), se = thr("search");
+    os << "| " << m << " | " << estimateText(sh) << " | " << estimateText(thr("private")) << " | " << estimateText(se)
+       << " | " << estimateText(thr("oracle")) << " | " << ratioText(ratioOf(it->second, "shared", "search")) << " | "
+       << ratioText(ratioOf(it->second, "shared", "oracle")) << " | " << (overlaps(sh, se) ? "no" : "yes") << " |\n";
+  }
+  os << '\n';
+
+  if (p.losses.size() > 1 || (p.losses.size() == 1 && p.losses.front() != p.colony.link.loss))
+  {
+    os << "## Against link loss (shared, " << p.headline_foragers << " foragers)\n\n";
+    os << "| loss | food / 1000 ticks | of loss " << numberText(p.colony.link.loss)
+       << " | routes handed over | damaged frames refused | corrupted routes followed |\n";
+    os << "|---:|---:|---:|---:|---:|---:|\n";
+    std::vector<double> losses = p.losses;
+    if (std::find(losses.begin(), losses.end(), p.colony.link.loss) == losses.end())
+      losses.insert(losses.begin(), p.colony.link.loss);
+    const auto base = sets.find(SetKey{p.headline_foragers, p.colony.link.loss, "", ""});
+    double base_thr = 0.0;
+    if (base != sets.end() && base->second.count("shared"))
+      base_thr = meanOf(throughputs(base->second.at("shared"))).mean;
+    for (double loss : losses)
+    {
+      const auto it = sets.find(SetKey{p.headline_foragers, loss, "", ""});
+      if (it == sets.end() || !it->second.count("shared"))
+        continue;
+      const auto& rs = it->second.at("shared");
+      int sent = 0, taken = 0, damaged = 0, refused = 0, corrupt = 0;
+      for (const ColonyRow* r : rs)
+      {
+        sent += r->link_transfers;
+        taken += r->link_delivered;
+        damaged += r->link_damaged;
+        refused += r->link_damaged_refused;
+        corrupt += r->corrupt_followed;
+      }
+      const Estimate e = meanOf(throughputs(rs));
+      os << "| " << numberText(loss) << " | " << estimateText(e) << " | "
+         << formatNumber("%.0f", 100.0 * share(e.mean, base_thr)) << " % | " << taken << " of " << sent << " | "
+         << refused << " of " << damaged << " | " << corrupt << " |\n";
+    }
+    os << '\n';
+  }
+
+  for (const ColonyVariation& v : p.variations)
+  {
+    os << "## Against " << v.first << " (" << p.headline_foragers << " foragers)\n\n";
+    for (const std::string& value : v.second)
+    {
+      const auto it = sets.find(SetKey{p.headline_foragers, p.colony.link.loss, v.first, value});
+      if (it == sets.end())
+        continue;
+      os << "### " << v.first << " = " << value << "\n\n" << setTable(it->second) << '\n';
+    }
+  }
+
+  os << "## Goals\n\n";
+  if (head != sets.end() && head->second.count("shared"))
+  {
+    const Ratio s = ratioOf(head->second, "shared", "search");
+    const Ratio o = ratioOf(head->second, "shared", "oracle");
+    os << "- At " << p.headline_foragers << " foragers, sharing against no sharing (search): " << ratioText(s)
+       << " (goal 2): " << (s.n && s.lo >= 2.0 ? "met" : "missed") << ".\n";
+    os << "- Against the oracle: " << ratioText(o) << " (goal 0.5): " << (o.n && o.lo >= 0.5 ? "met" : "missed")
+       << ".\n";
+    const auto& sh = head->second.at("shared");
+    const Estimate trip = meanOf(figures(sh, [](const ColonyRow& r) { return r.mean_forage_trip; }));
+    const Estimate idle = meanOf(figures(sh, [](const ColonyRow& r) { return r.idle_share; }));
+    const Estimate first = meanOf(figures(sh, [](const ColonyRow& r) { return r.first_delivery; }));
+    os << "- Why: a foraging trip takes " << formatNumber("%.0f", trip.mean) << " ticks (the route repeats the "
+       << "scout's random walk, loops and all, out and back); the first route reaches the store at tick "
+       << formatNumber("%.0f", first.mean) << " on average, and the colony's robots are idle "
+       << formatNumber("%.0f", 100.0 * idle.mean) << " % of the time (foragers before the first route, scouts "
+       << "while a route is live).\n";
+  }
+  int corrupt = 0;
+  for (const ColonyRow& r : rows)
+    corrupt += r.corrupt_followed;
+  os << "- Corrupted routes followed, over every run: " << corrupt << " (goal 0).\n";
+  return os.str();
+}
+
+}  // namespace lab
+}  // namespace lm_nav
