@@ -135,6 +135,17 @@ run_main() {
   /usr/bin/python3 "${repo}/scripts/reproduction.py" compare "${out}/paper_experiment" "${out}/experiment" \
     --out "${out}"
   echo "report: ${out}/reproduction.md, ${out}/reproduction.png"
+  echo
+  local colony_seeds=${LM_NAV_COLONY_SEEDS:-20}
+  echo "== the foraging colony: 2 scouts and 1-32 foragers sharing routes, food 60-90 cells from the nest,"
+  echo "   against no sharing and the oracle on the same ${colony_seeds} worlds, and over a lossy link"
+  "$(bin lm_colony)" --seeds "${colony_seeds}" --loss 0,0.1,0.3,0.5 --vary "sources=1,6;band=30-50" --quiet \
+    --out "${out}/colony"
+  /usr/bin/python3 "${repo}/scripts/plot_colony.py" "${out}/colony" > /dev/null
+  echo "report: ${out}/colony/report.md, plots: ${out}/colony/colony_{food,size,ratio,loss}.png"
+  echo "-- the same colony with scouts that keep searching and foragers on the shortest route:"
+  "$(bin lm_colony)" --seeds "${colony_seeds}" --foragers 8 --arms shared,search,oracle --scouts-idle search \
+    --policy shortest --quiet | sed -n 2p
 }
 
 # doc/reproduction.md from its runs: every reading of the paper with its measured effect.

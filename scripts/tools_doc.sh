@@ -22,7 +22,7 @@ end='<!-- END: written by scripts/tools_doc.sh -->'
 generated() {
   echo "${begin}"
   for cmd in "lm_world" "lm_world generate" "lm_world show" "lm_route" "lm_trial" "lm_experiment" \
-    "lm_experiment merge" "lm_camera_survey" "lm_wire_survey" "lm_benchmark"; do
+    "lm_experiment merge" "lm_colony" "lm_colony merge" "lm_camera_survey" "lm_wire_survey" "lm_benchmark"; do
     local tool=${cmd%% *} sub=${cmd#* }
     [ "${sub}" = "${cmd}" ] && sub=""
     printf '\n### `%s --help`\n\n```text\n' "${cmd}"

@@ -27,6 +27,8 @@ const std::vector<std::pair<ColonyStrategy, const char*>> kStrategyNames = {{Col
                                                                             {ColonyStrategy::Private, "private"},
                                                                             {ColonyStrategy::Search, "search"},
                                                                             {ColonyStrategy::Oracle, "oracle"}};
+const std::vector<std::pair<ScoutIdle, const char*>> kScoutIdleNames = {
+    {ScoutIdle::Rest, "rest"}, {ScoutIdle::Search, "search"}, {ScoutIdle::Forage, "forage"}};
 const std::vector<std::pair<RoutePolicy, const char*>> kPolicyNames = {
     {RoutePolicy::Newest, "newest"}, {RoutePolicy::Shortest, "shortest"}, {RoutePolicy::LeastUsed, "least_used"}};
 
@@ -239,10 +241,10 @@ private:
     switch (strategy_)
     {
       case ColonyStrategy::Shared:
-        if (r.scout)
-          search = !cp_.scouts_rest || !store.anyLive();
-        else
+        if (!r.scout || cp_.scouts_idle == ScoutIdle::Forage)
           route = store.pick(cp_.policy);
+        if (r.scout && route < 0)
+          search = cp_.scouts_idle == ScoutIdle::Search || !store.anyLive();
         break;
       case ColonyStrategy::Private:
         route = store.pick(cp_.policy);
@@ -573,6 +575,16 @@ const char* toString(RoutePolicy p)
 std::optional<RoutePolicy> parseRoutePolicy(const std::string& text)
 {
   return parseName(kPolicyNames, text);
+}
+
+const char* toString(ScoutIdle s)
+{
+  return nameOf(kScoutIdleNames, s);
+}
+
+std::optional<ScoutIdle> parseScoutIdle(const std::string& text)
+{
+  return parseName(kScoutIdleNames, text);
 }
 
 void ColonyParams::validate() const

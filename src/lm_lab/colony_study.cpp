@@ -626,8 +626,11 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
      << ", the same worlds for every arm; " << p.world.sources << " food sources of " << p.world.source_amount
      << " units, " << numberText(p.world.target_min_distance) << "-" << numberText(p.world.target_max_distance)
      << " cells from the nest; route policy " << toString(p.colony.policy) << ", scouts "
-     << (p.colony.scouts_rest ? "rest while a route is live" : "keep searching") << ", refine "
-     << (p.colony.refine ? "on" : "off") << ". Intervals are 95 %: ± 1.96 standard errors over the seeds for the "
+     << (p.colony.scouts_idle == ScoutIdle::Rest     ? "rest while a route is live"
+         : p.colony.scouts_idle == ScoutIdle::Search ? "search again while a route is live"
+                                                     : "forage while a route is live")
+     << ", refine " << (p.colony.refine ? "on" : "off")
+     << ". Intervals are 95 %: ± 1.96 standard errors over the seeds for the "
      << "means, 2000 bootstrap resamples of the seeds for the ratios.\n\n";
   os << "Arms: **shared** the colony (scouts hand routes to the store, foragers follow them); **paper** the same "
         "with the paper preset's robots; **private** no sharing, each robot searches and then forages with its "
@@ -709,6 +712,22 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
   }
 
   os << "## Goals\n\n";
+  {
+    std::string apart, not_apart;
+    for (int m : p.foragers)
+    {
+      const auto it = sets.find(SetKey{m, p.colony.link.loss, "", ""});
+      if (m < 2 || it == sets.end() || !it->second.count("shared") || !it->second.count("search"))
+        continue;
+      const Estimate sh = meanOf(throughputs(it->second.at("shared")));
+      const Estimate se = meanOf(throughputs(it->second.at("search")));
+      std::string& into = sh.mean > se.mean && !overlaps(sh, se) ? apart : not_apart;
+      into += (into.empty() ? "" : ", ") + std::to_string(m);
+    }
+    os << "- Sharing above no sharing (search) with intervals apart, at every size from 2: "
+       << (not_apart.empty() ? "met" : "missed") << " (apart at " << (apart.empty() ? "none" : apart) << "; not at "
+       << (not_apart.empty() ? "none" : not_apart) << ").\n";
+  }
   if (head != sets.end() && head->second.count("shared"))
   {
     const Ratio s = ratioOf(head->second, "shared", "search");
@@ -726,6 +745,22 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
        << formatNumber("%.0f", first.mean) << " on average, and the colony's robots are idle "
        << formatNumber("%.0f", 100.0 * idle.mean) << " % of the time (foragers before the first route, scouts "
        << "while a route is live).\n";
+    if (trip.mean > 0.0 && !sh.empty())
+    {
+      // The most the routes as they are could give: every robot on a trip of that length, back to
+      // back from the first tick, none idle, none failing.
+      const double bound = 1000.0 * sh.front()->robots / trip.mean;
+      const auto search = head->second.find("search");
+      const auto oracle = head->second.find("oracle");
+      os << "- The routes' own limit: " << sh.front()->robots << " robots on trips of "
+         << formatNumber("%.0f", trip.mean) << " ticks back to back, none idle, would deliver "
+         << formatNumber("%.1f", bound) << " per 1000 ticks";
+      if (search != head->second.end())
+        os << ", " << formatNumber("%.2f", bound / meanOf(throughputs(search->second)).mean) << " x search";
+      if (oracle != head->second.end())
+        os << ", " << formatNumber("%.2f", bound / meanOf(throughputs(oracle->second)).mean) << " x the oracle";
+      os << ": a goal beyond that needs shorter routes, not less idling.\n";
+    }
   }
   int corrupt = 0;
   for (const ColonyRow& r : rows)

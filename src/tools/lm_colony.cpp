@@ -59,7 +59,7 @@ struct StudyOptions
   long ticks = 5000;
   long scouts = 2;
   long headline = 8;
-  std::optional<std::string> foragers, arms, loss, vary, world, preset, params, policy, scouts_rest, refine;
+  std::optional<std::string> foragers, arms, loss, vary, world, preset, params, policy, scouts_idle, refine;
 };
 
 lm_nav::tools::Fields fields(const StudyOptions& o)
@@ -72,7 +72,7 @@ lm_nav::tools::Fields fields(const StudyOptions& o)
   const std::vector<std::pair<const char*, const std::optional<std::string>*>> texts = {
       {"foragers", &o.foragers}, {"arms", &o.arms},     {"loss", &o.loss},
       {"vary", &o.vary},         {"world", &o.world},   {"preset", &o.preset},
-      {"params", &o.params},     {"policy", &o.policy}, {"scouts-rest", &o.scouts_rest},
+      {"params", &o.params},     {"policy", &o.policy}, {"scouts-idle", &o.scouts_idle},
       {"refine", &o.refine}};
   for (const auto& t : texts)
   {
@@ -116,8 +116,8 @@ StudyOptions fromFields(const lm_nav::tools::ShardManifest& m)
       o.params = v;
     else if (k == "policy")
       o.policy = v;
-    else if (k == "scouts-rest")
-      o.scouts_rest = v;
+    else if (k == "scouts-idle")
+      o.scouts_idle = v;
     else if (k == "refine")
       o.refine = v;
     else
@@ -224,7 +224,13 @@ lab::ColonyStudyParams configure(const StudyOptions& o)
       throw UsageError("--policy '" + *o.policy + "': expected newest, shortest or least_used");
     p.colony.policy = *policy;
   }
-  p.colony.scouts_rest = yesNo("scouts-rest", o.scouts_rest, true);
+  if (o.scouts_idle)
+  {
+    const auto idle = lab::parseScoutIdle(*o.scouts_idle);
+    if (!idle)
+      throw UsageError("--scouts-idle '" + *o.scouts_idle + "': expected rest, search or forage");
+    p.colony.scouts_idle = *idle;
+  }
   p.colony.refine = yesNo("refine", o.refine, true);
   lm_nav::cli::checkSeedRange("--seed", o.seed, "--seeds", static_cast<uint64_t>(o.seeds));
   try
@@ -360,8 +366,8 @@ int main(int argc, char** argv)
         .text("preset", "P", o.preset, "the robots' preset: a name (lm_nav, the default; paper) or a YAML file")
         .text("params", "SPEC", o.params, "trial parameters over the preset, key=value,...")
         .text("policy", "P", o.policy, "the route a forager takes: newest (default), shortest, least_used")
-        .text("scouts-rest", "yes|no", o.scouts_rest,
-              "scouts wait while a route is live (yes, the default) or keep searching")
+        .text("scouts-idle", "MODE", o.scouts_idle,
+              "what scouts do while a route is live: rest (the default), search, forage")
         .text("refine", "yes|no", o.refine,
               "a forager that got to food in fewer steps stores its own way (yes, the default)")
         .integer("jobs", "J", jobs, 1, lab::kMaxJobs,

@@ -134,6 +134,26 @@ TEST(Colony, EachStrategyUsesRoutesAsItSays)
   }
 }
 
+TEST(Colony, WhatScoutsDoWhileARouteIsLive)
+{
+  const World w = colonyWorld(2, 3, 50);
+  ColonyParams cp = smallColony();
+  const ColonyResult rest = runColony(w, TrialParams(), cp, ColonyStrategy::Shared, 1);
+  cp.scouts_idle = lm_nav::lab::ScoutIdle::Search;
+  const ColonyResult search = runColony(w, TrialParams(), cp, ColonyStrategy::Shared, 1);
+  cp.scouts_idle = lm_nav::lab::ScoutIdle::Forage;
+  const ColonyResult forage = runColony(w, TrialParams(), cp, ColonyStrategy::Shared, 1);
+  // Resting scouts sit out while the first routes are live; searching ones bring more routes in;
+  // foraging ones take trips on stored routes beside the foragers.
+  EXPECT_GT(search.scout_trips, rest.scout_trips);
+  EXPECT_GT(search.routes_stored, rest.routes_stored);
+  EXPECT_GT(forage.forage_trips, rest.forage_trips);
+  EXPECT_LT(forage.idle_ticks[0] + forage.idle_ticks[1], rest.idle_ticks[0] + rest.idle_ticks[1]);
+  EXPECT_EQ(search.idle_ticks[0] + search.idle_ticks[1], 0);
+  for (auto s : {lm_nav::lab::ScoutIdle::Rest, lm_nav::lab::ScoutIdle::Search, lm_nav::lab::ScoutIdle::Forage})
+    EXPECT_EQ(lm_nav::lab::parseScoutIdle(toString(s)), s);
+}
+
 TEST(Colony, ForagersWithoutScoutsWaitAtTheNest)
 {
   const World w = colonyWorld(2, 3, 50);

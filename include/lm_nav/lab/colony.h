@@ -41,6 +41,16 @@ enum class RoutePolicy
 const char* toString(RoutePolicy p);
 std::optional<RoutePolicy> parseRoutePolicy(const std::string& text);
 
+/// What a scout of the shared colony does at the nest while the store holds a live route.
+enum class ScoutIdle
+{
+  Rest,    ///< it waits (the issue's colony)
+  Search,  ///< it searches again: the store gathers routes to choose from
+  Forage   ///< it forages on a stored route, as a forager does
+};
+const char* toString(ScoutIdle s);
+std::optional<ScoutIdle> parseScoutIdle(const std::string& text);
+
 /// The most robots (scouts and foragers) of one colony, and its longest run.
 constexpr int kMaxColonyRobots = 256;
 constexpr int kMaxColonyTicks = 1000000;
@@ -51,9 +61,9 @@ struct ColonyParams
   int foragers = 8;  ///< M
   int ticks = 5000;  ///< the run's length
   RoutePolicy policy = RoutePolicy::Newest;
-  /// Shared: a scout at the nest waits while the store holds a live route (it searches again when
-  /// none is left); false: scouts keep searching, and the store gathers routes to choose from.
-  bool scouts_rest = true;
+  /// Shared: what a scout at the nest does while the store holds a live route (with none left it
+  /// searches again).
+  ScoutIdle scouts_idle = ScoutIdle::Rest;
   /// A forager's outbound budget: budget_factor x the route's scout steps + budget_margin actions,
   /// at most the trial's max_ticks (it gives up sooner on a route whose food is gone).
   double budget_factor = 2.0;
