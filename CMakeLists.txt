@@ -20,7 +20,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-add_message_files(FILES Command.msg CompactRoute.msg FollowerResult.msg Landmark.msg Observation.msg PackedRoute.msg
+add_message_files(FILES ColonyDelivery.msg ColonyResult.msg Command.msg CompactRoute.msg FollowerResult.msg Landmark.msg Observation.msg PackedRoute.msg
   RobotStatus.msg RouteEntry.msg ScoutResult.msg Trial.msg TrialResult.msg)
 add_service_files(FILES GetRoute.srv LoadWorld.srv Reset.srv StoreRoute.srv)
 generate_messages(DEPENDENCIES std_msgs)
@@ -184,6 +184,10 @@ target_link_libraries(lm_follower lm_nav_ros)
 add_executable(lm_perception src/lm_perception/main.cpp)
 lm_nav_ros_target(lm_perception)
 target_link_libraries(lm_perception lm_nav_ros_vision lm_nav_lab)
+add_executable(lm_colony_sim src/lm_colony_sim/main.cpp)
+lm_nav_ros_target(lm_colony_sim)
+target_link_libraries(lm_colony_sim lm_nav_ros lm_nav_lab)
+
 add_executable(lm_route_store src/lm_route_store/main.cpp)
 lm_nav_ros_target(lm_route_store)
 target_link_libraries(lm_route_store lm_nav_route_archive)
@@ -198,7 +202,7 @@ install(TARGETS lm_nav_ros lm_nav_ros_vision lm_nav_route_archive lm_nav_ros_lab
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS lm_batch lm_benchmark lm_camera_survey lm_colony lm_experiment lm_follower lm_perception lm_route
+install(TARGETS lm_batch lm_benchmark lm_camera_survey lm_colony lm_colony_sim lm_experiment lm_follower lm_perception lm_route
   lm_route_store lm_scout lm_sim
   lm_trial lm_wire_survey
   lm_world
@@ -323,7 +327,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(lm_nav_launch_ends_test PRIVATE LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>"
     LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config" LM_NAV_TEST_DIR="${PROJECT_SOURCE_DIR}/test/ros"
     LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
-  add_dependencies(lm_nav_launch_ends_test lm_sim lm_scout lm_follower lm_route_store lm_trial)
+  add_dependencies(lm_nav_launch_ends_test lm_sim lm_scout lm_follower lm_route_store lm_trial lm_colony_sim)
 
   # The camera path: a camera experiment equals the headless one, its bag replays bit for bit.
   add_rostest_gtest(lm_nav_camera_test test/ros/camera.test test/ros/test_camera.cpp)
@@ -338,6 +342,12 @@ if(CATKIN_ENABLE_TESTING)
     LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
   add_dependencies(lm_nav_store_crash_test lm_route_store)
 
+  # The colony through ROS, the route store its medium, against the headless colony.
+  add_rostest_gtest(lm_nav_colony_test test/ros/colony.test test/ros/test_colony.cpp)
+  lm_nav_ros_target(lm_nav_colony_test)
+  target_link_libraries(lm_nav_colony_test lm_nav_ros lm_nav_lab)
+  add_dependencies(lm_nav_colony_test lm_colony_sim lm_route_store)
+
   add_rostest_gtest(lm_nav_route_store_test test/ros/route_store.test test/ros/test_route_store.cpp)
   lm_nav_ros_target(lm_nav_route_store_test)
   target_link_libraries(lm_nav_route_store_test lm_nav_ros)
@@ -347,5 +357,6 @@ if(CATKIN_ENABLE_TESTING)
   lm_nav_ros_target(lm_nav_node_params_test)
   target_compile_definitions(lm_nav_node_params_test PRIVATE
     LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>" LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  add_dependencies(lm_nav_node_params_test lm_sim lm_scout lm_follower lm_perception lm_route_store lm_nav_nodelets)
+  add_dependencies(lm_nav_node_params_test lm_sim lm_scout lm_follower lm_perception lm_route_store lm_nav_nodelets
+    lm_colony_sim)
 endif()

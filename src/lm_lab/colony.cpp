@@ -57,11 +57,10 @@ std::optional<E> parseName(const std::vector<std::pair<E, const char*>>& names, 
 /// A route in the store, with what the store knows of it and what the report is told.
 struct StoredRoute
 {
-  PackedRoute route;
-  std::vector<PlanStep> plan;
-  std::vector<PlanStep> homing_plan;
-  int steps = 0;   ///< the scout's outbound steps
-  int source = 0;  ///< the source the scout took food from (ground truth, for the report only)
+  std::string id;     ///< its name in the medium
+  PackedRoute route;  ///< what was handed over (the medium's copy is what a forager follows)
+  int steps = 0;      ///< the scout's outbound steps
+  int source = 0;     ///< the source the scout took food from (ground truth, for the report only)
   int stored_tick = 0;
   int uses = 0;
   bool live = true;
@@ -71,17 +70,16 @@ struct StoredRoute
 class RouteStore
 {
 public:
-  /// Adds a route unless an identical one is live (a sender that lost the acknowledgements sends
-  /// the same route again). True when added.
-  bool add(StoredRoute r)
+  /// An identical route is live (a sender that lost the acknowledgements sends the same route
+  /// again): the store does not take it twice.
+  bool holdsLive(const PackedRoute& route) const
   {
-    for (const StoredRoute& s : routes_)
-    {
-      if (s.live && s.route == r.route)
-        return false;
-    }
+    return std::any_of(routes_.begin(), routes_.end(),
+                       [&](const StoredRoute& s) { return s.live && s.route == route; });
+  }
+  void add(StoredRoute r)
+  {
     routes_.push_back(std::move(r));
-    return true;
   }
   /// The live route `policy` picks, or -1.
   int pick(RoutePolicy policy) const
@@ -154,19 +152,24 @@ struct ColonyRobot
   std::optional<PackedRoute> to_store;  ///< a route found and not yet taken by the store
   RoutePacker own;                      ///< a forager's own route on the way out (refine)
   bool searched = false;                ///< the way out had a searching tick
+  std::vector<PlanStep> homing_plan;    ///< a forager's way home: its route reversed
 };
 
-class Colony
+}  // namespace
+
+class Colony::Impl
 {
 public:
-  Colony(const World& world, const TrialParams& params, const ColonyParams& cp, ColonyStrategy strategy, uint64_t seed)
+  Impl(const World& world, const TrialParams& params, const ColonyParams& cp, ColonyStrategy strategy, uint64_t seed,
+       RouteMedium* medium)
     : world_(world),
       params_(params),
       cp_(cp),
       strategy_(strategy),
       seed_(seed),
       sim_(world_, params.sim, colonyWorldStream(seed)),
-      link_(linkStream(seed))
+      link_(linkStream(seed)),
+      medium_(medium)
   {
     params_.homing = true;
     const int robots = cp.scouts + cp.foragers;
@@ -185,25 +188,28 @@ public:
     empty_tick_.assign(world_.sources().size(), -1);
   }
 
-  ColonyResult run()
+  bool step()
   {
-    for (int t = 1; t <= cp_.ticks; ++t)
+    if (tick_ >= cp_.ticks)
+      return false;
+    const int t = ++tick_;
+    for (ColonyRobot& r : robots_)
     {
-      for (ColonyRobot& r : robots_)
+      if (r.phase == Phase::Nest)
+        atNest(r, t);
+      else if (r.phase == Phase::Out)
+        stepOut(r, t);
+    }
+    sim_.advance();
+    if (tick_ == cp_.ticks)
+    {
+      for (const RouteStore& store : stores_)
       {
-        if (r.phase == Phase::Nest)
-          atNest(r, t);
-        else if (r.phase == Phase::Out)
-          stepOut(r, t);
+        for (const StoredRoute& s : store.routes())
+          result_.stale_at_end += s.live && world_.sources()[static_cast<size_t>(s.source)].amount == 0 ? 1 : 0;
       }
-      sim_.advance();
     }
-    for (const RouteStore& store : stores_)
-    {
-      for (const StoredRoute& s : store.routes())
-        result_.stale_at_end += s.live && world_.sources()[static_cast<size_t>(s.source)].amount == 0 ? 1 : 0;
-    }
-    return std::move(result_);
+    return true;
   }
 
 private:
@@ -270,8 +276,11 @@ private:
         return;
       }
     }
-    r.trip_start = t;
-    startTrip(r, route);
+    if (!startTrip(r, route, t))
+    {
+      ++result_.store_waits;
+      return;
+    }
     stepOut(r, t);
   }
 
@@ -280,6 +289,7 @@ private:
   void handOver(ColonyRobot& r, int t)
   {
     StoredRoute s;
+    s.id = "colony_" + std::to_string(seed_) + "_r" + std::to_string(r.id) + "_t" + std::to_string(r.trips - 1);
     s.steps = r.found_steps;
     s.source = r.source;
     s.stored_tick = t;
@@ -306,14 +316,32 @@ private:
       s.route = std::move(*r.to_store);
       r.to_store.reset();
     }
-    s.plan = followerPlan(s.route, params_.follower, false);
-    s.homing_plan = followerPlan(s.route, params_.follower, true);
-    if (storeOf(r).add(std::move(s)))
-      ++result_.routes_stored;
+    if (storeOf(r).holdsLive(s.route))
+      return;
+    if (medium_ && strategy_ == ColonyStrategy::Shared && !medium_->keep(s.id, s.route))
+    {
+      // Not kept: the finder still has it, and hands it over again at the next tick.
+      r.to_store = s.route;
+      return;
+    }
+    storeOf(r).add(std::move(s));
+    ++result_.routes_stored;
   }
 
-  void startTrip(ColonyRobot& r, int route)
+  /// Leaves the nest on a search (route < 0) or on stored route `route`; false when the route
+  /// cannot be had from the medium now (the robot stays in).
+  bool startTrip(ColonyRobot& r, int route, int t)
   {
+    std::optional<PackedRoute> followed;
+    if (route >= 0)
+    {
+      const StoredRoute& s = storeOf(r).at(route);
+      followed = medium_ && strategy_ == ColonyStrategy::Shared ? medium_->fetch(s.id) : s.route;
+      if (!followed)
+        return false;
+      result_.corrupt_followed += *followed == s.route ? 0 : 1;
+    }
+    r.trip_start = t;
     r.trip_seed = colonyTripSeed(seed_, static_cast<uint32_t>(r.id), r.trips++);
     r.phase = Phase::Out;
     r.route = route;
@@ -330,15 +358,17 @@ private:
     {
       ++result_.scout_trips;
       r.mission = scoutMission(params_, goals, r.trip_seed, &r.searcher);
-      return;
+      return true;
     }
     ++result_.forage_trips;
     StoredRoute& s = storeOf(r).at(route);
     ++s.uses;
     const int budget = static_cast<int>(std::min<double>(
         params_.max_ticks, std::ceil(cp_.budget_factor * s.steps) + static_cast<double>(cp_.budget_margin)));
-    r.mission =
-        followerMission(params_, goals, s.plan, s.homing_plan, LegBudgets{budget, params_.max_ticks}, r.trip_seed);
+    r.homing_plan = followerPlan(*followed, params_.follower, true);
+    r.mission = followerMission(params_, goals, followerPlan(*followed, params_.follower, false), r.homing_plan,
+                                LegBudgets{budget, params_.max_ticks}, r.trip_seed);
+    return true;
   }
 
   void stepOut(ColonyRobot& r, int t)
@@ -421,7 +451,7 @@ private:
     }
     else
     {
-      plan = storeOf(r).at(r.route).homing_plan;
+      plan = r.homing_plan;
       r.report_stale = true;
     }
     const RobotStreams streams = robotStreams(r.trip_seed, r.searcher ? Role::Scout : Role::Follower);
@@ -452,7 +482,10 @@ private:
       result_.forage_trip_ticks += t - r.trip_start + 1;
     }
     if (r.carrying)
+    {
       result_.delivery_ticks.push_back(t);
+      result_.delivery_robots.push_back(r.id);
+    }
     else
       ++result_.failed_trips;
     if (r.report_stale)
@@ -496,9 +529,25 @@ private:
   Rng link_;
   std::vector<ColonyRobot> robots_;
   std::vector<RouteStore> stores_;
+  RouteMedium* medium_;
   std::vector<int> empty_tick_;  ///< per source: the tick its last unit was taken, or -1
   ColonyResult result_;
+  int tick_ = 0;
+
+  friend class Colony;
 };
+
+namespace
+{
+
+/// What every colony run checks first.
+void checkColony(const World& world, const TrialParams& params, const ColonyParams& cp)
+{
+  cp.validate();
+  params.validate();
+  if (world.sources().empty())
+    throw std::invalid_argument("runColony: the world has no food sources");
+}
 
 /// The oracle's bound: each robot in turn takes the source with food left (none reserved beyond
 /// its units) whose round trip is shortest on the grid, moving a cell's length every tick, turning
@@ -525,6 +574,7 @@ ColonyResult oracleColony(const World& world, const TrialParams& params, const C
   }
   // (tick the robot is at the nest and free, robot): earliest first, then the lower index.
   using Free = std::pair<int, int>;
+  std::vector<std::pair<int, int>> deliveries;  // (tick, robot)
   std::priority_queue<Free, std::vector<Free>, std::greater<Free>> free;
   for (int i = 0; i < result.robots; ++i)
     free.push({1, i});
@@ -549,10 +599,15 @@ ColonyResult oracleColony(const World& world, const TrialParams& params, const C
 
     --left[static_cast<size_t>(best)];
     ++result.forage_trips;
-    result.delivery_ticks.push_back(back);
+    deliveries.emplace_back(back, f.second);
     free.push({back, f.second});
   }
-  std::sort(result.delivery_ticks.begin(), result.delivery_ticks.end());
+  std::sort(deliveries.begin(), deliveries.end());
+  for (const auto& d : deliveries)
+  {
+    result.delivery_ticks.push_back(d.first);
+    result.delivery_robots.push_back(d.second);
+  }
   return result;
 }
 }  // namespace
@@ -628,13 +683,69 @@ double ColonyResult::idleShare() const
 ColonyResult runColony(const World& world, const TrialParams& params, const ColonyParams& cp, ColonyStrategy strategy,
                        uint64_t seed)
 {
-  cp.validate();
-  params.validate();
-  if (world.sources().empty())
-    throw std::invalid_argument("runColony: the world has no food sources");
   if (strategy == ColonyStrategy::Oracle)
+  {
+    checkColony(world, params, cp);
     return oracleColony(world, params, cp);
-  return Colony(world, params, cp, strategy, seed).run();
+  }
+  Colony colony(world, params, cp, strategy, seed);
+  while (colony.step())
+  {
+  }
+  return colony.take();
+}
+
+}  // namespace lab
+}  // namespace lm_nav
+
+namespace lm_nav
+{
+namespace lab
+{
+Colony::Colony(const World& world, const TrialParams& params, const ColonyParams& cp, ColonyStrategy strategy,
+               uint64_t seed, RouteMedium* medium)
+{
+  checkColony(world, params, cp);
+  if (strategy == ColonyStrategy::Oracle)
+    throw std::invalid_argument("the oracle's colony is computed, not run tick by tick (runColony)");
+  impl_ = std::make_unique<Impl>(world, params, cp, strategy, seed, medium);
+}
+
+Colony::~Colony() = default;
+
+bool Colony::step()
+{
+  return impl_->step();
+}
+
+int Colony::tick() const
+{
+  return impl_->tick_;
+}
+
+int Colony::robots() const
+{
+  return static_cast<int>(impl_->robots_.size());
+}
+
+const Pose& Colony::pose(int i) const
+{
+  return impl_->sim_.pose(impl_->robots_.at(static_cast<size_t>(i)).id);
+}
+
+bool Colony::out(int i) const
+{
+  return impl_->robots_.at(static_cast<size_t>(i)).phase != Phase::Nest;
+}
+
+const ColonyResult& Colony::result() const
+{
+  return impl_->result_;
+}
+
+ColonyResult Colony::take()
+{
+  return std::move(impl_->result_);
 }
 
 }  // namespace lab

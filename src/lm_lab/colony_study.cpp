@@ -199,6 +199,12 @@ const char* const kCsvHeader =
     "link_damaged_refused,corrupt_followed,series";
 }  // namespace
 
+TrialParams colonyRobots(TrialParams params)
+{
+  params.max_ticks = std::max(params.max_ticks, kColonyLegBudget);
+  return params;
+}
+
 std::string allColonyArms()
 {
   std::string s;

@@ -48,8 +48,7 @@ Exit status: 0 ok, 2 bad arguments, a bad file or an output that cannot be writt
 written before every run is done).
 )";
 
-const char* kDefaultWorld =
-    "obstacles=yes,home=5:5,target_min_distance=60,target_max_distance=90,sources=3,source_amount=200";
+const char* const kDefaultWorld = lab::kColonyWorld;
 
 /// The options that define a study, as given: what a shard records and a merge checks.
 struct StudyOptions
@@ -203,9 +202,8 @@ lab::ColonyStudyParams configure(const StudyOptions& o)
   {
     throw UsageError(std::string("--world/--preset/--params/--arms: ") + e.what());
   }
-  // Scouts random-walk far for food 60-90 cells away: the trial's budget is too short for them.
-  p.trial.max_ticks = std::max(p.trial.max_ticks, 2000);
-  p.paper.max_ticks = std::max(p.paper.max_ticks, 2000);
+  p.trial = lab::colonyRobots(p.trial);
+  p.paper = lab::colonyRobots(p.paper);
   p.seeds = static_cast<int>(o.seeds);
   p.first_seed = o.seed;
   p.colony.ticks = static_cast<int>(o.ticks);

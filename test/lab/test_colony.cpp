@@ -2,7 +2,10 @@
 // the lossy link, and the oracle's bound.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <numeric>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "lm_nav/core/follower.h"
@@ -152,6 +155,85 @@ TEST(Colony, WhatScoutsDoWhileARouteIsLive)
   EXPECT_EQ(search.idle_ticks[0] + search.idle_ticks[1], 0);
   for (auto s : {lm_nav::lab::ScoutIdle::Rest, lm_nav::lab::ScoutIdle::Search, lm_nav::lab::ScoutIdle::Forage})
     EXPECT_EQ(lm_nav::lab::parseScoutIdle(toString(s)), s);
+}
+
+/// A medium of the test's: keeps copies, and can refuse or lose for a while.
+class TestMedium : public lm_nav::lab::RouteMedium
+{
+public:
+  bool keep(const std::string& id, const lm_nav::core::PackedRoute& route) override
+  {
+    ++keeps;
+    if (refuse_keeps > 0)
+    {
+      --refuse_keeps;
+      return false;
+    }
+    kept.emplace(id, route);
+    return true;
+  }
+  std::optional<lm_nav::core::PackedRoute> fetch(const std::string& id) override
+  {
+    ++fetches;
+    if (refuse_fetches > 0)
+    {
+      --refuse_fetches;
+      return std::nullopt;
+    }
+    const auto it = kept.find(id);
+    if (it == kept.end())
+      return std::nullopt;
+    if (damage)
+      return lm_nav::core::PackedRoute({}, it->second.targetColour());
+    return it->second;
+  }
+  std::map<std::string, lm_nav::core::PackedRoute> kept;
+  int keeps = 0, fetches = 0, refuse_keeps = 0, refuse_fetches = 0;
+  bool damage = false;
+};
+
+ColonyResult runWith(const World& w, TestMedium* medium, int ticks = 3000)
+{
+  lm_nav::lab::Colony colony(w, TrialParams(), smallColony(ticks), ColonyStrategy::Shared, 1, medium);
+  while (colony.step())
+  {
+  }
+  EXPECT_EQ(colony.tick(), ticks);
+  return colony.take();
+}
+
+TEST(Colony, AMediumThatKeepsWhatItIsGivenChangesNothing)
+{
+  const World w = colonyWorld(2, 3, 50);
+  const ColonyResult plain = runColony(w, TrialParams(), smallColony(), ColonyStrategy::Shared, 1);
+  TestMedium medium;
+  const ColonyResult through = runWith(w, &medium);
+  EXPECT_EQ(through.delivery_ticks, plain.delivery_ticks);
+  EXPECT_EQ(through.delivery_robots, plain.delivery_robots);
+  EXPECT_EQ(static_cast<int>(medium.kept.size()), plain.routes_stored);
+  EXPECT_EQ(medium.fetches, plain.forage_trips);
+  for (const auto& kv : medium.kept)
+    EXPECT_EQ(kv.first.rfind("colony_1_r", 0), 0u) << kv.first;
+}
+
+TEST(Colony, AMediumThatRefusesForAWhileDelaysAndAWrongRouteIsCounted)
+{
+  const World w = colonyWorld(2, 3, 50);
+  const ColonyResult plain = runColony(w, TrialParams(), smallColony(), ColonyStrategy::Shared, 1);
+  TestMedium slow;
+  slow.refuse_keeps = 5;
+  slow.refuse_fetches = 7;
+  const ColonyResult r = runWith(w, &slow);
+  EXPECT_EQ(slow.keeps, static_cast<int>(slow.kept.size()) + 5);  // each refused keep was tried again
+  EXPECT_EQ(r.store_waits, 7);
+  EXPECT_GT(r.delivered(), 0);
+  EXPECT_EQ(r.corrupt_followed, 0);
+  TestMedium bad;
+  bad.damage = true;
+  const ColonyResult wrong = runWith(w, &bad, 1500);
+  EXPECT_EQ(wrong.corrupt_followed, wrong.forage_trips);
+  EXPECT_GT(wrong.forage_trips, 0);
+  EXPECT_THROW(lm_nav::lab::Colony(w, TrialParams(), smallColony(), ColonyStrategy::Oracle, 1), std::invalid_argument);
 }
 
 TEST(Colony, ForagersWithoutScoutsWaitAtTheNest)

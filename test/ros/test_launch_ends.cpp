@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "lm_nav/ColonyDelivery.h"
+#include "lm_nav/ColonyResult.h"
 #include "lm_nav/Command.h"
 #include "lm_nav/Observation.h"
 #include "lm_nav/RobotStatus.h"
@@ -278,7 +280,8 @@ TEST(LaunchEnds, EveryLaunchResolvesWithEachOfItsSwitches)
   for (const std::string args :
        {"experiment.launch", "experiment.launch rviz:=true", "experiment.launch camera:=true rviz:=true record:=true",
         "robots.launch", "table3.launch out:=/tmp", "table3.launch out:=/tmp nodelets:=true",
-        "replay.launch bag:=/tmp/x.bag", "camera.launch image:=/camera/image"})
+        "replay.launch bag:=/tmp/x.bag", "camera.launch image:=/camera/image", "colony.launch",
+        "colony.launch record:=true"})
   {
     EXPECT_EQ(run("roslaunch --nodes lm_nav " + args + " > " + dir + "/nodes.txt 2>&1"), 0)
         << args << "\n"
@@ -287,6 +290,37 @@ TEST(LaunchEnds, EveryLaunchResolvesWithEachOfItsSwitches)
   ASSERT_EQ(run("roslaunch --args /rviz lm_nav experiment.launch rviz:=true camera:=true > " + dir + "/rviz.txt 2>&1"),
             0);
   EXPECT_NE(slurp(dir + "/rviz.txt").find("config/lm_nav_camera.rviz"), std::string::npos) << slurp(dir + "/rviz.txt");
+}
+
+/// colony.launch ends by itself, and its bag holds every tick's frames and every delivery.
+TEST(LaunchEnds, TheColonyEndsAndItsBagHoldsEveryTick)
+{
+  const std::string dir = tempDir("colony");
+  ASSERT_EQ(run("timeout 120 roslaunch lm_nav colony.launch seed:=2 foragers:=3 ticks:=800 "
+                "world:=home=5:5,target_min_distance=15,target_max_distance=30,sources=2,source_amount=20 "
+                "record:=true bag:=" +
+                dir + "/colony.bag store_directory:=" + dir + "/routes > " + dir + "/launch.log 2>&1"),
+            0)
+      << slurp(dir + "/launch.log");
+  rosbag::Bag bag(dir + "/colony.bag", rosbag::bagmode::Read);
+  size_t frames = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/tf")))
+  {
+    EXPECT_EQ(m.instantiate<tf2_msgs::TFMessage>()->transforms.size(), 2u * 5u);  // odom and base_link a robot
+    ++frames;
+  }
+  EXPECT_EQ(frames, 800u);
+  std::vector<uint32_t> ticks;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/colony/deliveries")))
+    ticks.push_back(m.instantiate<lm_nav::ColonyDelivery>()->tick);
+  size_t results = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/colony/result")))
+  {
+    EXPECT_EQ(m.instantiate<lm_nav::ColonyResult>()->delivery_ticks, ticks);
+    ++results;
+  }
+  EXPECT_EQ(results, 1u);
+  EXPECT_FALSE(ticks.empty());
 }
 
 /// record:=true holds the whole run: every robot's observations from its first tick, each one's

@@ -142,6 +142,27 @@ TEST(NodeParams, StoreRefusesATopicItDoesNotListenOn)
       << r.err;
 }
 
+TEST(NodeParams, ColonyRefusesEachBadParameterByName)
+{
+  ros::param::set("/bad_colony/policy", std::string("oldest"));
+  NodeRun r = startNode("lm_colony_sim", "bad_colony");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~policy' = 'oldest': expected newest, shortest or least_used"), std::string::npos)
+      << r.err;
+  ros::param::set("/bad_colony2/world", std::string("sources=0"));
+  r = startNode("lm_colony_sim", "bad_colony2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~world' = 0: must have sources >= 1"), std::string::npos) << r.err;
+  ros::param::set("/bad_colony3/ticks", 0);
+  r = startNode("lm_colony_sim", "bad_colony3");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter 'ticks' = 0: must be in 1..1000000 (the limit)"), std::string::npos) << r.err;
+  ros::param::set("/bad_colony4/foragers", std::string("eight"));
+  r = startNode("lm_colony_sim", "bad_colony4");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~foragers': expected an integer, got a string"), std::string::npos) << r.err;
+}
+
 TEST(NodeParams, FollowerRefusesInconsistentRanges)
 {
   ros::param::set("/bad_ranges/walk_run_min", 9);

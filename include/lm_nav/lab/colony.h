@@ -8,10 +8,13 @@
 #define LM_NAV_LAB_COLONY_H
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "lm_nav/core/route.h"
+#include "lm_nav/core/sensors.h"
 #include "lm_nav/core/trial_params.h"
 #include "lm_nav/core/world.h"
 #include "lm_nav/lab/lossy_link.h"
@@ -81,14 +84,15 @@ struct ColonyResult
 {
   int robots = 0;
   int ticks = 0;
-  std::vector<int> delivery_ticks;  ///< the tick of every unit delivered at the nest, in order
-  int scout_trips = 0;              ///< searches started
-  int forage_trips = 0;             ///< trips started on a stored route
-  int failed_trips = 0;             ///< trips that came home with no food
-  int lost = 0;                     ///< robots that never came home (they stay where they stopped)
-  int door_waits = 0;               ///< robot ticks a trip waited for the nest's cell to clear
-  int64_t scout_trip_ticks = 0;     ///< summed over the searches that came home
-  int64_t forage_trip_ticks = 0;    ///< summed over the foraging trips that came home
+  std::vector<int> delivery_ticks;   ///< the tick of every unit delivered at the nest, in order
+  std::vector<int> delivery_robots;  ///< who brought each (robots are numbered scouts first)
+  int scout_trips = 0;               ///< searches started
+  int forage_trips = 0;              ///< trips started on a stored route
+  int failed_trips = 0;              ///< trips that came home with no food
+  int lost = 0;                      ///< robots that never came home (they stay where they stopped)
+  int door_waits = 0;                ///< robot ticks a trip waited for the nest's cell to clear
+  int64_t scout_trip_ticks = 0;      ///< summed over the searches that came home
+  int64_t forage_trip_ticks = 0;     ///< summed over the foraging trips that came home
   int scout_trips_home = 0;
   int forage_trips_home = 0;
   std::vector<int> idle_ticks;  ///< per robot: ticks at the nest with nothing to do
@@ -106,6 +110,7 @@ struct ColonyResult
   int link_damaged = 0;
   int link_damaged_refused = 0;
   int corrupt_followed = 0;  ///< routes followed that were not the route sent: counted, always 0
+  int store_waits = 0;       ///< robot ticks a forager waited for the medium to give its route
 
   int delivered() const
   {
@@ -122,6 +127,48 @@ struct ColonyResult
   int deliveredBy(int t) const;
   /// Share of robot ticks at the nest with nothing to do.
   double idleShare() const;
+};
+
+/// Where the shared colony keeps its routes' content. Headless, the colony's own memory; through
+/// ROS, lm_route_store's services. The colony keeps the store's index itself (which routes are
+/// live, their steps and uses): a forager fetches the route it follows by its id.
+class RouteMedium
+{
+public:
+  virtual ~RouteMedium() = default;
+  /// Keeps `route` under `id`; true once it is kept (on disk, for the ROS store). A route not
+  /// kept is handed over again at the next tick.
+  virtual bool keep(const std::string& id, const core::PackedRoute& route) = 0;
+  /// The route kept under `id`, or nothing when it cannot be had now (the forager waits a tick).
+  virtual std::optional<core::PackedRoute> fetch(const std::string& id) = 0;
+};
+
+/// One colony run tick by tick, as runColony() runs it to the end (the oracle is not run: it is
+/// computed). Throws std::invalid_argument as runColony() does.
+class Colony
+{
+public:
+  /// `medium` (optional, not owned) keeps the shared colony's routes; without it, the colony's
+  /// own memory.
+  Colony(const core::World& world, const core::TrialParams& params, const ColonyParams& cp, ColonyStrategy strategy,
+         uint64_t seed, RouteMedium* medium = nullptr);
+  ~Colony();
+  Colony(const Colony&) = delete;
+  Colony& operator=(const Colony&) = delete;
+  /// Runs the next tick; false once every tick has run.
+  bool step();
+  int tick() const;  ///< ticks run
+  int robots() const;
+  /// Ground truth, for tf and drawing only: robot i's pose, and whether it is out of the nest.
+  const core::Pose& pose(int i) const;
+  bool out(int i) const;
+  /// The figures so far (stale_at_end once the last tick has run).
+  const ColonyResult& result() const;
+  ColonyResult take();
+
+private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Runs the colony on `world` (which must hold food sources) for cp.ticks ticks. `params` are the

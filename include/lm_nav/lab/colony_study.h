@@ -20,6 +20,14 @@ namespace lm_nav
 {
 namespace lab
 {
+/// The colony's default world: generator keys (a nest in a corner, food 60-90 cells away).
+constexpr const char* kColonyWorld =
+    "obstacles=yes,home=5:5,target_min_distance=60,target_max_distance=90,sources=3,source_amount=200";
+/// The colony's robots' parameters from a trial's: a scout random-walks far for food 60-90 cells
+/// away, so every leg's budget is at least kColonyLegBudget (the trial's is 1000).
+constexpr int kColonyLegBudget = 2000;
+core::TrialParams colonyRobots(core::TrialParams params);
+
 /// One arm of the study: a strategy with the robots' parameters it runs with.
 struct ColonyArm
 {

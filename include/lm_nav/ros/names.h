@@ -26,6 +26,8 @@ constexpr const char* kTrial = "/trial";   ///< a new trial started by the simul
 constexpr const char* kRoutes = "routes";
 constexpr const char* kGetRoute = "get_route";
 constexpr const char* kStoreRoute = "store_route";  ///< answers once the route is on disk
+constexpr const char* kColonyDeliveries = "colony/deliveries";
+constexpr const char* kColonyResult = "colony/result";  ///< the colony run's figures at its end (latched)
 
 constexpr const char* kOdom = "odom";  ///< nav_msgs/Odometry of the robot's commanded motion
 /// A robot's camera (sensor_msgs/Image, rgb8, with camera_info beside it) and what lm_perception
