@@ -16,6 +16,8 @@
 #include "lm_nav/core/sensors.h"
 #include "lm_nav/core/simulator.h"
 #include "lm_nav/core/trial_params.h"
+#include "lm_nav/lab/colony.h"
+#include "lm_nav/lab/colony_study.h"
 #include "lm_nav/lab/generator.h"
 #include "lm_nav/lab/route_io.h"
 #include "lm_nav/lab/shortest_path.h"
@@ -192,6 +194,29 @@ void BM_SharedWorldTicks(benchmark::State& state)
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * n);
 }
 BENCHMARK(BM_SharedWorldTicks)->Arg(1)->Arg(8)->Arg(64);
+
+/// The colony itself (lab::Colony): 2 scouts and N - 2 foragers in the colony's default world,
+/// every robot at work (the scouts search while routes are live). Items are robot ticks, robots
+/// at the nest included: what the colony's scale goal counts.
+void BM_ColonyTicks(benchmark::State& state)
+{
+  GeneratorParams g;
+  applyGeneratorSpec(g, kColonyWorld);
+  Rng rng(1);
+  const World w = generateWorld(g, rng);
+  ColonyParams cp;
+  cp.scouts = 2;
+  cp.foragers = static_cast<int>(state.range(0)) - 2;
+  cp.ticks = kMaxColonyTicks;
+  cp.scouts_idle = ScoutIdle::Search;
+  const TrialParams tp = colonyRobots(TrialParams());
+  auto colony = std::make_unique<Colony>(w, tp, cp, ColonyStrategy::Shared, 1);
+  for (auto _ : state)
+    colony->step();
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * state.range(0));
+  state.counters["delivered"] = colony->result().delivered();
+}
+BENCHMARK(BM_ColonyTicks)->Arg(8)->Arg(64);
 
 void BM_FollowerTick(benchmark::State& state)
 {

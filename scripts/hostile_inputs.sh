@@ -21,9 +21,12 @@ memory_kb=${HOSTILE_MEMORY_KB:-4000000}
 T=$(mktemp -d "${TMPDIR:-/tmp}/lm_nav_hostile_XXXXXX")
 trap 'rm -rf "${T}"' EXIT
 W="${bin}/lm_world" R="${bin}/lm_route" TR="${bin}/lm_trial" E="${bin}/lm_experiment"
-B="${bin}/lm_benchmark" S="${bin}/lm_wire_survey" CS="${bin}/lm_camera_survey"
+B="${bin}/lm_benchmark" S="${bin}/lm_wire_survey" CS="${bin}/lm_camera_survey" C="${bin}/lm_colony"
 DEF="${repo}/config/worlds/default.yaml"
-export W R TR E B S CS T DEF
+# A small colony study, fast enough to run many times.
+CK="--seeds 2 --ticks 300 --foragers 1 --headline 1 --arms shared,oracle --quiet"
+CK+=" --world home=5:5,target_min_distance=10,target_max_distance=20,sources=1,source_amount=5"
+export W R TR E B S CS C T DEF CK
 
 tried=0 clean=0 crash=0 hang=0 wrong=0
 failed_names=()
@@ -251,6 +254,9 @@ if chattr +i "${T}/ok.yaml" 2> /dev/null; then
   check "experiment: report.txt unreplaceable keeps the folder" 2 \
     '[ "$(cat o/trials.csv)" = old ] && [ ! -e o/table3.csv ] && chattr -i o/report.txt && [ "$(ls -A o)" = "$(printf "report.txt\ntrials.csv")" ]' \
     'mkdir o && echo old > o/trials.csv && immutable o/report.txt old && "$E" --trials 1 $K --out o'
+  check "colony: report.md unreplaceable keeps the folder" 2 \
+    '[ "$(cat o/runs.csv)" = old ] && chattr -i o/report.md && [ "$(ls -A o)" = "$(printf "report.md\nruns.csv")" ]' \
+    'mkdir o && echo old > o/runs.csv && immutable o/report.md old && "$C" $CK --out o'
   check "experiment merge: report.txt unreplaceable keeps the folder" 2 \
     '[ "$(cat m/trials.csv)" = old ] && chattr -i m/report.txt && [ "$(ls -A m)" = "$(printf "report.txt\ntrials.csv")" ]' \
     '"$E" --trials 2 $K --shard 1/1 --out p > /dev/null && mkdir m && echo old > m/trials.csv &&
@@ -302,6 +308,24 @@ check "wire survey: --trials 2^32 + 1" 2 "" '"$S" --trials 4294967297'
 check "wire survey: --first-seed 2^64" 2 "" '"$S" --trials 1 --first-seed 18446744073709551616'
 check "wire survey: stdout on a full disk" 2 "" '"$S" --trials 1 > /dev/full'
 
+# --- the colony's study -----------------------------------------------------------------------------
+check "colony: --seeds 10^6" 2 "" '"$C" --seeds 1000000' "^lm_colony: --seeds"
+check "colony: 257 robots" 2 "" '"$C" --scouts 2 --foragers 255' "scouts \+ foragers"
+check "colony: 65 list values" 2 "" '"$C" --foragers $(seq -s, 0 64)' "more than the limit of 64"
+check "colony: --world sources=65" 2 "" '"$C" --world sources=65' "sources"
+check "colony: --world source_amount=0" 2 "" '"$C" --world sources=1,source_amount=0' "source_amount"
+check "colony: --seed 2^64 - 1 with 2 seeds" 2 "" '"$C" --seeds 2 --seed 18446744073709551615' "^lm_colony: "
+check "colony: --out in a missing folder" 2 '[ ! -e no ]' '"$C" $CK --out no/such' "^lm_colony: "
+check "colony: stdout on a full disk" 2 "" '"$C" $CK > /dev/full'
+check "colony merge: a part missing" 2 '[ ! -e m ]' '"$C" $CK --shard 1/2 --out a > /dev/null && "$C" merge a --out m'
+check "colony merge: parts of different studies" 2 '[ ! -e m ]' \
+  '"$C" $CK --shard 1/2 --out a > /dev/null && "$C" $CK --ticks 200 --shard 2/2 --out b > /dev/null &&
+   "$C" merge a b --out m'
+check "colony merge: a runs.csv cut short" 2 '[ ! -e m ]' \
+  '"$C" $CK --shard 1/1 --out p > /dev/null && head -c 200 p/runs.csv > p/x && mv p/x p/runs.csv &&
+   "$C" merge p --out m' "runs.csv"
+check "colony merge: a folder that is no shard" 2 '[ "$(ls -A)" = adir ]' 'mkdir adir && "$C" merge adir --out m'
+
 # --- one number grammar (class 6) -----------------------------------------------------------------
 # Integers: plain decimal; numbers: plain decimal with a point and an exponent. Each bad spelling
 # against each numeric option of each tool, refused naming the option.
@@ -312,6 +336,7 @@ for v in '+5' '0x10' '1e3' ' 5' '5 ' '' '1.5' 'nan' '５' '--' '5k' '0b1'; do
   check "trial: --seed '${v}'" 2 "" "\"\$TR\" --world \"\$DEF\" --seed '${v}'" "^lm_trial: --seed"
   check "world generate: --seed '${v}'" 2 "" "\"\$W\" generate --seed '${v}'" "^lm_world: --seed"
   check "wire survey: --max-ticks '${v}'" 2 "" "\"\$S\" --trials 1 --max-ticks '${v}'" "^lm_wire_survey: --max-ticks"
+  check "colony: --ticks '${v}'" 2 "" "\"\$C\" --ticks '${v}'" "^lm_colony: --ticks"
 done
 for v in '+5' '0x10' 'nan' 'inf' '-inf' '1e' '.' '-' '5.' '1e999' ' 5' '5,0'; do
   expect=2
