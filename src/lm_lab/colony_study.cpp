@@ -161,7 +161,7 @@ ColonyParams runParams(const ColonyStudyParams& p, const ColonyRunSpec& s)
   return cp;
 }
 
-ColonyRow rowOf(const ColonyRunSpec& spec, const ColonyResult& r, int series_step)
+ColonyRow rowOf(const ColonyRunSpec& spec, const ColonyResult& r, int series_step, int scouts_of)
 {
   ColonyRow row;
   row.spec = spec;
@@ -174,6 +174,15 @@ ColonyRow rowOf(const ColonyRunSpec& spec, const ColonyResult& r, int series_ste
   row.failed_trips = r.failed_trips;
   row.lost = r.lost;
   row.idle_share = r.idleShare();
+  const size_t scouts = std::min(static_cast<size_t>(std::max(scouts_of, 0)), r.idle_ticks.size());
+  int64_t scout_idle = 0, forager_idle = 0;
+  for (size_t i = 0; i < r.idle_ticks.size(); ++i)
+    (i < scouts ? scout_idle : forager_idle) += r.idle_ticks[i];
+  if (scouts > 0)
+    row.scout_idle_share = static_cast<double>(scout_idle) / (static_cast<double>(scouts) * r.ticks);
+  if (r.idle_ticks.size() > scouts)
+    row.forager_idle_share =
+        static_cast<double>(forager_idle) / (static_cast<double>(r.idle_ticks.size() - scouts) * r.ticks);
   row.door_waits = r.door_waits;
   row.mean_scout_trip = r.scout_trips_home ? static_cast<double>(r.scout_trip_ticks) / r.scout_trips_home : 0.0;
   row.mean_forage_trip = r.forage_trips_home ? static_cast<double>(r.forage_trip_ticks) / r.forage_trips_home : 0.0;
@@ -194,9 +203,11 @@ ColonyRow rowOf(const ColonyRunSpec& spec, const ColonyResult& r, int series_ste
 
 const char* const kCsvHeader =
     "arm,foragers,loss,vary_key,vary_value,seed,ticks,robots,delivered,throughput,first_delivery,scout_trips,"
-    "forage_trips,failed_trips,lost,idle_share,door_waits,mean_scout_trip,mean_forage_trip,routes_stored,"
+    "forage_trips,failed_trips,lost,idle_share,scout_idle_share,forager_idle_share,door_waits,mean_scout_trip,mean_"
+    "forage_trip,routes_stored,"
     "stale_retired,mean_stale_life,false_stale,stale_at_end,link_transfers,link_delivered,link_damaged,"
     "link_damaged_refused,corrupt_followed,series";
+constexpr size_t kCsvColumns = 32;
 }  // namespace
 
 TrialParams colonyRobots(TrialParams params)
@@ -326,7 +337,7 @@ std::vector<ColonyRow> runColonyStudy(const ColonyStudyParams& p, const std::fun
         const ColonyArm& arm = armNamed(s.arm);
         const World world = colonyWorld(p, s, generator);
         const ColonyResult r = runColony(world, arm.paper ? p.paper : p.trial, runParams(p, s), arm.strategy, s.seed);
-        rows[i] = rowOf(s, r, p.series_step);
+        rows[i] = rowOf(s, r, p.series_step, p.colony.scouts);
       },
       progress);
   return rows;
@@ -342,6 +353,7 @@ std::string colonyRowsCsv(const std::vector<ColonyRow>& rows)
        << r.spec.vary_value << ',' << r.spec.seed << ',' << r.ticks << ',' << r.robots << ',' << r.delivered << ','
        << formatNumber("%.3f", r.throughput()) << ',' << r.first_delivery << ',' << r.scout_trips << ','
        << r.forage_trips << ',' << r.failed_trips << ',' << r.lost << ',' << formatNumber("%.6f", r.idle_share) << ','
+       << formatNumber("%.6f", r.scout_idle_share) << ',' << formatNumber("%.6f", r.forager_idle_share) << ','
        << r.door_waits << ',' << formatNumber("%.3f", r.mean_scout_trip) << ','
        << formatNumber("%.3f", r.mean_forage_trip) << ',' << r.routes_stored << ',' << r.stale_retired << ','
        << formatNumber("%.3f", r.mean_stale_life) << ',' << r.false_stale << ',' << r.stale_at_end << ','
@@ -367,8 +379,9 @@ std::vector<ColonyRow> parseColonyRowsCsv(const std::string& text, const std::st
     ++number;
     const std::vector<std::string> f = splitList(line);
     const std::string where = file + ": line " + std::to_string(number) + ": ";
-    if (f.size() != 30)
-      throw std::runtime_error(where + "expected 30 columns, got " + std::to_string(f.size()));
+    if (f.size() != kCsvColumns)
+      throw std::runtime_error(where + "expected " + std::to_string(kCsvColumns) + " columns, got " +
+                               std::to_string(f.size()));
     size_t col = 0;
     auto integer = [&]() -> int64_t
     {
@@ -406,6 +419,8 @@ std::vector<ColonyRow> parseColonyRowsCsv(const std::string& text, const std::st
     r.failed_trips = static_cast<int>(integer());
     r.lost = static_cast<int>(integer());
     r.idle_share = number_of();
+    r.scout_idle_share = number_of();
+    r.forager_idle_share = number_of();
     r.door_waits = static_cast<int>(integer());
     r.mean_scout_trip = number_of();
     r.mean_forage_trip = number_of();
@@ -423,7 +438,8 @@ std::vector<ColonyRow> parseColonyRowsCsv(const std::string& text, const std::st
     {
       const auto v = parseInt64(item);
       if (!v)
-        throw std::runtime_error(where + "column 30: expected integers separated by ';', got '" + f[col] + "'");
+        throw std::runtime_error(where + "column " + std::to_string(kCsvColumns) +
+                                 ": expected integers separated by ';', got '" + f[col] + "'");
       r.series.push_back(static_cast<int>(*v));
     }
     rows.push_back(std::move(r));
@@ -745,12 +761,15 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
     const auto& sh = head->second.at("shared");
     const Estimate trip = meanOf(figures(sh, [](const ColonyRow& r) { return r.mean_forage_trip; }));
     const Estimate idle = meanOf(figures(sh, [](const ColonyRow& r) { return r.idle_share; }));
+    const Estimate scout_idle = meanOf(figures(sh, [](const ColonyRow& r) { return r.scout_idle_share; }));
+    const Estimate forager_idle = meanOf(figures(sh, [](const ColonyRow& r) { return r.forager_idle_share; }));
     const Estimate first = meanOf(figures(sh, [](const ColonyRow& r) { return r.first_delivery; }));
     os << "- Why: a foraging trip takes " << formatNumber("%.0f", trip.mean) << " ticks (the route repeats the "
        << "scout's random walk, loops and all, out and back); the first route reaches the store at tick "
        << formatNumber("%.0f", first.mean) << " on average, and the colony's robots are idle "
-       << formatNumber("%.0f", 100.0 * idle.mean) << " % of the time (foragers before the first route, scouts "
-       << "while a route is live).\n";
+       << formatNumber("%.0f", 100.0 * idle.mean) << " % of the time: the scouts "
+       << formatNumber("%.0f", 100.0 * scout_idle.mean) << " % (while a route is live), the foragers "
+       << formatNumber("%.0f", 100.0 * forager_idle.mean) << " % (before the first route, and with none live).\n";
     if (trip.mean > 0.0 && !sh.empty())
     {
       // The most the routes as they are could give: every robot on a trip of that length, back to

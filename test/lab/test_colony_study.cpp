@@ -91,7 +91,7 @@ TEST(ColonyStudy, ABadRowsFileIsRefusedNamingLineAndColumn)
       errorOf([&] { lm_nav::lab::parseColonyRowsCsv("arm\n", "f.csv"); }).find("f.csv: line 1: expected the header"),
       std::string::npos);
   EXPECT_EQ(errorOf([&] { lm_nav::lab::parseColonyRowsCsv(header + "shared,1\n", "f.csv"); }),
-            "f.csv: line 2: expected 30 columns, got 2");
+            "f.csv: line 2: expected 32 columns, got 2");
   std::string bad = line;
   bad.replace(bad.find(",1,"), 3, ",x,");
   EXPECT_EQ(errorOf([&] { lm_nav::lab::parseColonyRowsCsv(header + bad, "f.csv"); }),

@@ -92,6 +92,8 @@ struct ColonyRow
   int failed_trips = 0;
   int lost = 0;
   double idle_share = 0.0;
+  double scout_idle_share = 0.0;    ///< of the K robots numbered first (the scouts, in the shared colony)
+  double forager_idle_share = 0.0;  ///< of the others
   int door_waits = 0;
   double mean_scout_trip = 0.0;   ///< ticks, over the searches that came home
   double mean_forage_trip = 0.0;  ///< ticks, over the foraging trips that came home
