@@ -141,8 +141,10 @@ run_main() {
   echo "   against no sharing and the oracle on the same ${colony_seeds} worlds, and over a lossy link"
   "$(bin lm_colony)" --seeds "${colony_seeds}" --loss 0,0.1,0.3,0.5 --vary "sources=1,6;band=30-50" --quiet \
     --out "${out}/colony"
+  "$(bin lm_world)" generate --spec "obstacles=yes,home=5:5,target_min_distance=60,target_max_distance=90,sources=3,source_amount=200" \
+    --seed 1 --png "${out}/colony/world.png" > /dev/null
   /usr/bin/python3 "${repo}/scripts/plot_colony.py" "${out}/colony" > /dev/null
-  echo "report: ${out}/colony/report.md, plots: ${out}/colony/colony_{food,size,ratio,loss}.png"
+  echo "report: ${out}/colony/report.md, plots: ${out}/colony/colony_{food,size,ratio,loss}.png, the first world: ${out}/colony/world.png"
   echo "-- the same colony with scouts that keep searching and foragers on the shortest route:"
   "$(bin lm_colony)" --seeds "${colony_seeds}" --foragers 8 --arms shared,search,oracle --scouts-idle search \
     --policy shortest --quiet | sed -n 2p

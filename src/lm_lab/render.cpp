@@ -73,6 +73,16 @@ void drawMarkers(cv::Mat& img, const World& w, const RenderOptions& o)
     std::vector<cv::Point> diamond{{tc.x, tc.y - r}, {tc.x + r, tc.y}, {tc.x, tc.y + r}, {tc.x - r, tc.y}};
     cv::fillConvexPoly(img, diamond, cv::Scalar(30, 30, 220), cv::LINE_AA);
   }
+  // Food sources with food left, as the target but in orange.
+  for (const FoodSource& f : w.sources())
+  {
+    if (f.amount < 1)
+      continue;
+    const cv::Point fc = toPixel(w, f.cell.x + 0.5, f.cell.y + 0.5, px);
+    const int r = std::max(4, px + 2);
+    std::vector<cv::Point> diamond{{fc.x, fc.y - r}, {fc.x + r, fc.y}, {fc.x, fc.y + r}, {fc.x - r, fc.y}};
+    cv::fillConvexPoly(img, diamond, cv::Scalar(0, 140, 255), cv::LINE_AA);
+  }
 }
 
 void drawTrajectory(cv::Mat& img, const World& w, const std::vector<Pose>& traj, Rgb colour, const RenderOptions& o,

@@ -182,7 +182,8 @@ private:
 };
 
 /// A world file's sections, read in the order their checks depend on: the grid, home (no block may
-/// cover it), the obstacle blocks, the landmarks (not on a block or home), the target (on none).
+/// cover it), the obstacle blocks, the landmarks (not on a block or home), the target (on none),
+/// the food sources (on none, nor on the target).
 class WorldReader
 {
 public:
@@ -194,7 +195,7 @@ public:
   {
     if (!root_.IsMap())
       r_.fail("", "expected a mapping at the top level");
-    r_.onlyKeys(root_, {"width", "height", "topology", "home", "target", "landmarks", "obstacles"}, "");
+    r_.onlyKeys(root_, {"width", "height", "topology", "home", "target", "sources", "landmarks", "obstacles"}, "");
     World w = grid();
     readHome(w);
     const std::vector<ObstacleBlock> blocks = obstacles(w);
@@ -202,7 +203,10 @@ public:
     w.setHome(home_);
     w.setObstacleBlocks(blocks);
     landmarks(w);
-    w.setTarget(target(w));
+    // A colony's world holds food sources; a trial's, its target (one or the other, or both).
+    if (!root_["sources"] || root_["target"])
+      w.setTarget(target(w));
+    sources(w);
     return w;
   }
 
@@ -365,6 +369,47 @@ private:
     return target;
   }
 
+  void sources(World& w)
+  {
+    const YAML::Node list = root_["sources"];
+    if (!list)
+      return;
+    if (!list.IsSequence() || list.size() == 0)
+      r_.fail("sources", "expected a list of {colour, cell, amount}, at least one");
+    if (list.size() > static_cast<size_t>(kMaxFoodSources))
+      r_.fail("sources", std::to_string(list.size()) + " food sources is more than the limit of " +
+                             std::to_string(kMaxFoodSources));
+    for (size_t i = 0; i < list.size(); ++i)
+    {
+      const std::string path = "sources[" + std::to_string(i) + "]";
+      r_.requireMap(list[i], path);
+      r_.onlyKeys(list[i], {"colour", "cell", "amount"}, path + ".");
+      FoodSource f;
+      f.colour = r_.asColour(r_.require(list[i], "colour", path + ".colour"), path + ".colour");
+      f.cell = r_.asCell(r_.require(list[i], "cell", path + ".cell"), path + ".cell");
+      onGrid(w, f.cell, path + ".cell");
+      const auto same = colours_.find(f.colour);
+      if (same != colours_.end())
+        r_.fail(path + ".colour",
+                "colour '" + f.colour + "' is also the colour of landmarks[" + std::to_string(same->second) + "]");
+      if (f.colour == home_.nest_colour)
+        r_.fail(path + ".colour", "colour '" + f.colour + "' is the nest's colour (home.nest_colour)");
+      const int64_t amount = r_.asInt(r_.require(list[i], "amount", path + ".amount"), path + ".amount");
+      if (amount < 1 || amount > kMaxFoodAmount)
+        r_.fail(path + ".amount",
+                "must be in 1.." + std::to_string(kMaxFoodAmount) + ", got " + std::to_string(amount));
+      f.amount = static_cast<int>(amount);
+      const std::string there = Occupancy(w).what(f.cell);
+      if (!there.empty())
+        r_.fail(path + ".cell", cellText(f.cell) + " " + there);
+      if (f.cell == home_.cell)
+        r_.fail(path + ".cell", cellText(f.cell) + " is home");
+      if (w.blocksMovement(f.cell))
+        r_.fail(path + ".cell", cellText(f.cell) + " holds the target or another food source");
+      w.addSource(f);
+    }
+  }
+
   const YAML::Node root_;
   const Reader r_;
   int64_t width_ = 0;
@@ -432,6 +477,14 @@ World loadWorld(const std::string& path)
   }
 }
 
+World loadTrialWorld(const std::string& path)
+{
+  World w = loadWorld(path);
+  if (!w.target())
+    throw WorldFileError(path, "target", "missing: a trial's world needs one (a world of food sources is a colony's)");
+  return w;
+}
+
 std::string worldToYaml(const World& w)
 {
   std::ostringstream os;
@@ -445,6 +498,13 @@ std::string worldToYaml(const World& w)
   if (w.target())
     os << "target: {colour: " << w.target()->colour << ", cell: [" << w.target()->cell.x << ", " << w.target()->cell.y
        << "]}\n";
+  if (!w.sources().empty())
+  {
+    os << "sources:\n";
+    for (const FoodSource& f : w.sources())
+      os << "  - {colour: " << f.colour << ", cell: [" << f.cell.x << ", " << f.cell.y << "], amount: " << f.amount
+         << "}\n";
+  }
   os << "landmarks:\n";
   for (const Landmark& lm : w.landmarks())
   {

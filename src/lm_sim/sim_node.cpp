@@ -627,7 +627,7 @@ bool SimNode::onLoadWorld(LoadWorld::Request& req, LoadWorld::Response& res)
       if (req.world_file.empty() == req.generate.empty())
         throw std::invalid_argument("give exactly one of 'world_file' and 'generate'");
       core::World w =
-          req.world_file.empty() ? core::World(1, 1, core::Topology::Bounded) : lab::loadWorld(req.world_file);
+          req.world_file.empty() ? core::World(1, 1, core::Topology::Bounded) : lab::loadTrialWorld(req.world_file);
       if (!req.generate.empty())
       {
         lab::GeneratorParams gp;

@@ -20,7 +20,7 @@ core::World loadOrGenerate(const ros::NodeHandle& pnh, const core::SensorParams&
   if (file.empty() == spec.empty())
     throw std::invalid_argument("give exactly one of the parameters '~world_file' and '~generate'");
   if (!file.empty())
-    return lab::loadWorld(file);
+    return lab::loadTrialWorld(file);
   lab::GeneratorParams gp;
   lab::applyGeneratorSpec(gp, spec);
   lab::useSensors(gp, sensors);

@@ -212,7 +212,7 @@ void configureWorlds(lab::ExperimentParams& p, const BatchOptions& o)
   }
   if (const auto& file = o.world)
   {
-    auto world = std::make_shared<core::World>(lab::loadWorld(*file));
+    auto world = std::make_shared<core::World>(lab::loadTrialWorld(*file));
     lab::WorldKind kind = p.kinds.size() == 1 ? p.kinds[0] : lab::WorldKind();
     kind.obstacles = world->obstacleCellCount() > 0;
     const size_t slash = file->find_last_of('/');

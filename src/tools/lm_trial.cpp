@@ -180,7 +180,7 @@ int main(int argc, char** argv)
     const std::vector<lm_nav::lab::FollowerKind> followers = followerKinds(followers_list.value_or("route"));
     const std::string world_name = world_file ? *world_file : "generated (" + *generate + ")";
     const lm_nav::core::World world =
-        world_file ? lm_nav::lab::loadWorld(*world_file) : generatedWorld(*generate, params, seed);
+        world_file ? lm_nav::lab::loadTrialWorld(*world_file) : generatedWorld(*generate, params, seed);
 
     const lm_nav::lab::TrialResult r = lm_nav::lab::runTrial(world, params, seed, followers);
     // Every output is prepared first and committed together once every check has passed.

@@ -1,4 +1,5 @@
 // lm_world: generate, check and draw world files without ROS.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -50,6 +51,23 @@ std::string summarise(const lm_nav::core::World& w, double view_range, int& stat
     w.displacement(w.home().cell.x, w.home().cell.y, w.target()->cell.x, w.target()->cell.y, dx, dy);
     out += format("target: '%s' at (%d, %d), %.1f cells from home\n", w.target()->colour.c_str(), w.target()->cell.x,
                   w.target()->cell.y, std::hypot(dx, dy));
+  }
+  if (!w.sources().empty())
+  {
+    long units = 0;
+    double nearest = 0.0, farthest = 0.0;
+    for (size_t i = 0; i < w.sources().size(); ++i)
+    {
+      const auto& f = w.sources()[i];
+      double dx, dy;
+      w.displacement(w.home().cell.x, w.home().cell.y, f.cell.x, f.cell.y, dx, dy);
+      const double d = std::hypot(dx, dy);
+      nearest = i == 0 ? d : std::min(nearest, d);
+      farthest = std::max(farthest, d);
+      units += f.amount;
+    }
+    out += format("food sources: %zu, %ld units, %.1f to %.1f cells from home\n", w.sources().size(), units, nearest,
+                  farthest);
   }
   const auto uncovered = lm_nav::lab::uncoveredCells(w, view_range, true);
   out += format("coverage: %zu free cells see no landmark within %.0f cells\n", uncovered.size(), view_range);

@@ -159,6 +159,30 @@ TEST(WorldFile, RoundTripOfGeneratedWorlds)
   }
 }
 
+TEST(WorldFile, AColonysWorldHasSourcesAndNoTargetAndGoesBothWays)
+{
+  const lm_nav::core::World w = lm_nav::lab::loadWorld(kFixtures + "/worlds/valid/colony.yaml");
+  EXPECT_FALSE(w.target().has_value());
+  ASSERT_EQ(w.sources().size(), 2u);
+  EXPECT_EQ(w.sources()[0].cell, (lm_nav::core::Cell{20, 20}));
+  EXPECT_EQ(w.sources()[0].amount, 25);
+  EXPECT_EQ(w.sources()[1].amount, 3);
+  EXPECT_TRUE(w.blocksMovement({25, 5}));
+  const std::string text = lm_nav::lab::worldToYaml(w);
+  EXPECT_EQ(lm_nav::lab::worldToYaml(lm_nav::lab::parseWorld(text, "again")), text);
+  // A generated colony world goes both ways too, and a trial's world writes no sources.
+  lm_nav::lab::GeneratorParams p;
+  lm_nav::lab::applyGeneratorSpec(p, "home=5:5,target_min_distance=20,target_max_distance=40,sources=4");
+  lm_nav::core::Rng rng(3);
+  const lm_nav::core::World g = lm_nav::lab::generateWorld(p, rng);
+  const std::string generated = lm_nav::lab::worldToYaml(g);
+  EXPECT_EQ(lm_nav::lab::worldToYaml(lm_nav::lab::parseWorld(generated, "generated")), generated);
+  EXPECT_EQ(lm_nav::lab::parseWorld(generated, "generated").sources().size(), 4u);
+  lm_nav::lab::GeneratorParams trial;
+  lm_nav::core::Rng rng2(3);
+  EXPECT_EQ(lm_nav::lab::worldToYaml(lm_nav::lab::generateWorld(trial, rng2)).find("sources"), std::string::npos);
+}
+
 TEST(WorldFile, SaveAndLoad)
 {
   lm_nav::lab::GeneratorParams p;

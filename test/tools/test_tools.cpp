@@ -329,3 +329,25 @@ TEST(LmColony, WritesTheStudyAndShardsMergeIntoTheSameFiles)
   EXPECT_FALSE(std::filesystem::exists(dir + "merged2"));
 }
 }  // namespace
+
+namespace
+{
+TEST(LmTrial, RefusesAColonysWorldNamingTheFileAndField)
+{
+  const std::string colony = kFixtures + "/worlds/valid/colony.yaml";
+  for (const std::string tool : {"lm_trial", "lm_experiment"})
+  {
+    const Result r = run(tool, "--world " + colony + (tool == "lm_experiment" ? " --trials 1 --quiet" : ""));
+    EXPECT_EQ(r.status, 2) << tool;
+    EXPECT_EQ(r.err, tool + ": " + colony +
+                         ": field 'target': missing: a trial's world needs one (a world of food sources is a "
+                         "colony's)\n")
+        << tool;
+    EXPECT_EQ(r.out, "") << tool;
+  }
+  const Result shown = run("lm_world", "show " + colony);
+  EXPECT_EQ(shown.status, 0) << shown.err;
+  EXPECT_NE(shown.out.find("food sources: 2, 28 units, 23.2 to 25.5 cells from home\n"), std::string::npos)
+      << shown.out;
+}
+}  // namespace

@@ -29,6 +29,9 @@ private:
 
 /// Reads a world file. Throws WorldFileError.
 core::World loadWorld(const std::string& path);
+/// loadWorld() for a trial, which needs a target: a world without one (a colony's, with food
+/// sources only) is refused as WorldFileError naming the file and the field 'target'.
+core::World loadTrialWorld(const std::string& path);
 /// Parses world YAML text; `source` names it in errors.
 core::World parseWorld(const std::string& yaml_text, const std::string& source);
 /// YAML text of a world; parseWorld(worldToYaml(w)) gives w back.
