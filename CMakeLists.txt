@@ -340,7 +340,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(lm_nav_store_crash_test test/ros/store_crash.test test/ros/test_store_crash.cpp)
   target_compile_definitions(lm_nav_store_crash_test PRIVATE LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>"
     LM_NAV_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
-  add_dependencies(lm_nav_store_crash_test lm_route_store)
+  add_dependencies(lm_nav_store_crash_test lm_route_store lm_colony_sim)
 
   # The colony through ROS, the route store its medium, against the headless colony.
   add_rostest_gtest(lm_nav_colony_test test/ros/colony.test test/ros/test_colony.cpp)

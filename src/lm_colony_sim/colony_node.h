@@ -11,6 +11,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,7 +56,14 @@ public:
                  srv.response.message.empty() ? "the store did not answer" : srv.response.message.c_str());
       return false;
     }
+    ++acknowledged_;
     return true;
+  }
+
+  /// Routes the store said it has on disk.
+  int acknowledged() const
+  {
+    return acknowledged_;
   }
 
   std::optional<core::PackedRoute> fetch(const std::string& id) override
@@ -82,6 +90,7 @@ public:
 
 private:
   std::string store_, get_, run_;
+  int acknowledged_ = 0;
   WallThrottle said_{10.0};
 };
 
@@ -153,6 +162,15 @@ public:
                                  [this](const ros::WallTimerEvent&) { tick(); });
     ROS_INFO("lm_colony_sim: %d scouts and %d foragers, %d ticks, seed %lu, routes %s", cp_.scouts, cp_.foragers,
              cp_.ticks, static_cast<unsigned long>(seed_), medium_ ? "through the route store" : "in memory");
+  }
+
+  /// A run stopped before its end still says what the store acknowledged (a crash test counts it
+  /// against the files on disk).
+  ~ColonyNode()
+  {
+    if (medium_)
+      std::fprintf(stderr, "lm_colony_sim: stopped at tick %d; routes acknowledged so far: %d\n", colony_->tick(),
+                   medium_->acknowledged());
   }
 
   int exitStatus() const
