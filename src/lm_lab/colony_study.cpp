@@ -246,7 +246,11 @@ void ColonyStudyParams::validate() const
   trial.validate();
   paper.validate();
   colony.validate();
-  if (world.sources < 1)
+  if (fixed_world && fixed_world->sources().empty())
+    throw std::invalid_argument("the colony's world file holds no food sources");
+  if (fixed_world && !variations.empty())
+    throw std::invalid_argument("variations need generated worlds, not a world file");
+  if (!fixed_world && world.sources < 1)
     throw std::invalid_argument(paramError("sources", world.sources, "must be >= 1 for a colony"));
   if (arms.empty())
     throw std::invalid_argument(paramName("arms") + " is empty");
@@ -259,6 +263,8 @@ void ColonyStudyParams::validate() const
           "foragers", m,
           "must be in 0.." + std::to_string(kMaxColonyRobots - colony.scouts) + " (scouts + foragers <= the limit)"));
   }
+  if (std::find(foragers.begin(), foragers.end(), headline_foragers) == foragers.end())
+    throw std::invalid_argument(paramError("headline", headline_foragers, "must be one of the sizes (foragers)"));
   if (headline_foragers < 0 || colony.scouts + headline_foragers > kMaxColonyRobots)
     throw std::invalid_argument(paramError("headline_foragers", headline_foragers,
                                            "must be in 0.." + std::to_string(kMaxColonyRobots - colony.scouts)));
@@ -319,6 +325,8 @@ std::vector<ColonyRunSpec> planColonyRuns(const ColonyStudyParams& p)
 
 World colonyWorld(const ColonyStudyParams& p, const ColonyRunSpec& s, WorldGenerator& generator)
 {
+  if (p.fixed_world)
+    return *p.fixed_world;
   const GeneratorParams g = varied(p.world, s.vary_key, s.vary_value);
   Rng rng(s.seed);
   return generator.generate(g, rng);
@@ -573,6 +581,20 @@ std::string colonyFoodCsv(const ColonyStudyParams& p, const std::vector<ColonyRo
 
 namespace
 {
+/// What the study's worlds are, for the report's first lines.
+std::string worldText(const ColonyStudyParams& p)
+{
+  if (!p.fixed_world)
+    return std::to_string(p.world.sources) + " food sources of " + std::to_string(p.world.source_amount) + " units, " +
+           numberText(p.world.target_min_distance) + "-" + numberText(p.world.target_max_distance) +
+           " cells from the nest";
+  int units = 0;
+  for (const FoodSource& f : p.fixed_world->sources())
+    units += f.amount;
+  return "one world file of " + std::to_string(p.fixed_world->sources().size()) + " food sources, " +
+         std::to_string(units) + " units in all";
+}
+
 /// One set's table: an arm a line.
 std::string setTable(const ArmRows& set)
 {
@@ -645,9 +667,8 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
   os << "# lm_nav colony\n\n";
   os << p.colony.scouts << " scouts and M foragers (the search, private and oracle arms have as many robots, "
      << "all of one kind), " << p.colony.ticks << " ticks a run, " << p.seeds << " seeds from " << p.first_seed
-     << ", the same worlds for every arm; " << p.world.sources << " food sources of " << p.world.source_amount
-     << " units, " << numberText(p.world.target_min_distance) << "-" << numberText(p.world.target_max_distance)
-     << " cells from the nest; route policy " << toString(p.colony.policy) << ", scouts "
+     << ", the same worlds for every arm; " << worldText(p) << "; route policy " << toString(p.colony.policy)
+     << ", scouts "
      << (p.colony.scouts_idle == ScoutIdle::Rest     ? "rest while a route is live"
          : p.colony.scouts_idle == ScoutIdle::Search ? "search again while a route is live"
                                                      : "forage while a route is live")

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
@@ -20,6 +21,7 @@
 #include "lm_nav/lab/limits.h"
 #include "lm_nav/lab/output_files.h"
 #include "lm_nav/lab/presets.h"
+#include "lm_nav/lab/world_io.h"
 #include "lm_nav/lab/yaml_text.h"
 
 namespace
@@ -57,8 +59,8 @@ struct StudyOptions
   uint64_t seed = 1;
   long ticks = 5000;
   long scouts = 2;
-  long headline = 8;
-  std::optional<std::string> foragers, arms, loss, vary, world, preset, params, policy, scouts_idle, refine;
+  long headline = -1;  ///< not given: 8 when it is one of the sizes, else the largest
+  std::optional<std::string> foragers, arms, loss, vary, world, world_file, preset, params, policy, scouts_idle, refine;
 };
 
 lm_nav::tools::Fields fields(const StudyOptions& o)
@@ -66,12 +68,15 @@ lm_nav::tools::Fields fields(const StudyOptions& o)
   lm_nav::tools::Fields f = {{"seeds", std::to_string(o.seeds)},
                              {"seed", std::to_string(o.seed)},
                              {"ticks", std::to_string(o.ticks)},
-                             {"scouts", std::to_string(o.scouts)},
-                             {"headline", std::to_string(o.headline)}};
+                             {"scouts", std::to_string(o.scouts)}};
+  if (o.headline >= 0)
+    f.emplace_back("headline", std::to_string(o.headline));
   const std::vector<std::pair<const char*, const std::optional<std::string>*>> texts = {
-      {"foragers", &o.foragers}, {"arms", &o.arms},     {"loss", &o.loss},
-      {"vary", &o.vary},         {"world", &o.world},   {"preset", &o.preset},
-      {"params", &o.params},     {"policy", &o.policy}, {"scouts-idle", &o.scouts_idle},
+      {"foragers", &o.foragers}, {"arms", &o.arms},
+      {"loss", &o.loss},         {"vary", &o.vary},
+      {"world", &o.world},       {"world-file", &o.world_file},
+      {"preset", &o.preset},     {"params", &o.params},
+      {"policy", &o.policy},     {"scouts-idle", &o.scouts_idle},
       {"refine", &o.refine}};
   for (const auto& t : texts)
   {
@@ -109,6 +114,8 @@ StudyOptions fromFields(const lm_nav::tools::ShardManifest& m)
       o.vary = v;
     else if (k == "world")
       o.world = v;
+    else if (k == "world-file")
+      o.world_file = v;
     else if (k == "preset")
       o.preset = v;
     else if (k == "params")
@@ -202,15 +209,26 @@ lab::ColonyStudyParams configure(const StudyOptions& o)
   {
     throw UsageError(std::string("--world/--preset/--params/--arms: ") + e.what());
   }
+  if (o.world_file)
+  {
+    if (o.world || o.vary)
+      throw UsageError("--world-file excludes --world and --vary (the file is the world)");
+    p.fixed_world = std::make_shared<lm_nav::core::World>(lab::loadWorld(*o.world_file));
+  }
   p.trial = lab::colonyRobots(p.trial);
   p.paper = lab::colonyRobots(p.paper);
   p.seeds = static_cast<int>(o.seeds);
   p.first_seed = o.seed;
   p.colony.ticks = static_cast<int>(o.ticks);
   p.colony.scouts = static_cast<int>(o.scouts);
-  p.headline_foragers = static_cast<int>(o.headline);
   if (o.foragers)
     p.foragers = parseSizes(*o.foragers);
+  if (p.foragers.empty())
+    throw UsageError("--foragers: expected at least one size");
+  if (o.headline >= 0)
+    p.headline_foragers = static_cast<int>(o.headline);
+  else if (std::find(p.foragers.begin(), p.foragers.end(), 8) == p.foragers.end())
+    p.headline_foragers = *std::max_element(p.foragers.begin(), p.foragers.end());
   if (o.loss)
     p.losses = parseLosses(*o.loss);
   if (o.vary)
@@ -354,13 +372,16 @@ int main(int argc, char** argv)
         .integer("scouts", "K", o.scouts, 0, lab::kMaxColonyRobots, "scouts (default 2)")
         .text("foragers", "LIST", o.foragers, "colony sizes M (default 1,2,4,8,16,32)")
         .integer("headline", "M", o.headline, 0, lab::kMaxColonyRobots,
-                 "the size the losses and variations run at (default 8)")
+                 "the size the losses and variations run at, one of --foragers (default 8,\n"
+                 "or the largest size when 8 is not one)")
         .text("arms", "LIST", o.arms, "arms run (default shared,paper,private,search,oracle)")
         .text("loss", "LIST", o.loss, "link loss shares for the shared colony at the headline size (default 0)")
         .text("vary", "SPEC", o.vary,
               "world variations at the headline size: KEY=V1,V2;KEY2=... over generator\n"
               "keys (sources, source_amount, ...) or band=LO-HI (the food's distance)")
         .text("world", "SPEC", o.world, std::string("generator keys for every world (default ") + kDefaultWorld + ")")
+        .text("world-file", "FILE", o.world_file,
+              "every run on this world file (with food sources): the seeds vary the robots only")
         .text("preset", "P", o.preset, "the robots' preset: a name (lm_nav, the default; paper) or a YAML file")
         .text("params", "SPEC", o.params, "trial parameters over the preset, key=value,...")
         .text("policy", "P", o.policy, "the route a forager takes: newest (default), shortest, least_used")

@@ -81,6 +81,7 @@ TEST(ColonyStudy, ABadRowsFileIsRefusedNamingLineAndColumn)
 {
   ColonyStudyParams p = smallStudy();
   p.foragers = {1};
+  p.headline_foragers = 1;
   p.losses = {0.0};
   p.variations.clear();
   p.seeds = 1;
@@ -137,6 +138,9 @@ TEST(ColonyStudy, RefusesWhatCannotRun)
   p.foragers = {255};
   EXPECT_EQ(errorOf([&] { p.validate(); }),
             "parameter 'foragers' = 255: must be in 0..254 (scouts + foragers <= the limit)");
+  p = smallStudy();
+  p.headline_foragers = 2;
+  EXPECT_EQ(errorOf([&] { p.validate(); }), "parameter 'headline' = 2: must be one of the sizes (foragers)");
   p = smallStudy();
   p.losses = {1.5};
   EXPECT_EQ(errorOf([&] { p.validate(); }), "parameter 'loss' = 1.5: must be in [0, 1]");

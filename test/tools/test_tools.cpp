@@ -345,6 +345,15 @@ TEST(LmTrial, RefusesAColonysWorldNamingTheFileAndField)
         << tool;
     EXPECT_EQ(r.out, "") << tool;
   }
+  const Result study =
+      run("lm_colony", "--world-file " + colony + " --seeds 2 --ticks 600 --foragers 1,3 --arms shared,oracle --quiet");
+  EXPECT_EQ(study.status, 0) << study.err;
+  EXPECT_NE(study.out.find("colony (2 scouts, 3 foragers, 600 ticks, 2 seeds): food per 1000 ticks\n  shared "),
+            std::string::npos)
+      << study.out;
+  const Result missing = run("lm_colony", "--world-file /nonexistent.yaml");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err, "lm_colony: /nonexistent.yaml: cannot open the file\n");
   const Result shown = run("lm_world", "show " + colony);
   EXPECT_EQ(shown.status, 0) << shown.err;
   EXPECT_NE(shown.out.find("food sources: 2, 28 units, 23.2 to 25.5 cells from home\n"), std::string::npos)

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,6 +49,9 @@ using ColonyVariation = std::pair<std::string, std::vector<std::string>>;
 struct ColonyStudyParams
 {
   GeneratorParams world;
+  /// When set, every run is on this world (a world file with food sources): the seeds vary the
+  /// robots only, and there are no variations.
+  std::shared_ptr<const core::World> fixed_world;
   core::TrialParams trial;
   core::TrialParams paper;  ///< the paper preset's, for the "paper" arm
   ColonyParams colony;      ///< its foragers and link loss are the study's to set
@@ -114,7 +118,8 @@ struct ColonyRow
   }
 };
 
-/// The world of a run: the base generator parameters with the run's variation, seeded by its seed.
+/// The world of a run: the fixed world, or the base generator parameters with the run's
+/// variation, seeded by its seed.
 core::World colonyWorld(const ColonyStudyParams& params, const ColonyRunSpec& spec, WorldGenerator& generator);
 /// Runs the shard's runs on params.jobs threads; progress(done, total) after each.
 std::vector<ColonyRow> runColonyStudy(const ColonyStudyParams& params,
