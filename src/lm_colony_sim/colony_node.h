@@ -114,14 +114,9 @@ public:
     cp_.budget_margin = readInt(pnh, "budget_margin", cp_.budget_margin);
     cp_.refine = readBool(pnh, "refine", cp_.refine);
     cp_.link.loss = readNumber(pnh, "loss", cp_.link.loss);
-    const std::string policy = readString(pnh, "policy", lab::toString(cp_.policy));
-    if (!lab::parseRoutePolicy(policy))
-      throw std::invalid_argument(core::paramTextError("~policy", policy, "expected newest, shortest or least_used"));
-    cp_.policy = *lab::parseRoutePolicy(policy);
-    const std::string idle = readString(pnh, "scouts_idle", lab::toString(cp_.scouts_idle));
-    if (!lab::parseScoutIdle(idle))
-      throw std::invalid_argument(core::paramTextError("~scouts_idle", idle, "expected rest, search or forage"));
-    cp_.scouts_idle = *lab::parseScoutIdle(idle);
+    cp_.policy = lab::routePolicyParam("~policy", readString(pnh, "policy", lab::toString(cp_.policy)));
+    cp_.scouts_idle =
+        lab::scoutIdleParam("~scouts_idle", readString(pnh, "scouts_idle", lab::toString(cp_.scouts_idle)));
     tick_period_ = readNumber(pnh, "tick_period", tick_period_);
     if (!(tick_period_ > 0.0 && tick_period_ <= 3600.0))
       throw std::invalid_argument(core::paramError("~tick_period", tick_period_, "must be in (0, 3600] seconds"));
@@ -181,9 +176,10 @@ public:
 private:
   static std::vector<std::string> ownKeys()
   {
-    std::vector<std::string> keys = {
-        "seed", "world",  "scouts",      "foragers", "ticks",       "budget_factor", "budget_margin", "refine",
-        "loss", "policy", "scouts_idle", "rate",     "exit_at_end", "use_store",     "wait_for",      "run_id"};
+    std::vector<std::string> keys = {"seed",          "world",         "scouts",      "foragers",  "ticks",
+                                     "budget_factor", "budget_margin", "refine",      "loss",      "policy",
+                                     "scouts_idle",   "rate",          "exit_at_end", "use_store", "wait_for",
+                                     "run_id",        "tick_period"};
     for (const std::string& k : frameParamKeys())
       keys.push_back(k);
     return keys;

@@ -526,25 +526,24 @@ private:
   size_t count_ = 0;
 };
 
-/// The food sources in view, nearest first: sources often share a colour, and a robot makes for
-/// the first object of the colour it looks for.
+/// The food sources in view, nearest first as the robot senses them (its distance, noise and
+/// all): sources often share a colour, and a robot makes for the first object of the colour it
+/// looks for.
 template <typename Looker>
 void reportSources(const World& world, const Looker& looker, const Reporter& reporter, std::vector<SeenObject>& out)
 {
-  std::vector<std::pair<Sighting, size_t>> seen;
-  const std::vector<FoodSource>& sources = world.sources();
-  for (size_t i = 0; i < sources.size(); ++i)
+  std::vector<SeenObject> seen;
+  for (const FoodSource& f : world.sources())
   {
-    if (sources[i].amount < 1)
+    if (f.amount < 1)
       continue;
-    const Sighting s = looker.look(sources[i].cell.x + 0.5, sources[i].cell.y + 0.5);
+    const Sighting s = looker.look(f.cell.x + 0.5, f.cell.y + 0.5);
     if (s.visible)
-      seen.emplace_back(s, i);
+      reporter.report(f.colour, s, seen);
   }
   std::stable_sort(seen.begin(), seen.end(),
-                   [](const auto& a, const auto& b) { return a.first.distance < b.first.distance; });
-  for (const auto& s : seen)
-    reporter.report(sources[s.second].colour, s.first, out);
+                   [](const SeenObject& a, const SeenObject& b) { return a.distance < b.distance; });
+  out.insert(out.end(), seen.begin(), seen.end());
 }
 
 /// observe() over `count` landmarks, the n-th being landmark index_of(n).

@@ -200,6 +200,13 @@ void World::setTarget(const Target& t)
     throw std::invalid_argument("target at " + cellText(t.cell) + " is on home");
   if (colours_.count(t.colour))
     throw std::invalid_argument("target colour '" + t.colour + "' is also a landmark's colour");
+  for (const FoodSource& f : sources_)
+  {
+    // A robot making for food would take the target for it.
+    if (f.cell == t.cell || f.colour == t.colour)
+      throw std::invalid_argument("target at " + cellText(t.cell) + ": a food source has its " +
+                                  (f.cell == t.cell ? "cell" : "colour '" + t.colour + "'"));
+  }
   target_ = t;
 }
 
@@ -223,6 +230,12 @@ void World::addSource(const FoodSource& s)
     throw std::invalid_argument(what + ": the colour is also a landmark's");
   if (s.colour == home_.nest_colour)
     throw std::invalid_argument(what + ": the colour is the nest's");
+  // Robots make for one colour of food: every source is of the first one's.
+  if (!sources_.empty() && s.colour != sources_.front().colour)
+    throw std::invalid_argument(what + ": the colour differs from the first source's ('" + sources_.front().colour +
+                                "'); a colony's food is of one colour");
+  if (target_ && target_->colour == s.colour)
+    throw std::invalid_argument(what + ": the colour is the target's");
   sources_.push_back(s);
   ++live_sources_;
 }

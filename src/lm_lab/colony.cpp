@@ -139,7 +139,8 @@ struct ColonyRobot
   bool scout = false;  ///< Shared: one of the K scouts
   Phase phase = Phase::Nest;
   std::unique_ptr<Mission> mission;
-  const Scout* searcher = nullptr;  ///< the trip's scout, when the trip is a search
+  bool search_trip = false;         ///< the trip is a search (else it follows a stored route)
+  const Scout* searcher = nullptr;  ///< the trip's scout, while its mission lasts
   int route = -1;                   ///< the stored route followed, on a foraging trip
   bool fallback = false;            ///< the trip gave up and the robot is making for home
   bool report_stale = false;        ///< the route's end held no food: say so at home
@@ -150,6 +151,7 @@ struct ColonyRobot
   uint64_t trip_seed = 0;
   int trip_start = 0;                   ///< the tick the trip left the nest
   std::optional<PackedRoute> to_store;  ///< a route found and not yet taken by the store
+  int hand_overs = 0;                   ///< transfers of to_store so far
   RoutePacker own;                      ///< a forager's own route on the way out (refine)
   bool searched = false;                ///< the way out had a searching tick
   std::vector<PlanStep> homing_plan;    ///< a forager's way home: its route reversed
@@ -190,7 +192,7 @@ public:
 
   bool step()
   {
-    if (tick_ >= cp_.ticks)
+    if (tick_ >= cp_.ticks || taken_)
       return false;
     const int t = ++tick_;
     for (ColonyRobot& r : robots_)
@@ -216,6 +218,29 @@ private:
   RouteStore& storeOf(const ColonyRobot& r)
   {
     return stores_[strategy_ == ColonyStrategy::Private ? static_cast<size_t>(r.id) : 0];
+  }
+
+  /// Another robot out stands on the nest's cell. A robot lost there does not count: the nest has
+  /// its way out past it (else one lost robot would shut the colony in for good).
+  bool doorTaken(const ColonyRobot& self) const
+  {
+    const Cell door = world_.home().cell;
+    for (const ColonyRobot& o : robots_)
+    {
+      if (o.id == self.id || o.phase != Phase::Out)
+        continue;
+      const Pose& p = sim_.pose(o.id);
+      const auto c = world_.wrap(World::cellOf(p.x, p.y));
+      if (c && *c == door)
+        return true;
+    }
+    return false;
+  }
+
+  bool anyForagerLeft() const
+  {
+    return std::any_of(robots_.begin(), robots_.end(),
+                       [](const ColonyRobot& o) { return !o.scout && o.phase != Phase::Lost; });
   }
 
   /// The cells of the robots out in the world but `self`.
@@ -249,8 +274,9 @@ private:
       case ColonyStrategy::Shared:
         if (!r.scout || cp_.scouts_idle == ScoutIdle::Forage)
           route = store.pick(cp_.policy);
+        // A scout rests while a route is live and some forager is there to use it.
         if (r.scout && route < 0)
-          search = cp_.scouts_idle == ScoutIdle::Search || !store.anyLive();
+          search = cp_.scouts_idle == ScoutIdle::Search || !store.anyLive() || !anyForagerLeft();
         break;
       case ColonyStrategy::Private:
         route = store.pick(cp_.policy);
@@ -267,14 +293,10 @@ private:
       return;
     }
     // One robot at a time leaves by the nest's cell.
-    const Cell door = world_.home().cell;
-    for (const Cell& c : othersCells(r))
+    if (doorTaken(r))
     {
-      if (c == door)
-      {
-        ++result_.door_waits;
-        return;
-      }
+      ++result_.door_waits;
+      return;
     }
     if (!startTrip(r, route, t))
     {
@@ -295,7 +317,18 @@ private:
     s.stored_tick = t;
     if (strategy_ == ColonyStrategy::Shared)
     {
-      const LinkTransfer x = sendRoute(*r.to_store, cp_.link, link_);
+      LinkTransfer x;
+      try
+      {
+        x = sendRoute(*r.to_store, cp_.link, link_);
+      }
+      catch (const RouteCodecError&)
+      {
+        // A route the compact format cannot carry (past its records or colours) cannot be sent.
+        ++result_.routes_given_up;
+        r.to_store.reset();
+        return;
+      }
       ++result_.link_transfers;
       result_.link_frames_sent += x.sent;
       result_.link_damaged += x.damaged;
@@ -306,8 +339,13 @@ private:
         result_.corrupt_followed += *x.route == *r.to_store ? 0 : 1;
         s.route = *x.route;
       }
-      if (!x.given_up)
+      // The sender tries again at the next tick while it has no acknowledgement, kMaxHandOvers
+      // times at most.
+      if (!x.given_up || ++r.hand_overs >= kMaxHandOvers)
+      {
+        result_.routes_given_up += x.given_up && !x.route ? 1 : 0;
         r.to_store.reset();
+      }
       if (!x.route)
         return;
     }
@@ -350,6 +388,7 @@ private:
     r.carrying = false;
     r.source = -1;
     r.searcher = nullptr;
+    r.search_trip = route < 0;
     r.own = RoutePacker();
     r.searched = false;
     sim_.place(r.id, poseAt(world_.home().cell, world_.home().heading_deg));
@@ -411,7 +450,7 @@ private:
   /// The mission goes on to its homing leg either way.
   void takeFood(ColonyRobot& r, int steps)
   {
-    const double reach = r.searcher ? params_.scout.reach : params_.follower.reach;
+    const double reach = r.search_trip ? params_.scout.reach : params_.follower.reach;
     const std::vector<FoodSource>& sources = world_.sources();
     for (size_t i = 0; i < sources.size(); ++i)
     {
@@ -427,16 +466,18 @@ private:
     }
     if (!r.carrying || strategy_ == ColonyStrategy::Search)
       return;
-    if (r.searcher)
+    if (r.search_trip)
     {
       r.found_steps = steps;
       r.to_store = r.searcher->packedRoute();
+      r.hand_overs = 0;
     }
     else if (cp_.refine && !r.searched && steps < storeOf(r).at(r.route).steps)
     {
       // The way it came is shorter than the route it followed: it becomes a route of its own.
       r.found_steps = steps;
       r.to_store = r.own.packed(world_.sources().front().colour);
+      r.hand_overs = 0;
     }
   }
 
@@ -445,7 +486,7 @@ private:
   void makeForHome(ColonyRobot& r)
   {
     std::vector<PlanStep> plan;
-    if (r.searcher)
+    if (r.search_trip)
     {
       plan = followerPlan(r.searcher->packedRoute(), params_.follower, true);
     }
@@ -454,7 +495,8 @@ private:
       plan = r.homing_plan;
       r.report_stale = true;
     }
-    const RobotStreams streams = robotStreams(r.trip_seed, r.searcher ? Role::Scout : Role::Follower);
+    const RobotStreams streams = robotStreams(r.trip_seed, r.search_trip ? Role::Scout : Role::Follower);
+    r.searcher = nullptr;  // the scout goes with its mission
     r.mission = std::make_unique<Mission>(
         std::make_unique<Follower>(std::move(plan), world_.home().nest_colour, params_.follower, streams.homing,
                                    turnRoundTicks(params_.sim.kinematics)),
@@ -533,6 +575,7 @@ private:
   std::vector<int> empty_tick_;  ///< per source: the tick its last unit was taken, or -1
   ColonyResult result_;
   int tick_ = 0;
+  bool taken_ = false;
 
   friend class Colony;
 };
@@ -549,9 +592,20 @@ void checkColony(const World& world, const TrialParams& params, const ColonyPara
     throw std::invalid_argument("runColony: the world has no food sources");
 }
 
+/// The fewest whole ticks that take a robot, a cell's length a tick, from `length` cells away to
+/// closer than `reach` + 0.5 (the judge's rounding): none when it is there already.
+int ticksToWithin(double length, double reach)
+{
+  const double x = length - reach - 0.5;
+  return x < 0.0 ? 0 : static_cast<int>(std::floor(x)) + 1;
+}
+
 /// The oracle's bound: each robot in turn takes the source with food left (none reserved beyond
-/// its units) whose round trip is shortest on the grid, moving a cell's length every tick, turning
-/// round at the source in the fewest turns, with no robot ever in another's way.
+/// its units) whose round trip is shortest. It moves a cell's length every tick along a shortest
+/// path (the other sources out of the way), is there once within reach, takes one tick to pick up,
+/// turns on the spot for nothing, starts home from where it stopped, is home once within reach of
+/// the nest, and leaves again at once. No robot is ever in another's way. Every one of these gives
+/// the oracle the benefit of the doubt: no robot with these kinematics can do better.
 ColonyResult oracleColony(const World& world, const TrialParams& params, const ColonyParams& cp)
 {
   ColonyResult result;
@@ -559,18 +613,27 @@ ColonyResult oracleColony(const World& world, const TrialParams& params, const C
   result.ticks = cp.ticks;
   result.idle_ticks.assign(static_cast<size_t>(result.robots), 0);
   const std::vector<FoodSource>& sources = world.sources();
+  // The paths on the world with every source taken away: none is in another's way.
+  World open = world;
+  for (size_t i = 0; i < sources.size(); ++i)
+  {
+    while (open.takeUnit(i))
+    {
+    }
+  }
   std::vector<int> trip(sources.size(), -1);  // -1: out of reach
   std::vector<int> left(sources.size(), 0);
-  const double reach = std::min(params.scout.reach, params.follower.reach);
+  const double reach = std::max(params.scout.reach, params.follower.reach);
   for (size_t i = 0; i < sources.size(); ++i)
   {
     left[i] = sources[i].amount;
-    const GridPath path = shortestPath(world, world.home().cell, sources[i].cell);
+    const GridPath path = shortestPath(open, world.home().cell, sources[i].cell);
     if (path.cells.empty())
       continue;
     const double cells = static_cast<double>(path.cost) / static_cast<double>(kStraightCost);
-    const int one_way = static_cast<int>(std::ceil(std::max(0.0, cells - reach)));
-    trip[i] = 2 * one_way + 1 + turnRoundTicks(params.sim.kinematics);
+    // Out to within reach of the source; back from there (already up to reach + 0.5 nearer home)
+    // to within reach of the nest.
+    trip[i] = ticksToWithin(cells, reach) + 1 + ticksToWithin(cells - reach - 0.5, reach);
   }
   // (tick the robot is at the nest and free, robot): earliest first, then the lower index.
   using Free = std::pair<int, int>;
@@ -596,7 +659,6 @@ ColonyResult oracleColony(const World& world, const TrialParams& params, const C
     const int back = f.first + trip[static_cast<size_t>(best)];
     if (back > cp.ticks)
       continue;  // a trip the run ends before
-
     --left[static_cast<size_t>(best)];
     ++result.forage_trips;
     deliveries.emplace_back(back, f.second);
@@ -642,12 +704,32 @@ std::optional<ScoutIdle> parseScoutIdle(const std::string& text)
   return parseName(kScoutIdleNames, text);
 }
 
+RoutePolicy routePolicyParam(const std::string& key, const std::string& text)
+{
+  const auto p = parseRoutePolicy(text);
+  if (!p)
+    throw std::invalid_argument(paramTextError(key, text, "expected newest, shortest or least_used"));
+  return *p;
+}
+
+ScoutIdle scoutIdleParam(const std::string& key, const std::string& text)
+{
+  const auto s = parseScoutIdle(text);
+  if (!s)
+    throw std::invalid_argument(paramTextError(key, text, "expected rest, search or forage"));
+  return *s;
+}
+
 void ColonyParams::validate() const
 {
   if (scouts < 0)
     throw std::invalid_argument(paramError("scouts", scouts, "must be >= 0"));
   if (foragers < 0)
     throw std::invalid_argument(paramError("foragers", foragers, "must be >= 0"));
+  if (scouts > kMaxColonyRobots)
+    throw std::invalid_argument(paramError("scouts", scouts, "must be <= " + std::to_string(kMaxColonyRobots)));
+  if (foragers > kMaxColonyRobots)
+    throw std::invalid_argument(paramError("foragers", foragers, "must be <= " + std::to_string(kMaxColonyRobots)));
   if (scouts + foragers < 1 || scouts + foragers > kMaxColonyRobots)
     throw std::invalid_argument("parameters 'scouts' + 'foragers' = " + std::to_string(scouts + foragers) +
                                 ": must be in 1.." + std::to_string(kMaxColonyRobots) + " (the limit)");
@@ -745,6 +827,9 @@ const ColonyResult& Colony::result() const
 
 ColonyResult Colony::take()
 {
+  if (impl_->tick_ < impl_->cp_.ticks || impl_->taken_)
+    throw std::logic_error("Colony::take: the run is not over, or its figures were taken");
+  impl_->taken_ = true;
   return std::move(impl_->result_);
 }
 

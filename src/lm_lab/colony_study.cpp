@@ -39,11 +39,18 @@ const ColonyArm& armNamed(const std::string& name)
 /// The most values of all the study's lists together: the study's runs grow with their product.
 constexpr size_t kMaxListValues = 64;
 
+/// The shortest text that reads back as `v` exactly: a loss is written and compared by it.
 std::string numberText(double v)
 {
-  std::ostringstream os;
-  os << v;
-  return os.str();
+  for (int precision = 6; precision <= 17; ++precision)
+  {
+    std::ostringstream os;
+    os.precision(precision);
+    os << v;
+    if (std::stod(os.str()) == v)
+      return os.str();
+  }
+  return formatNumber("%.17g", v);
 }
 
 /// A set of runs the summaries group by: one size, loss and variation.
@@ -115,6 +122,60 @@ Ratio ratioOf(const ArmRows& set, const std::string& a, const std::string& b)
   return pairedRatio(x, y);
 }
 
+double share(double part, double whole)
+{
+  return whole > 0 ? part / whole : 0.0;
+}
+
+/// An arm's figures over the runs of one set, as the summary, the report and its goals give them.
+struct ArmFigures
+{
+  Estimate throughput;
+  Estimate first_delivery;  ///< over the runs that delivered; n says how many
+  double failed_share = 0;  ///< trips that failed or were lost, of all the arm's trips (pooled)
+  double lost_per_run = 0;
+  Estimate idle, scout_idle, forager_idle;
+  Estimate forage_trip;  ///< over the runs with a foraging trip home
+  Estimate stale_life;   ///< over the runs with a stale route retired
+  int64_t corrupt_followed = 0;
+};
+
+ArmFigures armFigures(const std::vector<const ColonyRow*>& rs)
+{
+  ArmFigures a;
+  a.throughput = meanOf(throughputs(rs));
+  std::vector<double> first, trip, stale;
+  double failed = 0, trips = 0, lost = 0;
+  for (const ColonyRow* r : rs)
+  {
+    if (r->first_delivery > 0)
+      first.push_back(r->first_delivery);
+    if (r->mean_forage_trip > 0)
+      trip.push_back(r->mean_forage_trip);
+    if (r->stale_retired > 0)
+      stale.push_back(r->mean_stale_life);
+    failed += r->failed_trips;
+    trips += r->scout_trips + r->forage_trips;
+    lost += r->lost;
+    a.corrupt_followed += r->corrupt_followed;
+  }
+  a.first_delivery = meanOf(first);
+  a.forage_trip = meanOf(trip);
+  a.stale_life = meanOf(stale);
+  a.failed_share = share(failed, trips);
+  a.lost_per_run = rs.empty() ? 0.0 : lost / static_cast<double>(rs.size());
+  a.idle = meanOf(figures(rs, [](const ColonyRow& r) { return r.idle_share; }));
+  a.scout_idle = meanOf(figures(rs, [](const ColonyRow& r) { return r.scout_idle_share; }));
+  a.forager_idle = meanOf(figures(rs, [](const ColonyRow& r) { return r.forager_idle_share; }));
+  return a;
+}
+
+/// A mean for a table, or "-" when no run gave it.
+std::string meanText(const Estimate& e, const char* fmt)
+{
+  return e.n ? formatNumber(fmt, e.mean) : std::string("-");
+}
+
 std::string ratioText(const Ratio& r)
 {
   if (r.n == 0 || !std::isfinite(r.value))
@@ -125,11 +186,6 @@ std::string ratioText(const Ratio& r)
 std::string estimateText(const Estimate& e, const char* fmt = "%.2f")
 {
   return formatNumber(fmt, e.mean) + " ± " + formatNumber(fmt, e.ci95);
-}
-
-double share(double part, double whole)
-{
-  return whole > 0 ? part / whole : 0.0;
 }
 
 /// The generator parameters with one variation applied; throws std::invalid_argument naming the
@@ -286,11 +342,48 @@ void ColonyStudyParams::validate() const
   if (series_step < 1)
     throw std::invalid_argument(paramError("series_step", series_step, "must be >= 1"));
   shardTrials(static_cast<size_t>(seeds), shard_index, shard_count);
-  for (const ColonyVariation& v : variations)
+  for (size_t k = 0; k < variations.size(); ++k)
   {
-    for (const std::string& value : v.second)
-      varied(world, v.first, value).validate();
+    const ColonyVariation& v = variations[k];
+    for (size_t j = 0; j < k; ++j)
+    {
+      if (variations[j].first == v.first)
+        throw std::invalid_argument("variation key '" + v.first + "' is given twice");
+    }
+    for (size_t i = 0; i < v.second.size(); ++i)
+    {
+      if (std::find(v.second.begin(), v.second.begin() + static_cast<std::ptrdiff_t>(i), v.second[i]) !=
+          v.second.begin() + static_cast<std::ptrdiff_t>(i))
+        throw std::invalid_argument(paramTextError(v.first, v.second[i], "given twice"));
+      const GeneratorParams g = varied(world, v.first, v.second[i]);
+      g.validate();
+      if (g.sources < 1)
+        throw std::invalid_argument(paramError(v.first, g.sources, "leaves no food sources for a colony"));
+    }
   }
+  const auto extra_losses =
+      static_cast<size_t>(std::count_if(losses.begin(), losses.end(), [&](double l) { return l != colony.link.loss; }));
+  const size_t runs = (foragers.size() * arms.size() + extra_losses +
+                       [&]
+                       {
+                         size_t n = 0;
+                         for (const ColonyVariation& v : variations)
+                           n += v.second.size() * arms.size();
+                         return n;
+                       }()) *
+                      static_cast<size_t>(seeds);
+  if (runs > kMaxColonyRuns)
+    throw std::invalid_argument("the study plans " + std::to_string(runs) + " runs: more than the limit of " +
+                                std::to_string(kMaxColonyRuns));
+  if (colony.ticks / series_step > kMaxSeriesPoints)
+    throw std::invalid_argument(paramError("series_step", series_step,
+                                           "gives more than " + std::to_string(kMaxSeriesPoints) + " points a run"));
+}
+
+std::string colonyRunKey(const ColonyRunSpec& s)
+{
+  return s.arm + "|" + std::to_string(s.foragers) + "|" + numberText(s.loss) + "|" + s.vary_key + "|" + s.vary_value +
+         "|" + std::to_string(s.seed);
 }
 
 std::vector<ColonyRunSpec> planColonyRuns(const ColonyStudyParams& p)
@@ -374,6 +467,64 @@ std::string colonyRowsCsv(const std::vector<ColonyRow>& rows)
   return os.str();
 }
 
+namespace
+{
+/// One runs.csv line's fields in order, each read by its type and range; a field that is not is
+/// refused naming the file, the line and the column by its header name.
+class RowFields
+{
+public:
+  RowFields(std::vector<std::string> fields, std::string where) : f_(std::move(fields)), where_(std::move(where))
+  {
+    static const std::vector<std::string> names = splitList(kCsvHeader);
+    names_ = &names;
+  }
+  const std::string& text()
+  {
+    return f_[col_++];
+  }
+  int count(int64_t max = INT32_MAX)
+  {
+    return static_cast<int>(integer(0, max));
+  }
+  int64_t integer(int64_t lo, int64_t hi)
+  {
+    const auto v = parseIntIn(f_[col_], lo, hi);
+    if (!v)
+      fail("an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    ++col_;
+    return *v;
+  }
+  uint64_t seed()
+  {
+    const auto v = parseUint64(f_[col_]);
+    if (!v)
+      fail("a seed below 2^64");
+    ++col_;
+    return *v;
+  }
+  double number(double lo, double hi)
+  {
+    const auto v = parseNumber(f_[col_]);
+    if (!v || !(*v >= lo && *v <= hi))
+      fail("a number in [" + formatNumber("%g", lo) + ", " + formatNumber("%g", hi) + "]");
+    ++col_;
+    return *v;
+  }
+  [[noreturn]] void fail(const std::string& expected) const
+  {
+    throw std::runtime_error(where_ + "column '" + (*names_)[col_] + "': expected " + expected + ", got '" + f_[col_] +
+                             "'");
+  }
+
+private:
+  std::vector<std::string> f_;
+  std::string where_;
+  const std::vector<std::string>* names_ = nullptr;
+  size_t col_ = 0;
+};
+}  // namespace
+
 std::vector<ColonyRow> parseColonyRowsCsv(const std::string& text, const std::string& file)
 {
   std::istringstream in(text);
@@ -382,72 +533,57 @@ std::vector<ColonyRow> parseColonyRowsCsv(const std::string& text, const std::st
     throw std::runtime_error(file + ": line 1: expected the header '" + std::string(kCsvHeader) + "'");
   std::vector<ColonyRow> rows;
   int number = 1;
+  constexpr double kBig = 1e12;
   while (std::getline(in, line))
   {
     ++number;
-    const std::vector<std::string> f = splitList(line);
     const std::string where = file + ": line " + std::to_string(number) + ": ";
-    if (f.size() != kCsvColumns)
+    std::vector<std::string> cut = splitList(line);
+    if (cut.size() != kCsvColumns)
       throw std::runtime_error(where + "expected " + std::to_string(kCsvColumns) + " columns, got " +
-                               std::to_string(f.size()));
-    size_t col = 0;
-    auto integer = [&]() -> int64_t
-    {
-      const auto v = parseInt64(f[col]);
-      if (!v)
-        throw std::runtime_error(where + "column " + std::to_string(col + 1) + ": expected an integer, got '" + f[col] +
-                                 "'");
-      ++col;
-      return *v;
-    };
-    auto number_of = [&]() -> double
-    {
-      const auto v = parseNumber(f[col]);
-      if (!v)
-        throw std::runtime_error(where + "column " + std::to_string(col + 1) + ": expected a number, got '" + f[col] +
-                                 "'");
-      ++col;
-      return *v;
-    };
+                               std::to_string(cut.size()));
+    RowFields f(std::move(cut), where);
     ColonyRow r;
-    r.spec.arm = f[col++];
-    armNamed(r.spec.arm);
-    r.spec.foragers = static_cast<int>(integer());
-    r.spec.loss = number_of();
-    r.spec.vary_key = f[col++];
-    r.spec.vary_value = f[col++];
-    r.spec.seed = static_cast<uint64_t>(integer());
-    r.ticks = static_cast<int>(integer());
-    r.robots = static_cast<int>(integer());
-    r.delivered = static_cast<int>(integer());
-    number_of();  // throughput: made from delivered and ticks
-    r.first_delivery = static_cast<int>(integer());
-    r.scout_trips = static_cast<int>(integer());
-    r.forage_trips = static_cast<int>(integer());
-    r.failed_trips = static_cast<int>(integer());
-    r.lost = static_cast<int>(integer());
-    r.idle_share = number_of();
-    r.scout_idle_share = number_of();
-    r.forager_idle_share = number_of();
-    r.door_waits = static_cast<int>(integer());
-    r.mean_scout_trip = number_of();
-    r.mean_forage_trip = number_of();
-    r.routes_stored = static_cast<int>(integer());
-    r.stale_retired = static_cast<int>(integer());
-    r.mean_stale_life = number_of();
-    r.false_stale = static_cast<int>(integer());
-    r.stale_at_end = static_cast<int>(integer());
-    r.link_transfers = static_cast<int>(integer());
-    r.link_delivered = static_cast<int>(integer());
-    r.link_damaged = static_cast<int>(integer());
-    r.link_damaged_refused = static_cast<int>(integer());
-    r.corrupt_followed = static_cast<int>(integer());
-    for (const std::string& item : f[col].empty() ? std::vector<std::string>() : splitList(f[col], ';'))
+    r.spec.arm = f.text();
+    if (std::none_of(kArms.begin(), kArms.end(), [&](const ColonyArm& a) { return a.name == r.spec.arm; }))
+      throw std::runtime_error(where + "column 'arm': unknown colony arm '" + r.spec.arm + "' (expected " +
+                               allColonyArms() + ")");
+    r.spec.foragers = f.count(kMaxColonyRobots);
+    r.spec.loss = f.number(0.0, 1.0);
+    r.spec.vary_key = f.text();
+    r.spec.vary_value = f.text();
+    r.spec.seed = f.seed();
+    r.ticks = static_cast<int>(f.integer(1, kMaxColonyTicks));
+    r.robots = static_cast<int>(f.integer(1, kMaxColonyRobots));
+    r.delivered = f.count();
+    f.number(0.0, kBig);  // throughput: made from delivered and ticks
+    r.first_delivery = static_cast<int>(f.integer(-1, kMaxColonyTicks));
+    r.scout_trips = f.count();
+    r.forage_trips = f.count();
+    r.failed_trips = f.count();
+    r.lost = f.count(kMaxColonyRobots);
+    r.idle_share = f.number(0.0, 1.0);
+    r.scout_idle_share = f.number(0.0, 1.0);
+    r.forager_idle_share = f.number(0.0, 1.0);
+    r.door_waits = f.count();
+    r.mean_scout_trip = f.number(0.0, kBig);
+    r.mean_forage_trip = f.number(0.0, kBig);
+    r.routes_stored = f.count();
+    r.stale_retired = f.count();
+    r.mean_stale_life = f.number(0.0, kBig);
+    r.false_stale = f.count();
+    r.stale_at_end = f.count();
+    r.link_transfers = f.integer(0, INT64_MAX);
+    r.link_delivered = f.integer(0, INT64_MAX);
+    r.link_damaged = f.integer(0, INT64_MAX);
+    r.link_damaged_refused = f.integer(0, INT64_MAX);
+    r.corrupt_followed = f.count();
+    const std::string series = f.text();
+    for (const std::string& item : series.empty() ? std::vector<std::string>() : splitList(series, ';'))
     {
-      const auto v = parseInt64(item);
+      const auto v = parseIntIn(item, 0, INT32_MAX);
       if (!v)
-        throw std::runtime_error(where + "column " + std::to_string(kCsvColumns) +
-                                 ": expected integers separated by ';', got '" + f[col] + "'");
+        throw std::runtime_error(where + "column 'series': expected counts separated by ';', got '" + series + "'");
       r.series.push_back(static_cast<int>(*v));
     }
     rows.push_back(std::move(r));
@@ -523,30 +659,20 @@ std::string colonySummaryCsv(const std::vector<ColonyRow>& rows)
       const auto it = set.second.find(a.name);
       if (it == set.second.end())
         continue;
-      const auto& rs = it->second;
-      const Estimate thr = meanOf(throughputs(rs));
+      const ArmFigures f = armFigures(it->second);
       const Ratio vs_search = ratioOf(set.second, a.name, "search");
       const Ratio vs_oracle = ratioOf(set.second, a.name, "oracle");
-      const Estimate first = meanOf(figures(rs, [](const ColonyRow& r) { return r.first_delivery; }));
-      const Estimate failed =
-          meanOf(figures(rs, [](const ColonyRow& r) { return share(r.failed_trips, r.scout_trips + r.forage_trips); }));
-      const Estimate lost = meanOf(figures(rs, [](const ColonyRow& r) { return r.lost; }));
-      const Estimate idle = meanOf(figures(rs, [](const ColonyRow& r) { return r.idle_share; }));
-      const Estimate trip = meanOf(figures(rs, [](const ColonyRow& r) { return r.mean_forage_trip; }));
-      const Estimate stale = meanOf(figures(rs, [](const ColonyRow& r) { return r.mean_stale_life; }));
-      int corrupt = 0;
-      for (const ColonyRow* r : rs)
-        corrupt += r->corrupt_followed;
-      auto finite = [](double v) { return std::isfinite(v) ? formatNumber("%.3f", v) : std::string(); };
+      auto ratio = [](const Ratio& r, double v) { return r.n && std::isfinite(v) ? formatNumber("%.3f", v) : ""; };
+      auto mean = [](const Estimate& e, const char* fmt) { return e.n ? formatNumber(fmt, e.mean) : ""; };
       os << set.first.foragers << ',' << numberText(set.first.loss) << ',' << set.first.vary_key << ','
-         << set.first.vary_value << ',' << a.name << ',' << rs.size() << ',' << formatNumber("%.3f", thr.mean) << ','
-         << formatNumber("%.3f", thr.ci95) << ',' << (vs_search.n ? finite(vs_search.value) : "") << ','
-         << (vs_search.n ? finite(vs_search.lo) : "") << ',' << (vs_search.n ? finite(vs_search.hi) : "") << ','
-         << (vs_oracle.n ? finite(vs_oracle.value) : "") << ',' << (vs_oracle.n ? finite(vs_oracle.lo) : "") << ','
-         << (vs_oracle.n ? finite(vs_oracle.hi) : "") << ',' << formatNumber("%.1f", first.mean) << ','
-         << formatNumber("%.4f", failed.mean) << ',' << formatNumber("%.3f", lost.mean) << ','
-         << formatNumber("%.4f", idle.mean) << ',' << formatNumber("%.1f", trip.mean) << ','
-         << formatNumber("%.1f", stale.mean) << ',' << corrupt << '\n';
+         << set.first.vary_value << ',' << a.name << ',' << it->second.size() << ','
+         << formatNumber("%.3f", f.throughput.mean) << ',' << formatNumber("%.3f", f.throughput.ci95) << ','
+         << ratio(vs_search, vs_search.value) << ',' << ratio(vs_search, vs_search.lo) << ','
+         << ratio(vs_search, vs_search.hi) << ',' << ratio(vs_oracle, vs_oracle.value) << ','
+         << ratio(vs_oracle, vs_oracle.lo) << ',' << ratio(vs_oracle, vs_oracle.hi) << ','
+         << mean(f.first_delivery, "%.1f") << ',' << formatNumber("%.4f", f.failed_share) << ','
+         << formatNumber("%.3f", f.lost_per_run) << ',' << formatNumber("%.4f", f.idle.mean) << ','
+         << mean(f.forage_trip, "%.1f") << ',' << mean(f.stale_life, "%.1f") << ',' << f.corrupt_followed << '\n';
     }
   }
   return os.str();
@@ -607,24 +733,13 @@ std::string setTable(const ArmRows& set)
     const auto it = set.find(a.name);
     if (it == set.end())
       continue;
-    const auto& rs = it->second;
-    const Estimate first = meanOf(figures(rs, [](const ColonyRow& r) { return r.first_delivery; }));
-    double failed = 0, trips = 0, lost = 0;
-    for (const ColonyRow* r : rs)
-    {
-      failed += r->failed_trips;
-      trips += r->scout_trips + r->forage_trips;
-      lost += r->lost;
-    }
-    const Estimate idle = meanOf(figures(rs, [](const ColonyRow& r) { return r.idle_share; }));
-    const Estimate trip = meanOf(figures(rs, [](const ColonyRow& r) { return r.mean_forage_trip; }));
-    os << "| " << a.name << " | " << estimateText(meanOf(throughputs(rs))) << " | "
+    const ArmFigures f = armFigures(it->second);
+    os << "| " << a.name << " | " << estimateText(f.throughput) << " | "
        << (a.name == "search" ? "1" : ratioText(ratioOf(set, a.name, "search"))) << " | "
        << (a.name == "oracle" ? "1" : ratioText(ratioOf(set, a.name, "oracle"))) << " | "
-       << formatNumber("%.0f", first.mean) << " | " << formatNumber("%.1f", 100.0 * share(failed, trips)) << " % | "
-       << formatNumber("%.2f", lost / static_cast<double>(rs.size())) << " | "
-       << formatNumber("%.0f", 100.0 * idle.mean) << " % | "
-       << (trip.mean > 0 ? formatNumber("%.0f", trip.mean) : std::string("-")) << " |\n";
+       << meanText(f.first_delivery, "%.0f") << " | " << formatNumber("%.1f", 100.0 * f.failed_share) << " % | "
+       << formatNumber("%.2f", f.lost_per_run) << " | " << formatNumber("%.0f", 100.0 * f.idle.mean) << " % | "
+       << meanText(f.forage_trip, "%.0f") << " |\n";
   }
   return os.str();
 }
@@ -699,10 +814,12 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
       const auto a = it->second.find(arm);
       return a == it->second.end() ? Estimate() : meanOf(throughputs(a->second));
     };
+    auto text = [](const Estimate& e) { return e.n ? estimateText(e) : std::string("-"); };
     const Estimate sh = thr("shared"), se = thr("search");
-    os << "| " << m << " | " << estimateText(sh) << " | " << estimateText(thr("private")) << " | " << estimateText(se)
-       << " | " << estimateText(thr("oracle")) << " | " << ratioText(ratioOf(it->second, "shared", "search")) << " | "
-       << ratioText(ratioOf(it->second, "shared", "oracle")) << " | " << (overlaps(sh, se) ? "no" : "yes") << " |\n";
+    os << "| " << m << " | " << text(sh) << " | " << text(thr("private")) << " | " << text(se) << " | "
+       << text(thr("oracle")) << " | " << ratioText(ratioOf(it->second, "shared", "search")) << " | "
+       << ratioText(ratioOf(it->second, "shared", "oracle")) << " | "
+       << (sh.n && se.n ? (overlaps(sh, se) ? "no" : "yes") : "-") << " |\n";
   }
   os << '\n';
 
@@ -725,7 +842,7 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
       if (it == sets.end() || !it->second.count("shared"))
         continue;
       const auto& rs = it->second.at("shared");
-      int sent = 0, taken = 0, damaged = 0, refused = 0, corrupt = 0;
+      int64_t sent = 0, taken = 0, damaged = 0, refused = 0, corrupt = 0;
       for (const ColonyRow* r : rs)
       {
         sent += r->link_transfers;
@@ -780,17 +897,14 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
     os << "- Against the oracle: " << ratioText(o) << " (goal 0.5): " << (o.n && o.lo >= 0.5 ? "met" : "missed")
        << ".\n";
     const auto& sh = head->second.at("shared");
-    const Estimate trip = meanOf(figures(sh, [](const ColonyRow& r) { return r.mean_forage_trip; }));
-    const Estimate idle = meanOf(figures(sh, [](const ColonyRow& r) { return r.idle_share; }));
-    const Estimate scout_idle = meanOf(figures(sh, [](const ColonyRow& r) { return r.scout_idle_share; }));
-    const Estimate forager_idle = meanOf(figures(sh, [](const ColonyRow& r) { return r.forager_idle_share; }));
-    const Estimate first = meanOf(figures(sh, [](const ColonyRow& r) { return r.first_delivery; }));
-    os << "- Why: a foraging trip takes " << formatNumber("%.0f", trip.mean) << " ticks (the route repeats the "
-       << "scout's random walk, loops and all, out and back); the first route reaches the store at tick "
-       << formatNumber("%.0f", first.mean) << " on average, and the colony's robots are idle "
-       << formatNumber("%.0f", 100.0 * idle.mean) << " % of the time: the scouts "
-       << formatNumber("%.0f", 100.0 * scout_idle.mean) << " % (while a route is live), the foragers "
-       << formatNumber("%.0f", 100.0 * forager_idle.mean) << " % (before the first route, and with none live).\n";
+    const ArmFigures f = armFigures(sh);
+    const Estimate& trip = f.forage_trip;
+    os << "- Why: a foraging trip takes " << meanText(trip, "%.0f") << " ticks (the route repeats the "
+       << "scout's random walk, loops and all, out and back); the first unit comes home at tick "
+       << meanText(f.first_delivery, "%.0f") << " on average (a scout's, with the first route), and the colony's "
+       << "robots are idle " << formatNumber("%.0f", 100.0 * f.idle.mean) << " % of the time: the scouts "
+       << formatNumber("%.0f", 100.0 * f.scout_idle.mean) << " % (while a route is live), the foragers "
+       << formatNumber("%.0f", 100.0 * f.forager_idle.mean) << " % (before the first route, and with none live).\n";
     if (trip.mean > 0.0 && !sh.empty())
     {
       // The most the routes as they are could give: every robot on a trip of that length, back to

@@ -394,6 +394,11 @@ private:
                 "colour '" + f.colour + "' is also the colour of landmarks[" + std::to_string(same->second) + "]");
       if (f.colour == home_.nest_colour)
         r_.fail(path + ".colour", "colour '" + f.colour + "' is the nest's colour (home.nest_colour)");
+      if (i > 0 && f.colour != w.sources().front().colour)
+        r_.fail(path + ".colour", "colour '" + f.colour + "' differs from sources[0]'s ('" +
+                                      w.sources().front().colour + "'): a colony's food is of one colour");
+      if (w.target() && f.colour == w.target()->colour)
+        r_.fail(path + ".colour", "colour '" + f.colour + "' is the target's (target.colour)");
       const int64_t amount = r_.asInt(r_.require(list[i], "amount", path + ".amount"), path + ".amount");
       if (amount < 1 || amount > kMaxFoodAmount)
         r_.fail(path + ".amount",
@@ -498,12 +503,17 @@ std::string worldToYaml(const World& w)
   if (w.target())
     os << "target: {colour: " << w.target()->colour << ", cell: [" << w.target()->cell.x << ", " << w.target()->cell.y
        << "]}\n";
-  if (!w.sources().empty())
+  // An emptied source is gone: it is not written.
+  bool any_source = false;
+  for (const FoodSource& f : w.sources())
   {
-    os << "sources:\n";
-    for (const FoodSource& f : w.sources())
-      os << "  - {colour: " << f.colour << ", cell: [" << f.cell.x << ", " << f.cell.y << "], amount: " << f.amount
-         << "}\n";
+    if (f.amount < 1)
+      continue;
+    if (!any_source)
+      os << "sources:\n";
+    any_source = true;
+    os << "  - {colour: " << f.colour << ", cell: [" << f.cell.x << ", " << f.cell.y << "], amount: " << f.amount
+       << "}\n";
   }
   os << "landmarks:\n";
   for (const Landmark& lm : w.landmarks())

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include "cli.h"
@@ -290,11 +291,9 @@ std::vector<lab::ColonyRow> mergeRuns(const lab::ColonyStudyParams& base,
   whole.shard_index = whole.shard_count = 1;
   const std::vector<lab::ColonyRunSpec> plan = lab::planColonyRuns(whole);
   std::vector<std::optional<lab::ColonyRow>> placed(plan.size());
-  auto same = [](const lab::ColonyRunSpec& a, const lab::ColonyRunSpec& b)
-  {
-    return a.arm == b.arm && a.foragers == b.foragers && a.loss == b.loss && a.vary_key == b.vary_key &&
-           a.vary_value == b.vary_value && a.seed == b.seed;
-  };
+  std::unordered_map<std::string, size_t> index;
+  for (size_t k = 0; k < plan.size(); ++k)
+    index.emplace(lab::colonyRunKey(plan[k]), k);
   for (const auto& shard : shards)
   {
     lab::ColonyStudyParams part = base;
@@ -318,18 +317,12 @@ std::vector<lab::ColonyRow> mergeRuns(const lab::ColonyStudyParams& base,
                                std::to_string(shard.count));
     for (size_t i = 0; i < rows.size(); ++i)
     {
-      if (!same(rows[i].spec, mine[i]))
+      const std::string key = lab::colonyRunKey(rows[i].spec);
+      if (key != lab::colonyRunKey(mine[i]))
         throw std::runtime_error(file + ": line " + std::to_string(i + 2) + ": not the run part " +
                                  std::to_string(shard.index) + "/" + std::to_string(shard.count) +
                                  " has in that place");
-      for (size_t k = 0; k < plan.size(); ++k)
-      {
-        if (same(plan[k], mine[i]))
-        {
-          placed[k] = std::move(rows[i]);
-          break;
-        }
-      }
+      placed[index.at(key)] = std::move(rows[i]);
     }
   }
   std::vector<lab::ColonyRow> out;

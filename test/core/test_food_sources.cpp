@@ -92,6 +92,51 @@ TEST(FoodSources, RefuseEachBadPlaceAndAmount)
   EXPECT_EQ(w.sources().size(), 1u);
 }
 
+TEST(FoodSources, OfOneColourAndNeverTheTargets)
+{
+  World w = emptyWorld();
+  w.addSource(FoodSource{"food", Cell{8, 8}, 1});
+  EXPECT_EQ(errorOf(
+                [&] {
+                  w.addSource(FoodSource{"berry", Cell{9, 9}, 1});
+                }),
+            "food source 'berry' at (9, 9): the colour differs from the first source's ('food'); a colony's food is "
+            "of one colour");
+  EXPECT_EQ(errorOf(
+                [&] {
+                  w.setTarget({"food", Cell{12, 12}});
+                }),
+            "target at (12, 12): a food source has its colour 'food'");
+  EXPECT_EQ(errorOf([&] { w.setTarget({"gold", Cell{8, 8}}); }), "target at (8, 8): a food source has its cell");
+  World t = emptyWorld();
+  t.setTarget({"food", Cell{12, 12}});
+  EXPECT_EQ(errorOf(
+                [&] {
+                  t.addSource(FoodSource{"food", Cell{9, 9}, 1});
+                }),
+            "food source 'food' at (9, 9): the colour is the target's");
+}
+
+TEST(FoodSources, NearestFirstAsTheRobotSensesThemUnderNoise)
+{
+  World w = emptyWorld();
+  w.addSource(FoodSource{"food", Cell{2, 9}, 1});
+  w.addSource(FoodSource{"food", Cell{2, 10}, 1});
+  lm_nav::core::SensorParams sp;
+  sp.distance_noise_pct = 40.0;
+  lm_nav::core::Rng rng(7);
+  const lm_nav::core::Pose pose = lm_nav::core::poseAt(Cell{2, 2}, 90.0);
+  int swapped = 0;
+  for (int k = 0; k < 200; ++k)
+  {
+    const auto obs = lm_nav::core::observe(w, pose, false, 1, sp, rng);
+    ASSERT_GE(obs.objects.size(), 2u);
+    EXPECT_LE(obs.objects[0].distance, obs.objects[1].distance);  // ordered by what is sensed
+    swapped += obs.objects[0].distance > 7.5 ? 1 : 0;             // the farther one sensed as nearer
+  }
+  EXPECT_GT(swapped, 0);
+}
+
 TEST(FoodSources, AWorldHoldsAtMostTheLimit)
 {
   World w(100, 100, Topology::Bounded);
@@ -128,7 +173,7 @@ TEST(FoodSources, SeenNearestFirstAndNotOnceEmpty)
   World w = emptyWorld();
   w.addSource(FoodSource{"food", Cell{2, 12}, 1});  // 10 ahead
   w.addSource(FoodSource{"food", Cell{2, 6}, 1});   // 4 ahead
-  w.addSource(FoodSource{"berry", Cell{4, 8}, 1});  // about 6.3 ahead, to the right
+  w.addSource(FoodSource{"food", Cell{4, 8}, 1});   // about 6.3 ahead, to the right
   lm_nav::core::SensorParams sp;
   lm_nav::core::Rng rng(1);
   const lm_nav::core::Pose pose = lm_nav::core::poseAt(Cell{2, 2}, 90.0);
@@ -140,13 +185,15 @@ TEST(FoodSources, SeenNearestFirstAndNotOnceEmpty)
     colours.push_back(o.colour);
     distances.push_back(o.distance);
   }
-  ASSERT_EQ(colours, (std::vector<std::string>{"food", "berry", "food", "nest"}));
+  ASSERT_EQ(colours, (std::vector<std::string>{"food", "food", "food", "nest"}));
   EXPECT_DOUBLE_EQ(distances[0], 4.0);
+  EXPECT_GT(distances[1], 4.0);
+  EXPECT_LT(distances[1], 10.0);
   EXPECT_DOUBLE_EQ(distances[2], 10.0);
   w.takeUnit(1);
   obs = lm_nav::core::observe(w, pose, false, 1, sp, rng);
   ASSERT_EQ(obs.objects.size(), 3u);
-  EXPECT_DOUBLE_EQ(obs.findObject("food")->distance, 10.0);
+  EXPECT_DOUBLE_EQ(obs.findObject("food")->distance, distances[1]);  // the nearest is gone: the next one first
 }
 
 }  // namespace

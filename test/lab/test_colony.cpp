@@ -236,6 +236,23 @@ TEST(Colony, AMediumThatRefusesForAWhileDelaysAndAWrongRouteIsCounted)
   EXPECT_THROW(lm_nav::lab::Colony(w, TrialParams(), smallColony(), ColonyStrategy::Oracle, 1), std::invalid_argument);
 }
 
+TEST(Colony, ScoutsWithoutForagersDoNotRestAndTakeWaitsForTheEnd)
+{
+  const World w = colonyWorld(2, 3, 50);
+  ColonyParams cp = smallColony();
+  cp.foragers = 0;
+  lm_nav::lab::Colony colony(w, TrialParams(), cp, ColonyStrategy::Shared, 1);
+  EXPECT_THROW(colony.take(), std::logic_error);
+  while (colony.step())
+  {
+  }
+  const ColonyResult r = colony.take();
+  EXPECT_GT(r.scout_trips, 2 * cp.scouts);  // no forager uses the routes: the scouts go on searching
+  EXPECT_EQ(r.forage_trips, 0);
+  EXPECT_FALSE(colony.step());
+  EXPECT_THROW(colony.take(), std::logic_error);
+}
+
 TEST(Colony, ForagersWithoutScoutsWaitAtTheNest)
 {
   const World w = colonyWorld(2, 3, 50);
@@ -285,9 +302,9 @@ TEST(Colony, TheOracleIsTheArithmeticOfShortestTrips)
   w.setHome({Cell{2, 2}, 90.0, "nest"});
   w.addSource({"food", Cell{2, 12}, 2});
   const TrialParams p;
-  // 10 cells, stopping within reach (2) of the source: 8 each way, a tick to take the unit, and a
-  // turn round of 180 degrees in 45-degree turns.
-  const int trip = 2 * 8 + 1 + lm_nav::core::turnRoundTicks(p.sim.kinematics);
+  // 10 cells: out until closer than reach (2) + 0.5, 8 ticks; a tick to take the unit; back from
+  // up to 2.5 nearer home until closer than 2.5 to the nest, 6 ticks; turning costs nothing.
+  const int trip = 8 + 1 + 6;
   ColonyParams cp;
   cp.scouts = 0;
   cp.foragers = 1;

@@ -7,6 +7,7 @@
 #include <tuple>
 #include <vector>
 
+#include "lm_nav/core/param_text.h"
 #include "lm_nav/lab/colony_study.h"
 #include "lm_nav_test/error_of.h"
 
@@ -96,10 +97,41 @@ TEST(ColonyStudy, ABadRowsFileIsRefusedNamingLineAndColumn)
   std::string bad = line;
   bad.replace(bad.find(",1,"), 3, ",x,");
   EXPECT_EQ(errorOf([&] { lm_nav::lab::parseColonyRowsCsv(header + bad, "f.csv"); }),
-            "f.csv: line 2: column 2: expected an integer, got 'x'");
+            "f.csv: line 2: column 'foragers': expected an integer in 0..256, got 'x'");
   bad = "walk" + line.substr(line.find(','));
-  EXPECT_NE(errorOf([&] { lm_nav::lab::parseColonyRowsCsv(header + bad, "f.csv"); }).find("unknown colony arm 'walk'"),
-            std::string::npos);
+  EXPECT_EQ(errorOf([&] { lm_nav::lab::parseColonyRowsCsv(header + bad, "f.csv"); }),
+            "f.csv: line 2: column 'arm': unknown colony arm 'walk' (expected shared,paper,private,search,oracle)");
+  // A count past 32 bits is refused, not wrapped; a negative tick count too.
+  std::vector<std::string> f = lm_nav::core::splitList(line.substr(0, line.size() - 1));
+  auto with = [&](size_t column, const std::string& value)
+  {
+    std::vector<std::string> g = f;
+    g[column] = value;
+    std::string out;
+    for (size_t i = 0; i < g.size(); ++i)
+      out += (i ? "," : "") + g[i];
+    return header + out + "\n";
+  };
+  EXPECT_EQ(errorOf([&] { lm_nav::lab::parseColonyRowsCsv(with(8, "4294967297"), "f.csv"); }),
+            "f.csv: line 2: column 'delivered': expected an integer in 0..2147483647, got '4294967297'");
+  EXPECT_EQ(errorOf([&] { lm_nav::lab::parseColonyRowsCsv(with(6, "-5"), "f.csv"); }),
+            "f.csv: line 2: column 'ticks': expected an integer in 1..1000000, got '-5'");
+  EXPECT_EQ(errorOf([&] { lm_nav::lab::parseColonyRowsCsv(with(2, "1.5"), "f.csv"); }),
+            "f.csv: line 2: column 'loss': expected a number in [0, 1], got '1.5'");
+  // A seed of 2^64 - 1 and a loss of many digits read back as they were written.
+  const auto back = lm_nav::lab::parseColonyRowsCsv(with(5, "18446744073709551615"), "f.csv");
+  EXPECT_EQ(back[0].spec.seed, 18446744073709551615ull);
+  ColonyRunSpec s;
+  s.loss = 0.1234567891234;
+  ColonyRow r;
+  r.spec = s;
+  r.spec.arm = "shared";
+  r.ticks = 10;
+  r.robots = 1;
+  EXPECT_EQ(lm_nav::lab::parseColonyRowsCsv(lm_nav::lab::colonyRowsCsv({r}), "g.csv")[0].spec.loss, s.loss);
+  EXPECT_EQ(
+      lm_nav::lab::colonyRunKey(lm_nav::lab::parseColonyRowsCsv(lm_nav::lab::colonyRowsCsv({r}), "g.csv")[0].spec),
+      lm_nav::lab::colonyRunKey(r.spec));
 }
 
 TEST(ColonyStudy, IntervalsOfMeansAndRatios)
@@ -134,6 +166,16 @@ TEST(ColonyStudy, RefusesWhatCannotRun)
   EXPECT_EQ(errorOf([&] { p.validate(); }), "parameter 'band' = '10': expected LO-HI");
   p.variations = {{"spacing", {"x"}}};
   EXPECT_NE(errorOf([&] { p.validate(); }).find("spacing"), std::string::npos);
+  p.variations = {{"sources", {"1", "1"}}};
+  EXPECT_EQ(errorOf([&] { p.validate(); }), "parameter 'sources' = '1': given twice");
+  p.variations = {{"sources", {"1"}}, {"sources", {"2"}}};
+  EXPECT_EQ(errorOf([&] { p.validate(); }), "variation key 'sources' is given twice");
+  p.variations = {{"sources", {"0"}}};
+  EXPECT_EQ(errorOf([&] { p.validate(); }), "parameter 'sources' = 0: leaves no food sources for a colony");
+  p = smallStudy();
+  p.seeds = 100000;
+  p.foragers = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  EXPECT_EQ(errorOf([&] { p.validate(); }), "the study plans 4300000 runs: more than the limit of 1000000");
   p = smallStudy();
   p.foragers = {255};
   EXPECT_EQ(errorOf([&] { p.validate(); }),

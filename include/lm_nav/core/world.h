@@ -249,7 +249,8 @@ public:
   }
 
   /// Adds a food source. Throws std::invalid_argument when off the grid, on an occupied cell or
-  /// home, with a landmark's or the nest's colour, an amount outside 1..kMaxFoodAmount, or past
+  /// home, with a landmark's, the nest's or the target's colour or another than the first
+  /// source's (a colony's food is of one colour), an amount outside 1..kMaxFoodAmount, or past
   /// kMaxFoodSources.
   void addSource(const FoodSource& s);
   /// Every source added, in order, with the units each has left (0: gone).

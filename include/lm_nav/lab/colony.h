@@ -53,6 +53,13 @@ enum class ScoutIdle
 };
 const char* toString(ScoutIdle s);
 std::optional<ScoutIdle> parseScoutIdle(const std::string& text);
+/// The policy or scouts' mode a parameter `key` gives as text; std::invalid_argument naming the
+/// key, the text and the choices otherwise.
+RoutePolicy routePolicyParam(const std::string& key, const std::string& text);
+ScoutIdle scoutIdleParam(const std::string& key, const std::string& text);
+
+/// The most times a finder hands one route over before it gives the route up (one a tick).
+constexpr int kMaxHandOvers = 100;
 
 /// The most robots (scouts and foragers) of one colony, and its longest run.
 constexpr int kMaxColonyRobots = 256;
@@ -104,11 +111,12 @@ struct ColonyResult
   int64_t stale_life_ticks = 0;  ///< summed over stale_retired: from the source's last unit to retirement
   int stale_at_end = 0;          ///< still live at the end, their source empty
   // The link (Shared).
-  int link_transfers = 0;
-  int link_delivered = 0;
-  int link_frames_sent = 0;
-  int link_damaged = 0;
-  int link_damaged_refused = 0;
+  int64_t link_transfers = 0;
+  int64_t link_delivered = 0;
+  int64_t link_frames_sent = 0;
+  int64_t link_damaged = 0;
+  int64_t link_damaged_refused = 0;
+  int routes_given_up = 0;   ///< found routes dropped after kMaxHandOvers transfers or that no frame can carry
   int corrupt_followed = 0;  ///< routes followed that were not the route sent: counted, always 0
   int store_waits = 0;       ///< robot ticks a forager waited for the medium to give its route
 
@@ -164,6 +172,7 @@ public:
   bool out(int i) const;
   /// The figures so far (stale_at_end once the last tick has run).
   const ColonyResult& result() const;
+  /// The figures, once every tick has run (std::logic_error before).
   ColonyResult take();
 
 private:

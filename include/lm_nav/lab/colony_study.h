@@ -29,6 +29,11 @@ constexpr const char* kColonyWorld =
 constexpr int kColonyLegBudget = 2000;
 core::TrialParams colonyRobots(core::TrialParams params);
 
+/// The most runs one study plans (every row is kept until the report), and the most points of a
+/// run's food-over-time series.
+constexpr size_t kMaxColonyRuns = 1000000;
+constexpr int kMaxSeriesPoints = 10000;
+
 /// One arm of the study: a strategy with the robots' parameters it runs with.
 struct ColonyArm
 {
@@ -79,6 +84,8 @@ struct ColonyRunSpec
   std::string vary_value;
   uint64_t seed = 0;
 };
+/// What names a run uniquely (its arm, size, loss as exact text, variation and seed).
+std::string colonyRunKey(const ColonyRunSpec& spec);
 /// Every run of the study, in the order the rows come: sizes, then losses, then variations, each
 /// by arm, then seed. A shard runs the contiguous part of each set of seeds shardTrials() gives it.
 std::vector<ColonyRunSpec> planColonyRuns(const ColonyStudyParams& params);
@@ -106,10 +113,10 @@ struct ColonyRow
   double mean_stale_life = 0.0;
   int false_stale = 0;
   int stale_at_end = 0;
-  int link_transfers = 0;
-  int link_delivered = 0;
-  int link_damaged = 0;
-  int link_damaged_refused = 0;
+  int64_t link_transfers = 0;
+  int64_t link_delivered = 0;
+  int64_t link_damaged = 0;
+  int64_t link_damaged_refused = 0;
   int corrupt_followed = 0;
   std::vector<int> series;  ///< units delivered by every series_step ticks
   double throughput() const
