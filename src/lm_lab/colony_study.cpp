@@ -775,9 +775,13 @@ std::string colonyHeadline(const ColonyStudyParams& p, const std::vector<ColonyR
   return os.str();
 }
 
-std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow>& rows)
+namespace
 {
-  const auto sets = groupRows(rows);
+using Sets = std::map<SetKey, ArmRows>;
+
+/// The report's first lines: what ran, and the arms.
+std::string reportIntro(const ColonyStudyParams& p)
+{
   std::ostringstream os;
   os << "# lm_nav colony\n\n";
   os << p.colony.scouts << " scouts and M foragers (the search, private and oracle arms have as many robots, "
@@ -794,13 +798,13 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
         "with the paper preset's robots; **private** no sharing, each robot searches and then forages with its "
         "own routes; **search** no memory, every trip a search; **oracle** the bound: every robot on shortest "
         "paths from ground truth, a cell a tick, never in another's way.\n\n";
+  return os.str();
+}
 
-  const auto head = sets.find(SetKey{p.headline_foragers, p.colony.link.loss, "", ""});
-  if (head != sets.end())
-  {
-    os << "## At " << p.headline_foragers << " foragers\n\n" << setTable(head->second) << '\n';
-  }
-
+/// Throughput per arm against colony size, with the ratios.
+std::string sizeSection(const ColonyStudyParams& p, const Sets& sets)
+{
+  std::ostringstream os;
   os << "## Against colony size\n\n";
   os << "| foragers | shared | private | search | oracle | shared x search | shared x oracle | intervals apart |\n";
   os << "|---:|---:|---:|---:|---:|---|---|---|\n";
@@ -822,7 +826,13 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
        << (sh.n && se.n ? (overlaps(sh, se) ? "no" : "yes") : "-") << " |\n";
   }
   os << '\n';
+  return os.str();
+}
 
+/// The shared colony over each link loss, at the headline size.
+std::string lossSection(const ColonyStudyParams& p, const Sets& sets)
+{
+  std::ostringstream os;
   if (p.losses.size() > 1 || (p.losses.size() == 1 && p.losses.front() != p.colony.link.loss))
   {
     os << "## Against link loss (shared, " << p.headline_foragers << " foragers)\n\n";
@@ -858,7 +868,13 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
     }
     os << '\n';
   }
+  return os.str();
+}
 
+/// Every arm at each variation of the world, at the headline size.
+std::string variationSections(const ColonyStudyParams& p, const Sets& sets)
+{
+  std::ostringstream os;
   for (const ColonyVariation& v : p.variations)
   {
     os << "## Against " << v.first << " (" << p.headline_foragers << " foragers)\n\n";
@@ -870,7 +886,14 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
       os << "### " << v.first << " = " << value << "\n\n" << setTable(it->second) << '\n';
     }
   }
+  return os.str();
+}
 
+/// The goals, met or missed, and why.
+std::string goalsSection(const ColonyStudyParams& p, const Sets& sets, const std::vector<ColonyRow>& rows)
+{
+  std::ostringstream os;
+  const auto head = sets.find(SetKey{p.headline_foragers, p.colony.link.loss, "", ""});
   os << "## Goals\n\n";
   {
     std::string apart, not_apart;
@@ -927,6 +950,18 @@ std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow
     corrupt += r.corrupt_followed;
   os << "- Corrupted routes followed, over every run: " << corrupt << " (goal 0).\n";
   return os.str();
+}
+
+}  // namespace
+
+std::string colonyReport(const ColonyStudyParams& p, const std::vector<ColonyRow>& rows)
+{
+  const Sets sets = groupRows(rows);
+  std::string out = reportIntro(p);
+  const auto head = sets.find(SetKey{p.headline_foragers, p.colony.link.loss, "", ""});
+  if (head != sets.end())
+    out += "## At " + std::to_string(p.headline_foragers) + " foragers\n\n" + setTable(head->second) + "\n";
+  return out + sizeSection(p, sets) + lossSection(p, sets) + variationSections(p, sets) + goalsSection(p, sets, rows);
 }
 
 }  // namespace lab
