@@ -139,7 +139,7 @@ run_main() {
   local colony_seeds=${LM_NAV_COLONY_SEEDS:-20}
   echo "== the foraging colony: 2 scouts and 1-32 foragers sharing routes, food 60-90 cells from the nest,"
   echo "   against no sharing and the oracle on the same ${colony_seeds} worlds, and over a lossy link"
-  "$(bin lm_colony)" --seeds "${colony_seeds}" --loss 0,0.1,0.3,0.5 --vary "sources=1,6;band=30-50" --quiet \
+  "$(bin lm_colony)" --seeds "${colony_seeds}" --loss 0,0.1,0.3,0.5 --vary "sources=1,6;band=30-50;source_amount=20" --quiet \
     --out "${out}/colony"
   "$(bin lm_world)" generate --spec "obstacles=yes,home=5:5,target_min_distance=60,target_max_distance=90,sources=3,source_amount=200" \
     --seed 1 --png "${out}/colony/world.png" > /dev/null
