@@ -10,8 +10,8 @@
   <arg name="scouts" default="2" doc="scouts K"/>
   <arg name="foragers" default="6" doc="foragers M"/>
   <arg name="ticks" default="5000" doc="the run's length"/>
-  <arg name="world" default="obstacles=yes,home=5:5,target_min_distance=60,target_max_distance=90,sources=3,source_amount=200"
-       doc="generator keys of the world (lm_world's), with food sources"/>
+  <arg name="world" default="" doc="generator keys of the world (lm_world's), with food sources; empty: the
+       colony's default (lab::kColonyWorld: food 60-90 cells from a nest in a corner)"/>
   <arg name="policy" default="newest" doc="the route a forager takes: newest, shortest, least_used"/>
   <arg name="scouts_idle" default="rest" doc="what scouts do while a route is live: rest, search, forage"/>
   <arg name="loss" default="0.0" doc="the share of frames the scouts' link loses or damages, each way"/>
@@ -33,7 +33,7 @@
     <param name="scouts" value="$(arg scouts)"/>
     <param name="foragers" value="$(arg foragers)"/>
     <param name="ticks" value="$(arg ticks)"/>
-    <param name="world" value="$(arg world)"/>
+    <param if="$(eval arg('world') != '')" name="world" value="$(arg world)"/>
     <param name="policy" value="$(arg policy)"/>
     <param name="scouts_idle" value="$(arg scouts_idle)"/>
     <param name="loss" value="$(arg loss)"/>

@@ -93,6 +93,13 @@ MissionStep Mission::step(const Observation& obs)
   return s;
 }
 
+std::unique_ptr<Controller> homingFollower(std::vector<PlanStep> plan, const TrialParams& params,
+                                           const MissionGoals& goals, Rng rng)
+{
+  return std::make_unique<Follower>(std::move(plan), goals.nest_colour, params.follower, rng,
+                                    turnRoundTicks(params.sim.kinematics));
+}
+
 std::unique_ptr<Mission> scoutMission(const TrialParams& params, const MissionGoals& goals, uint64_t seed,
                                       const Scout** scout_out, uint32_t index)
 {
@@ -108,10 +115,7 @@ std::unique_ptr<Mission> scoutMission(const TrialParams& params, const MissionGo
   if (params.homing)
   {
     homing = [scout_ptr, params, goals, rng = streams.homing]
-    {
-      return std::make_unique<Follower>(followerPlan(scout_ptr->packedRoute(), params.follower, true),
-                                        goals.nest_colour, params.follower, rng, turnRoundTicks(params.sim.kinematics));
-    };
+    { return homingFollower(followerPlan(scout_ptr->packedRoute(), params.follower, true), params, goals, rng); };
   }
   return std::make_unique<Mission>(std::move(scout), params.max_ticks, std::move(homing), params.max_ticks);
 }
@@ -136,10 +140,7 @@ std::unique_ptr<Mission> followerMission(const TrialParams& params, const Missio
   if (params.homing)
   {
     homing = [homing_plan = std::move(homing_plan), params, goals, rng = streams.homing]
-    {
-      return std::make_unique<Follower>(homing_plan, goals.nest_colour, params.follower, rng,
-                                        turnRoundTicks(params.sim.kinematics));
-    };
+    { return homingFollower(homing_plan, params, goals, rng); };
   }
   return std::make_unique<Mission>(std::move(follower), budgets.outbound, std::move(homing), budgets.homing);
 }

@@ -392,7 +392,8 @@ private:
     r.own = RoutePacker();
     r.searched = false;
     sim_.place(r.id, poseAt(world_.home().cell, world_.home().heading_deg));
-    const MissionGoals goals{world_.sources().front().colour, world_.home().nest_colour};
+    MissionGoals goals;  // only the nest's colour matters on the way home
+    goals.nest_colour = world_.home().nest_colour;
     if (route < 0)
     {
       ++result_.scout_trips;
@@ -497,10 +498,10 @@ private:
     }
     const RobotStreams streams = robotStreams(r.trip_seed, r.search_trip ? Role::Scout : Role::Follower);
     r.searcher = nullptr;  // the scout goes with its mission
-    r.mission = std::make_unique<Mission>(
-        std::make_unique<Follower>(std::move(plan), world_.home().nest_colour, params_.follower, streams.homing,
-                                   turnRoundTicks(params_.sim.kinematics)),
-        params_.max_ticks, Mission::HomingFactory{}, 0);
+    MissionGoals goals;    // only the nest's colour matters on the way home
+    goals.nest_colour = world_.home().nest_colour;
+    r.mission = std::make_unique<Mission>(homingFollower(std::move(plan), params_, goals, streams.homing),
+                                          params_.max_ticks, Mission::HomingFactory{}, 0);
     r.fallback = true;
   }
 

@@ -112,6 +112,11 @@ std::unique_ptr<Mission> followerMission(const TrialParams& params, const Missio
                                          std::vector<PlanStep> plan, std::vector<PlanStep> homing_plan, int scout_steps,
                                          uint64_t seed, uint32_t index = 0);
 
+/// The one way a robot goes home: a follower on `plan` (a route reversed) to the nest, turning
+/// round first, with the homing stream `rng`.
+std::unique_ptr<Controller> homingFollower(std::vector<PlanStep> plan, const TrialParams& params,
+                                           const MissionGoals& goals, Rng rng);
+
 /// A mission's budgets: the outbound leg's actions, then the homing leg's.
 struct LegBudgets
 {
