@@ -106,55 +106,18 @@ public:
     if (study.world.sources < 1)
       throw std::invalid_argument(core::paramError("~world", study.world.sources, "must have sources >= 1"));
     lab::ColonyRunSpec spec;
-    spec.seed = readSeed(pnh);
-    cp_.scouts = readInt(pnh, "scouts", cp_.scouts);
-    cp_.foragers = readInt(pnh, "foragers", cp_.foragers);
-    cp_.ticks = readInt(pnh, "ticks", cp_.ticks);
-    cp_.budget_factor = readNumber(pnh, "budget_factor", cp_.budget_factor);
-    cp_.budget_margin = readInt(pnh, "budget_margin", cp_.budget_margin);
-    cp_.refine = readBool(pnh, "refine", cp_.refine);
-    cp_.link.loss = readNumber(pnh, "loss", cp_.link.loss);
-    cp_.policy = lab::routePolicyParam("~policy", readString(pnh, "policy", lab::toString(cp_.policy)));
-    cp_.scouts_idle =
-        lab::scoutIdleParam("~scouts_idle", readString(pnh, "scouts_idle", lab::toString(cp_.scouts_idle)));
-    tick_period_ = readNumber(pnh, "tick_period", tick_period_);
-    if (!(tick_period_ > 0.0 && tick_period_ <= 3600.0))
-      throw std::invalid_argument(core::paramError("~tick_period", tick_period_, "must be in (0, 3600] seconds"));
-    const double rate = readNumber(pnh, "rate", 0.0);
-    if (!(rate >= 0.0 && rate <= 1e6))
-      throw std::invalid_argument(core::paramError("~rate", rate, "must be in 0..1000000 (0: as fast as it runs)"));
-    exit_at_end_ = readBool(pnh, "exit_at_end", false);
-    for (const std::string& name : readNames(pnh, "wait_for", {}))
-      wait_for_.push_back(ros::names::resolve("/" + name));
-    frames_ = readFrames(pnh);
-    seed_ = spec.seed;
+    spec.seed = seed_ = readSeed(pnh);
+    readColonyParams(pnh);
+    const double rate = readPacing(pnh);
     lab::WorldGenerator generator;
     world_ = std::make_unique<core::World>(lab::colonyWorld(study, spec, generator));
     if (readBool(pnh, "use_store", true))
-    {
-      const std::string run = readString(pnh, "run_id", "");
-      if (run.find_first_of("/ \t\n") != std::string::npos)
-        throw std::invalid_argument(core::paramTextError("~run_id", run, "expected no '/' or space"));
-      // By default the start's wall clock names the run: only the routes' names depend on it.
-      medium_ = std::make_unique<StoreMedium>(
-          nh_, run.empty() ? "colony" + std::to_string(ros::WallTime::now().toNSec() / 1000000) : run);
-    }
+      medium_ = std::make_unique<StoreMedium>(nh_, readRunId(pnh));
     colony_ = std::make_unique<lab::Colony>(*world_, lab::colonyRobots(readTrialParams(pnh)), cp_,
                                             lab::ColonyStrategy::Shared, seed_, medium_.get());
     for (int i = 0; i < colony_->robots(); ++i)
       names_.push_back(i < cp_.scouts ? "scout_" + std::to_string(i) : "forager_" + std::to_string(i - cp_.scouts));
-    deliveries_pub_ = nh_.advertise<ColonyDelivery>(names::kColonyDeliveries, names::kLockstepQueue);
-    result_pub_ = nh_.advertise<ColonyResult>(names::kColonyResult, 1, true);
-    tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", names::kLockstepQueue);
-    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue);
-    if (medium_)
-    {
-      // The store must be up before the first route is handed over.
-      ros::service::waitForService(nh_.resolveName(names::kStoreRoute));
-      ros::service::waitForService(nh_.resolveName(names::kGetRoute));
-    }
-    timer_ = nh_.createWallTimer(ros::WallDuration(rate > 0.0 ? 1.0 / rate : 1e-4),
-                                 [this](const ros::WallTimerEvent&) { tick(); });
+    advertise(rate);
     ROS_INFO("lm_colony_sim: %d scouts and %d foragers, %d ticks, seed %lu, routes %s", cp_.scouts, cp_.foragers,
              cp_.ticks, static_cast<unsigned long>(seed_), medium_ ? "through the route store" : "in memory");
   }
@@ -183,6 +146,64 @@ private:
     for (const std::string& k : frameParamKeys())
       keys.push_back(k);
     return keys;
+  }
+
+  /// The colony's own parameters over ColonyParams' defaults.
+  void readColonyParams(ros::NodeHandle& pnh)
+  {
+    cp_.scouts = readInt(pnh, "scouts", cp_.scouts);
+    cp_.foragers = readInt(pnh, "foragers", cp_.foragers);
+    cp_.ticks = readInt(pnh, "ticks", cp_.ticks);
+    cp_.budget_factor = readNumber(pnh, "budget_factor", cp_.budget_factor);
+    cp_.budget_margin = readInt(pnh, "budget_margin", cp_.budget_margin);
+    cp_.refine = readBool(pnh, "refine", cp_.refine);
+    cp_.link.loss = readNumber(pnh, "loss", cp_.link.loss);
+    cp_.policy = lab::routePolicyParam("~policy", readString(pnh, "policy", lab::toString(cp_.policy)));
+    cp_.scouts_idle =
+        lab::scoutIdleParam("~scouts_idle", readString(pnh, "scouts_idle", lab::toString(cp_.scouts_idle)));
+  }
+
+  /// How the run is paced and published (tick period, exit, who to wait for, frames); returns
+  /// ~rate.
+  double readPacing(ros::NodeHandle& pnh)
+  {
+    tick_period_ = readNumber(pnh, "tick_period", tick_period_);
+    if (!(tick_period_ > 0.0 && tick_period_ <= 3600.0))
+      throw std::invalid_argument(core::paramError("~tick_period", tick_period_, "must be in (0, 3600] seconds"));
+    const double rate = readNumber(pnh, "rate", 0.0);
+    if (!(rate >= 0.0 && rate <= 1e6))
+      throw std::invalid_argument(core::paramError("~rate", rate, "must be in 0..1000000 (0: as fast as it runs)"));
+    exit_at_end_ = readBool(pnh, "exit_at_end", false);
+    for (const std::string& name : readNames(pnh, "wait_for", {}))
+      wait_for_.push_back(ros::names::resolve("/" + name));
+    frames_ = readFrames(pnh);
+    return rate;
+  }
+
+  /// The run's name in the store: ~run_id, or by default the start's wall clock (only the
+  /// routes' names depend on it).
+  static std::string readRunId(ros::NodeHandle& pnh)
+  {
+    const std::string run = readString(pnh, "run_id", "");
+    if (run.find_first_of("/ \t\n") != std::string::npos)
+      throw std::invalid_argument(core::paramTextError("~run_id", run, "expected no '/' or space"));
+    return run.empty() ? "colony" + std::to_string(ros::WallTime::now().toNSec() / 1000000) : run;
+  }
+
+  void advertise(double rate)
+  {
+    deliveries_pub_ = nh_.advertise<ColonyDelivery>(names::kColonyDeliveries, names::kLockstepQueue);
+    result_pub_ = nh_.advertise<ColonyResult>(names::kColonyResult, 1, true);
+    tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", names::kLockstepQueue);
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>(names::kClock, names::kLockstepQueue);
+    if (medium_)
+    {
+      // The store must be up before the first route is handed over.
+      ros::service::waitForService(nh_.resolveName(names::kStoreRoute));
+      ros::service::waitForService(nh_.resolveName(names::kGetRoute));
+    }
+    timer_ = nh_.createWallTimer(ros::WallDuration(rate > 0.0 ? 1.0 / rate : 1e-4),
+                                 [this](const ros::WallTimerEvent&) { tick(); });
   }
 
   void tick()

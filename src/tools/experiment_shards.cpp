@@ -211,6 +211,41 @@ std::pair<int, int> parseShard(const std::string& option, const std::string& tex
   return {static_cast<int>(index), static_cast<int>(count)};
 }
 
+Fields fileDigests(const Fields& files)
+{
+  Fields out;
+  for (const auto& [key, path] : files)
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+      throw std::runtime_error(path + ": cannot open the file");
+    uint64_t h = 14695981039346656037ull;
+    for (char ch; in.get(ch);)
+      h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
+    if (in.bad())
+      throw std::runtime_error(path + ": cannot read the file");
+    out.emplace_back(key, cli::format("%016llx", static_cast<unsigned long long>(h)));
+  }
+  return out;
+}
+
+void checkDigests(const ShardManifest& shard, const Fields& now)
+{
+  for (const auto& [key, value] : now)
+  {
+    const auto it = std::find_if(shard.fields.begin(), shard.fields.end(),
+                                 [&key = key](const auto& kv) { return kv.first == key; });
+    if (it == shard.fields.end() || it->second != value)
+      throw std::runtime_error(shard.dir + ": field '" + key + "' is '" + (it == shard.fields.end() ? "" : it->second) +
+                               "', but the file now reads '" + value + "' (it changed since the shards ran)");
+  }
+}
+
+bool isDigestField(const std::string& key)
+{
+  return key.compare(0, 7, "digest-") == 0;
+}
+
 std::string manifestText(const ShardManifest& m)
 {
   std::string out = std::string(kManifestTitle) + "\nshard: " + shardText(m.index, m.count) + "\n";

@@ -36,6 +36,15 @@ ShardManifest readManifest(const std::string& dir);
 /// Refuses shards of different configurations (naming the folder and the field), a part given
 /// twice and a part missing. The shards come back sorted by part.
 void checkShards(std::vector<ShardManifest>& shards);
+/// A digest of each file a run reads, as (field, path) pairs give them ("digest-world", path):
+/// the field with the file's FNV-1a (64 bits, in hex), so that a merge notices a file changed
+/// since the shards ran. Throws std::runtime_error naming a file that cannot be read.
+Fields fileDigests(const Fields& files);
+/// Refuses a merge (std::runtime_error naming the shard's folder, the field and both digests)
+/// when a digest of `now` differs from the one `shard` recorded, or was not recorded.
+void checkDigests(const ShardManifest& shard, const Fields& now);
+/// A digest field, which a tool's options leave to checkDigests.
+bool isDigestField(const std::string& key);
 
 /// One batch the experiment runs: its name in rows.csv and its trials per kind.
 struct BatchShape

@@ -94,6 +94,8 @@ StudyOptions fromFields(const lm_nav::tools::ShardManifest& m)
   {
     const std::string& k = kv.first;
     const std::string& v = kv.second;
+    if (lm_nav::tools::isDigestField(k))
+      continue;  // checked by merge against the files as they are now
     auto integer = [&](long& into, long lo, long hi) { into = lm_nav::cli::parseInt("--" + k, v, lo, hi); };
     if (k == "seeds")
       integer(o.seeds, 1, 100000);
@@ -193,6 +195,38 @@ bool yesNo(const std::string& option, const std::optional<std::string>& v, bool 
   throw UsageError("--" + option + " '" + *v + "': expected yes or no");
 }
 
+/// The colony's named choices: the forager's policy, the scouts' mode, refinement.
+void applyChoices(lab::ColonyParams& colony, const StudyOptions& o)
+{
+  if (o.policy)
+  {
+    const auto policy = lab::parseRoutePolicy(*o.policy);
+    if (!policy)
+      throw UsageError("--policy '" + *o.policy + "': expected newest, shortest or least_used");
+    colony.policy = *policy;
+  }
+  if (o.scouts_idle)
+  {
+    const auto idle = lab::parseScoutIdle(*o.scouts_idle);
+    if (!idle)
+      throw UsageError("--scouts-idle '" + *o.scouts_idle + "': expected rest, search or forage");
+    colony.scouts_idle = *idle;
+  }
+  colony.refine = yesNo("refine", o.refine, true);
+}
+
+/// A digest of every file a study reads (its robots' preset, the paper arm's, its world file), so
+/// that a merge notices a file changed since the shards ran.
+lm_nav::tools::Fields digests(const StudyOptions& o)
+{
+  const std::string config_dir = lm_nav::tools::configDir();
+  lm_nav::tools::Fields files = {{"digest-preset", lab::presetPath(o.preset.value_or("lm_nav"), config_dir)},
+                                 {"digest-paper-preset", lab::presetPath("paper", config_dir)}};
+  if (o.world_file)
+    files.emplace_back("digest-world", *o.world_file);
+  return lm_nav::tools::fileDigests(files);
+}
+
 lab::ColonyStudyParams configure(const StudyOptions& o)
 {
   lab::ColonyStudyParams p;
@@ -234,21 +268,7 @@ lab::ColonyStudyParams configure(const StudyOptions& o)
     p.losses = parseLosses(*o.loss);
   if (o.vary)
     p.variations = parseVariations(*o.vary);
-  if (o.policy)
-  {
-    const auto policy = lab::parseRoutePolicy(*o.policy);
-    if (!policy)
-      throw UsageError("--policy '" + *o.policy + "': expected newest, shortest or least_used");
-    p.colony.policy = *policy;
-  }
-  if (o.scouts_idle)
-  {
-    const auto idle = lab::parseScoutIdle(*o.scouts_idle);
-    if (!idle)
-      throw UsageError("--scouts-idle '" + *o.scouts_idle + "': expected rest, search or forage");
-    p.colony.scouts_idle = *idle;
-  }
-  p.colony.refine = yesNo("refine", o.refine, true);
+  applyChoices(p.colony, o);
   lm_nav::cli::checkSeedRange("--seed", o.seed, "--seeds", static_cast<uint64_t>(o.seeds));
   try
   {
@@ -346,6 +366,112 @@ std::function<void(size_t, size_t)> progress(bool quiet)
       std::fprintf(stderr, "\n");
   };
 }
+
+/// What the command line gives: the study's options and how to run it.
+struct Invocation
+{
+  StudyOptions o;
+  long jobs = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), lab::kMaxJobs);
+  std::optional<std::string> out, shard, merge_out;
+  bool quiet = false;
+  std::vector<std::string> merge_dirs;
+};
+
+/// Declares every option into `in`; returns the merge subcommand.
+lm_nav::cli::Command declare(lm_nav::cli::CommandLine& cl, Invocation& in)
+{
+  StudyOptions& o = in.o;
+  cl.root()
+      .integer("seeds", "N", o.seeds, 1, 100000, "seeds a set (default 20); seed S + i makes world i and its robots")
+      .seed("seed", "S", o.seed, "first seed (default 1)")
+      .integer("ticks", "T", o.ticks, 1, lab::kMaxColonyTicks, "ticks a run (default 5000)")
+      .integer("scouts", "K", o.scouts, 0, lab::kMaxColonyRobots, "scouts (default 2)")
+      .text("foragers", "LIST", o.foragers, "colony sizes M (default 1,2,4,8,16,32)")
+      .integer("headline", "M", o.headline, 0, lab::kMaxColonyRobots,
+               "the size the losses and variations run at, one of --foragers (default 8,\n"
+               "or the largest size when 8 is not one)")
+      .text("arms", "LIST", o.arms, "arms run (default shared,paper,private,search,oracle)")
+      .text("loss", "LIST", o.loss, "link loss shares for the shared colony at the headline size (default 0)")
+      .text("vary", "SPEC", o.vary,
+            "world variations at the headline size: KEY=V1,V2;KEY2=... over generator\n"
+            "keys (sources, source_amount, ...) or band=LO-HI (the food's distance)")
+      .text("world", "SPEC", o.world, std::string("generator keys for every world (default ") + kDefaultWorld + ")")
+      .text("world-file", "FILE", o.world_file,
+            "every run on this world file (with food sources): the seeds vary the robots only")
+      .text("preset", "P", o.preset, "the robots' preset: a name (lm_nav, the default; paper) or a YAML file")
+      .text("params", "SPEC", o.params, "trial parameters over the preset, key=value,...")
+      .text("policy", "P", o.policy, "the route a forager takes: newest (default), shortest, least_used")
+      .text("scouts-idle", "MODE", o.scouts_idle,
+            "what scouts do while a route is live: rest (the default), search, forage")
+      .text("refine", "yes|no", o.refine,
+            "a forager that got to food in fewer steps stores its own way (yes, the default)")
+      .integer("jobs", "J", in.jobs, 1, lab::kMaxJobs,
+               "worker threads (default: the number of cores); results do not depend on it")
+      .text("shard", "K/N", in.shard, "runs part K of N of every set's seeds only, for merge (needs --out)")
+      .text("out", "DIR", in.out, "writes DIR/runs.csv, summary.csv, food_over_time.csv and report.md")
+      .flag("quiet", in.quiet, "no progress line");
+  lm_nav::cli::Command merge_cmd =
+      cl.root().subcommand("merge", "merges the shards in the folders DIR... into one run's files");
+  merge_cmd.positional("DIR", in.merge_dirs, "a shard's --out folder")
+      .text("out", "DIR", in.merge_out, "writes the files one run's --out writes");
+  return merge_cmd;
+}
+
+/// lm_colony merge: the shards' runs checked (parts, options, the files' digests) and reported
+/// as one run's; returns what is printed once the files are written.
+std::string merge(const Invocation& in, lab::OutputFiles& files)
+{
+  if (fields(in.o) != fields(StudyOptions()) || in.out || in.shard)
+    throw UsageError("merge takes the study's options from the shards, and its --out after 'merge'");
+  if (in.merge_dirs.empty())
+    throw UsageError("merge needs the shards' folders");
+  std::vector<lm_nav::tools::ShardManifest> shards;
+  for (const std::string& dir : in.merge_dirs)
+    shards.push_back(lm_nav::tools::readManifest(dir));
+  lm_nav::tools::checkShards(shards);
+  const StudyOptions o = fromFields(shards.front());
+  lm_nav::tools::checkDigests(shards.front(), digests(o));
+  const lab::ColonyStudyParams p = configure(o);
+  if (in.merge_out)
+    files.makeFolder(*in.merge_out);
+  return report(p, mergeRuns(p, shards), in.merge_out, files);
+}
+
+/// The study, or with --shard its part K/N (DIR/shard.txt and DIR/runs.csv, for merge); returns
+/// what is printed once the files are written.
+std::string study(const Invocation& in, lab::OutputFiles& files)
+{
+  lab::ColonyStudyParams p = configure(in.o);
+  p.jobs = static_cast<int>(in.jobs);
+  if (in.shard)
+  {
+    std::tie(p.shard_index, p.shard_count) = lm_nav::tools::parseShard("--shard", *in.shard);
+    if (!in.out)
+      throw UsageError("--shard needs --out DIR (the shard's part goes there)");
+    p.validate();
+  }
+  lm_nav::tools::Fields recorded = fields(in.o);
+  if (in.shard)
+  {
+    for (auto& kv : digests(in.o))
+      recorded.push_back(std::move(kv));
+  }
+  if (in.out)
+    files.makeFolder(*in.out);
+  const std::vector<lab::ColonyRow> rows = lab::runColonyStudy(p, progress(in.quiet || !isatty(fileno(stderr))));
+  if (!in.shard)
+    return report(p, rows, in.out, files);
+  const std::string dir = lab::trimSlashes(*in.out);
+  files.add(dir + "/shard.txt", lm_nav::tools::manifestText({"", p.shard_index, p.shard_count, recorded}));
+  files.add(dir + "/runs.csv", lab::colonyRowsCsv(rows));
+  for (const std::string& name : kOutputs)
+  {
+    if (name != "runs.csv")
+      files.removeStale(dir + "/" + name);
+  }
+  return lm_nav::cli::format("shard %d/%d: %zu runs; written: %s/{shard.txt,runs.csv}\n", p.shard_index, p.shard_count,
+                             rows.size(), dir.c_str());
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -353,92 +479,12 @@ int main(int argc, char** argv)
   try
   {
     lm_nav::cli::CommandLine cl("lm_colony", kDescription, kFooter);
-    StudyOptions o;
-    long jobs = std::min<long>(std::max(1u, std::thread::hardware_concurrency()), lab::kMaxJobs);
-    std::optional<std::string> out, shard_text, merge_out;
-    bool quiet_flag = false;
-    std::vector<std::string> merge_dirs;
-    cl.root()
-        .integer("seeds", "N", o.seeds, 1, 100000, "seeds a set (default 20); seed S + i makes world i and its robots")
-        .seed("seed", "S", o.seed, "first seed (default 1)")
-        .integer("ticks", "T", o.ticks, 1, lab::kMaxColonyTicks, "ticks a run (default 5000)")
-        .integer("scouts", "K", o.scouts, 0, lab::kMaxColonyRobots, "scouts (default 2)")
-        .text("foragers", "LIST", o.foragers, "colony sizes M (default 1,2,4,8,16,32)")
-        .integer("headline", "M", o.headline, 0, lab::kMaxColonyRobots,
-                 "the size the losses and variations run at, one of --foragers (default 8,\n"
-                 "or the largest size when 8 is not one)")
-        .text("arms", "LIST", o.arms, "arms run (default shared,paper,private,search,oracle)")
-        .text("loss", "LIST", o.loss, "link loss shares for the shared colony at the headline size (default 0)")
-        .text("vary", "SPEC", o.vary,
-              "world variations at the headline size: KEY=V1,V2;KEY2=... over generator\n"
-              "keys (sources, source_amount, ...) or band=LO-HI (the food's distance)")
-        .text("world", "SPEC", o.world, std::string("generator keys for every world (default ") + kDefaultWorld + ")")
-        .text("world-file", "FILE", o.world_file,
-              "every run on this world file (with food sources): the seeds vary the robots only")
-        .text("preset", "P", o.preset, "the robots' preset: a name (lm_nav, the default; paper) or a YAML file")
-        .text("params", "SPEC", o.params, "trial parameters over the preset, key=value,...")
-        .text("policy", "P", o.policy, "the route a forager takes: newest (default), shortest, least_used")
-        .text("scouts-idle", "MODE", o.scouts_idle,
-              "what scouts do while a route is live: rest (the default), search, forage")
-        .text("refine", "yes|no", o.refine,
-              "a forager that got to food in fewer steps stores its own way (yes, the default)")
-        .integer("jobs", "J", jobs, 1, lab::kMaxJobs,
-                 "worker threads (default: the number of cores); results do not depend on it")
-        .text("shard", "K/N", shard_text, "runs part K of N of every set's seeds only, for merge (needs --out)")
-        .text("out", "DIR", out, "writes DIR/runs.csv, summary.csv, food_over_time.csv and report.md")
-        .flag("quiet", quiet_flag, "no progress line");
-    lm_nav::cli::Command merge_cmd =
-        cl.root().subcommand("merge", "merges the shards in the folders DIR... into one run's files");
-    merge_cmd.positional("DIR", merge_dirs, "a shard's --out folder")
-        .text("out", "DIR", merge_out, "writes the files one run's --out writes");
+    Invocation in;
+    lm_nav::cli::Command merge_cmd = declare(cl, in);
     if (!cl.parse(argc, argv))
       return 0;
-
     lab::OutputFiles files;
-    if (merge_cmd.chosen())
-    {
-      if (fields(o) != fields(StudyOptions()) || out || shard_text)
-        throw UsageError("merge takes the study's options from the shards, and its --out after 'merge'");
-      if (merge_dirs.empty())
-        throw UsageError("merge needs the shards' folders");
-      std::vector<lm_nav::tools::ShardManifest> shards;
-      for (const std::string& dir : merge_dirs)
-        shards.push_back(lm_nav::tools::readManifest(dir));
-      lm_nav::tools::checkShards(shards);
-      const lab::ColonyStudyParams p = configure(fromFields(shards.front()));
-      if (merge_out)
-        files.makeFolder(*merge_out);
-      files.commit(report(p, mergeRuns(p, shards), merge_out, files));
-      return 0;
-    }
-    lab::ColonyStudyParams p = configure(o);
-    p.jobs = static_cast<int>(jobs);
-    if (shard_text)
-    {
-      std::tie(p.shard_index, p.shard_count) = lm_nav::tools::parseShard("--shard", *shard_text);
-      if (!out)
-        throw UsageError("--shard needs --out DIR (the shard's part goes there)");
-      p.validate();
-    }
-    if (out)
-      files.makeFolder(*out);
-    const bool quiet = quiet_flag || !isatty(fileno(stderr));
-    const std::vector<lab::ColonyRow> rows = lab::runColonyStudy(p, progress(quiet));
-    if (!shard_text)
-    {
-      files.commit(report(p, rows, out, files));
-      return 0;
-    }
-    const std::string dir = lab::trimSlashes(*out);
-    files.add(dir + "/shard.txt", lm_nav::tools::manifestText({"", p.shard_index, p.shard_count, fields(o)}));
-    files.add(dir + "/runs.csv", lab::colonyRowsCsv(rows));
-    for (const std::string& name : kOutputs)
-    {
-      if (name != "runs.csv")
-        files.removeStale(dir + "/" + name);
-    }
-    files.commit(lm_nav::cli::format("shard %d/%d: %zu runs; written: %s/{shard.txt,runs.csv}\n", p.shard_index,
-                                     p.shard_count, rows.size(), dir.c_str()));
+    files.commit(merge_cmd.chosen() ? merge(in, files) : study(in, files));
     return 0;
   }
   catch (const UsageError& e)

@@ -90,26 +90,14 @@ lm_nav::tools::Fields fields(const BatchOptions& o)
 lm_nav::tools::Fields digests(const BatchOptions& o)
 {
   const std::string config_dir = lm_nav::tools::configDir();
-  std::vector<std::pair<std::string, std::string>> files = {
-      {"digest-paper", o.paper.value_or(config_dir + "/reference/paper_table3.csv")}};
+  lm_nav::tools::Fields files = {{"digest-paper", o.paper.value_or(config_dir + "/reference/paper_table3.csv")}};
   if (o.world)
     files.emplace_back("digest-world", *o.world);
   if (o.preset && !o.preset->empty())
     files.emplace_back("digest-preset", lab::presetPath(*o.preset, config_dir));
   if (o.deviations)
     files.emplace_back("digest-paper-preset", lab::presetPath("paper", config_dir));
-  lm_nav::tools::Fields out;
-  for (const auto& [key, path] : files)
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-      throw std::runtime_error(path + ": cannot open the file");
-    uint64_t h = 14695981039346656037ull;
-    for (char ch; in.get(ch);)
-      h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
-    out.emplace_back(key, lm_nav::cli::format("%016llx", static_cast<unsigned long long>(h)));
-  }
-  return out;
+  return lm_nav::tools::fileDigests(files);
 }
 
 BatchOptions fromFields(const lm_nav::tools::ShardManifest& m)
@@ -128,7 +116,7 @@ BatchOptions fromFields(const lm_nav::tools::ShardManifest& m)
                                        : key == "paper"        ? &o.paper
                                        : key == "sweep"        ? &o.sweep
                                                                : nullptr;
-    if (key.compare(0, 7, "digest-") == 0)
+    if (lm_nav::tools::isDigestField(key))
       continue;  // checked by merge against the files as they are now
     try
     {
@@ -534,15 +522,7 @@ std::string merge(const std::vector<std::string>& dirs, const std::optional<std:
   lm_nav::tools::checkShards(shards);
   const BatchOptions o = fromFields(shards.front());
   const Batch b = configure(o);
-  for (const auto& [key, value] : digests(o))
-  {
-    const auto& recorded = shards.front().fields;
-    const auto it = std::find_if(recorded.begin(), recorded.end(), [&](const auto& kv) { return kv.first == key; });
-    if (it == recorded.end() || it->second != value)
-      throw std::runtime_error(shards.front().dir + ": field '" + key + "' is '" +
-                               (it == recorded.end() ? "" : it->second) + "', but the file now reads '" + value +
-                               "' (it changed since the shards ran)");
-  }
+  lm_nav::tools::checkDigests(shards.front(), digests(o));
   const std::vector<Planned> planned = plan(b);
   std::vector<lm_nav::tools::BatchShape> shapes;
   for (const Planned& pl : planned)

@@ -332,6 +332,31 @@ TEST(LmColony, WritesTheStudyAndShardsMergeIntoTheSameFiles)
 
 namespace
 {
+TEST(LmColony, AWorldFileChangedBeforeTheMergeIsRefused)
+{
+  const std::string dir = lm_nav::test::processTempDir() + "colony_changed_world/";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(kFixtures + "/worlds/valid/colony.yaml", dir + "w.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string study = "--world-file " + dir + "w.yaml --seeds 2 --ticks 300 --foragers 1 --arms shared --quiet";
+  for (const char* k : {"1", "2"})
+  {
+    const Result part = run("lm_colony", study + " --shard " + k + "/2 --out " + dir + "s" + k);
+    ASSERT_EQ(part.status, 0) << part.err;
+    EXPECT_NE(slurp(dir + "s" + k + "/shard.txt").find("\ndigest-world: "), std::string::npos);
+  }
+  const Result same = run("lm_colony", "merge " + dir + "s1 " + dir + "s2 --out " + dir + "m1");
+  EXPECT_EQ(same.status, 0) << same.err;
+  std::ofstream(dir + "w.yaml", std::ios::app) << "# edited\n";
+  const Result r = run("lm_colony", "merge " + dir + "s1 " + dir + "s2 --out " + dir + "m2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, "");
+  const std::string prefix = "lm_colony: " + dir + "s1: field 'digest-world' is '";
+  EXPECT_EQ(r.err.compare(0, prefix.size(), prefix), 0) << r.err;
+  EXPECT_NE(r.err.find("(it changed since the shards ran)"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "m2"));
+}
+
 TEST(LmTrial, RefusesAColonysWorldNamingTheFileAndField)
 {
   const std::string colony = kFixtures + "/worlds/valid/colony.yaml";
