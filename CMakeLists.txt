@@ -355,6 +355,7 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest_gtest(lm_nav_node_params_test test/ros/node_params.test test/ros/test_node_params.cpp)
   lm_nav_ros_target(lm_nav_node_params_test)
+  target_link_libraries(lm_nav_node_params_test lm_nav_ros)
   target_compile_definitions(lm_nav_node_params_test PRIVATE
     LM_NAV_BIN_DIR="$<TARGET_FILE_DIR:lm_sim>" LM_NAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   add_dependencies(lm_nav_node_params_test lm_sim lm_scout lm_follower lm_perception lm_route_store lm_nav_nodelets

@@ -29,7 +29,7 @@
   </node>
 
   <node clear_params="true" pkg="lm_nav" type="lm_colony_sim" name="lm_colony_sim" required="true" output="screen">
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="scouts" value="$(arg scouts)"/>
     <param name="foragers" value="$(arg foragers)"/>
     <param name="ticks" value="$(arg ticks)"/>

@@ -43,7 +43,7 @@
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
     <param name="world_file" value="$(arg world_file)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="step_delay" value="$(arg step_delay)"/>
     <param name="cell_size" value="$(arg cell_size)"/>
     <param name="out" value="$(arg out)"/>
@@ -59,7 +59,7 @@
         args="$(eval 'load lm_nav/Scout /lm_manager --no-bond' if arg('nodelets') else '')" name="scout_controller" ns="scout" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="homing" value="$(arg homing)"/>
     <param if="$(arg camera)" name="landmarks_from" value="camera/landmarks"/>
     <remap from="store_route" to="/store_route"/>
@@ -77,7 +77,7 @@
         args="$(eval 'load lm_nav/Follower /lm_manager --no-bond' if arg('nodelets') else '')" name="follower_controller" ns="follower" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <rosparam command="load" file="$(arg extra_params)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="homing" value="$(arg homing)"/>
     <param if="$(arg camera)" name="landmarks_from" value="camera/landmarks"/>
     <remap from="route" to="/scout/route"/>

@@ -19,14 +19,14 @@
   <node clear_params="true" pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="world_file" value="$(arg world_file)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="out" value="$(arg out)"/>
     <rosparam param="robots">[follower]</rosparam>
   </node>
 
   <node clear_params="true" pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="route_timeout" value="$(arg route_timeout)"/>
     <param name="route_give_up" value="$(arg route_give_up)"/>
     <param name="homing" value="$(arg homing)"/>

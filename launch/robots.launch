@@ -20,7 +20,7 @@
   <node clear_params="true" pkg="lm_nav" type="lm_sim" name="lm_sim" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="world_file" value="$(arg world_file)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="out" value="$(arg out)"/>
     <param name="robots_out" value="$(arg robots_out)"/>
     <param name="wait_for_start" value="$(arg wait_for_start)"/>
@@ -37,7 +37,7 @@
 
   <node clear_params="true" pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="robot_index" value="0"/>
     <param name="homing" value="$(arg homing)"/>
     <remap from="store_route" to="/store_route"/>
@@ -45,7 +45,7 @@
 
   <node clear_params="true" pkg="lm_nav" type="lm_scout" name="scout_controller" ns="scout2" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="robot_index" value="1"/>
     <param name="homing" value="$(arg homing)"/>
     <remap from="store_route" to="/store_route"/>
@@ -53,7 +53,7 @@
 
   <node clear_params="true" pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="robot_index" value="0"/>
     <param name="homing" value="$(arg homing)"/>
     <remap from="route" to="/scout/route"/>
@@ -62,7 +62,7 @@
 
   <node clear_params="true" pkg="lm_nav" type="lm_follower" name="follower_controller" ns="follower2" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="robot_index" value="1"/>
     <param name="homing" value="$(arg homing)"/>
     <remap from="route" to="/scout2/route"/>

@@ -52,7 +52,7 @@
   <node clear_params="true" pkg="lm_nav" type="lm_batch" name="lm_batch" required="true" output="screen">
     <rosparam command="load" file="$(arg params)"/>
     <param name="trials" value="$(arg trials)"/>
-    <param name="seed" value="$(arg seed)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
     <param name="out" value="$(arg out)"/>
     <param name="headless" value="$(arg headless)"/>
     <param name="paper" value="$(find lm_nav)/config/reference/paper_table3.csv"/>

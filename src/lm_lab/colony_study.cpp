@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -337,6 +338,10 @@ void ColonyStudyParams::validate() const
                                 " values: more than the limit of " + std::to_string(kMaxListValues));
   if (seeds < 1 || seeds > 100000)
     throw std::invalid_argument(paramError("seeds", seeds, "must be in 1..100000"));
+  if (static_cast<uint64_t>(seeds) - 1 > UINT64_MAX - first_seed)
+    throw std::invalid_argument(
+        paramError("seed", first_seed,
+                   "with " + std::to_string(seeds) + " seeds the last would pass 2^64 - 1 (seeds do not wrap)"));
   if (jobs < 1)
     throw std::invalid_argument(paramError("jobs", jobs, "must be >= 1"));
   if (series_step < 1)

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -141,6 +142,10 @@ void ExperimentParams::validate() const
   trial.validate();
   if (trials_per_kind < 1)
     throw std::invalid_argument(paramError("trials", trials_per_kind, "must be >= 1"));
+  if (static_cast<uint64_t>(trials_per_kind) - 1 > UINT64_MAX - first_seed)
+    throw std::invalid_argument(paramError("seed", first_seed,
+                                           "with " + std::to_string(trials_per_kind) +
+                                               " trials a kind the last seed would pass 2^64 - 1 (seeds do not wrap)"));
   if (jobs < 1)
     throw std::invalid_argument(paramError("jobs", jobs, "must be >= 1"));
   shardTrials(static_cast<size_t>(trials_per_kind), shard_index, shard_count);

@@ -5,10 +5,13 @@
 #include <ros/param.h>
 #include <sys/stat.h>
 
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <utility>
+#include <variant>
 
+#include "lm_nav/core/param_text.h"
 #include "lm_nav/core/route_codec.h"
 
 namespace lm_nav
@@ -132,11 +135,23 @@ void warnUnknownParams(const ros::NodeHandle& pnh, const std::vector<std::string
     ROS_WARN("%s: unknown %s ignored", pnh.getNamespace().c_str(), core::paramName(privateName(key)).c_str());
 }
 
-uint64_t readSeed(const ros::NodeHandle& pnh)
+uint64_t readSeed(const ros::NodeHandle& pnh, const std::string& key)
 {
-  const int seed = readInt(pnh, "seed", 1);
+  const auto v = read(pnh, key);
+  if (!v)
+    return 1;
+  // XML-RPC integers stop at 2^31 - 1: a larger seed (the tools take any below 2^64) comes as text.
+  if (const auto* text = std::get_if<std::string>(&*v))
+  {
+    const std::optional<uint64_t> seed = core::parseUint64(*text);
+    if (!seed)
+      throw std::invalid_argument(
+          core::paramTextError(privateName(key), *text, "expected a decimal integer in 0..18446744073709551615"));
+    return *seed;
+  }
+  const int seed = core::paramInt(privateName(key), *v);
   if (seed < 0)
-    throw std::invalid_argument(core::paramError("~seed", seed, "must be >= 0"));
+    throw std::invalid_argument(core::paramError(privateName(key), seed, "must be >= 0"));
   return static_cast<uint64_t>(seed);
 }
 

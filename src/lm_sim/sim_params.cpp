@@ -24,10 +24,7 @@ core::World loadOrGenerate(const ros::NodeHandle& pnh, const core::SensorParams&
   lab::GeneratorParams gp;
   lab::applyGeneratorSpec(gp, spec);
   lab::useSensors(gp, sensors);
-  const int world_seed = readInt(pnh, "world_seed", 1);
-  if (world_seed < 0)
-    throw std::invalid_argument(core::paramError("~world_seed", world_seed, "must be >= 0"));
-  core::Rng rng(static_cast<uint64_t>(world_seed));
+  core::Rng rng(readSeed(pnh, "world_seed"));
   return lab::generateWorld(gp, rng);
 }
 

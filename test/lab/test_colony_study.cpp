@@ -172,6 +172,14 @@ TEST(ColonyStudy, RefusesWhatCannotRun)
   EXPECT_EQ(errorOf([&] { p.validate(); }), "variation key 'sources' is given twice");
   p.variations = {{"sources", {"0"}}};
   EXPECT_EQ(errorOf([&] { p.validate(); }), "parameter 'sources' = 0: leaves no food sources for a colony");
+  // The last seed is first_seed + seeds - 1: at 2^64 - 1 and no further (seeds do not wrap).
+  p = smallStudy();
+  p.seeds = 3;
+  p.first_seed = UINT64_MAX - 2;
+  EXPECT_NO_THROW(p.validate());
+  p.first_seed = UINT64_MAX - 1;
+  EXPECT_EQ(errorOf([&] { p.validate(); }),
+            "parameter 'seed' = 18446744073709551614: with 3 seeds the last would pass 2^64 - 1 (seeds do not wrap)");
   p = smallStudy();
   p.seeds = 100000;
   p.foragers = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};

@@ -1,6 +1,7 @@
 // Sweeps: each value goes to its parameter.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -33,5 +34,20 @@ TEST(Sweeps, ValuesGoToTheirParameters)
             "sweep 'slip': expected KEY=V1,V2,...");
   EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([] { lm_nav::lab::parseSweep("slip=0,,1"); }),
             "sweep 'slip=0,,1': an empty value");
+}
+}  // namespace
+
+namespace
+{
+TEST(ExperimentParams, RefusesSeedsThatWouldPassTheLargest)
+{
+  lm_nav::lab::ExperimentParams p;
+  p.trials_per_kind = 4;
+  p.first_seed = UINT64_MAX - 3;  // the last trial's seed is 2^64 - 1
+  EXPECT_NO_THROW(p.validate());
+  p.first_seed = UINT64_MAX - 2;
+  EXPECT_EQ(lm_nav::test::errorOf<std::invalid_argument>([&] { p.validate(); }),
+            "parameter 'seed' = 18446744073709551613: with 4 trials a kind the last seed would pass 2^64 - 1 (seeds "
+            "do not wrap)");
 }
 }  // namespace

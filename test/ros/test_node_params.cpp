@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "lm_nav/ros/params.h"
+
 namespace
 {
 struct NodeRun
@@ -209,6 +211,37 @@ TEST(NodeParams, FollowerRefusesAFractionalSeed)
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("parameter '~seed': expected an integer"), std::string::npos) << r.err;
 }
+TEST(NodeParams, ASeedBeyondAnXmlRpcIntegerComesAsItsDigits)
+{
+  const ros::NodeHandle pnh("/seed_text");
+  EXPECT_EQ(lm_nav::readSeed(pnh), 1u);  // not set
+  ros::param::set("/seed_text/seed", 7);
+  EXPECT_EQ(lm_nav::readSeed(pnh), 7u);
+  ros::param::set("/seed_text/seed", std::string("18446744073709551615"));
+  EXPECT_EQ(lm_nav::readSeed(pnh), 18446744073709551615ull);
+  ros::param::set("/seed_text/world_seed", std::string("4294967296"));
+  EXPECT_EQ(lm_nav::readSeed(pnh, "world_seed"), 4294967296ull);
+  for (const std::string bad : {"18446744073709551616", "-1", "0x10", " 5", "5 ", "", "1e3"})
+  {
+    ros::param::set("/seed_text/seed", bad);
+    try
+    {
+      lm_nav::readSeed(pnh);
+      ADD_FAILURE() << "'" << bad << "' was taken";
+    }
+    catch (const std::invalid_argument& e)
+    {
+      EXPECT_EQ(std::string(e.what()),
+                "parameter '~seed' = '" + bad + "': expected a decimal integer in 0..18446744073709551615");
+    }
+  }
+  // A node given a bad one stops at start, naming it.
+  ros::param::set("/text_seed_follower/seed", std::string("twelve"));
+  const NodeRun r = startNode("lm_follower", "text_seed_follower");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter '~seed' = 'twelve': expected a decimal integer"), std::string::npos) << r.err;
+}
+
 TEST(NodeParams, UnknownPrivateKeysAreWarnedAboutByName)
 {
   ros::param::set("/unknown_scout/cutt", std::string("nearest"));

@@ -41,8 +41,9 @@ std::vector<std::string> unknownParams(const ros::NodeHandle& pnh, const std::ve
 /// Logs a warning naming each of unknownParams(pnh, own).
 void warnUnknownParams(const ros::NodeHandle& pnh, const std::vector<std::string>& own);
 
-/// ~seed: a non-negative integer, default 1.
-uint64_t readSeed(const ros::NodeHandle& pnh);
+/// ~seed (or ~key): a non-negative integer, default 1. A seed of 2^31 or more (beyond what an
+/// XML-RPC integer holds) is given as its decimal digits in a string, e.g. '18446744073709551615'.
+uint64_t readSeed(const ros::NodeHandle& pnh, const std::string& key = "seed");
 /// ~robot_index: the robot's number among the robots of its role in one world (the order of that
 /// role in lm_sim's ~robots), default 0; it picks the robot's random streams.
 uint32_t readRobotIndex(const ros::NodeHandle& pnh);
