@@ -15,6 +15,7 @@
   <arg name="policy" default="newest" doc="the route a forager takes: newest, shortest, least_used"/>
   <arg name="scouts_idle" default="rest" doc="what scouts do while a route is live: rest, search, forage"/>
   <arg name="loss" default="0.0" doc="the share of frames the scouts' link loses or damages, each way"/>
+  <arg name="link_rate" default="0" doc="frames the link carries a tick (0: a transfer takes no time)"/>
   <arg name="record" default="false" doc="record tf and the colony's topics to a bag"/>
   <!-- A recorder drops messages it cannot keep up with: recording, ticks are paced. -->
   <arg name="rate" default="$(eval 500.0 if arg('record') else 0.0)" doc="ticks a second; 0 runs as fast as it can"/>
@@ -37,6 +38,7 @@
     <param name="policy" value="$(arg policy)"/>
     <param name="scouts_idle" value="$(arg scouts_idle)"/>
     <param name="loss" value="$(arg loss)"/>
+    <param name="link_rate" value="$(arg link_rate)"/>
     <param name="rate" value="$(arg rate)"/>
     <param name="exit_at_end" value="true"/>
     <!-- The first tick waits for the recorder to hear every topic it records: the bag holds the whole run. -->

@@ -142,7 +142,7 @@ private:
     std::vector<std::string> keys = {"seed",          "world",         "scouts",      "foragers",  "ticks",
                                      "budget_factor", "budget_margin", "refine",      "loss",      "policy",
                                      "scouts_idle",   "rate",          "exit_at_end", "use_store", "wait_for",
-                                     "run_id",        "tick_period"};
+                                     "run_id",        "tick_period",   "link_rate"};
     for (const std::string& k : frameParamKeys())
       keys.push_back(k);
     return keys;
@@ -158,6 +158,7 @@ private:
     cp_.budget_margin = readInt(pnh, "budget_margin", cp_.budget_margin);
     cp_.refine = readBool(pnh, "refine", cp_.refine);
     cp_.link.loss = readNumber(pnh, "loss", cp_.link.loss);
+    cp_.link_rate = readInt(pnh, "link_rate", cp_.link_rate);
     cp_.policy = lab::routePolicyParam("~policy", readString(pnh, "policy", lab::toString(cp_.policy)));
     cp_.scouts_idle =
         lab::scoutIdleParam("~scouts_idle", readString(pnh, "scouts_idle", lab::toString(cp_.scouts_idle)));

@@ -152,9 +152,12 @@ struct ColonyRobot
   int trip_start = 0;                   ///< the tick the trip left the nest
   std::optional<PackedRoute> to_store;  ///< a route found and not yet taken by the store
   int hand_overs = 0;                   ///< transfers of to_store so far
-  RoutePacker own;                      ///< a forager's own route on the way out (refine)
-  bool searched = false;                ///< the way out had a searching tick
-  std::vector<PlanStep> homing_plan;    ///< a forager's way home: its route reversed
+  /// A transfer on the air (link_rate): what the store will have taken, once link_done is reached.
+  std::optional<LinkTransfer> in_flight;
+  int link_done = 0;
+  RoutePacker own;                    ///< a forager's own route on the way out (refine)
+  bool searched = false;              ///< the way out had a searching tick
+  std::vector<PlanStep> homing_plan;  ///< a forager's way home: its route reversed
 };
 
 }  // namespace
@@ -261,6 +264,14 @@ private:
 
   void atNest(ColonyRobot& r, int t)
   {
+    if (r.in_flight)
+    {
+      if (t < r.link_done)
+        ++result_.link_busy_ticks;
+      else
+        land(r, t);
+      return;
+    }
     if (r.to_store)
     {
       handOver(r, t);
@@ -307,53 +318,70 @@ private:
   }
 
   /// A found route goes to the store: over the link for the colony's, straight into the robot's
-  /// own memory otherwise. A transfer the sender gave up is tried again at the next tick.
+  /// own memory otherwise. A transfer the sender gave up is tried again once it is over.
   void handOver(ColonyRobot& r, int t)
+  {
+    if (strategy_ != ColonyStrategy::Shared)
+    {
+      PackedRoute route = std::move(*r.to_store);
+      r.to_store.reset();
+      keep(r, std::move(route), t);
+      return;
+    }
+    LinkTransfer x;
+    try
+    {
+      x = sendRoute(*r.to_store, cp_.link, link_);
+    }
+    catch (const RouteCodecError&)
+    {
+      // A route the compact format cannot carry (past its records or colours) cannot be sent.
+      ++result_.routes_given_up;
+      r.to_store.reset();
+      return;
+    }
+    ++result_.link_transfers;
+    result_.link_frames_sent += x.sent;
+    result_.link_damaged += x.damaged;
+    result_.link_damaged_refused += x.damaged_refused;
+    // Its sendings take ceil(sent / link_rate) ticks, this one the first.
+    const int ticks = cp_.link_rate > 0 ? (x.sent + cp_.link_rate - 1) / cp_.link_rate : 1;
+    r.link_done = t + std::max(ticks, 1) - 1;
+    r.in_flight = std::move(x);
+    if (r.link_done <= t)
+      land(r, t);
+  }
+
+  /// The transfer is over: the store has the route if every frame arrived intact. The sender
+  /// tries again while it has no acknowledgement, kMaxHandOvers times at most.
+  void land(ColonyRobot& r, int t)
+  {
+    LinkTransfer x = std::move(*r.in_flight);
+    r.in_flight.reset();
+    if (x.route)
+    {
+      ++result_.link_delivered;
+      result_.corrupt_followed += *x.route == *r.to_store ? 0 : 1;
+    }
+    if (!x.given_up || ++r.hand_overs >= kMaxHandOvers)
+    {
+      result_.routes_given_up += x.given_up && !x.route ? 1 : 0;
+      r.to_store.reset();
+    }
+    if (x.route)
+      keep(r, std::move(*x.route), t);
+  }
+
+  /// `route` into the robot's store (the colony's through the medium), unless a live one is the
+  /// same (a resend whose acknowledgements were lost).
+  void keep(ColonyRobot& r, PackedRoute route, int t)
   {
     StoredRoute s;
     s.id = "colony_" + std::to_string(seed_) + "_r" + std::to_string(r.id) + "_t" + std::to_string(r.trips - 1);
     s.steps = r.found_steps;
     s.source = r.source;
     s.stored_tick = t;
-    if (strategy_ == ColonyStrategy::Shared)
-    {
-      LinkTransfer x;
-      try
-      {
-        x = sendRoute(*r.to_store, cp_.link, link_);
-      }
-      catch (const RouteCodecError&)
-      {
-        // A route the compact format cannot carry (past its records or colours) cannot be sent.
-        ++result_.routes_given_up;
-        r.to_store.reset();
-        return;
-      }
-      ++result_.link_transfers;
-      result_.link_frames_sent += x.sent;
-      result_.link_damaged += x.damaged;
-      result_.link_damaged_refused += x.damaged_refused;
-      if (x.route)
-      {
-        ++result_.link_delivered;
-        result_.corrupt_followed += *x.route == *r.to_store ? 0 : 1;
-        s.route = *x.route;
-      }
-      // The sender tries again at the next tick while it has no acknowledgement, kMaxHandOvers
-      // times at most.
-      if (!x.given_up || ++r.hand_overs >= kMaxHandOvers)
-      {
-        result_.routes_given_up += x.given_up && !x.route ? 1 : 0;
-        r.to_store.reset();
-      }
-      if (!x.route)
-        return;
-    }
-    else
-    {
-      s.route = std::move(*r.to_store);
-      r.to_store.reset();
-    }
+    s.route = std::move(route);
     if (storeOf(r).holdsLive(s.route))
       return;
     if (medium_ && strategy_ == ColonyStrategy::Shared && !medium_->keep(s.id, s.route))
@@ -742,6 +770,8 @@ void ColonyParams::validate() const
   if (budget_margin < 0)
     throw std::invalid_argument(paramError("budget_margin", budget_margin, "must be >= 0"));
   link.validate();
+  if (link_rate < 0 || link_rate > 1000)
+    throw std::invalid_argument(paramError("link_rate", link_rate, "must be in 0..1000 (0: a transfer takes no time)"));
 }
 
 double ColonyResult::throughput() const

@@ -797,6 +797,10 @@ std::string reportIntro(const ColonyStudyParams& p)
          : p.colony.scouts_idle == ScoutIdle::Search ? "search again while a route is live"
                                                      : "forage while a route is live")
      << ", refine " << (p.colony.refine ? "on" : "off")
+     << (p.colony.link_rate > 0 ? ", the link carries " + std::to_string(p.colony.link_rate) +
+                                      (p.colony.link_rate == 1 ? " frame" : " frames") +
+                                      " a tick (a scout stays in while its route is on the air)"
+                                : std::string())
      << ". Intervals are 95 %: ± 1.96 standard errors over the seeds for the "
      << "means, 2000 bootstrap resamples of the seeds for the ratios.\n\n";
   os << "Arms: **shared** the colony (scouts hand routes to the store, foragers follow them); **paper** the same "

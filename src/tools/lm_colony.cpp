@@ -46,7 +46,8 @@ and the ratios to search and oracle), food_over_time.csv and report.md; prints t
   lm_colony merge D1 D2 ... --out DIR      the shards' parts together: the files one run writes)";
 
 const char* kFooter = R"(Limits: --seeds 1..100000, --ticks 1..1000000, --scouts + each of --foragers <= 256,
---foragers, --loss and --vary values at most 64 together, --jobs 1..256, seeds below 2^64.
+--foragers, --loss and --vary values at most 64 together, --link-rate 0..1000, --jobs 1..256,
+seeds below 2^64.
 Exit status: 0 ok, 2 bad arguments, a bad file or an output that cannot be written (nothing is
 written before every run is done).
 )";
@@ -61,6 +62,7 @@ struct StudyOptions
   long ticks = 5000;
   long scouts = 2;
   long headline = -1;  ///< not given: 8 when it is one of the sizes, else the largest
+  long link_rate = 0;
   std::optional<std::string> foragers, arms, loss, vary, world, world_file, preset, params, policy, scouts_idle, refine;
 };
 
@@ -72,6 +74,8 @@ lm_nav::tools::Fields fields(const StudyOptions& o)
                              {"scouts", std::to_string(o.scouts)}};
   if (o.headline >= 0)
     f.emplace_back("headline", std::to_string(o.headline));
+  if (o.link_rate > 0)
+    f.emplace_back("link-rate", std::to_string(o.link_rate));
   const std::vector<std::pair<const char*, const std::optional<std::string>*>> texts = {
       {"foragers", &o.foragers}, {"arms", &o.arms},
       {"loss", &o.loss},         {"vary", &o.vary},
@@ -107,6 +111,8 @@ StudyOptions fromFields(const lm_nav::tools::ShardManifest& m)
       integer(o.scouts, 0, lab::kMaxColonyRobots);
     else if (k == "headline")
       integer(o.headline, 0, lab::kMaxColonyRobots);
+    else if (k == "link-rate")
+      integer(o.link_rate, 0, 1000);
     else if (k == "foragers")
       o.foragers = v;
     else if (k == "arms")
@@ -213,6 +219,7 @@ void applyChoices(lab::ColonyParams& colony, const StudyOptions& o)
     colony.scouts_idle = *idle;
   }
   colony.refine = yesNo("refine", o.refine, true);
+  colony.link_rate = static_cast<int>(o.link_rate);
 }
 
 /// A digest of every file a study reads (its robots' preset, the paper arm's, its world file), so
@@ -392,6 +399,9 @@ lm_nav::cli::Command declare(lm_nav::cli::CommandLine& cl, Invocation& in)
                "or the largest size when 8 is not one)")
       .text("arms", "LIST", o.arms, "arms run (default shared,paper,private,search,oracle)")
       .text("loss", "LIST", o.loss, "link loss shares for the shared colony at the headline size (default 0)")
+      .integer("link-rate", "R", o.link_rate, 0, 1000,
+               "frames the link carries a tick: a scout stays in while its route is on the air\n"
+               "(default 0: a transfer takes no time)")
       .text("vary", "SPEC", o.vary,
             "world variations at the headline size: KEY=V1,V2;KEY2=... over generator\n"
             "keys (sources, source_amount, ...) or band=LO-HI (the food's distance)")

@@ -283,6 +283,35 @@ TEST(Colony, ALinkThatLosesEverythingStoresNoRouteAndNeverAWrongOne)
   EXPECT_GT(lossy.routes_stored, 0);
 }
 
+TEST(Colony, ATimedLinkKeepsTheScoutInWhileItsRouteIsOnTheAir)
+{
+  const World w = colonyWorld(2, 3, 50);
+  ColonyParams cp = smallColony();
+  cp.link.loss = 0.3;
+  const ColonyResult instant = runColony(w, TrialParams(), cp, ColonyStrategy::Shared, 1);
+  EXPECT_EQ(instant.link_busy_ticks, 0);
+  // Never more than one sending a transfer needs a tick: as instant, tick for tick.
+  cp.link_rate = 1000;
+  const ColonyResult fast = runColony(w, TrialParams(), cp, ColonyStrategy::Shared, 1);
+  EXPECT_EQ(fast.delivery_ticks, instant.delivery_ticks);
+  EXPECT_EQ(fast.link_busy_ticks, 0);
+  // One sending a tick: a transfer of S sendings keeps its scout in S - 1 ticks more (fewer for one
+  // still on the air at the end), and the routes reach the foragers later.
+  cp.link_rate = 1;
+  const ColonyResult slow = runColony(w, TrialParams(), cp, ColonyStrategy::Shared, 1);
+  EXPECT_GT(slow.link_busy_ticks, 0);
+  EXPECT_LE(slow.link_busy_ticks, slow.link_frames_sent - slow.link_transfers);
+  EXPECT_NE(slow.delivery_ticks, instant.delivery_ticks);
+  EXPECT_GT(slow.routes_stored, 0);
+  EXPECT_EQ(slow.corrupt_followed, 0);
+  cp.link_rate = -1;
+  EXPECT_EQ(errorOf([&] { cp.validate(); }),
+            "parameter 'link_rate' = -1: must be in 0..1000 (0: a transfer takes no time)");
+  cp.link_rate = 1001;
+  EXPECT_EQ(errorOf([&] { cp.validate(); }),
+            "parameter 'link_rate' = 1001: must be in 0..1000 (0: a transfer takes no time)");
+}
+
 TEST(Colony, ARouteWhoseFoodRunsOutIsRetiredAndScoutsGoOutAgain)
 {
   const World w = colonyWorld(4, 1, 4, 20.0, 30.0);

@@ -53,6 +53,7 @@ TEST(Colony, ThroughRosEqualsHeadlessTickForTick)
   cp.scouts = scouts;
   cp.foragers = foragers;
   cp.ticks = ticks;
+  ASSERT_TRUE(pnh.getParam("loss", cp.link.loss) && pnh.getParam("link_rate", cp.link_rate));
   const lm_nav::lab::ColonyResult headless = lm_nav::lab::runColony(
       w, lm_nav::lab::colonyRobots(lm_nav::core::TrialParams()), cp, lm_nav::lab::ColonyStrategy::Shared, spec.seed);
 

@@ -159,6 +159,12 @@ TEST(NodeParams, ColonyRefusesEachBadParameterByName)
   r = startNode("lm_colony_sim", "bad_colony3");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("parameter 'ticks' = 0: must be in 1..1000000 (the limit)"), std::string::npos) << r.err;
+  ros::param::set("/bad_colony5/link_rate", -1);
+  r = startNode("lm_colony_sim", "bad_colony5");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("parameter 'link_rate' = -1: must be in 0..1000 (0: a transfer takes no time)"),
+            std::string::npos)
+      << r.err;
   ros::param::set("/bad_colony4/foragers", std::string("eight"));
   r = startNode("lm_colony_sim", "bad_colony4");
   EXPECT_EQ(r.status, 1);

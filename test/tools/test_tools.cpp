@@ -295,7 +295,7 @@ TEST(LmWireSurvey, HandsEveryRouteOverALossyLinkPerShare)
 namespace
 {
 const char* kColonyStudy =
-    "--seeds 3 --ticks 700 --foragers 1,2 --headline 2 --arms shared,search,oracle --loss 0,0.5 "
+    "--seeds 3 --ticks 700 --foragers 1,2 --headline 2 --arms shared,search,oracle --loss 0,0.5 --link-rate 1 "
     "--world home=5:5,target_min_distance=15,target_max_distance=25,sources=2,source_amount=10 --quiet";
 
 TEST(LmColony, WritesTheStudyAndShardsMergeIntoTheSameFiles)
@@ -311,6 +311,12 @@ TEST(LmColony, WritesTheStudyAndShardsMergeIntoTheSameFiles)
   // 2 sizes x 3 arms and one loss more, 3 seeds each, and the header.
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 7 * 3);
   EXPECT_NE(slurp(dir + "whole/report.md").find("## Against link loss (shared, 2 foragers)"), std::string::npos);
+  EXPECT_NE(slurp(dir + "whole/report.md")
+                .find(", the link carries 1 frame a tick (a scout stays in while its route is on the air)"),
+            std::string::npos);
+  const Result fast = run("lm_colony", "--link-rate 1001 --quiet");
+  EXPECT_EQ(fast.status, 2);
+  EXPECT_NE(fast.err.find("--link-rate"), std::string::npos) << fast.err;
   EXPECT_NE(slurp(dir + "whole/summary.csv").find("\n2,0,,,shared,3,"), std::string::npos);
   EXPECT_NE(slurp(dir + "whole/food_over_time.csv").find("\nsearch,700,"), std::string::npos);
   for (const char* k : {"1/2", "2/2"})

@@ -82,6 +82,10 @@ struct ColonyParams
   /// a route and stores it (as a scout does): routes get shorter with use. Off: the scouts' alone.
   bool refine = true;
   LinkParams link;  ///< the robots' link to the store (Shared only)
+  /// Data frames (each with its acknowledgement) the link carries a tick, 0..1000: a transfer
+  /// of S sendings keeps its scout at the nest ceil(S / link_rate) ticks, the route reaching the
+  /// store at the last. 0 (the default): a transfer takes no time beyond its tick.
+  int link_rate = 0;
   /// Throws std::invalid_argument naming the parameter and its value.
   void validate() const;
 };
@@ -116,9 +120,10 @@ struct ColonyResult
   int64_t link_frames_sent = 0;
   int64_t link_damaged = 0;
   int64_t link_damaged_refused = 0;
-  int routes_given_up = 0;   ///< found routes dropped after kMaxHandOvers transfers or that no frame can carry
-  int corrupt_followed = 0;  ///< routes followed that were not the route sent: counted, always 0
-  int store_waits = 0;       ///< robot ticks a forager waited for the medium to give its route
+  int routes_given_up = 0;      ///< found routes dropped after kMaxHandOvers transfers or that no frame can carry
+  int corrupt_followed = 0;     ///< routes followed that were not the route sent: counted, always 0
+  int store_waits = 0;          ///< robot ticks a forager waited for the medium to give its route
+  int64_t link_busy_ticks = 0;  ///< robot ticks a scout spent at the nest on a transfer (link_rate)
 
   int delivered() const
   {
