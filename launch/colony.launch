@@ -3,8 +3,10 @@
      services (store_route answers once a route is on disk; a forager follows what get_route
      gives back). Every robot's frames are in tf, every delivery on /colony/deliveries, the
      figures on /colony/result at the end; the headless `lm_colony` of the same seed gives the
-     same. It ends by itself.
-     roslaunch lm_nav colony.launch seed:=3 foragers:=6 record:=true -->
+     same. It ends by itself. The map, the landmarks, the food left and the robots are on /map,
+     /landmarks, /colony/food and /colony/robots for rviz (rviz:=true opens config/lm_nav_colony.rviz).
+     roslaunch lm_nav colony.launch seed:=3 foragers:=6 record:=true
+     roslaunch lm_nav colony.launch rviz:=true -->
 <launch>
   <arg name="seed" default="1" doc="the world's and the robots' seed"/>
   <arg name="scouts" default="2" doc="scouts K"/>
@@ -17,8 +19,10 @@
   <arg name="loss" default="0.0" doc="the share of frames the scouts' link loses or damages, each way"/>
   <arg name="link_rate" default="0" doc="frames the link carries a tick (0: a transfer takes no time)"/>
   <arg name="record" default="false" doc="record tf and the colony's topics to a bag"/>
-  <!-- A recorder drops messages it cannot keep up with: recording, ticks are paced. -->
-  <arg name="rate" default="$(eval 500.0 if arg('record') else 0.0)" doc="ticks a second; 0 runs as fast as it can"/>
+  <arg name="rviz" default="false" doc="watch it in rviz (needs the rviz package); 50 ticks a second"/>
+  <!-- A recorder drops messages it cannot keep up with: recording, ticks are paced; watching, slower. -->
+  <arg name="rate" default="$(eval 50.0 if arg('rviz') else (500.0 if arg('record') else 0.0))"
+       doc="ticks a second; 0 runs as fast as it can"/>
   <arg name="store_directory" default="$(env HOME)/.ros/lm_nav_colony_routes" doc="where the route store keeps its bags"/>
   <arg name="bag" default="$(env HOME)/.ros/lm_nav_colony.bag" doc="the bag written with record:=true"/>
 
@@ -41,10 +45,13 @@
     <param name="link_rate" value="$(arg link_rate)"/>
     <param name="rate" value="$(arg rate)"/>
     <param name="exit_at_end" value="true"/>
-    <!-- The first tick waits for the recorder to hear every topic it records: the bag holds the whole run. -->
-    <rosparam param="wait_for" subst_value="true">$(eval '[' + ('record' if arg('record') else '') + ']')</rosparam>
+    <!-- The first tick waits for the recorder and the viewer to hear every topic they take: the bag
+         holds the whole run, and rviz sees it from the start. -->
+    <rosparam param="wait_for" subst_value="true">$(eval '[' + ', '.join((['record'] if arg('record') else []) + (['rviz'] if arg('rviz') else [])) + ']')</rosparam>
   </node>
 
   <node if="$(arg record)" clear_params="true" pkg="rosbag" type="record" name="record"
-        args="--output-name=$(arg bag) /tf /colony/deliveries /colony/result /rosout"/>
+        args="--output-name=$(arg bag) /tf /colony/deliveries /colony/result /colony/food /colony/robots /map /landmarks /rosout"/>
+  <node if="$(arg rviz)" clear_params="true" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find lm_nav)/config/lm_nav_colony.rviz"/>
 </launch>

@@ -7,10 +7,13 @@
 #ifndef LM_NAV_COLONY_SIM_COLONY_NODE_H
 #define LM_NAV_COLONY_SIM_COLONY_NODE_H
 
+#include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <tf2_msgs/TFMessage.h>
+#include <visualization_msgs/MarkerArray.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -203,8 +206,29 @@ private:
       ros::service::waitForService(nh_.resolveName(names::kStoreRoute));
       ros::service::waitForService(nh_.resolveName(names::kGetRoute));
     }
+    // The world for rviz, latched: what the map and landmarks are, where the food and robots are.
+    map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>(names::kMap, 1, true);
+    landmarks_pub_ = nh_.advertise<visualization_msgs::MarkerArray>(names::kLandmarks, 1, true);
+    food_pub_ = nh_.advertise<visualization_msgs::MarkerArray>(names::kColonyFood, 1, true);
+    robots_pub_ = nh_.advertise<visualization_msgs::MarkerArray>(names::kColonyRobots, 1, true);
+    map_pub_.publish(mapMsg(colony_->world(), frames_));
+    landmarks_pub_.publish(landmarkMarkers(colony_->world(), frames_));
+    robots_pub_.publish(robotMarkers(names_, cp_.scouts, frames_));
+    publishFood();
     timer_ = nh_.createWallTimer(ros::WallDuration(rate > 0.0 ? 1.0 / rate : 1e-4),
                                  [this](const ros::WallTimerEvent&) { tick(); });
+  }
+
+  /// The food markers, again whenever a unit has been taken.
+  void publishFood()
+  {
+    int64_t left = 0;
+    for (const core::FoodSource& f : colony_->world().sources())
+      left += f.amount;
+    if (left == food_left_)
+      return;
+    food_left_ = left;
+    food_pub_.publish(foodMarkers(colony_->world(), frames_));
   }
 
   void tick()
@@ -219,6 +243,7 @@ private:
       return;
     const ros::Time now = publishClock(colony_->tick());
     publishFrames(now);
+    publishFood();
     const auto& ticks = colony_->result().delivery_ticks;
     for (size_t k = before; k < ticks.size(); ++k)
     {
@@ -336,6 +361,11 @@ private:
   ros::Publisher result_pub_;
   ros::Publisher tf_pub_;
   ros::Publisher clock_pub_;
+  ros::Publisher map_pub_;
+  ros::Publisher landmarks_pub_;
+  ros::Publisher food_pub_;
+  ros::Publisher robots_pub_;
+  int64_t food_left_ = -1;  ///< units left when the food markers were last published
   double tick_period_ = 0.1;
   ros::WallTimer timer_;
   ros::WallTimer end_timer_;

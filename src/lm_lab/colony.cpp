@@ -851,6 +851,11 @@ bool Colony::out(int i) const
   return impl_->robots_.at(static_cast<size_t>(i)).phase != Phase::Nest;
 }
 
+const World& Colony::world() const
+{
+  return impl_->world_;
+}
+
 const ColonyResult& Colony::result() const
 {
   return impl_->result_;

@@ -278,6 +278,7 @@ visualization_msgs::Marker label(const Frames& frames, const core::Cell& c, cons
 
 constexpr core::Rgb kTargetColour{230, 25, 25};
 constexpr core::Rgb kNestColour{0, 170, 170};  // not the follower path's blue
+constexpr core::Rgb kFoodColour{255, 140, 0};  // lm_world's pictures' orange
 }  // namespace
 
 visualization_msgs::MarkerArray landmarkMarkers(const core::World& world, const Frames& frames)
@@ -323,6 +324,54 @@ visualization_msgs::MarkerArray routeMarkers(const core::World& world, const std
     if (std::find(current.begin(), current.end(), lm.colour) != current.end())
       markers.markers.push_back(cellMarker(frames, lm.cell, "current_record", id++,
                                            visualization_msgs::Marker::CYLINDER, 6.0, 0.05, {230, 0, 230}, 1.0f));
+  }
+  return markers;
+}
+
+visualization_msgs::MarkerArray foodMarkers(const core::World& world, const Frames& frames)
+{
+  visualization_msgs::MarkerArray markers;
+  visualization_msgs::Marker clear;
+  clear.header.frame_id = frames.map;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  markers.markers.push_back(clear);
+  for (size_t i = 0; i < world.sources().size(); ++i)
+  {
+    const core::FoodSource& f = world.sources()[i];
+    if (f.amount <= 0)
+      continue;
+    const int id = static_cast<int>(i);
+    visualization_msgs::Marker m =
+        cellMarker(frames, f.cell, "food", id, visualization_msgs::Marker::CUBE, 1.8, 1.8, kFoodColour, 1.0f);
+    // A cube on its corner, seen from the top: the diamond lm_world's pictures draw.
+    m.pose.orientation.z = std::sin(M_PI / 8.0);
+    m.pose.orientation.w = std::cos(M_PI / 8.0);
+    markers.markers.push_back(m);
+    // Below: a landmark next to it has its name above.
+    markers.markers.push_back(label(frames, f.cell, "food_units", id, "food: " + std::to_string(f.amount), -2.0));
+  }
+  return markers;
+}
+
+visualization_msgs::MarkerArray robotMarkers(const std::vector<std::string>& robots, int scouts, const Frames& frames)
+{
+  visualization_msgs::MarkerArray markers;
+  for (size_t i = 0; i < robots.size(); ++i)
+  {
+    const bool scout = static_cast<int>(i) < scouts;
+    visualization_msgs::Marker m =
+        cellMarker(frames, core::Cell{0, 0}, "robots", static_cast<int>(i), visualization_msgs::Marker::CYLINDER, 1.2,
+                   0.6, scout ? core::Rgb{230, 200, 0} : core::Rgb{30, 90, 230}, 1.0f);
+    m.header.frame_id = frames.baseOf(robots[i]);
+    m.pose.position.x = m.pose.position.y = 0.0;  // at the robot, wherever tf has it
+    m.frame_locked = true;
+    markers.markers.push_back(m);
+    visualization_msgs::Marker name = label(frames, core::Cell{0, 0}, "robot_names", static_cast<int>(i), robots[i]);
+    name.header.frame_id = m.header.frame_id;
+    name.pose.position.x = 0.0;
+    name.pose.position.y = 1.5 * frames.cell_size;
+    name.frame_locked = true;
+    markers.markers.push_back(name);
   }
   return markers;
 }

@@ -202,4 +202,39 @@ TEST(Conversions, RouteMarkersRingTheRoutesLandmarksAndTheCurrentRecord)
   EXPECT_EQ(rings, (std::vector<std::string>{"route@1", "route@5", "current_record@5"}));
   EXPECT_GT(some.markers[3].scale.x, some.markers[2].scale.x) << "the current record's ring shows around the route's";
 }
+
+TEST(Conversions, FoodMarkersShowTheFoodLeftAndRobotMarkersFollowTheirFrames)
+{
+  lm_nav::core::World w(10, 10, lm_nav::core::Topology::Bounded);
+  w.addSource({"food", {2, 3}, 2});
+  w.addSource({"food", {7, 7}, 1});
+  lm_nav::Frames frames;
+  auto food = lm_nav::foodMarkers(w, frames);
+  // The last array's markers go; then each source a diamond and its units.
+  ASSERT_EQ(food.markers.size(), 5u);
+  EXPECT_EQ(food.markers[0].action, visualization_msgs::Marker::DELETEALL);
+  EXPECT_EQ(food.markers[1].ns, "food");
+  EXPECT_EQ(food.markers[1].type, visualization_msgs::Marker::CUBE);
+  EXPECT_DOUBLE_EQ(food.markers[1].pose.position.x, 2.5);
+  EXPECT_NEAR(food.markers[1].pose.orientation.z, std::sin(M_PI / 8.0), 1e-12) << "on its corner: a diamond";
+  EXPECT_EQ(food.markers[2].text, "food: 2");
+  EXPECT_EQ(food.markers[4].text, "food: 1");
+  w.takeUnit(1);  // the second source's last unit: it is gone
+  food = lm_nav::foodMarkers(w, frames);
+  ASSERT_EQ(food.markers.size(), 3u);
+  EXPECT_EQ(food.markers[2].text, "food: 2");
+  w.takeUnit(0);
+  w.takeUnit(0);
+  EXPECT_EQ(lm_nav::foodMarkers(w, frames).markers.size(), 1u) << "no food: only the clearing marker";
+
+  const auto robots = lm_nav::robotMarkers({"scout_0", "forager_0", "forager_1"}, 1, frames);
+  ASSERT_EQ(robots.markers.size(), 6u);  // a disc and a name a robot
+  EXPECT_EQ(robots.markers[0].header.frame_id, "scout_0/base_link");
+  EXPECT_EQ(robots.markers[4].header.frame_id, "forager_1/base_link");
+  EXPECT_EQ(robots.markers[5].text, "forager_1");
+  EXPECT_TRUE(robots.markers[0].frame_locked) << "rviz moves it with tf";
+  EXPECT_DOUBLE_EQ(robots.markers[0].pose.position.x, 0.0);
+  EXPECT_NE(robots.markers[0].color.b, robots.markers[2].color.b) << "scouts and foragers apart";
+  EXPECT_TRUE(lm_nav::robotMarkers({}, 0, frames).markers.empty());
+}
 }  // namespace

@@ -11,6 +11,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <tf2_msgs/TFMessage.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <dirent.h>
 #include <algorithm>
@@ -281,7 +282,7 @@ TEST(LaunchEnds, EveryLaunchResolvesWithEachOfItsSwitches)
        {"experiment.launch", "experiment.launch rviz:=true", "experiment.launch camera:=true rviz:=true record:=true",
         "robots.launch", "table3.launch out:=/tmp", "table3.launch out:=/tmp nodelets:=true",
         "replay.launch bag:=/tmp/x.bag", "camera.launch image:=/camera/image", "colony.launch",
-        "colony.launch record:=true"})
+        "colony.launch record:=true", "colony.launch rviz:=true record:=true"})
   {
     EXPECT_EQ(run("roslaunch --nodes lm_nav " + args + " > " + dir + "/nodes.txt 2>&1"), 0)
         << args << "\n"
@@ -290,6 +291,9 @@ TEST(LaunchEnds, EveryLaunchResolvesWithEachOfItsSwitches)
   ASSERT_EQ(run("roslaunch --args /rviz lm_nav experiment.launch rviz:=true camera:=true > " + dir + "/rviz.txt 2>&1"),
             0);
   EXPECT_NE(slurp(dir + "/rviz.txt").find("config/lm_nav_camera.rviz"), std::string::npos) << slurp(dir + "/rviz.txt");
+  ASSERT_EQ(run("roslaunch --args /rviz lm_nav colony.launch rviz:=true > " + dir + "/colony_rviz.txt 2>&1"), 0);
+  EXPECT_NE(slurp(dir + "/colony_rviz.txt").find("config/lm_nav_colony.rviz"), std::string::npos)
+      << slurp(dir + "/colony_rviz.txt");
 }
 
 /// colony.launch ends by itself, and its bag holds every tick's frames and every delivery.
@@ -321,6 +325,34 @@ TEST(LaunchEnds, TheColonyEndsAndItsBagHoldsEveryTick)
   }
   EXPECT_EQ(results, 1u);
   EXPECT_FALSE(ticks.empty());
+
+  // The world for rviz: the map and landmarks once, a marker in each robot's frame, and the food
+  // again each time a unit is taken (2 sources of 20 units: each a diamond and its label).
+  EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery("/map")).size(), 1u);
+  EXPECT_EQ(rosbag::View(bag, rosbag::TopicQuery("/landmarks")).size(), 1u);
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/colony/robots")))
+  {
+    const auto robots = m.instantiate<visualization_msgs::MarkerArray>();
+    ASSERT_EQ(robots->markers.size(), 2u * 5u);  // a disc and a name a robot
+    EXPECT_EQ(robots->markers[0].header.frame_id, "scout_0/base_link");
+    EXPECT_EQ(robots->markers[8].header.frame_id, "forager_2/base_link");
+  }
+  std::vector<int> left;  // the food left, message by message
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/colony/food")))
+  {
+    int units = 0;
+    for (const visualization_msgs::Marker& marker : m.instantiate<visualization_msgs::MarkerArray>()->markers)
+    {
+      if (marker.ns == "food_units")
+        units += std::stoi(marker.text.substr(marker.text.find(": ") + 2));
+    }
+    left.push_back(units);
+  }
+  ASSERT_GE(left.size(), 2u);
+  EXPECT_EQ(left.front(), 40);
+  for (size_t k = 1; k < left.size(); ++k)
+    EXPECT_LT(left[k], left[k - 1]) << k;
+  EXPECT_LE(left.back(), 40 - static_cast<int>(ticks.size()));  // every unit delivered was taken
 }
 
 /// record:=true holds the whole run: every robot's observations from its first tick, each one's

@@ -175,6 +175,8 @@ public:
   /// Ground truth, for tf and drawing only: robot i's pose, and whether it is out of the nest.
   const core::Pose& pose(int i) const;
   bool out(int i) const;
+  /// Ground truth, for drawing only: the world as it is now (its sources' food left).
+  const core::World& world() const;
   /// The figures so far (stale_at_end once the last tick has run).
   const ColonyResult& result() const;
   /// The figures, once every tick has run (std::logic_error before).

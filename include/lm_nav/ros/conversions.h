@@ -68,6 +68,13 @@ visualization_msgs::MarkerArray landmarkMarkers(const core::World& world, const 
 visualization_msgs::MarkerArray routeMarkers(const core::World& world, const std::vector<std::string>& route,
                                              const std::vector<std::string>& current, const Frames& frames);
 
+/// A colony's food for rviz (`colony/food`): each source that still holds food an orange diamond
+/// labelled with its units; the first marker clears the last array's (an emptied source goes).
+visualization_msgs::MarkerArray foodMarkers(const core::World& world, const Frames& frames);
+/// A colony's robots for rviz (`colony/robots`): a disc in each robot's own base frame (rviz moves
+/// it with tf), gold for the first `scouts` of `robots`, blue for the foragers, named.
+visualization_msgs::MarkerArray robotMarkers(const std::vector<std::string>& robots, int scouts, const Frames& frames);
+
 }  // namespace lm_nav
 
 #endif  // LM_NAV_ROS_CONVERSIONS_H

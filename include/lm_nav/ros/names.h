@@ -27,6 +27,8 @@ constexpr const char* kRoutes = "routes";
 constexpr const char* kGetRoute = "get_route";
 constexpr const char* kStoreRoute = "store_route";  ///< answers once the route is on disk
 constexpr const char* kColonyDeliveries = "colony/deliveries";
+constexpr const char* kColonyFood = "colony/food";      ///< the food left, for rviz (latched)
+constexpr const char* kColonyRobots = "colony/robots";  ///< a marker in each robot's frame (latched)
 constexpr const char* kColonyResult = "colony/result";  ///< the colony run's figures at its end (latched)
 
 constexpr const char* kOdom = "odom";  ///< nav_msgs/Odometry of the robot's commanded motion
