@@ -234,8 +234,9 @@ run_tests() {
   lint || status=1
   # The install space on its own: no source paths in binaries, tools and a launch from elsewhere.
   bash "${repo}/scripts/install_test.sh" || status=1
-  # rviz on a virtual screen against a running experiment: the screenshot must show the world.
+  # rviz on a virtual screen against a running experiment and a colony: the screenshot must show the world.
   (set +u && source "${ws}/devel/setup.bash" && bash "${repo}/scripts/rviz_test.sh") || status=1
+  (set +u && source "${ws}/devel/setup.bash" && bash "${repo}/scripts/rviz_test.sh" --colony) || status=1
   local background_ok=0
   wait ${background_pid} || background_ok=$?
   cat "${background_log}"

@@ -2,14 +2,23 @@
 # rviz seen working: runs experiment.launch with rviz (config/lm_nav.rviz) under a virtual X server,
 # takes a screenshot of the screen while the follower repeats the route, and checks that it shows the
 # map (its free-cell grey), the scout's path (orange) and the follower's (blue), the rings under the
-# route's landmarks (yellow) and under the follower's current record (magenta), and the nest (teal). Skips, saying so,
-# only when no display server can start.
-#   scripts/rviz_test.sh [--picture FILE]   (the workspace must be built and sourced)
+# route's landmarks (yellow) and under the follower's current record (magenta), and the nest (teal).
+# With --colony it runs colony.launch (config/lm_nav_colony.rviz) instead and, once food has come
+# home, checks the map, the food (orange diamonds), the foragers (blue) and the scouts (gold).
+# Skips, saying so, only when no display server can start.
+#   scripts/rviz_test.sh [--colony] [--picture FILE]   (the workspace must be built and sourced)
 set -euo pipefail
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:${PATH}
 
 picture=""
-if [ "${1:-}" = "--picture" ]; then picture=${2:?--picture needs a file}; fi
+mode=experiment
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --picture) picture=${2:?--picture needs a file}; shift 2 ;;
+    --colony) mode=colony; shift ;;
+    *) echo "rviz test: unknown argument '$1' (expected --colony, --picture FILE)"; exit 2 ;;
+  esac
+done
 for tool in rviz xvfb-run import convert roslaunch; do
   command -v "${tool}" > /dev/null || { echo "rviz test: '${tool}' is not installed (scripts/run.sh installs it)"; exit 1; }
 done
@@ -29,6 +38,7 @@ export ROS_MASTER_URI=http://localhost:${port}
 # grey), the scout's path (orange) and the follower's (blue) all show.
 cat > "${tmp}/check.sh" <<'CHECK'
 shot=$1
+mode=$2
 count() {
   convert "${shot}" -format %c histogram:info:- | tr '(),:' '    ' |
     awk -v r="$1" -v g="$2" -v b="$3" -v tol="$4" \
@@ -37,6 +47,22 @@ count() {
 }
 total=$((1280 * 800))
 map=$(count 172 172 172 6)
+if [ "${mode}" = colony ]; then
+  # Each colour has a channel at 255, which no generated landmark's has (theirs stop at 230).
+  food=$(count 255 140 0 10)
+  foragers=$(count 20 80 255 10)
+  scouts=$(count 255 210 0 10)
+  nest=$(count 0 170 170 40)
+  echo "rviz test (colony): ${map} map pixels of ${total}, ${food} food, ${foragers} foragers, ${scouts} scouts, ${nest} nest"
+  status=0
+  [ $((map * 10)) -ge ${total} ] || { echo "rviz test: FAILED: the map is not on the screen"; status=1; }
+  # A source's diamond is about 130 pixels, a robot's disc about 45.
+  [ "${food}" -ge 200 ] || { echo "rviz test: FAILED: the food is not on the screen"; status=1; }
+  [ "${foragers}" -ge 90 ] || { echo "rviz test: FAILED: the foragers are not on the screen"; status=1; }
+  [ "${scouts}" -ge 20 ] || { echo "rviz test: FAILED: no scout on the screen"; status=1; }
+  [ "${nest}" -ge 400 ] || { echo "rviz test: FAILED: the nest is not on the screen"; status=1; }
+  exit ${status}
+fi
 scout=$(count 240 140 20 40)
 follower=$(count 30 90 230 40)
 route=$(count 255 215 0 40)
@@ -56,22 +82,31 @@ status=0
 exit ${status}
 CHECK
 
+if [ "${mode}" = colony ]; then
+  # The colony's first delivery (about 11 s in at 50 ticks a second): the foragers are out on the route.
+  launch="colony.launch rviz:=true seed:=3"
+  started="timeout 60 rostopic echo -n 1 /colony/deliveries > ${tmp}/started.txt 2>&1"
+  started_says="tick:"
+else
+  launch="experiment.launch rviz:=true exit_when_over:=false seed:=1 step_delay:=0.01"
+  started="timeout 60 rostopic echo -n 1 /follower/status > ${tmp}/started.txt 2>&1"
+  started_says="robot: \"follower\""
+fi
 cat > "${tmp}/inner.sh" <<INNER
 set -u
-roslaunch -p ${port} lm_nav experiment.launch rviz:=true exit_when_over:=false seed:=1 step_delay:=0.01 \
-  store_directory:=${tmp}/routes > ${tmp}/launch.log 2>&1 &
+roslaunch -p ${port} lm_nav ${launch} store_directory:=${tmp}/routes > ${tmp}/launch.log 2>&1 &
 pid=\$!
-# rviz is connected once the simulator starts (it waits for rviz); shoot once the follower is out,
-# again every second until the screen shows everything (rviz draws late on a busy machine).
+# rviz is connected once the run starts (it waits for rviz); shoot once the follower (the foragers)
+# are out, again every second until the screen shows everything (rviz draws late on a busy machine).
 for _ in \$(seq 150); do rosparam get /run_id > /dev/null 2>&1 && break; sleep 0.2; done
-timeout 60 rostopic echo -n 1 /follower/status > ${tmp}/follower.txt 2>&1
+${started}
 sleep 2.5
 # On a loaded machine (the sanitized build runs beside this in the suite) rviz's software GL has
 # been seen to draw its first frame more than 30 s late.
 deadline=\$((\$(date +%s) + 90))
 while :; do
   import -window root ${tmp}/next.png && mv ${tmp}/next.png ${shot}
-  bash ${tmp}/check.sh ${shot} > ${tmp}/check.txt 2> ${tmp}/check.err && break
+  bash ${tmp}/check.sh ${shot} ${mode} > ${tmp}/check.txt 2> ${tmp}/check.err && break
   [ \$(date +%s) -lt \$deadline ] || break
   sleep 1
 done
@@ -79,18 +114,21 @@ kill -INT \$pid
 wait \$pid
 INNER
 start=$(date +%s)
-# Its worst case: 30 s for the master, 60 for the follower, 2.5 + 90 of shots, the shutdown.
+# Its worst case: 30 s for the master, 60 for the follower (the first delivery), 2.5 + 90 of shots,
+# the shutdown.
 rc=0
 timeout 240 xvfb-run -a -s "-screen 0 1280x800x24" bash "${tmp}/inner.sh" || rc=$?
 [ ${rc} -ne 124 ] || echo "rviz test: the run took more than 240 s and was stopped"
 if [ ! -s "${shot}" ]; then
   tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: no screenshot"; exit 1
 fi
-if ! grep -q "robot: \"follower\"" "${tmp}/follower.txt"; then
-  tail -30 "${tmp}/launch.log"; echo "rviz test: FAILED: the trial did not reach the follower"; exit 1
+if ! grep -q "${started_says}" "${tmp}/started.txt"; then
+  tail -30 "${tmp}/launch.log"
+  echo "rviz test: FAILED: the run did not get that far (${mode}: no '${started_says}')"
+  exit 1
 fi
 status=0
-bash "${tmp}/check.sh" "${shot}" > "${tmp}/check.txt" 2> "${tmp}/check.err" || status=1
+bash "${tmp}/check.sh" "${shot}" "${mode}" > "${tmp}/check.txt" 2> "${tmp}/check.err" || status=1
 cat "${tmp}/check.err"
 sed "1s/\$/ ($(( $(date +%s) - start )) s)/" "${tmp}/check.txt"
 if [ -n "${picture}" ]; then cp "${shot}" "${picture}"; fi

@@ -361,7 +361,7 @@ visualization_msgs::MarkerArray robotMarkers(const std::vector<std::string>& rob
     const bool scout = static_cast<int>(i) < scouts;
     visualization_msgs::Marker m =
         cellMarker(frames, core::Cell{0, 0}, "robots", static_cast<int>(i), visualization_msgs::Marker::CYLINDER, 1.2,
-                   0.6, scout ? core::Rgb{230, 200, 0} : core::Rgb{30, 90, 230}, 1.0f);
+                   0.6, scout ? core::Rgb{255, 210, 0} : core::Rgb{20, 80, 255}, 1.0f);
     m.header.frame_id = frames.baseOf(robots[i]);
     m.pose.position.x = m.pose.position.y = 0.0;  // at the robot, wherever tf has it
     m.frame_locked = true;

@@ -72,7 +72,8 @@ visualization_msgs::MarkerArray routeMarkers(const core::World& world, const std
 /// labelled with its units; the first marker clears the last array's (an emptied source goes).
 visualization_msgs::MarkerArray foodMarkers(const core::World& world, const Frames& frames);
 /// A colony's robots for rviz (`colony/robots`): a disc in each robot's own base frame (rviz moves
-/// it with tf), gold for the first `scouts` of `robots`, blue for the foragers, named.
+/// it with tf), gold for the first `scouts` of `robots`, blue for the foragers, named. Both colours
+/// have a channel at 255, which no generated landmark's has (theirs stop at 230).
 visualization_msgs::MarkerArray robotMarkers(const std::vector<std::string>& robots, int scouts, const Frames& frames);
 
 }  // namespace lm_nav
