@@ -14,4 +14,12 @@ uint32 routes_retired     # of them, retired as stale
 uint32 door_waits
 uint32 store_waits        # robot ticks a forager waited for get_route
 uint32 corrupt_followed   # routes followed that were not the route kept: always 0
+# The scouts' link to the store (lab::sendRoute; ~loss, ~link_rate).
+uint64 link_transfers         # transfers tried, resends included
+uint64 link_delivered         # of them, taken whole by the receiver
+uint64 link_frames_sent       # data frames on the air, resendings included
+uint64 link_damaged           # frames that arrived damaged
+uint64 link_damaged_refused   # of them, refused by their CRC (all of them)
+uint64 link_busy_ticks        # robot ticks scouts spent in the nest on a transfer (~link_rate)
+uint32 routes_given_up        # found routes dropped after too many transfers, or no frame could carry
 float64 food_per_1000_ticks

@@ -336,6 +336,13 @@ private:
     msg.door_waits = static_cast<uint32_t>(r.door_waits);
     msg.store_waits = static_cast<uint32_t>(r.store_waits);
     msg.corrupt_followed = static_cast<uint32_t>(r.corrupt_followed);
+    msg.link_transfers = static_cast<uint64_t>(r.link_transfers);
+    msg.link_delivered = static_cast<uint64_t>(r.link_delivered);
+    msg.link_frames_sent = static_cast<uint64_t>(r.link_frames_sent);
+    msg.link_damaged = static_cast<uint64_t>(r.link_damaged);
+    msg.link_damaged_refused = static_cast<uint64_t>(r.link_damaged_refused);
+    msg.link_busy_ticks = static_cast<uint64_t>(r.link_busy_ticks);
+    msg.routes_given_up = static_cast<uint32_t>(r.routes_given_up);
     msg.food_per_1000_ticks = r.throughput();
     result_pub_.publish(msg);
     ROS_INFO("lm_colony_sim: %d units delivered in %d ticks (%.2f per 1000), %d routes stored", r.delivered(), r.ticks,

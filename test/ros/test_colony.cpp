@@ -72,6 +72,16 @@ TEST(Colony, ThroughRosEqualsHeadlessTickForTick)
   EXPECT_EQ(result->door_waits, static_cast<uint32_t>(headless.door_waits));
   EXPECT_EQ(result->store_waits, 0u);
   EXPECT_EQ(result->corrupt_followed, 0u);
+  // The lossy, timed link as headless (and doing something: frames damaged, scouts kept in).
+  EXPECT_EQ(result->link_transfers, static_cast<uint64_t>(headless.link_transfers));
+  EXPECT_EQ(result->link_delivered, static_cast<uint64_t>(headless.link_delivered));
+  EXPECT_EQ(result->link_frames_sent, static_cast<uint64_t>(headless.link_frames_sent));
+  EXPECT_EQ(result->link_damaged, static_cast<uint64_t>(headless.link_damaged));
+  EXPECT_EQ(result->link_damaged_refused, result->link_damaged);
+  EXPECT_EQ(result->link_busy_ticks, static_cast<uint64_t>(headless.link_busy_ticks));
+  EXPECT_EQ(result->routes_given_up, static_cast<uint32_t>(headless.routes_given_up));
+  EXPECT_GT(headless.link_damaged, 0);
+  EXPECT_GT(headless.link_busy_ticks, 0);
 
   // Every delivery on its topic, tick and robot as headless.
   ASSERT_EQ(deliveries.size(), headless.delivery_ticks.size());
