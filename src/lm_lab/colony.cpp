@@ -174,7 +174,8 @@ public:
       seed_(seed),
       sim_(world_, params.sim, colonyWorldStream(seed)),
       link_(linkStream(seed)),
-      medium_(medium)
+      medium_(medium),
+      goals_{world_.sources().front().colour, world_.home().nest_colour}
   {
     params_.homing = true;
     const int robots = cp.scouts + cp.foragers;
@@ -420,12 +421,10 @@ private:
     r.own = RoutePacker();
     r.searched = false;
     sim_.place(r.id, poseAt(world_.home().cell, world_.home().heading_deg));
-    MissionGoals goals;  // only the nest's colour matters on the way home
-    goals.nest_colour = world_.home().nest_colour;
     if (route < 0)
     {
       ++result_.scout_trips;
-      r.mission = scoutMission(params_, goals, r.trip_seed, &r.searcher);
+      r.mission = scoutMission(params_, goals_, r.trip_seed, &r.searcher);
       return true;
     }
     ++result_.forage_trips;
@@ -434,7 +433,7 @@ private:
     const int budget = static_cast<int>(std::min<double>(
         params_.max_ticks, std::ceil(cp_.budget_factor * s.steps) + static_cast<double>(cp_.budget_margin)));
     r.homing_plan = followerPlan(*followed, params_.follower, true);
-    r.mission = followerMission(params_, goals, followerPlan(*followed, params_.follower, false), r.homing_plan,
+    r.mission = followerMission(params_, goals_, followerPlan(*followed, params_.follower, false), r.homing_plan,
                                 LegBudgets{budget, params_.max_ticks}, r.trip_seed);
     return true;
   }
@@ -505,7 +504,7 @@ private:
     {
       // The way it came is shorter than the route it followed: it becomes a route of its own.
       r.found_steps = steps;
-      r.to_store = r.own.packed(world_.sources().front().colour);
+      r.to_store = r.own.packed(goals_.target_colour);
       r.hand_overs = 0;
     }
   }
@@ -526,9 +525,7 @@ private:
     }
     const RobotStreams streams = robotStreams(r.trip_seed, r.search_trip ? Role::Scout : Role::Follower);
     r.searcher = nullptr;  // the scout goes with its mission
-    MissionGoals goals;    // only the nest's colour matters on the way home
-    goals.nest_colour = world_.home().nest_colour;
-    r.mission = std::make_unique<Mission>(homingFollower(std::move(plan), params_, goals, streams.homing),
+    r.mission = std::make_unique<Mission>(homingFollower(std::move(plan), params_, goals_, streams.homing),
                                           params_.max_ticks, Mission::HomingFactory{}, 0);
     r.fallback = true;
   }
@@ -601,6 +598,8 @@ private:
   std::vector<ColonyRobot> robots_;
   std::vector<RouteStore> stores_;
   RouteMedium* medium_;
+  /// What every robot looks for: the food's colour (one for every source), then the nest's.
+  MissionGoals goals_;
   std::vector<int> empty_tick_;  ///< per source: the tick its last unit was taken, or -1
   ColonyResult result_;
   int tick_ = 0;

@@ -12,6 +12,7 @@
 #include "lm_nav/core/rng.h"
 #include "lm_nav/lab/colony.h"
 #include "lm_nav/lab/generator.h"
+#include "lm_nav/lab/world_io.h"
 #include "lm_nav_test/error_of.h"
 
 namespace
@@ -108,6 +109,30 @@ TEST(Colony, SameSeedSameRunAndAnotherSeedAnother)
     EXPECT_EQ(a.scout_trips, b.scout_trips) << toString(s);
     EXPECT_GT(a.delivered(), 0) << toString(s);
     EXPECT_NE(a.delivery_ticks, c.delivery_ticks) << toString(s);
+  }
+}
+
+TEST(Colony, TheFoodsColourIsTheWorldsNotAName)
+{
+  // The same world with its food called "berry": the robots look for what the world holds, so
+  // every arm runs as it does on "food", tick for tick.
+  const World w = colonyWorld(2, 3, 50);
+  std::string yaml = lm_nav::lab::worldToYaml(w);
+  size_t renamed = 0;
+  for (size_t at = yaml.find("colour: food"); at != std::string::npos; at = yaml.find("colour: food", at))
+  {
+    yaml.replace(at, 12, "colour: berry");
+    ++renamed;
+  }
+  ASSERT_EQ(renamed, 3u);
+  const World berries = lm_nav::lab::parseWorld(yaml, "berries");
+  ASSERT_EQ(berries.sources().front().colour, "berry");
+  for (ColonyStrategy s : {ColonyStrategy::Shared, ColonyStrategy::Private, ColonyStrategy::Search})
+  {
+    const ColonyResult food = runColony(w, TrialParams(), smallColony(), s, 1);
+    const ColonyResult berry = runColony(berries, TrialParams(), smallColony(), s, 1);
+    EXPECT_GT(berry.delivered(), 0) << toString(s);
+    EXPECT_EQ(berry.delivery_ticks, food.delivery_ticks) << toString(s);
   }
 }
 
