@@ -11,6 +11,7 @@
 
 #include "lm_nav/core/param_text.h"
 #include "lm_nav/core/rng.h"
+#include "lm_nav/core/streams.h"
 #include "lm_nav/lab/parallel.h"
 
 namespace lm_nav
@@ -338,7 +339,7 @@ void ColonyStudyParams::validate() const
                                 " values: more than the limit of " + std::to_string(kMaxListValues));
   if (seeds < 1 || seeds > 100000)
     throw std::invalid_argument(paramError("seeds", seeds, "must be in 1..100000"));
-  if (static_cast<uint64_t>(seeds) - 1 > UINT64_MAX - first_seed)
+  if (!core::seedsFit(first_seed, static_cast<uint64_t>(seeds)))
     throw std::invalid_argument(
         paramError("seed", first_seed,
                    "with " + std::to_string(seeds) + " seeds the last would pass 2^64 - 1 (seeds do not wrap)"));

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "lm_nav/core/param_text.h"
+#include "lm_nav/core/streams.h"
 #include "lm_nav/lab/parallel.h"
 
 namespace lm_nav
@@ -142,7 +143,7 @@ void ExperimentParams::validate() const
   trial.validate();
   if (trials_per_kind < 1)
     throw std::invalid_argument(paramError("trials", trials_per_kind, "must be >= 1"));
-  if (static_cast<uint64_t>(trials_per_kind) - 1 > UINT64_MAX - first_seed)
+  if (!core::seedsFit(first_seed, static_cast<uint64_t>(trials_per_kind)))
     throw std::invalid_argument(paramError("seed", first_seed,
                                            "with " + std::to_string(trials_per_kind) +
                                                " trials a kind the last seed would pass 2^64 - 1 (seeds do not wrap)"));

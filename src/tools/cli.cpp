@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "lm_nav/core/param_text.h"
+#include "lm_nav/core/streams.h"
 #include "lm_nav/lab/output_files.h"
 
 namespace lm_nav
@@ -79,7 +80,7 @@ uint64_t parseSeed(const std::string& name, const std::string& text)
 
 void checkSeedRange(const std::string& seed_name, uint64_t seed, const std::string& count_name, uint64_t count)
 {
-  if (count > 0 && count - 1 > UINT64_MAX - seed)
+  if (!core::seedsFit(seed, count))
     throw UsageError(seed_name + " " + std::to_string(seed) + " with " + count_name + " " + std::to_string(count) +
                      ": the last seed would pass 2^64 - 1 (seeds do not wrap)");
 }

@@ -453,16 +453,14 @@ std::string study(const Invocation& in, lab::OutputFiles& files)
 {
   lab::ColonyStudyParams p = configure(in.o);
   p.jobs = static_cast<int>(in.jobs);
+  lm_nav::tools::Fields recorded;  // a shard's options and the digests of its files
   if (in.shard)
   {
     std::tie(p.shard_index, p.shard_count) = lm_nav::tools::parseShard("--shard", *in.shard);
     if (!in.out)
       throw UsageError("--shard needs --out DIR (the shard's part goes there)");
     p.validate();
-  }
-  lm_nav::tools::Fields recorded = fields(in.o);
-  if (in.shard)
-  {
+    recorded = fields(in.o);
     for (auto& kv : digests(in.o))
       recorded.push_back(std::move(kv));
   }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <vector>
 
 #include "lm_nav/core/mission.h"
@@ -54,6 +55,20 @@ std::vector<MissionStep> runToEnd(Mission& m, int limit = 10000)
   for (int i = 0; i < limit && !m.over(); ++i)
     steps.push_back(m.step(lm_nav::core::Observation()));
   return steps;
+}
+
+TEST(Streams, ARunOfSeedsFitsBelow2To64OrNot)
+{
+  using lm_nav::core::seedsFit;
+  EXPECT_TRUE(seedsFit(0, 0));
+  EXPECT_TRUE(seedsFit(UINT64_MAX, 0));
+  EXPECT_TRUE(seedsFit(UINT64_MAX, 1));   // the last seed itself
+  EXPECT_FALSE(seedsFit(UINT64_MAX, 2));  // would wrap to 0
+  EXPECT_TRUE(seedsFit(UINT64_MAX - 2, 3));
+  EXPECT_FALSE(seedsFit(UINT64_MAX - 2, 4));
+  EXPECT_TRUE(seedsFit(1, UINT64_MAX));  // 1 .. 2^64 - 1
+  EXPECT_FALSE(seedsFit(2, UINT64_MAX));
+  EXPECT_TRUE(seedsFit(0, UINT64_MAX));
 }
 
 TEST(Mission, GivesUpAfterExactlyItsBudgetOfActions)

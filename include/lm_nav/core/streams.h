@@ -11,6 +11,13 @@ namespace lm_nav
 {
 namespace core
 {
+/// Whether the `count` seeds first, first + 1, ..., first + count - 1 all lie below 2^64: a run of
+/// seeds never wraps (the tools and the studies refuse one that would).
+constexpr bool seedsFit(uint64_t first, uint64_t count)
+{
+  return count == 0 || count - 1 <= UINT64_MAX - first;
+}
+
 /// Who a robot is in a trial.
 enum class Role
 {
